@@ -1,0 +1,1120 @@
+//! Communication-aware A* on a 3D lattice (SPEC §10, paper Algorithm "3D Communication-Aware
+//! A* Planner").
+//!
+//! The search graph is a regular `nx × ny × nz` lattice of cell-nodes with the 26-neighbourhood.
+//! Horizontal moves (any move with a non-zero x or y component) are allowed only when **both**
+//! endpoints lie at or above [`Lattice::min_horizontal_layer`]; pure vertical moves are allowed
+//! everywhere.
+//!
+//! Every node has a C2 class ([`NodeClass`]) that the caller supplies lazily through a closure:
+//! the search asks only for nodes it considers entering, and asks at most once per node per
+//! search call (the answer is cached in the [`Searcher`]), so the caller may compute SINR on
+//! demand.
+//!
+//! * The step cost into node `v` is `move_weight_per_m · ‖Δ‖ + penalty(v)`, where `‖Δ‖` is the
+//!   metric length of the move and `penalty(v) = λ_out·Ψ(S(v))` is the caller's penalty.
+//! * The heuristic is `move_weight_per_m · ‖v − goal‖` (Euclidean, metres): admissible and
+//!   consistent, because every penalty is non-negative.
+//! * [`NodeClass::Blocked`] nodes (`S < Γ_ctrl`) are never entered by the feasible search. When
+//!   no path avoids them, the search falls back to the path that first minimises the number of
+//!   blocked nodes entered and then the cost (a blocked node costs only its motion term), and
+//!   marks it infeasible.
+//!
+//! ```
+//! use hdnf_astar::{astar, Lattice, NodeClass};
+//!
+//! // 3 cells along x, 2 layers; horizontal moves only on layer 1 and above.
+//! let lattice = Lattice::new(3, 1, 2, [10.0, 10.0, 5.0], 1)?;
+//! let start = lattice.index(0, 0, 0).ok_or("start")?;
+//! let goal = lattice.index(2, 0, 0).ok_or("goal")?;
+//! let path = astar(&lattice, start, goal, 1.0, |_node| NodeClass::Open { penalty: 0.0 })?;
+//! // Climb 5 m, fly 2 × 10 m on layer 1, descend 5 m.
+//! assert!(path.feasible);
+//! assert_eq!(path.nodes.len(), 5);
+//! assert!((path.cost - 30.0).abs() < 1e-12);
+//! assert!((path.length_m - 30.0).abs() < 1e-12);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+use std::cmp::Ordering;
+use std::fmt;
+
+/// Largest number of nodes a lattice may have: node indices are stored as `u32` in the search
+/// state.
+pub const MAX_NODES: usize = u32::MAX as usize - 1;
+
+/// Number of moves in the 26-neighbourhood.
+const N_MOVES: usize = 26;
+
+
+// ---------------------------------------------------------------------------------------------
+// Lattice
+// ---------------------------------------------------------------------------------------------
+
+/// A regular 3D lattice of cell-nodes.
+///
+/// Node `(ix, iy, iz)` has index `ix + nx·(iy + ny·iz)` (x fastest) and sits at
+/// `(ix·dx, iy·dy, iz·dz)` metres relative to node 0, where `[dx, dy, dz] = cell_m`.
+///
+/// The fields are public so that a lattice can be built literally; [`Lattice::new`] and
+/// [`Lattice::validate`] check them, and every search validates the lattice it is given.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Lattice {
+    /// Number of cells along x (≥ 1).
+    pub nx: usize,
+    /// Number of cells along y (≥ 1).
+    pub ny: usize,
+    /// Number of altitude layers (≥ 1); layer 0 is the ground layer.
+    pub nz: usize,
+    /// Node spacing `[dx, dy, dz]` in metres (each finite and > 0).
+    pub cell_m: [f64; 3],
+    /// Horizontal moves are allowed only when both endpoints have `iz >= min_horizontal_layer`;
+    /// pure vertical moves are allowed everywhere. A value `>= nz` forbids horizontal moves.
+    pub min_horizontal_layer: usize,
+}
+
+/// Why a [`Lattice`] is unusable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LatticeError {
+    /// One of `nx`, `ny`, `nz` is zero.
+    EmptyDimension {
+        /// The three dimensions as given.
+        dims: [usize; 3],
+    },
+    /// `nx·ny·nz` overflows or exceeds [`MAX_NODES`].
+    TooManyNodes {
+        /// The three dimensions as given.
+        dims: [usize; 3],
+    },
+    /// A cell spacing is not finite or not strictly positive.
+    BadCellSize {
+        /// Axis of the offending spacing (0 = x, 1 = y, 2 = z).
+        axis: usize,
+        /// The offending spacing, metres.
+        cell_m: f64,
+    },
+}
+
+impl fmt::Display for LatticeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            LatticeError::EmptyDimension { dims } => {
+                write!(f, "lattice dimensions {dims:?} must all be at least 1")
+            }
+            LatticeError::TooManyNodes { dims } => {
+                write!(f, "lattice dimensions {dims:?} give more than {MAX_NODES} nodes")
+            }
+            LatticeError::BadCellSize { axis, cell_m } => write!(
+                f,
+                "lattice cell_m[{axis}] = {cell_m} must be finite and greater than 0"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for LatticeError {}
+
+impl Lattice {
+    /// Builds and validates a lattice (see the field docs for the rules).
+    ///
+    /// ```
+    /// use hdnf_astar::Lattice;
+    /// let lattice = Lattice::new(100, 100, 21, [50.0, 50.0, 10.0], 3)?;
+    /// assert_eq!(lattice.len(), 210_000);
+    /// assert!(Lattice::new(0, 1, 1, [1.0; 3], 0).is_err());
+    /// # Ok::<(), hdnf_astar::LatticeError>(())
+    /// ```
+    pub fn new(
+        nx: usize,
+        ny: usize,
+        nz: usize,
+        cell_m: [f64; 3],
+        min_horizontal_layer: usize,
+    ) -> Result<Self, LatticeError> {
+        let lattice = Lattice { nx, ny, nz, cell_m, min_horizontal_layer };
+        lattice.validate()?;
+        Ok(lattice)
+    }
+
+    /// Checks the dimensions (each ≥ 1, at most [`MAX_NODES`] nodes) and the cell sizes (finite,
+    /// > 0).
+    pub fn validate(&self) -> Result<(), LatticeError> {
+        let dims = [self.nx, self.ny, self.nz];
+        if dims.contains(&0) {
+            return Err(LatticeError::EmptyDimension { dims });
+        }
+        match self.nx.checked_mul(self.ny).and_then(|n| n.checked_mul(self.nz)) {
+            Some(n) if n <= MAX_NODES => {}
+            _ => return Err(LatticeError::TooManyNodes { dims }),
+        }
+        for (axis, &cell_m) in self.cell_m.iter().enumerate() {
+            if !(cell_m.is_finite() && cell_m > 0.0) {
+                return Err(LatticeError::BadCellSize { axis, cell_m });
+            }
+        }
+        Ok(())
+    }
+
+    /// Number of nodes, `nx·ny·nz` (saturating at `usize::MAX` for absurd dimensions, which
+    /// [`Lattice::validate`] rejects).
+    pub fn len(&self) -> usize {
+        self.nx.saturating_mul(self.ny).saturating_mul(self.nz)
+    }
+
+    /// `true` when the lattice has no node (some dimension is zero).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Index of node `(ix, iy, iz)`, or `None` when a coordinate is out of range.
+    ///
+    /// ```
+    /// use hdnf_astar::Lattice;
+    /// let lattice = Lattice::new(4, 3, 2, [1.0; 3], 0)?;
+    /// assert_eq!(lattice.index(1, 2, 1), Some(1 + 4 * (2 + 3 * 1)));
+    /// assert_eq!(lattice.index(4, 0, 0), None);
+    /// # Ok::<(), hdnf_astar::LatticeError>(())
+    /// ```
+    pub fn index(&self, ix: usize, iy: usize, iz: usize) -> Option<usize> {
+        if ix < self.nx && iy < self.ny && iz < self.nz {
+            Some(ix + self.nx * (iy + self.ny * iz))
+        } else {
+            None
+        }
+    }
+
+    /// Coordinates `(ix, iy, iz)` of node `idx`, or `None` when `idx >= len()`.
+    ///
+    /// ```
+    /// use hdnf_astar::Lattice;
+    /// let lattice = Lattice::new(4, 3, 2, [1.0; 3], 0)?;
+    /// assert_eq!(lattice.coords(23), Some((3, 2, 1)));
+    /// assert_eq!(lattice.coords(24), None);
+    /// # Ok::<(), hdnf_astar::LatticeError>(())
+    /// ```
+    pub fn coords(&self, idx: usize) -> Option<(usize, usize, usize)> {
+        if idx >= self.len() {
+            return None;
+        }
+        let layer = self.nx * self.ny;
+        let iz = idx / layer;
+        let rem = idx - iz * layer;
+        let iy = rem / self.nx;
+        Some((rem - iy * self.nx, iy, iz))
+    }
+
+    /// Euclidean distance in metres between nodes `a` and `b`, or `None` when either is out of
+    /// range. The search's heuristic is `move_weight_per_m · distance_m(v, goal)`, computed with
+    /// the same floating-point operations.
+    pub fn distance_m(&self, a: usize, b: usize) -> Option<f64> {
+        let (ax, ay, az) = self.coords(a)?;
+        let (bx, by, bz) = self.coords(b)?;
+        Some(metric_length_m(
+            self.cell_m,
+            diff(ax, bx),
+            diff(ay, by),
+            diff(az, bz),
+        ))
+    }
+
+    /// Calls `out(v, length_m)` for every neighbour `v` of `idx` reachable in one move (the
+    /// 26-neighbourhood restricted by the lattice bounds and the horizontal rule), with the
+    /// metric length of the move in metres. Does nothing when `idx` is out of range.
+    ///
+    /// This is a plain, unoptimised enumeration (kept independent of the search's precomputed
+    /// tables); see [`Neighbourhood`] for the fast one. Both yield bit-identical lengths.
+    ///
+    /// ```
+    /// use hdnf_astar::Lattice;
+    /// let lattice = Lattice::new(3, 3, 3, [1.0; 3], 0)?;
+    /// let mut count = 0;
+    /// lattice.neighbours(lattice.index(1, 1, 1).ok_or("centre")?, &mut |_v, _len_m| count += 1);
+    /// assert_eq!(count, 26);
+    /// // Below min_horizontal_layer only vertical moves exist.
+    /// let lattice = Lattice::new(3, 3, 3, [1.0; 3], 2)?;
+    /// let mut count = 0;
+    /// lattice.neighbours(lattice.index(1, 1, 1).ok_or("centre")?, &mut |_v, _len_m| count += 1);
+    /// assert_eq!(count, 2);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn neighbours(&self, idx: usize, out: &mut impl FnMut(usize, f64)) {
+        let Some((ix, iy, iz)) = self.coords(idx) else {
+            return;
+        };
+        for dz in -1i64..=1 {
+            for dy in -1i64..=1 {
+                for dx in -1i64..=1 {
+                    if dx == 0 && dy == 0 && dz == 0 {
+                        continue;
+                    }
+                    let (Some(vx), Some(vy), Some(vz)) = (
+                        ix.checked_add_signed(dx as isize),
+                        iy.checked_add_signed(dy as isize),
+                        iz.checked_add_signed(dz as isize),
+                    ) else {
+                        continue;
+                    };
+                    let horizontal = dx != 0 || dy != 0;
+                    if horizontal && iz.min(vz) < self.min_horizontal_layer {
+                        continue;
+                    }
+                    if let Some(v) = self.index(vx, vy, vz) {
+                        out(v, metric_length_m(self.cell_m, dx, dy, dz));
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Signed difference `a − b` of two coordinates.
+#[inline]
+fn diff(a: usize, b: usize) -> i64 {
+    a as i64 - b as i64
+}
+
+/// Metric length of the lattice displacement `(dx, dy, dz)` (in cells), metres. Every length and
+/// every heuristic value in this crate goes through this one function, so they agree bit for bit.
+#[inline]
+fn metric_length_m(cell_m: [f64; 3], dx: i64, dy: i64, dz: i64) -> f64 {
+    let x = dx as f64 * cell_m[0];
+    let y = dy as f64 * cell_m[1];
+    let z = dz as f64 * cell_m[2];
+    (x * x + y * y + z * z).sqrt()
+}
+
+// ---------------------------------------------------------------------------------------------
+// Precomputed neighbourhood
+// ---------------------------------------------------------------------------------------------
+
+/// One move of the 26-neighbourhood.
+#[derive(Debug, Clone, Copy)]
+struct Move {
+    /// Index offset of the move.
+    delta: isize,
+    /// Cell displacement.
+    d: [i64; 3],
+    /// Metric length, metres.
+    len_m: f64,
+}
+
+/// The 26-neighbourhood of a [`Lattice`] with precomputed index offsets, lengths and validity
+/// masks: enumerating a node's neighbours costs two integer divisions and one bit-scan per
+/// neighbour. [`Searcher`] uses it internally; it is public so that other searches (the
+/// benchmark's `pathfinding` baseline, for one) can use exactly the same successors.
+///
+/// ```
+/// use hdnf_astar::{Lattice, Neighbourhood};
+/// let lattice = Lattice::new(3, 3, 3, [50.0, 50.0, 10.0], 1)?;
+/// let hood = Neighbourhood::new(&lattice)?;
+/// let (mut fast, mut plain) = (Vec::new(), Vec::new());
+/// hood.for_each(13, |v, len_m| fast.push((v, len_m)));
+/// lattice.neighbours(13, &mut |v, len_m| plain.push((v, len_m)));
+/// fast.sort_by_key(|&(v, _)| v);
+/// plain.sort_by_key(|&(v, _)| v);
+/// assert_eq!(fast, plain);
+/// # Ok::<(), hdnf_astar::LatticeError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct Neighbourhood {
+    lattice: Lattice,
+    moves: [Move; N_MOVES],
+    /// Per axis, indexed by `can_decrease | can_increase << 1`: the moves allowed on that axis.
+    axis_mask: [[u32; 4]; 3],
+    /// Indexed by 0 = below `min_horizontal_layer`, 1 = at it, 2 = above it.
+    layer_mask: [u32; 3],
+}
+
+impl Neighbourhood {
+    /// Precomputes the neighbourhood of a (validated) lattice.
+    pub fn new(lattice: &Lattice) -> Result<Self, LatticeError> {
+        lattice.validate()?;
+        let stride = [1isize, lattice.nx as isize, (lattice.nx * lattice.ny) as isize];
+        let mut moves = [Move { delta: 0, d: [0; 3], len_m: 0.0 }; N_MOVES];
+        let mut axis_mask = [[0u32; 4]; 3];
+        let mut layer_mask = [0u32; 3];
+        let mut k = 0;
+        for dz in -1i64..=1 {
+            for dy in -1i64..=1 {
+                for dx in -1i64..=1 {
+                    if dx == 0 && dy == 0 && dz == 0 {
+                        continue;
+                    }
+                    let d = [dx, dy, dz];
+                    let bit = 1u32 << k;
+                    moves[k] = Move {
+                        delta: dx as isize * stride[0]
+                            + dy as isize * stride[1]
+                            + dz as isize * stride[2],
+                        d,
+                        len_m: metric_length_m(lattice.cell_m, dx, dy, dz),
+                    };
+                    for (axis, masks) in axis_mask.iter_mut().enumerate() {
+                        for (class, mask) in masks.iter_mut().enumerate() {
+                            let can_decrease = class & 1 != 0;
+                            let can_increase = class & 2 != 0;
+                            let ok = match d[axis] {
+                                -1 => can_decrease,
+                                1 => can_increase,
+                                _ => true,
+                            };
+                            if ok {
+                                *mask |= bit;
+                            }
+                        }
+                    }
+                    let horizontal = dx != 0 || dy != 0;
+                    if !horizontal {
+                        layer_mask[0] |= bit;
+                    }
+                    if !horizontal || dz >= 0 {
+                        layer_mask[1] |= bit;
+                    }
+                    layer_mask[2] |= bit;
+                    k += 1;
+                }
+            }
+        }
+        Ok(Neighbourhood { lattice: *lattice, moves, axis_mask, layer_mask })
+    }
+
+    /// The lattice this neighbourhood was built for.
+    pub fn lattice(&self) -> &Lattice {
+        &self.lattice
+    }
+
+    /// Coordinates of `idx` (which must be `< len`, checked by the callers) and the bit mask of
+    /// its allowed moves.
+    #[inline]
+    fn coords_and_mask(&self, idx: usize) -> ([usize; 3], u32) {
+        let l = &self.lattice;
+        // Node indices fit in u32 (validated), and u32 division is cheaper than u64 division.
+        let (nx, layer) = (l.nx as u32, (l.nx * l.ny) as u32);
+        let i = idx as u32;
+        let iz = i / layer;
+        let rem = i - iz * layer;
+        let iy = rem / nx;
+        let ix = rem - iy * nx;
+        let c = [ix as usize, iy as usize, iz as usize];
+        let class = |c: usize, n: usize| (c > 0) as usize | ((c + 1 < n) as usize) << 1;
+        let h = match c[2].cmp(&l.min_horizontal_layer) {
+            Ordering::Less => 0,
+            Ordering::Equal => 1,
+            Ordering::Greater => 2,
+        };
+        let mask = self.axis_mask[0][class(c[0], l.nx)]
+            & self.axis_mask[1][class(c[1], l.ny)]
+            & self.axis_mask[2][class(c[2], l.nz)]
+            & self.layer_mask[h];
+        (c, mask)
+    }
+
+    /// Calls `out(v, length_m)` for every neighbour `v` of `idx`, exactly as
+    /// [`Lattice::neighbours`] does (possibly in another order). Does nothing when `idx` is out
+    /// of range.
+    #[inline]
+    pub fn for_each(&self, idx: usize, mut out: impl FnMut(usize, f64)) {
+        if idx >= self.lattice.len() {
+            return;
+        }
+        let (_, mut mask) = self.coords_and_mask(idx);
+        while mask != 0 {
+            let k = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            let mv = &self.moves[k];
+            out(idx.wrapping_add_signed(mv.delta), mv.len_m);
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Search API
+// ---------------------------------------------------------------------------------------------
+
+/// The C2 class of a node, supplied lazily by the caller.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum NodeClass {
+    /// `S < Γ_ctrl`: never entered by the feasible search; entered by the fallback search at
+    /// one outage each, with only the motion term as cost.
+    Blocked,
+    /// Enterable node.
+    Open {
+        /// Communication penalty `λ_out·Ψ(S)` added when the node is entered; finite and ≥ 0.
+        penalty: f64,
+    },
+}
+
+/// A path returned by the search.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Path {
+    /// Node indices from the start to the goal, both included (`[start]` when they coincide).
+    pub nodes: Vec<usize>,
+    /// `Σ (move_weight_per_m · length_m(move) + penalty(entered node))` over the moves, summed
+    /// from the start; the start node's penalty is not counted, blocked nodes count penalty 0.
+    pub cost: f64,
+    /// Total metric length of the moves, metres.
+    pub length_m: f64,
+    /// Number of [`NodeClass::Blocked`] nodes entered (0 when `feasible`).
+    pub outage_nodes: usize,
+    /// `true` when the path enters no blocked node (it is then cost-optimal among such paths);
+    /// `false` when no such path exists and this is the fallback path, which minimises
+    /// `outage_nodes` first and the cost second.
+    pub feasible: bool,
+}
+
+/// Why a search returned no path.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SearchError {
+    /// The lattice is invalid.
+    Lattice(LatticeError),
+    /// `start` is not a node index of the lattice.
+    StartOutOfRange {
+        /// The given start index.
+        start: usize,
+        /// Number of nodes of the lattice.
+        len: usize,
+    },
+    /// `goal` is not a node index of the lattice.
+    GoalOutOfRange {
+        /// The given goal index.
+        goal: usize,
+        /// Number of nodes of the lattice.
+        len: usize,
+    },
+    /// `move_weight_per_m` is negative, infinite or NaN.
+    BadMoveWeight {
+        /// The given weight.
+        move_weight_per_m: f64,
+    },
+    /// The class closure returned an `Open` penalty that is negative, infinite or NaN.
+    BadPenalty {
+        /// The node whose class was asked.
+        node: usize,
+        /// The returned penalty.
+        penalty: f64,
+    },
+    /// The goal cannot be reached at all, even through blocked nodes (this happens only when
+    /// `min_horizontal_layer >= nz` and the goal is in another column).
+    Unreachable {
+        /// The start index.
+        start: usize,
+        /// The goal index.
+        goal: usize,
+    },
+}
+
+impl fmt::Display for SearchError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SearchError::Lattice(e) => write!(f, "{e}"),
+            SearchError::StartOutOfRange { start, len } => {
+                write!(f, "start node {start} is out of range (lattice has {len} nodes)")
+            }
+            SearchError::GoalOutOfRange { goal, len } => {
+                write!(f, "goal node {goal} is out of range (lattice has {len} nodes)")
+            }
+            SearchError::BadMoveWeight { move_weight_per_m } => write!(
+                f,
+                "move_weight_per_m = {move_weight_per_m} must be finite and non-negative"
+            ),
+            SearchError::BadPenalty { node, penalty } => write!(
+                f,
+                "penalty {penalty} of node {node} must be finite and non-negative"
+            ),
+            SearchError::Unreachable { start, goal } => {
+                write!(f, "goal node {goal} cannot be reached from start node {start}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for SearchError {}
+
+impl From<LatticeError> for SearchError {
+    fn from(e: LatticeError) -> Self {
+        SearchError::Lattice(e)
+    }
+}
+
+/// Runs one search with a fresh [`Searcher`]. Prefer a reused [`Searcher`] when planning many
+/// paths on the same lattice: its scratch arrays are allocated once.
+///
+/// See [`Searcher::search`] for the arguments, the result and the errors.
+///
+/// ```
+/// use hdnf_astar::{astar, Lattice, NodeClass};
+/// // A 3×3 single-layer map with a wall in the middle column except at the bottom row.
+/// let lattice = Lattice::new(3, 3, 1, [1.0; 3], 0)?;
+/// let wall = [lattice.index(1, 0, 0), lattice.index(1, 1, 0)];
+/// let class = |v: usize| {
+///     if wall.contains(&Some(v)) { NodeClass::Blocked } else { NodeClass::Open { penalty: 0.0 } }
+/// };
+/// let (start, goal) = (lattice.index(0, 0, 0).ok_or("s")?, lattice.index(2, 0, 0).ok_or("g")?);
+/// let path = astar(&lattice, start, goal, 1.0, class)?;
+/// assert!(path.feasible);
+/// assert!((path.cost - (2.0 + 2.0 * 2f64.sqrt())).abs() < 1e-12); // down, across, up
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn astar(
+    lattice: &Lattice,
+    start: usize,
+    goal: usize,
+    move_weight_per_m: f64,
+    class: impl FnMut(usize) -> NodeClass,
+) -> Result<Path, SearchError> {
+    Searcher::new(lattice).search(lattice, start, goal, move_weight_per_m, class)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Searcher
+// ---------------------------------------------------------------------------------------------
+
+/// Search state of one node (24 bytes, so that the hot relaxation loop touches one small
+/// record per neighbour).
+///
+/// `stamp` orders the node's states within one search call whose base is `base` (a multiple of
+/// [`STAMPS_PER_CALL`]): `< base` nothing is valid; `base` the class is cached in `penalty`
+/// (`f64::INFINITY` = blocked); `base + 2r − 1` open in run `r` (`g` and `parent_move` valid);
+/// `base + 2r` closed in run `r`, for runs `r = 1` (feasible) and `r = 2` (fallback). Every
+/// later state implies the class is cached, and a node from run 1 reads as untouched in run 2.
+#[derive(Debug, Clone, Copy)]
+struct NodeState {
+    g: f64,
+    penalty: f64,
+    stamp: u32,
+    /// Index of the move from the parent into this node, [`NO_MOVE`] for the start.
+    parent_move: u8,
+}
+
+/// Stamp values used by one search call (see [`NodeState`]).
+const STAMPS_PER_CALL: u32 = 5;
+
+/// `parent_move` of the start node.
+const NO_MOVE: u8 = u8::MAX;
+
+const FRESH: NodeState = NodeState { g: f64::INFINITY, penalty: f64::INFINITY, stamp: 0, parent_move: NO_MOVE };
+
+/// Priority key of an open-list entry, packed into one `u128` so that integer order is the
+/// search order:
+///
+/// * bits 96..128: the outage count (always 0 in the feasible run);
+/// * bits 32..95: the bit pattern of `f = g + h`, a non-negative `f64` (its sign bit is 0, and the
+///   integer order of such bit patterns is their numeric order);
+/// * bits 0..32: a tie-break preferring larger `g` (deeper nodes): `!(g_bits >> 31)`, i.e. the
+///   complement of `g`'s exponent and top 20 mantissa bits. It only orders exact `f` ties.
+#[inline]
+fn pack_key(outages: u32, f: f64, g: f64) -> u128 {
+    let tie = !((g.to_bits() >> 31) as u32);
+    (u128::from(outages) << 96) | (u128::from(f.to_bits()) << 32) | u128::from(tie)
+}
+
+/// One open-list entry.
+#[derive(Debug, Clone, Copy)]
+struct Item {
+    key: [u64; 2],
+    node: u32,
+}
+
+impl Item {
+    #[inline]
+    fn key(&self) -> u128 {
+        (u128::from(self.key[0]) << 64) | u128::from(self.key[1])
+    }
+}
+
+/// Number of radix-heap buckets: bucket 0 holds keys equal to the last popped key, bucket
+/// `b >= 1` keys whose highest bit differing from it is bit `b − 1`.
+const N_BUCKETS: usize = 129;
+
+/// A monotone radix heap (Ahuja, Mehlhorn, Orlin & Tarjan) on `u128` keys: pushes append to a
+/// bucket, pops scan one bucket, and every entry moves down at most 128 buckets in its life.
+///
+/// A* with a consistent heuristic pops keys in non-decreasing order. The only keys that can fall
+/// below the last popped one are exact-`f` ties with a larger `g` (the tie-break part) and
+/// rounding-level inconsistencies of the floating-point heuristic; they are clamped to the last
+/// key, i.e. popped next, which is where they belong.
+#[derive(Debug, Clone)]
+struct RadixHeap {
+    last: u128,
+    len: usize,
+    /// Bit `b − 1` set when bucket `b >= 1` is non-empty.
+    nonempty: u128,
+    buckets: Vec<Vec<Item>>,
+}
+
+impl RadixHeap {
+    fn new() -> Self {
+        RadixHeap {
+            last: 0,
+            len: 0,
+            nonempty: 0,
+            buckets: (0..N_BUCKETS).map(|_| Vec::new()).collect(),
+        }
+    }
+
+    fn clear(&mut self) {
+        if self.len > 0 {
+            self.buckets.iter_mut().for_each(Vec::clear);
+        }
+        self.last = 0;
+        self.len = 0;
+        self.nonempty = 0;
+    }
+
+    #[inline]
+    fn bucket_of(&self, key: u128) -> usize {
+        (128 - (key ^ self.last).leading_zeros()) as usize
+    }
+
+    #[inline]
+    fn put(&mut self, item: Item) {
+        let b = self.bucket_of(item.key());
+        if b > 0 {
+            self.nonempty |= 1 << (b - 1);
+        }
+        self.buckets[b].push(item);
+    }
+
+    #[inline]
+    fn push(&mut self, key: u128, node: u32) {
+        let key = key.max(self.last);
+        self.put(Item { key: [(key >> 64) as u64, key as u64], node });
+        self.len += 1;
+    }
+
+    #[inline]
+    fn pop(&mut self) -> Option<u32> {
+        if self.len == 0 {
+            return None;
+        }
+        if self.buckets[0].is_empty() {
+            // The lowest non-empty bucket holds the minimum; it becomes the new `last`, and
+            // every entry of that bucket moves to a lower one.
+            let b = self.nonempty.trailing_zeros() as usize + 1;
+            self.nonempty &= !(1 << (b - 1));
+            let mut moving = std::mem::take(&mut self.buckets[b]);
+            self.last = moving.iter().map(Item::key).min()?;
+            for item in moving.drain(..) {
+                self.put(item);
+            }
+            // Keep the allocation for later refills of bucket `b`.
+            self.buckets[b] = moving;
+        }
+        self.len -= 1;
+        self.buckets[0].pop().map(|item| item.node)
+    }
+}
+
+/// Reusable A* scratch space (per-node `g`, parent, open/closed state and cached classes, plus
+/// the open heap), sized to a lattice.
+///
+/// Between searches nothing is cleared: generation counters mark which per-node entries belong
+/// to the current search, so a search costs time proportional to the nodes it touches, not to
+/// the lattice size.
+///
+/// ```
+/// use hdnf_astar::{Lattice, NodeClass, Searcher};
+/// let lattice = Lattice::new(20, 20, 5, [50.0, 50.0, 10.0], 1)?;
+/// let mut searcher = Searcher::new(&lattice);
+/// let mut sinr_evaluations = 0;
+/// let mut class = |_v: usize| {
+///     sinr_evaluations += 1;
+///     NodeClass::Open { penalty: 0.0 }
+/// };
+/// for goal in [lattice.index(19, 0, 0), lattice.index(19, 19, 0)] {
+///     let path = searcher.search(&lattice, 0, goal.ok_or("goal")?, 0.5, &mut class)?;
+///     assert!(path.feasible && path.nodes.len() >= 2);
+/// }
+/// assert!(sinr_evaluations > 0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct Searcher {
+    /// `None` until sized to a valid lattice.
+    hood: Option<Neighbourhood>,
+    nodes: Vec<NodeState>,
+    /// Outage counts, used by the fallback run only (valid where the node is open or closed in
+    /// run 2).
+    outages: Vec<u32>,
+    heap: RadixHeap,
+    /// Stamp base of the current search call (see [`NodeState`]).
+    base: u32,
+}
+
+/// Per-run constants.
+struct RunCtx {
+    goal: usize,
+    goal_c: [i64; 3],
+    cell_m: [f64; 3],
+    move_weight_per_m: f64,
+    /// `move_weight_per_m · len_m` per move.
+    move_cost: [f64; N_MOVES],
+}
+
+impl RunCtx {
+    #[inline]
+    fn heuristic(&self, c: [i64; 3]) -> f64 {
+        self.move_weight_per_m
+            * metric_length_m(
+                self.cell_m,
+                c[0] - self.goal_c[0],
+                c[1] - self.goal_c[1],
+                c[2] - self.goal_c[2],
+            )
+    }
+}
+
+/// Outcome of one run.
+enum RunOutcome {
+    Found,
+    Exhausted,
+}
+
+impl Searcher {
+    /// Allocates scratch space for `lattice` (nothing when the lattice is invalid; the search
+    /// then reports the lattice error).
+    pub fn new(lattice: &Lattice) -> Self {
+        let mut searcher = Searcher {
+            hood: None,
+            nodes: Vec::new(),
+            outages: Vec::new(),
+            heap: RadixHeap::new(),
+            base: 0,
+        };
+        // An invalid lattice is reported by `search`.
+        let _ = searcher.prepare(lattice);
+        searcher
+    }
+
+    /// Makes the scratch space fit `lattice` (re-sizing only when it differs from the previous
+    /// one) and starts a new search call.
+    fn prepare(&mut self, lattice: &Lattice) -> Result<(), LatticeError> {
+        let same = self.hood.as_ref().is_some_and(|h| h.lattice() == lattice);
+        if !same {
+            self.hood = None;
+            let hood = Neighbourhood::new(lattice)?;
+            self.nodes.clear();
+            self.nodes.resize(lattice.len(), FRESH);
+            self.outages.clear();
+            self.outages.resize(lattice.len(), 0);
+            self.base = 0;
+            self.hood = Some(hood);
+        }
+        if self.base > u32::MAX - 2 * STAMPS_PER_CALL {
+            // Stamps would wrap: start again from a clean slate (once per ~850 million calls).
+            self.nodes.fill(FRESH);
+            self.base = 0;
+        }
+        self.base += STAMPS_PER_CALL;
+        Ok(())
+    }
+
+    /// Test hook: jump the stamp base close to its wrap-around point.
+    #[cfg(test)]
+    fn set_base(&mut self, base: u32) {
+        self.base = base;
+    }
+
+    /// Finds the cheapest path from `start` to `goal` on `lattice`.
+    ///
+    /// * `move_weight_per_m` is `ω_e·η·W_u`, the cost of one metre of flight (finite, ≥ 0).
+    /// * `class(v)` gives the C2 class of node `v`. It is called only for nodes the search
+    ///   considers entering, at most once per node per call (never for `start`), so it may
+    ///   compute SINR on demand. An `Open` penalty must be finite and ≥ 0.
+    ///
+    /// When some path enters no [`NodeClass::Blocked`] node, the result is a minimum-cost such
+    /// path with `feasible = true`. Otherwise a second, lexicographic run returns the path with
+    /// the fewest blocked nodes and then the least cost, with `feasible = false`. When
+    /// `start == goal` the path is `[start]` with cost 0 and no class is asked.
+    ///
+    /// The searcher may be reused with other lattices; it re-sizes itself when needed.
+    ///
+    /// # Errors
+    /// [`SearchError`] for an invalid lattice, an out-of-range `start` or `goal`, a bad weight or
+    /// penalty, or a goal that no path reaches.
+    pub fn search(
+        &mut self,
+        lattice: &Lattice,
+        start: usize,
+        goal: usize,
+        move_weight_per_m: f64,
+        mut class: impl FnMut(usize) -> NodeClass,
+    ) -> Result<Path, SearchError> {
+        self.prepare(lattice)?;
+        let len = lattice.len();
+        if start >= len {
+            return Err(SearchError::StartOutOfRange { start, len });
+        }
+        if goal >= len {
+            return Err(SearchError::GoalOutOfRange { goal, len });
+        }
+        if !(move_weight_per_m.is_finite() && move_weight_per_m >= 0.0) {
+            return Err(SearchError::BadMoveWeight { move_weight_per_m });
+        }
+        if start == goal {
+            return Ok(Path {
+                nodes: vec![start],
+                cost: 0.0,
+                length_m: 0.0,
+                outage_nodes: 0,
+                feasible: true,
+            });
+        }
+        // `+ 0.0` turns -0.0 into +0.0, so that every key's bit pattern orders numerically.
+        let w = move_weight_per_m + 0.0;
+        let Some(hood) = self.hood.as_ref() else {
+            // `prepare` succeeded, so the neighbourhood exists; stay panic-free regardless.
+            return Err(SearchError::Unreachable { start, goal });
+        };
+        let (goal_c, _) = hood.coords_and_mask(goal);
+        let mut move_cost = [0.0; N_MOVES];
+        for (c, mv) in move_cost.iter_mut().zip(hood.moves.iter()) {
+            *c = w * mv.len_m;
+        }
+        let ctx = RunCtx {
+            goal,
+            goal_c: goal_c.map(|c| c as i64),
+            cell_m: lattice.cell_m,
+            move_weight_per_m: w,
+            move_cost,
+        };
+
+        // The goal must be entered by every path: if it is blocked, skip the feasible run.
+        let goal_blocked = self.class_of(goal, &mut class)? == f64::INFINITY;
+        if !goal_blocked {
+            if let RunOutcome::Found = self.run::<false>(&ctx, start, &mut class)? {
+                return Ok(self.reconstruct(lattice, start, goal, true));
+            }
+        }
+        match self.run::<true>(&ctx, start, &mut class)? {
+            RunOutcome::Found => Ok(self.reconstruct(lattice, start, goal, false)),
+            RunOutcome::Exhausted => Err(SearchError::Unreachable { start, goal }),
+        }
+    }
+
+    /// Cached class of `v` as a penalty (`INFINITY` = blocked), asking `class` on a cache miss.
+    fn class_of(
+        &mut self,
+        v: usize,
+        class: &mut impl FnMut(usize) -> NodeClass,
+    ) -> Result<f64, SearchError> {
+        let base = self.base;
+        let Some(st) = self.nodes.get_mut(v) else {
+            return Ok(f64::INFINITY);
+        };
+        if st.stamp < base {
+            st.penalty = penalty_of(v, class(v))?;
+            st.stamp = base;
+        }
+        Ok(st.penalty)
+    }
+
+    /// One A* run. `FALLBACK = false` (run 1): blocked nodes are skipped and the key is
+    /// `g + h`. `FALLBACK = true` (run 2): blocked nodes cost one outage and their motion term,
+    /// and the key is `(outages, g + h)` ordered lexicographically (0 is an admissible,
+    /// consistent outage heuristic).
+    fn run<const FALLBACK: bool>(
+        &mut self,
+        ctx: &RunCtx,
+        start: usize,
+        class: &mut impl FnMut(usize) -> NodeClass,
+    ) -> Result<RunOutcome, SearchError> {
+        let base = self.base;
+        let open = base + if FALLBACK { 3 } else { 1 };
+        let closed = open + 1;
+        let Some(hood) = self.hood.as_ref() else {
+            return Ok(RunOutcome::Exhausted);
+        };
+        let nodes = &mut self.nodes[..];
+        let outages = &mut self.outages[..];
+        let heap = &mut self.heap;
+        heap.clear();
+
+        let (start_c, _) = hood.coords_and_mask(start);
+        let start_h = ctx.heuristic(start_c.map(|c| c as i64));
+        if let Some(st) = nodes.get_mut(start) {
+            // The start is closed before any relaxation, so its class (never asked, possibly
+            // stale in `penalty`) is never read.
+            st.g = 0.0;
+            st.parent_move = NO_MOVE;
+            st.stamp = open;
+        }
+        if FALLBACK {
+            if let Some(o) = outages.get_mut(start) {
+                *o = 0;
+            }
+        }
+        heap.push(pack_key(0, start_h, 0.0), start as u32);
+
+        while let Some(u) = heap.pop() {
+            let u = u as usize;
+            let Some(su) = nodes.get_mut(u) else { continue };
+            if su.stamp == closed {
+                continue; // stale duplicate (lazy deletion)
+            }
+            su.stamp = closed;
+            if u == ctx.goal {
+                return Ok(RunOutcome::Found);
+            }
+            let g_u = su.g;
+            let o_u = if FALLBACK { outages.get(u).copied().unwrap_or(0) } else { 0 };
+            let (c, mut mask) = hood.coords_and_mask(u);
+            let c = c.map(|c| c as i64);
+            while mask != 0 {
+                let k = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                let mv = &hood.moves[k];
+                let v = u.wrapping_add_signed(mv.delta);
+                let Some(sv) = nodes.get_mut(v) else { continue };
+                if sv.stamp == closed {
+                    continue;
+                }
+                if sv.stamp < base {
+                    sv.penalty = penalty_of(v, class(v))?;
+                    sv.stamp = base;
+                }
+                let (step, o_v) = if sv.penalty == f64::INFINITY {
+                    if !FALLBACK {
+                        continue;
+                    }
+                    (ctx.move_cost[k], o_u + 1)
+                } else {
+                    (ctx.move_cost[k] + sv.penalty, o_u)
+                };
+                let g_v = g_u + step;
+                let better = sv.stamp != open
+                    || if FALLBACK {
+                        (o_v, g_v) < (outages.get(v).copied().unwrap_or(0), sv.g)
+                    } else {
+                        g_v < sv.g
+                    };
+                if !better {
+                    continue;
+                }
+                sv.g = g_v;
+                sv.parent_move = k as u8;
+                sv.stamp = open;
+                if FALLBACK {
+                    if let Some(o) = outages.get_mut(v) {
+                        *o = o_v;
+                    }
+                }
+                let h = ctx.heuristic([c[0] + mv.d[0], c[1] + mv.d[1], c[2] + mv.d[2]]);
+                heap.push(pack_key(o_v, g_v + h, g_v), v as u32);
+            }
+        }
+        Ok(RunOutcome::Exhausted)
+    }
+
+    /// Follows the parent moves back from the goal of the run just finished.
+    fn reconstruct(&self, lattice: &Lattice, start: usize, goal: usize, feasible: bool) -> Path {
+        let mut nodes = vec![goal];
+        let mut v = goal;
+        if let Some(hood) = self.hood.as_ref() {
+            // A path visits each node at most once: the bound only guards against corruption.
+            while v != start && nodes.len() <= self.nodes.len() {
+                let Some(mv) = self.nodes.get(v).and_then(|st| hood.moves.get(st.parent_move as usize))
+                else {
+                    break;
+                };
+                v = v.wrapping_add_signed(-mv.delta);
+                nodes.push(v);
+            }
+        }
+        nodes.reverse();
+        let length_m = nodes
+            .windows(2)
+            .filter_map(|w| lattice.distance_m(w[0], w[1]))
+            .sum();
+        let cost = self.nodes.get(goal).map_or(0.0, |st| st.g);
+        let outage_nodes =
+            if feasible { 0 } else { self.outages.get(goal).map_or(0, |&o| o as usize) };
+        Path { nodes, cost, length_m, outage_nodes, feasible }
+    }
+}
+
+/// Validates a class and turns it into a penalty (`INFINITY` = blocked).
+#[inline]
+fn penalty_of(node: usize, class: NodeClass) -> Result<f64, SearchError> {
+    match class {
+        NodeClass::Blocked => Ok(f64::INFINITY),
+        NodeClass::Open { penalty } if penalty.is_finite() && penalty >= 0.0 => Ok(penalty + 0.0),
+        NodeClass::Open { penalty } => Err(SearchError::BadPenalty { node, penalty }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn open(_: usize) -> NodeClass {
+        NodeClass::Open { penalty: 0.0 }
+    }
+
+    #[test]
+    fn generation_wrap_around_resets_state() {
+        let lattice = Lattice::new(6, 6, 2, [1.0; 3], 0).unwrap();
+        let mut searcher = Searcher::new(&lattice);
+        let goal = lattice.index(5, 5, 1).unwrap();
+        let first = searcher.search(&lattice, 0, goal, 1.0, open).unwrap();
+        let blocked_goal = |v: usize| if v == goal { NodeClass::Blocked } else { open(v) };
+        let fallback = searcher.search(&lattice, 0, goal, 1.0, blocked_goal).unwrap();
+        assert!(!fallback.feasible);
+        searcher.set_base(u32::MAX - 3 * STAMPS_PER_CALL);
+        for _ in 0..4 {
+            assert_eq!(searcher.search(&lattice, 0, goal, 1.0, open).unwrap(), first);
+            assert_eq!(searcher.search(&lattice, 0, goal, 1.0, blocked_goal).unwrap(), fallback);
+        }
+        assert!(searcher.base < 100 * STAMPS_PER_CALL);
+    }
+
+    #[test]
+    fn searcher_resizes_for_another_lattice() {
+        let small = Lattice::new(2, 2, 1, [1.0; 3], 0).unwrap();
+        let big = Lattice::new(10, 10, 3, [1.0; 3], 1).unwrap();
+        let mut searcher = Searcher::new(&small);
+        let p = searcher.search(&big, 0, big.len() - 1, 1.0, open).unwrap();
+        assert_eq!(p.nodes.first(), Some(&0));
+        assert_eq!(p.nodes.last(), Some(&(big.len() - 1)));
+        let q = searcher.search(&small, 0, 3, 1.0, open).unwrap();
+        assert_eq!(q.nodes, vec![0, 3]);
+    }
+
+    #[test]
+    fn errors_instead_of_panics() {
+        let lattice = Lattice::new(3, 3, 1, [1.0; 3], 0).unwrap();
+        let e = astar(&lattice, 9, 0, 1.0, open).unwrap_err();
+        assert_eq!(e, SearchError::StartOutOfRange { start: 9, len: 9 });
+        let e = astar(&lattice, 0, 100, 1.0, open).unwrap_err();
+        assert_eq!(e, SearchError::GoalOutOfRange { goal: 100, len: 9 });
+        let e = astar(&lattice, 0, 8, f64::NAN, open).unwrap_err();
+        assert!(matches!(e, SearchError::BadMoveWeight { .. }));
+        let e = astar(&lattice, 0, 8, 1.0, |_| NodeClass::Open { penalty: -1.0 }).unwrap_err();
+        assert!(matches!(e, SearchError::BadPenalty { penalty: -1.0, .. }));
+        let bad = Lattice { nx: 0, ny: 1, nz: 1, cell_m: [1.0; 3], min_horizontal_layer: 0 };
+        let e = astar(&bad, 0, 0, 1.0, open).unwrap_err();
+        assert!(matches!(e, SearchError::Lattice(LatticeError::EmptyDimension { .. })));
+        let bad = Lattice { cell_m: [1.0, f64::NAN, 1.0], ..lattice };
+        assert!(matches!(
+            astar(&bad, 0, 1, 1.0, open),
+            Err(SearchError::Lattice(LatticeError::BadCellSize { axis: 1, .. }))
+        ));
+        let huge = Lattice { nx: usize::MAX, ny: 2, ..lattice };
+        assert!(matches!(huge.validate(), Err(LatticeError::TooManyNodes { .. })));
+        // No horizontal move anywhere: another column is unreachable.
+        let flat = Lattice::new(2, 1, 2, [1.0; 3], 2).unwrap();
+        let e = astar(&flat, 0, 1, 1.0, open).unwrap_err();
+        assert_eq!(e, SearchError::Unreachable { start: 0, goal: 1 });
+    }
+
+    #[test]
+    fn negative_zero_weight_and_penalty_are_fine() {
+        let lattice = Lattice::new(4, 1, 1, [1.0; 3], 0).unwrap();
+        let p = astar(&lattice, 0, 3, -0.0, |_| NodeClass::Open { penalty: -0.0 }).unwrap();
+        assert_eq!(p.cost.to_bits(), 0.0f64.to_bits());
+        assert_eq!(p.nodes, vec![0, 1, 2, 3]);
+    }
+}

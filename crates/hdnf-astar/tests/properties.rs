@@ -1,0 +1,313 @@
+//! Property tests against simple, independent references (Dijkstra, BFS, lexicographic
+//! Dijkstra) built on `Lattice::neighbours`.
+
+use std::cell::RefCell;
+use std::cmp::{Ordering, Reverse};
+use std::collections::{BinaryHeap, VecDeque};
+
+use hdnf_astar::{Lattice, Neighbourhood, NodeClass, Path, SearchError, Searcher, astar};
+use proptest::prelude::*;
+
+#[derive(Debug, Clone)]
+struct Case {
+    lattice: Lattice,
+    classes: Vec<NodeClass>,
+    start: usize,
+    goal: usize,
+    w: f64,
+}
+
+fn class_strategy(p_blocked: f64) -> impl Strategy<Value = NodeClass> {
+    (0.0f64..1.0, 0.0f64..1.0, 0.0f64..50.0).prop_map(move |(u, z, penalty)| {
+        if u < p_blocked {
+            NodeClass::Blocked
+        } else if z < 0.2 {
+            NodeClass::Open { penalty: 0.0 }
+        } else {
+            NodeClass::Open { penalty }
+        }
+    })
+}
+
+fn case_strategy() -> impl Strategy<Value = Case> {
+    (
+        2usize..12,
+        2usize..12,
+        1usize..6,
+        [0.5f64..100.0, 0.5f64..100.0, 0.5f64..100.0],
+        prop_oneof![9 => 0.0f64..1.0, 1 => Just(1.0)],
+        prop_oneof![Just(0.0), 0.0f64..0.6],
+        prop_oneof![1 => Just(0.0), 6 => 0.01f64..3.0],
+    )
+        .prop_flat_map(|(nx, ny, nz, cell_m, minh_frac, p_blocked, w)| {
+            let n = nx * ny * nz;
+            let lattice = Lattice {
+                nx,
+                ny,
+                nz,
+                cell_m,
+                // Mostly below nz; 1 case in 10 equal to nz (no horizontal move at all).
+                min_horizontal_layer: (minh_frac * nz as f64) as usize,
+            };
+            (
+                Just(lattice),
+                proptest::collection::vec(class_strategy(p_blocked), n),
+                0..n,
+                0..n,
+                Just(w),
+            )
+        })
+        .prop_map(|(lattice, classes, start, goal, w)| Case { lattice, classes, start, goal, w })
+}
+
+/// Total order on non-NaN floats for the reference heaps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct F(f64);
+impl Eq for F {}
+impl PartialOrd for F {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for F {
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+
+fn is_blocked(c: NodeClass) -> bool {
+    c == NodeClass::Blocked
+}
+
+fn step_cost(c: &Case, len_m: f64, v: usize) -> f64 {
+    match c.classes[v] {
+        NodeClass::Blocked => c.w * len_m,
+        NodeClass::Open { penalty } => c.w * len_m + penalty,
+    }
+}
+
+/// Lexicographic Dijkstra on `(outages, cost)`; with `allow_blocked = false` it is the plain
+/// Dijkstra restricted to non-blocked nodes (outages then stay 0).
+fn reference(c: &Case, allow_blocked: bool) -> Option<(usize, f64, Vec<usize>)> {
+    let n = c.lattice.len();
+    let mut best = vec![(usize::MAX, f64::INFINITY); n];
+    let mut parent = vec![usize::MAX; n];
+    let mut done = vec![false; n];
+    let mut heap = BinaryHeap::new();
+    best[c.start] = (0, 0.0);
+    heap.push(Reverse((0usize, F(0.0), c.start)));
+    while let Some(Reverse((o, F(g), u))) = heap.pop() {
+        if done[u] {
+            continue;
+        }
+        done[u] = true;
+        if u == c.goal {
+            let mut path = vec![u];
+            let mut v = u;
+            while v != c.start {
+                v = parent[v];
+                path.push(v);
+            }
+            path.reverse();
+            return Some((o, g, path));
+        }
+        c.lattice.neighbours(u, &mut |v, len_m| {
+            let blocked = is_blocked(c.classes[v]);
+            if done[v] || (blocked && !allow_blocked) {
+                return;
+            }
+            let cand = (o + usize::from(blocked), g + step_cost(c, len_m, v));
+            if cand < best[v] {
+                best[v] = cand;
+                parent[v] = u;
+                heap.push(Reverse((cand.0, F(cand.1), v)));
+            }
+        });
+    }
+    None
+}
+
+/// BFS over non-blocked nodes: does a feasible path exist?
+fn feasible_exists(c: &Case) -> bool {
+    let mut seen = vec![false; c.lattice.len()];
+    let mut queue = VecDeque::from([c.start]);
+    seen[c.start] = true;
+    while let Some(u) = queue.pop_front() {
+        if u == c.goal {
+            return true;
+        }
+        c.lattice.neighbours(u, &mut |v, _| {
+            if !seen[v] && !is_blocked(c.classes[v]) {
+                seen[v] = true;
+                queue.push_back(v);
+            }
+        });
+    }
+    false
+}
+
+/// 0-1 BFS on the number of blocked nodes entered: the minimum outage count.
+fn min_outages(c: &Case) -> Option<usize> {
+    let mut dist = vec![usize::MAX; c.lattice.len()];
+    let mut deque = VecDeque::from([(c.start, 0usize)]);
+    dist[c.start] = 0;
+    while let Some((u, d)) = deque.pop_front() {
+        if d > dist[u] {
+            continue;
+        }
+        if u == c.goal {
+            return Some(d);
+        }
+        c.lattice.neighbours(u, &mut |v, _| {
+            let b = usize::from(is_blocked(c.classes[v]));
+            if d + b < dist[v] {
+                dist[v] = d + b;
+                if b == 0 {
+                    deque.push_front((v, d + b));
+                } else {
+                    deque.push_back((v, d + b));
+                }
+            }
+        });
+    }
+    None
+}
+
+/// Checks that `nodes` is a valid walk from start to goal and recomputes its
+/// `(outages, cost, length_m)` with one fixed summation.
+fn walk_cost(c: &Case, nodes: &[usize]) -> Result<(usize, f64, f64), TestCaseError> {
+    prop_assert_eq!(nodes.first(), Some(&c.start));
+    prop_assert_eq!(nodes.last(), Some(&c.goal));
+    let (mut outages, mut cost, mut length_m) = (0, 0.0, 0.0);
+    for pair in nodes.windows(2) {
+        let (u, v) = (pair[0], pair[1]);
+        let (ux, uy, uz) = c.lattice.coords(u).ok_or_else(|| TestCaseError::fail("u range"))?;
+        let (vx, vy, vz) = c.lattice.coords(v).ok_or_else(|| TestCaseError::fail("v range"))?;
+        let d = [vx as i64 - ux as i64, vy as i64 - uy as i64, vz as i64 - uz as i64];
+        prop_assert!(d.iter().all(|x| x.abs() <= 1) && d != [0, 0, 0], "not 26-neighbours");
+        if d[0] != 0 || d[1] != 0 {
+            prop_assert!(
+                uz.min(vz) >= c.lattice.min_horizontal_layer,
+                "horizontal move {:?} -> {:?} below layer {}",
+                (ux, uy, uz),
+                (vx, vy, vz),
+                c.lattice.min_horizontal_layer
+            );
+        }
+        let mut len_m = None;
+        c.lattice.neighbours(u, &mut |x, l| {
+            if x == v {
+                len_m = Some(l);
+            }
+        });
+        let len_m = len_m.ok_or_else(|| TestCaseError::fail("move not in neighbours"))?;
+        outages += usize::from(is_blocked(c.classes[v]));
+        cost += step_cost(c, len_m, v);
+        length_m += len_m;
+    }
+    Ok((outages, cost, length_m))
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * b.abs().max(1.0)
+}
+
+thread_local! {
+    /// One searcher reused across all cases (different lattices, many generations).
+    static SHARED: RefCell<Option<Searcher>> = const { RefCell::new(None) };
+}
+
+fn run_case(c: &Case) -> Result<(), TestCaseError> {
+    // The class closure is asked at most once per node per search, never for the start.
+    let mut calls = vec![0u32; c.lattice.len()];
+    let result = astar(&c.lattice, c.start, c.goal, c.w, |v| {
+        calls[v] += 1;
+        c.classes[v]
+    });
+    prop_assert!(calls.iter().all(|&k| k <= 1), "class asked twice");
+    prop_assert!(c.start == c.goal || calls[c.start] == 0, "class asked for the start");
+
+    // A searcher reused across cases agrees exactly with a fresh one.
+    let reused = SHARED.with(|s| {
+        let mut s = s.borrow_mut();
+        let searcher = s.get_or_insert_with(|| Searcher::new(&c.lattice));
+        searcher.search(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v])
+    });
+    prop_assert_eq!(&reused, &result);
+
+    let feasible = feasible_exists(c);
+    let min_out = min_outages(c);
+    let path: Path = match result {
+        Err(SearchError::Unreachable { .. }) => {
+            prop_assert!(min_out.is_none(), "reported unreachable, but a path exists");
+            return Ok(());
+        }
+        Err(e) => return Err(TestCaseError::fail(format!("unexpected error {e}"))),
+        Ok(p) => p,
+    };
+    let (outages, cost, length_m) = walk_cost(c, &path.nodes)?;
+    prop_assert_eq!(outages, path.outage_nodes);
+    prop_assert!(close(path.cost, cost), "reported cost {} vs recomputed {}", path.cost, cost);
+    prop_assert!(close(path.length_m, length_m));
+    prop_assert_eq!(path.feasible, feasible);
+    if c.start == c.goal {
+        prop_assert_eq!(&path.nodes, &vec![c.start]);
+        prop_assert_eq!(path.cost, 0.0);
+        return Ok(());
+    }
+    if feasible {
+        // (1) optimal among feasible paths, (2) enters no blocked node.
+        prop_assert_eq!(outages, 0);
+        let (_, _, ref_nodes) =
+            reference(c, false).ok_or_else(|| TestCaseError::fail("reference found none"))?;
+        let (_, ref_cost, _) = walk_cost(c, &ref_nodes)?;
+        prop_assert!(close(cost, ref_cost), "cost {} vs Dijkstra {}", cost, ref_cost);
+    } else {
+        // (4) minimum outages, then minimum cost.
+        prop_assert_eq!(Some(outages), min_out);
+        let (ref_out, _, ref_nodes) =
+            reference(c, true).ok_or_else(|| TestCaseError::fail("reference found none"))?;
+        let (_, ref_cost, _) = walk_cost(c, &ref_nodes)?;
+        prop_assert_eq!(outages, ref_out);
+        prop_assert!(close(cost, ref_cost), "cost {} vs lexicographic {}", cost, ref_cost);
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 1000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn search_matches_references(c in case_strategy()) {
+        run_case(&c)?;
+    }
+
+    #[test]
+    fn fast_neighbourhood_equals_plain(c in case_strategy()) {
+        let hood = Neighbourhood::new(&c.lattice).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        for u in 0..c.lattice.len() {
+            let (mut fast, mut plain) = (Vec::new(), Vec::new());
+            hood.for_each(u, |v, l| fast.push((v, l.to_bits())));
+            c.lattice.neighbours(u, &mut |v, l| plain.push((v, l.to_bits())));
+            fast.sort_unstable();
+            plain.sort_unstable();
+            prop_assert_eq!(fast, plain);
+        }
+    }
+}
+
+/// A fully open lattice: the cost is the weighted straight-line optimum where the graph allows
+/// it (a sanity check of the heuristic's scale), and the class is asked only near the line.
+#[test]
+fn open_lattice_asks_few_classes() {
+    let lattice = Lattice::new(60, 60, 4, [50.0, 50.0, 10.0], 0).expect("lattice");
+    let goal = lattice.index(59, 0, 0).expect("goal");
+    let mut asked = 0usize;
+    let path = astar(&lattice, 0, goal, 1.0, |_| {
+        asked += 1;
+        NodeClass::Open { penalty: 0.0 }
+    })
+    .expect("path");
+    assert!((path.cost - 59.0 * 50.0).abs() < 1e-9);
+    assert!(asked < 60 * 30, "asked {asked} classes");
+}

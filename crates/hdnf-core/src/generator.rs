@@ -1,0 +1,85 @@
+//! The seeded scenario generator (SPEC §7).
+//!
+//! ```
+//! let a = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec { area_m: 3000.0, tasks: 30, max_bs: 15, seed: 0 });
+//! let b = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec { area_m: 3000.0, tasks: 30, max_bs: 15, seed: 0 });
+//! assert_eq!(a, b);
+//! assert!(a.validate().is_ok());
+//! ```
+
+use crate::scenario::{Ecsn, Scenario, Task};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// What to generate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GenSpec {
+    /// Side of the square area, m.
+    pub area_m: f64,
+    /// Number of tasks.
+    pub tasks: usize,
+    /// `ecsn.max_bs`.
+    pub max_bs: usize,
+    /// Seed.
+    pub seed: u64,
+}
+
+/// The paper's five configurations: (area side in m, `max_bs`).
+pub const PAPER_CONFIGS: [(f64, usize); 5] = [(3000.0, 15), (3500.0, 20), (4000.0, 25), (4500.0, 30), (5000.0, 35)];
+
+/// `max_bs` paired with an area side by the paper (15 at 3000 m … 35 at 5000 m), interpolated
+/// linearly and clamped outside that range.
+pub fn paired_max_bs(area_m: f64) -> usize {
+    let x = ((area_m - 3000.0) / 500.0).clamp(0.0, 4.0);
+    (15.0 + 5.0 * x).round() as usize
+}
+
+/// A scenario with `n` tasks uniform in the area, payload U[0.5, 1.5] kg, windows
+/// `a ~ U[0, 900]`, `b = a + U[1800, 2700]` s, the depot at (200, 100, 0) and Table I elsewhere.
+/// Deterministic per seed (ChaCha8).
+pub fn generate(g: &GenSpec) -> Scenario {
+    let mut rng = ChaCha8Rng::seed_from_u64(g.seed);
+    let tasks = (0..g.tasks)
+        .map(|i| {
+            let x = rng.random_range(0.0..g.area_m);
+            let y = rng.random_range(0.0..g.area_m);
+            let payload_kg = rng.random_range(0.5..1.5);
+            let a = rng.random_range(0.0..900.0);
+            let b = a + rng.random_range(1800.0..2700.0);
+            Task { id: i as u64, pos_m: [x, y], payload_kg, window_s: [a, b] }
+        })
+        .collect();
+    Scenario {
+        area_m: [g.area_m, g.area_m],
+        depot_m: [200.0_f64.min(g.area_m), 100.0_f64.min(g.area_m), 0.0],
+        tasks,
+        fleet: Default::default(),
+        ecsn: Ecsn { max_bs: g.max_bs, ..Default::default() },
+        radio: Default::default(),
+        sampling: Default::default(),
+        weights: Default::default(),
+        seed: g.seed,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pairing() {
+        assert_eq!(PAPER_CONFIGS.map(|(a, _)| paired_max_bs(a)), PAPER_CONFIGS.map(|(_, m)| m));
+    }
+
+    #[test]
+    fn ranges() {
+        let s = generate(&GenSpec { area_m: 4000.0, tasks: 200, max_bs: 25, seed: 7 });
+        for t in &s.tasks {
+            assert!((0.5..1.5).contains(&t.payload_kg));
+            assert!((0.0..900.0).contains(&t.window_s[0]));
+            let w = t.window_s[1] - t.window_s[0];
+            assert!((1800.0..2700.0).contains(&w));
+        }
+        assert_ne!(s.tasks, generate(&GenSpec { area_m: 4000.0, tasks: 200, max_bs: 25, seed: 8 }).tasks);
+    }
+}

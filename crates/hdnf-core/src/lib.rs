@@ -1,0 +1,19 @@
+//! # hdnf-core: the HDNF domain
+//!
+//! The model and algorithms of the Heterogeneous Dual-Network Framework: the scenario, the
+//! channel, the backhaul graph, the multi-layer C2 service model, the deployers of the UAV base
+//! stations, the communication-aware 3D A*, the mission simulation and the whole planning
+//! pipeline. It does no IO and knows nothing of HTTP, WASM or ONNX; see `ARCHITECTURE.md`.
+//!
+//! Frames and units: local ENU metres, z up, ground at z = 0; times in seconds from mission
+//! start; units are in the field names.
+
+pub mod backhaul;
+pub mod channel;
+pub mod coverage;
+pub mod deploy;
+pub mod generator;
+pub mod plan;
+pub mod route;
+pub mod scenario;
+pub mod sim;

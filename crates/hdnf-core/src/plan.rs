@@ -1,0 +1,563 @@
+//! The whole pipeline (paper Algorithm "Hierarchical HDNF"): Stage One, deployment, pruning,
+//! communication-aware A* for every UAV, mission simulation and metrics. The result schema is
+//! documented in `docs/PLAN_SCHEMA.md`.
+
+use serde::{Deserialize, Serialize};
+
+use crate::channel::Channel;
+use crate::coverage::{self, Evaluation};
+use crate::deploy::{self, DeployContext, DeployError, Deployer};
+use crate::generator::{GenSpec, generate};
+use crate::route::RoutePlanner;
+use crate::scenario::{EnergyModel, Scenario};
+use crate::sim::{self, Outcome, PlannedUav};
+
+/// Version of the result schema.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// Local-search budget of Stage One in a plan (ruin-and-recreate iterations).
+pub const STAGE_ONE_ITERATIONS: usize = 4000;
+
+/// Options of one plan.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlanOptions {
+    /// The paper's strict Stage One: the plan fails if any task cannot be assigned.
+    pub strict: bool,
+    /// Local search after the sequential insertion.
+    pub local_search: bool,
+    /// Share of the battery Stage One keeps in reserve for the 3D overhead of the flown path
+    /// (climbs, descents, lattice detours), in [0, 0.9].
+    pub energy_reserve: f64,
+}
+
+/// The default [`PlanOptions::energy_reserve`].
+pub const DEFAULT_ENERGY_RESERVE: f64 = 0.1;
+
+impl Default for PlanOptions {
+    fn default() -> Self {
+        PlanOptions { strict: false, local_search: true, energy_reserve: DEFAULT_ENERGY_RESERVE }
+    }
+}
+
+/// Why a plan failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PlanError {
+    /// Strict Stage One: a task fits no UAV.
+    #[error("task {task_id} cannot be assigned ({reason})")]
+    Infeasible {
+        /// The task's id.
+        task_id: u64,
+        /// `payload`, `time_window` or `energy`.
+        reason: String,
+    },
+    /// Stage One refused the instance.
+    #[error("stage one: {0}")]
+    StageOne(String),
+    /// The deployer failed or was cancelled.
+    #[error(transparent)]
+    Deploy(#[from] DeployError),
+    /// Cancelled by the observer.
+    #[error("cancelled")]
+    Cancelled,
+}
+
+/// The deployment part of a result.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DeploymentOut {
+    /// Final stations `[x, y, h]`, m.
+    pub bs: Vec<[f64; 3]>,
+    /// The deployer's output before pruning.
+    pub initial_bs: Vec<[f64; 3]>,
+    /// Stations removed by pruning, in removal order.
+    pub pruned_bs: Vec<[f64; 3]>,
+    /// For each final station, whether the backhaul joins it to the depot.
+    pub reaches_depot: Vec<bool>,
+    /// Backhaul links `[i, j]` between final stations (0 is the depot, station k is k + 1).
+    pub links: Vec<[usize; 2]>,
+}
+
+/// One delivery UAV of a result.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UavOut {
+    /// Index of the UAV.
+    pub id: usize,
+    /// Task ids in visit order.
+    pub tasks: Vec<u64>,
+    /// `[x, y, z, t]` (m, s), from the depot back to the depot.
+    pub trajectory: Vec<[f64; 4]>,
+    /// Energy spent, kJ.
+    pub energy_kj: f64,
+    /// 3D length flown, m.
+    pub distance_m: f64,
+    /// Slots in outage.
+    pub outage_slots: usize,
+    /// Task ids delivered.
+    pub completed: Vec<u64>,
+    /// Task ids failed.
+    pub failed: Vec<u64>,
+    /// Per task: arrival, drop and outcome.
+    pub deliveries: Vec<sim::Delivery>,
+    /// Every leg of the route found a path with no outage node.
+    pub c2_feasible: bool,
+    /// The UAV's total payload, kg.
+    pub payload_kg: f64,
+}
+
+/// A task Stage One could not assign.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UnassignedOut {
+    /// Task id.
+    pub id: u64,
+    /// `payload`, `time_window` or `energy`.
+    pub reason: String,
+}
+
+/// The metrics of SPEC §11.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Metrics {
+    /// Outage slots over every slot of every planned path.
+    pub outage_slots: usize,
+    /// Deployed stations.
+    pub bs_count: usize,
+    /// Completed tasks / all tasks (unassigned ones count as failed).
+    pub success_rate: f64,
+    /// Completed tasks.
+    pub completed: usize,
+    /// Mean arrival time of the completed tasks, s (null when none).
+    pub mean_delivery_s: Option<f64>,
+    /// Energy spent by all UAVs / completed tasks, kJ (null when none).
+    pub energy_per_success_kj: Option<f64>,
+    /// Total energy, kJ.
+    pub energy_kj: f64,
+    /// Terminal coverage.
+    pub c_term: f64,
+    /// Vertical coverage.
+    pub c_vert: f64,
+    /// Corridor coverage.
+    pub c_corr: f64,
+    /// Coordinated C2 metric.
+    pub c_syn: f64,
+    /// Algebraic connectivity.
+    pub lambda2: f64,
+    /// `min(1, λ2/λ_req)`.
+    pub c_conn: f64,
+}
+
+/// Which models a result used.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Models {
+    /// `orthogonal` or `co_channel`.
+    pub interference: String,
+    /// `carried_payload` or `paper_linear`.
+    pub energy_model: String,
+    /// The deployer's name.
+    pub deployer: String,
+    /// Whether only depot-connected stations served C2 in A* and the simulation.
+    pub c2_end_to_end: bool,
+    /// Strict Stage One.
+    pub strict: bool,
+    /// Local search in Stage One.
+    pub local_search: bool,
+    /// Battery share Stage One kept in reserve.
+    pub energy_reserve: f64,
+}
+
+/// Wall time of each stage, ms.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct Timings {
+    /// Stage One.
+    pub stage_one: f64,
+    /// Deployment.
+    pub deploy: f64,
+    /// Pruning.
+    pub prune: f64,
+    /// A* for every UAV.
+    pub astar: f64,
+    /// Mission simulation.
+    pub simulate: f64,
+    /// Link-level metrics.
+    pub evaluate: f64,
+    /// Everything.
+    pub total: f64,
+}
+
+/// The result of `hdnf plan`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanResult {
+    /// [`SCHEMA_VERSION`].
+    pub schema_version: u32,
+    /// The deployment.
+    pub deployment: DeploymentOut,
+    /// One per delivery UAV.
+    pub uavs: Vec<UavOut>,
+    /// Tasks Stage One could not assign.
+    pub unassigned: Vec<UnassignedOut>,
+    /// Metrics.
+    pub metrics: Metrics,
+    /// Models used.
+    pub models: Models,
+    /// Stage wall times, ms.
+    pub timings_ms: Timings,
+}
+
+/// What the pipeline reports as it goes; the observer returns `false` to cancel.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "stage", rename_all = "snake_case")]
+pub enum PlanEvent {
+    /// Stage One is done: task ids per UAV, and the unassigned tasks.
+    StageOne {
+        /// Task ids per UAV in visit order.
+        routes: Vec<Vec<u64>>,
+        /// Unassigned tasks.
+        unassigned: Vec<UnassignedOut>,
+    },
+    /// An intermediate deployment while the deployer iterates.
+    DeploySnapshot {
+        /// 0, 1, 2, ...
+        step: usize,
+        /// Stations so far.
+        bs: Vec<[f64; 3]>,
+    },
+    /// The deployer is done.
+    Deployed {
+        /// Its stations.
+        bs: Vec<[f64; 3]>,
+    },
+    /// Pruning is done.
+    Pruned {
+        /// Kept stations.
+        bs: Vec<[f64; 3]>,
+        /// Removed stations.
+        removed: Vec<[f64; 3]>,
+    },
+    /// One UAV's trajectory is planned and simulated.
+    Trajectory {
+        /// The UAV.
+        uav: Box<UavOut>,
+    },
+    /// The metrics.
+    Metrics {
+        /// Metrics.
+        metrics: Box<Metrics>,
+    },
+}
+
+/// The embedded default scenario: 3000 m, 30 tasks, 15 stations, seed 0 (SPEC §7).
+pub fn example_scenario() -> Scenario {
+    generate(&GenSpec { area_m: 3000.0, tasks: 30, max_bs: 15, seed: 0 })
+}
+
+struct Clock {
+    #[cfg(not(target_arch = "wasm32"))]
+    start: std::time::Instant,
+}
+
+impl Clock {
+    fn new() -> Clock {
+        Clock {
+            #[cfg(not(target_arch = "wasm32"))]
+            start: std::time::Instant::now(),
+        }
+    }
+    fn ms(&self) -> f64 {
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            self.start.elapsed().as_secs_f64() * 1e3
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            0.0
+        }
+    }
+}
+
+/// The Stage One instance of a scenario.
+/// `energy_reserve` is the share of the battery kept back (see [`PlanOptions`]).
+pub fn stage_one_instance(s: &Scenario, energy_reserve: f64) -> hdnf_vrp::Instance {
+    let f = &s.fleet;
+    hdnf_vrp::Instance {
+        depot_pos: [s.depot_m[0], s.depot_m[1]],
+        depot_due_s: None,
+        customers: s
+            .tasks
+            .iter()
+            .map(|t| hdnf_vrp::Customer {
+                id: t.id as u32,
+                pos: t.pos_m,
+                demand: t.payload_kg,
+                ready_s: t.window_s[0],
+                due_s: t.window_s[1],
+                service_s: f.service_s,
+            })
+            .collect(),
+        vehicles: f.uavs,
+        capacity: f.max_payload_kg,
+        speed: f.speed_mps,
+        energy: Some(hdnf_vrp::EnergyLimit {
+            eta_j_per_m_kg: f.energy_j_per_m_kg,
+            battery_j: f.battery_kj * 1000.0 * (1.0 - energy_reserve.clamp(0.0, 0.9)),
+            model: match f.energy_model {
+                EnergyModel::CarriedPayload => hdnf_vrp::EnergyModel::CarriedPayload,
+                EnergyModel::PaperLinear => hdnf_vrp::EnergyModel::PaperLinear,
+            },
+        }),
+        objective: hdnf_vrp::Objective::Hdnf { omega_e: s.weights.omega_e, omega_wait: s.weights.omega_wait },
+    }
+}
+
+/// Runs the whole pipeline on a validated scenario.
+pub fn plan(
+    s: &Scenario,
+    deployer: &dyn Deployer,
+    opts: &PlanOptions,
+    observer: &mut dyn FnMut(PlanEvent) -> bool,
+) -> Result<PlanResult, PlanError> {
+    let clock = Clock::new();
+    let mut timings = Timings::default();
+    let ch = Channel::new(s);
+
+    // Stage One.
+    let t0 = clock.ms();
+    let inst = stage_one_instance(s, opts.energy_reserve);
+    let vopts = hdnf_vrp::Options {
+        strict: opts.strict,
+        local_search: opts.local_search,
+        seed: s.seed,
+        iterations: STAGE_ONE_ITERATIONS,
+    };
+    let sol = match hdnf_vrp::solve(&inst, &vopts) {
+        Ok(sol) => sol,
+        Err(hdnf_vrp::SolveError::Infeasible { customer, reason }) => {
+            return Err(PlanError::Infeasible {
+                task_id: s.tasks.get(customer).map(|t| t.id).unwrap_or(customer as u64),
+                reason: reason.as_str().to_string(),
+            });
+        }
+        Err(e) => return Err(PlanError::StageOne(e.to_string())),
+    };
+    let routes: Vec<Vec<usize>> = sol.routes.clone();
+    let unassigned: Vec<UnassignedOut> = sol
+        .unassigned
+        .iter()
+        .map(|u| UnassignedOut { id: s.tasks[u.customer].id, reason: u.reason.as_str().to_string() })
+        .collect();
+    timings.stage_one = clock.ms() - t0;
+    let ids = |r: &[usize]| r.iter().map(|&i| s.tasks[i].id).collect::<Vec<u64>>();
+    if !observer(PlanEvent::StageOne { routes: routes.iter().map(|r| ids(r)).collect(), unassigned: unassigned.clone() }) {
+        return Err(PlanError::Cancelled);
+    }
+
+    // Deployment.
+    let t0 = clock.ms();
+    let ctx = DeployContext { scenario: s, channel: &ch, routes: &routes };
+    let mut step = 0;
+    let mut cancelled = false;
+    let initial = deployer.deploy(&ctx, &mut |bs: &[[f64; 3]]| {
+        let go = observer(PlanEvent::DeploySnapshot { step, bs: bs.to_vec() });
+        step += 1;
+        cancelled |= !go;
+        go
+    });
+    if cancelled {
+        return Err(PlanError::Cancelled);
+    }
+    let mut initial = initial?;
+    initial.truncate(s.ecsn.max_bs);
+    for q in initial.iter_mut() {
+        *q = deploy::clamp(s, *q);
+    }
+    timings.deploy = clock.ms() - t0;
+    if !observer(PlanEvent::Deployed { bs: initial.clone() }) {
+        return Err(PlanError::Cancelled);
+    }
+
+    // Pruning (Algorithm 3).
+    let t0 = clock.ms();
+    let smp = coverage::samples(s);
+    let pruned = if deployer.uses_all_stations() {
+        deploy::Pruned { kept: initial.clone(), removed: Vec::new() }
+    } else {
+        deploy::prune(s, &ch, &smp, &initial)
+    };
+    timings.prune = clock.ms() - t0;
+    if !observer(PlanEvent::Pruned { bs: pruned.kept.clone(), removed: pruned.removed.clone() }) {
+        return Err(PlanError::Cancelled);
+    }
+    let bs = pruned.kept.clone();
+
+    // A* for every UAV, then the simulation.
+    let t0 = clock.ms();
+    let mut planner = RoutePlanner::new(s, &bs);
+    let depot_xy = [s.depot_m[0], s.depot_m[1]];
+    let mut planned = Vec::with_capacity(routes.len());
+    let mut feasible = Vec::with_capacity(routes.len());
+    for r in &routes {
+        let payload: f64 = r.iter().map(|&i| s.tasks[i].payload_kg).sum();
+        let w = s.weights.omega_e * s.fleet.energy_j_per_m_kg * payload;
+        let mut stops = vec![depot_xy];
+        stops.extend(r.iter().map(|&i| s.tasks[i].pos_m));
+        stops.push(depot_xy);
+        let mut legs = Vec::new();
+        let mut ok = true;
+        if !r.is_empty() {
+            for pair in stops.windows(2) {
+                let leg = planner.plan_leg(pair[0], pair[1], w);
+                ok &= leg.feasible;
+                legs.push(leg.points_m);
+            }
+        }
+        planned.push(PlannedUav { tasks: r.clone(), legs });
+        feasible.push(ok);
+    }
+    timings.astar = clock.ms() - t0;
+
+    let t0 = clock.ms();
+    let mut uavs = Vec::with_capacity(planned.len());
+    for (u, p) in planned.iter().enumerate() {
+        let f = sim::fly(s, &ch, planner.sources(), p);
+        let by = |pred: fn(&Outcome) -> bool| f.deliveries.iter().filter(|d| pred(&d.outcome)).map(|d| d.id).collect::<Vec<_>>();
+        let trajectory = if f.trajectory.len() > 1 || !p.tasks.is_empty() {
+            f.trajectory.clone()
+        } else {
+            vec![[s.depot_m[0], s.depot_m[1], s.depot_m[2], 0.0]]
+        };
+        let out = UavOut {
+            id: u,
+            tasks: ids(&p.tasks),
+            trajectory,
+            energy_kj: f.energy_j / 1000.0,
+            distance_m: f.length_m,
+            outage_slots: f.outage_slots,
+            completed: by(|o| *o == Outcome::Completed),
+            failed: by(|o| *o != Outcome::Completed),
+            deliveries: f.deliveries.clone(),
+            c2_feasible: feasible[u],
+            payload_kg: p.tasks.iter().map(|&i| s.tasks[i].payload_kg).sum(),
+        };
+        if !observer(PlanEvent::Trajectory { uav: Box::new(out.clone()) }) {
+            return Err(PlanError::Cancelled);
+        }
+        uavs.push(out);
+    }
+    timings.simulate = clock.ms() - t0;
+
+    let t0 = clock.ms();
+    let ev: Evaluation = coverage::evaluate(s, &bs);
+    let bh = crate::backhaul::analyse(s, &ch, &bs);
+    timings.evaluate = clock.ms() - t0;
+    let completed: usize = uavs.iter().map(|u| u.completed.len()).sum();
+    let energy_kj: f64 = uavs.iter().map(|u| u.energy_kj).sum();
+    let arrivals: Vec<f64> = uavs
+        .iter()
+        .flat_map(|u| u.deliveries.iter())
+        .filter(|d| d.outcome == Outcome::Completed)
+        .map(|d| d.arrival_s)
+        .collect();
+    let metrics = Metrics {
+        outage_slots: uavs.iter().map(|u| u.outage_slots).sum(),
+        bs_count: bs.len(),
+        success_rate: completed as f64 / s.tasks.len().max(1) as f64,
+        completed,
+        mean_delivery_s: (!arrivals.is_empty()).then(|| arrivals.iter().sum::<f64>() / arrivals.len() as f64),
+        energy_per_success_kj: (completed > 0).then(|| energy_kj / completed as f64),
+        energy_kj,
+        c_term: ev.c_term,
+        c_vert: ev.c_vert,
+        c_corr: ev.c_corr,
+        c_syn: ev.c_syn,
+        lambda2: ev.lambda2,
+        c_conn: ev.c_conn,
+    };
+    if !observer(PlanEvent::Metrics { metrics: Box::new(metrics.clone()) }) {
+        return Err(PlanError::Cancelled);
+    }
+    let mut links = Vec::new();
+    for i in 0..bh.adjacency.len() {
+        for j in (i + 1)..bh.adjacency.len() {
+            if bh.adjacency[i][j] {
+                links.push([i, j]);
+            }
+        }
+    }
+    timings.total = clock.ms();
+    Ok(PlanResult {
+        schema_version: SCHEMA_VERSION,
+        deployment: DeploymentOut {
+            bs,
+            initial_bs: initial,
+            pruned_bs: pruned.removed,
+            reaches_depot: bh.reaches_depot.iter().skip(1).copied().collect(),
+            links,
+        },
+        uavs,
+        unassigned,
+        metrics,
+        models: Models {
+            interference: s.radio.interference.as_str().to_string(),
+            energy_model: s.fleet.energy_model.as_str().to_string(),
+            deployer: deployer.name().to_string(),
+            c2_end_to_end: s.radio.c2_end_to_end,
+            strict: opts.strict,
+            local_search: opts.local_search,
+            energy_reserve: opts.energy_reserve,
+        },
+        timings_ms: timings,
+    })
+}
+
+/// A readable summary of a result.
+pub fn summary(s: &Scenario, r: &PlanResult) -> String {
+    use std::fmt::Write;
+    let m = &r.metrics;
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        "HDNF plan: {:.0} m × {:.0} m, {} tasks, {} UAVs, max {} UAV-BSs ({} interference, {} energy, deployer {})",
+        s.area_m[0], s.area_m[1], s.tasks.len(), s.fleet.uavs, s.ecsn.max_bs, r.models.interference, r.models.energy_model, r.models.deployer
+    );
+    let _ = writeln!(
+        o,
+        "  stations: {} deployed ({} placed, {} pruned), λ2 = {:.3}, C_conn = {:.2}",
+        m.bs_count,
+        r.deployment.initial_bs.len(),
+        r.deployment.pruned_bs.len(),
+        m.lambda2,
+        m.c_conn
+    );
+    let _ = writeln!(o, "  coverage: C_term = {:.3}, C_vert = {:.3}, C_corr = {:.3}, c_syn = {:.3}", m.c_term, m.c_vert, m.c_corr, m.c_syn);
+    let _ = writeln!(
+        o,
+        "  success: {}/{} tasks ({:.1} %), {} outage slots, mean delivery {} s, {} kJ per success",
+        m.completed,
+        s.tasks.len(),
+        100.0 * m.success_rate,
+        m.outage_slots,
+        m.mean_delivery_s.map(|x| format!("{x:.0}")).unwrap_or_else(|| "-".into()),
+        m.energy_per_success_kj.map(|x| format!("{x:.0}")).unwrap_or_else(|| "-".into()),
+    );
+    for u in &r.uavs {
+        let _ = writeln!(
+            o,
+            "  UAV {}: tasks {:?}, {:.1} km, {:.0} kJ, {} outage slots, {} done, {} failed{}",
+            u.id,
+            u.tasks,
+            u.distance_m / 1000.0,
+            u.energy_kj,
+            u.outage_slots,
+            u.completed.len(),
+            u.failed.len(),
+            if u.c2_feasible { "" } else { " (no C2-feasible route)" }
+        );
+    }
+    if !r.unassigned.is_empty() {
+        let list: Vec<String> = r.unassigned.iter().map(|u| format!("{} ({})", u.id, u.reason)).collect();
+        let _ = writeln!(o, "  unassigned: {}", list.join(", "));
+    }
+    let t = &r.timings_ms;
+    let _ = writeln!(
+        o,
+        "  time: {:.0} ms (stage one {:.0}, deploy {:.0}, prune {:.0}, A* {:.0}, simulate {:.0}, evaluate {:.0})",
+        t.total, t.stage_one, t.deploy, t.prune, t.astar, t.simulate, t.evaluate
+    );
+    o
+}

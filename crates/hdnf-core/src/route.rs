@@ -1,0 +1,262 @@
+//! Communication-aware 3D routes (SPEC §10): the scenario's lattice, the penalty Ψ of eq. 33,
+//! and SINR computed only at the nodes the search considers, memoised across every leg and UAV
+//! of one deployment.
+
+use hdnf_astar::{Lattice, NodeClass, Searcher};
+
+use crate::backhaul;
+use crate::channel::{Channel, lin_to_db};
+use crate::scenario::Scenario;
+
+/// ε_Ψ of eq. 33, dB.
+pub const EPS_PSI_DB: f64 = 0.1;
+
+/// The A* lattice of a scenario: K×K cells over the area, layers `z = 0, Δh, …` up to `h_max`,
+/// horizontal flight only at `z ≥ min_flight_alt_m`. Node `(ix, iy, iz)` sits at the cell centre
+/// `((ix + ½)·W/K, (iy + ½)·H/K, iz·Δh)`.
+pub fn lattice(s: &Scenario) -> Lattice {
+    let k = s.sampling.grid_k.max(1);
+    let dh = s.sampling.dh_m;
+    let nz = (s.h_max_m() / dh + 1e-9).floor() as usize + 1;
+    let min_layer = ((s.fleet.min_flight_alt_m / dh) - 1e-9).ceil().max(0.0) as usize;
+    Lattice {
+        nx: k,
+        ny: k,
+        nz,
+        cell_m: [s.area_m[0] / k as f64, s.area_m[1] / k as f64, dh],
+        min_horizontal_layer: min_layer.min(nz.saturating_sub(1)),
+    }
+}
+
+/// The penalty Ψ of eq. 33 (dB inputs): `None` for an outage node (`S < Γ_ctrl`).
+///
+/// ```
+/// use hdnf_core::route::psi;
+/// assert_eq!(psi(10.0, 30.0, 14.0), None);
+/// assert_eq!(psi(30.0, 30.0, 14.0), Some(0.0));
+/// assert_eq!(psi(14.0, 30.0, 14.0), Some(1.0));
+/// assert_eq!(psi(20.0, 14.05, 14.0), Some(0.0)); // S_max within ε_Ψ of Γ_ctrl
+/// ```
+pub fn psi(s_db: f64, s_max_db: f64, gamma_db: f64) -> Option<f64> {
+    if s_db < gamma_db {
+        None
+    } else if s_max_db <= gamma_db + EPS_PSI_DB {
+        Some(0.0)
+    } else {
+        Some(((s_max_db - s_db) / (s_max_db - gamma_db)).max(0.0))
+    }
+}
+
+/// One planned leg between two waypoints.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Leg {
+    /// Node positions from the start node to the goal node, m.
+    pub points_m: Vec<[f64; 3]>,
+    /// No node in outage.
+    pub feasible: bool,
+    /// Outage nodes entered.
+    pub outage_nodes: usize,
+    /// A* cost.
+    pub cost: f64,
+    /// 3D length, m.
+    pub length_m: f64,
+}
+
+/// Plans legs on one deployment, memoising `S` per node.
+pub struct RoutePlanner {
+    lattice: Lattice,
+    channel: Channel,
+    sources: Vec<[f64; 3]>,
+    memo_db: Vec<f32>,
+    gamma_db: f64,
+    s_max_db: f64,
+    lambda_out: f64,
+    searcher: Searcher,
+    evaluations: usize,
+    /// Orthogonal mode only: per lattice column, the sources close enough to give any node of
+    /// it `S ≥ Γ_ctrl` (the others cannot change a node's class or penalty).
+    near: Option<Vec<Vec<u16>>>,
+}
+
+impl RoutePlanner {
+    /// A planner for the deployment `bs`. Its C2 sources are the depot and the stations (with
+    /// `radio.c2_end_to_end`, only those the backhaul joins to the depot).
+    pub fn new(s: &Scenario, bs: &[[f64; 3]]) -> RoutePlanner {
+        let channel = Channel::new(s);
+        let sources = backhaul::c2_sources(s, &channel, bs);
+        Self::with_sources(s, channel, sources)
+    }
+
+    /// A planner over explicit C2 sources.
+    pub fn with_sources(s: &Scenario, channel: Channel, sources: Vec<[f64; 3]>) -> RoutePlanner {
+        let lattice = lattice(s);
+        let mut p = RoutePlanner {
+            searcher: Searcher::new(&lattice),
+            memo_db: vec![f32::NAN; lattice.len()],
+            lattice,
+            channel,
+            sources,
+            gamma_db: s.radio.ctrl_sinr_db,
+            s_max_db: f64::NEG_INFINITY,
+            lambda_out: s.weights.lambda_out,
+            evaluations: 0,
+            near: None,
+        };
+        p.s_max_db = p.compute_s_max_db();
+        if p.channel.interference == crate::scenario::Interference::Orthogonal {
+            let r = crate::channel::cover_radius_m(s, &p.channel);
+            let l = p.lattice;
+            let mut near = Vec::with_capacity(l.nx * l.ny);
+            for iy in 0..l.ny {
+                for ix in 0..l.nx {
+                    let c = node_pos(&l, ix + l.nx * iy);
+                    let list: Vec<u16> = p
+                        .sources
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, q)| (q[0] - c[0]).powi(2) + (q[1] - c[1]).powi(2) <= r * r)
+                        .map(|(i, _)| i as u16)
+                        .collect();
+                    near.push(list);
+                }
+            }
+            p.near = Some(near);
+        }
+        p
+    }
+
+    /// The lattice.
+    pub fn lattice(&self) -> &Lattice {
+        &self.lattice
+    }
+
+    /// The C2 sources in use.
+    pub fn sources(&self) -> &[[f64; 3]] {
+        &self.sources
+    }
+
+    /// How many node SINRs were computed so far.
+    pub fn evaluations(&self) -> usize {
+        self.evaluations
+    }
+
+    /// `S_max` of eq. 33, dB: the best SINR over the lattice. The SINR peaks next to a source,
+    /// so it is taken over the 3×3×3 nodes around each source's nearest node.
+    pub fn s_max_db(&self) -> f64 {
+        self.s_max_db
+    }
+
+    fn compute_s_max_db(&mut self) -> f64 {
+        let l = self.lattice;
+        let mut best = f64::NEG_INFINITY;
+        for q in self.sources.clone() {
+            let (ix, iy, iz) = self.nearest(q);
+            for dz in -1i64..=1 {
+                for dy in -1i64..=1 {
+                    for dx in -1i64..=1 {
+                        let (x, y, z) = (ix as i64 + dx, iy as i64 + dy, iz as i64 + dz);
+                        if x < 0 || y < 0 || z < 0 || x >= l.nx as i64 || y >= l.ny as i64 || z >= l.nz as i64 {
+                            continue;
+                        }
+                        if let Some(n) = l.index(x as usize, y as usize, z as usize) {
+                            best = best.max(self.node_sinr_db(n));
+                        }
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    fn nearest(&self, q: [f64; 3]) -> (usize, usize, usize) {
+        let l = &self.lattice;
+        let ix = ((q[0] / l.cell_m[0]).floor().max(0.0) as usize).min(l.nx - 1);
+        let iy = ((q[1] / l.cell_m[1]).floor().max(0.0) as usize).min(l.ny - 1);
+        let iz = ((q[2] / l.cell_m[2]).round().max(0.0) as usize).min(l.nz - 1);
+        (ix, iy, iz)
+    }
+
+    /// Position of a node, m.
+    pub fn node_pos(&self, n: usize) -> [f64; 3] {
+        node_pos(&self.lattice, n)
+    }
+
+    /// The ground node of the cell holding `xy`.
+    pub fn ground_node(&self, xy: [f64; 2]) -> usize {
+        let (ix, iy, _) = self.nearest([xy[0], xy[1], 0.0]);
+        ix + self.lattice.nx * iy
+    }
+
+    /// `S` at a node, dB, memoised.
+    pub fn node_sinr_db(&mut self, n: usize) -> f64 {
+        let m = self.memo_db[n];
+        if !m.is_nan() {
+            return m as f64;
+        }
+        let x = node_pos(&self.lattice, n);
+        let v = lin_to_db(self.channel.best_sinr(&self.sources, x));
+        self.evaluations += 1;
+        // -inf (no source at all) is stored as a very low value.
+        self.memo_db[n] = if v.is_finite() { v as f32 } else { -1e30 };
+        self.memo_db[n] as f64
+    }
+
+    /// Plans one leg from the ground node under `from` to the ground node under `to`.
+    /// `move_weight_per_m` is `ω_e·η·W_u`.
+    pub fn plan_leg(&mut self, from: [f64; 2], to: [f64; 2], move_weight_per_m: f64) -> Leg {
+        let (start, goal) = (self.ground_node(from), self.ground_node(to));
+        let (gamma, s_max, lambda_out) = (self.gamma_db, self.s_max_db, self.lambda_out);
+        let lattice = self.lattice;
+        let (memo, channel, sources, evals) = (&mut self.memo_db, &self.channel, &self.sources, &mut self.evaluations);
+        let near = self.near.as_deref();
+        let columns = lattice.nx * lattice.ny;
+        let mut class = |n: usize| -> NodeClass {
+            let mut v = memo[n];
+            if v.is_nan() {
+                let x = node_pos(&lattice, n);
+                let sinr = match near {
+                    Some(near) => {
+                        let best = near[n % columns]
+                            .iter()
+                            .map(|&i| channel.rx_power_w(sources[i as usize], x))
+                            .fold(0.0f64, f64::max);
+                        best / channel.noise_w
+                    }
+                    None => channel.best_sinr(sources, x),
+                };
+                let db = lin_to_db(sinr);
+                *evals += 1;
+                v = if db.is_finite() { db as f32 } else { -1e30 };
+                memo[n] = v;
+            }
+            match psi(v as f64, s_max, gamma) {
+                None => NodeClass::Blocked,
+                Some(p) => NodeClass::Open { penalty: lambda_out * p },
+            }
+        };
+        match self.searcher.search(&lattice, start, goal, move_weight_per_m, &mut class) {
+            Ok(p) => Leg {
+                points_m: p.nodes.iter().map(|&n| node_pos(&lattice, n)).collect(),
+                feasible: p.feasible,
+                outage_nodes: p.outage_nodes,
+                cost: p.cost,
+                length_m: p.length_m,
+            },
+            // Start and goal come from `ground_node`, so they are always in range; keep the
+            // planner total anyway with a straight, unplanned leg.
+            Err(_) => {
+                let (a, b) = (node_pos(&lattice, start), node_pos(&lattice, goal));
+                let len = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
+                Leg { points_m: vec![a, b], feasible: false, outage_nodes: 1, cost: move_weight_per_m * len, length_m: len }
+            }
+        }
+    }
+}
+
+/// Position of a lattice node, m.
+pub fn node_pos(l: &Lattice, n: usize) -> [f64; 3] {
+    let ix = n % l.nx;
+    let iy = (n / l.nx) % l.ny;
+    let iz = n / (l.nx * l.ny);
+    [(ix as f64 + 0.5) * l.cell_m[0], (iy as f64 + 0.5) * l.cell_m[1], iz as f64 * l.cell_m[2]]
+}

@@ -1,0 +1,669 @@
+//! The scenario model (SPEC §2): serde types with the paper's Table I defaults, parsing that
+//! names the offending field, and range validation with hard size limits.
+//!
+//! ```
+//! let s = hdnf_core::scenario::Scenario::from_json(r#"{
+//!     "area_m": [3000, 3000], "depot_m": [200, 100, 0],
+//!     "tasks": [{"id": 0, "pos_m": [1520.5, 830.0], "payload_kg": 1.2, "window_s": [120, 2400]}]
+//! }"#).unwrap();
+//! assert_eq!(s.fleet.uavs, 7);
+//! assert_eq!(s.radio.ctrl_sinr_db, 14.0);
+//!
+//! let err = hdnf_core::scenario::Scenario::from_json(r#"{
+//!     "area_m": [3000, 3000], "depot_m": [200, 100, 0],
+//!     "tasks": [{"id": 0, "pos_m": [1520.5, 830.0], "payload_kg": 1.2, "window_s": [2400, 120]}]
+//! }"#).unwrap_err();
+//! assert_eq!(err.errors[0].path, "tasks[0].window_s");
+//! ```
+
+use serde::{Deserialize, Serialize};
+
+/// Upper bounds that keep every plan bounded in time and memory. Documented in ARCHITECTURE.md.
+pub mod limits {
+    /// Largest side of the area, m.
+    pub const MAX_AREA_M: f64 = 20_000.0;
+    /// Most delivery tasks in one scenario.
+    pub const MAX_TASKS: usize = 200;
+    /// Most delivery UAVs.
+    pub const MAX_UAVS: usize = 50;
+    /// Most UAV base stations.
+    pub const MAX_BS: usize = 64;
+    /// Largest horizontal grid resolution K (K×K cells).
+    pub const MAX_GRID_K: usize = 200;
+    /// Smallest horizontal grid resolution K.
+    pub const MIN_GRID_K: usize = 4;
+    /// Most vertical sampling intervals M_v.
+    pub const MAX_MV: usize = 100;
+    /// Most corridor sampling intervals I_t.
+    pub const MAX_CORRIDOR_DENSITY: usize = 200;
+    /// Most altitude layers of the A* lattice (h_max / Δh + 1).
+    pub const MAX_LAYERS: usize = 101;
+    /// Most nodes of the A* lattice (K² × layers).
+    pub const MAX_LATTICE_NODES: usize = 2_000_000;
+    /// Highest UAV-BS altitude, m.
+    pub const MAX_ALT_M: f64 = 2_000.0;
+    /// Largest time-window bound, s (one week).
+    pub const MAX_TIME_S: f64 = 604_800.0;
+    /// Largest accepted body of a scenario document, bytes.
+    pub const MAX_JSON_BYTES: usize = 1 << 20;
+}
+
+/// A whole scenario: the area, the depot (command centre), the tasks and the model settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// `[W, H]`: the area is `[0, W] × [0, H]`, m.
+    pub area_m: [f64; 2],
+    /// Depot and command centre `[x, y, z]`, m.
+    pub depot_m: [f64; 3],
+    /// Delivery tasks.
+    pub tasks: Vec<Task>,
+    /// Delivery UAVs.
+    #[serde(default)]
+    pub fleet: Fleet,
+    /// UAV base stations.
+    #[serde(default)]
+    pub ecsn: Ecsn,
+    /// Radio and channel model.
+    #[serde(default)]
+    pub radio: Radio,
+    /// Sampling of the multi-layer C2 model and of the A* lattice.
+    #[serde(default)]
+    pub sampling: Sampling,
+    /// Objective and reward weights.
+    #[serde(default)]
+    pub weights: Weights,
+    /// Seed for every randomised step of the pipeline.
+    #[serde(default)]
+    pub seed: u64,
+}
+
+/// One delivery task.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Task {
+    /// Unique id.
+    pub id: u64,
+    /// Ground position `[x, y]`, m.
+    pub pos_m: [f64; 2],
+    /// Payload, kg.
+    pub payload_kg: f64,
+    /// Service window `[a, b]`: earliest and latest arrival, s from mission start.
+    pub window_s: [f64; 2],
+}
+
+/// How delivery energy is counted (SPEC §6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum EnergyModel {
+    /// `E = η·Σ_legs len·(payload on board)`: the UAV drops each payload at its task.
+    #[default]
+    CarriedPayload,
+    /// The paper's eq. 15 literally: `E = η·L·Σ w`.
+    PaperLinear,
+}
+
+impl EnergyModel {
+    /// The JSON name.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            EnergyModel::CarriedPayload => "carried_payload",
+            EnergyModel::PaperLinear => "paper_linear",
+        }
+    }
+}
+
+/// How C2 sources interfere (SPEC §3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Interference {
+    /// Every source on its own channel: SINR = P_rx / (N0·B).
+    #[default]
+    Orthogonal,
+    /// The paper's eq. 7: every other source interferes.
+    CoChannel,
+}
+
+impl Interference {
+    /// The JSON name.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Interference::Orthogonal => "orthogonal",
+            Interference::CoChannel => "co_channel",
+        }
+    }
+}
+
+/// Delivery UAVs (the DPN).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Fleet {
+    /// Number of delivery UAVs.
+    pub uavs: usize,
+    /// Flight speed, m/s.
+    pub speed_mps: f64,
+    /// Nominal cruise altitude of the corridor samples, m.
+    pub cruise_alt_m: f64,
+    /// Lowest altitude of horizontal flight, m.
+    pub min_flight_alt_m: f64,
+    /// Payload capacity per UAV, kg.
+    pub max_payload_kg: f64,
+    /// Battery budget per UAV, kJ.
+    pub battery_kj: f64,
+    /// Energy coefficient η, J/(m·kg).
+    pub energy_j_per_m_kg: f64,
+    /// Energy model.
+    pub energy_model: EnergyModel,
+    /// Service time at each task, s.
+    pub service_s: f64,
+}
+
+impl Default for Fleet {
+    fn default() -> Self {
+        Fleet {
+            uavs: 7,
+            speed_mps: 20.0,
+            cruise_alt_m: 100.0,
+            min_flight_alt_m: 30.0,
+            max_payload_kg: 15.0,
+            battery_kj: 10_000.0,
+            energy_j_per_m_kg: 500.0,
+            energy_model: EnergyModel::CarriedPayload,
+            service_s: 0.0,
+        }
+    }
+}
+
+/// UAV base stations (the ECSN).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Ecsn {
+    /// Most UAV-BSs a deployer may place.
+    pub max_bs: usize,
+    /// `[h_min, h_max]`, m.
+    pub alt_m: [f64; 2],
+    /// Transmit power of every C2 source (stations and depot), dBm.
+    pub tx_power_dbm: f64,
+}
+
+impl Default for Ecsn {
+    fn default() -> Self {
+        Ecsn { max_bs: 15, alt_m: [30.0, 200.0], tx_power_dbm: 23.0 }
+    }
+}
+
+/// Radio and channel parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Radio {
+    /// Carrier, GHz.
+    pub carrier_ghz: f64,
+    /// Noise power spectral density, dBm/Hz.
+    pub noise_dbm_per_hz: f64,
+    /// Bandwidth, MHz.
+    pub bandwidth_mhz: f64,
+    /// C2 threshold Γ_ctrl, dB.
+    pub ctrl_sinr_db: f64,
+    /// Backhaul threshold Γ_bh, dB.
+    pub backhaul_sinr_db: f64,
+    /// Spectral-efficiency normalisation C_max, bit/s/Hz.
+    pub c_max_bps_per_hz: f64,
+    /// Mean excess loss of LoS links, dB.
+    pub eta_los_db: f64,
+    /// Mean excess loss of NLoS links, dB.
+    pub eta_nlos_db: f64,
+    /// Environment constant α of the LoS sigmoid.
+    pub env_alpha: f64,
+    /// Environment constant β of the LoS sigmoid.
+    pub env_beta: f64,
+    /// Interference model.
+    pub interference: Interference,
+    /// Count a station as a C2 source in A* and the simulation only if it reaches the depot.
+    pub c2_end_to_end: bool,
+}
+
+impl Default for Radio {
+    fn default() -> Self {
+        Radio {
+            carrier_ghz: 2.4,
+            noise_dbm_per_hz: -174.0,
+            bandwidth_mhz: 10.0,
+            ctrl_sinr_db: 14.0,
+            backhaul_sinr_db: 12.0,
+            c_max_bps_per_hz: 8.0,
+            eta_los_db: 1.0,
+            eta_nlos_db: 20.0,
+            env_alpha: 9.61,
+            env_beta: 0.16,
+            interference: Interference::Orthogonal,
+            c2_end_to_end: true,
+        }
+    }
+}
+
+/// Sampling of the multi-layer C2 model (SPEC §5) and of the lattice (SPEC §10).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Sampling {
+    /// Vertical sampling interval Δh, also the lattice layer spacing, m.
+    pub dh_m: f64,
+    /// Number of vertical sampling intervals M_v.
+    pub mv: usize,
+    /// Corridor sampling intervals I_t.
+    pub corridor_density: usize,
+    /// Horizontal resolution K of the K×K grid.
+    pub grid_k: usize,
+}
+
+impl Default for Sampling {
+    fn default() -> Self {
+        Sampling { dh_m: 10.0, mv: 15, corridor_density: 20, grid_k: 100 }
+    }
+}
+
+/// Objective, reward and pruning weights.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Weights {
+    /// `(ω_t, ω_v, ω_c)` of c_syn; they sum to 1.
+    pub phase: [f64; 3],
+    /// `(γ_t, γ_v, γ_c)` of the coverage reward.
+    pub coverage_reward: [f64; 3],
+    /// Target robustness λ_req of C_conn.
+    pub lambda_req: f64,
+    /// Flight-energy weight ω_e.
+    pub omega_e: f64,
+    /// Waiting-penalty weight ω_wait of Stage One.
+    pub omega_wait: f64,
+    /// Deployment-cost weight ω_d.
+    pub omega_d: f64,
+    /// Outage-penalty weight λ_out of A*.
+    pub lambda_out: f64,
+    /// Pruning tolerance ε on c_syn.
+    pub prune_epsilon: f64,
+}
+
+impl Default for Weights {
+    fn default() -> Self {
+        Weights {
+            phase: [0.3, 0.3, 0.4],
+            coverage_reward: [2.0, 2.0, 4.0],
+            lambda_req: 0.5,
+            omega_e: 1.0,
+            omega_wait: 0.5,
+            omega_d: 0.5,
+            lambda_out: 1000.0,
+            prune_epsilon: 0.01,
+        }
+    }
+}
+
+/// A deployment: UAV-BS positions `[x, y, h]`, m.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Deployment {
+    /// Station positions `[x, y, h]`, m.
+    pub bs: Vec<[f64; 3]>,
+}
+
+/// One offending field.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct FieldError {
+    /// The field path, as `tasks[3].window_s`.
+    pub path: String,
+    /// What is wrong with it.
+    pub message: String,
+}
+
+impl FieldError {
+    fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
+        FieldError { path: path.into(), message: message.into() }
+    }
+
+    /// The path as an RFC 6901 JSON pointer (`/tasks/3/window_s`).
+    pub fn pointer(&self) -> String {
+        path_to_pointer(&self.path)
+    }
+}
+
+impl std::fmt::Display for FieldError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.path.is_empty() {
+            write!(f, "{}", self.message)
+        } else {
+            write!(f, "{}: {}", self.path, self.message)
+        }
+    }
+}
+
+/// Converts `tasks[3].window_s` to `/tasks/3/window_s`.
+pub fn path_to_pointer(path: &str) -> String {
+    let mut out = String::new();
+    for part in path.split('.').filter(|p| !p.is_empty()) {
+        let mut rest = part;
+        if let Some(i) = rest.find('[') {
+            let (name, idx) = rest.split_at(i);
+            if !name.is_empty() {
+                out.push('/');
+                out.push_str(&name.replace('~', "~0").replace('/', "~1"));
+            }
+            rest = idx;
+            for ix in rest.split('[').filter(|s| !s.is_empty()) {
+                out.push('/');
+                out.push_str(ix.trim_end_matches(']'));
+            }
+        } else {
+            out.push('/');
+            out.push_str(&rest.replace('~', "~0").replace('/', "~1"));
+        }
+    }
+    out
+}
+
+/// Why a document was refused: one or more offending fields.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{}{}", errors.first().map(|e| e.to_string()).unwrap_or_default(), more(errors.len()))]
+pub struct InputError {
+    /// True when the document is not well-formed JSON (as opposed to invalid values).
+    pub syntax: bool,
+    /// Every offending field found, the first one first.
+    pub errors: Vec<FieldError>,
+}
+
+fn more(n: usize) -> String {
+    if n > 1 { format!(" (and {} more)", n - 1) } else { String::new() }
+}
+
+impl InputError {
+    fn one(syntax: bool, e: FieldError) -> Self {
+        InputError { syntax, errors: vec![e] }
+    }
+}
+
+/// Parses any JSON document into `T`, naming the field path of the first error.
+pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, InputError> {
+    if text.len() > limits::MAX_JSON_BYTES {
+        return Err(InputError::one(
+            false,
+            FieldError::new("", format!("document is larger than {} bytes", limits::MAX_JSON_BYTES)),
+        ));
+    }
+    let de = &mut serde_json::Deserializer::from_str(text);
+    match serde_path_to_error::deserialize::<_, T>(de) {
+        Ok(v) => Ok(v),
+        Err(e) => {
+            let path = e.path().to_string();
+            let path = if path == "." { String::new() } else { path };
+            let inner = e.into_inner();
+            let syntax = matches!(inner.classify(), serde_json::error::Category::Syntax | serde_json::error::Category::Eof);
+            let msg = strip_position(&inner.to_string());
+            Err(InputError::one(syntax, FieldError::new(path, msg)))
+        }
+    }
+}
+
+fn strip_position(msg: &str) -> String {
+    match msg.rfind(" at line ") {
+        Some(i) if !msg.contains("EOF") => msg[..i].to_string(),
+        _ => msg.to_string(),
+    }
+}
+
+impl Scenario {
+    /// Parses and validates a scenario document.
+    pub fn from_json(text: &str) -> Result<Scenario, InputError> {
+        let s: Scenario = parse_json(text)?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Checks every range and limit; returns all offending fields.
+    pub fn validate(&self) -> Result<(), InputError> {
+        let mut v = Validator::default();
+        let [w, h] = self.area_m;
+        v.range("area_m", &self.area_m, 1.0, limits::MAX_AREA_M);
+        v.range("depot_m", &self.depot_m, 0.0, f64::MAX);
+        if v.ok_since_start() {
+            if self.depot_m[0] > w || self.depot_m[1] > h {
+                v.err("depot_m", format!("depot lies outside the area [0, {w}] × [0, {h}]"));
+            }
+            if self.depot_m[2] > self.ecsn.alt_m[1].max(0.0) {
+                v.err("depot_m", "depot altitude is above ecsn.alt_m[1]");
+            }
+        }
+        if self.tasks.is_empty() {
+            v.err("tasks", "at least one task is required");
+        }
+        if self.tasks.len() > limits::MAX_TASKS {
+            v.err("tasks", format!("at most {} tasks are accepted, got {}", limits::MAX_TASKS, self.tasks.len()));
+        }
+        let mut seen = std::collections::HashMap::new();
+        for (i, t) in self.tasks.iter().enumerate().take(limits::MAX_TASKS) {
+            let p = |f: &str| format!("tasks[{i}].{f}");
+            if let Some(j) = seen.insert(t.id, i) {
+                v.err(p("id"), format!("id {} is used by tasks[{j}] too", t.id));
+            }
+            if v.range(&p("pos_m"), &t.pos_m, 0.0, f64::MAX) && (t.pos_m[0] > w || t.pos_m[1] > h) {
+                v.err(p("pos_m"), format!("task lies outside the area [0, {w}] × [0, {h}]"));
+            }
+            if v.scalar(&p("payload_kg"), t.payload_kg, f64::MIN_POSITIVE, f64::MAX)
+                && t.payload_kg > self.fleet.max_payload_kg
+            {
+                v.err(p("payload_kg"), format!("payload exceeds fleet.max_payload_kg = {}", self.fleet.max_payload_kg));
+            }
+            if v.range(&p("window_s"), &t.window_s, 0.0, limits::MAX_TIME_S) && t.window_s[0] > t.window_s[1] {
+                v.err(p("window_s"), format!("window [{}, {}] has a > b", t.window_s[0], t.window_s[1]));
+            }
+        }
+        let f = &self.fleet;
+        v.count("fleet.uavs", f.uavs, 1, limits::MAX_UAVS);
+        v.scalar("fleet.speed_mps", f.speed_mps, 0.1, 1000.0);
+        v.scalar("fleet.cruise_alt_m", f.cruise_alt_m, 0.0, limits::MAX_ALT_M);
+        v.scalar("fleet.min_flight_alt_m", f.min_flight_alt_m, 0.0, limits::MAX_ALT_M);
+        if f.min_flight_alt_m > self.ecsn.alt_m[1] {
+            v.err("fleet.min_flight_alt_m", "must not exceed ecsn.alt_m[1], the top of the lattice");
+        }
+        v.scalar("fleet.max_payload_kg", f.max_payload_kg, f64::MIN_POSITIVE, 1e6);
+        v.scalar("fleet.battery_kj", f.battery_kj, f64::MIN_POSITIVE, 1e9);
+        v.scalar("fleet.energy_j_per_m_kg", f.energy_j_per_m_kg, 0.0, 1e9);
+        v.scalar("fleet.service_s", f.service_s, 0.0, limits::MAX_TIME_S);
+        let e = &self.ecsn;
+        v.count("ecsn.max_bs", e.max_bs, 0, limits::MAX_BS);
+        if v.range("ecsn.alt_m", &e.alt_m, 0.0, limits::MAX_ALT_M) && e.alt_m[0] > e.alt_m[1] {
+            v.err("ecsn.alt_m", "h_min must not exceed h_max");
+        }
+        v.scalar("ecsn.tx_power_dbm", e.tx_power_dbm, -50.0, 60.0);
+        let r = &self.radio;
+        v.scalar("radio.carrier_ghz", r.carrier_ghz, 0.01, 300.0);
+        v.scalar("radio.noise_dbm_per_hz", r.noise_dbm_per_hz, -250.0, 0.0);
+        v.scalar("radio.bandwidth_mhz", r.bandwidth_mhz, 1e-6, 1e5);
+        v.scalar("radio.ctrl_sinr_db", r.ctrl_sinr_db, -100.0, 100.0);
+        v.scalar("radio.backhaul_sinr_db", r.backhaul_sinr_db, -100.0, 100.0);
+        v.scalar("radio.c_max_bps_per_hz", r.c_max_bps_per_hz, 1e-6, 1e3);
+        v.scalar("radio.eta_los_db", r.eta_los_db, 0.0, 200.0);
+        v.scalar("radio.eta_nlos_db", r.eta_nlos_db, 0.0, 200.0);
+        v.scalar("radio.env_alpha", r.env_alpha, 0.0, 100.0);
+        v.scalar("radio.env_beta", r.env_beta, 0.0, 100.0);
+        let s = &self.sampling;
+        if v.scalar("sampling.dh_m", s.dh_m, 0.1, 1000.0) {
+            let layers = (e.alt_m[1] / s.dh_m).floor() + 1.0;
+            if layers > limits::MAX_LAYERS as f64 {
+                v.err("sampling.dh_m", format!("ecsn.alt_m[1] / dh_m gives {layers} layers; at most {} are accepted", limits::MAX_LAYERS));
+            } else if v.count("sampling.grid_k", s.grid_k, limits::MIN_GRID_K, limits::MAX_GRID_K) {
+                let nodes = s.grid_k * s.grid_k * layers as usize;
+                if nodes > limits::MAX_LATTICE_NODES {
+                    v.err("sampling.grid_k", format!("the lattice would have {nodes} nodes; at most {} are accepted", limits::MAX_LATTICE_NODES));
+                }
+            }
+        }
+        v.count("sampling.mv", s.mv, 0, limits::MAX_MV);
+        v.count("sampling.corridor_density", s.corridor_density, 1, limits::MAX_CORRIDOR_DENSITY);
+        let wt = &self.weights;
+        if v.range("weights.phase", &wt.phase, 0.0, 1.0) && ((wt.phase.iter().sum::<f64>()) - 1.0).abs() > 1e-6 {
+            v.err("weights.phase", "ω_t + ω_v + ω_c must equal 1");
+        }
+        v.range("weights.coverage_reward", &wt.coverage_reward, 0.0, 1e6);
+        v.scalar("weights.lambda_req", wt.lambda_req, 1e-9, 1e6);
+        v.scalar("weights.omega_e", wt.omega_e, 0.0, 1e6);
+        v.scalar("weights.omega_wait", wt.omega_wait, 0.0, 1e6);
+        v.scalar("weights.omega_d", wt.omega_d, 0.0, 1e6);
+        v.scalar("weights.lambda_out", wt.lambda_out, 0.0, 1e12);
+        v.scalar("weights.prune_epsilon", wt.prune_epsilon, 0.0, 1.0);
+        v.finish()
+    }
+
+    /// h_max, the top of the A* lattice, m.
+    pub fn h_max_m(&self) -> f64 {
+        self.ecsn.alt_m[1]
+    }
+}
+
+impl Deployment {
+    /// Parses a deployment and checks it against its scenario (finite, inside the area, at most
+    /// `max_bs + 1` stations are never required, so only [`limits::MAX_BS`] is enforced).
+    pub fn from_json(text: &str, scenario: &Scenario) -> Result<Deployment, InputError> {
+        let d: Deployment = parse_json(text)?;
+        d.validate(scenario)?;
+        Ok(d)
+    }
+
+    /// Checks each station's position.
+    pub fn validate(&self, s: &Scenario) -> Result<(), InputError> {
+        let mut v = Validator::default();
+        if self.bs.len() > limits::MAX_BS {
+            v.err("bs", format!("at most {} stations are accepted, got {}", limits::MAX_BS, self.bs.len()));
+        }
+        for (i, q) in self.bs.iter().enumerate().take(limits::MAX_BS) {
+            let p = format!("bs[{i}]");
+            if v.range(&p, q, 0.0, f64::MAX)
+                && (q[0] > s.area_m[0] || q[1] > s.area_m[1] || q[2] > limits::MAX_ALT_M)
+            {
+                v.err(p, "station lies outside the area or above the altitude limit");
+            }
+        }
+        v.finish()
+    }
+}
+
+#[derive(Default)]
+struct Validator {
+    errors: Vec<FieldError>,
+    mark: usize,
+}
+
+impl Validator {
+    fn err(&mut self, path: impl Into<String>, msg: impl Into<String>) {
+        self.errors.push(FieldError::new(path, msg));
+    }
+    fn ok_since_start(&mut self) -> bool {
+        let ok = self.errors.len() == self.mark;
+        self.mark = self.errors.len();
+        ok
+    }
+    fn scalar(&mut self, path: &str, x: f64, lo: f64, hi: f64) -> bool {
+        if !x.is_finite() {
+            self.err(path, "must be a finite number");
+            false
+        } else if x < lo || x > hi {
+            self.err(path, format!("{x} is outside [{lo}, {hi}]"));
+            false
+        } else {
+            true
+        }
+    }
+    fn range(&mut self, path: &str, xs: &[f64], lo: f64, hi: f64) -> bool {
+        let mut ok = true;
+        for &x in xs {
+            if !x.is_finite() {
+                self.err(path, "every component must be a finite number");
+                return false;
+            }
+            if x < lo || x > hi {
+                ok = false;
+            }
+        }
+        if !ok {
+            let hi_s = if hi == f64::MAX { "∞".to_string() } else { hi.to_string() };
+            self.err(path, format!("components must lie in [{lo}, {hi_s}], got {xs:?}"));
+        }
+        ok
+    }
+    fn count(&mut self, path: &str, n: usize, lo: usize, hi: usize) -> bool {
+        if n < lo || n > hi {
+            self.err(path, format!("{n} is outside [{lo}, {hi}]"));
+            false
+        } else {
+            true
+        }
+    }
+    fn finish(self) -> Result<(), InputError> {
+        if self.errors.is_empty() { Ok(()) } else { Err(InputError { syntax: false, errors: self.errors }) }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const BASE: &str = r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0],
+        "tasks": [{"id": 0, "pos_m": [1520.5, 830.0], "payload_kg": 1.2, "window_s": [120, 2400]},
+                  {"id": 1, "pos_m": [10, 20], "payload_kg": 0.7, "window_s": [0, 1800]}]"#;
+
+    fn check(extra: &str, expect: &str) {
+        let doc = format!("{BASE}{extra}}}");
+        let got = match Scenario::from_json(&doc) {
+            Ok(_) => "ok".to_string(),
+            Err(e) => e.errors.iter().map(|e| e.to_string()).collect::<Vec<_>>().join(" | "),
+        };
+        assert_eq!(got, expect, "for extra = {extra}");
+    }
+
+    #[test]
+    fn validation_names_the_field() {
+        check("", "ok");
+        check(r#", "seed": 4"#, "ok");
+        check(r#", "fleet": {"uavs": 0}"#, "fleet.uavs: 0 is outside [1, 50]");
+        check(r#", "fleet": {"wings": 2}"#, "fleet.wings: unknown field `wings`, expected one of `uavs`, `speed_mps`, `cruise_alt_m`, `min_flight_alt_m`, `max_payload_kg`, `battery_kj`, `energy_j_per_m_kg`, `energy_model`, `service_s`");
+        check(r#", "ecsn": {"alt_m": [200, 30]}"#, "fleet.min_flight_alt_m: must not exceed ecsn.alt_m[1], the top of the lattice | ecsn.alt_m: h_min must not exceed h_max");
+        check(r#", "ecsn": {"max_bs": 1000}"#, "ecsn.max_bs: 1000 is outside [0, 64]");
+        check(r#", "sampling": {"grid_k": 100000}"#, "sampling.grid_k: 100000 is outside [4, 200]");
+        check(r#", "sampling": {"mv": 5000, "corridor_density": 0}"#, "sampling.mv: 5000 is outside [0, 100] | sampling.corridor_density: 0 is outside [1, 200]");
+        check(r#", "radio": {"interference": "loud"}"#, "radio.interference: unknown variant `loud`, expected `orthogonal` or `co_channel`");
+        check(r#", "weights": {"phase": [0.5, 0.5, 0.5]}"#, "weights.phase: ω_t + ω_v + ω_c must equal 1");
+        check(r#", "fleet": {"speed_mps": -3}"#, "fleet.speed_mps: -3 is outside [0.1, 1000]");
+    }
+
+    #[test]
+    fn task_errors_have_indexed_paths() {
+        let doc = r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "tasks": [
+            {"id": 0, "pos_m": [1, 1], "payload_kg": 1, "window_s": [0, 10]},
+            {"id": 0, "pos_m": [3100, 1], "payload_kg": 0, "window_s": [10, 0]}]}"#;
+        let e = Scenario::from_json(doc).unwrap_err();
+        let paths: Vec<_> = e.errors.iter().map(|e| e.path.as_str()).collect();
+        assert_eq!(paths, ["tasks[1].id", "tasks[1].pos_m", "tasks[1].payload_kg", "tasks[1].window_s"]);
+        assert_eq!(e.errors[3].pointer(), "/tasks/1/window_s");
+        let e = Scenario::from_json(r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "tasks": [{"id": 0, "pos_m": [1, "x"]}]}"#).unwrap_err();
+        assert_eq!(e.errors[0].path, "tasks[0].pos_m[1]");
+        assert_eq!(e.errors[0].pointer(), "/tasks/0/pos_m/1");
+        assert!(!e.syntax);
+        let e = Scenario::from_json(r#"{"area_m": [3000, "#).unwrap_err();
+        assert!(e.syntax);
+        let e = Scenario::from_json(r#"{"depot_m": [200, 100, 0], "tasks": []}"#).unwrap_err();
+        assert_eq!(e.errors[0].message, "missing field `area_m`");
+    }
+
+    #[test]
+    fn pointer_conversion() {
+        assert_eq!(path_to_pointer("tasks[3].window_s"), "/tasks/3/window_s");
+        assert_eq!(path_to_pointer("area_m"), "/area_m");
+        assert_eq!(path_to_pointer("bs[2][1]"), "/bs/2/1");
+        assert_eq!(path_to_pointer(""), "");
+    }
+
+    #[test]
+    fn defaults_round_trip() {
+        let s = Scenario::from_json(&format!("{BASE}}}")).unwrap();
+        let text = serde_json::to_string(&s).unwrap();
+        assert_eq!(Scenario::from_json(&text).unwrap(), s);
+    }
+}

@@ -1,0 +1,163 @@
+//! The mission simulation (SPEC §11): each UAV flies its planned path at `speed_mps`, waits at
+//! a task until its window opens, spends `service_s` there, and is sampled every second.
+
+use serde::{Deserialize, Serialize};
+
+use crate::channel::{Channel, lin_to_db};
+use crate::scenario::{EnergyModel, Scenario};
+
+/// One stop of a UAV's plan: a task, and the path flown to reach it (or, for the last leg, the
+/// path back to the depot).
+#[derive(Debug, Clone)]
+pub struct PlannedUav {
+    /// Task indices (into `scenario.tasks`) in visit order.
+    pub tasks: Vec<usize>,
+    /// `legs[i]` ends at `tasks[i]`; the last leg ends at the depot. Points in m.
+    pub legs: Vec<Vec<[f64; 3]>>,
+}
+
+/// What happened to one task.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Outcome {
+    /// Delivered.
+    Completed,
+    /// The UAV had lost C2 before the drop (strict failure policy).
+    FailedOutage,
+    /// Reached after the window closed.
+    FailedLate,
+    /// Reached with the battery spent.
+    FailedEnergy,
+}
+
+/// One delivery.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Delivery {
+    /// Task id.
+    pub id: u64,
+    /// Arrival time, s.
+    pub arrival_s: f64,
+    /// Drop time (after waiting for the window), s.
+    pub drop_s: f64,
+    /// Outcome.
+    pub outcome: Outcome,
+}
+
+/// The simulated flight of one UAV.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Flight {
+    /// `[x, y, z, t]` (m, s), from the depot back to the depot.
+    pub trajectory: Vec<[f64; 4]>,
+    /// One per task, in visit order.
+    pub deliveries: Vec<Delivery>,
+    /// Energy spent over the whole path, J.
+    pub energy_j: f64,
+    /// 3D length flown, m.
+    pub length_m: f64,
+    /// Slots with `S < Γ_ctrl`.
+    pub outage_slots: usize,
+    /// `S` at every slot (t = 0, 1, 2, … s), dB.
+    pub slot_sinr_db: Vec<f64>,
+    /// Time of the first outage slot, s.
+    pub first_outage_s: Option<f64>,
+}
+
+/// Simulates one UAV over the C2 `sources`.
+pub fn fly(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], uav: &PlannedUav) -> Flight {
+    let f = &s.fleet;
+    let speed = f.speed_mps;
+    let eta = f.energy_j_per_m_kg;
+    let total_payload: f64 = uav.tasks.iter().filter_map(|&i| s.tasks.get(i)).map(|t| t.payload_kg).sum();
+    let mut load = total_payload;
+    let mut traj: Vec<[f64; 4]> = Vec::new();
+    let mut t = 0.0f64;
+    let mut energy = 0.0f64;
+    let mut length = 0.0f64;
+    // (arrival, drop, energy at arrival) per task.
+    let mut arrivals = Vec::with_capacity(uav.tasks.len());
+    for (li, leg) in uav.legs.iter().enumerate() {
+        for (pi, &p) in leg.iter().enumerate() {
+            if let Some(last) = traj.last().copied() {
+                let d = ((p[0] - last[0]).powi(2) + (p[1] - last[1]).powi(2) + (p[2] - last[2]).powi(2)).sqrt();
+                if d == 0.0 && pi == 0 {
+                    continue; // legs share their end and start nodes
+                }
+                t += d / speed;
+                length += d;
+                energy += eta
+                    * d
+                    * match f.energy_model {
+                        EnergyModel::CarriedPayload => load,
+                        EnergyModel::PaperLinear => total_payload,
+                    };
+            }
+            traj.push([p[0], p[1], p[2], t]);
+        }
+        if let Some(&ti) = uav.tasks.get(li) {
+            let task = &s.tasks[ti];
+            let arrival = t;
+            let drop = arrival.max(task.window_s[0]);
+            arrivals.push((arrival, drop, energy));
+            let leave = drop + f.service_s;
+            if leave > t {
+                if let Some(last) = traj.last().copied() {
+                    traj.push([last[0], last[1], last[2], leave]);
+                }
+                t = leave;
+            }
+            load = (load - task.payload_kg).max(0.0);
+        }
+    }
+    if traj.is_empty() {
+        traj.push([s.depot_m[0], s.depot_m[1], s.depot_m[2], 0.0]);
+    }
+    // Slots: t = 0, 1, ..., floor(T_end).
+    let gamma = s.radio.ctrl_sinr_db;
+    let t_end = traj.last().map(|p| p[3]).unwrap_or(0.0);
+    let n_slots = if traj.len() > 1 { t_end.floor() as usize + 1 } else { 0 };
+    let mut slot_sinr_db = Vec::with_capacity(n_slots);
+    let mut outage_slots = 0;
+    let mut first_outage_s = None;
+    let mut seg = 0usize;
+    let mut last_pos: Option<([f64; 3], f64)> = None;
+    for k in 0..n_slots {
+        let ts = k as f64;
+        while seg + 1 < traj.len() - 1 && traj[seg + 1][3] < ts {
+            seg += 1;
+        }
+        let (a, b) = (traj[seg], traj[(seg + 1).min(traj.len() - 1)]);
+        let span = b[3] - a[3];
+        let u = if span > 0.0 { ((ts - a[3]) / span).clamp(0.0, 1.0) } else { 1.0 };
+        let pos = [a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]), a[2] + u * (b[2] - a[2])];
+        let db = match last_pos {
+            Some((p, v)) if p == pos => v,
+            _ => lin_to_db(ch.best_sinr(sources, pos)),
+        };
+        last_pos = Some((pos, db));
+        if db < gamma {
+            outage_slots += 1;
+            first_outage_s.get_or_insert(ts);
+        }
+        slot_sinr_db.push(db);
+    }
+    let battery_j = f.battery_kj * 1000.0;
+    let deliveries = uav
+        .tasks
+        .iter()
+        .zip(&arrivals)
+        .map(|(&ti, &(arrival_s, drop_s, e))| {
+            let task = &s.tasks[ti];
+            let outcome = if first_outage_s.is_some_and(|o| o <= drop_s) {
+                Outcome::FailedOutage
+            } else if arrival_s > task.window_s[1] {
+                Outcome::FailedLate
+            } else if e > battery_j {
+                Outcome::FailedEnergy
+            } else {
+                Outcome::Completed
+            };
+            Delivery { id: task.id, arrival_s, drop_s, outcome }
+        })
+        .collect();
+    Flight { trajectory: traj, deliveries, energy_j: energy, length_m: length, outage_slots, slot_sinr_db, first_outage_s }
+}

@@ -1,0 +1,377 @@
+//! Internal, preprocessed form of an [`Instance`] and the per-route cache that makes every
+//! insertion check O(1).
+//!
+//! Nodes are numbered `0` (the depot) and `1..=n` (customer `k` of the chosen subset is node
+//! `k + 1`). All per-node data live in flat vectors; distances and travel times in flat
+//! `(n + 1)²` matrices.
+
+use crate::{EnergyLimit, EnergyModel, Instance, Objective, Reason};
+
+/// The depot's node number.
+pub(crate) const DEPOT: usize = 0;
+
+/// `a <= b` up to a relative tolerance of 1e-9, so that the O(1) checks (which subtract) and the
+/// forward simulation (which adds) agree on routes that meet a bound exactly.
+#[inline]
+pub(crate) fn leq(a: f64, b: f64) -> bool {
+    a <= b + 1e-9 * b.abs().max(1.0)
+}
+
+#[inline]
+fn euclid(a: &[f64; 2], b: &[f64; 2]) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+pub(crate) struct Problem {
+    /// Number of nodes, depot included.
+    pub nn: usize,
+    /// For node `k >= 1`, the index of its customer in `Instance::customers`.
+    pub customer_of: Vec<usize>,
+    pos: Vec<[f64; 2]>,
+    /// `nn × nn` distances, or `None` to compute them on the fly (for one-off route schedules).
+    dist: Option<Vec<f64>>,
+    speed: f64,
+    pub ready: Vec<f64>,
+    pub due: Vec<f64>,
+    pub service: Vec<f64>,
+    pub demand: Vec<f64>,
+    pub capacity: f64,
+    pub energy: Option<EnergyLimit>,
+    pub objective: Objective,
+}
+
+impl Problem {
+    /// Builds the problem over the customers `subset` (indices into `inst.customers`, which the
+    /// caller guarantees to be in range). With `matrix`, distances are precomputed (O(n²)
+    /// memory); otherwise computed when asked for.
+    pub fn new(inst: &Instance, subset: &[usize], matrix: bool) -> Problem {
+        let nn = subset.len() + 1;
+        let mut pos = Vec::with_capacity(nn);
+        let mut ready = Vec::with_capacity(nn);
+        let mut due = Vec::with_capacity(nn);
+        let mut service = Vec::with_capacity(nn);
+        let mut demand = Vec::with_capacity(nn);
+        pos.push(inst.depot_pos);
+        ready.push(0.0);
+        due.push(inst.depot_due_s.unwrap_or(f64::INFINITY));
+        service.push(0.0);
+        demand.push(0.0);
+        for &k in subset {
+            let c = &inst.customers[k];
+            pos.push(c.pos);
+            ready.push(c.ready_s);
+            due.push(c.due_s);
+            service.push(c.service_s);
+            demand.push(c.demand);
+        }
+        let dist = matrix.then(|| {
+            let mut dist = Vec::with_capacity(nn * nn);
+            for a in &pos {
+                dist.extend(pos.iter().map(|b| euclid(a, b)));
+            }
+            dist
+        });
+        Problem {
+            nn,
+            customer_of: subset.to_vec(),
+            pos,
+            dist,
+            speed: inst.speed,
+            ready,
+            due,
+            service,
+            demand,
+            capacity: inst.capacity,
+            energy: inst.energy,
+            objective: inst.objective,
+        }
+    }
+
+    /// Distance between nodes (coordinate units).
+    #[inline]
+    pub fn d(&self, a: usize, b: usize) -> f64 {
+        match &self.dist {
+            Some(m) => m[a * self.nn + b],
+            None => euclid(&self.pos[a], &self.pos[b]),
+        }
+    }
+
+    /// Travel time between nodes (s).
+    #[inline]
+    pub fn t(&self, a: usize, b: usize) -> f64 {
+        self.d(a, b) / self.speed
+    }
+
+    /// Every distance and travel time is finite (checks the matrix; true without one).
+    pub fn all_finite(&self) -> bool {
+        self.dist
+            .iter()
+            .flatten()
+            .all(|&d| d.is_finite() && (d / self.speed).is_finite())
+    }
+
+    /// Energy (J) of a route with total `distance`, total `load` and `carried` = Σ len·load.
+    #[inline]
+    fn energy_of(&self, distance: f64, load: f64, carried: f64) -> f64 {
+        match self.energy {
+            None => 0.0,
+            Some(e) => match e.model {
+                EnergyModel::CarriedPayload => e.eta_j_per_m_kg * carried,
+                EnergyModel::PaperLinear => e.eta_j_per_m_kg * distance * load,
+            },
+        }
+    }
+
+    /// The objective value of one route.
+    #[inline]
+    fn route_cost(&self, distance: f64, energy_j: f64, wait_s: f64) -> f64 {
+        match self.objective {
+            Objective::Distance => distance,
+            Objective::Hdnf {
+                omega_e,
+                omega_wait,
+            } => omega_e * energy_j + omega_wait * wait_s,
+        }
+    }
+}
+
+/// One route with its cached schedule. Positions `0` and `len + 1` are the depot.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Route {
+    /// Customer nodes in visiting order (no depot).
+    pub nodes: Vec<usize>,
+    /// Arrival time (s) per position.
+    pub arrival: Vec<f64>,
+    /// Service start time (s) per position: `max(arrival, ready)`; at the depot, the arrival.
+    pub start: Vec<f64>,
+    /// Latest service start (s) per position that keeps the rest of the route feasible.
+    pub latest: Vec<f64>,
+    /// Distance from the depot to each position along the route.
+    pub cumdist: Vec<f64>,
+    /// Demand delivered up to and including each position.
+    pub delivered: Vec<f64>,
+    pub load: f64,
+    pub distance: f64,
+    pub energy_j: f64,
+    pub wait_s: f64,
+    pub cost: f64,
+    pub payload_ok: bool,
+    pub time_ok: bool,
+    pub return_ok: bool,
+    pub energy_ok: bool,
+}
+
+/// Outcome of checking one insertion.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Check {
+    Ok,
+    Fail(Reason),
+}
+
+impl Route {
+    pub fn new(pb: &Problem) -> Route {
+        let mut r = Route::default();
+        r.update(pb);
+        r
+    }
+
+    #[inline]
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    /// Node at route position `pos` (0 and `len + 1` are the depot).
+    #[inline]
+    pub fn node_at(&self, pos: usize) -> usize {
+        if pos == 0 || pos > self.nodes.len() {
+            DEPOT
+        } else {
+            self.nodes[pos - 1]
+        }
+    }
+
+    pub fn feasible(&self) -> bool {
+        self.payload_ok && self.time_ok && self.return_ok && self.energy_ok
+    }
+
+    /// Recomputes the whole cache by forward and backward simulation: O(len).
+    pub fn update(&mut self, pb: &Problem) {
+        let m = self.nodes.len();
+        let np = m + 2;
+        self.arrival.clear();
+        self.start.clear();
+        self.cumdist.clear();
+        self.delivered.clear();
+        self.arrival.push(0.0);
+        self.start.push(0.0);
+        self.cumdist.push(0.0);
+        self.delivered.push(0.0);
+        let mut time_ok = true;
+        let mut wait = 0.0;
+        let mut prev = DEPOT;
+        for i in 1..np {
+            let node = self.node_at(i);
+            let arr = self.start[i - 1] + pb.service[prev] + pb.t(prev, node);
+            let s = if node == DEPOT {
+                arr
+            } else {
+                if pb.ready[node] > arr {
+                    wait += pb.ready[node] - arr;
+                }
+                arr.max(pb.ready[node])
+            };
+            if node != DEPOT && !leq(s, pb.due[node]) {
+                time_ok = false;
+            }
+            self.arrival.push(arr);
+            self.start.push(s);
+            self.cumdist.push(self.cumdist[i - 1] + pb.d(prev, node));
+            self.delivered.push(self.delivered[i - 1] + pb.demand[node]);
+            prev = node;
+        }
+        self.distance = self.cumdist[np - 1];
+        self.load = self.delivered[np - 1];
+        self.latest.clear();
+        self.latest.resize(np, 0.0);
+        self.latest[np - 1] = pb.due[DEPOT];
+        for i in (0..np - 1).rev() {
+            let node = self.node_at(i);
+            let next = self.node_at(i + 1);
+            let due = if i == 0 { f64::INFINITY } else { pb.due[node] };
+            self.latest[i] = due.min(self.latest[i + 1] - pb.service[node] - pb.t(node, next));
+        }
+        let mut carried = 0.0;
+        for i in 0..np - 1 {
+            let leg = self.cumdist[i + 1] - self.cumdist[i];
+            carried += leg * (self.load - self.delivered[i]);
+        }
+        self.energy_j = pb.energy_of(self.distance, self.load, carried);
+        self.wait_s = wait;
+        self.cost = pb.route_cost(self.distance, self.energy_j, self.wait_s);
+        self.payload_ok = leq(self.load, pb.capacity);
+        self.time_ok = time_ok;
+        self.return_ok = leq(self.start[np - 1], pb.due[DEPOT]);
+        self.energy_ok = match pb.energy {
+            None => true,
+            Some(e) => leq(self.energy_j, e.battery_j),
+        };
+    }
+
+    /// Arrival time (s) at customer `c` if inserted between positions `p` and `p + 1`.
+    #[inline]
+    fn arrival_if_inserted(&self, pb: &Problem, p: usize, c: usize) -> f64 {
+        let prev = self.node_at(p);
+        self.start[p] + pb.service[prev] + pb.t(prev, c)
+    }
+
+    /// Energy increase (J) if `c` is inserted between positions `p` and `p + 1`.
+    #[inline]
+    fn delta_energy(&self, pb: &Problem, p: usize, c: usize) -> f64 {
+        let Some(e) = pb.energy else { return 0.0 };
+        let prev = self.node_at(p);
+        let next = self.node_at(p + 1);
+        let dd = pb.d(prev, c) + pb.d(c, next) - pb.d(prev, next);
+        let w = pb.demand[c];
+        match e.model {
+            EnergyModel::CarriedPayload => {
+                // Every leg before `prev` carries `w` more; the leg prev→next is replaced by
+                // prev→c (with `w` more) and c→next (same load as before).
+                let on_board = self.load - self.delivered[p];
+                e.eta_j_per_m_kg * (w * (self.cumdist[p] + pb.d(prev, c)) + on_board * dd)
+            }
+            EnergyModel::PaperLinear => {
+                e.eta_j_per_m_kg * (self.distance + dd) * (self.load + w) - self.energy_j
+            }
+        }
+    }
+
+    /// Feasibility of inserting `c` between positions `p` and `p + 1`: O(1). Reports the first
+    /// failed check in the order payload, time window, energy.
+    pub fn check(&self, pb: &Problem, p: usize, c: usize) -> Check {
+        if !leq(self.load + pb.demand[c], pb.capacity) {
+            return Check::Fail(Reason::Payload);
+        }
+        let arr = self.arrival_if_inserted(pb, p, c);
+        if !leq(arr, pb.due[c]) {
+            return Check::Fail(Reason::TimeWindow);
+        }
+        let start_c = arr.max(pb.ready[c]);
+        let next = self.node_at(p + 1);
+        let arr_next = start_c + pb.service[c] + pb.t(c, next);
+        let start_next = if next == DEPOT {
+            arr_next
+        } else {
+            arr_next.max(pb.ready[next])
+        };
+        if !leq(start_next, self.latest[p + 1]) {
+            return Check::Fail(Reason::TimeWindow);
+        }
+        if let Some(e) = pb.energy
+            && !leq(self.energy_j + self.delta_energy(pb, p, c), e.battery_j)
+        {
+            return Check::Fail(Reason::Energy);
+        }
+        Check::Ok
+    }
+
+    /// Algorithm 1's marginal cost of inserting `c` between `p` and `p + 1` (feasibility not
+    /// checked). `Distance`: Δdistance. `Hdnf`: `ω_e·ΔẼ + ω_wait·ΔW`, where ΔW is the wait of
+    /// `c` itself; with `exact_wait`, also the change of the waits downstream, so that the
+    /// value is the exact change of the route's objective.
+    pub fn insertion_cost(&self, pb: &Problem, p: usize, c: usize, exact_wait: bool) -> f64 {
+        match pb.objective {
+            Objective::Distance => {
+                let prev = self.node_at(p);
+                let next = self.node_at(p + 1);
+                pb.d(prev, c) + pb.d(c, next) - pb.d(prev, next)
+            }
+            Objective::Hdnf {
+                omega_e,
+                omega_wait,
+            } => {
+                let de = if omega_e != 0.0 {
+                    self.delta_energy(pb, p, c)
+                } else {
+                    0.0
+                };
+                let mut dw = 0.0;
+                if omega_wait != 0.0 {
+                    let arr = self.arrival_if_inserted(pb, p, c);
+                    dw = (pb.ready[c] - arr).max(0.0);
+                    if exact_wait {
+                        dw += self.downstream_wait_change(pb, p, c, arr.max(pb.ready[c]));
+                    }
+                }
+                omega_e * de + omega_wait * dw
+            }
+        }
+    }
+
+    /// Change of the total wait (s) of the customers after position `p` when `c` is inserted
+    /// there and served from `start_c`.
+    fn downstream_wait_change(&self, pb: &Problem, p: usize, c: usize, start_c: f64) -> f64 {
+        let m = self.nodes.len();
+        let mut delta = 0.0;
+        let mut prev = c;
+        let mut prev_start = start_c;
+        for j in p + 1..=m {
+            let node = self.nodes[j - 1];
+            let arr = prev_start + pb.service[prev] + pb.t(prev, node);
+            let old_wait = (pb.ready[node] - self.arrival[j]).max(0.0);
+            let new_wait = (pb.ready[node] - arr).max(0.0);
+            delta += new_wait - old_wait;
+            let s = arr.max(pb.ready[node]);
+            if s <= self.start[j] {
+                break;
+            }
+            prev = node;
+            prev_start = s;
+        }
+        delta
+    }
+}

@@ -1,0 +1,221 @@
+//! The subcommands of `hdnf`.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+use clap::{Parser, Subcommand};
+use hdnf_core::scenario::{Deployment, InputError, Scenario};
+use hdnf_core::{coverage, deploy, generator, plan};
+
+/// Emergency UAV delivery planner: the HDNF pipeline from the command line.
+#[derive(Parser, Debug)]
+#[command(name = "hdnf", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub cmd: Cmd,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Cmd {
+    /// Print a seeded scenario (SPEC §7) as JSON.
+    Scenario {
+        /// Side of the square area, m.
+        #[arg(long, default_value_t = 3000.0)]
+        area: f64,
+        /// Number of tasks.
+        #[arg(long, default_value_t = 30)]
+        tasks: usize,
+        /// Most UAV base stations (default: paired with the area, 15 at 3000 m … 35 at 5000 m).
+        #[arg(long)]
+        max_bs: Option<usize>,
+        /// Seed.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+    },
+    /// Evaluate a deployment: the multi-layer C2 metrics of SPEC §5 and §12, as JSON.
+    Evaluate {
+        /// Scenario JSON file.
+        #[arg(long)]
+        scenario: PathBuf,
+        /// Deployment JSON file (`{"bs": [[x, y, h], ...]}`).
+        #[arg(long)]
+        deployment: PathBuf,
+    },
+    /// Run the whole pipeline: Stage One, deployment, pruning, A*, mission simulation.
+    Plan {
+        /// Scenario JSON file (or use --example).
+        #[arg(long, required_unless_present = "example")]
+        scenario: Option<PathBuf>,
+        /// Use the embedded default scenario (3000 m, 30 tasks, 15 stations, seed 0).
+        #[arg(long, conflicts_with = "scenario")]
+        example: bool,
+        /// Deployer: see `hdnf deployers`.
+        #[arg(long, default_value = deploy::DEFAULT_DEPLOYER)]
+        deployer: String,
+        /// Write the result JSON here instead of stdout.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// The paper's strict Stage One: fail the whole plan if any task cannot be assigned.
+        #[arg(long)]
+        strict: bool,
+        /// Pure sequential insertion in Stage One, without local search.
+        #[arg(long)]
+        no_local_search: bool,
+        /// Share of the battery Stage One keeps in reserve for the flown path's 3D overhead.
+        #[arg(long, default_value_t = plan::DEFAULT_ENERGY_RESERVE)]
+        energy_reserve: f64,
+        /// Print a readable summary (to stdout) instead of the JSON.
+        #[arg(long)]
+        summary: bool,
+    },
+    /// Solve a Solomon VRPTW instance with the Stage One solver.
+    Vrptw {
+        /// Solomon instance file.
+        file: PathBuf,
+        /// Fleet size (default: the file's).
+        #[arg(long)]
+        fleet: Option<usize>,
+        /// Pure sequential insertion, without local search.
+        #[arg(long)]
+        no_local_search: bool,
+        /// Seed of the local search.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+    },
+    /// List the deployers.
+    Deployers,
+}
+
+/// How a command failed: bad input (exit 2) or anything else (exit 1).
+#[derive(Debug)]
+pub enum CliError {
+    /// One line naming the offending field or file.
+    Input(String),
+    /// Not the user's fault.
+    Other(anyhow::Error),
+}
+
+impl From<anyhow::Error> for CliError {
+    fn from(e: anyhow::Error) -> Self {
+        CliError::Other(e)
+    }
+}
+
+fn input_err(what: &str, e: InputError) -> CliError {
+    let first = e.errors.first().map(|f| f.to_string()).unwrap_or_default();
+    let more = if e.errors.len() > 1 { format!(" (and {} more)", e.errors.len() - 1) } else { String::new() };
+    let first = first.replace('\n', " ");
+    CliError::Input(format!("{what}: {first}{more}"))
+}
+
+fn read(flag: &str, path: &Path) -> Result<String, CliError> {
+    let meta = std::fs::metadata(path).map_err(|e| CliError::Input(format!("{flag}: cannot read {}: {e}", path.display())))?;
+    if meta.len() > hdnf_core::scenario::limits::MAX_JSON_BYTES as u64 * 4 {
+        return Err(CliError::Input(format!("{flag}: {} is too large ({} bytes)", path.display(), meta.len())));
+    }
+    std::fs::read_to_string(path).map_err(|e| CliError::Input(format!("{flag}: cannot read {}: {e}", path.display())))
+}
+
+fn load_scenario(path: &Path) -> Result<Scenario, CliError> {
+    let text = read("--scenario", path)?;
+    Scenario::from_json(&text).map_err(|e| input_err("scenario", e))
+}
+
+fn print_json<T: serde::Serialize>(v: &T) -> Result<(), CliError> {
+    let s = serde_json::to_string(v).context("serialising the result")?;
+    println!("{s}");
+    Ok(())
+}
+
+/// Runs one subcommand.
+pub fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.cmd {
+        Cmd::Scenario { area, tasks, max_bs, seed } => {
+            use hdnf_core::scenario::limits;
+            if !(area.is_finite() && (1.0..=limits::MAX_AREA_M).contains(&area)) {
+                return Err(CliError::Input(format!("--area: {area} is outside [1, {}]", limits::MAX_AREA_M)));
+            }
+            if !(1..=limits::MAX_TASKS).contains(&tasks) {
+                return Err(CliError::Input(format!("--tasks: {tasks} is outside [1, {}]", limits::MAX_TASKS)));
+            }
+            let max_bs = max_bs.unwrap_or_else(|| generator::paired_max_bs(area));
+            if max_bs > limits::MAX_BS {
+                return Err(CliError::Input(format!("--max-bs: {max_bs} is outside [0, {}]", limits::MAX_BS)));
+            }
+            let s = generator::generate(&generator::GenSpec { area_m: area, tasks, max_bs, seed });
+            let text = serde_json::to_string_pretty(&s).context("serialising the scenario")?;
+            println!("{text}");
+            Ok(())
+        }
+        Cmd::Evaluate { scenario, deployment } => {
+            let s = load_scenario(&scenario)?;
+            let text = read("--deployment", &deployment)?;
+            let d = Deployment::from_json(&text, &s).map_err(|e| input_err("deployment", e))?;
+            print_json(&coverage::evaluate(&s, &d.bs))
+        }
+        Cmd::Plan { scenario, example, deployer, out, strict, no_local_search, energy_reserve, summary } => {
+            if !(0.0..=0.9).contains(&energy_reserve) {
+                return Err(CliError::Input(format!("--energy-reserve: {energy_reserve} is outside [0, 0.9]")));
+            }
+            let s = match (&scenario, example) {
+                (Some(p), _) => load_scenario(p)?,
+                (None, _) => plan::example_scenario(),
+            };
+            let dep = deploy::builtin(&deployer).ok_or_else(|| {
+                CliError::Input(format!("--deployer: unknown deployer `{deployer}`; known: {}", deploy::BUILTIN.join(", ")))
+            })?;
+            let opts = plan::PlanOptions { strict, local_search: !no_local_search, energy_reserve };
+            let result = match plan::plan(&s, dep.as_ref(), &opts, &mut |_| true) {
+                Ok(r) => r,
+                Err(plan::PlanError::Infeasible { task_id, reason }) => {
+                    return Err(CliError::Input(format!(
+                        "scenario: tasks with id {task_id} cannot be assigned ({reason}); strict Stage One fails the whole plan"
+                    )));
+                }
+                Err(e) => return Err(CliError::Other(anyhow::anyhow!(e))),
+            };
+            if let Some(path) = &out {
+                let text = serde_json::to_string_pretty(&result).context("serialising the plan")?;
+                std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))?;
+            }
+            if summary || out.is_some() {
+                print!("{}", plan::summary(&s, &result));
+            } else {
+                print_json(&result)?;
+            }
+            Ok(())
+        }
+        Cmd::Vrptw { file, fleet, no_local_search, seed } => {
+            let text = read("FILE", &file)?;
+            let mut inst = hdnf_vrp::solomon::parse(&text)
+                .map_err(|e| CliError::Input(format!("{}: {e}", file.display())))?;
+            if let Some(n) = fleet {
+                if n == 0 || n > 10_000 {
+                    return Err(CliError::Input(format!("--fleet: {n} is outside [1, 10000]")));
+                }
+                inst.vehicles = n;
+            }
+            let opts = hdnf_vrp::Options { local_search: !no_local_search, seed, ..hdnf_vrp::Options::default() };
+            let sol = hdnf_vrp::solve(&inst, &opts).map_err(|e| CliError::Input(format!("{}: {e}", file.display())))?;
+            let routes: Vec<Vec<u32>> = sol
+                .routes
+                .iter()
+                .filter(|r| !r.is_empty())
+                .map(|r| r.iter().map(|&i| inst.customers[i].id).collect())
+                .collect();
+            let unassigned: Vec<u32> = sol.unassigned.iter().map(|u| inst.customers[u.customer].id).collect();
+            let mut out = serde_json::json!({"distance": sol.distance, "vehicles": routes.len(), "routes": routes});
+            if !unassigned.is_empty() {
+                out["unassigned"] = serde_json::json!(unassigned);
+            }
+            print_json(&out)
+        }
+        Cmd::Deployers => {
+            for name in deploy::BUILTIN {
+                let marker = if *name == deploy::DEFAULT_DEPLOYER { " (default)" } else { "" };
+                println!("{name}{marker}");
+            }
+            Ok(())
+        }
+    }
+}

@@ -1,0 +1,38 @@
+//! `hdnf`: the command line over the HDNF domain library. A thin shell: it reads files, calls
+//! `hdnf-core`, and prints JSON. Bad input exits with code 2 and one stderr line naming the field.
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+mod cli;
+
+fn main() -> ExitCode {
+    // No input may crash the program with a backtrace: report any bug as one line.
+    std::panic::set_hook(Box::new(|info| {
+        let msg = info.payload().downcast_ref::<&str>().map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown".into());
+        eprintln!("hdnf: internal error: {msg}");
+    }));
+    let args = match cli::Cli::try_parse() {
+        Ok(a) => a,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    match std::panic::catch_unwind(|| cli::run(args)) {
+        Ok(Ok(())) => ExitCode::SUCCESS,
+        Ok(Err(cli::CliError::Input(msg))) => {
+            eprintln!("hdnf: {msg}");
+            ExitCode::from(2)
+        }
+        Ok(Err(cli::CliError::Other(e))) => {
+            eprintln!("hdnf: {e:#}");
+            ExitCode::from(1)
+        }
+        Err(_) => ExitCode::from(101),
+    }
+}

@@ -82,6 +82,31 @@ pub enum Cmd {
         #[arg(long, default_value_t = 0)]
         seed: u64,
     },
+    /// Compare deployers: `plan` over area sizes × seeds × interference modes, mean metrics as
+    /// a Markdown table.
+    Compare {
+        /// Seeds, as `0..9` (inclusive), `4` or `1,2,3`.
+        #[arg(long, default_value = "0..9")]
+        seeds: String,
+        /// Deployers, comma-separated.
+        #[arg(long, default_value = "grid,greedy3d")]
+        deployers: String,
+        /// Interference modes, comma-separated (`orthogonal`, `co_channel`).
+        #[arg(long, default_value = "orthogonal,co_channel")]
+        interference: String,
+        /// Area sides in m, comma-separated; `max_bs` is paired (15 at 3000 m … 35 at 5000 m).
+        #[arg(long, default_value = "3000,3500,4000,4500,5000")]
+        areas: String,
+        /// Tasks per scenario.
+        #[arg(long, default_value_t = 30)]
+        tasks: usize,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Also write every run as CSV here.
+        #[arg(long)]
+        csv: Option<PathBuf>,
+    },
     /// List the deployers.
     Deployers,
 }
@@ -209,6 +234,42 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 out["unassigned"] = serde_json::json!(unassigned);
             }
             print_json(&out)
+        }
+        Cmd::Compare { seeds, deployers, interference, areas, tasks, threads, csv } => {
+            use hdnf_core::scenario::{Interference, limits};
+            let seeds = crate::compare::parse_seeds(&seeds).map_err(CliError::Input)?;
+            let deployers: Vec<String> = deployers.split(',').map(|d| d.trim().to_string()).collect();
+            for d in &deployers {
+                if deploy::builtin(d).is_none() {
+                    return Err(CliError::Input(format!("--deployers: unknown deployer `{d}`; known: {}", deploy::BUILTIN.join(", "))));
+                }
+            }
+            let modes = interference
+                .split(',')
+                .map(|m| match m.trim() {
+                    "orthogonal" => Ok(Interference::Orthogonal),
+                    "co_channel" => Ok(Interference::CoChannel),
+                    other => Err(CliError::Input(format!("--interference: unknown mode `{other}` (orthogonal, co_channel)"))),
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            let configs = areas
+                .split(',')
+                .map(|a| match a.trim().parse::<f64>() {
+                    Ok(x) if x.is_finite() && (100.0..=limits::MAX_AREA_M).contains(&x) => Ok((x, generator::paired_max_bs(x))),
+                    _ => Err(CliError::Input(format!("--areas: `{a}` is not an area side in [100, {}] m", limits::MAX_AREA_M))),
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            if !(1..=limits::MAX_TASKS).contains(&tasks) {
+                return Err(CliError::Input(format!("--tasks: {tasks} is outside [1, {}]", limits::MAX_TASKS)));
+            }
+            let threads = threads.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)).clamp(1, 64);
+            let grid = crate::compare::Grid { configs, seeds, tasks, deployers, modes, threads };
+            let rows = crate::compare::run(&grid)?;
+            if let Some(path) = csv {
+                std::fs::write(&path, crate::compare::csv(&rows)).with_context(|| format!("writing {}", path.display()))?;
+            }
+            print!("{}", crate::compare::markdown(&rows));
+            Ok(())
         }
         Cmd::Deployers => {
             for name in deploy::BUILTIN {

@@ -6,6 +6,7 @@ use std::process::ExitCode;
 use clap::Parser;
 
 mod cli;
+mod compare;
 
 fn main() -> ExitCode {
     // No input may crash the program with a backtrace: report any bug as one line.

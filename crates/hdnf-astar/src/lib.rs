@@ -39,7 +39,8 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-use std::cmp::Ordering;
+use std::cmp::{Ordering, Reverse};
+use std::collections::BinaryHeap;
 use std::fmt;
 
 /// Largest number of nodes a lattice may have: node indices are stored as `u32` in the search
@@ -597,119 +598,57 @@ const NO_MOVE: u8 = u8::MAX;
 
 const FRESH: NodeState = NodeState { g: f64::INFINITY, penalty: f64::INFINITY, stamp: 0, parent_move: NO_MOVE };
 
-/// Priority key of an open-list entry, packed into one `u128` so that integer order is the
-/// search order:
+/// The open list: binary min-heaps of packed integer keys, with lazy deletion (stale entries are
+/// skipped when popped).
 ///
-/// * bits 96..128: the outage count (always 0 in the feasible run);
-/// * bits 32..95: the bit pattern of `f = g + h`, a non-negative `f64` (its sign bit is 0, and the
-///   integer order of such bit patterns is their numeric order);
-/// * bits 0..32: a tie-break preferring larger `g` (deeper nodes): `!(g_bits >> 31)`, i.e. the
-///   complement of `g`'s exponent and top 20 mantissa bits. It only orders exact `f` ties.
-#[inline]
-fn pack_key(outages: u32, f: f64, g: f64) -> u128 {
-    let tie = !((g.to_bits() >> 31) as u32);
-    (u128::from(outages) << 96) | (u128::from(f.to_bits()) << 32) | u128::from(tie)
-}
-
-/// One open-list entry.
-#[derive(Debug, Clone, Copy)]
-struct Item {
-    key: [u64; 2],
-    node: u32,
-}
-
-impl Item {
-    #[inline]
-    fn key(&self) -> u128 {
-        (u128::from(self.key[0]) << 64) | u128::from(self.key[1])
-    }
-}
-
-/// Number of radix-heap buckets: bucket 0 holds keys equal to the last popped key, bucket
-/// `b >= 1` keys whose highest bit differing from it is bit `b − 1`.
-const N_BUCKETS: usize = 129;
-
-/// A monotone radix heap (Ahuja, Mehlhorn, Orlin & Tarjan) on `u128` keys: pushes append to a
-/// bucket, pops scan one bucket, and every entry moves down at most 128 buckets in its life.
+/// Keys are bit patterns of non-negative `f64`s, whose integer order is their numeric order, so
+/// the heaps compare plain integers:
 ///
-/// A* with a consistent heuristic pops keys in non-decreasing order. The only keys that can fall
-/// below the last popped one are exact-`f` ties with a larger `g` (the tie-break part) and
-/// rounding-level inconsistencies of the floating-point heuristic; they are clamped to the last
-/// key, i.e. popped next, which is where they belong.
-#[derive(Debug, Clone)]
-struct RadixHeap {
-    last: u128,
-    len: usize,
-    /// Bit `b − 1` set when bucket `b >= 1` is non-empty.
-    nonempty: u128,
-    buckets: Vec<Vec<Item>>,
+/// * feasible run: one `u128` per entry, `f_bits << 64 | tie << 32 | node`;
+/// * fallback run: `(outages << 96 | f_bits << 32 | tie, node)`.
+///
+/// `tie = !(g_bits >> 31)` (the complement of `g`'s exponent and top 20 mantissa bits) breaks
+/// exact `f` ties towards the larger `g`, i.e. the deeper node, which keeps plateaus of equal
+/// `f` (zero penalties) from being explored breadth-first.
+#[derive(Debug, Clone, Default)]
+struct OpenList {
+    feasible: BinaryHeap<Reverse<u128>>,
+    fallback: BinaryHeap<Reverse<(u128, u32)>>,
 }
 
-impl RadixHeap {
-    fn new() -> Self {
-        RadixHeap {
-            last: 0,
-            len: 0,
-            nonempty: 0,
-            buckets: (0..N_BUCKETS).map(|_| Vec::new()).collect(),
-        }
-    }
-
+impl OpenList {
     fn clear(&mut self) {
-        if self.len > 0 {
-            self.buckets.iter_mut().for_each(Vec::clear);
-        }
-        self.last = 0;
-        self.len = 0;
-        self.nonempty = 0;
+        self.feasible.clear();
+        self.fallback.clear();
     }
 
     #[inline]
-    fn bucket_of(&self, key: u128) -> usize {
-        (128 - (key ^ self.last).leading_zeros()) as usize
+    fn push<const FALLBACK: bool>(&mut self, outages: u32, f: f64, g: f64, node: u32) {
+        let tie = !((g.to_bits() >> 31) as u32);
+        if FALLBACK {
+            let key =
+                (u128::from(outages) << 96) | (u128::from(f.to_bits()) << 32) | u128::from(tie);
+            self.fallback.push(Reverse((key, node)));
+        } else {
+            let key = (u128::from(f.to_bits()) << 64)
+                | (u128::from(tie) << 32)
+                | u128::from(node);
+            self.feasible.push(Reverse(key));
+        }
     }
 
     #[inline]
-    fn put(&mut self, item: Item) {
-        let b = self.bucket_of(item.key());
-        if b > 0 {
-            self.nonempty |= 1 << (b - 1);
+    fn pop<const FALLBACK: bool>(&mut self) -> Option<u32> {
+        if FALLBACK {
+            self.fallback.pop().map(|Reverse((_, node))| node)
+        } else {
+            self.feasible.pop().map(|Reverse(key)| key as u32)
         }
-        self.buckets[b].push(item);
-    }
-
-    #[inline]
-    fn push(&mut self, key: u128, node: u32) {
-        let key = key.max(self.last);
-        self.put(Item { key: [(key >> 64) as u64, key as u64], node });
-        self.len += 1;
-    }
-
-    #[inline]
-    fn pop(&mut self) -> Option<u32> {
-        if self.len == 0 {
-            return None;
-        }
-        if self.buckets[0].is_empty() {
-            // The lowest non-empty bucket holds the minimum; it becomes the new `last`, and
-            // every entry of that bucket moves to a lower one.
-            let b = self.nonempty.trailing_zeros() as usize + 1;
-            self.nonempty &= !(1 << (b - 1));
-            let mut moving = std::mem::take(&mut self.buckets[b]);
-            self.last = moving.iter().map(Item::key).min()?;
-            for item in moving.drain(..) {
-                self.put(item);
-            }
-            // Keep the allocation for later refills of bucket `b`.
-            self.buckets[b] = moving;
-        }
-        self.len -= 1;
-        self.buckets[0].pop().map(|item| item.node)
     }
 }
 
 /// Reusable A* scratch space (per-node `g`, parent, open/closed state and cached classes, plus
-/// the open heap), sized to a lattice.
+/// the open list), sized to a lattice.
 ///
 /// Between searches nothing is cleared: generation counters mark which per-node entries belong
 /// to the current search, so a search costs time proportional to the nodes it touches, not to
@@ -739,7 +678,7 @@ pub struct Searcher {
     /// Outage counts, used by the fallback run only (valid where the node is open or closed in
     /// run 2).
     outages: Vec<u32>,
-    heap: RadixHeap,
+    open_list: OpenList,
     /// Stamp base of the current search call (see [`NodeState`]).
     base: u32,
 }
@@ -781,7 +720,7 @@ impl Searcher {
             hood: None,
             nodes: Vec::new(),
             outages: Vec::new(),
-            heap: RadixHeap::new(),
+            open_list: OpenList::default(),
             base: 0,
         };
         // An invalid lattice is reported by `search`.
@@ -930,7 +869,7 @@ impl Searcher {
         };
         let nodes = &mut self.nodes[..];
         let outages = &mut self.outages[..];
-        let heap = &mut self.heap;
+        let heap = &mut self.open_list;
         heap.clear();
 
         let (start_c, _) = hood.coords_and_mask(start);
@@ -947,9 +886,9 @@ impl Searcher {
                 *o = 0;
             }
         }
-        heap.push(pack_key(0, start_h, 0.0), start as u32);
+        heap.push::<FALLBACK>(0, start_h, 0.0, start as u32);
 
-        while let Some(u) = heap.pop() {
+        while let Some(u) = heap.pop::<FALLBACK>() {
             let u = u as usize;
             let Some(su) = nodes.get_mut(u) else { continue };
             if su.stamp == closed {
@@ -1003,7 +942,7 @@ impl Searcher {
                     }
                 }
                 let h = ctx.heuristic([c[0] + mv.d[0], c[1] + mv.d[1], c[2] + mv.d[2]]);
-                heap.push(pack_key(o_v, g_v + h, g_v), v as u32);
+                heap.push::<FALLBACK>(o_v, g_v + h, g_v, v as u32);
             }
         }
         Ok(RunOutcome::Exhausted)

@@ -202,8 +202,10 @@ mod tests {
             }
             lo
         };
-        // Golden-section search for the altitude that maximises the radius.
-        let (mut a, mut b) = (1.0f64, 20_000.0f64);
+        // Golden-section search for the altitude that maximises the radius, between 1 m and the
+        // altitude at which even the point straight below is out of reach.
+        let h_top = 10f64.powf((max_loss_db - ch.fspl_const_db - eta_los) / 20.0);
+        let (mut a, mut b) = (1.0f64, h_top);
         let g = (5f64.sqrt() - 1.0) / 2.0;
         for _ in 0..200 {
             let c = b - g * (b - a);
@@ -225,6 +227,7 @@ mod tests {
         ];
         for (env, alpha, beta, los, nlos, expect) in table {
             let got = optimal_angle_deg(alpha, beta, los, nlos);
+            println!("{env}: θ_opt = {got:.3}° (published {expect}°)");
             assert!((got - expect).abs() < 0.1, "{env}: θ_opt = {got:.3}°, published {expect}°");
         }
     }

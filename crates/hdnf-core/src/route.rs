@@ -11,6 +11,12 @@ use crate::scenario::Scenario;
 /// ε_Ψ of eq. 33, dB.
 pub const EPS_PSI_DB: f64 = 0.1;
 
+/// Spacing of the check of a leg's edges, m.
+pub const EDGE_CHECK_STEP_M: f64 = 5.0;
+
+/// Margins above Γ_ctrl tried, in order, when a feasible leg dips below Γ_ctrl between nodes, dB.
+pub const EDGE_MARGINS_DB: [f64; 2] = [1.0, 3.0];
+
 /// The A* lattice of a scenario: K×K cells over the area, layers `z = 0, Δh, …` up to `h_max`,
 /// horizontal flight only at `z ≥ min_flight_alt_m`. Node `(ix, iy, iz)` sits at the cell centre
 /// `((ix + ½)·W/K, (iy + ½)·H/K, iz·Δh)`.
@@ -203,7 +209,45 @@ impl RoutePlanner {
 
     /// Plans one leg from the ground node under `from` to the ground node under `to`.
     /// `move_weight_per_m` is `ω_e·η·W_u`.
+    ///
+    /// The A* of SPEC §10 guarantees `S ≥ Γ_ctrl` at every node of a feasible path, but a UAV
+    /// also flies between nodes, where the SINR can dip (between the discs of two stations, say).
+    /// So a feasible leg is checked every [`EDGE_CHECK_STEP_M`] along its edges; if it dips
+    /// below Γ_ctrl, the leg is planned again with nodes within [`EDGE_MARGINS_DB`] of Γ_ctrl
+    /// treated as outage too, and the first re-plan that passes the check replaces it.
     pub fn plan_leg(&mut self, from: [f64; 2], to: [f64; 2], move_weight_per_m: f64) -> Leg {
+        let leg = self.plan_leg_with_margin(from, to, move_weight_per_m, 0.0);
+        if !leg.feasible || self.edges_covered(&leg.points_m) {
+            return leg;
+        }
+        for margin in EDGE_MARGINS_DB {
+            let again = self.plan_leg_with_margin(from, to, move_weight_per_m, margin);
+            if again.feasible && self.edges_covered(&again.points_m) {
+                return again;
+            }
+        }
+        leg
+    }
+
+    /// True when `S ≥ Γ_ctrl` all along the polyline (sampled every [`EDGE_CHECK_STEP_M`]).
+    pub fn edges_covered(&self, points_m: &[[f64; 3]]) -> bool {
+        let gamma = crate::channel::db_to_lin(self.gamma_db);
+        for w in points_m.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt();
+            let n = (len / EDGE_CHECK_STEP_M).ceil() as usize;
+            for i in 1..n {
+                let f = i as f64 / n as f64;
+                let x = [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])];
+                if self.channel.best_sinr(&self.sources, x) < gamma {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+
+    fn plan_leg_with_margin(&mut self, from: [f64; 2], to: [f64; 2], move_weight_per_m: f64, margin_db: f64) -> Leg {
         let (start, goal) = (self.ground_node(from), self.ground_node(to));
         let (gamma, s_max, lambda_out) = (self.gamma_db, self.s_max_db, self.lambda_out);
         let lattice = self.lattice;
@@ -228,6 +272,9 @@ impl RoutePlanner {
                 *evals += 1;
                 v = if db.is_finite() { db as f32 } else { -1e30 };
                 memo[n] = v;
+            }
+            if (v as f64) < gamma + margin_db {
+                return NodeClass::Blocked;
             }
             match psi(v as f64, s_max, gamma) {
                 None => NodeClass::Blocked,

@@ -496,6 +496,13 @@ impl Scenario {
                 }
             }
         }
+        if s.dh_m.is_finite() && s.dh_m > 0.0 {
+            let top = (e.alt_m[1] / s.dh_m + 1e-9).floor();
+            let fly = (f.min_flight_alt_m / s.dh_m - 1e-9).ceil();
+            if fly > top && f.min_flight_alt_m <= e.alt_m[1] {
+                v.err("sampling.dh_m", "no lattice layer lies between fleet.min_flight_alt_m and ecsn.alt_m[1]");
+            }
+        }
         v.count("sampling.mv", s.mv, 0, limits::MAX_MV);
         v.count("sampling.corridor_density", s.corridor_density, 1, limits::MAX_CORRIDOR_DENSITY);
         let wt = &self.weights;
@@ -624,7 +631,8 @@ mod tests {
         check(r#", "seed": 4"#, "ok");
         check(r#", "fleet": {"uavs": 0}"#, "fleet.uavs: 0 is outside [1, 50]");
         check(r#", "fleet": {"wings": 2}"#, "fleet.wings: unknown field `wings`, expected one of `uavs`, `speed_mps`, `cruise_alt_m`, `min_flight_alt_m`, `max_payload_kg`, `battery_kj`, `energy_j_per_m_kg`, `energy_model`, `service_s`");
-        check(r#", "ecsn": {"alt_m": [200, 30]}"#, "fleet.min_flight_alt_m: must not exceed ecsn.alt_m[1], the top of the lattice | ecsn.alt_m: h_min must not exceed h_max");
+        check(r#", "ecsn": {"alt_m": [200, 30]}"#, "ecsn.alt_m: h_min must not exceed h_max");
+        check(r#", "ecsn": {"alt_m": [10, 20]}"#, "fleet.min_flight_alt_m: must not exceed ecsn.alt_m[1], the top of the lattice");
         check(r#", "ecsn": {"max_bs": 1000}"#, "ecsn.max_bs: 1000 is outside [0, 64]");
         check(r#", "sampling": {"grid_k": 100000}"#, "sampling.grid_k: 100000 is outside [4, 200]");
         check(r#", "sampling": {"mv": 5000, "corridor_density": 0}"#, "sampling.mv: 5000 is outside [0, 100] | sampling.corridor_density: 0 is outside [1, 200]");

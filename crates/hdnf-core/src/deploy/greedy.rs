@@ -207,7 +207,11 @@ impl Deployer for Greedy3d {
             }
         }
         self.refine(&c, &mut chosen, snapshot)?;
-        Ok(chosen)
+        let trimmed = self.trim(&c, chosen);
+        if !snapshot(&trimmed) {
+            return Err(DeployError::Cancelled);
+        }
+        Ok(trimmed)
     }
 }
 
@@ -279,6 +283,54 @@ impl Greedy3d {
             step_z *= 0.5;
         }
         Ok(())
+    }
+}
+
+impl Greedy3d {
+    /// Drops stations whose removal uncovers no demand point and keeps every other station
+    /// joined to the depot: the greedy fills `max_bs` while capacity still rises, and this
+    /// returns the stations that coverage does not need (the paper's deployment cost ω_d).
+    fn trim(&self, c: &Ctx<'_>, q: Vec<[f64; 3]>) -> Vec<[f64; 3]> {
+        let s = c.s;
+        let n_pts = c.d.len();
+        let depot: Vec<f64> = c.d.points.iter().map(|p| c.ch.rx_power_w(s.depot_m, *p)).collect();
+        let pw: Vec<Vec<f64>> = q.iter().map(|&b| dense(&c.powers(b), n_pts)).collect();
+        let covered = |alive: &[bool]| -> f64 {
+            let mut f = 0.0;
+            for i in 0..n_pts {
+                let (mut m, mut t) = (depot[i], depot[i]);
+                for (j, col) in pw.iter().enumerate() {
+                    if alive[j] {
+                        m = m.max(col[i]);
+                        t += col[i];
+                    }
+                }
+                if c.sinr(m, t) >= c.gamma_ctrl {
+                    f += c.d.weights[i];
+                }
+            }
+            f
+        };
+        let mut alive = vec![true; q.len()];
+        let full = covered(&alive);
+        // Least useful first: the coverage lost without each station.
+        let mut order: Vec<(f64, usize)> = (0..q.len())
+            .map(|j| {
+                alive[j] = false;
+                let f = covered(&alive);
+                alive[j] = true;
+                (full - f, j)
+            })
+            .collect();
+        order.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.1.cmp(&a.1)));
+        for (_, j) in order {
+            alive[j] = false;
+            let rest: Vec<[f64; 3]> = q.iter().zip(&alive).filter(|(_, a)| **a).map(|(p, _)| *p).collect();
+            if covered(&alive) < full - 1e-12 || !all_reach_depot(s, c.ch, &rest) {
+                alive[j] = true;
+            }
+        }
+        q.into_iter().zip(alive).filter(|(_, a)| *a).map(|(p, _)| p).collect()
     }
 }
 

@@ -1,0 +1,182 @@
+//! `hdnf compare`: run `plan` over configurations × seeds × deployers × interference modes and
+//! print the mean metrics as a Markdown table (and, optionally, every run as CSV).
+
+use std::sync::Mutex;
+
+use hdnf_core::deploy;
+use hdnf_core::generator::{GenSpec, generate};
+use hdnf_core::plan::{self, PlanOptions};
+use hdnf_core::scenario::Interference;
+
+/// One run's numbers.
+#[derive(Debug, Clone)]
+pub struct Row {
+    pub area_m: f64,
+    pub max_bs: usize,
+    pub seed: u64,
+    pub deployer: String,
+    pub interference: Interference,
+    pub success_rate: f64,
+    pub outage_slots: usize,
+    pub bs_count: usize,
+    pub c_syn: f64,
+    pub c_conn: f64,
+    pub total_ms: f64,
+}
+
+/// What to run.
+pub struct Grid {
+    pub configs: Vec<(f64, usize)>,
+    pub seeds: Vec<u64>,
+    pub tasks: usize,
+    pub deployers: Vec<String>,
+    pub modes: Vec<Interference>,
+    pub threads: usize,
+}
+
+/// Runs every combination, on `threads` threads.
+pub fn run(g: &Grid) -> anyhow::Result<Vec<Row>> {
+    let mut jobs = Vec::new();
+    for &(area_m, max_bs) in &g.configs {
+        for &seed in &g.seeds {
+            for &mode in &g.modes {
+                for d in &g.deployers {
+                    jobs.push((area_m, max_bs, seed, mode, d.clone()));
+                }
+            }
+        }
+    }
+    let next = Mutex::new(0usize);
+    let rows = Mutex::new(Vec::with_capacity(jobs.len()));
+    let errors = Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..g.threads.max(1) {
+            scope.spawn(|| loop {
+                let i = {
+                    let Ok(mut n) = next.lock() else { return };
+                    let i = *n;
+                    *n += 1;
+                    i
+                };
+                let Some((area_m, max_bs, seed, mode, name)) = jobs.get(i).cloned() else { return };
+                let mut s = generate(&GenSpec { area_m, tasks: g.tasks, max_bs, seed });
+                s.radio.interference = mode;
+                let Some(dep) = deploy::builtin(&name) else {
+                    if let Ok(mut e) = errors.lock() {
+                        e.push(format!("unknown deployer {name}"));
+                    }
+                    return;
+                };
+                match plan::plan(&s, dep.as_ref(), &PlanOptions::default(), &mut |_| true) {
+                    Ok(r) => {
+                        let m = &r.metrics;
+                        if let Ok(mut rows) = rows.lock() {
+                            rows.push(Row {
+                                area_m,
+                                max_bs,
+                                seed,
+                                deployer: name,
+                                interference: mode,
+                                success_rate: m.success_rate,
+                                outage_slots: m.outage_slots,
+                                bs_count: m.bs_count,
+                                c_syn: m.c_syn,
+                                c_conn: m.c_conn,
+                                total_ms: r.timings_ms.total,
+                            });
+                        }
+                    }
+                    Err(e) => {
+                        if let Ok(mut errs) = errors.lock() {
+                            errs.push(format!("{area_m} m seed {seed} {name}: {e}"));
+                        }
+                    }
+                }
+            });
+        }
+    });
+    let errors = errors.into_inner().unwrap_or_default();
+    if let Some(e) = errors.first() {
+        anyhow::bail!("{e}");
+    }
+    let mut rows = rows.into_inner().unwrap_or_default();
+    rows.sort_by(|a, b| {
+        (a.interference as u8, a.area_m as u64, &a.deployer, a.seed).cmp(&(b.interference as u8, b.area_m as u64, &b.deployer, b.seed))
+    });
+    Ok(rows)
+}
+
+/// Mean metrics per (interference, configuration, deployer), as Markdown.
+pub fn markdown(rows: &[Row]) -> String {
+    use std::fmt::Write;
+    let mut out = String::new();
+    let mut keys: Vec<(u8, u64, usize, String)> =
+        rows.iter().map(|r| (r.interference as u8, r.area_m as u64, r.max_bs, r.deployer.clone())).collect();
+    keys.sort();
+    keys.dedup();
+    let mut mode = u8::MAX;
+    for (m, area, max_bs, dep) in keys {
+        if m != mode {
+            mode = m;
+            let name = if m == Interference::Orthogonal as u8 { "orthogonal" } else { "co_channel" };
+            let _ = writeln!(out, "\n**Interference: `{name}`**\n");
+            let _ = writeln!(out, "| area (m) | max_bs | deployer | runs | success rate | outage slots | BS count | c_syn | C_conn | plan ms |");
+            let _ = writeln!(out, "|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|");
+        }
+        let sel: Vec<&Row> = rows
+            .iter()
+            .filter(|r| r.interference as u8 == m && r.area_m as u64 == area && r.deployer == dep)
+            .collect();
+        let n = sel.len() as f64;
+        let mean = |f: &dyn Fn(&Row) -> f64| sel.iter().map(|r| f(r)).sum::<f64>() / n;
+        let _ = writeln!(
+            out,
+            "| {area} | {max_bs} | {dep} | {} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} | {:.0} |",
+            sel.len(),
+            mean(&|r| r.success_rate),
+            mean(&|r| r.outage_slots as f64),
+            mean(&|r| r.bs_count as f64),
+            mean(&|r| r.c_syn),
+            mean(&|r| r.c_conn),
+            mean(&|r| r.total_ms),
+        );
+    }
+    out
+}
+
+/// Every run, as CSV.
+pub fn csv(rows: &[Row]) -> String {
+    let mut out = String::from("area_m,max_bs,seed,deployer,interference,success_rate,outage_slots,bs_count,c_syn,c_conn,plan_ms\n");
+    for r in rows {
+        out.push_str(&format!(
+            "{},{},{},{},{},{:.6},{},{},{:.6},{:.6},{:.1}\n",
+            r.area_m,
+            r.max_bs,
+            r.seed,
+            r.deployer,
+            r.interference.as_str(),
+            r.success_rate,
+            r.outage_slots,
+            r.bs_count,
+            r.c_syn,
+            r.c_conn,
+            r.total_ms
+        ));
+    }
+    out
+}
+
+/// Parses `0..9` (inclusive), `3`, or `1,4,7`.
+pub fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {
+    let bad = || format!("--seeds: `{text}` is not a seed list (e.g. 0..9, 5, or 1,2,3)");
+    let seeds: Vec<u64> = if let Some((a, b)) = text.split_once("..") {
+        let (a, b): (u64, u64) = (a.trim().parse().map_err(|_| bad())?, b.trim().parse().map_err(|_| bad())?);
+        if b < a || b - a > 10_000 {
+            return Err(bad());
+        }
+        (a..=b).collect()
+    } else {
+        text.split(',').map(|p| p.trim().parse().map_err(|_| bad())).collect::<Result<_, _>>()?
+    };
+    if seeds.is_empty() { Err(bad()) } else { Ok(seeds) }
+}

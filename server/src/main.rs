@@ -18,10 +18,17 @@ fn main() -> ExitCode {
     }));
     let args = match cli::Cli::try_parse() {
         Ok(a) => a,
-        Err(e) => {
-            let code = if e.use_stderr() { 2 } else { 0 };
+        Err(e) if !e.use_stderr() => {
+            // --help and --version.
             let _ = e.print();
-            return ExitCode::from(code);
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            // One line, like every other input error.
+            let text = e.render().to_string();
+            let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("invalid arguments");
+            eprintln!("hdnf: {} (see hdnf --help)", first.trim_start_matches("error: "));
+            return ExitCode::from(2);
         }
     };
     match std::panic::catch_unwind(|| cli::run(args)) {

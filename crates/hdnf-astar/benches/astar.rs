@@ -69,7 +69,11 @@ fn setup() -> (Lattice, Vec<NodeClass>) {
     for v in 0..lattice.len() {
         let (ix, iy, iz) = lattice.coords(v).expect("in range");
         let c = lattice.cell_m;
-        s.push(sinr_db(ix as f64 * c[0], iy as f64 * c[1], iz as f64 * c[2]));
+        s.push(sinr_db(
+            ix as f64 * c[0],
+            iy as f64 * c[1],
+            iz as f64 * c[2],
+        ));
     }
     let s_max = s.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let classes = s
@@ -81,7 +85,9 @@ fn setup() -> (Lattice, Vec<NodeClass>) {
                 NodeClass::Open { penalty: 0.0 }
             } else {
                 let psi = ((s_max - s) / (s_max - GAMMA_CTRL_DB)).max(0.0);
-                NodeClass::Open { penalty: LAMBDA_OUT * psi }
+                NodeClass::Open {
+                    penalty: LAMBDA_OUT * psi,
+                }
             }
         })
         .collect();
@@ -151,8 +157,10 @@ fn ground(lattice: &Lattice, (ix, iy): (usize, usize)) -> usize {
 fn bench(c: &mut Criterion) {
     let (lattice, classes) = setup();
     let hood = Neighbourhood::new(&lattice).expect("lattice");
-    let pairs: Vec<(usize, usize)> =
-        PAIRS.iter().map(|&(s, g)| (ground(&lattice, s), ground(&lattice, g))).collect();
+    let pairs: Vec<(usize, usize)> = PAIRS
+        .iter()
+        .map(|&(s, g)| (ground(&lattice, s), ground(&lattice, g)))
+        .collect();
     let blocked = classes.iter().filter(|c| **c == NodeClass::Blocked).count();
     eprintln!("lattice {} nodes, {} blocked", lattice.len(), blocked);
 
@@ -180,11 +188,17 @@ fn bench(c: &mut Criterion) {
         );
     }
     let (es, eg) = (ground(&lattice, ENCLOSED.0), ground(&lattice, ENCLOSED.1));
-    let fallback = searcher.search(&lattice, es, eg, MOVE_WEIGHT_PER_M, |v| classes[v]).expect("fb");
+    let mut asked = 0usize;
+    let fallback = searcher
+        .search(&lattice, es, eg, MOVE_WEIGHT_PER_M, |v| {
+            asked += 1;
+            classes[v]
+        })
+        .expect("fallback path");
     assert!(!fallback.feasible && fallback.outage_nodes > 0);
     eprintln!(
-        "enclosed pair {es}->{eg}: infeasible, {} outage nodes, cost {:.3}",
-        fallback.outage_nodes, fallback.cost
+        "enclosed pair {es}->{eg}: infeasible, {} outage nodes, cost {:.3}, {} classes asked",
+        fallback.outage_nodes, fallback.cost, asked
     );
 
     let mut group = c.benchmark_group("astar_100x100x21");

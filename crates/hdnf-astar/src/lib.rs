@@ -50,7 +50,6 @@ pub const MAX_NODES: usize = u32::MAX as usize - 1;
 /// Number of moves in the 26-neighbourhood.
 const N_MOVES: usize = 26;
 
-
 // ---------------------------------------------------------------------------------------------
 // Lattice
 // ---------------------------------------------------------------------------------------------
@@ -106,7 +105,10 @@ impl fmt::Display for LatticeError {
                 write!(f, "lattice dimensions {dims:?} must all be at least 1")
             }
             LatticeError::TooManyNodes { dims } => {
-                write!(f, "lattice dimensions {dims:?} give more than {MAX_NODES} nodes")
+                write!(
+                    f,
+                    "lattice dimensions {dims:?} give more than {MAX_NODES} nodes"
+                )
             }
             LatticeError::BadCellSize { axis, cell_m } => write!(
                 f,
@@ -135,7 +137,13 @@ impl Lattice {
         cell_m: [f64; 3],
         min_horizontal_layer: usize,
     ) -> Result<Self, LatticeError> {
-        let lattice = Lattice { nx, ny, nz, cell_m, min_horizontal_layer };
+        let lattice = Lattice {
+            nx,
+            ny,
+            nz,
+            cell_m,
+            min_horizontal_layer,
+        };
         lattice.validate()?;
         Ok(lattice)
     }
@@ -147,7 +155,11 @@ impl Lattice {
         if dims.contains(&0) {
             return Err(LatticeError::EmptyDimension { dims });
         }
-        match self.nx.checked_mul(self.ny).and_then(|n| n.checked_mul(self.nz)) {
+        match self
+            .nx
+            .checked_mul(self.ny)
+            .and_then(|n| n.checked_mul(self.nz))
+        {
             Some(n) if n <= MAX_NODES => {}
             _ => return Err(LatticeError::TooManyNodes { dims }),
         }
@@ -333,8 +345,16 @@ impl Neighbourhood {
     /// Precomputes the neighbourhood of a (validated) lattice.
     pub fn new(lattice: &Lattice) -> Result<Self, LatticeError> {
         lattice.validate()?;
-        let stride = [1isize, lattice.nx as isize, (lattice.nx * lattice.ny) as isize];
-        let mut moves = [Move { delta: 0, d: [0; 3], len_m: 0.0 }; N_MOVES];
+        let stride = [
+            1isize,
+            lattice.nx as isize,
+            (lattice.nx * lattice.ny) as isize,
+        ];
+        let mut moves = [Move {
+            delta: 0,
+            d: [0; 3],
+            len_m: 0.0,
+        }; N_MOVES];
         let mut axis_mask = [[0u32; 4]; 3];
         let mut layer_mask = [0u32; 3];
         let mut k = 0;
@@ -379,7 +399,12 @@ impl Neighbourhood {
                 }
             }
         }
-        Ok(Neighbourhood { lattice: *lattice, moves, axis_mask, layer_mask })
+        Ok(Neighbourhood {
+            lattice: *lattice,
+            moves,
+            axis_mask,
+            layer_mask,
+        })
     }
 
     /// The lattice this neighbourhood was built for.
@@ -512,10 +537,16 @@ impl fmt::Display for SearchError {
         match self {
             SearchError::Lattice(e) => write!(f, "{e}"),
             SearchError::StartOutOfRange { start, len } => {
-                write!(f, "start node {start} is out of range (lattice has {len} nodes)")
+                write!(
+                    f,
+                    "start node {start} is out of range (lattice has {len} nodes)"
+                )
             }
             SearchError::GoalOutOfRange { goal, len } => {
-                write!(f, "goal node {goal} is out of range (lattice has {len} nodes)")
+                write!(
+                    f,
+                    "goal node {goal} is out of range (lattice has {len} nodes)"
+                )
             }
             SearchError::BadMoveWeight { move_weight_per_m } => write!(
                 f,
@@ -526,7 +557,10 @@ impl fmt::Display for SearchError {
                 "penalty {penalty} of node {node} must be finite and non-negative"
             ),
             SearchError::Unreachable { start, goal } => {
-                write!(f, "goal node {goal} cannot be reached from start node {start}")
+                write!(
+                    f,
+                    "goal node {goal} cannot be reached from start node {start}"
+                )
             }
         }
     }
@@ -596,7 +630,12 @@ const STAMPS_PER_CALL: u32 = 5;
 /// `parent_move` of the start node.
 const NO_MOVE: u8 = u8::MAX;
 
-const FRESH: NodeState = NodeState { g: f64::INFINITY, penalty: f64::INFINITY, stamp: 0, parent_move: NO_MOVE };
+const FRESH: NodeState = NodeState {
+    g: f64::INFINITY,
+    penalty: f64::INFINITY,
+    stamp: 0,
+    parent_move: NO_MOVE,
+};
 
 /// The open list: binary min-heaps of packed integer keys, with lazy deletion (stale entries are
 /// skipped when popped).
@@ -630,9 +669,7 @@ impl OpenList {
                 (u128::from(outages) << 96) | (u128::from(f.to_bits()) << 32) | u128::from(tie);
             self.fallback.push(Reverse((key, node)));
         } else {
-            let key = (u128::from(f.to_bits()) << 64)
-                | (u128::from(tie) << 32)
-                | u128::from(node);
+            let key = (u128::from(f.to_bits()) << 64) | (u128::from(tie) << 32) | u128::from(node);
             self.feasible.push(Reverse(key));
         }
     }
@@ -899,7 +936,11 @@ impl Searcher {
                 return Ok(RunOutcome::Found);
             }
             let g_u = su.g;
-            let o_u = if FALLBACK { outages.get(u).copied().unwrap_or(0) } else { 0 };
+            let o_u = if FALLBACK {
+                outages.get(u).copied().unwrap_or(0)
+            } else {
+                0
+            };
             let (c, mut mask) = hood.coords_and_mask(u);
             let c = c.map(|c| c as i64);
             while mask != 0 {
@@ -955,7 +996,10 @@ impl Searcher {
         if let Some(hood) = self.hood.as_ref() {
             // A path visits each node at most once: the bound only guards against corruption.
             while v != start && nodes.len() <= self.nodes.len() {
-                let Some(mv) = self.nodes.get(v).and_then(|st| hood.moves.get(st.parent_move as usize))
+                let Some(mv) = self
+                    .nodes
+                    .get(v)
+                    .and_then(|st| hood.moves.get(st.parent_move as usize))
                 else {
                     break;
                 };
@@ -969,9 +1013,18 @@ impl Searcher {
             .filter_map(|w| lattice.distance_m(w[0], w[1]))
             .sum();
         let cost = self.nodes.get(goal).map_or(0.0, |st| st.g);
-        let outage_nodes =
-            if feasible { 0 } else { self.outages.get(goal).map_or(0, |&o| o as usize) };
-        Path { nodes, cost, length_m, outage_nodes, feasible }
+        let outage_nodes = if feasible {
+            0
+        } else {
+            self.outages.get(goal).map_or(0, |&o| o as usize)
+        };
+        Path {
+            nodes,
+            cost,
+            length_m,
+            outage_nodes,
+            feasible,
+        }
     }
 }
 
@@ -999,13 +1052,29 @@ mod tests {
         let mut searcher = Searcher::new(&lattice);
         let goal = lattice.index(5, 5, 1).unwrap();
         let first = searcher.search(&lattice, 0, goal, 1.0, open).unwrap();
-        let blocked_goal = |v: usize| if v == goal { NodeClass::Blocked } else { open(v) };
-        let fallback = searcher.search(&lattice, 0, goal, 1.0, blocked_goal).unwrap();
+        let blocked_goal = |v: usize| {
+            if v == goal {
+                NodeClass::Blocked
+            } else {
+                open(v)
+            }
+        };
+        let fallback = searcher
+            .search(&lattice, 0, goal, 1.0, blocked_goal)
+            .unwrap();
         assert!(!fallback.feasible);
         searcher.set_base(u32::MAX - 3 * STAMPS_PER_CALL);
         for _ in 0..4 {
-            assert_eq!(searcher.search(&lattice, 0, goal, 1.0, open).unwrap(), first);
-            assert_eq!(searcher.search(&lattice, 0, goal, 1.0, blocked_goal).unwrap(), fallback);
+            assert_eq!(
+                searcher.search(&lattice, 0, goal, 1.0, open).unwrap(),
+                first
+            );
+            assert_eq!(
+                searcher
+                    .search(&lattice, 0, goal, 1.0, blocked_goal)
+                    .unwrap(),
+                fallback
+            );
         }
         assert!(searcher.base < 100 * STAMPS_PER_CALL);
     }
@@ -1033,16 +1102,38 @@ mod tests {
         assert!(matches!(e, SearchError::BadMoveWeight { .. }));
         let e = astar(&lattice, 0, 8, 1.0, |_| NodeClass::Open { penalty: -1.0 }).unwrap_err();
         assert!(matches!(e, SearchError::BadPenalty { penalty: -1.0, .. }));
-        let bad = Lattice { nx: 0, ny: 1, nz: 1, cell_m: [1.0; 3], min_horizontal_layer: 0 };
+        let bad = Lattice {
+            nx: 0,
+            ny: 1,
+            nz: 1,
+            cell_m: [1.0; 3],
+            min_horizontal_layer: 0,
+        };
         let e = astar(&bad, 0, 0, 1.0, open).unwrap_err();
-        assert!(matches!(e, SearchError::Lattice(LatticeError::EmptyDimension { .. })));
-        let bad = Lattice { cell_m: [1.0, f64::NAN, 1.0], ..lattice };
+        assert!(matches!(
+            e,
+            SearchError::Lattice(LatticeError::EmptyDimension { .. })
+        ));
+        let bad = Lattice {
+            cell_m: [1.0, f64::NAN, 1.0],
+            ..lattice
+        };
         assert!(matches!(
             astar(&bad, 0, 1, 1.0, open),
-            Err(SearchError::Lattice(LatticeError::BadCellSize { axis: 1, .. }))
+            Err(SearchError::Lattice(LatticeError::BadCellSize {
+                axis: 1,
+                ..
+            }))
         ));
-        let huge = Lattice { nx: usize::MAX, ny: 2, ..lattice };
-        assert!(matches!(huge.validate(), Err(LatticeError::TooManyNodes { .. })));
+        let huge = Lattice {
+            nx: usize::MAX,
+            ny: 2,
+            ..lattice
+        };
+        assert!(matches!(
+            huge.validate(),
+            Err(LatticeError::TooManyNodes { .. })
+        ));
         // No horizontal move anywhere: another column is unreachable.
         let flat = Lattice::new(2, 1, 2, [1.0; 3], 2).unwrap();
         let e = astar(&flat, 0, 1, 1.0, open).unwrap_err();

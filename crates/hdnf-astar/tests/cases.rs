@@ -33,7 +33,10 @@ fn parse(input: &str) -> Map {
         if line.starts_with('z') && line.ends_with(':') {
             layers.push(Vec::new());
         } else {
-            layers.last_mut().expect("layer header first").push(line.chars().collect());
+            layers
+                .last_mut()
+                .expect("layer header first")
+                .push(line.chars().collect());
         }
     }
     let (nz, ny, nx) = (layers.len(), layers[0].len(), layers[0][0].len());
@@ -50,7 +53,9 @@ fn parse(input: &str) -> Map {
                 chars[v] = ch;
                 classes[v] = match ch {
                     '#' | 'g' => NodeClass::Blocked,
-                    '1'..='9' => NodeClass::Open { penalty: f64::from(ch as u8 - b'0') },
+                    '1'..='9' => NodeClass::Open {
+                        penalty: f64::from(ch as u8 - b'0'),
+                    },
                     _ => NodeClass::Open { penalty: 0.0 },
                 };
                 if matches!(ch, 'S' | '@') {
@@ -62,7 +67,14 @@ fn parse(input: &str) -> Map {
             }
         }
     }
-    Map { lattice, classes, start: start.expect("S"), goal: goal.expect("G"), w, chars }
+    Map {
+        lattice,
+        classes,
+        start: start.expect("S"),
+        goal: goal.expect("G"),
+        w,
+        chars,
+    }
 }
 
 fn render(map: &Map) -> String {
@@ -71,7 +83,10 @@ fn render(map: &Map) -> String {
         calls[v] += 1;
         map.classes[v]
     });
-    assert!(calls.iter().all(|&c| c <= 1), "class asked twice for a node");
+    assert!(
+        calls.iter().all(|&c| c <= 1),
+        "class asked twice for a node"
+    );
     assert_eq!(calls[map.start], 0, "class asked for the start node");
     // A reused searcher gives the same answer.
     let mut searcher = Searcher::new(&map.lattice);
@@ -96,12 +111,18 @@ fn render(map: &Map) -> String {
     let mut chars = map.chars.clone();
     let interior = path.nodes.len().saturating_sub(2);
     for &v in path.nodes.iter().skip(1).take(interior) {
-        chars[v] = if map.classes[v] == NodeClass::Blocked { 'X' } else { '*' };
+        chars[v] = if map.classes[v] == NodeClass::Blocked {
+            'X'
+        } else {
+            '*'
+        };
     }
     for iz in 0..l.nz {
         out += &format!("z{iz}:\n");
         for iy in 0..l.ny {
-            let row: String = (0..l.nx).map(|ix| chars[ix + l.nx * (iy + l.ny * iz)]).collect();
+            let row: String = (0..l.nx)
+                .map(|ix| chars[ix + l.nx * (iy + l.ny * iz)])
+                .collect();
             out += &format!("  {row}\n");
         }
     }

@@ -57,7 +57,13 @@ fn case_strategy() -> impl Strategy<Value = Case> {
                 Just(w),
             )
         })
-        .prop_map(|(lattice, classes, start, goal, w)| Case { lattice, classes, start, goal, w })
+        .prop_map(|(lattice, classes, start, goal, w)| Case {
+            lattice,
+            classes,
+            start,
+            goal,
+            w,
+        })
 }
 
 /// Total order on non-NaN floats for the reference heaps.
@@ -181,10 +187,23 @@ fn walk_cost(c: &Case, nodes: &[usize]) -> Result<(usize, f64, f64), TestCaseErr
     let (mut outages, mut cost, mut length_m) = (0, 0.0, 0.0);
     for pair in nodes.windows(2) {
         let (u, v) = (pair[0], pair[1]);
-        let (ux, uy, uz) = c.lattice.coords(u).ok_or_else(|| TestCaseError::fail("u range"))?;
-        let (vx, vy, vz) = c.lattice.coords(v).ok_or_else(|| TestCaseError::fail("v range"))?;
-        let d = [vx as i64 - ux as i64, vy as i64 - uy as i64, vz as i64 - uz as i64];
-        prop_assert!(d.iter().all(|x| x.abs() <= 1) && d != [0, 0, 0], "not 26-neighbours");
+        let (ux, uy, uz) = c
+            .lattice
+            .coords(u)
+            .ok_or_else(|| TestCaseError::fail("u range"))?;
+        let (vx, vy, vz) = c
+            .lattice
+            .coords(v)
+            .ok_or_else(|| TestCaseError::fail("v range"))?;
+        let d = [
+            vx as i64 - ux as i64,
+            vy as i64 - uy as i64,
+            vz as i64 - uz as i64,
+        ];
+        prop_assert!(
+            d.iter().all(|x| x.abs() <= 1) && d != [0, 0, 0],
+            "not 26-neighbours"
+        );
         if d[0] != 0 || d[1] != 0 {
             prop_assert!(
                 uz.min(vz) >= c.lattice.min_horizontal_layer,
@@ -225,7 +244,10 @@ fn run_case(c: &Case) -> Result<(), TestCaseError> {
         c.classes[v]
     });
     prop_assert!(calls.iter().all(|&k| k <= 1), "class asked twice");
-    prop_assert!(c.start == c.goal || calls[c.start] == 0, "class asked for the start");
+    prop_assert!(
+        c.start == c.goal || calls[c.start] == 0,
+        "class asked for the start"
+    );
 
     // A searcher reused across cases agrees exactly with a fresh one.
     let reused = SHARED.with(|s| {
@@ -247,7 +269,12 @@ fn run_case(c: &Case) -> Result<(), TestCaseError> {
     };
     let (outages, cost, length_m) = walk_cost(c, &path.nodes)?;
     prop_assert_eq!(outages, path.outage_nodes);
-    prop_assert!(close(path.cost, cost), "reported cost {} vs recomputed {}", path.cost, cost);
+    prop_assert!(
+        close(path.cost, cost),
+        "reported cost {} vs recomputed {}",
+        path.cost,
+        cost
+    );
     prop_assert!(close(path.length_m, length_m));
     prop_assert_eq!(path.feasible, feasible);
     if c.start == c.goal {
@@ -261,7 +288,12 @@ fn run_case(c: &Case) -> Result<(), TestCaseError> {
         let (_, _, ref_nodes) =
             reference(c, false).ok_or_else(|| TestCaseError::fail("reference found none"))?;
         let (_, ref_cost, _) = walk_cost(c, &ref_nodes)?;
-        prop_assert!(close(cost, ref_cost), "cost {} vs Dijkstra {}", cost, ref_cost);
+        prop_assert!(
+            close(cost, ref_cost),
+            "cost {} vs Dijkstra {}",
+            cost,
+            ref_cost
+        );
     } else {
         // (4) minimum outages, then minimum cost.
         prop_assert_eq!(Some(outages), min_out);
@@ -269,7 +301,12 @@ fn run_case(c: &Case) -> Result<(), TestCaseError> {
             reference(c, true).ok_or_else(|| TestCaseError::fail("reference found none"))?;
         let (_, ref_cost, _) = walk_cost(c, &ref_nodes)?;
         prop_assert_eq!(outages, ref_out);
-        prop_assert!(close(cost, ref_cost), "cost {} vs lexicographic {}", cost, ref_cost);
+        prop_assert!(
+            close(cost, ref_cost),
+            "cost {} vs lexicographic {}",
+            cost,
+            ref_cost
+        );
     }
     Ok(())
 }

@@ -305,20 +305,16 @@ pub fn stage_one_instance(s: &Scenario, energy_reserve: f64) -> hdnf_vrp::Instan
     }
 }
 
-/// Runs the whole pipeline on a validated scenario.
-pub fn plan(
-    s: &Scenario,
-    deployer: &dyn Deployer,
-    opts: &PlanOptions,
-    observer: &mut dyn FnMut(PlanEvent) -> bool,
-) -> Result<PlanResult, PlanError> {
-    let clock = Clock::new();
-    let mut timings = Timings::default();
-    let ch = Channel::new(s);
+/// Most Stage One re-plans after the first attempt (see [`plan`]).
+pub const MAX_REPLANS: usize = 2;
 
-    // Stage One.
-    let t0 = clock.ms();
-    let inst = stage_one_instance(s, opts.energy_reserve);
+struct StageOne {
+    routes: Vec<Vec<usize>>,
+    unassigned: Vec<UnassignedOut>,
+}
+
+fn stage_one(s: &Scenario, opts: &PlanOptions, energy_reserve: f64) -> Result<StageOne, PlanError> {
+    let inst = stage_one_instance(s, energy_reserve);
     let vopts = hdnf_vrp::Options {
         strict: opts.strict,
         local_search: opts.local_search,
@@ -335,21 +331,107 @@ pub fn plan(
         }
         Err(e) => return Err(PlanError::StageOne(e.to_string())),
     };
-    let routes: Vec<Vec<usize>> = sol.routes.clone();
-    let unassigned: Vec<UnassignedOut> = sol
+    let unassigned = sol
         .unassigned
         .iter()
         .map(|u| UnassignedOut { id: s.tasks[u.customer].id, reason: u.reason.as_str().to_string() })
         .collect();
-    timings.stage_one = clock.ms() - t0;
+    Ok(StageOne { routes: sol.routes, unassigned })
+}
+
+/// Straight-line Stage One energy of a route, J (what Stage One checked against the battery).
+fn straight_energy_j(s: &Scenario, route: &[usize]) -> f64 {
+    hdnf_vrp::route_schedule(&stage_one_instance(s, 0.0), route).energy_j
+}
+
+struct Flown {
+    uavs: Vec<UavOut>,
+    astar_ms: f64,
+    simulate_ms: f64,
+}
+
+/// A* for every UAV on the deployment `bs`, then the mission simulation.
+fn route_and_fly(s: &Scenario, ch: &Channel, planner: &mut RoutePlanner, routes: &[Vec<usize>], clock: &Clock) -> Flown {
+    let t0 = clock.ms();
+    let depot_xy = [s.depot_m[0], s.depot_m[1]];
+    let mut planned = Vec::with_capacity(routes.len());
+    let mut feasible = Vec::with_capacity(routes.len());
+    for r in routes {
+        let payload: f64 = r.iter().map(|&i| s.tasks[i].payload_kg).sum();
+        let w = s.weights.omega_e * s.fleet.energy_j_per_m_kg * payload;
+        let mut stops = vec![depot_xy];
+        stops.extend(r.iter().map(|&i| s.tasks[i].pos_m));
+        stops.push(depot_xy);
+        let mut legs = Vec::new();
+        let mut ok = true;
+        if !r.is_empty() {
+            for pair in stops.windows(2) {
+                let leg = planner.plan_leg(pair[0], pair[1], w);
+                ok &= leg.feasible;
+                legs.push(leg.points_m);
+            }
+        }
+        planned.push(PlannedUav { tasks: r.clone(), legs });
+        feasible.push(ok);
+    }
+    let astar_ms = clock.ms() - t0;
+    let t0 = clock.ms();
     let ids = |r: &[usize]| r.iter().map(|&i| s.tasks[i].id).collect::<Vec<u64>>();
-    if !observer(PlanEvent::StageOne { routes: routes.iter().map(|r| ids(r)).collect(), unassigned: unassigned.clone() }) {
+    let mut uavs = Vec::with_capacity(planned.len());
+    for (u, p) in planned.iter().enumerate() {
+        let f = sim::fly(s, ch, planner.sources(), p);
+        let by = |pred: fn(&Outcome) -> bool| f.deliveries.iter().filter(|d| pred(&d.outcome)).map(|d| d.id).collect::<Vec<_>>();
+        uavs.push(UavOut {
+            id: u,
+            tasks: ids(&p.tasks),
+            trajectory: f.trajectory.clone(),
+            energy_kj: f.energy_j / 1000.0,
+            distance_m: f.length_m,
+            outage_slots: f.outage_slots,
+            completed: by(|o| *o == Outcome::Completed),
+            failed: by(|o| *o != Outcome::Completed),
+            deliveries: f.deliveries.clone(),
+            c2_feasible: feasible[u],
+            payload_kg: p.tasks.iter().map(|&i| s.tasks[i].payload_kg).sum(),
+        });
+    }
+    Flown { uavs, astar_ms, simulate_ms: clock.ms() - t0 }
+}
+
+fn completed(uavs: &[UavOut]) -> usize {
+    uavs.iter().map(|u| u.completed.len()).sum()
+}
+
+/// Runs the whole pipeline on a validated scenario.
+///
+/// Stage One checks energy on straight legs, against the battery less
+/// `opts.energy_reserve`; the flown 3D path is longer (climbs, descents, the lattice). When the
+/// simulation then finds tasks failed for energy or lateness, Stage One runs again, at most
+/// [`MAX_REPLANS`] times, with the reserve raised to the overhead it measured, on the same
+/// deployment; the attempt with the most completed tasks (then the fewest outage slots) is kept.
+pub fn plan(
+    s: &Scenario,
+    deployer: &dyn Deployer,
+    opts: &PlanOptions,
+    observer: &mut dyn FnMut(PlanEvent) -> bool,
+) -> Result<PlanResult, PlanError> {
+    let clock = Clock::new();
+    let mut timings = Timings::default();
+    let ch = Channel::new(s);
+    let ids = |r: &[usize]| r.iter().map(|&i| s.tasks[i].id).collect::<Vec<u64>>();
+
+    // Stage One.
+    let t0 = clock.ms();
+    let mut reserve = opts.energy_reserve.clamp(0.0, 0.9);
+    let one = stage_one(s, opts, reserve)?;
+    timings.stage_one = clock.ms() - t0;
+    if !observer(PlanEvent::StageOne { routes: one.routes.iter().map(|r| ids(r)).collect(), unassigned: one.unassigned.clone() }) {
         return Err(PlanError::Cancelled);
     }
 
     // Deployment.
     let t0 = clock.ms();
-    let ctx = DeployContext { scenario: s, channel: &ch, routes: &routes };
+    let ctx = DeployContext { scenario: s, channel: &ch, routes: &one.routes };
     let mut step = 0;
     let mut cancelled = false;
     let initial = deployer.deploy(&ctx, &mut |bs: &[[f64; 3]]| {
@@ -385,67 +467,57 @@ pub fn plan(
     }
     let bs = pruned.kept.clone();
 
-    // A* for every UAV, then the simulation.
-    let t0 = clock.ms();
+    // A* and the simulation, with bounded re-plans of Stage One.
     let mut planner = RoutePlanner::new(s, &bs);
-    let depot_xy = [s.depot_m[0], s.depot_m[1]];
-    let mut planned = Vec::with_capacity(routes.len());
-    let mut feasible = Vec::with_capacity(routes.len());
-    for r in &routes {
-        let payload: f64 = r.iter().map(|&i| s.tasks[i].payload_kg).sum();
-        let w = s.weights.omega_e * s.fleet.energy_j_per_m_kg * payload;
-        let mut stops = vec![depot_xy];
-        stops.extend(r.iter().map(|&i| s.tasks[i].pos_m));
-        stops.push(depot_xy);
-        let mut legs = Vec::new();
-        let mut ok = true;
-        if !r.is_empty() {
-            for pair in stops.windows(2) {
-                let leg = planner.plan_leg(pair[0], pair[1], w);
-                ok &= leg.feasible;
-                legs.push(leg.points_m);
-            }
+    let mut best = (one, route_and_fly(s, &ch, &mut planner, &[], &clock));
+    best.1 = route_and_fly(s, &ch, &mut planner, &best.0.routes, &clock);
+    timings.astar += best.1.astar_ms;
+    timings.simulate += best.1.simulate_ms;
+    for _ in 0..MAX_REPLANS {
+        let flown = &best.1;
+        let short = flown.uavs.iter().flat_map(|u| &u.deliveries).any(|d| matches!(d.outcome, Outcome::FailedEnergy | Outcome::FailedLate));
+        if !short {
+            break;
         }
-        planned.push(PlannedUav { tasks: r.clone(), legs });
-        feasible.push(ok);
+        // The worst measured ratio of flown to straight-line energy sets the new reserve.
+        let ratio = best
+            .0
+            .routes
+            .iter()
+            .zip(&flown.uavs)
+            .filter(|(r, _)| !r.is_empty())
+            .map(|(r, u)| u.energy_kj * 1000.0 / straight_energy_j(s, r).max(1.0))
+            .fold(1.0f64, f64::max);
+        let next = (1.0 - 1.0 / (ratio * 1.02)).max(reserve + 0.03).min(0.9);
+        if next <= reserve {
+            break;
+        }
+        reserve = next;
+        let t0 = clock.ms();
+        let again = stage_one(s, opts, reserve)?;
+        timings.stage_one += clock.ms() - t0;
+        let flown = route_and_fly(s, &ch, &mut planner, &again.routes, &clock);
+        timings.astar += flown.astar_ms;
+        timings.simulate += flown.simulate_ms;
+        let key = |f: &Flown| (completed(&f.uavs), usize::MAX - f.uavs.iter().map(|u| u.outage_slots).sum::<usize>());
+        if key(&flown) > key(&best.1) {
+            best = (again, flown);
+        }
     }
-    timings.astar = clock.ms() - t0;
-
-    let t0 = clock.ms();
-    let mut uavs = Vec::with_capacity(planned.len());
-    for (u, p) in planned.iter().enumerate() {
-        let f = sim::fly(s, &ch, planner.sources(), p);
-        let by = |pred: fn(&Outcome) -> bool| f.deliveries.iter().filter(|d| pred(&d.outcome)).map(|d| d.id).collect::<Vec<_>>();
-        let trajectory = if f.trajectory.len() > 1 || !p.tasks.is_empty() {
-            f.trajectory.clone()
-        } else {
-            vec![[s.depot_m[0], s.depot_m[1], s.depot_m[2], 0.0]]
-        };
-        let out = UavOut {
-            id: u,
-            tasks: ids(&p.tasks),
-            trajectory,
-            energy_kj: f.energy_j / 1000.0,
-            distance_m: f.length_m,
-            outage_slots: f.outage_slots,
-            completed: by(|o| *o == Outcome::Completed),
-            failed: by(|o| *o != Outcome::Completed),
-            deliveries: f.deliveries.clone(),
-            c2_feasible: feasible[u],
-            payload_kg: p.tasks.iter().map(|&i| s.tasks[i].payload_kg).sum(),
-        };
-        if !observer(PlanEvent::Trajectory { uav: Box::new(out.clone()) }) {
+    let (one, flown) = best;
+    for u in &flown.uavs {
+        if !observer(PlanEvent::Trajectory { uav: Box::new(u.clone()) }) {
             return Err(PlanError::Cancelled);
         }
-        uavs.push(out);
     }
-    timings.simulate = clock.ms() - t0;
+    let uavs = flown.uavs;
+    let unassigned = one.unassigned;
 
     let t0 = clock.ms();
     let ev: Evaluation = coverage::evaluate(s, &bs);
     let bh = crate::backhaul::analyse(s, &ch, &bs);
     timings.evaluate = clock.ms() - t0;
-    let completed: usize = uavs.iter().map(|u| u.completed.len()).sum();
+    let completed = completed(&uavs);
     let energy_kj: f64 = uavs.iter().map(|u| u.energy_kj).sum();
     let arrivals: Vec<f64> = uavs
         .iter()
@@ -499,7 +571,7 @@ pub fn plan(
             c2_end_to_end: s.radio.c2_end_to_end,
             strict: opts.strict,
             local_search: opts.local_search,
-            energy_reserve: opts.energy_reserve,
+            energy_reserve: reserve,
         },
         timings_ms: timings,
     })

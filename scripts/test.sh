@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The project's test command (README, .ci/run): every Rust test in release mode, the
+# architecture invariants, and the shared conformance vectors through the CLI.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+export HDNF_SHARED="${HDNF_SHARED:-$(cd .. && pwd)/shared}"
+if [ ! -f "$HDNF_SHARED/conformance/check.py" ]; then
+  echo "test.sh: the shared data (SPEC, conformance vectors, Solomon instances) is not at $HDNF_SHARED; set HDNF_SHARED" >&2
+  exit 1
+fi
+command -v python3 >/dev/null || { echo "test.sh: python3 is required for the conformance check" >&2; exit 1; }
+
+echo "== architecture invariants"
+scripts/check-invariants.sh
+
+echo "== cargo test (release)"
+cargo test --release --workspace --locked
+
+echo "== conformance (../shared/conformance/check.py)"
+target_dir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json,sys; print(json.load(sys.stdin)["target_directory"])')
+cargo build --release --locked --bin hdnf
+python3 "$HDNF_SHARED/conformance/check.py" --bin "$target_dir/release/hdnf"

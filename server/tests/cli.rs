@@ -1,0 +1,164 @@
+//! The `hdnf` command line as a user meets it: exit codes, one-line errors that name the field,
+//! and the documented keys of its JSON.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn hdnf(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_hdnf")).args(args).output().expect("run hdnf");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn tmp(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("hdnf-cli-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn shared() -> PathBuf {
+    std::env::var_os("HDNF_SHARED")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared"))
+}
+
+const GOOD: &str = r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0],
+  "tasks": [{"id": 7, "pos_m": [900, 400], "payload_kg": 1.0, "window_s": [0, 2400]}]}"#;
+
+/// Bad input: exit code 2 and exactly one stderr line that names the field (or flag).
+fn check_bad(args: &[&str], names: &str) {
+    let (code, out, err) = hdnf(args);
+    assert_eq!(code, 2, "{args:?}: exit code (stderr: {err})");
+    assert!(out.is_empty(), "{args:?}: nothing on stdout, got {out}");
+    let lines: Vec<&str> = err.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert!(err.contains(names), "{args:?}: stderr should name `{names}`: {err}");
+    assert!(!err.contains("panicked") && !err.contains("backtrace"), "{args:?}: {err}");
+    assert_eq!(lines.len(), 1, "{args:?}: one stderr line, got {err}");
+}
+
+#[test]
+fn bad_input_exits_2_and_names_the_field() {
+    let dep = tmp("dep.json", r#"{"bs": [[100, 100, 100]]}"#);
+    let dep = dep.to_str().unwrap();
+    let cases: Vec<(String, &str)> = vec![
+        (GOOD.replace("[0, 2400]", "[2400, 0]"), "tasks[0].window_s"),
+        (GOOD.replace("[900, 400]", "[9000, 400]"), "tasks[0].pos_m"),
+        (GOOD.replace("\"payload_kg\": 1.0", "\"payload_kg\": \"heavy\""), "tasks[0].payload_kg"),
+        (GOOD.replace("\"depot_m\"", "\"fleet\": {\"uavs\": 0}, \"depot_m\""), "fleet.uavs"),
+        (GOOD.replace("\"depot_m\"", "\"sampling\": {\"grid_k\": 5000}, \"depot_m\""), "sampling.grid_k"),
+        (GOOD.replace("\"depot_m\"", "\"colour\": 3, \"depot_m\""), "colour"),
+        (GOOD.replace("\"area_m\": [3000, 3000],", ""), "area_m"),
+        (GOOD[..40].to_string(), "scenario"),
+    ];
+    for (i, (text, names)) in cases.iter().enumerate() {
+        let p = tmp(&format!("bad{i}.json"), text);
+        let p = p.to_str().unwrap();
+        check_bad(&["evaluate", "--scenario", p, "--deployment", dep], names);
+        check_bad(&["plan", "--scenario", p], names);
+    }
+    let good = tmp("good.json", GOOD);
+    let good = good.to_str().unwrap();
+    let bad_dep = tmp("bad_dep.json", r#"{"bs": [[100, 100, -5]]}"#);
+    check_bad(&["evaluate", "--scenario", good, "--deployment", bad_dep.to_str().unwrap()], "bs[0]");
+    check_bad(&["evaluate", "--scenario", "/no/such/file.json", "--deployment", dep], "--scenario");
+    check_bad(&["plan", "--scenario", good, "--deployer", "nope"], "--deployer");
+    check_bad(&["plan", "--scenario", good, "--energy-reserve", "2"], "--energy-reserve");
+    check_bad(&["scenario", "--area=-5"], "--area");
+    check_bad(&["scenario", "--area", "wide"], "--area");
+    check_bad(&["scenario", "--tasks", "100000"], "--tasks");
+    check_bad(&["compare", "--seeds", "9..1"], "--seeds");
+    check_bad(&["vrptw", "/no/such/C101.txt"], "C101.txt");
+    check_bad(&["vrptw", good], "line");
+    check_bad(&["plan", "--no-such-flag"], "--no-such-flag");
+}
+
+#[test]
+fn scenario_is_seeded_and_valid() {
+    let (code, a, _) = hdnf(&["scenario", "--area", "3000", "--tasks", "30", "--max-bs", "15", "--seed", "0"]);
+    assert_eq!(code, 0);
+    let (_, b, _) = hdnf(&["scenario", "--area", "3000", "--tasks", "30", "--max-bs", "15", "--seed", "0"]);
+    assert_eq!(a, b, "same seed, same scenario");
+    let v: serde_json::Value = serde_json::from_str(&a).unwrap();
+    assert_eq!(v["tasks"].as_array().unwrap().len(), 30);
+    assert_eq!(v["ecsn"]["max_bs"], 15);
+}
+
+#[test]
+fn plan_has_the_documented_keys() {
+    let p = tmp("plan.json", GOOD);
+    let out = p.with_extension("result.json");
+    let (code, summary, err) = hdnf(&["plan", "--scenario", p.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(summary.contains("success"), "a readable summary on stdout: {summary}");
+    let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert!(r["deployment"]["bs"].is_array());
+    for k in ["outage_slots", "bs_count", "success_rate", "mean_delivery_s", "energy_per_success_kj", "c_term", "c_vert", "c_corr", "c_syn", "lambda2", "c_conn"] {
+        assert!(r["metrics"].get(k).is_some(), "metrics.{k}");
+    }
+    for k in ["interference", "energy_model", "deployer"] {
+        assert!(r["models"][k].is_string(), "models.{k}");
+    }
+    for k in ["stage_one", "deploy", "prune", "astar", "simulate", "total"] {
+        assert!(r["timings_ms"][k].is_number(), "timings_ms.{k}");
+    }
+    assert!(r["unassigned"].is_array());
+    let uavs = r["uavs"].as_array().unwrap();
+    assert_eq!(uavs.len(), 7);
+    let mut served = 0;
+    for u in uavs {
+        for k in ["id", "tasks", "trajectory", "energy_kj", "outage_slots", "completed", "failed"] {
+            assert!(u.get(k).is_some(), "uavs[].{k}");
+        }
+        let traj = u["trajectory"].as_array().unwrap();
+        let last = traj.last().unwrap().as_array().unwrap();
+        // Ends at the depot's cell node, on the ground, at the latest time.
+        assert!((last[0].as_f64().unwrap() - 200.0).abs() <= 15.0 && (last[1].as_f64().unwrap() - 100.0).abs() <= 15.0);
+        assert_eq!(last[2].as_f64().unwrap(), 0.0);
+        let ts: Vec<f64> = traj.iter().map(|p| p[3].as_f64().unwrap()).collect();
+        assert!(ts.windows(2).all(|w| w[0] <= w[1]), "time never runs backwards");
+        served += u["tasks"].as_array().unwrap().len();
+    }
+    assert_eq!(served, 1);
+    assert_eq!(r["metrics"]["success_rate"], 1.0);
+}
+
+#[test]
+fn evaluate_prints_the_spec_keys() {
+    let s = tmp("eval.json", GOOD);
+    let d = tmp("eval_dep.json", r#"{"bs": [[500, 300, 100]]}"#);
+    let (code, out, err) = hdnf(&["evaluate", "--scenario", s.to_str().unwrap(), "--deployment", d.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    for k in ["c_term", "c_vert", "c_corr", "cap_term", "cap_vert", "cap_corr", "c_syn", "lambda2", "c_conn"] {
+        assert!(v[k].is_number(), "{k}");
+    }
+    assert_eq!(v["sinr_db"]["vertical"].as_array().unwrap().len(), 16);
+    assert_eq!(v["sinr_db"]["corridor"].as_array().unwrap().len(), 21);
+}
+
+#[test]
+fn vrptw_on_c101() {
+    let file = shared().join("data/solomon/C101.txt");
+    if !Path::new(&file).exists() {
+        panic!("{} is missing (set HDNF_SHARED)", file.display());
+    }
+    let (code, out, err) = hdnf(&["vrptw", file.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let routes = v["routes"].as_array().unwrap();
+    assert_eq!(v["vehicles"].as_u64().unwrap() as usize, routes.len());
+    let mut seen: Vec<u64> = routes.iter().flat_map(|r| r.as_array().unwrap().iter().map(|c| c.as_u64().unwrap())).collect();
+    seen.sort();
+    assert_eq!(seen, (1..=100).collect::<Vec<u64>>());
+    assert!(v["distance"].as_f64().unwrap() < 828.94 * 1.05);
+    let (code, out, _) = hdnf(&["vrptw", file.to_str().unwrap(), "--fleet", "3"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["vehicles"].as_u64().unwrap() <= 3);
+    assert!(v["unassigned"].as_array().is_some_and(|u| !u.is_empty()), "3 vehicles cannot serve C101: {out}");
+}

@@ -64,6 +64,9 @@ pub enum Cmd {
         /// Share of the battery Stage One keeps in reserve for the flown path's 3D overhead.
         #[arg(long, default_value_t = plan::DEFAULT_ENERGY_RESERVE)]
         energy_reserve: f64,
+        /// Most Stage One re-plans when the flown path fails tasks on energy or time (0 to 8).
+        #[arg(long, default_value_t = plan::MAX_REPLANS)]
+        max_replans: usize,
         /// Print a readable summary (to stdout) instead of the JSON.
         #[arg(long)]
         summary: bool,
@@ -106,6 +109,9 @@ pub enum Cmd {
         /// Also write every run as CSV here.
         #[arg(long)]
         csv: Option<PathBuf>,
+        /// Most Stage One re-plans per plan (0 to 8).
+        #[arg(long, default_value_t = plan::MAX_REPLANS)]
+        max_replans: usize,
     },
     /// List the deployers.
     Deployers,
@@ -178,7 +184,10 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             let d = Deployment::from_json(&text, &s).map_err(|e| input_err("deployment", e))?;
             print_json(&coverage::evaluate(&s, &d.bs))
         }
-        Cmd::Plan { scenario, example, deployer, out, strict, no_local_search, energy_reserve, summary } => {
+        Cmd::Plan { scenario, example, deployer, out, strict, no_local_search, energy_reserve, max_replans, summary } => {
+            if max_replans > 8 {
+                return Err(CliError::Input(format!("--max-replans: {max_replans} is outside [0, 8]")));
+            }
             if !(0.0..=0.9).contains(&energy_reserve) {
                 return Err(CliError::Input(format!("--energy-reserve: {energy_reserve} is outside [0, 0.9]")));
             }
@@ -189,7 +198,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             let dep = deploy::builtin(&deployer).ok_or_else(|| {
                 CliError::Input(format!("--deployer: unknown deployer `{deployer}`; known: {}", deploy::BUILTIN.join(", ")))
             })?;
-            let opts = plan::PlanOptions { strict, local_search: !no_local_search, energy_reserve };
+            let opts = plan::PlanOptions { strict, local_search: !no_local_search, energy_reserve, max_replans };
             let result = match plan::plan(&s, dep.as_ref(), &opts, &mut |_| true) {
                 Ok(r) => r,
                 Err(plan::PlanError::Infeasible { task_id, reason }) => {
@@ -235,7 +244,10 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             }
             print_json(&out)
         }
-        Cmd::Compare { seeds, deployers, interference, areas, tasks, threads, csv } => {
+        Cmd::Compare { seeds, deployers, interference, areas, tasks, threads, csv, max_replans } => {
+            if max_replans > 8 {
+                return Err(CliError::Input(format!("--max-replans: {max_replans} is outside [0, 8]")));
+            }
             use hdnf_core::scenario::{Interference, limits};
             let seeds = crate::compare::parse_seeds(&seeds).map_err(CliError::Input)?;
             let deployers: Vec<String> = deployers.split(',').map(|d| d.trim().to_string()).collect();
@@ -263,7 +275,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 return Err(CliError::Input(format!("--tasks: {tasks} is outside [1, {}]", limits::MAX_TASKS)));
             }
             let threads = threads.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)).clamp(1, 64);
-            let grid = crate::compare::Grid { configs, seeds, tasks, deployers, modes, threads };
+            let options = plan::PlanOptions { max_replans, ..Default::default() };
+            let grid = crate::compare::Grid { configs, seeds, tasks, deployers, modes, threads, options };
             let rows = crate::compare::run(&grid)?;
             if let Some(path) = csv {
                 std::fs::write(&path, crate::compare::csv(&rows)).with_context(|| format!("writing {}", path.display()))?;

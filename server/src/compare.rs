@@ -32,6 +32,7 @@ pub struct Grid {
     pub deployers: Vec<String>,
     pub modes: Vec<Interference>,
     pub threads: usize,
+    pub options: PlanOptions,
 }
 
 /// Runs every combination, on `threads` threads.
@@ -67,7 +68,7 @@ pub fn run(g: &Grid) -> anyhow::Result<Vec<Row>> {
                     }
                     return;
                 };
-                match plan::plan(&s, dep.as_ref(), &PlanOptions::default(), &mut |_| true) {
+                match plan::plan(&s, dep.as_ref(), &g.options, &mut |_| true) {
                     Ok(r) => {
                         let m = &r.metrics;
                         if let Ok(mut rows) = rows.lock() {

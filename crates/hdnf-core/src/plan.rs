@@ -28,6 +28,8 @@ pub struct PlanOptions {
     /// Share of the battery Stage One keeps in reserve for the 3D overhead of the flown path
     /// (climbs, descents, lattice detours), in [0, 0.9].
     pub energy_reserve: f64,
+    /// Most Stage One re-plans when the flown path fails tasks on energy or time.
+    pub max_replans: usize,
 }
 
 /// The default [`PlanOptions::energy_reserve`].
@@ -35,7 +37,7 @@ pub const DEFAULT_ENERGY_RESERVE: f64 = 0.1;
 
 impl Default for PlanOptions {
     fn default() -> Self {
-        PlanOptions { strict: false, local_search: true, energy_reserve: DEFAULT_ENERGY_RESERVE }
+        PlanOptions { strict: false, local_search: true, energy_reserve: DEFAULT_ENERGY_RESERVE, max_replans: MAX_REPLANS }
     }
 }
 
@@ -305,7 +307,7 @@ pub fn stage_one_instance(s: &Scenario, energy_reserve: f64) -> hdnf_vrp::Instan
     }
 }
 
-/// Most Stage One re-plans after the first attempt (see [`plan`]).
+/// The default [`PlanOptions::max_replans`] (see [`plan`]).
 pub const MAX_REPLANS: usize = 2;
 
 struct StageOne {
@@ -407,7 +409,7 @@ fn completed(uavs: &[UavOut]) -> usize {
 /// Stage One checks energy on straight legs, against the battery less
 /// `opts.energy_reserve`; the flown 3D path is longer (climbs, descents, the lattice). When the
 /// simulation then finds tasks failed for energy or lateness, Stage One runs again, at most
-/// [`MAX_REPLANS`] times, with the reserve raised to the overhead it measured, on the same
+/// `opts.max_replans` times, with the reserve raised to the overhead it measured, on the same
 /// deployment; the attempt with the most completed tasks (then the fewest outage slots) is kept.
 pub fn plan(
     s: &Scenario,
@@ -473,7 +475,7 @@ pub fn plan(
     best.1 = route_and_fly(s, &ch, &mut planner, &best.0.routes, &clock);
     timings.astar += best.1.astar_ms;
     timings.simulate += best.1.simulate_ms;
-    for _ in 0..MAX_REPLANS {
+    for _ in 0..opts.max_replans.min(8) {
         let flown = &best.1;
         let short = flown.uavs.iter().flat_map(|u| &u.deliveries).any(|d| matches!(d.outcome, Outcome::FailedEnergy | Outcome::FailedLate));
         if !short {

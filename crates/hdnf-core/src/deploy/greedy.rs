@@ -19,6 +19,9 @@ use crate::backhaul;
 use crate::channel::{Channel, db_to_lin};
 use crate::scenario::{Interference, Scenario};
 
+/// Candidates tried per step under co-channel interference before the growth stops.
+const CO_CHANNEL_TRIES: usize = 25;
+
 /// The greedy optimiser's settings.
 #[derive(Debug, Clone)]
 pub struct Greedy3d {
@@ -156,7 +159,7 @@ impl Deployer for Greedy3d {
             }
             let uncovered: Vec<([f64; 2], f64)> =
                 pull.iter().enumerate().filter(|(_, w)| **w > 0.0).map(|(t, &w)| (s.tasks[t].pos_m, w)).collect();
-            let mut best: Option<(f64, usize)> = None;
+            let mut scored: Vec<(f64, usize)> = Vec::new();
             for k in 0..cands.len() {
                 if !linkable[k] || used[k] {
                     continue;
@@ -171,25 +174,30 @@ impl Deployer for Greedy3d {
                     }
                     score += self.attraction * phi;
                 }
-                if best.is_none_or(|(b, _)| score > b) {
-                    best = Some((score, k));
+                if score > 1e-12 {
+                    scored.push((score, k));
                 }
             }
-            let Some((score, k)) = best else { break };
-            if score <= 1e-12 {
+            scored.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+            // Under co-channel interference a new station can break links that exist: take the
+            // best candidate that keeps every node joined to the depot (a few tries at most).
+            let tries = if ch.interference == Interference::CoChannel { CO_CHANNEL_TRIES } else { 1 };
+            let mut pick = None;
+            for &(_, k) in scored.iter().take(tries) {
+                if ch.interference == Interference::CoChannel {
+                    let mut trial = chosen.clone();
+                    trial.push(cands[k]);
+                    if !all_reach_depot(s, ch, &trial) {
+                        used[k] = true;
+                        continue;
+                    }
+                }
+                pick = Some(k);
                 break;
             }
+            let Some(k) = pick else { break };
             used[k] = true;
             let q = cands[k];
-            if ch.interference == Interference::CoChannel {
-                // Interference can break links that exist: keep the station only if every node
-                // still reaches the depot.
-                let mut trial = chosen.clone();
-                trial.push(q);
-                if !all_reach_depot(s, ch, &trial) {
-                    continue;
-                }
-            }
             for &(i, p) in &lists[k] {
                 let i = i as usize;
                 served.pmax[i] = served.pmax[i].max(p);

@@ -1,0 +1,47 @@
+//! A whole `hdnf_core::plan::plan` with the default deployer and options: Stage One, greedy3d
+//! deployment, pruning, A* for every UAV (with the bounded Stage One re-plans), the mission
+//! simulation and the link-level metrics.
+//!
+//! Groups `plan_5000m_35bs` (the acceptance case: a median under 1 s) and `plan_3000m_15bs`
+//! (reference), 30 tasks each, one bench id per generator seed. The scenario is generated
+//! outside the timed closure (the CLI parses or generates it before planning too); everything
+//! `plan` does is inside it.
+//!
+//! `cargo bench -p hdnf-core --bench plan`
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main};
+
+mod common;
+
+const SEEDS: [u64; 3] = [0, 1, 2];
+
+fn bench(c: &mut Criterion) {
+    let deployer = common::default_deployer();
+    for (name, make) in [
+        ("plan_5000m_35bs", common::scenario_5000 as fn(u64) -> _),
+        ("plan_3000m_15bs", common::scenario_3000 as fn(u64) -> _),
+    ] {
+        let mut g = c.benchmark_group(name);
+        g.sampling_mode(SamplingMode::Flat);
+        for seed in SEEDS {
+            let s = make(seed);
+            g.bench_with_input(BenchmarkId::new("seed", seed), &s, |b, s| {
+                b.iter(|| common::run_plan(black_box(s), black_box(&*deployer)))
+            });
+        }
+        g.finish();
+    }
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(4));
+    targets = bench
+}
+criterion_main!(benches);

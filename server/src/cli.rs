@@ -113,6 +113,31 @@ pub enum Cmd {
         #[arg(long, default_value_t = plan::MAX_REPLANS)]
         max_replans: usize,
     },
+    /// Serve the HTTP API and the UI from one origin.
+    Serve {
+        /// Address to listen on.
+        #[arg(long, default_value = "127.0.0.1:8080")]
+        addr: String,
+        /// Directory of the job store (created if missing).
+        #[arg(long, default_value = "data")]
+        data: PathBuf,
+        /// The built UI (default: `static/` of this checkout).
+        #[arg(long = "static")]
+        static_dir: Option<PathBuf>,
+        /// Plan workers (default: all cores); at most this many plans run at once.
+        #[arg(long)]
+        workers: Option<usize>,
+        /// Most jobs waiting; past it a submission gets 429 with Retry-After.
+        #[arg(long, default_value_t = 64)]
+        max_queue: usize,
+        /// Time limit of one plan, s.
+        #[arg(long, default_value_t = 120.0)]
+        job_timeout_s: f64,
+        /// On SIGINT/SIGTERM, how long running plans may finish before they are stopped and
+        /// left queued for the next start, s.
+        #[arg(long, default_value_t = 10.0)]
+        grace_s: f64,
+    },
     /// List the deployers.
     Deployers,
 }
@@ -284,6 +309,30 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             print!("{}", crate::compare::markdown(&rows));
             Ok(())
         }
+        Cmd::Serve { addr, data, static_dir, workers, max_queue, job_timeout_s, grace_s } => {
+            let addr: std::net::SocketAddr =
+                addr.parse().map_err(|_| CliError::Input(format!("--addr: `{addr}` is not an address like 127.0.0.1:8080")))?;
+            let workers = workers.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+            if !(1..=256).contains(&workers) {
+                return Err(CliError::Input(format!("--workers: {workers} is outside [1, 256]")));
+            }
+            if !(1..=100_000).contains(&max_queue) {
+                return Err(CliError::Input(format!("--max-queue: {max_queue} is outside [1, 100000]")));
+            }
+            if !(job_timeout_s.is_finite() && (0.1..=86_400.0).contains(&job_timeout_s)) {
+                return Err(CliError::Input(format!("--job-timeout-s: {job_timeout_s} is outside [0.1, 86400]")));
+            }
+            if !(grace_s.is_finite() && (0.0..=3600.0).contains(&grace_s)) {
+                return Err(CliError::Input(format!("--grace-s: {grace_s} is outside [0, 3600]")));
+            }
+            let static_dir = static_dir.unwrap_or_else(default_static_dir);
+            let cfg = hdnf_server::jobs::Config {
+                workers,
+                max_queue,
+                job_timeout: std::time::Duration::from_secs_f64(job_timeout_s),
+            };
+            crate::serve::serve(addr, &data, static_dir, cfg, std::time::Duration::from_secs_f64(grace_s))
+        }
         Cmd::Deployers => {
             for name in deploy::BUILTIN {
                 let marker = if *name == deploy::DEFAULT_DEPLOYER { " (default)" } else { "" };
@@ -292,4 +341,13 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             Ok(())
         }
     }
+}
+
+/// `static/` next to the current directory if there is one, else the checkout's.
+fn default_static_dir() -> PathBuf {
+    let here = PathBuf::from("static");
+    if here.join("index.html").exists() {
+        return here;
+    }
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../static")
 }

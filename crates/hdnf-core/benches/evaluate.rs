@@ -33,10 +33,13 @@ fn bench(c: &mut Criterion) {
             let n = smp.terminal.len() + smp.vertical.len() + smp.corridor.len();
             (case.clone(), s, d, n)
         })
-        .fold(None, |best: Option<(std::path::PathBuf, Scenario, Deployment, usize)>, x| match best {
-            Some(b) if b.3 >= x.3 => Some(b),
-            _ => Some(x),
-        })
+        .fold(
+            None,
+            |best: Option<(std::path::PathBuf, Scenario, Deployment, usize)>, x| match best {
+                Some(b) if b.3 >= x.3 => Some(b),
+                _ => Some(x),
+            },
+        )
         .expect("at least one conformance vector");
     let name = case.file_name().unwrap().to_string_lossy().to_string();
     eprintln!(
@@ -46,7 +49,9 @@ fn bench(c: &mut Criterion) {
         s.radio.interference.as_str()
     );
     let mut g = c.benchmark_group("evaluate");
-    g.bench_function(name.as_str(), |b| b.iter(|| coverage::evaluate(black_box(&s), black_box(&d.bs))));
+    g.bench_function(name.as_str(), |b| {
+        b.iter(|| coverage::evaluate(black_box(&s), black_box(&d.bs)))
+    });
     g.finish();
 }
 

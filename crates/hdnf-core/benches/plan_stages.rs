@@ -15,27 +15,60 @@ mod common;
 const SEEDS: [u64; 3] = [0, 1, 2];
 const REPS: usize = 10;
 
-const FIELDS: [&str; 8] = ["stage_one", "deploy", "prune", "astar", "simulate", "evaluate", "other", "total"];
+const FIELDS: [&str; 8] = [
+    "stage_one",
+    "deploy",
+    "prune",
+    "astar",
+    "simulate",
+    "evaluate",
+    "other",
+    "total",
+];
 
 fn fields(t: &Timings) -> [f64; 8] {
     let stages = t.stage_one + t.deploy + t.prune + t.astar + t.simulate + t.evaluate;
-    [t.stage_one, t.deploy, t.prune, t.astar, t.simulate, t.evaluate, t.total - stages, t.total]
+    [
+        t.stage_one,
+        t.deploy,
+        t.prune,
+        t.astar,
+        t.simulate,
+        t.evaluate,
+        t.total - stages,
+        t.total,
+    ]
 }
 
 fn row(label: &str, runs: &[[f64; 8]]) {
-    let med: Vec<f64> = (0..8).map(|k| common::median(&runs.iter().map(|r| r[k]).collect::<Vec<_>>())).collect();
+    let med: Vec<f64> = (0..8)
+        .map(|k| common::median(&runs.iter().map(|r| r[k]).collect::<Vec<_>>()))
+        .collect();
     let total = med[7];
     let cells: Vec<String> = med.iter().map(|m| format!("{m:8.1}")).collect();
-    let shares: Vec<String> = med[..7].iter().map(|m| format!("{:5.1}", 100.0 * m / total)).collect();
-    eprintln!("{label:<14} ms {}   % {}", cells.join(" "), shares.join(" "));
+    let shares: Vec<String> = med[..7]
+        .iter()
+        .map(|m| format!("{:5.1}", 100.0 * m / total))
+        .collect();
+    eprintln!(
+        "{label:<14} ms {}   % {}",
+        cells.join(" "),
+        shares.join(" ")
+    );
 }
 
 fn main() {
     let timed = std::env::args().any(|a| a == "--bench");
     let reps = if timed { REPS } else { 1 };
     let deployer = common::default_deployer();
-    eprintln!("plan_stages: {reps} plan() per seed; medians of timings_ms, then each median's share of the median total");
-    eprintln!("{:<14}    {}", "", FIELDS.map(|f| format!("{f:>8}")).join(" "));
+    eprintln!(
+        "plan_stages: {reps} plan() per seed; medians of timings_ms, then each median's share of the median total"
+    );
+    eprintln!(
+        "{:<14}    {}",
+        "",
+        FIELDS.map(|f| format!("{f:>8}")).join(" ")
+    );
     for (name, make) in [
         ("5000m_35bs", common::scenario_5000 as fn(u64) -> _),
         ("3000m_15bs", common::scenario_3000 as fn(u64) -> _),
@@ -56,7 +89,11 @@ fn main() {
                             r.metrics.completed,
                             s.tasks.len(),
                             r.models.energy_reserve,
-                            if r.models.energy_reserve > hdnf_core::plan::DEFAULT_ENERGY_RESERVE { "Stage One re-planned" } else { "no re-plan" },
+                            if r.models.energy_reserve > hdnf_core::plan::DEFAULT_ENERGY_RESERVE {
+                                "Stage One re-planned"
+                            } else {
+                                "no re-plan"
+                            },
                         );
                     }
                     fields(&r.timings_ms)

@@ -22,8 +22,14 @@
 //! - `astar_on_filled_grid`: every leg on a planner whose memo was filled beforehand (untimed):
 //!   the search alone once `S` is known everywhere.
 //!
+//! - `edge_check_final_legs`: `RoutePlanner::edges_covered` on the final legs only (for scale:
+//!   part of both designs' A* time; it calls `Channel::best_sinr` every 5 m, not the memo).
+//!
 //! A whole-grid design costs `grid_fill_* + astar_on_filled_grid`; the memoised one costs
-//! `astar_memoised`. Before timing, the bench asserts that both give bit-identical legs.
+//! `astar_memoised`. Criterion runs the variants one after the other, so load on the other
+//! core can skew one against another; before them, the bench also runs the memoised A* and the
+//! near-source whole grid alternately, [`PAIRED_REPS`] times per seed, and prints the medians
+//! and the median per-rep ratio. Before timing, the bench asserts that both give bit-identical legs.
 //!
 //! `cargo bench -p hdnf-core --bench route_memo`
 
@@ -40,6 +46,9 @@ mod common;
 use common::UavLegs;
 
 const SEEDS: [u64; 3] = [0, 1, 2];
+
+/// Reps of the paired (alternating) comparison per seed.
+const PAIRED_REPS: usize = 5;
 
 /// Every leg of every UAV, in plan order.
 fn plan_all(p: &mut RoutePlanner, uavs: &[UavLegs]) -> Vec<Leg> {
@@ -85,7 +94,10 @@ fn fill_grid_near(ch: &Channel, p: &RoutePlanner, near: &[Vec<u16>], out: &mut V
     out.clear();
     out.extend((0..l.len()).map(|n| {
         let x = node_pos(&l, n);
-        let best = near[n % cols].iter().map(|&i| ch.rx_power_w(src[i as usize], x)).fold(0.0f64, f64::max);
+        let best = near[n % cols]
+            .iter()
+            .map(|&i| ch.rx_power_w(src[i as usize], x))
+            .fold(0.0f64, f64::max);
         let db = lin_to_db(best / ch.noise_w);
         if db.is_finite() { db as f32 } else { -1e30 }
     }));
@@ -95,6 +107,7 @@ struct Case {
     s: Scenario,
     bs: Vec<[f64; 3]>,
     uavs: Vec<UavLegs>,
+    legs: Vec<Leg>,
 }
 
 fn setup(seed: u64) -> Case {
@@ -146,17 +159,77 @@ fn setup(seed: u64) -> Case {
             }
         }
     }
-    Case { s, bs, uavs }
+    Case {
+        s,
+        bs,
+        uavs,
+        legs: lazy,
+    }
+}
+
+/// Paired runs, alternating, so that load on the other core hits both designs alike: per rep,
+/// the memoised A* on a fresh planner, then the near-source grid fill plus the search on a
+/// filled memo (the memo is filled untimed, through `node_sinr_db`, which stores the same
+/// classes). Prints the medians (ms) and the median of the per-rep ratios.
+fn paired(c: &Case, seed: u64, reps: usize) {
+    use std::time::Instant;
+    let Case { s, bs, uavs, .. } = c;
+    let ch = Channel::new(s);
+    if ch.interference != Interference::Orthogonal {
+        return;
+    }
+    let (mut lazy, mut fill, mut search, mut ratio) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut grid = Vec::new();
+    for _ in 0..reps {
+        let mut p = RoutePlanner::new(s, bs);
+        let t = Instant::now();
+        black_box(plan_all(&mut p, black_box(uavs)));
+        let a = t.elapsed().as_secs_f64() * 1e3;
+        drop(p);
+
+        let mut q = RoutePlanner::new(s, bs);
+        let near = near_lists(s, &ch, &q);
+        let t = Instant::now();
+        fill_grid_near(black_box(&ch), black_box(&q), black_box(&near), &mut grid);
+        black_box(grid.last().copied());
+        let f = t.elapsed().as_secs_f64() * 1e3;
+        fill_grid(&mut q);
+        let t = Instant::now();
+        black_box(plan_all(&mut q, black_box(uavs)));
+        let b = t.elapsed().as_secs_f64() * 1e3;
+
+        lazy.push(a);
+        fill.push(f);
+        search.push(b);
+        ratio.push((f + b) / a);
+    }
+    eprintln!(
+        "route_memo paired 5000m_35bs/s{seed} ({reps} reps): memoised A* {:.1} ms; whole grid = near-source fill {:.1} ms + search on filled memo {:.1} ms; \
+         median ratio (whole grid)/(memoised) = {:.3}",
+        common::median(&lazy),
+        common::median(&fill),
+        common::median(&search),
+        common::median(&ratio),
+    );
 }
 
 fn bench(c: &mut Criterion) {
     let cases: Vec<Case> = SEEDS.iter().map(|&seed| setup(seed)).collect();
-    let Case { s, bs, uavs } = &cases[0];
+    // Criterion passes `--bench` under `cargo bench`; skip the paired runs in test mode.
+    if std::env::args().any(|a| a == "--bench") {
+        for (case, &seed) in cases.iter().zip(&SEEDS) {
+            paired(case, seed, PAIRED_REPS);
+        }
+    }
+    let Case { s, bs, uavs, legs } = &cases[0];
     let ch = Channel::new(s);
 
     let mut g = c.benchmark_group("route_memo_5000m_35bs");
     g.sampling_mode(SamplingMode::Flat);
-    g.bench_function("planner_new", |b| b.iter(|| RoutePlanner::new(black_box(s), black_box(bs))));
+    g.bench_function("planner_new", |b| {
+        b.iter(|| RoutePlanner::new(black_box(s), black_box(bs)))
+    });
     g.bench_function("astar_memoised", |b| {
         b.iter_batched(
             || RoutePlanner::new(s, bs),
@@ -202,6 +275,17 @@ fn bench(c: &mut Criterion) {
             BatchSize::PerIteration,
         )
     });
+    // For scale: the between-node check of the final legs alone (`plan_leg` runs it once per
+    // feasible leg, and again for each margin re-plan).
+    let checker = RoutePlanner::new(s, bs);
+    g.bench_function("edge_check_final_legs", |b| {
+        b.iter(|| {
+            black_box(legs)
+                .iter()
+                .filter(|l| checker.edges_covered(&l.points_m))
+                .count()
+        })
+    });
     g.finish();
 }
 
@@ -210,7 +294,7 @@ criterion_group! {
     config = Criterion::default()
         .sample_size(10)
         .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(3));
+        .measurement_time(Duration::from_secs(5));
     targets = bench
 }
 criterion_main!(benches);

@@ -51,6 +51,7 @@ pub fn samples(s: &Scenario) -> Samples {
 
 /// SINR per sample, dB, in sample order.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct SinrDb {
     /// Terminal layer.
     pub terminal: Vec<f64>,
@@ -62,6 +63,7 @@ pub struct SinrDb {
 
 /// The output of `hdnf evaluate` (SPEC §12).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Evaluation {
     /// Terminal coverage ratio.
     pub c_term: f64,

@@ -65,6 +65,7 @@ pub enum PlanError {
 
 /// The deployment part of a result.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct DeploymentOut {
     /// Final stations `[x, y, h]`, m.
     pub bs: Vec<[f64; 3]>,
@@ -80,6 +81,7 @@ pub struct DeploymentOut {
 
 /// One delivery UAV of a result.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct UavOut {
     /// Index of the UAV.
     pub id: usize,
@@ -107,6 +109,7 @@ pub struct UavOut {
 
 /// A task Stage One could not assign.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct UnassignedOut {
     /// Task id.
     pub id: u64,
@@ -116,6 +119,7 @@ pub struct UnassignedOut {
 
 /// The metrics of SPEC §11.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Metrics {
     /// Outage slots over every slot of every planned path.
     pub outage_slots: usize,
@@ -147,6 +151,7 @@ pub struct Metrics {
 
 /// Which models a result used.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Models {
     /// `orthogonal` or `co_channel`.
     pub interference: String,
@@ -166,6 +171,7 @@ pub struct Models {
 
 /// Wall time of each stage, ms.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Timings {
     /// Stage One.
     pub stage_one: f64,
@@ -185,6 +191,7 @@ pub struct Timings {
 
 /// The result of `hdnf plan`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct PlanResult {
     /// [`SCHEMA_VERSION`].
     pub schema_version: u32,
@@ -204,6 +211,7 @@ pub struct PlanResult {
 
 /// What the pipeline reports as it goes; the observer returns `false` to cancel.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(tag = "stage", rename_all = "snake_case")]
 pub enum PlanEvent {
     /// Stage One is done: task ids per UAV, and the unassigned tasks.

@@ -249,39 +249,8 @@ impl RoutePlanner {
 
     fn plan_leg_with_margin(&mut self, from: [f64; 2], to: [f64; 2], move_weight_per_m: f64, margin_db: f64) -> Leg {
         let (start, goal) = (self.ground_node(from), self.ground_node(to));
-        let (gamma, s_max, lambda_out) = (self.gamma_db, self.s_max_db, self.lambda_out);
         let lattice = self.lattice;
-        let (memo, channel, sources, evals) = (&mut self.memo_db, &self.channel, &self.sources, &mut self.evaluations);
-        let near = self.near.as_deref();
-        let columns = lattice.nx * lattice.ny;
-        let mut class = |n: usize| -> NodeClass {
-            let mut v = memo[n];
-            if v.is_nan() {
-                let x = node_pos(&lattice, n);
-                let sinr = match near {
-                    Some(near) => {
-                        let best = near[n % columns]
-                            .iter()
-                            .map(|&i| channel.rx_power_w(sources[i as usize], x))
-                            .fold(0.0f64, f64::max);
-                        best / channel.noise_w
-                    }
-                    None => channel.best_sinr(sources, x),
-                };
-                let db = lin_to_db(sinr);
-                *evals += 1;
-                v = if db.is_finite() { db as f32 } else { -1e30 };
-                memo[n] = v;
-            }
-            if (v as f64) < gamma + margin_db {
-                return NodeClass::Blocked;
-            }
-            match psi(v as f64, s_max, gamma) {
-                None => NodeClass::Blocked,
-                Some(p) => NodeClass::Open { penalty: lambda_out * p },
-            }
-        };
-        match self.searcher.search(&lattice, start, goal, move_weight_per_m, &mut class) {
+        match self.search_nodes(start, goal, move_weight_per_m, margin_db) {
             Ok(p) => Leg {
                 points_m: p.nodes.iter().map(|&n| node_pos(&lattice, n)).collect(),
                 feasible: p.feasible,
@@ -296,6 +265,88 @@ impl RoutePlanner {
                 let len = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
                 Leg { points_m: vec![a, b], feasible: false, outage_nodes: 1, cost: move_weight_per_m * len, length_m: len }
             }
+        }
+    }
+
+    /// The A* of SPEC §10 between two lattice nodes, with nodes below `Γ_ctrl + margin_db`
+    /// treated as outage (no check between nodes).
+    pub fn search_nodes(
+        &mut self,
+        start: usize,
+        goal: usize,
+        move_weight_per_m: f64,
+        margin_db: f64,
+    ) -> Result<hdnf_astar::Path, hdnf_astar::SearchError> {
+        let lattice = self.lattice;
+        let (searcher, mut field) = self.split(margin_db);
+        searcher.search(&lattice, start, goal, move_weight_per_m, |n| field.class(n))
+    }
+
+    /// The class A* gives node `n`: outage below `Γ_ctrl + margin_db`, else `λ_out·Ψ(S)`.
+    pub fn node_class(&mut self, n: usize, margin_db: f64) -> NodeClass {
+        self.split(margin_db).1.class(n)
+    }
+
+    fn split(&mut self, margin_db: f64) -> (&mut Searcher, Field<'_>) {
+        (
+            &mut self.searcher,
+            Field {
+                lattice: self.lattice,
+                memo: &mut self.memo_db,
+                channel: &self.channel,
+                sources: &self.sources,
+                near: self.near.as_deref(),
+                evaluations: &mut self.evaluations,
+                gamma_db: self.gamma_db,
+                margin_db,
+                s_max_db: self.s_max_db,
+                lambda_out: self.lambda_out,
+            },
+        )
+    }
+}
+
+/// The memoised SINR field the search reads, borrowed from a [`RoutePlanner`].
+struct Field<'a> {
+    lattice: Lattice,
+    memo: &'a mut [f32],
+    channel: &'a Channel,
+    sources: &'a [[f64; 3]],
+    near: Option<&'a [Vec<u16>]>,
+    evaluations: &'a mut usize,
+    gamma_db: f64,
+    margin_db: f64,
+    s_max_db: f64,
+    lambda_out: f64,
+}
+
+impl Field<'_> {
+    fn class(&mut self, n: usize) -> NodeClass {
+        let mut v = self.memo[n];
+        if v.is_nan() {
+            let x = node_pos(&self.lattice, n);
+            let sinr = match self.near {
+                Some(near) => {
+                    let columns = self.lattice.nx * self.lattice.ny;
+                    let best = near[n % columns]
+                        .iter()
+                        .map(|&i| self.channel.rx_power_w(self.sources[i as usize], x))
+                        .fold(0.0f64, f64::max);
+                    best / self.channel.noise_w
+                }
+                None => self.channel.best_sinr(self.sources, x),
+            };
+            let db = lin_to_db(sinr);
+            *self.evaluations += 1;
+            v = if db.is_finite() { db as f32 } else { -1e30 };
+            self.memo[n] = v;
+        }
+        if (v as f64) < self.gamma_db + self.margin_db {
+            return NodeClass::Blocked;
+        }
+        match psi(v as f64, self.s_max_db, self.gamma_db) {
+            None => NodeClass::Blocked,
+            Some(p) => NodeClass::Open { penalty: self.lambda_out * p },
         }
     }
 }

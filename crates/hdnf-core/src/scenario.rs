@@ -50,6 +50,7 @@ pub mod limits {
 
 /// A whole scenario: the area, the depot (command centre), the tasks and the model settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
     /// `[W, H]`: the area is `[0, W] × [0, H]`, m.
@@ -80,6 +81,7 @@ pub struct Scenario {
 
 /// One delivery task.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Task {
     /// Unique id.
@@ -94,6 +96,7 @@ pub struct Task {
 
 /// How delivery energy is counted (SPEC §6).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum EnergyModel {
     /// `E = η·Σ_legs len·(payload on board)`: the UAV drops each payload at its task.
@@ -115,6 +118,7 @@ impl EnergyModel {
 
 /// How C2 sources interfere (SPEC §3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Interference {
     /// Every source on its own channel: SINR = P_rx / (N0·B).
@@ -136,6 +140,7 @@ impl Interference {
 
 /// Delivery UAVs (the DPN).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(default, deny_unknown_fields)]
 pub struct Fleet {
     /// Number of delivery UAVs.
@@ -176,6 +181,7 @@ impl Default for Fleet {
 
 /// UAV base stations (the ECSN).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(default, deny_unknown_fields)]
 pub struct Ecsn {
     /// Most UAV-BSs a deployer may place.
@@ -194,6 +200,7 @@ impl Default for Ecsn {
 
 /// Radio and channel parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(default, deny_unknown_fields)]
 pub struct Radio {
     /// Carrier, GHz.
@@ -243,6 +250,7 @@ impl Default for Radio {
 
 /// Sampling of the multi-layer C2 model (SPEC §5) and of the lattice (SPEC §10).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(default, deny_unknown_fields)]
 pub struct Sampling {
     /// Vertical sampling interval Δh, also the lattice layer spacing, m.
@@ -263,6 +271,7 @@ impl Default for Sampling {
 
 /// Objective, reward and pruning weights.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(default, deny_unknown_fields)]
 pub struct Weights {
     /// `(ω_t, ω_v, ω_c)` of c_syn; they sum to 1.
@@ -300,6 +309,7 @@ impl Default for Weights {
 
 /// A deployment: UAV-BS positions `[x, y, h]`, m.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Deployment {
     /// Station positions `[x, y, h]`, m.
@@ -308,6 +318,7 @@ pub struct Deployment {
 
 /// One offending field.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct FieldError {
     /// The field path, as `tasks[3].window_s`.
     pub path: String,

@@ -18,6 +18,7 @@ pub struct PlannedUav {
 
 /// What happened to one task.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Outcome {
     /// Delivered.
@@ -32,6 +33,7 @@ pub enum Outcome {
 
 /// One delivery.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Delivery {
     /// Task id.
     pub id: u64,

@@ -13,12 +13,22 @@ use hdnf_core::scenario::Scenario;
 
 /// The paper's largest configuration: 5000 m, 35 stations, 30 tasks.
 pub fn scenario_5000(seed: u64) -> Scenario {
-    generate(&GenSpec { area_m: 5000.0, tasks: 30, max_bs: 35, seed })
+    generate(&GenSpec {
+        area_m: 5000.0,
+        tasks: 30,
+        max_bs: 35,
+        seed,
+    })
 }
 
 /// The smallest (and the CLI's `--example`): 3000 m, 15 stations, 30 tasks.
 pub fn scenario_3000(seed: u64) -> Scenario {
-    generate(&GenSpec { area_m: 3000.0, tasks: 30, max_bs: 15, seed })
+    generate(&GenSpec {
+        area_m: 3000.0,
+        tasks: 30,
+        max_bs: 15,
+        seed,
+    })
 }
 
 /// The default deployer.
@@ -54,14 +64,20 @@ pub fn final_legs(s: &Scenario, r: &PlanResult) -> Vec<UavLegs> {
         .iter()
         .filter(|u| !u.tasks.is_empty())
         .map(|u| {
-            let idx: Vec<usize> =
-                u.tasks.iter().map(|id| s.tasks.iter().position(|t| t.id == *id).expect("task id")).collect();
+            let idx: Vec<usize> = u
+                .tasks
+                .iter()
+                .map(|id| s.tasks.iter().position(|t| t.id == *id).expect("task id"))
+                .collect();
             // Same sum, same order, as `route_and_fly`.
             let payload: f64 = idx.iter().map(|&i| s.tasks[i].payload_kg).sum();
             let mut stops = vec![depot];
             stops.extend(idx.iter().map(|&i| s.tasks[i].pos_m));
             stops.push(depot);
-            UavLegs { stops, move_weight: s.weights.omega_e * s.fleet.energy_j_per_m_kg * payload }
+            UavLegs {
+                stops,
+                move_weight: s.weights.omega_e * s.fleet.energy_j_per_m_kg * payload,
+            }
         })
         .collect()
 }

@@ -1,0 +1,366 @@
+//! The HTTP API, versioned under `/api/v1`. Handlers only convert types and call the job system
+//! or the domain crate.
+
+use std::convert::Infallible;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Duration;
+
+use axum::Router;
+use axum::body::Body;
+use axum::extract::{DefaultBodyLimit, Path, Query, State};
+use axum::http::{HeaderValue, StatusCode, header};
+use axum::response::sse::{Event, KeepAlive, Sse};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use futures_util::Stream;
+use hdnf_core::coverage::{self, Evaluation};
+use hdnf_core::generator::{self, GenSpec};
+use hdnf_core::plan::PlanResult;
+use hdnf_core::scenario::{Scenario, limits};
+use tokio::sync::{broadcast, mpsc, watch};
+use tokio_stream::wrappers::ReceiverStream;
+use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
+use tower_http::services::{ServeDir, ServeFile};
+use tower_http::trace::TraceLayer;
+use utoipa::OpenApi;
+
+use crate::jobs::{Jobs, deployer};
+use crate::model::{DeployerInfo, EvaluateRequest, ExampleQuery, Health, JobEvent, JobView, PlanRequest};
+use crate::problem::{ApiError, ApiJson, FieldProblem, Problem};
+
+/// Everything the handlers share.
+#[derive(Clone)]
+pub struct AppState {
+    /// The job system.
+    pub jobs: Jobs,
+    /// The built UI (`static/`).
+    pub static_dir: PathBuf,
+    /// Flips to `true` on shutdown: open streams end.
+    pub shutdown: watch::Receiver<bool>,
+}
+
+/// The whole service: the API, the OpenAPI document and its docs UI, and the static UI, from
+/// one origin.
+pub fn app(state: AppState) -> Router {
+    let index = state.static_dir.join("index.html");
+    let static_files = ServeDir::new(&state.static_dir).fallback(ServeFile::new(index));
+    let api = Router::new()
+        .route("/jobs", post(submit))
+        .route("/jobs/{id}", get(job))
+        .route("/jobs/{id}/result", get(result))
+        .route("/jobs/{id}/events", get(events))
+        .route("/jobs/{id}/cancel", post(cancel))
+        .route("/jobs/{id}/recording.rrd", get(recording))
+        .route("/plan/stream", post(plan_stream))
+        .route("/evaluate", post(evaluate))
+        .route("/scenarios/example", get(example))
+        .route("/deployers", get(deployers))
+        .route("/openapi.json", get(openapi))
+        .fallback(api_not_found);
+    Router::new()
+        .nest("/api/v1", api)
+        .route("/healthz", get(healthz))
+        .route("/readyz", get(readyz))
+        .route_service("/api/v1/docs", ServeFile::new(state.static_dir.join("vendor/api-docs.html")))
+        .fallback_service(static_files)
+        .layer(DefaultBodyLimit::max(limits::MAX_JSON_BYTES))
+        .layer(PropagateRequestIdLayer::x_request_id())
+        .layer(TraceLayer::new_for_http().make_span_with(|req: &axum::http::Request<Body>| {
+            let rid = req.headers().get("x-request-id").and_then(|v| v.to_str().ok()).unwrap_or("-").to_string();
+            tracing::info_span!("request", method = %req.method(), uri = %req.uri(), request_id = %rid)
+        }))
+        .layer(SetRequestIdLayer::x_request_id(MakeRequestUuid))
+        .with_state(state)
+}
+
+async fn api_not_found() -> ApiError {
+    ApiError::NotFound("no such API route".into())
+}
+
+fn blocking_err(e: tokio::task::JoinError) -> ApiError {
+    ApiError::Internal(format!("worker task failed: {e}"))
+}
+
+/// Submit a plan job.
+#[utoipa::path(post, path = "/api/v1/jobs", tag = "jobs", request_body = PlanRequest,
+    responses(
+        (status = 202, description = "Accepted; follow `links`", body = JobView),
+        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "Not application/json", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "Invalid values, with a JSON pointer to each", body = Problem, content_type = "application/problem+json"),
+        (status = 429, description = "Queue full; see Retry-After", body = Problem, content_type = "application/problem+json"),
+        (status = 503, description = "Shutting down", body = Problem, content_type = "application/problem+json"),
+    ))]
+pub(crate) async fn submit(State(st): State<AppState>, ApiJson(req): ApiJson<PlanRequest>) -> Result<Response, ApiError> {
+    let jobs = st.jobs.clone();
+    let view = tokio::task::spawn_blocking(move || jobs.submit(req)).await.map_err(blocking_err)??;
+    let mut resp = (StatusCode::ACCEPTED, axum::Json(&view)).into_response();
+    if let Ok(v) = HeaderValue::from_str(&view.links.self_) {
+        resp.headers_mut().insert(header::LOCATION, v);
+    }
+    Ok(resp)
+}
+
+/// A job's status.
+#[utoipa::path(get, path = "/api/v1/jobs/{id}", tag = "jobs", params(("id" = String, Path, description = "Job id")),
+    responses((status = 200, body = JobView), (status = 404, body = Problem, content_type = "application/problem+json")))]
+pub(crate) async fn job(State(st): State<AppState>, Path(id): Path<String>) -> Result<axum::Json<JobView>, ApiError> {
+    let jobs = st.jobs.clone();
+    Ok(axum::Json(tokio::task::spawn_blocking(move || jobs.view(&id)).await.map_err(blocking_err)??))
+}
+
+/// A finished job's result: the schema of `hdnf plan` (docs/PLAN_SCHEMA.md).
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/result", tag = "jobs", params(("id" = String, Path, description = "Job id")),
+    responses(
+        (status = 200, body = PlanResult),
+        (status = 404, body = Problem, content_type = "application/problem+json"),
+        (status = 409, description = "Not done (yet)", body = Problem, content_type = "application/problem+json"),
+    ))]
+pub(crate) async fn result(State(st): State<AppState>, Path(id): Path<String>) -> Result<Response, ApiError> {
+    let jobs = st.jobs.clone();
+    let (_, bytes) = tokio::task::spawn_blocking(move || jobs.result(&id)).await.map_err(blocking_err)??;
+    Ok(([(header::CONTENT_TYPE, "application/json")], bytes).into_response())
+}
+
+/// Cancel a job (queued: at once; running: at its next stage boundary).
+#[utoipa::path(post, path = "/api/v1/jobs/{id}/cancel", tag = "jobs", params(("id" = String, Path, description = "Job id")),
+    responses(
+        (status = 202, body = JobView),
+        (status = 404, body = Problem, content_type = "application/problem+json"),
+        (status = 409, description = "Already over", body = Problem, content_type = "application/problem+json"),
+    ))]
+pub(crate) async fn cancel(State(st): State<AppState>, Path(id): Path<String>) -> Result<Response, ApiError> {
+    let jobs = st.jobs.clone();
+    let v = tokio::task::spawn_blocking(move || jobs.cancel(&id)).await.map_err(blocking_err)??;
+    Ok((StatusCode::ACCEPTED, axum::Json(v)).into_response())
+}
+
+/// The mission recording of a finished job, for the Rerun viewer.
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/recording.rrd", tag = "jobs", params(("id" = String, Path, description = "Job id")),
+    responses(
+        (status = 200, description = "A Rerun recording", content_type = "application/octet-stream", body = Vec<u8>),
+        (status = 404, body = Problem, content_type = "application/problem+json"),
+        (status = 409, description = "Not done (yet)", body = Problem, content_type = "application/problem+json"),
+    ))]
+pub(crate) async fn recording(State(st): State<AppState>, Path(id): Path<String>) -> Result<Response, ApiError> {
+    let jobs = st.jobs.clone();
+    let bytes = tokio::task::spawn_blocking(move || -> Result<Vec<u8>, ApiError> {
+        let (req, bytes) = jobs.result(&id)?;
+        let result: PlanResult = serde_json::from_slice(&bytes).map_err(|e| ApiError::Internal(e.to_string()))?;
+        let snapshots = jobs.subscribe(&id).map(|s| deploy_snapshots(&s.past)).unwrap_or_default();
+        crate::recording::record(&req.scenario, &result, &snapshots).map_err(|e| ApiError::Internal(e.to_string()))
+    })
+    .await
+    .map_err(blocking_err)??;
+    Ok(([(header::CONTENT_TYPE, "application/octet-stream")], bytes).into_response())
+}
+
+/// The deployment snapshots of a job's events.
+pub fn deploy_snapshots(events: &[Arc<JobEvent>]) -> Vec<Vec<[f64; 3]>> {
+    events
+        .iter()
+        .filter(|e| e.event == "deploy_snapshot")
+        .filter_map(|e| serde_json::from_value::<Vec<[f64; 3]>>(e.data.get("bs")?.clone()).ok())
+        .collect()
+}
+
+fn is_terminal(e: &JobEvent) -> bool {
+    matches!(e.event.as_str(), "done" | "failed" | "cancelled")
+}
+
+/// Forwards a job's events (the past ones, then the live ones) into a channel until the job is
+/// over, the client goes away, or the service shuts down.
+fn forward(st: &AppState, id: String, past: Vec<Arc<JobEvent>>, rx: Option<broadcast::Receiver<Arc<JobEvent>>>) -> mpsc::Receiver<Arc<JobEvent>> {
+    let (tx, out) = mpsc::channel::<Arc<JobEvent>>(256);
+    let jobs = st.jobs.clone();
+    let mut shutdown = st.shutdown.clone();
+    tokio::spawn(async move {
+        let mut last = None;
+        for e in past {
+            last = Some(e.seq);
+            let end = is_terminal(&e);
+            if tx.send(e).await.is_err() || end {
+                return;
+            }
+        }
+        let Some(mut rx) = rx else { return };
+        loop {
+            tokio::select! {
+                r = rx.recv() => match r {
+                    Ok(e) => {
+                        if last.is_some_and(|l| e.seq <= l) { continue; }
+                        last = Some(e.seq);
+                        let end = is_terminal(&e);
+                        if tx.send(e).await.is_err() || end { return; }
+                    }
+                    Err(broadcast::error::RecvError::Lagged(_)) => {
+                        for e in jobs.events_after(&id, last) {
+                            last = Some(e.seq);
+                            let end = is_terminal(&e);
+                            if tx.send(e).await.is_err() || end { return; }
+                        }
+                    }
+                    Err(broadcast::error::RecvError::Closed) => return,
+                },
+                _ = shutdown.changed() => return,
+            }
+        }
+    });
+    out
+}
+
+/// A job's progress as Server-Sent Events: `accepted`, each stage with its partial result
+/// (`stage_one`, `deploy_snapshot`…, `deployed`, `pruned`, `trajectory`…, `metrics`), then
+/// `done`, `failed` or `cancelled`. Past events are replayed first.
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/events", tag = "jobs", params(("id" = String, Path, description = "Job id")),
+    responses(
+        (status = 200, description = "An SSE stream; each `data` is a JobEvent", content_type = "text/event-stream", body = JobEvent),
+        (status = 404, body = Problem, content_type = "application/problem+json"),
+    ))]
+pub(crate) async fn events(State(st): State<AppState>, Path(id): Path<String>) -> Result<Sse<impl Stream<Item = Result<Event, Infallible>>>, ApiError> {
+    let jobs = st.jobs.clone();
+    let id2 = id.clone();
+    let sub = tokio::task::spawn_blocking(move || jobs.subscribe(&id2)).await.map_err(blocking_err)??;
+    let rx = forward(&st, id, sub.past, sub.rx);
+    let stream = futures_util::StreamExt::map(ReceiverStream::new(rx), |e| {
+        let data = serde_json::to_string(&*e).unwrap_or_default();
+        Ok(Event::default().event(e.event.clone()).id(e.seq.to_string()).data(data))
+    });
+    Ok(Sse::new(stream).keep_alive(KeepAlive::new().interval(Duration::from_secs(10))))
+}
+
+/// Submit a plan and stream its events as NDJSON (one JobEvent per line) until it is over: the
+/// same events as the SSE route, for curl and scripts.
+#[utoipa::path(post, path = "/api/v1/plan/stream", tag = "jobs", request_body = PlanRequest,
+    responses(
+        (status = 200, description = "NDJSON: one JobEvent per line", content_type = "application/x-ndjson", body = JobEvent),
+        (status = 400, body = Problem, content_type = "application/problem+json"),
+        (status = 413, body = Problem, content_type = "application/problem+json"),
+        (status = 415, body = Problem, content_type = "application/problem+json"),
+        (status = 422, body = Problem, content_type = "application/problem+json"),
+        (status = 429, body = Problem, content_type = "application/problem+json"),
+        (status = 503, body = Problem, content_type = "application/problem+json"),
+    ))]
+pub(crate) async fn plan_stream(State(st): State<AppState>, ApiJson(req): ApiJson<PlanRequest>) -> Result<Response, ApiError> {
+    let jobs = st.jobs.clone();
+    let (view, sub) = tokio::task::spawn_blocking(move || -> Result<_, ApiError> {
+        let v = jobs.submit(req)?;
+        let sub = jobs.subscribe(&v.id)?;
+        Ok((v, sub))
+    })
+    .await
+    .map_err(blocking_err)??;
+    let rx = forward(&st, view.id.clone(), sub.past, sub.rx);
+    let lines = futures_util::StreamExt::map(ReceiverStream::new(rx), |e| {
+        let mut line = serde_json::to_vec(&*e).unwrap_or_default();
+        line.push(b'\n');
+        Ok::<_, Infallible>(axum::body::Bytes::from(line))
+    });
+    let mut resp = Response::new(Body::from_stream(lines));
+    resp.headers_mut().insert(header::CONTENT_TYPE, HeaderValue::from_static("application/x-ndjson"));
+    if let Ok(v) = HeaderValue::from_str(&view.links.self_) {
+        resp.headers_mut().insert(header::LOCATION, v);
+    }
+    Ok(resp)
+}
+
+/// Evaluate a deployment: the CLI's `evaluate` (SPEC §12).
+#[utoipa::path(post, path = "/api/v1/evaluate", tag = "model", request_body = EvaluateRequest,
+    responses(
+        (status = 200, body = Evaluation),
+        (status = 400, body = Problem, content_type = "application/problem+json"),
+        (status = 413, body = Problem, content_type = "application/problem+json"),
+        (status = 415, body = Problem, content_type = "application/problem+json"),
+        (status = 422, body = Problem, content_type = "application/problem+json"),
+    ))]
+pub(crate) async fn evaluate(ApiJson(req): ApiJson<EvaluateRequest>) -> Result<axum::Json<Evaluation>, ApiError> {
+    let mut errors = Vec::new();
+    if let Err(e) = req.scenario.validate() {
+        if let ApiError::Invalid(f) = ApiError::from_input(e, "scenario") {
+            errors.extend(f);
+        }
+    }
+    if errors.is_empty() {
+        if let Err(e) = req.deployment.validate(&req.scenario) {
+            if let ApiError::Invalid(f) = ApiError::from_input(e, "deployment") {
+                errors.extend(f);
+            }
+        }
+    }
+    if !errors.is_empty() {
+        return Err(ApiError::Invalid(errors));
+    }
+    let ev = tokio::task::spawn_blocking(move || coverage::evaluate(&req.scenario, &req.deployment.bs)).await.map_err(blocking_err)?;
+    Ok(axum::Json(ev))
+}
+
+/// A generated example scenario (SPEC §7).
+#[utoipa::path(get, path = "/api/v1/scenarios/example", tag = "model", params(ExampleQuery),
+    responses((status = 200, body = Scenario), (status = 400, body = Problem, content_type = "application/problem+json"), (status = 422, body = Problem, content_type = "application/problem+json")))]
+pub(crate) async fn example(q: Result<Query<ExampleQuery>, axum::extract::rejection::QueryRejection>) -> Result<axum::Json<Scenario>, ApiError> {
+    let Query(q) = q.map_err(|e| ApiError::Malformed(vec![FieldProblem { pointer: String::new(), detail: e.body_text() }]))?;
+    let area_m = q.area_m.unwrap_or(3000.0);
+    let mut errors = Vec::new();
+    if !(area_m.is_finite() && (1.0..=limits::MAX_AREA_M).contains(&area_m)) {
+        errors.push(FieldProblem { pointer: "/area_m".into(), detail: format!("{area_m} is outside [1, {}]", limits::MAX_AREA_M) });
+    }
+    let tasks = q.tasks.unwrap_or(30);
+    if !(1..=limits::MAX_TASKS).contains(&tasks) {
+        errors.push(FieldProblem { pointer: "/tasks".into(), detail: format!("{tasks} is outside [1, {}]", limits::MAX_TASKS) });
+    }
+    let max_bs = q.max_bs.unwrap_or_else(|| generator::paired_max_bs(area_m));
+    if max_bs > limits::MAX_BS {
+        errors.push(FieldProblem { pointer: "/max_bs".into(), detail: format!("{max_bs} is outside [0, {}]", limits::MAX_BS) });
+    }
+    if !errors.is_empty() {
+        return Err(ApiError::Invalid(errors));
+    }
+    Ok(axum::Json(generator::generate(&GenSpec { area_m, tasks, max_bs, seed: q.seed.unwrap_or(0) })))
+}
+
+/// The deployers, with the policies loaded.
+#[utoipa::path(get, path = "/api/v1/deployers", tag = "model", responses((status = 200, body = Vec<DeployerInfo>)))]
+pub(crate) async fn deployers() -> axum::Json<Vec<DeployerInfo>> {
+    let list = hdnf_core::deploy::BUILTIN
+        .iter()
+        .filter_map(|n| deployer(n).map(|d| (n, d)))
+        .map(|(n, d)| DeployerInfo {
+            name: n.to_string(),
+            kind: "builtin".into(),
+            default: *n == hdnf_core::deploy::DEFAULT_DEPLOYER,
+            uses_all_stations: d.uses_all_stations(),
+        })
+        .collect();
+    axum::Json(list)
+}
+
+fn health(st: &AppState) -> Health {
+    let (queued, running) = st.jobs.counts();
+    Health { status: "ok".into(), queued, running, workers: st.jobs.config().workers }
+}
+
+/// Liveness: the process answers.
+#[utoipa::path(get, path = "/healthz", tag = "health", responses((status = 200, body = Health)))]
+pub(crate) async fn healthz(State(st): State<AppState>) -> axum::Json<Health> {
+    axum::Json(health(&st))
+}
+
+/// Readiness: the process accepts jobs (503 while shutting down).
+#[utoipa::path(get, path = "/readyz", tag = "health", responses((status = 200, body = Health), (status = 503, body = Health)))]
+pub(crate) async fn readyz(State(st): State<AppState>) -> Response {
+    let mut h = health(&st);
+    if st.jobs.accepting() {
+        (StatusCode::OK, axum::Json(h)).into_response()
+    } else {
+        h.status = "shutting down".into();
+        (StatusCode::SERVICE_UNAVAILABLE, axum::Json(h)).into_response()
+    }
+}
+
+/// The OpenAPI 3.1 document.
+#[utoipa::path(get, path = "/api/v1/openapi.json", tag = "health", responses((status = 200, description = "This document", content_type = "application/json")))]
+pub(crate) async fn openapi() -> Response {
+    ([(header::CONTENT_TYPE, "application/json")], crate::openapi::ApiDoc::openapi().to_json().unwrap_or_default()).into_response()
+}

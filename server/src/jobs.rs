@@ -1,0 +1,489 @@
+//! Plans as jobs: a bounded queue, a pool of worker threads (CPU work stays off the async
+//! runtime), per-job time limits and cancellation, events for streaming clients, and the store
+//! that makes every accepted job survive a crash.
+
+use std::collections::{HashMap, VecDeque};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+
+use hdnf_core::deploy::{self, Deployer};
+use hdnf_core::plan::{self, PlanError, PlanEvent};
+use tokio::sync::broadcast;
+
+use crate::model::{JobEvent, JobLinks, JobView, PlanRequest};
+use crate::problem::{ApiError, FieldProblem};
+use crate::store::{JobRecord, JobStatus, Store};
+
+/// Settings of the job system.
+#[derive(Debug, Clone)]
+pub struct Config {
+    /// Worker threads: at most this many plans run at once.
+    pub workers: usize,
+    /// Most jobs waiting; past it a submission gets 429.
+    pub max_queue: usize,
+    /// Time limit of one plan.
+    pub job_timeout: Duration,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config {
+            workers: std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
+            max_queue: 64,
+            job_timeout: Duration::from_secs(120),
+        }
+    }
+}
+
+/// Events kept per finished job in memory before the oldest are evicted (they stay in the store).
+const LIVE_FINISHED: usize = 256;
+
+/// The in-memory state of one job.
+struct Live {
+    events: Mutex<Vec<Arc<JobEvent>>>,
+    tx: broadcast::Sender<Arc<JobEvent>>,
+    cancel: AtomicBool,
+    rec: Mutex<JobRecord>,
+}
+
+struct Queue {
+    waiting: VecDeque<String>,
+    running: usize,
+    next_seq: u64,
+    accepting: bool,
+    stop: bool,
+    finished: VecDeque<String>,
+    mean_job_s: f64,
+}
+
+struct Inner {
+    store: Store,
+    cfg: Config,
+    q: Mutex<Queue>,
+    cv: Condvar,
+    live: Mutex<HashMap<String, Arc<Live>>>,
+    abort: AtomicBool,
+    workers: Mutex<Vec<std::thread::JoinHandle<()>>>,
+}
+
+/// The job system. Cheap to clone.
+#[derive(Clone)]
+pub struct Jobs {
+    inner: Arc<Inner>,
+}
+
+fn now_s() -> f64 {
+    SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_secs_f64()).unwrap_or(0.0)
+}
+
+fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+/// What a subscriber gets: the events so far, and a receiver for the rest unless the job is over.
+pub struct Subscription {
+    /// Events so far, in order.
+    pub past: Vec<Arc<JobEvent>>,
+    /// Later events (None when the job is over).
+    pub rx: Option<broadcast::Receiver<Arc<JobEvent>>>,
+}
+
+impl Jobs {
+    /// Opens the job system on a store: every job the store holds unfinished (queued, or running
+    /// when the last process died) is queued again, in submission order; then the workers start.
+    pub fn start(store: Store, cfg: Config) -> Result<Jobs, ApiError> {
+        let (unfinished, max_seq) = store.unfinished().map_err(|e| ApiError::Internal(e.to_string()))?;
+        let inner = Arc::new(Inner {
+            store,
+            q: Mutex::new(Queue {
+                waiting: VecDeque::new(),
+                running: 0,
+                next_seq: max_seq + 1,
+                accepting: true,
+                stop: false,
+                finished: VecDeque::new(),
+                mean_job_s: 1.0,
+            }),
+            cfg: cfg.clone(),
+            cv: Condvar::new(),
+            live: Mutex::new(HashMap::new()),
+            abort: AtomicBool::new(false),
+            workers: Mutex::new(Vec::new()),
+        });
+        let jobs = Jobs { inner };
+        for mut rec in unfinished {
+            rec.status = JobStatus::Queued;
+            rec.started_at = None;
+            jobs.inner.store.put_job(&rec).map_err(|e| ApiError::Internal(e.to_string()))?;
+            let id = rec.id.clone();
+            let live = jobs.new_live(rec);
+            jobs.push_event(&live, "accepted", serde_json::json!({"requeued": true}));
+            lock(&jobs.inner.q).waiting.push_back(id);
+        }
+        for i in 0..cfg.workers.max(1) {
+            let j = jobs.clone();
+            let h = std::thread::Builder::new()
+                .name(format!("plan-worker-{i}"))
+                .spawn(move || j.worker())
+                .map_err(|e| ApiError::Internal(e.to_string()))?;
+            lock(&jobs.inner.workers).push(h);
+        }
+        Ok(jobs)
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &Config {
+        &self.inner.cfg
+    }
+
+    fn new_live(&self, rec: JobRecord) -> Arc<Live> {
+        let (tx, _) = broadcast::channel(1024);
+        let id = rec.id.clone();
+        let live = Arc::new(Live { events: Mutex::new(Vec::new()), tx, cancel: AtomicBool::new(false), rec: Mutex::new(rec) });
+        lock(&self.inner.live).insert(id, live.clone());
+        live
+    }
+
+    fn push_event(&self, live: &Live, event: &str, data: serde_json::Value) {
+        let mut events = lock(&live.events);
+        let ev = Arc::new(JobEvent { seq: events.len(), job_id: lock(&live.rec).id.clone(), event: event.to_string(), data });
+        events.push(ev.clone());
+        let _ = live.tx.send(ev);
+    }
+
+    /// Validates and enqueues a plan; the record is durable before this returns.
+    pub fn submit(&self, req: PlanRequest) -> Result<JobView, ApiError> {
+        check_request(&req)?;
+        let mut q = lock(&self.inner.q);
+        if !q.accepting {
+            return Err(ApiError::Unavailable);
+        }
+        if q.waiting.len() >= self.inner.cfg.max_queue {
+            let workers = self.inner.cfg.workers.max(1) as f64;
+            let wait = (q.waiting.len() as f64 + q.running as f64) * q.mean_job_s / workers;
+            return Err(ApiError::QueueFull { retry_after_s: wait.ceil().clamp(1.0, 3600.0) as u64 });
+        }
+        let rec = JobRecord {
+            id: uuid::Uuid::new_v4().to_string(),
+            seq: q.next_seq,
+            status: JobStatus::Queued,
+            submitted_at: now_s(),
+            started_at: None,
+            finished_at: None,
+            request: req,
+            error: None,
+        };
+        self.inner.store.put_job(&rec).map_err(|e| ApiError::Internal(e.to_string()))?;
+        q.next_seq += 1;
+        let id = rec.id.clone();
+        let live = self.new_live(rec);
+        self.push_event(&live, "accepted", serde_json::json!({"links": JobLinks::of(&id)}));
+        q.waiting.push_back(id.clone());
+        drop(q);
+        self.inner.cv.notify_one();
+        self.view(&id)
+    }
+
+    /// A job's view.
+    pub fn view(&self, id: &str) -> Result<JobView, ApiError> {
+        let live = lock(&self.inner.live).get(id).cloned();
+        if let Some(live) = live {
+            let rec = lock(&live.rec).clone();
+            let events = lock(&live.events);
+            return Ok(view_of(&rec, events.len(), events.last().map(|e| e.event.clone())));
+        }
+        match self.inner.store.get_job(id).map_err(|e| ApiError::Internal(e.to_string()))? {
+            Some(rec) => {
+                let events: Vec<JobEvent> = self
+                    .inner
+                    .store
+                    .get_events(id)
+                    .ok()
+                    .flatten()
+                    .and_then(|b| serde_json::from_slice(&b).ok())
+                    .unwrap_or_default();
+                Ok(view_of(&rec, events.len(), events.last().map(|e| e.event.clone())))
+            }
+            None => Err(ApiError::NotFound(format!("no job {id}"))),
+        }
+    }
+
+    /// A finished job's request and result (JSON bytes).
+    pub fn result(&self, id: &str) -> Result<(PlanRequest, Vec<u8>), ApiError> {
+        let v = self.view(id)?;
+        match v.status {
+            JobStatus::Done => {}
+            JobStatus::Failed | JobStatus::Cancelled => {
+                return Err(ApiError::Conflict(format!(
+                    "job {id} is {}: {}",
+                    serde_json::to_value(v.status).ok().and_then(|s| s.as_str().map(String::from)).unwrap_or_default(),
+                    v.error.unwrap_or_default()
+                )));
+            }
+            _ => return Err(ApiError::Conflict(format!("job {id} is not done yet"))),
+        }
+        let rec = self.inner.store.get_job(id).map_err(|e| ApiError::Internal(e.to_string()))?.ok_or_else(|| ApiError::NotFound(id.into()))?;
+        let bytes = self
+            .inner
+            .store
+            .get_result(id)
+            .map_err(|e| ApiError::Internal(e.to_string()))?
+            .ok_or_else(|| ApiError::Internal(format!("job {id} is done but has no stored result")))?;
+        Ok((rec.request, bytes))
+    }
+
+    /// The events so far and a receiver for the rest.
+    pub fn subscribe(&self, id: &str) -> Result<Subscription, ApiError> {
+        let live = lock(&self.inner.live).get(id).cloned();
+        if let Some(live) = live {
+            let events = lock(&live.events);
+            let over = lock(&live.rec).status.is_terminal();
+            let rx = if over { None } else { Some(live.tx.subscribe()) };
+            return Ok(Subscription { past: events.clone(), rx });
+        }
+        let rec = self.inner.store.get_job(id).map_err(|e| ApiError::Internal(e.to_string()))?;
+        if rec.is_none() {
+            return Err(ApiError::NotFound(format!("no job {id}")));
+        }
+        let events: Vec<JobEvent> = self
+            .inner
+            .store
+            .get_events(id)
+            .ok()
+            .flatten()
+            .and_then(|b| serde_json::from_slice(&b).ok())
+            .unwrap_or_default();
+        Ok(Subscription { past: events.into_iter().map(Arc::new).collect(), rx: None })
+    }
+
+    /// Events after `seq` that a lagging subscriber missed.
+    pub fn events_after(&self, id: &str, seq: Option<usize>) -> Vec<Arc<JobEvent>> {
+        let live = lock(&self.inner.live).get(id).cloned();
+        match live {
+            Some(l) => lock(&l.events).iter().filter(|e| seq.is_none_or(|s| e.seq > s)).cloned().collect(),
+            None => Vec::new(),
+        }
+    }
+
+    /// Cancels a job: a queued one at once, a running one at its next stage boundary.
+    pub fn cancel(&self, id: &str) -> Result<JobView, ApiError> {
+        let live = lock(&self.inner.live).get(id).cloned();
+        let Some(live) = live else {
+            let v = self.view(id)?;
+            return Err(ApiError::Conflict(format!("job {id} is already over ({:?})", v.status)));
+        };
+        let status = lock(&live.rec).status;
+        if status.is_terminal() {
+            return Err(ApiError::Conflict(format!("job {id} is already over")));
+        }
+        live.cancel.store(true, Ordering::SeqCst);
+        let removed = {
+            let mut q = lock(&self.inner.q);
+            let before = q.waiting.len();
+            q.waiting.retain(|j| j != id);
+            before != q.waiting.len()
+        };
+        if removed {
+            self.finish(&live, JobStatus::Cancelled, None, Some("cancelled by the client".into()));
+        }
+        self.view(id)
+    }
+
+    /// Counts for health checks: (queued, running).
+    pub fn counts(&self) -> (usize, usize) {
+        let q = lock(&self.inner.q);
+        (q.waiting.len(), q.running)
+    }
+
+    /// True while submissions are accepted.
+    pub fn accepting(&self) -> bool {
+        lock(&self.inner.q).accepting
+    }
+
+    /// Graceful shutdown: refuse new jobs, let running plans finish for up to `grace`, then
+    /// stop them and leave them queued in the store (the next start runs them again); queued
+    /// jobs stay queued in the store. Blocks until the workers are gone.
+    pub fn shutdown(&self, grace: Duration) {
+        {
+            let mut q = lock(&self.inner.q);
+            q.accepting = false;
+            q.stop = true;
+        }
+        self.inner.cv.notify_all();
+        let t0 = Instant::now();
+        while self.counts().1 > 0 && t0.elapsed() < grace {
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        self.inner.abort.store(true, Ordering::SeqCst);
+        let handles: Vec<_> = lock(&self.inner.workers).drain(..).collect();
+        for h in handles {
+            let _ = h.join();
+        }
+    }
+
+    fn worker(&self) {
+        loop {
+            let id = {
+                let mut q = lock(&self.inner.q);
+                loop {
+                    if q.stop {
+                        return;
+                    }
+                    if let Some(id) = q.waiting.pop_front() {
+                        q.running += 1;
+                        break id;
+                    }
+                    q = self.inner.cv.wait(q).unwrap_or_else(|p| p.into_inner());
+                }
+            };
+            let t0 = Instant::now();
+            self.run(&id);
+            let mut q = lock(&self.inner.q);
+            q.running -= 1;
+            q.mean_job_s = 0.8 * q.mean_job_s + 0.2 * t0.elapsed().as_secs_f64();
+        }
+    }
+
+    fn run(&self, id: &str) {
+        let Some(live) = lock(&self.inner.live).get(id).cloned() else { return };
+        if live.cancel.load(Ordering::SeqCst) {
+            self.finish(&live, JobStatus::Cancelled, None, Some("cancelled by the client".into()));
+            return;
+        }
+        let req = {
+            let mut rec = lock(&live.rec);
+            rec.status = JobStatus::Running;
+            rec.started_at = Some(now_s());
+            if let Err(e) = self.inner.store.put_job(&rec) {
+                tracing::error!(job = id, error = %e, "cannot mark the job running");
+            }
+            rec.request.clone()
+        };
+        tracing::info!(job = id, "plan started");
+        let Some(dep) = deployer(&req.options.deployer) else {
+            self.finish(&live, JobStatus::Failed, None, Some(format!("unknown deployer {}", req.options.deployer)));
+            return;
+        };
+        let deadline = Instant::now() + self.inner.cfg.job_timeout;
+        let mut timed_out = false;
+        let mut observer = |ev: PlanEvent| -> bool {
+            let data = serde_json::to_value(&ev).unwrap_or(serde_json::Value::Null);
+            let name = data.get("stage").and_then(|s| s.as_str()).unwrap_or("stage").to_string();
+            self.push_event(&live, &name, data);
+            if Instant::now() > deadline {
+                timed_out = true;
+            }
+            !(timed_out || live.cancel.load(Ordering::SeqCst) || self.inner.abort.load(Ordering::SeqCst))
+        };
+        let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            plan::plan(&req.scenario, dep.as_ref(), &req.options.plan_options(), &mut observer)
+        }));
+        match outcome {
+            Ok(Ok(result)) => match serde_json::to_vec(&result) {
+                Ok(bytes) => {
+                    tracing::info!(job = id, ms = result.timings_ms.total, success = result.metrics.success_rate, "plan done");
+                    self.finish(&live, JobStatus::Done, Some(bytes), None)
+                }
+                Err(e) => self.finish(&live, JobStatus::Failed, None, Some(format!("cannot serialise the result: {e}"))),
+            },
+            Ok(Err(PlanError::Cancelled)) | Ok(Err(PlanError::Deploy(hdnf_core::deploy::DeployError::Cancelled))) => {
+                if self.inner.abort.load(Ordering::SeqCst) && !live.cancel.load(Ordering::SeqCst) {
+                    // Shutting down: leave it queued for the next start.
+                    let mut rec = lock(&live.rec);
+                    rec.status = JobStatus::Queued;
+                    rec.started_at = None;
+                    let _ = self.inner.store.put_job(&rec);
+                    tracing::warn!(job = id, "plan interrupted by shutdown; it stays queued");
+                } else if timed_out {
+                    let secs = self.inner.cfg.job_timeout.as_secs_f64();
+                    self.finish(&live, JobStatus::Cancelled, None, Some(format!("stopped by the time limit of {secs} s")));
+                } else {
+                    self.finish(&live, JobStatus::Cancelled, None, Some("cancelled by the client".into()));
+                }
+            }
+            Ok(Err(e)) => self.finish(&live, JobStatus::Failed, None, Some(e.to_string())),
+            Err(_) => {
+                tracing::error!(job = id, "plan panicked");
+                self.finish(&live, JobStatus::Failed, None, Some("internal error while planning".into()))
+            }
+        }
+    }
+
+    fn finish(&self, live: &Live, status: JobStatus, result: Option<Vec<u8>>, error: Option<String>) {
+        let id = lock(&live.rec).id.clone();
+        let (event, data) = match status {
+            JobStatus::Done => ("done", serde_json::json!({"links": JobLinks::of(&id)})),
+            JobStatus::Failed => ("failed", serde_json::json!({"error": error})),
+            _ => ("cancelled", serde_json::json!({"error": error})),
+        };
+        // The terminal event is published before the status flips: a subscriber that finds the
+        // job over finds the event too, and a stream ends on it.
+        self.push_event(live, event, data);
+        {
+            let mut rec = lock(&live.rec);
+            rec.status = status;
+            rec.finished_at = Some(now_s());
+            rec.error = error;
+        }
+        let events = {
+            let evs = lock(&live.events);
+            let refs: Vec<&JobEvent> = evs.iter().map(|e| e.as_ref()).collect();
+            serde_json::to_vec(&refs).unwrap_or_else(|_| b"[]".to_vec())
+        };
+        let rec = lock(&live.rec).clone();
+        if let Err(e) = self.inner.store.put_finished(&rec, result.as_deref(), &events) {
+            tracing::error!(job = %id, error = %e, "cannot store the finished job");
+        }
+        let mut q = lock(&self.inner.q);
+        q.finished.push_back(id);
+        while q.finished.len() > LIVE_FINISHED {
+            if let Some(old) = q.finished.pop_front() {
+                lock(&self.inner.live).remove(&old);
+            }
+        }
+    }
+}
+
+fn view_of(rec: &JobRecord, events: usize, last: Option<String>) -> JobView {
+    JobView {
+        id: rec.id.clone(),
+        status: rec.status,
+        submitted_at: rec.submitted_at,
+        started_at: rec.started_at,
+        finished_at: rec.finished_at,
+        error: rec.error.clone(),
+        last_stage: last,
+        events,
+        links: JobLinks::of(&rec.id),
+    }
+}
+
+/// A deployer by name.
+pub fn deployer(name: &str) -> Option<Box<dyn Deployer>> {
+    deploy::builtin(name)
+}
+
+/// Checks what the scenario's own validation does not: the options, with pointers.
+pub fn check_request(req: &PlanRequest) -> Result<(), ApiError> {
+    let mut errors = Vec::new();
+    if let Err(e) = req.scenario.validate() {
+        if let ApiError::Invalid(f) = ApiError::from_input(e, "scenario") {
+            errors.extend(f);
+        }
+    }
+    let o = &req.options;
+    if deployer(&o.deployer).is_none() {
+        errors.push(FieldProblem {
+            pointer: "/options/deployer".into(),
+            detail: format!("unknown deployer `{}`; known: {}", o.deployer, deploy::BUILTIN.join(", ")),
+        });
+    }
+    if !(o.energy_reserve.is_finite() && (0.0..=0.9).contains(&o.energy_reserve)) {
+        errors.push(FieldProblem { pointer: "/options/energy_reserve".into(), detail: format!("{} is outside [0, 0.9]", o.energy_reserve) });
+    }
+    if o.max_replans > 8 {
+        errors.push(FieldProblem { pointer: "/options/max_replans".into(), detail: format!("{} is outside [0, 8]", o.max_replans) });
+    }
+    if errors.is_empty() { Ok(()) } else { Err(ApiError::Invalid(errors)) }
+}

@@ -1,0 +1,13 @@
+//! The HDNF service: plans as jobs over HTTP (axum), results and mission recordings, with an
+//! embedded store so that no accepted job is lost. `app(state)` builds the whole router; the
+//! `hdnf` binary (`src/main.rs`) is a thin shell over it and over `hdnf-core`.
+
+pub mod api;
+pub mod jobs;
+pub mod model;
+pub mod openapi;
+pub mod problem;
+pub mod recording;
+pub mod store;
+
+pub use api::{AppState, app};

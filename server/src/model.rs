@@ -1,0 +1,178 @@
+//! The request and response bodies of the HTTP API (besides the domain types of `hdnf-core`).
+
+use hdnf_core::plan::PlanOptions;
+use hdnf_core::scenario::{Deployment, Scenario};
+use serde::{Deserialize, Serialize};
+use utoipa::ToSchema;
+
+use crate::store::JobStatus;
+
+/// A plan to compute: a scenario and the pipeline's options.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PlanRequest {
+    /// The scenario (SPEC §2).
+    pub scenario: Scenario,
+    /// Options; every field has a default.
+    #[serde(default)]
+    pub options: PlanRequestOptions,
+}
+
+/// The pipeline's options.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct PlanRequestOptions {
+    /// Deployer name (see `GET /api/v1/deployers`).
+    pub deployer: String,
+    /// The paper's strict Stage One: fail if any task cannot be assigned.
+    pub strict: bool,
+    /// Local search after the sequential insertion.
+    pub local_search: bool,
+    /// Battery share Stage One keeps in reserve, in [0, 0.9].
+    pub energy_reserve: f64,
+    /// Most Stage One re-plans, in [0, 8].
+    pub max_replans: usize,
+}
+
+impl Default for PlanRequestOptions {
+    fn default() -> Self {
+        let d = PlanOptions::default();
+        PlanRequestOptions {
+            deployer: hdnf_core::deploy::DEFAULT_DEPLOYER.to_string(),
+            strict: d.strict,
+            local_search: d.local_search,
+            energy_reserve: d.energy_reserve,
+            max_replans: d.max_replans,
+        }
+    }
+}
+
+impl PlanRequestOptions {
+    /// The domain's options.
+    pub fn plan_options(&self) -> PlanOptions {
+        PlanOptions {
+            strict: self.strict,
+            local_search: self.local_search,
+            energy_reserve: self.energy_reserve,
+            max_replans: self.max_replans,
+        }
+    }
+}
+
+/// A deployment to evaluate against a scenario.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct EvaluateRequest {
+    /// The scenario.
+    pub scenario: Scenario,
+    /// The stations.
+    pub deployment: Deployment,
+}
+
+/// Links of a job.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct JobLinks {
+    /// The job's status.
+    #[serde(rename = "self")]
+    pub self_: String,
+    /// Its events as Server-Sent Events.
+    pub events: String,
+    /// Its result, once done.
+    pub result: String,
+    /// Its mission recording (`.rrd`), once done.
+    pub recording: String,
+    /// Cancels it.
+    pub cancel: String,
+}
+
+impl JobLinks {
+    /// The links of job `id`.
+    pub fn of(id: &str) -> JobLinks {
+        let base = format!("/api/v1/jobs/{id}");
+        JobLinks {
+            events: format!("{base}/events"),
+            result: format!("{base}/result"),
+            recording: format!("{base}/recording.rrd"),
+            cancel: format!("{base}/cancel"),
+            self_: base,
+        }
+    }
+}
+
+/// A job as the API shows it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct JobView {
+    /// Id.
+    pub id: String,
+    /// Status.
+    pub status: JobStatus,
+    /// Unix time of submission, s.
+    pub submitted_at: f64,
+    /// Unix time the run started, s.
+    pub started_at: Option<f64>,
+    /// Unix time it finished, s.
+    pub finished_at: Option<f64>,
+    /// Why it failed or was cancelled.
+    pub error: Option<String>,
+    /// The last stage reported (`stage_one`, `deploy_snapshot`, …).
+    pub last_stage: Option<String>,
+    /// Events so far.
+    pub events: usize,
+    /// Links.
+    pub links: JobLinks,
+}
+
+/// One deployer.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct DeployerInfo {
+    /// Its name, as `options.deployer` takes it.
+    pub name: String,
+    /// `builtin` (no model), or `policy` (a loaded learned policy).
+    pub kind: String,
+    /// True for the default.
+    pub default: bool,
+    /// Whether it deploys every station (then pruning is skipped).
+    pub uses_all_stations: bool,
+}
+
+/// Liveness and readiness.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct Health {
+    /// `ok`, or why not.
+    pub status: String,
+    /// Jobs waiting.
+    pub queued: usize,
+    /// Jobs running.
+    pub running: usize,
+    /// Worker threads.
+    pub workers: usize,
+}
+
+/// Query of the example scenario.
+#[derive(Debug, Clone, PartialEq, Deserialize, utoipa::IntoParams)]
+#[serde(deny_unknown_fields)]
+pub struct ExampleQuery {
+    /// Side of the square area, m (default 3000).
+    pub area_m: Option<f64>,
+    /// Number of tasks (default 30).
+    pub tasks: Option<usize>,
+    /// Most stations (default: paired with the area).
+    pub max_bs: Option<usize>,
+    /// Seed (default 0).
+    pub seed: Option<u64>,
+}
+
+/// One event of a job's stream (SSE `data`, or one NDJSON line).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct JobEvent {
+    /// 0, 1, 2, … within the job.
+    pub seq: usize,
+    /// The job.
+    pub job_id: String,
+    /// `accepted`, `stage_one`, `deploy_snapshot`, `deployed`, `pruned`, `trajectory`,
+    /// `metrics`, then one of `done`, `failed`, `cancelled`.
+    pub event: String,
+    /// The event's payload: for the stages, the partial result (`hdnf_core::plan::PlanEvent`).
+    #[schema(value_type = Object)]
+    pub data: serde_json::Value,
+}

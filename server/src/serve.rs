@@ -1,0 +1,60 @@
+//! `hdnf serve`: the runtime, the store, the workers, the listener and the graceful shutdown.
+
+use std::net::SocketAddr;
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use anyhow::Context;
+use hdnf_server::jobs::{Config, Jobs};
+use hdnf_server::store::Store;
+use hdnf_server::{AppState, app};
+
+use crate::cli::CliError;
+
+pub fn serve(addr: SocketAddr, data: &Path, static_dir: PathBuf, cfg: Config, grace: Duration) -> Result<(), CliError> {
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,tower_http=info")),
+        )
+        .with_writer(std::io::stderr)
+        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
+        .init();
+    let store = Store::open(data).map_err(|e| CliError::Input(format!("--data: {e}")))?;
+    let jobs = Jobs::start(store, cfg.clone()).map_err(|e| CliError::Other(anyhow::anyhow!("{e}")))?;
+    let (queued, _) = jobs.counts();
+    let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build().context("starting the async runtime")?;
+    rt.block_on(async move {
+        let listener = tokio::net::TcpListener::bind(addr).await.map_err(|e| CliError::Input(format!("--addr: cannot listen on {addr}: {e}")))?;
+        let (tx, rx) = tokio::sync::watch::channel(false);
+        let state = AppState { jobs: jobs.clone(), static_dir: static_dir.clone(), shutdown: rx };
+        tracing::info!(%addr, data = %data.display(), static_dir = %static_dir.display(), workers = cfg.workers, max_queue = cfg.max_queue, requeued = queued, "hdnf serve: listening on http://{addr}/");
+        let shutdown = async move {
+            wait_for_signal().await;
+            tracing::info!("shutting down: refusing new jobs, ending open streams");
+            let _ = tx.send(true);
+        };
+        axum::serve(listener, app(state)).with_graceful_shutdown(shutdown).await.context("serving")?;
+        let j = jobs.clone();
+        tokio::task::spawn_blocking(move || j.shutdown(grace)).await.context("stopping the workers")?;
+        tracing::info!("stopped; unfinished jobs stay queued in the store");
+        Ok::<(), CliError>(())
+    })
+}
+
+async fn wait_for_signal() {
+    let ctrl_c = async {
+        let _ = tokio::signal::ctrl_c().await;
+    };
+    #[cfg(unix)]
+    let term = async {
+        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            Ok(mut s) => {
+                s.recv().await;
+            }
+            Err(_) => std::future::pending::<()>().await,
+        }
+    };
+    #[cfg(not(unix))]
+    let term = std::future::pending::<()>();
+    tokio::select! { _ = ctrl_c => {}, _ = term => {} }
+}

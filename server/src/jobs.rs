@@ -18,7 +18,7 @@ use crate::store::{JobRecord, JobStatus, Store};
 /// Settings of the job system.
 #[derive(Debug, Clone)]
 pub struct Config {
-    /// Worker threads: at most this many plans run at once.
+    /// Worker threads: at most this many plans run at once (0: jobs only queue).
     pub workers: usize,
     /// Most jobs waiting; past it a submission gets 429.
     pub max_queue: usize,
@@ -121,7 +121,8 @@ impl Jobs {
             jobs.push_event(&live, "accepted", serde_json::json!({"requeued": true}));
             lock(&jobs.inner.q).waiting.push_back(id);
         }
-        for i in 0..cfg.workers.max(1) {
+        // Zero workers is allowed (a queue that only fills, for tests and tools).
+        for i in 0..cfg.workers {
             let j = jobs.clone();
             let h = std::thread::Builder::new()
                 .name(format!("plan-worker-{i}"))

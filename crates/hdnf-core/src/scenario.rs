@@ -399,6 +399,11 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Input
             FieldError::new("", format!("document is larger than {} bytes", limits::MAX_JSON_BYTES)),
         ));
     }
+    // Well-formedness first, so that malformed JSON is reported as such even where a typed
+    // parse would stop earlier at a type mismatch.
+    if let Err(e) = serde_json::from_str::<serde::de::IgnoredAny>(text) {
+        return Err(InputError::one(true, FieldError::new("", e.to_string())));
+    }
     let de = &mut serde_json::Deserializer::from_str(text);
     match serde_path_to_error::deserialize::<_, T>(de) {
         Ok(v) => Ok(v),

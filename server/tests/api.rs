@@ -1,0 +1,350 @@
+//! Every route and every error status of the API through `tower::ServiceExt::oneshot`, plus one
+//! real-socket test that reads the SSE and the NDJSON streams to `done`.
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use axum::Router;
+use axum::body::{Body, to_bytes};
+use axum::http::{Request, StatusCode, header};
+use hdnf_server::jobs::{Config, Jobs};
+use hdnf_server::store::Store;
+use hdnf_server::{AppState, app};
+use serde_json::{Value, json};
+use tower::ServiceExt;
+
+struct Fixture {
+    app: Router,
+    jobs: Jobs,
+    _tx: tokio::sync::watch::Sender<bool>,
+}
+
+fn data_dir() -> PathBuf {
+    std::env::temp_dir().join(format!("hdnf-api-test-{}", uuid_like()))
+}
+
+fn uuid_like() -> String {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static N: AtomicU64 = AtomicU64::new(0);
+    format!("{}-{}-{}", std::process::id(), N.fetch_add(1, Ordering::SeqCst), Instant::now().elapsed().as_nanos())
+}
+
+fn fixture(workers: usize, max_queue: usize) -> Fixture {
+    let store = Store::open(&data_dir()).expect("store");
+    let jobs = Jobs::start(store, Config { workers, max_queue, job_timeout: Duration::from_secs(60) }).expect("jobs");
+    let (tx, rx) = tokio::sync::watch::channel(false);
+    let static_dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../static");
+    Fixture { app: app(AppState { jobs: jobs.clone(), static_dir, shutdown: rx }), jobs, _tx: tx }
+}
+
+/// A small, fast scenario.
+fn scenario() -> Value {
+    json!({"area_m": [1500, 1500], "depot_m": [200, 100, 0],
+           "tasks": [{"id": 1, "pos_m": [700, 400], "payload_kg": 1.0, "window_s": [0, 2400]},
+                     {"id": 2, "pos_m": [1100, 900], "payload_kg": 0.8, "window_s": [100, 2600]},
+                     {"id": 3, "pos_m": [300, 1200], "payload_kg": 1.2, "window_s": [0, 2400]}],
+           "ecsn": {"max_bs": 6}, "sampling": {"grid_k": 30}})
+}
+
+async fn call(app: &Router, method: &str, uri: &str, ctype: Option<&str>, body: Vec<u8>) -> (StatusCode, axum::http::HeaderMap, Vec<u8>) {
+    let mut b = Request::builder().method(method).uri(uri);
+    if let Some(c) = ctype {
+        b = b.header(header::CONTENT_TYPE, c);
+    }
+    let resp = app.clone().oneshot(b.body(Body::from(body)).unwrap()).await.unwrap();
+    let (parts, body) = resp.into_parts();
+    let bytes = to_bytes(body, 64 << 20).await.unwrap().to_vec();
+    (parts.status, parts.headers, bytes)
+}
+
+async fn get(app: &Router, uri: &str) -> (StatusCode, axum::http::HeaderMap, Vec<u8>) {
+    call(app, "GET", uri, None, Vec::new()).await
+}
+
+async fn post_json(app: &Router, uri: &str, v: &Value) -> (StatusCode, axum::http::HeaderMap, Vec<u8>) {
+    call(app, "POST", uri, Some("application/json"), serde_json::to_vec(v).unwrap()).await
+}
+
+fn json_of(b: &[u8]) -> Value {
+    serde_json::from_slice(b).unwrap_or_else(|e| panic!("not JSON ({e}): {}", String::from_utf8_lossy(b)))
+}
+
+/// A problem+json answer with the given status, naming the given pointers.
+fn check_problem(status: StatusCode, headers: &axum::http::HeaderMap, body: &[u8], expect: StatusCode, pointers: &[&str]) {
+    assert_eq!(status, expect, "{}", String::from_utf8_lossy(body));
+    assert_eq!(headers.get(header::CONTENT_TYPE).unwrap(), "application/problem+json");
+    let p = json_of(body);
+    assert_eq!(p["status"], expect.as_u16());
+    assert!(p["type"].is_string() && p["title"].is_string() && p["detail"].is_string());
+    let got: Vec<&str> = p["errors"].as_array().map(|a| a.iter().filter_map(|e| e["pointer"].as_str()).collect()).unwrap_or_default();
+    for ptr in pointers {
+        assert!(got.contains(ptr), "expected pointer {ptr} in {got:?}");
+    }
+}
+
+async fn wait_done(app: &Router, id: &str) -> Value {
+    let t0 = Instant::now();
+    loop {
+        let (s, _, b) = get(app, &format!("/api/v1/jobs/{id}")).await;
+        assert_eq!(s, StatusCode::OK);
+        let v = json_of(&b);
+        if ["done", "failed", "cancelled"].contains(&v["status"].as_str().unwrap_or("")) {
+            return v;
+        }
+        assert!(t0.elapsed() < Duration::from_secs(60), "job {id} did not finish");
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+}
+
+#[tokio::test]
+async fn health_model_and_docs_routes() {
+    let f = fixture(1, 8);
+    for uri in ["/healthz", "/readyz"] {
+        let (s, _, b) = get(&f.app, uri).await;
+        assert_eq!(s, StatusCode::OK);
+        assert_eq!(json_of(&b)["status"], "ok");
+    }
+    let (s, _, b) = get(&f.app, "/api/v1/deployers").await;
+    assert_eq!(s, StatusCode::OK);
+    let d = json_of(&b);
+    assert!(d.as_array().unwrap().iter().any(|x| x["name"] == "greedy3d" && x["default"] == true));
+    assert!(d.as_array().unwrap().iter().any(|x| x["name"] == "grid" && x["uses_all_stations"] == true));
+
+    let (s, _, b) = get(&f.app, "/api/v1/scenarios/example?area_m=4000&tasks=12&seed=3").await;
+    assert_eq!(s, StatusCode::OK);
+    let sc = json_of(&b);
+    assert_eq!(sc["tasks"].as_array().unwrap().len(), 12);
+    assert_eq!(sc["ecsn"]["max_bs"], 25);
+    let (s, h, b) = get(&f.app, "/api/v1/scenarios/example?tasks=0&max_bs=1000").await;
+    check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/tasks", "/max_bs"]);
+    let (s, h, b) = get(&f.app, "/api/v1/scenarios/example?area_m=wide").await;
+    check_problem(s, &h, &b, StatusCode::BAD_REQUEST, &[]);
+
+    let (s, _, b) = get(&f.app, "/api/v1/openapi.json").await;
+    assert_eq!(s, StatusCode::OK);
+    let doc = json_of(&b);
+    assert_eq!(doc["openapi"], "3.1.0");
+    for p in ["/api/v1/jobs", "/api/v1/jobs/{id}", "/api/v1/jobs/{id}/result", "/api/v1/jobs/{id}/events", "/api/v1/jobs/{id}/cancel",
+              "/api/v1/jobs/{id}/recording.rrd", "/api/v1/plan/stream", "/api/v1/evaluate", "/api/v1/scenarios/example",
+              "/api/v1/deployers", "/healthz", "/readyz", "/api/v1/openapi.json"] {
+        assert!(doc["paths"].get(p).is_some(), "OpenAPI document lacks {p}");
+    }
+    let (s, h, b) = get(&f.app, "/api/v1/docs").await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(h.get(header::CONTENT_TYPE).unwrap().to_str().unwrap().starts_with("text/html"));
+    assert!(String::from_utf8_lossy(&b).contains("/vendor/swagger-ui/swagger-ui-bundle.js"));
+    let (s, _, b) = get(&f.app, "/vendor/swagger-ui/swagger-ui-bundle.js").await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(b.len() > 100_000, "the docs UI's script is vendored");
+    let (s, _, b) = get(&f.app, "/").await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(String::from_utf8_lossy(&b).contains("HDNF"));
+    let (s, h, b) = get(&f.app, "/api/v1/no-such-route").await;
+    check_problem(s, &h, &b, StatusCode::NOT_FOUND, &[]);
+}
+
+#[tokio::test]
+async fn evaluate_and_its_errors() {
+    let f = fixture(1, 8);
+    let req = json!({"scenario": scenario(), "deployment": {"bs": [[600, 500, 100]]}});
+    let (s, _, b) = post_json(&f.app, "/api/v1/evaluate", &req).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let v = json_of(&b);
+    let sc: hdnf_core::scenario::Scenario = serde_json::from_value(scenario()).unwrap();
+    let expect = hdnf_core::coverage::evaluate(&sc, &[[600.0, 500.0, 100.0]]);
+    assert_eq!(v["c_syn"].as_f64().unwrap(), expect.c_syn);
+    assert_eq!(v["sinr_db"]["vertical"].as_array().unwrap().len(), 3 * 16);
+
+    let bad = json!({"scenario": scenario(), "deployment": {"bs": [[600, 500, -3]]}});
+    let (s, h, b) = post_json(&f.app, "/api/v1/evaluate", &bad).await;
+    check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/deployment/bs/0"]);
+    let mut sc_bad = scenario();
+    sc_bad["tasks"][1]["window_s"] = json!([500, 100]);
+    let (s, h, b) = post_json(&f.app, "/api/v1/evaluate", &json!({"scenario": sc_bad, "deployment": {"bs": []}})).await;
+    check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/scenario/tasks/1/window_s"]);
+    let (s, h, b) = post_json(&f.app, "/api/v1/evaluate", &json!({"scenario": scenario(), "deployment": {"bs": []}, "extra": 1})).await;
+    check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/extra"]);
+    let (s, h, b) = call(&f.app, "POST", "/api/v1/evaluate", Some("text/plain"), b"{}".to_vec()).await;
+    check_problem(s, &h, &b, StatusCode::UNSUPPORTED_MEDIA_TYPE, &[]);
+    let (s, h, b) = call(&f.app, "POST", "/api/v1/evaluate", None, b"{}".to_vec()).await;
+    check_problem(s, &h, &b, StatusCode::UNSUPPORTED_MEDIA_TYPE, &[]);
+    let (s, h, b) = call(&f.app, "POST", "/api/v1/evaluate", Some("application/json"), b"{\"scenario\": [1, ".to_vec()).await;
+    check_problem(s, &h, &b, StatusCode::BAD_REQUEST, &[]);
+    let huge = vec![b' '; hdnf_core::scenario::limits::MAX_JSON_BYTES + 10];
+    let (s, h, b) = call(&f.app, "POST", "/api/v1/evaluate", Some("application/json"), huge).await;
+    check_problem(s, &h, &b, StatusCode::PAYLOAD_TOO_LARGE, &[]);
+}
+
+#[tokio::test]
+async fn jobs_lifecycle_events_result_and_errors() {
+    let f = fixture(1, 8);
+    let (s, h, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": scenario(), "options": {"deployer": "greedy3d"}})).await;
+    assert_eq!(s, StatusCode::ACCEPTED, "{}", String::from_utf8_lossy(&b));
+    let v = json_of(&b);
+    let id = v["id"].as_str().unwrap().to_string();
+    assert_eq!(h.get(header::LOCATION).unwrap().to_str().unwrap(), format!("/api/v1/jobs/{id}"));
+    assert_eq!(v["links"]["result"], format!("/api/v1/jobs/{id}/result"));
+    let done = wait_done(&f.app, &id).await;
+    assert_eq!(done["status"], "done", "{done}");
+    let (s, _, b) = get(&f.app, &format!("/api/v1/jobs/{id}/result")).await;
+    assert_eq!(s, StatusCode::OK);
+    let r = json_of(&b);
+    for k in ["deployment", "uavs", "unassigned", "metrics", "models", "timings_ms"] {
+        assert!(r.get(k).is_some(), "result.{k}");
+    }
+    assert_eq!(r["metrics"]["success_rate"], 1.0);
+    // The SSE stream of a finished job replays every event and ends.
+    let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{id}/events")).await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(h.get(header::CONTENT_TYPE).unwrap().to_str().unwrap().starts_with("text/event-stream"));
+    let text = String::from_utf8_lossy(&b);
+    for e in ["accepted", "stage_one", "deploy_snapshot", "deployed", "pruned", "trajectory", "metrics", "done"] {
+        assert!(text.contains(&format!("event: {e}\n")), "SSE lacks {e}");
+    }
+    let (s, h, b) = call(&f.app, "POST", &format!("/api/v1/jobs/{id}/cancel"), None, Vec::new()).await;
+    check_problem(s, &h, &b, StatusCode::CONFLICT, &[]);
+    let (s, _, b) = get(&f.app, &format!("/api/v1/jobs/{id}/recording.rrd")).await;
+    assert!(s == StatusCode::OK || s == StatusCode::INTERNAL_SERVER_ERROR, "{}", String::from_utf8_lossy(&b));
+
+    // Unknown jobs.
+    for uri in ["/api/v1/jobs/nope", "/api/v1/jobs/nope/result", "/api/v1/jobs/nope/events", "/api/v1/jobs/nope/recording.rrd"] {
+        let (s, h, b) = get(&f.app, uri).await;
+        check_problem(s, &h, &b, StatusCode::NOT_FOUND, &[]);
+    }
+    let (s, h, b) = call(&f.app, "POST", "/api/v1/jobs/nope/cancel", None, Vec::new()).await;
+    check_problem(s, &h, &b, StatusCode::NOT_FOUND, &[]);
+
+    // Bad submissions.
+    let mut bad = scenario();
+    bad["tasks"][2]["pos_m"] = json!([9000, 1]);
+    bad["fleet"] = json!({"uavs": 0});
+    let (s, h, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": bad, "options": {"deployer": "nope", "energy_reserve": 3}})).await;
+    check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/scenario/tasks/2/pos_m", "/scenario/fleet/uavs", "/options/deployer", "/options/energy_reserve"]);
+    let (s, h, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": {"area_m": [10, "x"]}})).await;
+    check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/scenario/area_m/1"]);
+    let (s, h, b) = post_json(&f.app, "/api/v1/plan/stream", &json!({"scenario": scenario(), "colour": "red"})).await;
+    check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/colour"]);
+    let (s, h, b) = call(&f.app, "POST", "/api/v1/jobs", Some("application/json"), b"{,}".to_vec()).await;
+    check_problem(s, &h, &b, StatusCode::BAD_REQUEST, &[]);
+    let (s, h, b) = call(&f.app, "POST", "/api/v1/plan/stream", Some("text/csv"), b"a,b".to_vec()).await;
+    check_problem(s, &h, &b, StatusCode::UNSUPPORTED_MEDIA_TYPE, &[]);
+    let huge = format!("{{\"scenario\": {{\"pad\": \"{}\"}}}}", "x".repeat(hdnf_core::scenario::limits::MAX_JSON_BYTES));
+    let (s, h, b) = call(&f.app, "POST", "/api/v1/jobs", Some("application/json"), huge.into_bytes()).await;
+    check_problem(s, &h, &b, StatusCode::PAYLOAD_TOO_LARGE, &[]);
+}
+
+#[tokio::test]
+async fn ndjson_stream_runs_to_done() {
+    let f = fixture(1, 8);
+    let (s, h, b) = post_json(&f.app, "/api/v1/plan/stream", &json!({"scenario": scenario()})).await;
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(h.get(header::CONTENT_TYPE).unwrap(), "application/x-ndjson");
+    let lines: Vec<Value> = String::from_utf8_lossy(&b).lines().map(|l| json_of(l.as_bytes())).collect();
+    assert_eq!(lines.first().unwrap()["event"], "accepted");
+    assert_eq!(lines.last().unwrap()["event"], "done");
+    let seqs: Vec<u64> = lines.iter().map(|l| l["seq"].as_u64().unwrap()).collect();
+    assert_eq!(seqs, (0..lines.len() as u64).collect::<Vec<_>>(), "every event once, in order");
+    assert!(lines.iter().any(|l| l["event"] == "deploy_snapshot"));
+    assert_eq!(lines.iter().filter(|l| l["event"] == "trajectory").count(), 7);
+}
+
+#[tokio::test]
+async fn cancel_queue_limit_and_shutdown() {
+    let f = fixture(1, 2);
+    let mut big = scenario();
+    big["area_m"] = json!([5000, 5000]);
+    big["sampling"] = json!({"grid_k": 100});
+    big["ecsn"] = json!({"max_bs": 35});
+    let mut ids = Vec::new();
+    let mut refused = 0;
+    for _ in 0..6 {
+        let (s, h, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": big})).await;
+        if s == StatusCode::TOO_MANY_REQUESTS {
+            check_problem(s, &h, &b, StatusCode::TOO_MANY_REQUESTS, &[]);
+            let ra: u64 = h.get(header::RETRY_AFTER).unwrap().to_str().unwrap().parse().unwrap();
+            assert!(ra >= 1);
+            refused += 1;
+        } else {
+            assert_eq!(s, StatusCode::ACCEPTED);
+            ids.push(json_of(&b)["id"].as_str().unwrap().to_string());
+        }
+    }
+    assert!(refused >= 3, "a queue of 2 behind one worker refuses at least 3 of 6");
+    // Cancel the last accepted (queued) job: at once.
+    let last = ids.last().unwrap().clone();
+    let (s, _, b) = call(&f.app, "POST", &format!("/api/v1/jobs/{last}/cancel"), None, Vec::new()).await;
+    assert_eq!(s, StatusCode::ACCEPTED);
+    assert_eq!(json_of(&b)["status"], "cancelled");
+    let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{last}/result")).await;
+    check_problem(s, &h, &b, StatusCode::CONFLICT, &[]);
+    // Cancel the running one: the worker stops at the next stage boundary.
+    let first = ids[0].clone();
+    let (s, _, _) = call(&f.app, "POST", &format!("/api/v1/jobs/{first}/cancel"), None, Vec::new()).await;
+    assert!(s == StatusCode::ACCEPTED || s == StatusCode::CONFLICT);
+    let v = wait_done(&f.app, &first).await;
+    assert!(v["status"] == "cancelled" || v["status"] == "done");
+    // A job still running: its result is not there yet.
+    if ids.len() > 2 {
+        let (s, _, _) = get(&f.app, &format!("/api/v1/jobs/{}/result", ids[1])).await;
+        assert!(s == StatusCode::CONFLICT || s == StatusCode::OK);
+    }
+    // Shutdown: not ready, and submissions get 503.
+    let jobs = f.jobs.clone();
+    tokio::task::spawn_blocking(move || jobs.shutdown(Duration::from_millis(10))).await.unwrap();
+    let (s, _, _) = get(&f.app, "/readyz").await;
+    assert_eq!(s, StatusCode::SERVICE_UNAVAILABLE);
+    let (s, h, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": scenario()})).await;
+    check_problem(s, &h, &b, StatusCode::SERVICE_UNAVAILABLE, &[]);
+}
+
+#[tokio::test]
+async fn jobs_survive_a_restart() {
+    let dir = data_dir();
+    let cfg = |workers| Config { workers, max_queue: 8, job_timeout: Duration::from_secs(60) };
+    let id = {
+        // No worker: the job stays queued, as when the process dies before running it.
+        let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(0)).unwrap();
+        let req: hdnf_server::model::PlanRequest = serde_json::from_value(json!({"scenario": scenario()})).unwrap();
+        jobs.submit(req).unwrap().id
+    };
+    let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(1)).unwrap();
+    let t0 = Instant::now();
+    while jobs.view(&id).unwrap().status != hdnf_server::store::JobStatus::Done {
+        assert!(t0.elapsed() < Duration::from_secs(60), "the re-queued job did not finish");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    assert!(jobs.result(&id).is_ok());
+    jobs.shutdown(Duration::from_millis(0));
+}
+
+/// A real socket: the SSE stream and the NDJSON stream, read to `done`.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn real_socket_streams_to_done() {
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let f = fixture(2, 8);
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let addr = listener.local_addr().unwrap();
+    let app = f.app.clone();
+    tokio::spawn(async move { axum::serve(listener, app).await.unwrap() });
+
+    async fn http(addr: std::net::SocketAddr, req: String) -> String {
+        let mut s = tokio::net::TcpStream::connect(addr).await.unwrap();
+        s.write_all(req.as_bytes()).await.unwrap();
+        let mut out = Vec::new();
+        tokio::time::timeout(Duration::from_secs(60), s.read_to_end(&mut out)).await.expect("stream ended in time").unwrap();
+        String::from_utf8_lossy(&out).into_owned()
+    }
+    let body = serde_json::to_string(&json!({"scenario": scenario()})).unwrap();
+    let post = |path: &str| format!("POST {path} HTTP/1.1\r\nhost: x\r\ncontent-type: application/json\r\ncontent-length: {}\r\nconnection: close\r\n\r\n{body}", body.len());
+    let resp = http(addr, post("/api/v1/jobs")).await;
+    assert!(resp.starts_with("HTTP/1.1 202"), "{resp}");
+    let id = resp.split("\"id\":\"").nth(1).unwrap().split('"').next().unwrap().to_string();
+    let sse = http(addr, format!("GET /api/v1/jobs/{id}/events HTTP/1.1\r\nhost: x\r\naccept: text/event-stream\r\nconnection: close\r\n\r\n")).await;
+    assert!(sse.starts_with("HTTP/1.1 200"), "{sse}");
+    for e in ["event: accepted", "event: stage_one", "event: deploy_snapshot", "event: trajectory", "event: metrics", "event: done"] {
+        assert!(sse.contains(e), "SSE over a socket lacks `{e}`");
+    }
+    let nd = http(addr, post("/api/v1/plan/stream")).await;
+    assert!(nd.starts_with("HTTP/1.1 200"), "{nd}");
+    assert!(nd.contains("\"event\":\"accepted\"") && nd.contains("\"event\":\"done\""), "NDJSON over a socket runs to done");
+}

@@ -418,24 +418,25 @@ impl Jobs {
             JobStatus::Failed => ("failed", serde_json::json!({"error": error})),
             _ => ("cancelled", serde_json::json!({"error": error})),
         };
-        // The terminal event is published before the status flips: a subscriber that finds the
-        // job over finds the event too, and a stream ends on it.
-        self.push_event(live, event, data);
-        {
-            let mut rec = lock(&live.rec);
-            rec.status = status;
-            rec.finished_at = Some(now_s());
-            rec.error = error;
-        }
+        // Durable first: the stored record, result and event log (with the terminal event)
+        // are written before the event is published and the status flips, so that a client
+        // that sees `done` can always fetch the result.
+        let mut rec = lock(&live.rec).clone();
+        rec.status = status;
+        rec.finished_at = Some(now_s());
+        rec.error = error;
         let events = {
             let evs = lock(&live.events);
-            let refs: Vec<&JobEvent> = evs.iter().map(|e| e.as_ref()).collect();
+            let terminal = JobEvent { seq: evs.len(), job_id: id.clone(), event: event.to_string(), data: data.clone() };
+            let mut refs: Vec<&JobEvent> = evs.iter().map(|e| e.as_ref()).collect();
+            refs.push(&terminal);
             serde_json::to_vec(&refs).unwrap_or_else(|_| b"[]".to_vec())
         };
-        let rec = lock(&live.rec).clone();
         if let Err(e) = self.inner.store.put_finished(&rec, result.as_deref(), &events) {
             tracing::error!(job = %id, error = %e, "cannot store the finished job");
         }
+        self.push_event(live, event, data);
+        *lock(&live.rec) = rec;
         let mut q = lock(&self.inner.q);
         q.finished.push_back(id);
         while q.finished.len() > LIVE_FINISHED {

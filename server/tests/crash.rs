@@ -1,0 +1,106 @@
+//! Crash test: kill -9 the real server while jobs are queued and running, restart it on the same
+//! store, and check that every accepted job completes with the result a run without the crash
+//! gives (timings aside).
+
+mod common;
+
+use std::net::{SocketAddr, TcpListener};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use common::http;
+use serde_json::{Value, json};
+
+fn free_port() -> u16 {
+    TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
+}
+
+fn start(addr: SocketAddr, data: &std::path::Path) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_hdnf"))
+        .args(["serve", "--addr", &addr.to_string(), "--data", data.to_str().unwrap(), "--workers", "2"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("start hdnf serve")
+}
+
+async fn wait_up(addr: SocketAddr) {
+    let t0 = Instant::now();
+    while http(addr, "GET", "/healthz", None).await.map(|r| r.0).ok() != Some(200) {
+        assert!(t0.elapsed() < Duration::from_secs(30), "server did not come up");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+}
+
+fn scenario(seed: u64) -> Value {
+    let s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec { area_m: 3000.0, tasks: 20, max_bs: 12, seed });
+    serde_json::to_value(s).unwrap()
+}
+
+/// A result without its wall times.
+fn strip(mut v: Value) -> Value {
+    if let Some(o) = v.as_object_mut() {
+        o.remove("timings_ms");
+    }
+    v
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn kill_9_loses_no_accepted_job() {
+    let data = std::env::temp_dir().join(format!("hdnf-crash-test-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&data);
+    let addr: SocketAddr = format!("127.0.0.1:{}", free_port()).parse().unwrap();
+    let mut server = start(addr, &data);
+    wait_up(addr).await;
+    let mut jobs = Vec::new();
+    for seed in 0..8u64 {
+        let body = json!({"scenario": scenario(seed)}).to_string();
+        let (status, _, b) = http(addr, "POST", "/api/v1/jobs", Some(&body)).await.unwrap();
+        assert_eq!(status, 202, "{b}");
+        let id = serde_json::from_str::<Value>(&b).unwrap()["id"].as_str().unwrap().to_string();
+        jobs.push((seed, id));
+    }
+    // Wait until something runs, then crash.
+    let t0 = Instant::now();
+    loop {
+        let (_, _, b) = http(addr, "GET", "/healthz", None).await.unwrap();
+        let h: Value = serde_json::from_str(&b).unwrap();
+        if h["running"].as_u64().unwrap_or(0) > 0 {
+            assert!(h["queued"].as_u64().unwrap_or(0) > 0, "jobs are still queued at the crash");
+            break;
+        }
+        assert!(t0.elapsed() < Duration::from_secs(30));
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
+    server.kill().unwrap(); // SIGKILL
+    server.wait().unwrap();
+
+    let mut server = start(addr, &data);
+    wait_up(addr).await;
+    for (seed, id) in &jobs {
+        let t0 = Instant::now();
+        let got = loop {
+            let (status, _, b) = http(addr, "GET", &format!("/api/v1/jobs/{id}/result"), None).await.unwrap();
+            if status == 200 {
+                break serde_json::from_str::<Value>(&b).unwrap();
+            }
+            assert_eq!(status, 409, "job {id}: {b}");
+            assert!(t0.elapsed() < Duration::from_secs(120), "job {id} never completed after the restart");
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        };
+        let s: hdnf_core::scenario::Scenario = serde_json::from_value(scenario(*seed)).unwrap();
+        let dep = hdnf_core::deploy::builtin(hdnf_core::deploy::DEFAULT_DEPLOYER).unwrap();
+        let clean = hdnf_core::plan::plan(&s, dep.as_ref(), &Default::default(), &mut |_| true).unwrap();
+        // Both through the same JSON text, so that only the plans can differ.
+        let clean: Value = serde_json::from_str(&serde_json::to_string(&clean).unwrap()).unwrap();
+        let (got, clean) = (strip(got), strip(clean));
+        if got != clean {
+            let (g, c) = (got.to_string(), clean.to_string());
+            let at = g.bytes().zip(c.bytes()).position(|(a, b)| a != b).unwrap_or(0);
+            panic!("job {id} (seed {seed}) differs from a run without the crash at byte {at}: {} vs {}", &g[at.saturating_sub(80)..(at + 80).min(g.len())], &c[at.saturating_sub(80)..(at + 80).min(c.len())]);
+        }
+    }
+    server.kill().unwrap();
+    let _ = server.wait();
+    let _ = std::fs::remove_dir_all(&data);
+}

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The main job: plan the embedded default scenario (3000 m, 30 tasks, 15 UAV-BSs, seed 0) with
-# the default deployer and print a readable summary. Extra arguments go to `hdnf plan`.
+# The main job: build and start the service (API + UI) on http://127.0.0.1:8080/, with its job
+# store in ./data. Extra arguments go to `hdnf serve` (e.g. --addr 0.0.0.0:8080).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-exec cargo run --release --locked --quiet --bin hdnf -- plan --example --summary "$@"
+exec cargo run --release --locked --quiet --bin hdnf -- serve "$@"

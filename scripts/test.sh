@@ -11,6 +11,11 @@ if [ ! -f "$HDNF_SHARED/conformance/check.py" ]; then
 fi
 command -v python3 >/dev/null || { echo "test.sh: python3 is required for the conformance check" >&2; exit 1; }
 
+echo "== test tools (schemathesis, rerun CLI)"
+tools_bin=$(scripts/setup-tools.sh)
+export PATH="$tools_bin:$PATH"
+command -v curl >/dev/null || { echo "test.sh: curl is required" >&2; exit 1; }
+
 echo "== architecture invariants"
 scripts/check-invariants.sh
 
@@ -21,3 +26,6 @@ echo "== conformance (../shared/conformance/check.py)"
 target_dir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json,sys; print(json.load(sys.stdin)["target_directory"])')
 cargo build --release --locked --bin hdnf
 python3 "$HDNF_SHARED/conformance/check.py" --bin "$target_dir/release/hdnf"
+
+echo "== schemathesis against the served OpenAPI document"
+scripts/schemathesis.sh "$target_dir/release/hdnf"

@@ -352,7 +352,9 @@ fn log_world(rec: &RecordingStream, c: &Ctx) -> Result<(), RrdError> {
         let path: Vec<[f64; 3]> = track::corners(&u.trajectory).iter().map(|p| [p[0], p[1], p[2]]).collect();
         rec.log_static(
             paths::uav_path(u.id),
-            &LineStrips3D::new([path]).with_colors([color(style::dim(style::uav(u.id)))]).with_radii([ui(style::R_PATH)]),
+            &LineStrips3D::new([path])
+                .with_colors([color(style::dim(style::uav(u.id)))])
+                .with_radii([ui(style::R_PATH)]),
         )?;
         rec.log_static(
             paths::uav_position(u.id),
@@ -462,8 +464,12 @@ fn log_deployment(rec: &RecordingStream, c: &Ctx, snaps: &[Vec<[f64; 3]>]) -> Re
         log_stations(rec, c, bs, &links, &reaches)?;
         rec.log(
             paths::DEPLOY_LOG,
-            &TextLog::new(format!("step {i}: deployer snapshot, {} stations, {} backhaul links", bs.len(), links.len()))
-                .with_level(TextLogLevel::DEBUG),
+            &TextLog::new(format!(
+                "step {i}: deployer snapshot, {} stations, {} backhaul links",
+                bs.len(),
+                links.len()
+            ))
+            .with_level(TextLogLevel::DEBUG),
         )?;
     }
     let d = &c.r.deployment;
@@ -629,10 +635,15 @@ fn log_mission(rec: &RecordingStream, c: &Ctx) -> Result<(), RrdError> {
     }
     // Deliveries so far, cumulative; unassigned tasks from t = 0.
     let at = |id: u64| c.tasks.get(&id).map(|t| [t.pos_m[0], t.pos_m[1], 0.0]);
-    let mut events: Vec<(f64, [f64; 3], Rgb)> = r.unassigned.iter().filter_map(|x| Some((0.0, at(x.id)?, style::UNASSIGNED))).collect();
+    let mut events: Vec<(f64, [f64; 3], Rgb)> =
+        r.unassigned.iter().filter_map(|x| Some((0.0, at(x.id)?, style::UNASSIGNED))).collect();
     for d in r.uavs.iter().flat_map(|u| &u.deliveries) {
         if let Some(p) = at(d.id) {
-            events.push((d.arrival_s, p, if d.outcome == Outcome::Completed { style::DELIVERED } else { style::FAILED }));
+            events.push((
+                d.arrival_s,
+                p,
+                if d.outcome == Outcome::Completed { style::DELIVERED } else { style::FAILED },
+            ));
         }
     }
     events.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -655,7 +666,8 @@ fn log_mission(rec: &RecordingStream, c: &Ctx) -> Result<(), RrdError> {
     for x in &r.unassigned {
         rec.log(
             paths::PLAN_LOG,
-            &TextLog::new(format!("task {} unassigned by Stage One ({})", x.id, x.reason)).with_level(TextLogLevel::WARN),
+            &TextLog::new(format!("task {} unassigned by Stage One ({})", x.id, x.reason))
+                .with_level(TextLogLevel::WARN),
         )?;
     }
     Ok(())

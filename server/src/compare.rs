@@ -121,8 +121,8 @@ pub fn markdown(rows: &[Row]) -> String {
             mode = m;
             let name = if m == Interference::Orthogonal as u8 { "orthogonal" } else { "co_channel" };
             let _ = writeln!(out, "\n**Interference: `{name}`**\n");
-            let _ = writeln!(out, "| area (m) | max_bs | deployer | runs | success rate | outage slots | BS count | c_syn | C_conn | plan ms |");
-            let _ = writeln!(out, "|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|");
+            let _ = writeln!(out, "| area (m) | max_bs | deployer | runs | success rate | outage slots | BS count | c_syn | C_conn |");
+            let _ = writeln!(out, "|---:|---:|---|---:|---:|---:|---:|---:|---:|");
         }
         let sel: Vec<&Row> = rows
             .iter()
@@ -132,14 +132,13 @@ pub fn markdown(rows: &[Row]) -> String {
         let mean = |f: &dyn Fn(&Row) -> f64| sel.iter().map(|r| f(r)).sum::<f64>() / n;
         let _ = writeln!(
             out,
-            "| {area} | {max_bs} | {dep} | {} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} | {:.0} |",
+            "| {area} | {max_bs} | {dep} | {} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} |",
             sel.len(),
             mean(&|r| r.success_rate),
             mean(&|r| r.outage_slots as f64),
             mean(&|r| r.bs_count as f64),
             mean(&|r| r.c_syn),
             mean(&|r| r.c_conn),
-            mean(&|r| r.total_ms),
         );
     }
     out

@@ -437,7 +437,7 @@ fn coverage_mesh(c: &Ctx) -> (Mesh3D, usize) {
         for i in 0..k {
             let (x0, y0) = (i as f64 * dx, j as f64 * dy);
             let db = c.sinr_db([x0 + 0.5 * dx, y0 + 0.5 * dy, 0.0]);
-            if !(db >= c.gamma_db) {
+            if db.is_nan() || db < c.gamma_db {
                 outage += 1;
             }
             let col = color(style::coverage(db, c.gamma_db));

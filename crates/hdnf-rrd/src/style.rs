@@ -57,7 +57,7 @@ pub(crate) fn dim(c: Rgb) -> Rgb {
 /// it (or when not finite), else a dark-blue → green → yellow ramp over
 /// `[Γ, Γ + COVERAGE_SPAN_DB]`.
 pub(crate) fn coverage(db: f64, gamma_db: f64) -> Rgb {
-    if !(db >= gamma_db) {
+    if db.is_nan() || db < gamma_db {
         return OUTAGE;
     }
     const STOPS: [Rgb; 5] = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]];

@@ -72,12 +72,12 @@ pub(crate) struct OutageRun {
     pub min_db: f64,
 }
 
-/// The runs of slots with `S < gamma_db` (a non-finite `S` counts as outage).
+/// The runs of slots with `S < gamma_db` (as the simulation counts them; NaN counts too).
 pub(crate) fn outage_runs(sinr_db: &[f64], gamma_db: f64) -> Vec<OutageRun> {
     let mut runs: Vec<OutageRun> = Vec::new();
     let mut open = false;
     for (k, &db) in sinr_db.iter().enumerate() {
-        let out = !(db >= gamma_db);
+        let out = db.is_nan() || db < gamma_db;
         match (out, open, runs.last_mut()) {
             (true, true, Some(r)) => {
                 r.slots += 1;

@@ -104,3 +104,51 @@ async fn kill_9_loses_no_accepted_job() {
     let _ = server.wait();
     let _ = std::fs::remove_dir_all(&data);
 }
+
+/// SIGTERM: the server ends open streams, refuses new work, stops within its grace period and
+/// keeps the unfinished jobs queued; a restart completes every one of them.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn sigterm_is_graceful_and_keeps_the_queue() {
+    let data = std::env::temp_dir().join(format!("hdnf-sigterm-test-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&data);
+    let addr: SocketAddr = format!("127.0.0.1:{}", free_port()).parse().unwrap();
+    let mut server = start(addr, &data);
+    wait_up(addr).await;
+    let mut ids = Vec::new();
+    for seed in 10..16u64 {
+        let body = json!({"scenario": scenario(seed)}).to_string();
+        let (status, _, b) = http(addr, "POST", "/api/v1/jobs", Some(&body)).await.unwrap();
+        assert_eq!(status, 202, "{b}");
+        ids.push(serde_json::from_str::<Value>(&b).unwrap()["id"].as_str().unwrap().to_string());
+    }
+    // An open SSE stream on the last job (still queued): the shutdown must end it.
+    let last = ids.last().unwrap().clone();
+    let stream = tokio::spawn(async move { http(addr, "GET", &format!("/api/v1/jobs/{last}/events"), None).await });
+    tokio::time::sleep(Duration::from_millis(200)).await;
+    let t0 = Instant::now();
+    let status = Command::new("kill").args(["-TERM", &server.id().to_string()]).status().unwrap();
+    assert!(status.success());
+    let exit = tokio::task::spawn_blocking(move || server.wait()).await.unwrap().unwrap();
+    assert!(exit.success(), "graceful exit, got {exit:?}");
+    assert!(t0.elapsed() < Duration::from_secs(15), "stopped within the grace period");
+    let (code, _, _) = tokio::time::timeout(Duration::from_secs(5), stream).await.expect("the SSE stream ended").unwrap().unwrap();
+    assert_eq!(code, 200);
+
+    let mut server = start(addr, &data);
+    wait_up(addr).await;
+    for id in &ids {
+        let t0 = Instant::now();
+        loop {
+            let (status, _, b) = http(addr, "GET", &format!("/api/v1/jobs/{id}/result"), None).await.unwrap();
+            if status == 200 {
+                break;
+            }
+            assert_eq!(status, 409, "job {id}: {b}");
+            assert!(t0.elapsed() < Duration::from_secs(120), "job {id} never completed after the restart");
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+    }
+    server.kill().unwrap();
+    let _ = server.wait();
+    let _ = std::fs::remove_dir_all(&data);
+}

@@ -150,7 +150,7 @@ pub(crate) async fn recording(State(st): State<AppState>, Path(id): Path<String>
         let (req, bytes) = jobs.result(&id)?;
         let result: PlanResult = serde_json::from_slice(&bytes).map_err(|e| ApiError::Internal(e.to_string()))?;
         let snapshots = jobs.subscribe(&id).map(|s| deploy_snapshots(&s.past)).unwrap_or_default();
-        crate::recording::record(&req.scenario, &result, &snapshots).map_err(|e| ApiError::Internal(e.to_string()))
+        crate::recording::record(&req.scenario, &result, &snapshots).map_err(|e| ApiError::Internal(format!("recording: {e}")))
     })
     .await
     .map_err(blocking_err)??;

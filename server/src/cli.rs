@@ -67,6 +67,9 @@ pub enum Cmd {
         /// Most Stage One re-plans when the flown path fails tasks on energy or time (0 to 8).
         #[arg(long, default_value_t = plan::MAX_REPLANS)]
         max_replans: usize,
+        /// Also write the mission recording for the Rerun viewer here (`.rrd`).
+        #[arg(long)]
+        rrd: Option<PathBuf>,
         /// Print a readable summary (to stdout) instead of the JSON.
         #[arg(long)]
         summary: bool,
@@ -209,7 +212,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             let d = Deployment::from_json(&text, &s).map_err(|e| input_err("deployment", e))?;
             print_json(&coverage::evaluate(&s, &d.bs))
         }
-        Cmd::Plan { scenario, example, deployer, out, strict, no_local_search, energy_reserve, max_replans, summary } => {
+        Cmd::Plan { scenario, example, deployer, out, strict, no_local_search, energy_reserve, max_replans, rrd, summary } => {
             if max_replans > 8 {
                 return Err(CliError::Input(format!("--max-replans: {max_replans} is outside [0, 8]")));
             }
@@ -224,7 +227,14 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 CliError::Input(format!("--deployer: unknown deployer `{deployer}`; known: {}", deploy::BUILTIN.join(", ")))
             })?;
             let opts = plan::PlanOptions { strict, local_search: !no_local_search, energy_reserve, max_replans };
-            let result = match plan::plan(&s, dep.as_ref(), &opts, &mut |_| true) {
+            let mut snapshots: Vec<Vec<[f64; 3]>> = Vec::new();
+            let mut keep = |ev: plan::PlanEvent| {
+                if let plan::PlanEvent::DeploySnapshot { bs, .. } = ev {
+                    snapshots.push(bs);
+                }
+                true
+            };
+            let result = match plan::plan(&s, dep.as_ref(), &opts, &mut keep) {
                 Ok(r) => r,
                 Err(plan::PlanError::Infeasible { task_id, reason }) => {
                     return Err(CliError::Input(format!(
@@ -236,6 +246,9 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             if let Some(path) = &out {
                 let text = serde_json::to_string_pretty(&result).context("serialising the plan")?;
                 std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))?;
+            }
+            if let Some(path) = &rrd {
+                hdnf_rrd::save(path, &s, &result, &snapshots).with_context(|| format!("writing {}", path.display()))?;
             }
             if summary || out.is_some() {
                 print!("{}", plan::summary(&s, &result));

@@ -203,8 +203,10 @@ async fn jobs_lifecycle_events_result_and_errors() {
     }
     let (s, h, b) = call(&f.app, "POST", &format!("/api/v1/jobs/{id}/cancel"), None, Vec::new()).await;
     check_problem(s, &h, &b, StatusCode::CONFLICT, &[]);
-    let (s, _, b) = get(&f.app, &format!("/api/v1/jobs/{id}/recording.rrd")).await;
-    assert!(s == StatusCode::OK || s == StatusCode::INTERNAL_SERVER_ERROR, "{}", String::from_utf8_lossy(&b));
+    let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{id}/recording.rrd")).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    assert_eq!(h.get(header::CONTENT_TYPE).unwrap(), "application/octet-stream");
+    assert!(b.starts_with(&hdnf_rrd::RRD_MAGIC), "an .rrd file");
 
     // Unknown jobs.
     for uri in ["/api/v1/jobs/nope", "/api/v1/jobs/nope/result", "/api/v1/jobs/nope/events", "/api/v1/jobs/nope/recording.rrd"] {

@@ -17,7 +17,12 @@
 //! - [`SIM_TIME`] (a duration, seconds from mission start): the flight of every delivery UAV,
 //!   sampled at the simulation's 1 s slots, and the mission's events.
 //!
-//! Rerun's default timelines (`log_time`, `log_tick`) are not recorded.
+//! Rerun's default timelines (`log_time`, `log_tick`) are not recorded in the mission data.
+//!
+//! The file also carries a blueprint (the default viewer layout): the 3D world on the left, the
+//! SINR series over `/sinr`, and tabs with the event log (`/events`) and the summary on the
+//! right; the time panel opens on `sim_time`, playing at [`PLAYBACK_SPEED`]× (`deploy_step` at 2
+//! steps per second once selected).
 //!
 //! ## Entities
 //!
@@ -29,7 +34,7 @@
 //! | `/world/area` | `LineStrips3D` | static | outline of `[0, W] × [0, H]` at z = 0 |
 //! | `/world/depot` | `Points3D` | static | the depot, labelled `depot` |
 //! | `/world/tasks` | `Points3D` | static | the tasks at z = 0, labelled `task {id}` |
-//! | `/world/stations` | `Points3D` | `deploy_step` 0…n; final also `sim_time` 0 | UAV-BSs, labelled `BS {k} ({h} m)`; grey: no backhaul path to the depot |
+//! | `/world/stations` | `Points3D` | `deploy_step` 0…n; final also `sim_time` 0 | UAV-BSs, labelled `BS {k}`; grey: no backhaul path to the depot |
 //! | `/world/backhaul` | `LineStrips3D` | as `/world/stations` | backhaul links, one segment each (final: `deployment.links`) |
 //! | `/world/stations_pruned` | `Points3D` | `deploy_step` n | stations removed by pruning |
 //! | `/world/coverage` | `Mesh3D` | `deploy_step` n and `sim_time` 0 | ground SINR of the final deployment, K×K flat cells at z = 0 |
@@ -49,7 +54,9 @@
 //! interpolated at t = 0, 1, …, ⌊t_end⌋ s; the outage entries of a UAV therefore add up to its
 //! `outage_slots`. Slots strictly inside a stay (waiting for a window, serving) are not logged
 //! again, since the viewer holds the last value. The coverage mesh uses the same sources, at
-//! z = 0, with `K = min(sampling.grid_k, `[`COVERAGE_MAX_K`]`)`.
+//! z = 0, with `K = min(sampling.grid_k, `[`COVERAGE_MAX_K`]`)`. The trail is the path's corners
+//! passed so far plus the current position; past [`TRAIL_POINT_BUDGET`] vertices in all it is
+//! logged every few slots instead of every slot. Delivery events are logged at `arrival_s`.
 //!
 //! ## Example
 //!
@@ -108,6 +115,9 @@ pub const MAX_SIM_TIME_S: f64 = 2.0 * limits::MAX_TIME_S;
 /// Most trail vertices logged over all UAVs together; a UAV's trail is then logged every few
 /// slots instead of every slot.
 pub const TRAIL_POINT_BUDGET: usize = 400_000;
+
+/// Playback speed of `sim_time` in the default layout (simulated seconds per second).
+pub const PLAYBACK_SPEED: f64 = 20.0;
 
 /// Lowest SINR written to a scalar series, dB (a point with no source at all is −∞).
 pub const SINR_FLOOR_DB: f64 = -100.0;
@@ -215,6 +225,7 @@ pub fn record(s: &Scenario, r: &PlanResult, deploy_snapshots: &[Vec<[f64; 3]>]) 
         .memory()?;
     rec.set_log_time_enabled(false);
     rec.set_log_tick_enabled(false);
+    layout().send(&rec, rerun::blueprint::BlueprintActivation::default())?;
     let ctx = Ctx::new(s, r);
     log_world(&rec, &ctx)?;
     log_deployment(&rec, &ctx, deploy_snapshots)?;
@@ -228,6 +239,32 @@ pub fn record(s: &Scenario, r: &PlanResult, deploy_snapshots: &[Vec<[f64; 3]>]) 
 pub fn save(path: &Path, s: &Scenario, r: &PlanResult, deploy_snapshots: &[Vec<[f64; 3]>]) -> Result<(), RrdError> {
     let bytes = record(s, r, deploy_snapshots)?;
     std::fs::write(path, bytes).map_err(|source| RrdError::Io { path: path.to_path_buf(), source })
+}
+
+/// The default viewer layout: the 3D world on the left; the SINR series, the event log and the
+/// summary on the right; the time panel on `sim_time`, played at [`PLAYBACK_SPEED`]× (and
+/// `deploy_step` at 2 steps per second).
+fn layout() -> rerun::blueprint::Blueprint {
+    use rerun::blueprint::{
+        Blueprint, Horizontal, Spatial3DView, Tabs, TextDocumentView, TextLogView, TimePanel, TimeSeriesView, Vertical,
+    };
+    Blueprint::new(
+        Horizontal::new([
+            Spatial3DView::new("mission (m, z up)").with_origin(paths::WORLD).into(),
+            Vertical::new([
+                TimeSeriesView::new("C2 SINR (dB)").with_origin("/sinr").into(),
+                Tabs::new([
+                    TextLogView::new("events").with_origin("/events").into(),
+                    TextDocumentView::new("summary").with_origin(paths::SUMMARY).into(),
+                ])
+                .into(),
+            ])
+            .with_row_shares([0.55, 0.45])
+            .into(),
+        ])
+        .with_column_shares([0.62, 0.38]),
+    )
+    .with_time_panel(TimePanel::new().with_timeline(SIM_TIME).with_playback_speed(PLAYBACK_SPEED).with_fps(2.0))
 }
 
 fn finite<const N: usize>(p: &[f64; N]) -> bool {
@@ -327,8 +364,7 @@ fn log_world(rec: &RecordingStream, c: &Ctx) -> Result<(), RrdError> {
         paths::AREA,
         &LineStrips3D::new([[[0.0, 0.0, 0.0], [w, 0.0, 0.0], [w, h, 0.0], [0.0, h, 0.0], [0.0, 0.0, 0.0]]])
             .with_colors([color(style::AREA)])
-            .with_radii([ui(style::R_LINE)])
-            .with_labels([format!("area {w:.0} m × {h:.0} m")]),
+            .with_radii([ui(style::R_LINE)]),
     )?;
     rec.log_static(
         paths::DEPOT,
@@ -413,7 +449,7 @@ fn log_stations(
                 color(if reaches.get(k).copied().unwrap_or(true) { style::STATION } else { style::STATION_CUT })
             }))
             .with_radii([ui(style::R_STATION)])
-            .with_labels(bs.iter().enumerate().map(|(k, q)| format!("BS {k} ({:.0} m)", q[2])))
+            .with_labels((0..bs.len()).map(|k| format!("BS {k}")))
             .with_show_labels(true),
     )?;
     let segments: Vec<[[f64; 3]; 2]> = links.iter().filter_map(|l| Some([node(l[0])?, node(l[1])?])).collect();

@@ -173,7 +173,8 @@ fn rerun_rrd_stats_lists_the_entities_and_timelines() {
     for timeline in [DEPLOY_STEP, SIM_TIME] {
         assert!(indexes.get(timeline).is_some_and(|&n| n > 0), "{version}: timeline {timeline} missing:\n{text}");
     }
-    assert!(!indexes.contains_key("log_time") && !indexes.contains_key("log_tick"), "{indexes:?}");
+    // The viewer layout travels as a blueprint store in the same file.
+    assert!(entities.contains_key("/viewport"), "{version}: no blueprint:\n{text}");
 }
 
 /// Rows per entity, summed over the chunks that `rerun rrd print` lists

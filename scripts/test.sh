@@ -14,6 +14,7 @@ command -v python3 >/dev/null || { echo "test.sh: python3 is required for the co
 echo "== test tools (schemathesis, rerun CLI)"
 tools_bin=$(scripts/setup-tools.sh)
 export PATH="$tools_bin:$PATH"
+export HDNF_REQUIRE_RERUN_CLI=1   # the .rrd checks must run, not skip
 command -v curl >/dev/null || { echo "test.sh: curl is required" >&2; exit 1; }
 
 echo "== architecture invariants"

@@ -860,10 +860,10 @@ impl Searcher {
 
         // The goal must be entered by every path: if it is blocked, skip the feasible run.
         let goal_blocked = self.class_of(goal, &mut class)? == f64::INFINITY;
-        if !goal_blocked {
-            if let RunOutcome::Found = self.run::<false>(&ctx, start, &mut class)? {
-                return Ok(self.reconstruct(lattice, start, goal, true));
-            }
+        if !goal_blocked
+            && let RunOutcome::Found = self.run::<false>(&ctx, start, &mut class)?
+        {
+            return Ok(self.reconstruct(lattice, start, goal, true));
         }
         match self.run::<true>(&ctx, start, &mut class)? {
             RunOutcome::Found => Ok(self.reconstruct(lattice, start, goal, false)),

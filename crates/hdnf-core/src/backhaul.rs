@@ -68,12 +68,10 @@ pub fn adjacency_from_powers(ch: &Channel, p: &[Vec<f64>], subset: &[usize], gam
         }
     };
     let mut a = vec![vec![false; n]; n];
-    for j in 0..n {
-        for k in (j + 1)..n {
-            let ok = sinr(j, k).min(sinr(k, j)) >= gamma;
-            a[j][k] = ok;
-            a[k][j] = ok;
-        }
+    for (j, k) in (0..n).flat_map(|j| ((j + 1)..n).map(move |k| (j, k))) {
+        let ok = sinr(j, k).min(sinr(k, j)) >= gamma;
+        a[j][k] = ok;
+        a[k][j] = ok;
     }
     a
 }

@@ -20,12 +20,12 @@ struct Fixture {
     bytes: Vec<u8>,
 }
 
-/// One plan and one recording for every test: 1500 m, 5 tasks, K = 40.
+/// One plan and one recording for every test: the paper's largest configuration (5000 m,
+/// 30 tasks, 35 stations, K = 100).
 fn fixture() -> &'static Fixture {
     static F: OnceLock<Fixture> = OnceLock::new();
     F.get_or_init(|| {
-        let mut s = generate(&GenSpec { area_m: 1500.0, tasks: 5, max_bs: 6, seed: 1 });
-        s.sampling.grid_k = 40;
+        let s = generate(&GenSpec { area_m: 5000.0, tasks: 30, max_bs: 35, seed: 0 });
         let deployer = hdnf_core::deploy::builtin("greedy3d").expect("greedy3d is built in");
         let mut snapshots = Vec::new();
         let r = plan::plan(&s, deployer.as_ref(), &Default::default(), &mut |e| {
@@ -34,7 +34,7 @@ fn fixture() -> &'static Fixture {
             }
             true
         })
-        .expect("the small scenario plans");
+        .expect("the scenario plans");
         let bytes = hdnf_rrd::record(&s, &r, &snapshots).expect("the plan records");
         Fixture { s, r, snapshots, bytes }
     })
@@ -69,6 +69,10 @@ fn rrd(bin: &str, args: &[&str], file: &std::path::Path) -> std::process::Output
 }
 
 fn skip(test: &str) {
+    // scripts/test.sh installs the CLI and sets this: there, a missing CLI is a failure.
+    if std::env::var_os("HDNF_REQUIRE_RERUN_CLI").is_some() {
+        panic!("{test}: the Rerun CLI is required (HDNF_REQUIRE_RERUN_CLI is set) but not on PATH");
+    }
     eprintln!("{test}: skipped, the Rerun CLI is not on PATH (pip install rerun-sdk==0.36.3, or set HDNF_RERUN_CLI)");
 }
 

@@ -151,10 +151,10 @@ impl Deployer for Greedy3d {
             // Uncovered task demand, summed per task, for the attraction term.
             let mut pull = vec![0.0f64; s.tasks.len()];
             for &i in &task_points {
-                if c.sinr(served.pmax[i], served.ptot[i]) < c.gamma_ctrl {
-                    if let Some(t) = demand.task[i] {
-                        pull[t] += demand.weights[i];
-                    }
+                if let Some(t) = demand.task[i]
+                    && c.sinr(served.pmax[i], served.ptot[i]) < c.gamma_ctrl
+                {
+                    pull[t] += demand.weights[i];
                 }
             }
             let uncovered: Vec<([f64; 2], f64)> =

@@ -25,7 +25,9 @@ cargo test --release --workspace --locked
 
 echo "== conformance (../shared/conformance/check.py)"
 target_dir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json,sys; print(json.load(sys.stdin)["target_directory"])')
-cargo build --release --locked --bin hdnf
+# `cargo test` above built the binary (the CLI tests run it); a separate `cargo build` would
+# unify features differently and rebuild half the dependency tree.
+[ -x "$target_dir/release/hdnf" ] || cargo build --release --locked --bin hdnf
 python3 "$HDNF_SHARED/conformance/check.py" --bin "$target_dir/release/hdnf"
 
 echo "== schemathesis against the served OpenAPI document"

@@ -196,14 +196,7 @@ impl Jobs {
         }
         match self.inner.store.get_job(id).map_err(|e| ApiError::Internal(e.to_string()))? {
             Some(rec) => {
-                let events: Vec<JobEvent> = self
-                    .inner
-                    .store
-                    .get_events(id)
-                    .ok()
-                    .flatten()
-                    .and_then(|b| serde_json::from_slice(&b).ok())
-                    .unwrap_or_default();
+                let events = self.stored_events(id);
                 Ok(view_of(&rec, events.len(), events.last().map(|e| e.event.clone())))
             }
             None => Err(ApiError::NotFound(format!("no job {id}"))),
@@ -247,15 +240,13 @@ impl Jobs {
         if rec.is_none() {
             return Err(ApiError::NotFound(format!("no job {id}")));
         }
-        let events: Vec<JobEvent> = self
-            .inner
-            .store
-            .get_events(id)
-            .ok()
-            .flatten()
-            .and_then(|b| serde_json::from_slice(&b).ok())
-            .unwrap_or_default();
+        let events = self.stored_events(id);
         Ok(Subscription { past: events.into_iter().map(Arc::new).collect(), rx: None })
+    }
+
+    /// The event log of a finished job, from the store (empty when there is none).
+    fn stored_events(&self, id: &str) -> Vec<JobEvent> {
+        self.inner.store.get_events(id).ok().flatten().and_then(|b| serde_json::from_slice(&b).ok()).unwrap_or_default()
     }
 
     /// Events after `seq` that a lagging subscriber missed.

@@ -350,3 +350,20 @@ async fn real_socket_streams_to_done() {
     assert!(nd.starts_with("HTTP/1.1 200"), "{nd}");
     assert!(nd.contains("\"event\":\"accepted\"") && nd.contains("\"event\":\"done\""), "NDJSON over a socket runs to done");
 }
+
+#[tokio::test]
+async fn the_time_limit_stops_a_plan() {
+    let store = Store::open(&data_dir()).expect("store");
+    let jobs = Jobs::start(store, Config { workers: 1, max_queue: 8, job_timeout: Duration::from_millis(1) }).expect("jobs");
+    let (_tx, rx) = tokio::sync::watch::channel(false);
+    let static_dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../static");
+    let app = app(AppState { jobs: jobs.clone(), static_dir, shutdown: rx });
+    let (s, _, b) = post_json(&app, "/api/v1/jobs", &json!({"scenario": scenario()})).await;
+    assert_eq!(s, StatusCode::ACCEPTED);
+    let id = json_of(&b)["id"].as_str().unwrap().to_string();
+    let v = wait_done(&app, &id).await;
+    assert_eq!(v["status"], "cancelled", "{v}");
+    assert!(v["error"].as_str().unwrap().contains("time limit"), "{v}");
+    let (s, h, b) = get(&app, &format!("/api/v1/jobs/{id}/result")).await;
+    check_problem(s, &h, &b, StatusCode::CONFLICT, &[]);
+}

@@ -12,6 +12,7 @@ pub mod backhaul;
 pub mod channel;
 pub mod coverage;
 pub mod deploy;
+pub mod env;
 pub mod generator;
 pub mod plan;
 pub mod route;

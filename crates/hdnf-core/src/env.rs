@@ -1,0 +1,408 @@
+//! The multi-agent deployment environment of the paper's §IV-B2, shared by training and
+//! inference: the outage-density grid (eq. 27), the observations `o_i`, the clipped kinematics
+//! (eq. 30) and the reward `R_vol + R_net + R_topo` with Table I's weights.
+//!
+//! The choices the paper leaves open are the fields of [`EnvConfig`], each documented there.
+//!
+//! ```
+//! use hdnf_core::env::{Env, EnvConfig};
+//! let s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec { area_m: 3000.0, tasks: 10, max_bs: 6, seed: 0 });
+//! let mut env = Env::new(&s, EnvConfig::default());
+//! let obs = env.observations();
+//! assert_eq!(obs.len(), 6);
+//! let step = env.step(&vec![[0.0, 0.0, 0.0, 1.0]; 6]);
+//! assert!(step.reward.is_finite());
+//! ```
+
+use crate::backhaul;
+use crate::channel::{Channel, lin_to_db};
+use crate::coverage;
+use crate::scenario::Scenario;
+
+/// What the paper leaves open, and the Table I weights of the reward.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EnvConfig {
+    /// Δt of eq. 30: the physical time of one decision step, s. With `fleet.speed_mps` = 20 m/s a
+    /// station moves at most 200 m per axis and step.
+    pub dt_s: f64,
+    /// T_step: decision steps per episode.
+    pub t_steps: usize,
+    /// k: the nearest neighbours in `n_topo`.
+    pub k_neighbours: usize,
+    /// Side of the downsampled outage grid the network sees (the K×K grid of eq. 27 is
+    /// average-pooled to this many cells per side).
+    pub grid_side: usize,
+    /// δ_th: a station is deployed when its gate exceeds this.
+    pub gate_threshold: f64,
+    /// λ_conn of R_net.
+    pub lambda_conn: f64,
+    /// λ_cap of R_net.
+    pub lambda_cap: f64,
+    /// C̄_req of R_net ("mission dependent" in Table I).
+    pub c_req: f64,
+    /// η_coll of R_topo.
+    pub eta_coll: f64,
+    /// δ_safe of R_topo, m.
+    pub delta_safe_m: f64,
+    /// w_h of R_topo.
+    pub w_h: f64,
+    /// 𝔳: the nearest neighbours of the collision term.
+    pub v_nearest: usize,
+}
+
+impl Default for EnvConfig {
+    fn default() -> Self {
+        EnvConfig {
+            dt_s: 10.0,
+            t_steps: 25,
+            k_neighbours: 4,
+            grid_side: 20,
+            gate_threshold: 0.5,
+            lambda_conn: 5.0,
+            lambda_cap: 1.0,
+            c_req: 0.5,
+            eta_coll: 50.0,
+            delta_safe_m: 250.0,
+            w_h: 0.5,
+            v_nearest: 2,
+        }
+    }
+}
+
+/// The reward of one step and its terms.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reward {
+    /// `γ_t C_term + γ_v C_vert + γ_c C_corr`.
+    pub vol: f64,
+    /// `λ_conn C_conn + λ_cap (c_syn − C̄_req)`.
+    pub net: f64,
+    /// `−Σ_i [Σ_{j∈N_i} η_coll exp(−‖q_i−q_j‖²/δ²) + w_h h_i/h_max]`.
+    pub topo: f64,
+}
+
+/// What a step returns.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Step {
+    /// `R_vol + R_net + R_topo`.
+    pub reward: f64,
+    /// Its terms.
+    pub terms: Reward,
+    /// True after the last step.
+    pub done: bool,
+}
+
+/// One agent's observation `o_i = {q_i, h_metric, n_topo, l_i, v_guide}`, flattened.
+pub type Observation = Vec<f64>;
+
+/// The environment: `max_bs` agents, each a candidate station.
+pub struct Env {
+    s: Scenario,
+    ch: Channel,
+    smp: coverage::Samples,
+    cfg: EnvConfig,
+    /// Positions `[x, y, h]`, m.
+    pub q: Vec<[f64; 3]>,
+    /// Gates of the last action, in [0, 1].
+    pub gate: Vec<f64>,
+    t: usize,
+    metrics: [f64; 4],
+    grid: Vec<f64>,
+}
+
+impl Env {
+    /// An episode's start: agents on a lattice over the area at mid altitude, all gates open.
+    pub fn new(s: &Scenario, cfg: EnvConfig) -> Env {
+        let n = s.ecsn.max_bs;
+        let h = 0.5 * (s.ecsn.alt_m[0] + s.ecsn.alt_m[1]);
+        let q = crate::deploy::grid_positions(s.area_m, n, h);
+        let mut env = Env {
+            ch: Channel::new(s),
+            smp: coverage::samples(s),
+            s: s.clone(),
+            gate: vec![1.0; n],
+            q,
+            cfg,
+            t: 0,
+            metrics: [0.0; 4],
+            grid: Vec::new(),
+        };
+        env.refresh();
+        env
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &EnvConfig {
+        &self.cfg
+    }
+
+    /// The stations whose gate is open.
+    pub fn deployment(&self) -> Vec<[f64; 3]> {
+        self.q.iter().zip(&self.gate).filter(|(_, g)| **g > self.cfg.gate_threshold).map(|(q, _)| *q).collect()
+    }
+
+    /// The downsampled outage grid, `3 × G × G` (terminal, corridor, vertical), row-major.
+    pub fn grid(&self) -> &[f64] {
+        &self.grid
+    }
+
+    /// `[C_term, C_vert, C_corr, C_conn]` of the open stations.
+    pub fn h_metric(&self) -> [f64; 4] {
+        self.metrics
+    }
+
+    fn refresh(&mut self) {
+        let bs = self.deployment();
+        let ev = coverage::evaluate(&self.s, &bs);
+        self.metrics = [ev.c_term, ev.c_vert, ev.c_corr, ev.c_conn];
+        self.grid = outage_grid(&self.s, &self.smp, &ev.sinr_db, self.cfg.grid_side);
+    }
+
+    /// Every agent's observation, in a fixed layout: `q_i` (3, normalised), `h_metric` (4),
+    /// `n_topo` (3k: the k nearest neighbours' offsets normalised by the area and the altitude
+    /// range, zero-padded), `l_i` (1: 1 above the middle altitude), `v_guide` (3: the unit
+    /// vector towards the outage-weighted centroid of the grid, z towards the middle altitude).
+    pub fn observations(&self) -> Vec<Observation> {
+        let [w, hgt] = self.s.area_m;
+        let [lo, hi] = self.s.ecsn.alt_m;
+        let span = (hi - lo).max(1.0);
+        let mid = 0.5 * (lo + hi);
+        let target = self.guide_target();
+        (0..self.q.len())
+            .map(|i| {
+                let qi = self.q[i];
+                let mut o = vec![qi[0] / w, qi[1] / hgt, (qi[2] - lo) / span];
+                o.extend_from_slice(&self.metrics);
+                let mut others: Vec<(f64, usize)> =
+                    (0..self.q.len()).filter(|&j| j != i).map(|j| (dist2(qi, self.q[j]), j)).collect();
+                others.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                for slot in 0..self.cfg.k_neighbours {
+                    match others.get(slot) {
+                        Some(&(_, j)) => {
+                            let qj = self.q[j];
+                            o.extend_from_slice(&[(qj[0] - qi[0]) / w, (qj[1] - qi[1]) / hgt, (qj[2] - qi[2]) / span]);
+                        }
+                        None => o.extend_from_slice(&[0.0; 3]),
+                    }
+                }
+                o.push(if qi[2] > mid { 1.0 } else { 0.0 });
+                let g = [(target[0] - qi[0]) / w, (target[1] - qi[1]) / hgt, (mid - qi[2]) / span];
+                let norm = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
+                if norm > 1e-12 {
+                    o.extend_from_slice(&[g[0] / norm, g[1] / norm, g[2] / norm]);
+                } else {
+                    o.extend_from_slice(&[0.0; 3]);
+                }
+                o
+            })
+            .collect()
+    }
+
+    /// Length of one observation.
+    pub fn observation_len(&self) -> usize {
+        3 + 4 + 3 * self.cfg.k_neighbours + 1 + 3
+    }
+
+    fn guide_target(&self) -> [f64; 2] {
+        let g = self.cfg.grid_side.max(1);
+        let [w, h] = self.s.area_m;
+        let (mut sx, mut sy, mut sw) = (0.0, 0.0, 0.0);
+        for c in 0..3 {
+            for r in 0..g {
+                for col in 0..g {
+                    let v = self.grid[(c * g + r) * g + col];
+                    sx += v * (col as f64 + 0.5) * w / g as f64;
+                    sy += v * (r as f64 + 0.5) * h / g as f64;
+                    sw += v;
+                }
+            }
+        }
+        if sw > 0.0 { [sx / sw, sy / sw] } else { [0.5 * w, 0.5 * h] }
+    }
+
+    /// Applies `[v_cmd (3), gate]` per agent: eq. 30, `q ← Clip(q + v_max·v_cmd·Δt)`, with
+    /// `v_cmd` clipped to [−1, 1]³ and the gate to [0, 1]; then the reward.
+    pub fn step(&mut self, actions: &[[f64; 4]]) -> Step {
+        let v = self.s.fleet.speed_mps * self.cfg.dt_s;
+        for (i, a) in actions.iter().enumerate().take(self.q.len()) {
+            let c = |x: f64| if x.is_finite() { x.clamp(-1.0, 1.0) } else { 0.0 };
+            let q = self.q[i];
+            self.q[i] = crate::deploy::clamp(&self.s, [q[0] + v * c(a[0]), q[1] + v * c(a[1]), q[2] + v * c(a[2])]);
+            self.gate[i] = if a[3].is_finite() { a[3].clamp(0.0, 1.0) } else { 0.0 };
+        }
+        self.refresh();
+        self.t += 1;
+        let terms = self.reward_terms();
+        Step { reward: terms.vol + terms.net + terms.topo, terms, done: self.t >= self.cfg.t_steps }
+    }
+
+    /// The reward terms of the current state.
+    pub fn reward_terms(&self) -> Reward {
+        let [gt, gv, gc] = self.s.weights.coverage_reward;
+        let [ct, cv, cc, conn] = self.metrics;
+        let bs = self.deployment();
+        let c_syn = coverage::c_syn(&self.s, &self.ch, &self.smp, &bs);
+        let h_max = self.s.ecsn.alt_m[1].max(1.0);
+        let d2 = self.cfg.delta_safe_m * self.cfg.delta_safe_m;
+        let mut topo = 0.0;
+        for (i, &qi) in bs.iter().enumerate() {
+            let mut near: Vec<f64> = bs.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, &qj)| dist2(qi, qj)).collect();
+            near.sort_by(f64::total_cmp);
+            let coll: f64 = near.iter().take(self.cfg.v_nearest).map(|d| self.cfg.eta_coll * (-d / d2).exp()).sum();
+            topo -= coll + self.cfg.w_h * qi[2] / h_max;
+        }
+        Reward {
+            vol: gt * ct + gv * cv + gc * cc,
+            net: self.cfg.lambda_conn * conn + self.cfg.lambda_cap * (c_syn - self.cfg.c_req),
+            topo,
+        }
+    }
+}
+
+fn dist2(a: [f64; 3], b: [f64; 3]) -> f64 {
+    (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)
+}
+
+/// Eq. 27 on the K×K grid, average-pooled to `side × side`: per channel (terminal, corridor,
+/// vertical — the paper's order), `1 − κ` with κ the covered share of the cell's samples (a
+/// cell with no sample has κ = 1, so no outage).
+pub fn outage_grid(s: &Scenario, smp: &coverage::Samples, sinr_db: &coverage::SinrDb, side: usize) -> Vec<f64> {
+    let k = s.sampling.grid_k.max(1);
+    let side = side.clamp(1, k);
+    let gamma = s.radio.ctrl_sinr_db;
+    let [w, h] = s.area_m;
+    let layers: [(&[[f64; 3]], &[f64]); 3] =
+        [(&smp.terminal, &sinr_db.terminal), (&smp.corridor, &sinr_db.corridor), (&smp.vertical, &sinr_db.vertical)];
+    let mut out = vec![0.0; 3 * side * side];
+    for (c, (pts, sinr)) in layers.iter().enumerate() {
+        let mut count = vec![0u32; k * k];
+        let mut covered = vec![0u32; k * k];
+        for (p, db) in pts.iter().zip(sinr.iter()) {
+            let ix = ((p[0] / w * k as f64).floor().max(0.0) as usize).min(k - 1);
+            let iy = ((p[1] / h * k as f64).floor().max(0.0) as usize).min(k - 1);
+            count[iy * k + ix] += 1;
+            if *db >= gamma {
+                covered[iy * k + ix] += 1;
+            }
+        }
+        for iy in 0..k {
+            for ix in 0..k {
+                let n = count[iy * k + ix];
+                let m = if n == 0 { 0.0 } else { 1.0 - covered[iy * k + ix] as f64 / n as f64 };
+                let (gy, gx) = (iy * side / k, ix * side / k);
+                out[(c * side + gy) * side + gx] += m;
+            }
+        }
+    }
+    // Average pooling: each coarse cell averages the K×K cells it holds.
+    let mut cells = vec![0u32; side * side];
+    for iy in 0..k {
+        for ix in 0..k {
+            cells[(iy * side / k) * side + ix * side / k] += 1;
+        }
+    }
+    for c in 0..3 {
+        for i in 0..side * side {
+            out[c * side * side + i] /= cells[i].max(1) as f64;
+        }
+    }
+    out
+}
+
+/// The best SINR at a point over the open stations and the depot, dB (for diagnostics).
+pub fn sinr_db_at(env: &Env, x: [f64; 3]) -> f64 {
+    lin_to_db(env.ch.best_sinr(&backhaul::nodes(&env.s, &env.deployment()), x))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generator::{GenSpec, generate};
+
+    fn env() -> Env {
+        let s = generate(&GenSpec { area_m: 3000.0, tasks: 12, max_bs: 6, seed: 2 });
+        Env::new(&s, EnvConfig::default())
+    }
+
+    #[test]
+    fn kinematics_clip_to_the_area_and_the_altitude_range() {
+        let mut e = env();
+        let n = e.q.len();
+        for _ in 0..40 {
+            e.step(&vec![[1.0, -1.0, 5.0, 0.9]; n]);
+        }
+        for q in &e.q {
+            assert_eq!(q[0], 3000.0);
+            assert_eq!(q[1], 0.0);
+            assert_eq!(q[2], e.s.ecsn.alt_m[1]);
+        }
+        // One step moves at most v_max·Δt per axis.
+        let mut e = env();
+        let before = e.q.clone();
+        e.step(&vec![[0.5, 0.25, 0.0, 1.0]; n]);
+        for (a, b) in before.iter().zip(&e.q) {
+            assert!(((b[0] - a[0]) - 100.0).abs() < 1e-9 || b[0] == 3000.0);
+            assert!(((b[1] - a[1]) - 50.0).abs() < 1e-9 || b[1] == 3000.0);
+        }
+    }
+
+    #[test]
+    fn gates_choose_the_deployment() {
+        let mut e = env();
+        let n = e.q.len();
+        let mut a = vec![[0.0, 0.0, 0.0, 0.2]; n];
+        a[1][3] = 0.8;
+        a[4][3] = 0.51;
+        e.step(&a);
+        assert_eq!(e.deployment(), vec![e.q[1], e.q[4]]);
+    }
+
+    #[test]
+    fn observations_have_the_documented_layout() {
+        let e = env();
+        let obs = e.observations();
+        assert!(obs.iter().all(|o| o.len() == e.observation_len()));
+        for o in &obs {
+            assert!(o.iter().all(|x| x.is_finite()));
+            let g = &o[o.len() - 3..];
+            let norm = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
+            assert!(norm == 0.0 || (norm - 1.0).abs() < 1e-9, "v_guide is a unit vector");
+        }
+        assert_eq!(e.grid().len(), 3 * 20 * 20);
+        assert!(e.grid().iter().all(|v| (0.0..=1.0).contains(v)));
+    }
+
+    #[test]
+    fn outage_grid_follows_eq_27() {
+        let s = generate(&GenSpec { area_m: 3000.0, tasks: 5, max_bs: 0, seed: 1 });
+        let smp = coverage::samples(&s);
+        let ev = coverage::evaluate(&s, &[]);
+        let g = outage_grid(&s, &smp, &ev.sinr_db, s.sampling.grid_k);
+        // Full resolution: a terminal cell holds one task, so its value is 0 or 1.
+        for t in 0..s.tasks.len() {
+            let p = smp.terminal[t];
+            let k = s.sampling.grid_k;
+            let ix = ((p[0] / 3000.0 * k as f64).floor() as usize).min(k - 1);
+            let iy = ((p[1] / 3000.0 * k as f64).floor() as usize).min(k - 1);
+            let expect = if ev.sinr_db.terminal[t] >= s.radio.ctrl_sinr_db { 0.0 } else { 1.0 };
+            assert_eq!(g[iy * k + ix], expect);
+        }
+        // Cells without samples carry no outage.
+        assert!(g.iter().filter(|v| **v == 0.0).count() > g.len() / 2);
+    }
+
+    #[test]
+    fn reward_terms_follow_table_i() {
+        let mut e = env();
+        let n = e.q.len();
+        let step = e.step(&vec![[0.0, 0.0, 0.0, 1.0]; n]);
+        let [ct, cv, cc, conn] = e.h_metric();
+        assert!((step.terms.vol - (2.0 * ct + 2.0 * cv + 4.0 * cc)).abs() < 1e-12);
+        let c_syn = coverage::c_syn(&e.s, &e.ch, &e.smp, &e.deployment());
+        assert!((step.terms.net - (5.0 * conn + (c_syn - 0.5))).abs() < 1e-12);
+        assert!(step.terms.topo < 0.0);
+        assert!((step.reward - (step.terms.vol + step.terms.net + step.terms.topo)).abs() < 1e-12);
+        // No station deployed: no topology penalty.
+        let step = e.step(&vec![[0.0, 0.0, 0.0, 0.0]; n]);
+        assert_eq!(step.terms.topo, 0.0);
+    }
+}

@@ -918,10 +918,10 @@ impl Searcher {
             st.parent_move = NO_MOVE;
             st.stamp = open;
         }
-        if FALLBACK {
-            if let Some(o) = outages.get_mut(start) {
-                *o = 0;
-            }
+        if FALLBACK
+            && let Some(o) = outages.get_mut(start)
+        {
+            *o = 0;
         }
         heap.push::<FALLBACK>(0, start_h, 0.0, start as u32);
 
@@ -977,10 +977,10 @@ impl Searcher {
                 sv.g = g_v;
                 sv.parent_move = k as u8;
                 sv.stamp = open;
-                if FALLBACK {
-                    if let Some(o) = outages.get_mut(v) {
-                        *o = o_v;
-                    }
+                if FALLBACK
+                    && let Some(o) = outages.get_mut(v)
+                {
+                    *o = o_v;
                 }
                 let h = ctx.heuristic([c[0] + mv.d[0], c[1] + mv.d[1], c[2] + mv.d[2]]);
                 heap.push::<FALLBACK>(o_v, g_v + h, g_v, v as u32);

@@ -33,12 +33,25 @@ if [ -n "$io" ]; then
   fi
 fi
 
-# 3. The binary is thin: it never implements a model equation (no path loss or SINR maths).
-if grep -rnE 'log10|powf|asin' server/src >/dev/null; then
-  echo "invariant broken: model maths in server/src (it belongs in hdnf-core):" >&2
-  grep -rnE 'log10|powf|asin' server/src >&2
+# 3. The binary and the WASM shim are thin: they never implement a model equation (no path
+#    loss or SINR maths), and the shim has no loops of its own (types in, domain call, out).
+if grep -rnE 'log10|powf|asin|exp\(' server/src wasm-core/src >/dev/null; then
+  echo "invariant broken: model maths in server/src or wasm-core/src (it belongs in hdnf-core):" >&2
+  grep -rnE 'log10|powf|asin|exp\(' server/src wasm-core/src >&2
+  fail=1
+fi
+if grep -nE '^\s*(for|while|loop)\b' wasm-core/src/*.rs >/dev/null; then
+  echo "invariant broken: a loop in the WASM shim (wasm-core/src); the work belongs in hdnf-core:" >&2
+  grep -nE '^\s*(for|while|loop)\b' wasm-core/src/*.rs >&2
+  fail=1
+fi
+
+# 4. The WASM bindings use exactly the wasm-bindgen that scripts/setup-wasm.sh installs the CLI
+#    of (pinned with `=` in wasm-core/Cargo.toml).
+if ! grep -qE '^wasm-bindgen = "=[0-9.]+"' wasm-core/Cargo.toml; then
+  echo "invariant broken: wasm-bindgen is not pinned with = in wasm-core/Cargo.toml" >&2
   fail=1
 fi
 
 if [ "$fail" -ne 0 ]; then exit 1; fi
-echo "invariants hold: domain crates free of runtime/HTTP/ONNX/recording deps and of IO; thin binary"
+echo "invariants hold: domain crates free of runtime/HTTP/ONNX/recording/WASM deps and of IO; thin binary and WASM shim; wasm-bindgen pinned"

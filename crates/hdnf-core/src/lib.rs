@@ -15,6 +15,7 @@ pub mod deploy;
 pub mod env;
 pub mod generator;
 pub mod plan;
+pub mod replan;
 pub mod route;
 pub mod scenario;
 pub mod sim;

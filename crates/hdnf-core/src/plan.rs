@@ -363,49 +363,99 @@ struct Flown {
 /// A* for every UAV on the deployment `bs`, then the mission simulation.
 fn route_and_fly(s: &Scenario, ch: &Channel, planner: &mut RoutePlanner, routes: &[Vec<usize>], clock: &Clock) -> Flown {
     let t0 = clock.ms();
-    let depot_xy = [s.depot_m[0], s.depot_m[1]];
     let mut planned = Vec::with_capacity(routes.len());
     let mut feasible = Vec::with_capacity(routes.len());
     for r in routes {
-        let payload: f64 = r.iter().map(|&i| s.tasks[i].payload_kg).sum();
-        let w = s.weights.omega_e * s.fleet.energy_j_per_m_kg * payload;
-        let mut stops = vec![depot_xy];
-        stops.extend(r.iter().map(|&i| s.tasks[i].pos_m));
-        stops.push(depot_xy);
+        let (stops, w) = route_stops(s, r);
         let mut legs = Vec::new();
         let mut ok = true;
-        if !r.is_empty() {
-            for pair in stops.windows(2) {
-                let leg = planner.plan_leg(pair[0], pair[1], w);
-                ok &= leg.feasible;
-                legs.push(leg.points_m);
-            }
+        for pair in stops.windows(2) {
+            let leg = planner.plan_leg(pair[0], pair[1], w);
+            ok &= leg.feasible;
+            legs.push(leg.points_m);
         }
         planned.push(PlannedUav { tasks: r.clone(), legs });
         feasible.push(ok);
     }
     let astar_ms = clock.ms() - t0;
     let t0 = clock.ms();
-    let ids = |r: &[usize]| r.iter().map(|&i| s.tasks[i].id).collect::<Vec<u64>>();
-    let mut uavs = Vec::with_capacity(planned.len());
-    for (u, p) in planned.iter().enumerate() {
-        let f = sim::fly(s, ch, planner.sources(), p);
-        let by = |pred: fn(&Outcome) -> bool| f.deliveries.iter().filter(|d| pred(&d.outcome)).map(|d| d.id).collect::<Vec<_>>();
-        uavs.push(UavOut {
-            id: u,
-            tasks: ids(&p.tasks),
-            trajectory: f.trajectory.clone(),
-            energy_kj: f.energy_j / 1000.0,
-            distance_m: f.length_m,
-            outage_slots: f.outage_slots,
-            completed: by(|o| *o == Outcome::Completed),
-            failed: by(|o| *o != Outcome::Completed),
-            deliveries: f.deliveries.clone(),
-            c2_feasible: feasible[u],
-            payload_kg: p.tasks.iter().map(|&i| s.tasks[i].payload_kg).sum(),
-        });
-    }
+    let uavs = planned.iter().enumerate().map(|(u, p)| fly_uav(s, ch, planner.sources(), u, p, feasible[u])).collect();
     Flown { uavs, astar_ms, simulate_ms: clock.ms() - t0 }
+}
+
+/// The waypoints of a route (depot, its tasks, depot; none for an empty route) and the A* move
+/// weight `ω_e·η·W_u` of its UAV.
+pub(crate) fn route_stops(s: &Scenario, route: &[usize]) -> (Vec<[f64; 2]>, f64) {
+    if route.is_empty() {
+        return (Vec::new(), 0.0);
+    }
+    let payload: f64 = route.iter().map(|&i| s.tasks[i].payload_kg).sum();
+    let w = s.weights.omega_e * s.fleet.energy_j_per_m_kg * payload;
+    let depot_xy = [s.depot_m[0], s.depot_m[1]];
+    let mut stops = vec![depot_xy];
+    stops.extend(route.iter().map(|&i| s.tasks[i].pos_m));
+    stops.push(depot_xy);
+    (stops, w)
+}
+
+/// Simulates one UAV's planned legs and reports it.
+pub(crate) fn fly_uav(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], u: usize, p: &PlannedUav, c2_feasible: bool) -> UavOut {
+    let ids = |r: &[usize]| r.iter().map(|&i| s.tasks[i].id).collect::<Vec<u64>>();
+    let f = sim::fly(s, ch, sources, p);
+    let by = |pred: fn(&Outcome) -> bool| f.deliveries.iter().filter(|d| pred(&d.outcome)).map(|d| d.id).collect::<Vec<_>>();
+    UavOut {
+        id: u,
+        tasks: ids(&p.tasks),
+        trajectory: f.trajectory.clone(),
+        energy_kj: f.energy_j / 1000.0,
+        distance_m: f.length_m,
+        outage_slots: f.outage_slots,
+        completed: by(|o| *o == Outcome::Completed),
+        failed: by(|o| *o != Outcome::Completed),
+        deliveries: f.deliveries.clone(),
+        c2_feasible,
+        payload_kg: p.tasks.iter().map(|&i| s.tasks[i].payload_kg).sum(),
+    }
+}
+
+/// The metrics of SPEC §11 from the flown UAVs and the link-level evaluation.
+pub(crate) fn metrics(s: &Scenario, uavs: &[UavOut], bs_count: usize, ev: &Evaluation) -> Metrics {
+    let completed = completed(uavs);
+    let energy_kj: f64 = uavs.iter().map(|u| u.energy_kj).sum();
+    let arrivals: Vec<f64> = uavs
+        .iter()
+        .flat_map(|u| u.deliveries.iter())
+        .filter(|d| d.outcome == Outcome::Completed)
+        .map(|d| d.arrival_s)
+        .collect();
+    Metrics {
+        outage_slots: uavs.iter().map(|u| u.outage_slots).sum(),
+        bs_count,
+        success_rate: completed as f64 / s.tasks.len().max(1) as f64,
+        completed,
+        mean_delivery_s: (!arrivals.is_empty()).then(|| arrivals.iter().sum::<f64>() / arrivals.len() as f64),
+        energy_per_success_kj: (completed > 0).then(|| energy_kj / completed as f64),
+        energy_kj,
+        c_term: ev.c_term,
+        c_vert: ev.c_vert,
+        c_corr: ev.c_corr,
+        c_syn: ev.c_syn,
+        lambda2: ev.lambda2,
+        c_conn: ev.c_conn,
+    }
+}
+
+/// The backhaul links `[i, j]`, `i < j`, of an adjacency matrix (node 0 is the depot).
+pub(crate) fn links(adjacency: &[Vec<bool>]) -> Vec<[usize; 2]> {
+    let mut links = Vec::new();
+    for i in 0..adjacency.len() {
+        for j in (i + 1)..adjacency.len() {
+            if adjacency[i][j] {
+                links.push([i, j]);
+            }
+        }
+    }
+    links
 }
 
 fn completed(uavs: &[UavOut]) -> usize {
@@ -527,40 +577,11 @@ pub fn plan(
     let ev: Evaluation = coverage::evaluate(s, &bs);
     let bh = crate::backhaul::analyse(s, &ch, &bs);
     timings.evaluate = clock.ms() - t0;
-    let completed = completed(&uavs);
-    let energy_kj: f64 = uavs.iter().map(|u| u.energy_kj).sum();
-    let arrivals: Vec<f64> = uavs
-        .iter()
-        .flat_map(|u| u.deliveries.iter())
-        .filter(|d| d.outcome == Outcome::Completed)
-        .map(|d| d.arrival_s)
-        .collect();
-    let metrics = Metrics {
-        outage_slots: uavs.iter().map(|u| u.outage_slots).sum(),
-        bs_count: bs.len(),
-        success_rate: completed as f64 / s.tasks.len().max(1) as f64,
-        completed,
-        mean_delivery_s: (!arrivals.is_empty()).then(|| arrivals.iter().sum::<f64>() / arrivals.len() as f64),
-        energy_per_success_kj: (completed > 0).then(|| energy_kj / completed as f64),
-        energy_kj,
-        c_term: ev.c_term,
-        c_vert: ev.c_vert,
-        c_corr: ev.c_corr,
-        c_syn: ev.c_syn,
-        lambda2: ev.lambda2,
-        c_conn: ev.c_conn,
-    };
+    let metrics = metrics(s, &uavs, bs.len(), &ev);
     if !observer(PlanEvent::Metrics { metrics: Box::new(metrics.clone()) }) {
         return Err(PlanError::Cancelled);
     }
-    let mut links = Vec::new();
-    for i in 0..bh.adjacency.len() {
-        for j in (i + 1)..bh.adjacency.len() {
-            if bh.adjacency[i][j] {
-                links.push([i, j]);
-            }
-        }
-    }
+    let links = links(&bh.adjacency);
     timings.total = clock.ms();
     Ok(PlanResult {
         schema_version: SCHEMA_VERSION,

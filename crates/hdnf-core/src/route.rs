@@ -82,6 +82,39 @@ pub struct RoutePlanner {
     /// Orthogonal mode only: per lattice column, the sources close enough to give any node of
     /// it `S ≥ Γ_ctrl` (the others cannot change a node's class or penalty).
     near: Option<Vec<Vec<u16>>>,
+    /// [`crate::channel::cover_radius_m`] of the scenario, m.
+    cover_r_m: f64,
+    /// When set, one bit per lattice node: the nodes whose class the searches asked for.
+    touched: Option<NodeSet>,
+}
+
+/// A set of lattice nodes, one bit each.
+pub type NodeSet = Vec<u64>;
+
+/// True when the two node sets share a node.
+pub fn sets_intersect(a: &[u64], b: &[u64]) -> bool {
+    a.iter().zip(b).any(|(x, y)| x & y != 0)
+}
+
+/// What [`RoutePlanner::set_sources`] changed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SourceChange {
+    /// The memoised nodes whose `S` changed.
+    pub nodes: NodeSet,
+    /// The sources removed, added or moved (old and new positions).
+    pub moved: Vec<[f64; 3]>,
+    /// Whether `S_max` changed (then every penalty changed).
+    pub s_max_changed: bool,
+}
+
+/// One search of [`RoutePlanner::plan_leg_traced`]: its path and, when it was checked, what
+/// the edge check said.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Attempt {
+    /// Node positions, m.
+    pub points_m: Vec<[f64; 3]>,
+    /// `Some(covered)` when [`RoutePlanner::edges_covered`] ran on it.
+    pub edges_covered: Option<bool>,
 }
 
 impl RoutePlanner {
@@ -107,28 +140,123 @@ impl RoutePlanner {
             lambda_out: s.weights.lambda_out,
             evaluations: 0,
             near: None,
+            cover_r_m: 0.0,
+            touched: None,
         };
         p.s_max_db = p.compute_s_max_db();
         if p.channel.interference == crate::scenario::Interference::Orthogonal {
-            let r = crate::channel::cover_radius_m(s, &p.channel);
+            p.cover_r_m = crate::channel::cover_radius_m(s, &p.channel);
             let l = p.lattice;
-            let mut near = Vec::with_capacity(l.nx * l.ny);
-            for iy in 0..l.ny {
-                for ix in 0..l.nx {
-                    let c = node_pos(&l, ix + l.nx * iy);
-                    let list: Vec<u16> = p
-                        .sources
-                        .iter()
-                        .enumerate()
-                        .filter(|(_, q)| (q[0] - c[0]).powi(2) + (q[1] - c[1]).powi(2) <= r * r)
-                        .map(|(i, _)| i as u16)
-                        .collect();
-                    near.push(list);
-                }
-            }
+            let near = (0..l.nx * l.ny).map(|c| p.near_list(c)).collect();
             p.near = Some(near);
         }
         p
+    }
+
+    /// The sources within the cover radius of column `c`, in source order.
+    fn near_list(&self, c: usize) -> Vec<u16> {
+        let (x, r) = (node_pos(&self.lattice, c), self.cover_r_m);
+        self.sources
+            .iter()
+            .enumerate()
+            .filter(|(_, q)| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r)
+            .map(|(i, _)| i as u16)
+            .collect()
+    }
+
+    /// Starts (or restarts) recording which lattice nodes the searches ask for.
+    pub fn track_nodes(&mut self) {
+        self.touched = Some(vec![0; self.lattice.len().div_ceil(64)]);
+    }
+
+    /// The nodes asked for since [`Self::track_nodes`]; recording goes on from empty.
+    pub fn take_touched(&mut self) -> NodeSet {
+        let words = self.lattice.len().div_ceil(64);
+        match &mut self.touched {
+            Some(t) => std::mem::replace(t, vec![0; words]),
+            None => vec![0; words],
+        }
+    }
+
+    /// Replaces the C2 sources (orthogonal interference only: `None` otherwise, and nothing
+    /// changes). Every memoised node within the cover radius of a source that was removed,
+    /// added or moved gets its `S` computed again; the ones whose value changed are returned.
+    /// `S_max` is computed again unless `hold_s_max`.
+    ///
+    /// A search that asked for none of the changed nodes, with `S_max` unchanged, returns the
+    /// same path on the new sources. An edge check can change only at points within the cover
+    /// radius of a moved source: beyond it a source cannot lift any point to `Γ_ctrl`
+    /// ([`Self::edges_affected`]).
+    pub fn set_sources(&mut self, sources: Vec<[f64; 3]>, hold_s_max: bool) -> Option<SourceChange> {
+        self.near.as_ref()?;
+        let l = self.lattice;
+        let moved: Vec<[f64; 3]> = self
+            .sources
+            .iter()
+            .filter(|q| !sources.contains(q))
+            .chain(sources.iter().filter(|q| !self.sources.contains(q)))
+            .copied()
+            .collect();
+        self.sources = sources;
+        let r = self.cover_r_m;
+        let columns = l.nx * l.ny;
+        let mut changed = vec![0u64; l.len().div_ceil(64)];
+        let mut near = Vec::with_capacity(columns);
+        // Source indices shift when sources come and go, so every list is rebuilt.
+        for c in 0..columns {
+            near.push(self.near_list(c));
+        }
+        self.near = Some(near);
+        for c in 0..columns {
+            let x = node_pos(&l, c);
+            if !moved.iter().any(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r) {
+                continue;
+            }
+            for iz in 0..l.nz {
+                let n = c + columns * iz;
+                let old = self.memo_db[n];
+                if old.is_nan() {
+                    continue;
+                }
+                let new = self.near_sinr_db(n);
+                if new.to_bits() != old.to_bits() {
+                    self.memo_db[n] = new;
+                    changed[n / 64] |= 1 << (n % 64);
+                }
+            }
+        }
+        let s_max_changed = !hold_s_max && self.refresh_s_max();
+        Some(SourceChange { nodes: changed, moved, s_max_changed })
+    }
+
+    /// `S` at node `n` from the sources near its column (orthogonal mode), dB, as memoised.
+    fn near_sinr_db(&mut self, n: usize) -> f32 {
+        let columns = self.lattice.nx * self.lattice.ny;
+        let x = node_pos(&self.lattice, n);
+        let best = match &self.near {
+            Some(near) => near[n % columns].iter().map(|&i| self.channel.rx_power_w(self.sources[i as usize], x)).fold(0.0f64, f64::max),
+            None => 0.0,
+        };
+        self.evaluations += 1;
+        let db = lin_to_db(best / self.channel.noise_w);
+        if db.is_finite() { db as f32 } else { -1e30 }
+    }
+
+    /// Computes `S_max` again from the current sources; true when it changed.
+    pub fn refresh_s_max(&mut self) -> bool {
+        let before = self.s_max_db;
+        self.s_max_db = self.compute_s_max_db();
+        self.s_max_db.to_bits() != before.to_bits()
+    }
+
+    /// Whether the edge check of a polyline can differ after the sources `moved`: some point of
+    /// it lies within the cover radius plus one 5 m step of one of them.
+    pub fn edges_affected(&self, points_m: &[[f64; 3]], moved: &[[f64; 3]]) -> bool {
+        let reach = self.cover_r_m + EDGE_CHECK_STEP_M;
+        if self.near.is_none() {
+            return true;
+        }
+        points_m.iter().any(|p| moved.iter().any(|q| (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) <= reach * reach))
     }
 
     /// The lattice.
@@ -216,13 +344,26 @@ impl RoutePlanner {
     /// below Γ_ctrl, the leg is planned again with nodes within [`EDGE_MARGINS_DB`] of Γ_ctrl
     /// treated as outage too, and the first re-plan that passes the check replaces it.
     pub fn plan_leg(&mut self, from: [f64; 2], to: [f64; 2], move_weight_per_m: f64) -> Leg {
+        self.plan_leg_traced(from, to, move_weight_per_m, &mut |_| {})
+    }
+
+    /// [`Self::plan_leg`], reporting each search it ran, in order.
+    pub fn plan_leg_traced(&mut self, from: [f64; 2], to: [f64; 2], move_weight_per_m: f64, trace: &mut dyn FnMut(Attempt)) -> Leg {
         let leg = self.plan_leg_with_margin(from, to, move_weight_per_m, 0.0);
-        if !leg.feasible || self.edges_covered(&leg.points_m) {
+        if !leg.feasible {
+            trace(Attempt { points_m: leg.points_m.clone(), edges_covered: None });
+            return leg;
+        }
+        let covered = self.edges_covered(&leg.points_m);
+        trace(Attempt { points_m: leg.points_m.clone(), edges_covered: Some(covered) });
+        if covered {
             return leg;
         }
         for margin in EDGE_MARGINS_DB {
             let again = self.plan_leg_with_margin(from, to, move_weight_per_m, margin);
-            if again.feasible && self.edges_covered(&again.points_m) {
+            let covered = again.feasible && self.edges_covered(&again.points_m);
+            trace(Attempt { points_m: again.points_m.clone(), edges_covered: again.feasible.then_some(covered) });
+            if covered {
                 return again;
             }
         }
@@ -296,6 +437,7 @@ impl RoutePlanner {
                 channel: &self.channel,
                 sources: &self.sources,
                 near: self.near.as_deref(),
+                touched: self.touched.as_deref_mut(),
                 evaluations: &mut self.evaluations,
                 gamma_db: self.gamma_db,
                 margin_db,
@@ -313,6 +455,7 @@ struct Field<'a> {
     channel: &'a Channel,
     sources: &'a [[f64; 3]],
     near: Option<&'a [Vec<u16>]>,
+    touched: Option<&'a mut [u64]>,
     evaluations: &'a mut usize,
     gamma_db: f64,
     margin_db: f64,
@@ -322,6 +465,9 @@ struct Field<'a> {
 
 impl Field<'_> {
     fn class(&mut self, n: usize) -> NodeClass {
+        if let Some(t) = self.touched.as_deref_mut() {
+            t[n / 64] |= 1 << (n % 64);
+        }
         let mut v = self.memo[n];
         if v.is_nan() {
             let x = node_pos(&self.lattice, n);

@@ -1,0 +1,510 @@
+//! Interactive re-planning: the A* routes, the mission simulation and the metrics of fixed
+//! Stage One routes, kept up to date while the stations move one at a time.
+//!
+//! [`Replanner::move_station`] gives exactly what planning from scratch on the moved deployment
+//! gives ([`Replanner::new`] with the same routes), but re-plans only the legs the move can
+//! change. With orthogonal interference a station reaches no further than
+//! [`crate::channel::cover_radius_m`]: beyond it, it lifts no node and no point to `Γ_ctrl`,
+//! and changes no class or penalty of the A*. So each leg's searches record the lattice nodes
+//! they asked for ([`RoutePlanner::track_nodes`]) and the edge checks they ran. A move (with
+//! `radio.c2_end_to_end` it can also change which stations the backhaul joins to the depot)
+//! computes `S` again at the memoised nodes within that radius of every C2 source that moved,
+//! appeared or disappeared, and re-plans a leg only if one of its searches asked for a node
+//! whose `S` changed, or one of its edge checks now answers differently. Otherwise its searches
+//! would see the same classes and penalties, and return the same paths. Two cases re-plan
+//! every leg:
+//! - co-channel interference (a station's interference reaches everywhere);
+//! - a move that changes `S_max` of eq. 33 (every penalty changes).
+//!
+//! The simulation and the coverage metrics are recomputed in full after every move; they are
+//! cheap next to the A*.
+//!
+//! ```
+//! use hdnf_core::generator::{generate, GenSpec};
+//! use hdnf_core::replan::Replanner;
+//! let mut s = generate(&GenSpec { area_m: 1500.0, tasks: 4, max_bs: 4, seed: 1 });
+//! s.sampling.grid_k = 30;
+//! let bs = vec![[400.0, 400.0, 100.0], [1000.0, 800.0, 100.0]];
+//! let routes: Vec<Vec<u64>> = vec![s.tasks.iter().map(|t| t.id).collect()];
+//! let mut r = Replanner::new(&s, &bs, &routes).unwrap();
+//! let moved = r.move_station(1, [1100.0, 900.0, 120.0]).unwrap();
+//! assert_eq!(moved.deployment.bs[1], [1100.0, 900.0, 120.0]);
+//! assert_eq!(moved.uavs.len(), 1);
+//! ```
+
+use serde::{Deserialize, Serialize};
+
+use crate::backhaul;
+use crate::channel::Channel;
+use crate::coverage;
+use crate::deploy;
+use crate::plan::{self, Metrics, UavOut};
+use crate::route::{self, Attempt, Leg, NodeSet, RoutePlanner, SourceChange};
+use crate::scenario::{Scenario, limits};
+use crate::sim::PlannedUav;
+
+/// Why a re-planner could not be built or moved.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ReplanError {
+    /// A route names a task the scenario lacks.
+    #[error("routes[{uav}]: no task has id {id}")]
+    UnknownTask {
+        /// The route.
+        uav: usize,
+        /// The id.
+        id: u64,
+    },
+    /// A task appears twice in the routes.
+    #[error("routes[{uav}]: task {id} is already in a route")]
+    DuplicateTask {
+        /// The route.
+        uav: usize,
+        /// The id.
+        id: u64,
+    },
+    /// More routes than UAVs.
+    #[error("routes: {got} routes for {uavs} UAVs")]
+    TooManyRoutes {
+        /// Routes given.
+        got: usize,
+        /// `fleet.uavs`.
+        uavs: usize,
+    },
+    /// Too many stations.
+    #[error("bs: at most {max} stations, got {got}")]
+    TooManyStations {
+        /// The limit.
+        max: usize,
+        /// Given.
+        got: usize,
+    },
+    /// A station index out of range.
+    #[error("station {index} does not exist ({count} stations)")]
+    NoSuchStation {
+        /// The index.
+        index: usize,
+        /// Stations.
+        count: usize,
+    },
+    /// A position that is not finite.
+    #[error("bs[{index}]: the position must be finite")]
+    NotFinite {
+        /// The station.
+        index: usize,
+    },
+}
+
+/// The deployment part of a re-plan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ReplanDeployment {
+    /// Stations `[x, y, h]`, m.
+    pub bs: Vec<[f64; 3]>,
+    /// For each station, whether the backhaul joins it to the depot.
+    pub reaches_depot: Vec<bool>,
+    /// Backhaul links `[i, j]` (0 is the depot, station k is k + 1).
+    pub links: Vec<[usize; 2]>,
+}
+
+/// What the last update did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct ReplanStats {
+    /// Legs of all routes.
+    pub legs_total: usize,
+    /// Legs whose A* ran again.
+    pub legs_replanned: usize,
+    /// Every leg was re-planned (see [`ReplanStats::reason`]).
+    pub full_rebuild: bool,
+    /// Why every leg was re-planned: `first` (the first plan), `co_channel` (interference
+    /// reaches everywhere), `s_max` (the
+    /// move changed `S_max` of eq. 33); empty when only the affected legs were.
+    pub reason: &'static str,
+}
+
+/// The state after an update: the same members as a plan result's.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Replanned {
+    /// Stations and backhaul.
+    pub deployment: ReplanDeployment,
+    /// One per route, as in a plan result.
+    pub uavs: Vec<UavOut>,
+    /// SPEC §11's metrics.
+    pub metrics: Metrics,
+    /// What the update did.
+    pub stats: ReplanStats,
+}
+
+struct LegState {
+    leg: Leg,
+    /// The nodes its searches asked for.
+    touched: NodeSet,
+    /// Its searches, in order, with their edge checks.
+    attempts: Vec<Attempt>,
+}
+
+/// Fixed Stage One routes on a deployment that moves.
+pub struct Replanner {
+    s: Scenario,
+    ch: Channel,
+    bs: Vec<[f64; 3]>,
+    routes: Vec<Vec<usize>>,
+    planner: RoutePlanner,
+    legs: Vec<Vec<LegState>>,
+    current: Replanned,
+}
+
+impl Replanner {
+    /// Plans every route (task ids per UAV, in visit order) on the stations `bs`. The scenario
+    /// must be valid ([`Scenario::validate`]); stations are clamped into the area and
+    /// `ecsn.alt_m` as a plan's are.
+    pub fn new(s: &Scenario, bs: &[[f64; 3]], routes: &[Vec<u64>]) -> Result<Replanner, ReplanError> {
+        if routes.len() > s.fleet.uavs.max(1) {
+            return Err(ReplanError::TooManyRoutes { got: routes.len(), uavs: s.fleet.uavs });
+        }
+        if bs.len() > limits::MAX_BS {
+            return Err(ReplanError::TooManyStations { max: limits::MAX_BS, got: bs.len() });
+        }
+        let mut seen = vec![false; s.tasks.len()];
+        let mut idx = Vec::with_capacity(routes.len());
+        for (uav, r) in routes.iter().enumerate() {
+            let mut out = Vec::with_capacity(r.len());
+            for &id in r {
+                let i = s.tasks.iter().position(|t| t.id == id).ok_or(ReplanError::UnknownTask { uav, id })?;
+                if std::mem::replace(&mut seen[i], true) {
+                    return Err(ReplanError::DuplicateTask { uav, id });
+                }
+                out.push(i);
+            }
+            idx.push(out);
+        }
+        let mut clamped = Vec::with_capacity(bs.len());
+        for (index, q) in bs.iter().enumerate() {
+            if !q.iter().all(|x| x.is_finite()) {
+                return Err(ReplanError::NotFinite { index });
+            }
+            clamped.push(deploy::clamp(s, *q));
+        }
+        let ch = Channel::new(s);
+        let planner = RoutePlanner::new(s, &clamped);
+        let mut r = Replanner {
+            s: s.clone(),
+            ch,
+            bs: clamped,
+            routes: idx,
+            planner,
+            legs: Vec::new(),
+            current: Replanned {
+                deployment: ReplanDeployment { bs: Vec::new(), reaches_depot: Vec::new(), links: Vec::new() },
+                uavs: Vec::new(),
+                metrics: empty_metrics(),
+                stats: ReplanStats { legs_total: 0, legs_replanned: 0, full_rebuild: true, reason: "first" },
+            },
+        };
+        r.plan_all("first");
+        Ok(r)
+    }
+
+    /// The current state.
+    pub fn result(&self) -> &Replanned {
+        &self.current
+    }
+
+    /// The stations, clamped.
+    pub fn stations(&self) -> &[[f64; 3]] {
+        &self.bs
+    }
+
+    /// The scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.s
+    }
+
+    /// The C2 sources the routes are planned on (the depot first).
+    pub fn sources(&self) -> &[[f64; 3]] {
+        self.planner.sources()
+    }
+
+    /// Moves station `index` to `to` (clamped into the area and `ecsn.alt_m`) and brings the
+    /// routes, the simulation and the metrics up to date: the result equals planning from
+    /// scratch on the moved stations.
+    pub fn move_station(&mut self, index: usize, to: [f64; 3]) -> Result<&Replanned, ReplanError> {
+        self.update(index, to, false)
+    }
+
+    /// One step of a drag: [`Self::move_station`], except that `S_max` of eq. 33 keeps its
+    /// value from before the drag. `S_max` sits at the node closest to a source, so a
+    /// dragged station that passes within a metre of a node, or that held the maximum,
+    /// changes it slightly, and that changes every penalty and so every leg. Holding it keeps
+    /// each step to the legs near the station; [`Self::end_drag`] then computes it again
+    /// (re-planning every leg if it changed), which makes the result exact again.
+    pub fn drag_station(&mut self, index: usize, to: [f64; 3]) -> Result<&Replanned, ReplanError> {
+        self.update(index, to, true)
+    }
+
+    /// Ends a drag: computes `S_max` again; if it changed, re-plans every leg (`reason`
+    /// `s_max`), else changes nothing (`legs_replanned` 0).
+    pub fn end_drag(&mut self) -> &Replanned {
+        if self.planner.refresh_s_max() {
+            self.plan_all("s_max");
+        } else {
+            self.plan_dirty(None);
+        }
+        &self.current
+    }
+
+    fn update(&mut self, index: usize, to: [f64; 3], hold_s_max: bool) -> Result<&Replanned, ReplanError> {
+        if index >= self.bs.len() {
+            return Err(ReplanError::NoSuchStation { index, count: self.bs.len() });
+        }
+        if !to.iter().all(|x| x.is_finite()) {
+            return Err(ReplanError::NotFinite { index });
+        }
+        let to = deploy::clamp(&self.s, to);
+        let mut bs = self.bs.clone();
+        bs[index] = to;
+        let sources = backhaul::c2_sources(&self.s, &self.ch, &bs);
+        self.bs = bs;
+        if sources.as_slice() == self.planner.sources() {
+            // The station relays no C2, before or after: no leg can change.
+            self.plan_dirty(None);
+            return Ok(&self.current);
+        }
+        match self.planner.set_sources(sources, hold_s_max) {
+            None => {
+                self.planner = RoutePlanner::new(&self.s, &self.bs);
+                self.plan_all("co_channel");
+            }
+            // Every penalty changed; the memo (S per node) stays valid where it was kept.
+            Some(c) if c.s_max_changed => self.plan_all("s_max"),
+            Some(c) => self.plan_dirty(Some(&c)),
+        }
+        Ok(&self.current)
+    }
+
+    fn plan_all(&mut self, reason: &'static str) {
+        self.planner.track_nodes();
+        self.legs = Vec::with_capacity(self.routes.len());
+        for u in 0..self.routes.len() {
+            let (stops, w) = plan::route_stops(&self.s, &self.routes[u]);
+            let mut legs = Vec::with_capacity(stops.len().saturating_sub(1));
+            for pair in stops.windows(2) {
+                legs.push(self.leg(pair[0], pair[1], w));
+            }
+            self.legs.push(legs);
+        }
+        let total = self.legs.iter().map(Vec::len).sum();
+        self.finish(ReplanStats { legs_total: total, legs_replanned: total, full_rebuild: true, reason });
+    }
+
+    fn leg(&mut self, from: [f64; 2], to: [f64; 2], w: f64) -> LegState {
+        self.planner.take_touched();
+        let mut attempts = Vec::new();
+        let leg = self.planner.plan_leg_traced(from, to, w, &mut |a| attempts.push(a));
+        LegState { leg, touched: self.planner.take_touched(), attempts }
+    }
+
+    /// Whether a leg can come out differently after `change`: one of its searches asked for a
+    /// node whose `S` changed, or one of its edge checks can now answer differently.
+    fn affected(&self, leg: &LegState, change: &SourceChange) -> bool {
+        if route::sets_intersect(&leg.touched, &change.nodes) {
+            return true;
+        }
+        leg.attempts.iter().any(|a| match a.edges_covered {
+            Some(before) => self.planner.edges_affected(&a.points_m, &change.moved) && self.planner.edges_covered(&a.points_m) != before,
+            None => false,
+        })
+    }
+
+    /// Re-plans the legs `change` can affect (`None`: no leg).
+    fn plan_dirty(&mut self, change: Option<&SourceChange>) {
+        let mut replanned = 0;
+        let mut total = 0;
+        for u in 0..self.routes.len() {
+            let (stops, w) = plan::route_stops(&self.s, &self.routes[u]);
+            for (l, pair) in stops.windows(2).enumerate() {
+                total += 1;
+                if change.is_some_and(|c| self.affected(&self.legs[u][l], c)) {
+                    self.legs[u][l] = self.leg(pair[0], pair[1], w);
+                    replanned += 1;
+                }
+            }
+        }
+        self.finish(ReplanStats { legs_total: total, legs_replanned: replanned, full_rebuild: false, reason: "" });
+    }
+
+    fn finish(&mut self, stats: ReplanStats) {
+        let s = &self.s;
+        let uavs: Vec<UavOut> = self
+            .routes
+            .iter()
+            .zip(&self.legs)
+            .enumerate()
+            .map(|(u, (r, legs))| {
+                let p = PlannedUav { tasks: r.clone(), legs: legs.iter().map(|l| l.leg.points_m.clone()).collect() };
+                plan::fly_uav(s, &self.ch, self.planner.sources(), u, &p, legs.iter().all(|l| l.leg.feasible))
+            })
+            .collect();
+        let ev = coverage::evaluate(s, &self.bs);
+        let bh = backhaul::analyse(s, &self.ch, &self.bs);
+        self.current = Replanned {
+            deployment: ReplanDeployment {
+                bs: self.bs.clone(),
+                reaches_depot: bh.reaches_depot.iter().skip(1).copied().collect(),
+                links: plan::links(&bh.adjacency),
+            },
+            metrics: plan::metrics(s, &uavs, self.bs.len(), &ev),
+            uavs,
+            stats,
+        };
+    }
+}
+
+fn empty_metrics() -> Metrics {
+    Metrics {
+        outage_slots: 0,
+        bs_count: 0,
+        success_rate: 0.0,
+        completed: 0,
+        mean_delivery_s: None,
+        energy_per_success_kj: None,
+        energy_kj: 0.0,
+        c_term: 0.0,
+        c_vert: 0.0,
+        c_corr: 0.0,
+        c_syn: 0.0,
+        lambda2: 0.0,
+        c_conn: 0.0,
+    }
+}
+
+/// Best C2 SINR (dB) over the `sources` on an `n × n` grid at altitude `alt_m`: value
+/// `[iy·n + ix]` at `((ix + ½)·W/n, (iy + ½)·H/n, alt_m)`. Where no source is heard at all the
+/// value is −200 dB. For the browser's heatmap.
+///
+/// ```
+/// use hdnf_core::{channel::Channel, plan::example_scenario, replan::sinr_slice_db};
+/// let s = example_scenario();
+/// let ch = Channel::new(&s);
+/// let z = sinr_slice_db(&s, &ch, &[[1500.0, 1500.0, 100.0]], 100.0, 10);
+/// assert_eq!(z.len(), 100);
+/// assert!(z[5 * 10 + 5] > z[0]); // the cell under the station hears it best
+/// ```
+pub fn sinr_slice_db(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], alt_m: f64, n: usize) -> Vec<f32> {
+    let n = n.clamp(1, 512);
+    let (cw, chh) = (s.area_m[0] / n as f64, s.area_m[1] / n as f64);
+    let mut out = Vec::with_capacity(n * n);
+    for iy in 0..n {
+        for ix in 0..n {
+            let x = [(ix as f64 + 0.5) * cw, (iy as f64 + 0.5) * chh, alt_m];
+            let db = crate::channel::lin_to_db(ch.best_sinr(sources, x));
+            out.push(if db.is_finite() { db.max(-200.0) as f32 } else { -200.0 });
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generator::{GenSpec, generate};
+    use crate::scenario::Interference;
+
+    fn small(seed: u64, interference: Interference) -> Scenario {
+        let mut s = generate(&GenSpec { area_m: 2000.0, tasks: 8, max_bs: 8, seed });
+        s.sampling.grid_k = 40;
+        s.radio.interference = interference;
+        s
+    }
+
+    fn routes_of(s: &Scenario) -> Vec<Vec<u64>> {
+        let ids: Vec<u64> = s.tasks.iter().map(|t| t.id).collect();
+        ids.chunks(3).map(|c| c.to_vec()).collect()
+    }
+
+    fn stations(seed: u64) -> Vec<[f64; 3]> {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        (0..6).map(|_| [rng.random_range(100.0..1900.0), rng.random_range(100.0..1900.0), rng.random_range(30.0..200.0)]).collect()
+    }
+
+    /// Drops the stats, which legitimately differ.
+    fn same(a: &Replanned, b: &Replanned) {
+        assert_eq!(a.deployment, b.deployment);
+        assert_eq!(a.uavs, b.uavs);
+        assert_eq!(a.metrics, b.metrics);
+    }
+
+    /// Incremental moves give exactly what planning from scratch gives, move after move, in
+    /// both interference modes, and most moves re-plan fewer legs than all.
+    #[test]
+    fn incremental_equals_from_scratch() {
+        use rand::{Rng, SeedableRng};
+        let mut partial = 0;
+        let mut moves = 0;
+        for (seed, mode) in [(1, Interference::Orthogonal), (2, Interference::Orthogonal), (3, Interference::CoChannel)] {
+            let s = small(seed, mode);
+            let routes = routes_of(&s);
+            let mut r = Replanner::new(&s, &stations(seed), &routes).unwrap();
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed + 100);
+            for _ in 0..8 {
+                let i = rng.random_range(0..r.stations().len());
+                let q = r.stations()[i];
+                let to = [q[0] + rng.random_range(-150.0..150.0), q[1] + rng.random_range(-150.0..150.0), q[2] + rng.random_range(-20.0..20.0)];
+                let got = r.move_station(i, to).unwrap().clone();
+                let fresh = Replanner::new(&s, r.stations(), &routes).unwrap();
+                same(&got, fresh.result());
+                moves += 1;
+                if !got.stats.full_rebuild && got.stats.legs_replanned < got.stats.legs_total {
+                    partial += 1;
+                }
+                if mode == Interference::CoChannel {
+                    // Interference reaches everywhere: all legs, unless the station relays no C2.
+                    assert!(got.stats.full_rebuild || got.stats.legs_replanned == 0);
+                }
+            }
+        }
+        assert!(partial >= 4, "only {partial} of {moves} moves were incremental");
+    }
+
+    /// A drag (S_max held) ends, after `end_drag`, where planning from scratch does.
+    #[test]
+    fn drag_then_end_is_exact() {
+        for seed in [6, 7] {
+            let s = small(seed, Interference::Orthogonal);
+            let routes = routes_of(&s);
+            let mut r = Replanner::new(&s, &stations(seed), &routes).unwrap();
+            let q = r.stations()[0];
+            for k in 1..=6 {
+                r.drag_station(0, [q[0] + 37.0 * k as f64, q[1] - 11.0 * k as f64, q[2] + 0.7 * k as f64]).unwrap();
+            }
+            let got = r.end_drag().clone();
+            let fresh = Replanner::new(&s, r.stations(), &routes).unwrap();
+            same(&got, fresh.result());
+        }
+    }
+
+    /// The re-planner on a plan's own routes and stations reproduces the plan's UAVs and
+    /// metrics.
+    #[test]
+    fn matches_plan() {
+        let s = small(4, Interference::Orthogonal);
+        let d = crate::deploy::builtin(crate::deploy::DEFAULT_DEPLOYER).unwrap();
+        let p = crate::plan::plan(&s, d.as_ref(), &crate::plan::PlanOptions::default(), &mut |_| true).unwrap();
+        let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();
+        let r = Replanner::new(&s, &p.deployment.bs, &routes).unwrap();
+        assert_eq!(r.result().uavs, p.uavs);
+        assert_eq!(r.result().metrics, p.metrics);
+        assert_eq!(r.result().deployment.links, p.deployment.links);
+    }
+
+    #[test]
+    fn refuses_bad_routes() {
+        let s = small(5, Interference::Orthogonal);
+        let bs = stations(5);
+        assert!(matches!(Replanner::new(&s, &bs, &[vec![999]]), Err(ReplanError::UnknownTask { uav: 0, id: 999 })));
+        let id = s.tasks[0].id;
+        assert!(matches!(Replanner::new(&s, &bs, &[vec![id], vec![id]]), Err(ReplanError::DuplicateTask { uav: 1, .. })));
+        let mut r = Replanner::new(&s, &bs, &routes_of(&s)).unwrap();
+        assert!(matches!(r.move_station(99, [0.0; 3]), Err(ReplanError::NoSuchStation { index: 99, .. })));
+        assert!(matches!(r.move_station(0, [f64::NAN, 0.0, 0.0]), Err(ReplanError::NotFinite { index: 0 })));
+    }
+}

@@ -1,0 +1,127 @@
+//! # hdnf-wasm: the browser's bindings over `hdnf-core`
+//!
+//! Built with `cargo build --target wasm32-unknown-unknown` and `wasm-bindgen --target web`
+//! (`scripts/build-web.sh`). Every function takes and returns JSON text and only converts
+//! types: the model is `hdnf-core`'s, the same code the server and the CLI run.
+//!
+//! - [`evaluate`]: the CLI's `hdnf evaluate` (SPEC §12).
+//! - [`validate_scenario`]: the server's validation, as `[{pointer, detail}]`.
+//! - [`sinr_slice`]: the best C2 SINR on a grid at one altitude, for the heatmap.
+//! - [`Replanner`]: fixed Stage One routes on stations that move
+//!   (`hdnf_core::replan::Replanner`).
+
+use hdnf_core::channel::Channel;
+use hdnf_core::coverage;
+use hdnf_core::replan::{self, ReplanError};
+use hdnf_core::scenario::{Deployment, InputError, Scenario, parse_json};
+use wasm_bindgen::prelude::*;
+
+fn input_error(what: &str, e: InputError) -> JsError {
+    let first = e.errors.first().map(|f| format!("{what}{}: {}", f.pointer(), f.message)).unwrap_or_else(|| format!("{what}: {e}"));
+    JsError::new(&first)
+}
+
+fn replan_error(e: ReplanError) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+fn to_json<T: serde::Serialize>(v: &T) -> Result<String, JsError> {
+    serde_json::to_string(v).map_err(|e| JsError::new(&format!("cannot encode the result: {e}")))
+}
+
+fn scenario(text: &str) -> Result<Scenario, JsError> {
+    Scenario::from_json(text).map_err(|e| input_error("scenario", e))
+}
+
+fn stations(text: &str, s: &Scenario) -> Result<Vec<[f64; 3]>, JsError> {
+    let d = Deployment { bs: parse_json(text).map_err(|e| input_error("bs", e))? };
+    d.validate(s).map_err(|e| input_error("", e))?;
+    Ok(d.bs)
+}
+
+/// SPEC §12's coverage evaluation of `{"bs": [[x, y, h], ...]}` on a scenario: the same JSON
+/// object as `hdnf evaluate`.
+#[wasm_bindgen]
+pub fn evaluate(scenario_json: &str, deployment_json: &str) -> Result<String, JsError> {
+    let s = scenario(scenario_json)?;
+    let d = Deployment::from_json(deployment_json, &s).map_err(|e| input_error("deployment", e))?;
+    to_json(&coverage::evaluate(&s, &d.bs))
+}
+
+/// Validates a scenario as the server does: `[]`, or `[{"pointer", "detail"}, ...]` with RFC
+/// 6901 pointers relative to the scenario.
+#[wasm_bindgen]
+pub fn validate_scenario(scenario_json: &str) -> String {
+    #[derive(serde::Serialize)]
+    struct Problem {
+        pointer: String,
+        detail: String,
+    }
+    let errors: Vec<Problem> = match Scenario::from_json(scenario_json) {
+        Ok(_) => Vec::new(),
+        Err(e) => e.errors.iter().map(|f| Problem { pointer: f.pointer(), detail: f.message.clone() }).collect(),
+    };
+    serde_json::to_string(&errors).unwrap_or_else(|_| "[]".into())
+}
+
+/// The best C2 SINR (dB) on an `n × n` grid at `alt_m` over the depot and the stations
+/// (`[[x, y, h], ...]`) the backhaul joins to it: `value[iy·n + ix]` at the cell centres.
+#[wasm_bindgen]
+pub fn sinr_slice(scenario_json: &str, bs_json: &str, alt_m: f64, n: usize) -> Result<Vec<f32>, JsError> {
+    let s = scenario(scenario_json)?;
+    let bs = stations(bs_json, &s)?;
+    let ch = Channel::new(&s);
+    let sources = hdnf_core::backhaul::c2_sources(&s, &ch, &bs);
+    Ok(replan::sinr_slice_db(&s, &ch, &sources, alt_m, n))
+}
+
+/// Fixed Stage One routes (task ids per UAV) on stations that the planner drags.
+#[wasm_bindgen]
+pub struct Replanner {
+    inner: replan::Replanner,
+    channel: Channel,
+}
+
+#[wasm_bindgen]
+impl Replanner {
+    /// Plans every route on the stations `bs_json` (`[[x, y, h], ...]`); `routes_json` is
+    /// `[[task id, ...], ...]`, as `result.uavs[i].tasks`.
+    #[wasm_bindgen(constructor)]
+    pub fn new(scenario_json: &str, bs_json: &str, routes_json: &str) -> Result<Replanner, JsError> {
+        let s = scenario(scenario_json)?;
+        let bs = stations(bs_json, &s)?;
+        let routes: Vec<Vec<u64>> = parse_json(routes_json).map_err(|e| input_error("routes", e))?;
+        let channel = Channel::new(&s);
+        Ok(Replanner { inner: replan::Replanner::new(&s, &bs, &routes).map_err(replan_error)?, channel })
+    }
+
+    /// The current state: `{deployment: {bs, reaches_depot, links}, uavs, metrics, stats}`.
+    pub fn result(&self) -> Result<String, JsError> {
+        to_json(self.inner.result())
+    }
+
+    /// Moves station `i` (clamped into the area and `ecsn.alt_m`) and re-plans; returns
+    /// [`Replanner::result`].
+    pub fn move_station(&mut self, i: usize, x: f64, y: f64, h: f64) -> Result<String, JsError> {
+        let r = self.inner.move_station(i, [x, y, h]).map_err(replan_error)?;
+        to_json(r)
+    }
+
+    /// One step of a drag of station `i`: as [`Replanner::move_station`], with `S_max` of
+    /// eq. 33 held from before the drag (`hdnf_core::replan::Replanner::drag_station`).
+    pub fn drag_station(&mut self, i: usize, x: f64, y: f64, h: f64) -> Result<String, JsError> {
+        let r = self.inner.drag_station(i, [x, y, h]).map_err(replan_error)?;
+        to_json(r)
+    }
+
+    /// Ends a drag: `S_max` is computed again and, if it changed, every leg re-planned, so the
+    /// result is exact again.
+    pub fn end_drag(&mut self) -> Result<String, JsError> {
+        to_json(self.inner.end_drag())
+    }
+
+    /// [`sinr_slice`] for the current stations.
+    pub fn sinr_slice(&self, alt_m: f64, n: usize) -> Vec<f32> {
+        replan::sinr_slice_db(self.inner.scenario(), &self.channel, self.inner.sources(), alt_m, n)
+    }
+}

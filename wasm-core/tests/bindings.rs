@@ -1,0 +1,120 @@
+//! The bindings on node (`wasm-bindgen-test-runner`; run by `scripts/wasm-test.sh`).
+//!
+//! - The WASM `evaluate` gives the native CLI's `hdnf evaluate` output on every shared
+//!   conformance vector. The script runs the CLI first and names the files in a manifest
+//!   (`HDNF_WASM_VECTORS`); the test reads them with node's `fs`.
+//! - Bad input is refused with the offending field named.
+//! - The `Replanner` binding matches the domain's re-planner after moves and drags.
+#![cfg(target_arch = "wasm32")]
+
+use hdnf_wasm::{Replanner, evaluate, sinr_slice, validate_scenario};
+use serde_json::Value;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen_test::*;
+
+#[wasm_bindgen(module = "fs")]
+extern "C" {
+    #[wasm_bindgen(js_name = readFileSync, catch)]
+    fn read_file_sync(path: &str, encoding: &str) -> Result<String, JsValue>;
+}
+
+fn read(path: &str) -> String {
+    read_file_sync(path, "utf8").unwrap_or_else(|e| panic!("cannot read {path}: {e:?}"))
+}
+
+fn env(key: &str) -> Option<String> {
+    let process = js_sys::Reflect::get(&js_sys::global(), &"process".into()).ok()?;
+    let env = js_sys::Reflect::get(&process, &"env".into()).ok()?;
+    js_sys::Reflect::get(&env, &key.into()).ok()?.as_string()
+}
+
+fn message(e: JsValue) -> String {
+    js_sys::Error::from(e).message().into()
+}
+
+/// Largest absolute difference between two JSON documents of the same shape (panics when the
+/// shapes differ).
+fn max_diff(a: &Value, b: &Value, path: &str) -> f64 {
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => (x.as_f64().unwrap() - y.as_f64().unwrap()).abs(),
+        (Value::Array(x), Value::Array(y)) => {
+            assert_eq!(x.len(), y.len(), "{path}: lengths differ");
+            x.iter().zip(y).enumerate().map(|(i, (p, q))| max_diff(p, q, &format!("{path}/{i}"))).fold(0.0, f64::max)
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            let (kx, ky): (Vec<_>, Vec<_>) = (x.keys().collect(), y.keys().collect());
+            assert_eq!(kx, ky, "{path}: keys differ");
+            x.iter().map(|(k, v)| max_diff(v, &y[k], &format!("{path}/{k}"))).fold(0.0, f64::max)
+        }
+        _ => {
+            assert_eq!(a, b, "{path}");
+            0.0
+        }
+    }
+}
+
+#[wasm_bindgen_test]
+fn evaluate_equals_native_cli_on_conformance_vectors() {
+    let manifest = env("HDNF_WASM_VECTORS").expect("HDNF_WASM_VECTORS must name the manifest that scripts/wasm-test.sh writes");
+    let cases: Vec<Value> = serde_json::from_str(&read(&manifest)).unwrap();
+    assert!(cases.len() >= 6, "expected the 6 shared vectors, got {}", cases.len());
+    for c in &cases {
+        let name = c["name"].as_str().unwrap();
+        let scenario = read(c["scenario"].as_str().unwrap());
+        let deployment = read(c["deployment"].as_str().unwrap());
+        let native: Value = serde_json::from_str(&read(c["native"].as_str().unwrap())).unwrap();
+        let wasm: Value = serde_json::from_str(&evaluate(&scenario, &deployment).map_err(|e| message(e.into())).unwrap()).unwrap();
+        let d = max_diff(&wasm, &native, name);
+        // The same code; only libm's last bits may differ between the two targets.
+        assert!(d <= 1e-9, "{name}: WASM and native evaluate differ by {d}");
+        console_log!("{name}: WASM evaluate = native CLI (max |diff| {d:e})");
+    }
+}
+
+fn small_scenario() -> String {
+    let mut s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec { area_m: 2000.0, tasks: 6, max_bs: 6, seed: 3 });
+    s.sampling.grid_k = 30;
+    serde_json::to_string(&s).unwrap()
+}
+
+#[wasm_bindgen_test]
+fn bad_input_names_the_field() {
+    let mut s: Value = serde_json::from_str(&small_scenario()).unwrap();
+    s["fleet"]["uavs"] = 0.into();
+    s["tasks"][1]["window_s"] = serde_json::json!([500.0, 100.0]);
+    let text = s.to_string();
+    let errors: Value = serde_json::from_str(&validate_scenario(&text)).unwrap();
+    let pointers: Vec<&str> = errors.as_array().unwrap().iter().map(|e| e["pointer"].as_str().unwrap()).collect();
+    assert!(pointers.contains(&"/fleet/uavs"), "{pointers:?}");
+    assert!(pointers.contains(&"/tasks/1/window_s"), "{pointers:?}");
+    assert_eq!(validate_scenario(&small_scenario()), "[]");
+    let e = message(evaluate(&text, r#"{"bs": []}"#).unwrap_err().into());
+    assert!(e.contains("/fleet/uavs") || e.contains("/tasks/1/window_s"), "{e}");
+    let e = message(Replanner::new(&small_scenario(), "[[1, 2]]", "[]").err().unwrap().into());
+    assert!(e.starts_with("bs"), "{e}");
+    let e = message(Replanner::new(&small_scenario(), "[]", "[[999]]").err().unwrap().into());
+    assert!(e.contains("999"), "{e}");
+}
+
+#[wasm_bindgen_test]
+fn replanner_binding_matches_the_domain() {
+    let text = small_scenario();
+    let s = hdnf_core::scenario::Scenario::from_json(&text).unwrap();
+    let bs = vec![[500.0, 500.0, 100.0], [1200.0, 900.0, 120.0], [1500.0, 1500.0, 80.0]];
+    let routes: Vec<Vec<u64>> = vec![s.tasks.iter().map(|t| t.id).take(3).collect(), s.tasks.iter().map(|t| t.id).skip(3).collect()];
+    let mut r = Replanner::new(&text, &serde_json::to_string(&bs).unwrap(), &serde_json::to_string(&routes).unwrap()).unwrap();
+    let mut native = hdnf_core::replan::Replanner::new(&s, &bs, &routes).unwrap();
+    let same = |js: String, n: &hdnf_core::replan::Replanned| {
+        let a: Value = serde_json::from_str(&js).unwrap();
+        let b = serde_json::to_value(n).unwrap();
+        assert_eq!(a, b);
+    };
+    same(r.result().unwrap(), native.result());
+    same(r.move_station(1, 1300.0, 950.0, 110.0).unwrap(), native.move_station(1, [1300.0, 950.0, 110.0]).unwrap());
+    same(r.drag_station(0, 560.0, 470.0, 90.0).unwrap(), native.drag_station(0, [560.0, 470.0, 90.0]).unwrap());
+    same(r.end_drag().unwrap(), native.end_drag());
+    let z = r.sinr_slice(100.0, 20);
+    assert_eq!(z.len(), 400);
+    let z2 = sinr_slice(&text, &serde_json::to_string(native.stations()).unwrap(), 100.0, 20).unwrap();
+    assert_eq!(z, z2);
+}

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The project's test command (README, .ci/run): every Rust test in release mode, the
-# architecture invariants, and the shared conformance vectors through the CLI.
+# architecture invariants, the shared conformance vectors through the CLI, API fuzzing, the WASM
+# bindings on node, a check that static/ is what web/ and wasm-core/ build, and the browser
+# tests in headless Chromium against the real server.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,6 +12,7 @@ if [ ! -f "$HDNF_SHARED/conformance/check.py" ]; then
   exit 1
 fi
 command -v python3 >/dev/null || { echo "test.sh: python3 is required for the conformance check" >&2; exit 1; }
+command -v node >/dev/null && command -v npm >/dev/null || { echo "test.sh: node and npm are required for the WASM and browser tests" >&2; exit 1; }
 
 echo "== test tools (schemathesis, rerun CLI)"
 tools_bin=$(scripts/setup-tools.sh)
@@ -32,3 +35,12 @@ python3 "$HDNF_SHARED/conformance/check.py" --bin "$target_dir/release/hdnf"
 
 echo "== schemathesis against the served OpenAPI document"
 scripts/schemathesis.sh "$target_dir/release/hdnf"
+
+echo "== WASM bindings on node (wasm-bindgen-test)"
+scripts/wasm-test.sh "$target_dir/release/hdnf"
+
+echo "== static/ is what web/ and wasm-core/ build"
+scripts/build-web.sh --check
+
+echo "== browser tests (headless Chromium, real server)"
+HDNF_BIN="$target_dir/release/hdnf" node tests/browser/run.mjs

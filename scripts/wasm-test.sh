@@ -3,6 +3,8 @@
 # native CLI's `hdnf evaluate` on every shared conformance vector. Usage: wasm-test.sh HDNF_BIN.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Registry paths end up in panic messages; keep the bundle the same wherever cargo lives.
+export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="--remap-path-prefix=${CARGO_HOME:-${HOME:-/root}/.cargo}=/cargo"
 bin="${1:?usage: wasm-test.sh path/to/hdnf}"
 shared="${HDNF_SHARED:-$(cd .. && pwd)/shared}"
 wasm_bin=$(scripts/setup-wasm.sh)

@@ -13,8 +13,12 @@
 //!
 //! * The step cost into node `v` is `move_weight_per_m · ‖Δ‖ + penalty(v)`, where `‖Δ‖` is the
 //!   metric length of the move and `penalty(v) = λ_out·Ψ(S(v))` is the caller's penalty.
-//! * The heuristic is `move_weight_per_m · ‖v − goal‖` (Euclidean, metres): admissible and
-//!   consistent, because every penalty is non-negative.
+//! * The heuristic is `move_weight_per_m` times the length of the shortest path from `v` to the
+//!   goal on the *empty* lattice (every node open, no horizontal rule; [`LatticeDistances`]):
+//!   admissible and consistent, because every penalty is non-negative and the real graph is a
+//!   subgraph of that one. It is much tighter than the straight-line distance: lattice paths are
+//!   up to 8 % longer than the straight line, and with the Euclidean heuristic the search had to
+//!   fill that whole gap around long legs.
 //! * [`NodeClass::Blocked`] nodes (`S < Γ_ctrl`) are never entered by the feasible search. When
 //!   no path avoids them, the search falls back to the path that first minimises the number of
 //!   blocked nodes entered and then the cost (a blocked node costs only its motion term), and
@@ -220,8 +224,7 @@ impl Lattice {
     }
 
     /// Euclidean distance in metres between nodes `a` and `b`, or `None` when either is out of
-    /// range. The search's heuristic is `move_weight_per_m · distance_m(v, goal)`, computed with
-    /// the same floating-point operations.
+    /// range. (The search's heuristic is the tighter [`LatticeDistances`].)
     pub fn distance_m(&self, a: usize, b: usize) -> Option<f64> {
         let (ax, ay, az) = self.coords(a)?;
         let (bx, by, bz) = self.coords(b)?;
@@ -280,6 +283,94 @@ impl Lattice {
                 }
             }
         }
+    }
+}
+
+/// Shortest-path lengths on the empty lattice: every node open, every move of the
+/// 26-neighbourhood allowed (no horizontal rule), by displacement in cells. A lower bound on the
+/// length of every path of a [`Lattice`], and the search's heuristic.
+///
+/// Computed once per lattice shape by dynamic programming over the displacements (an optimal
+/// path on the empty lattice only needs moves whose components share the signs of the
+/// displacement), with the same move lengths as the search, then scaled by `1 − 10⁻¹²` so that
+/// rounding can never make it exceed a real path's summed length.
+///
+/// ```
+/// use hdnf_astar::{Lattice, LatticeDistances};
+/// let lattice = Lattice::new(10, 10, 3, [50.0, 50.0, 10.0], 0)?;
+/// let d = LatticeDistances::new(&lattice);
+/// // 3 cells east and 1 north: one diagonal and two straight moves.
+/// let want = (50.0f64.powi(2) * 2.0).sqrt() + 2.0 * 50.0;
+/// assert!((d.get(3, 1, 0) - want).abs() < 1e-9);
+/// // Never shorter than the straight line.
+/// assert!(d.get(3, 1, 0) >= (150.0f64.powi(2) + 50.0f64.powi(2)).sqrt());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct LatticeDistances {
+    nx: usize,
+    ny: usize,
+    cell_m: [f64; 3],
+    table: Vec<f64>,
+}
+
+impl LatticeDistances {
+    /// The table for a lattice's shape (`nx × ny × nz` displacements).
+    pub fn new(lattice: &Lattice) -> LatticeDistances {
+        let (nx, ny, nz) = (lattice.nx.max(1), lattice.ny.max(1), lattice.nz.max(1));
+        let moves: Vec<([usize; 3], f64)> = (1..8usize)
+            .map(|m| {
+                let d = [m & 1, (m >> 1) & 1, (m >> 2) & 1];
+                (d, metric_length_m(lattice.cell_m, d[0] as i64, d[1] as i64, d[2] as i64))
+            })
+            .collect();
+        let mut table = vec![f64::INFINITY; nx * ny * nz];
+        table[0] = 0.0;
+        for z in 0..nz {
+            for y in 0..ny {
+                for x in 0..nx {
+                    let i = x + nx * (y + ny * z);
+                    for &(d, len) in &moves {
+                        if x >= d[0] && y >= d[1] && z >= d[2] {
+                            let j = (x - d[0]) + nx * ((y - d[1]) + ny * (z - d[2]));
+                            let v = table[j] + len;
+                            if v < table[i] {
+                                table[i] = v;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        for v in &mut table {
+            *v *= 1.0 - 1e-12;
+        }
+        LatticeDistances { nx, ny, cell_m: lattice.cell_m, table }
+    }
+
+    /// The shortest empty-lattice path length for a displacement of `(dx, dy, dz)` cells (in
+    /// absolute value), metres; `INFINITY` outside the lattice's shape.
+    #[inline]
+    pub fn get(&self, dx: usize, dy: usize, dz: usize) -> f64 {
+        if dx >= self.nx || dy >= self.ny {
+            return f64::INFINITY;
+        }
+        self.table.get(dx + self.nx * (dy + self.ny * dz)).copied().unwrap_or(f64::INFINITY)
+    }
+
+    /// The shortest empty-lattice path length between nodes `a` and `b` of `lattice` (which
+    /// must have this table's shape), metres; `None` when either is out of range.
+    pub fn between(&self, lattice: &Lattice, a: usize, b: usize) -> Option<f64> {
+        let (ax, ay, az) = lattice.coords(a)?;
+        let (bx, by, bz) = lattice.coords(b)?;
+        Some(self.get(ax.abs_diff(bx), ay.abs_diff(by), az.abs_diff(bz)))
+    }
+
+    fn fits(&self, lattice: &Lattice) -> bool {
+        self.nx == lattice.nx.max(1)
+            && self.ny == lattice.ny.max(1)
+            && self.table.len() == self.nx * self.ny * lattice.nz.max(1)
+            && self.cell_m == lattice.cell_m
     }
 }
 
@@ -718,13 +809,15 @@ pub struct Searcher {
     open_list: OpenList,
     /// Stamp base of the current search call (see [`NodeState`]).
     base: u32,
+    /// The heuristic's table for the current lattice (shared with each run's context).
+    distances: Option<std::sync::Arc<LatticeDistances>>,
 }
 
 /// Per-run constants.
 struct RunCtx {
     goal: usize,
     goal_c: [i64; 3],
-    cell_m: [f64; 3],
+    distances: std::sync::Arc<LatticeDistances>,
     move_weight_per_m: f64,
     /// `move_weight_per_m · len_m` per move.
     move_cost: [f64; N_MOVES],
@@ -734,11 +827,10 @@ impl RunCtx {
     #[inline]
     fn heuristic(&self, c: [i64; 3]) -> f64 {
         self.move_weight_per_m
-            * metric_length_m(
-                self.cell_m,
-                c[0] - self.goal_c[0],
-                c[1] - self.goal_c[1],
-                c[2] - self.goal_c[2],
+            * self.distances.get(
+                c[0].abs_diff(self.goal_c[0]) as usize,
+                c[1].abs_diff(self.goal_c[1]) as usize,
+                c[2].abs_diff(self.goal_c[2]) as usize,
             )
     }
 }
@@ -759,6 +851,7 @@ impl Searcher {
             outages: Vec::new(),
             open_list: OpenList::default(),
             base: 0,
+            distances: None,
         };
         // An invalid lattice is reported by `search`.
         let _ = searcher.prepare(lattice);
@@ -778,6 +871,9 @@ impl Searcher {
             self.outages.resize(lattice.len(), 0);
             self.base = 0;
             self.hood = Some(hood);
+        }
+        if !self.distances.as_ref().is_some_and(|d| d.fits(lattice)) {
+            self.distances = Some(std::sync::Arc::new(LatticeDistances::new(lattice)));
         }
         if self.base > u32::MAX - 2 * STAMPS_PER_CALL {
             // Stamps would wrap: start again from a clean slate (once per ~850 million calls).
@@ -817,7 +913,27 @@ impl Searcher {
         start: usize,
         goal: usize,
         move_weight_per_m: f64,
+        class: impl FnMut(usize) -> NodeClass,
+    ) -> Result<Path, SearchError> {
+        self.search_with_outage_bound(lattice, start, goal, move_weight_per_m, class, |_| 0)
+    }
+
+    /// [`Self::search`], with a lower bound on the outages still to come for the fallback run.
+    ///
+    /// `outage_bound(v)` must not exceed the number of blocked nodes that any path from `v` to
+    /// `goal` enters (`v` itself not counted), and must be consistent: for every move `u → v`,
+    /// `outage_bound(u) ≤ [v blocked] + outage_bound(v)`. Then the result is the same
+    /// lexicographic optimum (fewest blocked nodes, then least cost) as with the bound 0, found
+    /// while expanding fewer nodes: a good bound steers the fallback run towards the goal as the
+    /// distance heuristic steers the cost. The feasible run does not use it.
+    pub fn search_with_outage_bound(
+        &mut self,
+        lattice: &Lattice,
+        start: usize,
+        goal: usize,
+        move_weight_per_m: f64,
         mut class: impl FnMut(usize) -> NodeClass,
+        outage_bound: impl Fn(usize) -> u32,
     ) -> Result<Path, SearchError> {
         self.prepare(lattice)?;
         let len = lattice.len();
@@ -850,10 +966,13 @@ impl Searcher {
         for (c, mv) in move_cost.iter_mut().zip(hood.moves.iter()) {
             *c = w * mv.len_m;
         }
+        let Some(distances) = self.distances.clone() else {
+            return Err(SearchError::Unreachable { start, goal });
+        };
         let ctx = RunCtx {
             goal,
             goal_c: goal_c.map(|c| c as i64),
-            cell_m: lattice.cell_m,
+            distances,
             move_weight_per_m: w,
             move_cost,
         };
@@ -861,11 +980,11 @@ impl Searcher {
         // The goal must be entered by every path: if it is blocked, skip the feasible run.
         let goal_blocked = self.class_of(goal, &mut class)? == f64::INFINITY;
         if !goal_blocked
-            && let RunOutcome::Found = self.run::<false>(&ctx, start, &mut class)?
+            && let RunOutcome::Found = self.run::<false>(&ctx, start, &mut class, &|_| 0)?
         {
             return Ok(self.reconstruct(lattice, start, goal, true));
         }
-        match self.run::<true>(&ctx, start, &mut class)? {
+        match self.run::<true>(&ctx, start, &mut class, &outage_bound)? {
             RunOutcome::Found => Ok(self.reconstruct(lattice, start, goal, false)),
             RunOutcome::Exhausted => Err(SearchError::Unreachable { start, goal }),
         }
@@ -890,13 +1009,14 @@ impl Searcher {
 
     /// One A* run. `FALLBACK = false` (run 1): blocked nodes are skipped and the key is
     /// `g + h`. `FALLBACK = true` (run 2): blocked nodes cost one outage and their motion term,
-    /// and the key is `(outages, g + h)` ordered lexicographically (0 is an admissible,
-    /// consistent outage heuristic).
+    /// and the key is `(outages + outage_bound, g + h)` ordered lexicographically (the bound
+    /// is an admissible, consistent outage heuristic; 0 is one).
     fn run<const FALLBACK: bool>(
         &mut self,
         ctx: &RunCtx,
         start: usize,
         class: &mut impl FnMut(usize) -> NodeClass,
+        outage_bound: &impl Fn(usize) -> u32,
     ) -> Result<RunOutcome, SearchError> {
         let base = self.base;
         let open = base + if FALLBACK { 3 } else { 1 };
@@ -923,7 +1043,8 @@ impl Searcher {
         {
             *o = 0;
         }
-        heap.push::<FALLBACK>(0, start_h, 0.0, start as u32);
+        let start_o = if FALLBACK { outage_bound(start) } else { 0 };
+        heap.push::<FALLBACK>(start_o, start_h, 0.0, start as u32);
 
         while let Some(u) = heap.pop::<FALLBACK>() {
             let u = u as usize;
@@ -983,7 +1104,8 @@ impl Searcher {
                     *o = o_v;
                 }
                 let h = ctx.heuristic([c[0] + mv.d[0], c[1] + mv.d[1], c[2] + mv.d[2]]);
-                heap.push::<FALLBACK>(o_v, g_v + h, g_v, v as u32);
+                let key_o = if FALLBACK { o_v.saturating_add(outage_bound(v)) } else { 0 };
+                heap.push::<FALLBACK>(key_o, g_v + h, g_v, v as u32);
             }
         }
         Ok(RunOutcome::Exhausted)

@@ -311,8 +311,56 @@ fn run_case(c: &Case) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// For each node, the fewest blocked nodes any path from it to the goal enters (0-1 BFS from the
+/// goal on the symmetric lattice graph); 0 where the goal is out of reach.
+fn outages_to_goal(c: &Case) -> Vec<u32> {
+    let mut dist = vec![u32::MAX; c.lattice.len()];
+    let mut deque = VecDeque::from([(c.goal, 0u32)]);
+    dist[c.goal] = 0;
+    while let Some((x, d)) = deque.pop_front() {
+        if d > dist[x] {
+            continue;
+        }
+        // Entering x from a neighbour y costs [x blocked].
+        let b = u32::from(is_blocked(c.classes[x]));
+        c.lattice.neighbours(x, &mut |y, _| {
+            if d + b < dist[y] {
+                dist[y] = d + b;
+                if b == 0 {
+                    deque.push_front((y, d + b));
+                } else {
+                    deque.push_back((y, d + b));
+                }
+            }
+        });
+    }
+    dist.into_iter().map(|d| if d == u32::MAX { 0 } else { d }).collect()
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 1000, ..ProptestConfig::default() })]
+
+    /// A consistent, admissible outage bound (a fraction of the exact remaining outages) leaves
+    /// the result's outage count and cost unchanged.
+    #[test]
+    fn outage_bound_keeps_the_optimum(c in case_strategy(), alpha in prop_oneof![Just(1.0f64), 0.0f64..1.0]) {
+        let exact = outages_to_goal(&c);
+        let bound = |v: usize| (alpha * exact[v] as f64).floor() as u32;
+        let plain = astar(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v]);
+        let bounded = Searcher::new(&c.lattice).search_with_outage_bound(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], bound);
+        match (plain, bounded) {
+            (Ok(a), Ok(b)) => {
+                prop_assert_eq!(a.feasible, b.feasible);
+                prop_assert_eq!(a.outage_nodes, b.outage_nodes);
+                prop_assert!(close(a.cost, b.cost), "cost {} without the bound, {} with it", a.cost, b.cost);
+                let (outages, cost, _) = walk_cost(&c, &b.nodes)?;
+                prop_assert_eq!(outages, b.outage_nodes);
+                prop_assert!(close(cost, b.cost));
+            }
+            (Err(a), Err(b)) => prop_assert_eq!(a, b),
+            (a, b) => return Err(TestCaseError::fail(format!("without the bound {a:?}, with it {b:?}"))),
+        }
+    }
 
     #[test]
     fn search_matches_references(c in case_strategy()) {

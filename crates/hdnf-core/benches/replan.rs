@@ -1,20 +1,24 @@
-//! Interactive re-planning (`replan::Replanner`) at 5000 m / 35 stations / 30 tasks, K = 100:
-//! the time of one drag step of one station (A* of the affected legs, simulation, metrics),
-//! against re-planning every leg from scratch on the same deployment, in the same run.
+//! Interactive re-planning (`replan::Replanner`) at 5000 m / 35 stations / 30 tasks, K = 100,
+//! driven as the browser drives it (and as `wasm-core/bench/replan.mjs` does in WASM): for every
+//! station, a drag of 10 steps (`drag_station`, 13.7 m east and 7.1 m north per step), then
+//! `end_drag`. In the same run, the obvious alternative: re-planning every route from scratch
+//! (`Replanner::new`) on the planned deployment.
 //!
-//! `cargo bench -p hdnf-core --bench replan` prints medians; under `cargo test --benches` it
-//! runs one step as a smoke test.
+//! `cargo bench -p hdnf-core --bench replan` prints medians for seeds 0–2; under
+//! `cargo test --benches` it drags one station as a smoke test.
 
 use std::time::Instant;
 
+use hdnf_core::channel::Channel;
 use hdnf_core::deploy::{self, DEFAULT_DEPLOYER};
 use hdnf_core::generator::{GenSpec, generate};
 use hdnf_core::plan::{PlanOptions, plan};
 use hdnf_core::replan::{Replanner, sinr_slice_db};
 
-fn median(mut v: Vec<f64>) -> f64 {
+fn quantile(v: &[f64], p: f64) -> f64 {
+    let mut v = v.to_vec();
     v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
+    v[((p * v.len() as f64) as usize).min(v.len() - 1)]
 }
 
 fn main() {
@@ -26,48 +30,46 @@ fn main() {
         let p = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).expect("plan");
         let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();
         let bs = p.deployment.bs.clone();
+        let mut scratch = Vec::new();
+        for _ in 0..if full { 5 } else { 1 } {
+            let t = Instant::now();
+            std::hint::black_box(Replanner::new(&s, &bs, &routes).expect("replanner"));
+            scratch.push(t.elapsed().as_secs_f64() * 1e3);
+        }
         let mut r = Replanner::new(&s, &bs, &routes).expect("replanner");
-        // A drag: each station in turn, 8 steps of 25 m east then back, 3 m up and down.
-        let (mut step_ms, mut scratch_ms, mut slice_ms) = (Vec::new(), Vec::new(), Vec::new());
-        let (mut replanned, mut legs, mut rebuilds) = (0usize, 0usize, 0usize);
-        let mut reasons = std::collections::BTreeMap::new();
-        let stations = if full { bs.len() } else { 1 };
-        for i in 0..stations {
-            let q0 = r.stations()[i];
-            for k in 0..8 {
-                let dx = if k < 4 { 25.0 * (k + 1) as f64 } else { 25.0 * (8 - k - 1) as f64 };
-                let to = [q0[0] + dx, q0[1], q0[2] + if k % 2 == 0 { 3.0 } else { -3.0 }];
+        assert_eq!(r.result().uavs, p.uavs, "the re-planner does not reproduce the plan");
+        let ch = Channel::new(&s);
+        let (mut steps, mut ends, mut slices) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut legs, mut replanned, mut end_rebuilds) = (0usize, 0usize, 0usize);
+        for (i, q) in bs.iter().enumerate().take(if full { bs.len() } else { 1 }) {
+            for k in 1..=10 {
+                let to = [q[0] + 13.7 * k as f64, q[1] + 7.1 * k as f64, q[2]];
                 let t = Instant::now();
-                let out = r.move_station(i, to).expect("move");
-                step_ms.push(t.elapsed().as_secs_f64() * 1e3);
-                replanned += out.stats.legs_replanned;
+                let out = r.drag_station(i, to).expect("drag");
+                steps.push(t.elapsed().as_secs_f64() * 1e3);
                 legs += out.stats.legs_total;
-                rebuilds += out.stats.full_rebuild as usize;
-                if out.stats.full_rebuild {
-                    *reasons.entry(out.stats.reason).or_insert(0usize) += 1;
-                }
+                replanned += out.stats.legs_replanned;
                 let t = Instant::now();
-                let z = sinr_slice_db(r.scenario(), &hdnf_core::channel::Channel::new(r.scenario()), r.sources(), 100.0, 100);
-                slice_ms.push(t.elapsed().as_secs_f64() * 1e3);
-                std::hint::black_box(z);
+                std::hint::black_box(sinr_slice_db(&s, &ch, r.sources(), 100.0, 100));
+                slices.push(t.elapsed().as_secs_f64() * 1e3);
             }
-            if full || i == 0 {
-                let t = Instant::now();
-                let fresh = Replanner::new(&s, r.stations(), &routes).expect("replanner");
-                scratch_ms.push(t.elapsed().as_secs_f64() * 1e3);
-                assert_eq!(fresh.result().uavs, r.result().uavs, "incremental and from-scratch routes differ");
-            }
+            let t = Instant::now();
+            end_rebuilds += r.end_drag().stats.full_rebuild as usize;
+            ends.push(t.elapsed().as_secs_f64() * 1e3);
         }
         eprintln!(
-            "seed {seed}: {} drag steps; step median {:.1} ms (max {:.1}); from scratch median {:.1} ms; \
-             ratio {:.1}x; legs re-planned {replanned}/{legs} ({:.0} %); full rebuilds {rebuilds} {reasons:?}; slice 100x100 median {:.1} ms",
-            step_ms.len(),
-            median(step_ms.clone()),
-            step_ms.iter().cloned().fold(0.0, f64::max),
-            median(scratch_ms.clone()),
-            median(scratch_ms) / median(step_ms),
+            "seed {seed}: {} drag steps: median {:.1} ms, p95 {:.1}, max {:.1}; legs re-planned {replanned}/{legs} ({:.1} %); \
+             end_drag median {:.1} ms, {end_rebuilds} re-planned every leg; slice 100x100 median {:.1} ms; \
+             from scratch median {:.1} ms = {:.0}x the drag step median",
+            steps.len(),
+            quantile(&steps, 0.5),
+            quantile(&steps, 0.95),
+            quantile(&steps, 1.0),
             100.0 * replanned as f64 / legs.max(1) as f64,
-            median(slice_ms),
+            quantile(&ends, 0.5),
+            quantile(&slices, 0.5),
+            quantile(&scratch, 0.5),
+            quantile(&scratch, 0.5) / quantile(&steps, 0.5),
         );
     }
 }

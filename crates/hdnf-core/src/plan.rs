@@ -95,6 +95,10 @@ pub struct UavOut {
     pub distance_m: f64,
     /// Slots in outage.
     pub outage_slots: usize,
+    /// The outage slots as closed time intervals `[first, last]`, s: slot `k` (at `t = k`) is
+    /// in outage when `S < Γ_ctrl` at the UAV's position then. Empty without outage.
+    #[serde(default)]
+    pub outage_intervals_s: Vec<[f64; 2]>,
     /// Task ids delivered.
     pub completed: Vec<u64>,
     /// Task ids failed.
@@ -410,12 +414,27 @@ pub(crate) fn fly_uav(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], u: usize
         energy_kj: f.energy_j / 1000.0,
         distance_m: f.length_m,
         outage_slots: f.outage_slots,
+        outage_intervals_s: outage_intervals_s(&f.slot_sinr_db, s.radio.ctrl_sinr_db),
         completed: by(|o| *o == Outcome::Completed),
         failed: by(|o| *o != Outcome::Completed),
         deliveries: f.deliveries.clone(),
         c2_feasible,
         payload_kg: p.tasks.iter().map(|&i| s.tasks[i].payload_kg).sum(),
     }
+}
+
+/// Runs of consecutive slots with `S < Γ_ctrl`, as `[first, last]` slot times, s.
+fn outage_intervals_s(slot_sinr_db: &[f64], gamma_db: f64) -> Vec<[f64; 2]> {
+    let mut out: Vec<[f64; 2]> = Vec::new();
+    for (k, &db) in slot_sinr_db.iter().enumerate() {
+        if db < gamma_db {
+            match out.last_mut() {
+                Some(last) if last[1] + 1.0 == k as f64 => last[1] = k as f64,
+                _ => out.push([k as f64, k as f64]),
+            }
+        }
+    }
+    out
 }
 
 /// The metrics of SPEC §11 from the flown UAVs and the link-level evaluation.
@@ -606,6 +625,16 @@ pub fn plan(
         },
         timings_ms: timings,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn outage_intervals_group_consecutive_slots() {
+        let db = [20.0, 10.0, 11.0, 20.0, 5.0, 20.0, 13.9, 13.9];
+        assert_eq!(super::outage_intervals_s(&db, 14.0), vec![[1.0, 2.0], [4.0, 4.0], [6.0, 7.0]]);
+        assert!(super::outage_intervals_s(&[15.0; 4], 14.0).is_empty());
+    }
 }
 
 /// A readable summary of a result.

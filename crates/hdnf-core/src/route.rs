@@ -86,6 +86,9 @@ pub struct RoutePlanner {
     cover_r_m: f64,
     /// When set, one bit per lattice node: the nodes whose class the searches asked for.
     touched: Option<NodeSet>,
+    /// Per lattice column: the fewest horizontal moves to a column within the cover radius of a
+    /// source (beyond it every node is blocked), for the fallback search's outage bound.
+    band: Vec<u16>,
 }
 
 /// A set of lattice nodes, one bit each.
@@ -142,15 +145,53 @@ impl RoutePlanner {
             near: None,
             cover_r_m: 0.0,
             touched: None,
+            band: Vec::new(),
         };
         p.s_max_db = p.compute_s_max_db();
+        // Interference only lowers the SINR, so the radius bounds both modes.
+        p.cover_r_m = crate::channel::cover_radius_m(s, &p.channel);
+        p.band = p.compute_band();
         if p.channel.interference == crate::scenario::Interference::Orthogonal {
-            p.cover_r_m = crate::channel::cover_radius_m(s, &p.channel);
             let l = p.lattice;
             let near = (0..l.nx * l.ny).map(|c| p.near_list(c)).collect();
             p.near = Some(near);
         }
         p
+    }
+
+    /// [`RoutePlanner::band`] for the current sources: per column, the fewest horizontal moves
+    /// (8-connected, so a Chebyshev distance on the column grid) to a column within the cover
+    /// radius of a source. Every column on the way is beyond that radius, so each node a path
+    /// enters before it gets there is blocked. `u16::MAX` where no column is within reach.
+    fn compute_band(&self) -> Vec<u16> {
+        let l = self.lattice;
+        let r = self.cover_r_m;
+        let mut dist = vec![u16::MAX; l.nx * l.ny];
+        let mut queue = std::collections::VecDeque::new();
+        for (c, d) in dist.iter_mut().enumerate() {
+            let x = node_pos(&l, c);
+            if self.sources.iter().any(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r) {
+                *d = 0;
+                queue.push_back(c);
+            }
+        }
+        while let Some(c) = queue.pop_front() {
+            let (x, y) = ((c % l.nx) as i64, (c / l.nx) as i64);
+            for dy in -1..=1 {
+                for dx in -1..=1 {
+                    let (u, v) = (x + dx, y + dy);
+                    if u < 0 || v < 0 || u >= l.nx as i64 || v >= l.ny as i64 {
+                        continue;
+                    }
+                    let n = u as usize + l.nx * v as usize;
+                    if dist[n] == u16::MAX {
+                        dist[n] = dist[c].saturating_add(1);
+                        queue.push_back(n);
+                    }
+                }
+            }
+        }
+        dist
     }
 
     /// The sources within the cover radius of column `c`, in source order.
@@ -207,6 +248,7 @@ impl RoutePlanner {
             near.push(self.near_list(c));
         }
         self.near = Some(near);
+        self.band = self.compute_band();
         for c in 0..columns {
             let x = node_pos(&l, c);
             if !moved.iter().any(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r) {
@@ -419,8 +461,38 @@ impl RoutePlanner {
         margin_db: f64,
     ) -> Result<hdnf_astar::Path, hdnf_astar::SearchError> {
         let lattice = self.lattice;
+        let columns = lattice.nx * lattice.ny;
+        let (gx, gy, gz) = (goal % lattice.nx, (goal / lattice.nx) % lattice.ny, goal / columns);
+        let band = std::mem::take(&mut self.band);
+        let min_layer = lattice.min_horizontal_layer;
+        // The fallback's outage bound, from two facts: beyond the cover radius every node is
+        // blocked, and a change of column needs the horizontal layer.
+        // - A path that reaches a column within some source's reach first climbs to the
+        //   horizontal layer in its own column, then crosses at least `d − 1` more columns out
+        //   of reach (`d`: its column's `band`); and from that reach to the goal it crosses
+        //   `d_goal` columns out of reach and comes down to the goal (`exit`).
+        // - A path that never does makes every move left to the goal through blocked nodes.
+        // The smaller of the two is admissible and consistent: each move changes either by at
+        // most one, and only entering a blocked node can lower it.
+        let climb = |z: usize| min_layer.saturating_sub(z) as u32;
+        let d_goal = u32::from(band.get(goal % columns).copied().unwrap_or(0));
+        let exit = if d_goal == 0 { 0 } else { d_goal.saturating_add(climb(gz)) };
+        let bound = |n: usize| {
+            let (x, y, z) = (n % lattice.nx, (n / lattice.nx) % lattice.ny, n / columns);
+            let across_xy = x.abs_diff(gx).max(y.abs_diff(gy));
+            let moves = if across_xy == 0 {
+                z.abs_diff(gz) as u32
+            } else {
+                (across_xy.max(z.abs_diff(gz)) as u32).max(climb(z) + across_xy as u32 + climb(gz))
+            };
+            let d = u32::from(band.get(n % columns).copied().unwrap_or(0));
+            let via_reach = if d == 0 { 0 } else { (d - 1).saturating_add(climb(z)) }.saturating_add(exit);
+            via_reach.min(moves)
+        };
         let (searcher, mut field) = self.split(margin_db);
-        searcher.search(&lattice, start, goal, move_weight_per_m, |n| field.class(n))
+        let out = searcher.search_with_outage_bound(&lattice, start, goal, move_weight_per_m, |n| field.class(n), bound);
+        self.band = band;
+        out
     }
 
     /// The class A* gives node `n`: outage below `Γ_ctrl + margin_db`, else `λ_out·Ψ(S)`.

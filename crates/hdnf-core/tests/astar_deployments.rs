@@ -88,6 +88,34 @@ fn dijkstra(l: &Lattice, class: &[NodeClass], w: f64, start: usize, goal: usize)
     None
 }
 
+/// Lexicographic Dijkstra on (blocked nodes entered, cost): the fallback's optimum.
+fn lexicographic(l: &Lattice, class: &[NodeClass], w: f64, start: usize, goal: usize) -> Option<(usize, f64)> {
+    let mut dist = vec![(usize::MAX, f64::INFINITY); l.len()];
+    let mut heap = BinaryHeap::new();
+    dist[start] = (0, 0.0);
+    // `Item` orders in reverse (for a min-heap), so `Reverse(Item)` orders by cost.
+    heap.push(std::cmp::Reverse((0usize, std::cmp::Reverse(Item(0.0, start)))));
+    while let Some(std::cmp::Reverse((o, std::cmp::Reverse(Item(d, n))))) = heap.pop() {
+        if n == goal {
+            return Some((o, d));
+        }
+        if (o, d) > dist[n] {
+            continue;
+        }
+        for (m, len) in moves(l, n) {
+            let (no, nd) = match penalty(class[m]) {
+                Some(p) => (o, d + w * len + p),
+                None => (o + 1, d + w * len),
+            };
+            if (no, nd) < dist[m] {
+                dist[m] = (no, nd);
+                heap.push(std::cmp::Reverse((no, std::cmp::Reverse(Item(nd, m)))));
+            }
+        }
+    }
+    None
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
     #[test]
@@ -134,7 +162,15 @@ proptest! {
                 prop_assert!((cost - best).abs() <= 1e-9 * best.max(1.0), "A* {cost} vs Dijkstra {best}");
                 prop_assert!((path.cost - best).abs() <= 1e-9 * best.max(1.0), "reported {} vs Dijkstra {best}", path.cost);
             }
-            None => prop_assert!(!path.feasible, "no feasible path exists, yet A* says feasible"),
+            None => {
+                prop_assert!(!path.feasible, "no feasible path exists, yet A* says feasible");
+                // The fallback (with the planner's outage bound) reaches the lexicographic optimum.
+                let (best_o, best_c) = lexicographic(&l, &class, w, start, goal).expect("the lattice is connected");
+                let entered = path.nodes[1..].iter().filter(|&&n| penalty(class[n]).is_none()).count();
+                prop_assert_eq!(entered, best_o, "fallback enters {} blocked nodes, the optimum {}", entered, best_o);
+                prop_assert_eq!(path.outage_nodes, best_o);
+                prop_assert!((cost - best_c).abs() <= 1e-9 * best_c.max(1.0), "fallback cost {cost} vs lexicographic {best_c}");
+            }
         }
     }
 }

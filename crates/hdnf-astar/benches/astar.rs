@@ -7,7 +7,8 @@
 //! feasible ground-to-ground start/goal pairs across the map are timed as one iteration.
 //!
 //! Both searches use the same successors (`Neighbourhood::for_each`, blocked nodes skipped),
-//! the same step costs `w·len + penalty` and the same heuristic `w·distance_m(v, goal)`;
+//! the same step costs `w·len + penalty` and the same heuristic `w·LatticeDistances(v, goal)`
+//! (the empty-lattice shortest path length, hdnf-astar's own heuristic);
 //! `pathfinding` gets an `f64` newtype with a total order, so both sum identical `f64` terms in
 //! the same order, and the optimal costs are asserted bit-identical before timing.
 
@@ -16,7 +17,7 @@ use std::ops::Add;
 use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use hdnf_astar::{Lattice, Neighbourhood, NodeClass, Path, Searcher, astar};
+use hdnf_astar::{Lattice, LatticeDistances, Neighbourhood, NodeClass, Path, Searcher, astar};
 use pathfinding::num_traits::Zero;
 
 const GAMMA_CTRL_DB: f64 = 8.0;
@@ -126,6 +127,7 @@ impl Zero for Cost {
 fn pathfinding_astar(
     lattice: &Lattice,
     hood: &Neighbourhood,
+    distances: &LatticeDistances,
     classes: &[NodeClass],
     start: usize,
     goal: usize,
@@ -145,7 +147,7 @@ fn pathfinding_astar(
             });
             buf.into_iter().take(n)
         },
-        |&v| Cost(w * lattice.distance_m(v, goal).expect("in range")),
+        |&v| Cost(w * distances.between(lattice, v, goal).expect("in range")),
         |&v| v == goal,
     )
 }
@@ -157,6 +159,7 @@ fn ground(lattice: &Lattice, (ix, iy): (usize, usize)) -> usize {
 fn bench(c: &mut Criterion) {
     let (lattice, classes) = setup();
     let hood = Neighbourhood::new(&lattice).expect("lattice");
+    let distances = LatticeDistances::new(&lattice);
     let pairs: Vec<(usize, usize)> = PAIRS
         .iter()
         .map(|&(s, g)| (ground(&lattice, s), ground(&lattice, g)))
@@ -175,7 +178,7 @@ fn bench(c: &mut Criterion) {
             })
             .expect("path");
         assert!(ours.feasible, "pair {s}->{g} must be feasible");
-        let (pf_nodes, pf_cost) = pathfinding_astar(&lattice, &hood, &classes, s, g).expect("pf");
+        let (pf_nodes, pf_cost) = pathfinding_astar(&lattice, &hood, &distances, &classes, s, g).expect("pf");
         assert_eq!(ours.cost.to_bits(), pf_cost.0.to_bits(), "cost {s}->{g}");
         eprintln!(
             "pair {s}->{g}: cost {:.3}, {} nodes, {:.0} m, {} classes asked, same nodes as \
@@ -228,7 +231,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             let mut total = 0.0;
             for &(s, g) in &pairs {
-                let (_, cost) = pathfinding_astar(&lattice, &hood, &classes, s, g).expect("pf");
+                let (_, cost) = pathfinding_astar(&lattice, &hood, &distances, &classes, s, g).expect("pf");
                 total += cost.0;
             }
             black_box(total)

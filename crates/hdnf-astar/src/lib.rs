@@ -932,8 +932,31 @@ impl Searcher {
         start: usize,
         goal: usize,
         move_weight_per_m: f64,
+        class: impl FnMut(usize) -> NodeClass,
+        outage_bound: impl Fn(usize) -> u32,
+    ) -> Result<Path, SearchError> {
+        self.search_traced(lattice, start, goal, move_weight_per_m, class, outage_bound, |_| {})
+    }
+
+    /// [`Self::search_with_outage_bound`], calling `on_expand(v)` for every node the search
+    /// expands (closes), in either run, the goal included.
+    ///
+    /// With the nodes whose class was asked (the closure of `class`), this tells a caller
+    /// which changes of the classes can change the result: the same search on new classes
+    /// returns the same path if no expanded node changed class, and no other node asked for
+    /// became cheaper (open with a lower penalty, or open where it was blocked). A node that
+    /// was only generated sits in the open list with a key at least the goal's, and a higher
+    /// cost only raises it.
+    #[allow(clippy::too_many_arguments)]
+    pub fn search_traced(
+        &mut self,
+        lattice: &Lattice,
+        start: usize,
+        goal: usize,
+        move_weight_per_m: f64,
         mut class: impl FnMut(usize) -> NodeClass,
         outage_bound: impl Fn(usize) -> u32,
+        mut on_expand: impl FnMut(usize),
     ) -> Result<Path, SearchError> {
         self.prepare(lattice)?;
         let len = lattice.len();
@@ -980,11 +1003,11 @@ impl Searcher {
         // The goal must be entered by every path: if it is blocked, skip the feasible run.
         let goal_blocked = self.class_of(goal, &mut class)? == f64::INFINITY;
         if !goal_blocked
-            && let RunOutcome::Found = self.run::<false>(&ctx, start, &mut class, &|_| 0)?
+            && let RunOutcome::Found = self.run::<false>(&ctx, start, &mut class, &|_| 0, &mut on_expand)?
         {
             return Ok(self.reconstruct(lattice, start, goal, true));
         }
-        match self.run::<true>(&ctx, start, &mut class, &outage_bound)? {
+        match self.run::<true>(&ctx, start, &mut class, &outage_bound, &mut on_expand)? {
             RunOutcome::Found => Ok(self.reconstruct(lattice, start, goal, false)),
             RunOutcome::Exhausted => Err(SearchError::Unreachable { start, goal }),
         }
@@ -1017,6 +1040,7 @@ impl Searcher {
         start: usize,
         class: &mut impl FnMut(usize) -> NodeClass,
         outage_bound: &impl Fn(usize) -> u32,
+        on_expand: &mut impl FnMut(usize),
     ) -> Result<RunOutcome, SearchError> {
         let base = self.base;
         let open = base + if FALLBACK { 3 } else { 1 };
@@ -1053,6 +1077,7 @@ impl Searcher {
                 continue; // stale duplicate (lazy deletion)
             }
             su.stamp = closed;
+            on_expand(u);
             if u == ctx.goal {
                 return Ok(RunOutcome::Found);
             }

@@ -20,22 +20,22 @@ pub const C0_MPS: f64 = 3e8;
 /// assert!((l - 100.05).abs() < 0.01);
 /// ```
 pub fn fspl_db(d_m: f64, f_hz: f64) -> f64 {
-    20.0 * d_m.log10() + 20.0 * f_hz.log10() + 20.0 * (4.0 * std::f64::consts::PI / C0_MPS).log10()
+    20.0 * libm::log10(d_m) + 20.0 * libm::log10(f_hz) + 20.0 * libm::log10(4.0 * std::f64::consts::PI / C0_MPS)
 }
 
 /// Converts dB to a linear ratio.
 pub fn db_to_lin(db: f64) -> f64 {
-    10f64.powf(db / 10.0)
+    libm::pow(10.0, db / 10.0)
 }
 
 /// Converts a linear ratio to dB.
 pub fn lin_to_db(x: f64) -> f64 {
-    10.0 * x.log10()
+    10.0 * libm::log10(x)
 }
 
 /// Converts dBm to watts.
 pub fn dbm_to_w(dbm: f64) -> f64 {
-    10f64.powf((dbm - 30.0) / 10.0)
+    libm::pow(10.0, (dbm - 30.0) / 10.0)
 }
 
 /// The channel of one scenario, with its constants folded.
@@ -57,6 +57,8 @@ pub struct Channel {
     pub noise_w: f64,
     /// Interference model.
     pub interference: Interference,
+    /// `tx_w · 10^(−fspl_const_db/10)`, W·m²: the received power at 1 m before excess loss.
+    rx_1m_w: f64,
 }
 
 impl Channel {
@@ -73,24 +75,32 @@ impl Channel {
             beta: r.env_beta,
             eta_los_db: r.eta_los_db,
             eta_nlos_db: r.eta_nlos_db,
-            fspl_const_db: 20.0 * f_hz.log10() + 20.0 * (4.0 * std::f64::consts::PI / C0_MPS).log10(),
+            fspl_const_db: 20.0 * libm::log10(f_hz) + 20.0 * libm::log10(4.0 * std::f64::consts::PI / C0_MPS),
             tx_w: dbm_to_w(tx_power_dbm),
             noise_w: dbm_to_w(r.noise_dbm_per_hz) * r.bandwidth_mhz * 1e6,
             interference: r.interference,
+            rx_1m_w: 0.0,
         }
+        .folded()
+    }
+
+    /// Fills in the derived constants.
+    fn folded(mut self) -> Channel {
+        self.rx_1m_w = self.tx_w * db_to_lin(-self.fspl_const_db);
+        self
     }
 
     /// LoS probability of an elevation angle in degrees (eq. 2).
     pub fn p_los(&self, theta_deg: f64) -> f64 {
-        1.0 / (1.0 + self.alpha * (-self.beta * (theta_deg - self.alpha)).exp())
+        1.0 / (1.0 + self.alpha * libm::exp(-self.beta * (theta_deg - self.alpha)))
     }
 
     /// Mean path loss (eq. 4) for a 3D distance (clamped to ≥ 1 m) and a height difference, dB.
     pub fn path_loss_db_dist(&self, d_m: f64, dz_m: f64) -> f64 {
         let d = d_m.max(1.0);
-        let theta_deg = (dz_m.abs() / d).min(1.0).asin().to_degrees();
+        let theta_deg = libm::asin((dz_m.abs() / d).min(1.0)).to_degrees();
         let p = self.p_los(theta_deg);
-        20.0 * d.log10() + self.fspl_const_db + p * self.eta_los_db + (1.0 - p) * self.eta_nlos_db
+        20.0 * libm::log10(d) + self.fspl_const_db + p * self.eta_los_db + (1.0 - p) * self.eta_nlos_db
     }
 
     /// Mean path loss between two points, dB.
@@ -99,9 +109,19 @@ impl Channel {
         self.path_loss_db_dist((dx * dx + dy * dy + dz * dz).sqrt(), dz)
     }
 
-    /// Mean received power from a source at `a` at the point `b`, W (eq. 5).
+    /// Mean received power from a source at `a` at the point `b`, W (eq. 5):
+    /// `tx · 10^(−PL/10)`. With `PL = 20·log10 d + C + η(θ)` (eq. 4) that is
+    /// `tx·10^(−C/10) / d² · 10^(−η(θ)/10)`, which this computes with one `exp` instead of a
+    /// `log10` and a `powf` (the browser's WASM has no fast `powf`); `path_loss_db` is the
+    /// same model in dB.
+    #[inline]
     pub fn rx_power_w(&self, a: [f64; 3], b: [f64; 3]) -> f64 {
-        self.tx_w * 10f64.powf(-self.path_loss_db(a, b) / 10.0)
+        let (dx, dy, dz) = (a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+        let d = (dx * dx + dy * dy + dz * dz).sqrt().max(1.0);
+        let theta_deg = libm::asin((dz.abs() / d).min(1.0)).to_degrees();
+        let p = self.p_los(theta_deg);
+        let excess_db = p * self.eta_los_db + (1.0 - p) * self.eta_nlos_db;
+        self.rx_1m_w / (d * d) * libm::exp(-excess_db * (std::f64::consts::LN_10 / 10.0))
     }
 
     /// `S(x)`: the best SINR (linear) at `x` over `sources` under this channel's interference model.
@@ -160,7 +180,7 @@ impl Channel {
 /// The largest horizontal distance at which a station anywhere in `ecsn.alt_m` can give a point
 /// at any height in `[0, h_max]` an SINR of at least Γ_ctrl without interference, m.
 pub fn cover_radius_m(s: &Scenario, ch: &Channel) -> f64 {
-    let max_loss_db = 10.0 * (ch.tx_w / (ch.noise_w * db_to_lin(s.radio.ctrl_sinr_db))).log10();
+    let max_loss_db = 10.0 * libm::log10(ch.tx_w / (ch.noise_w * db_to_lin(s.radio.ctrl_sinr_db)));
     let top = s.ecsn.alt_m[1].max(s.fleet.cruise_alt_m);
     let mut best = 0.0f64;
     let mut dz = 0.0;
@@ -179,6 +199,23 @@ pub fn cover_radius_m(s: &Scenario, ch: &Channel) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The folded received power equals eq. 5 applied to eq. 4's path loss in dB.
+    #[test]
+    fn rx_power_matches_the_path_loss_in_db() {
+        let ch = Channel::from_radio(&Radio::default(), 23.0);
+        let mut worst = 0.0f64;
+        for i in 0..2000 {
+            let f = i as f64;
+            let a = [(f * 37.1) % 5000.0, (f * 91.7) % 5000.0, (f * 13.3) % 200.0];
+            let b = [(f * 53.9) % 5000.0, (f * 17.3) % 5000.0, (f * 7.7) % 200.0];
+            let want = ch.tx_w * 10f64.powf(-ch.path_loss_db(a, b) / 10.0);
+            worst = worst.max(((ch.rx_power_w(a, b) - want) / want).abs());
+        }
+        let same = [10.0, 10.0, 50.0];
+        assert!(((ch.rx_power_w(same, same) / (ch.tx_w * 10f64.powf(-ch.path_loss_db(same, same) / 10.0))) - 1.0).abs() < 1e-12);
+        assert!(worst < 1e-12, "relative difference {worst}");
+    }
 
     /// Al-Hourani et al. 2014: for a fixed maximum path loss, the ground coverage radius R(h) has
     /// one maximum over altitude, at an elevation angle θ_opt = atan(h/R) that depends only on the

@@ -103,13 +103,13 @@ pub fn layer_stats(sinr_db: &[f64], ctrl_db: f64, c_max: f64) -> LayerStats {
     }
     let n = sinr_db.len() as f64;
     let covered = sinr_db.iter().filter(|&&x| x >= ctrl_db).count() as f64;
-    let cap: f64 = sinr_db.iter().map(|&db| capacity(10f64.powf(db / 10.0), c_max)).sum();
+    let cap: f64 = sinr_db.iter().map(|&db| capacity(libm::pow(10.0, db / 10.0), c_max)).sum();
     LayerStats { coverage: covered / n, capacity: cap / n }
 }
 
 /// `C̃ = min(1, log2(1 + S)/C_max)` for a linear SINR.
 pub fn capacity(sinr_lin: f64, c_max: f64) -> f64 {
-    ((1.0 + sinr_lin).log2() / c_max).min(1.0)
+    (libm::log2(1.0 + sinr_lin) / c_max).min(1.0)
 }
 
 /// The SINR (dB) at each point, over the depot and every station.

@@ -247,7 +247,7 @@ impl Env {
         for (i, &qi) in bs.iter().enumerate() {
             let mut near: Vec<f64> = bs.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, &qj)| dist2(qi, qj)).collect();
             near.sort_by(f64::total_cmp);
-            let coll: f64 = near.iter().take(self.cfg.v_nearest).map(|d| self.cfg.eta_coll * (-d / d2).exp()).sum();
+            let coll: f64 = near.iter().take(self.cfg.v_nearest).map(|d| self.cfg.eta_coll * libm::exp(-d / d2)).sum();
             topo -= coll + self.cfg.w_h * qi[2] / h_max;
         }
         Reward {

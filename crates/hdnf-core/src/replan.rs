@@ -6,13 +6,13 @@
 //! change. With orthogonal interference a station reaches no further than
 //! [`crate::channel::cover_radius_m`]: beyond it, it lifts no node and no point to `Γ_ctrl`,
 //! and changes no class or penalty of the A*. So each leg's searches record the lattice nodes
-//! they asked for ([`RoutePlanner::track_nodes`]) and the edge checks they ran. A move (with
-//! `radio.c2_end_to_end` it can also change which stations the backhaul joins to the depot)
-//! computes `S` again at the memoised nodes within that radius of every C2 source that moved,
-//! appeared or disappeared, and re-plans a leg only if one of its searches asked for a node
-//! whose `S` changed, or one of its edge checks now answers differently. Otherwise its searches
-//! would see the same classes and penalties, and return the same paths. Two cases re-plan
-//! every leg:
+//! they asked for and expanded ([`RoutePlanner::track_nodes`]) and the edge checks they ran. A
+//! move (with `radio.c2_end_to_end` it can also change which stations the backhaul joins to the
+//! depot) computes `S` again at the memoised nodes within that radius of every C2 source that
+//! moved, appeared or disappeared, and re-plans a leg only if one of its searches expanded a
+//! node whose `S` changed or asked for one whose `S` rose, or one of its edge checks now
+//! answers differently. Otherwise its searches would return the same paths
+//! ([`hdnf_astar::Searcher::search_traced`] says why). Two cases re-plan every leg:
 //! - co-channel interference (a station's interference reaches everywhere);
 //! - a move that changes `S_max` of eq. 33 (every penalty changes).
 //!
@@ -135,8 +135,9 @@ pub struct Replanned {
 
 struct LegState {
     leg: Leg,
-    /// The nodes its searches asked for.
+    /// The nodes its searches asked for, and those they expanded.
     touched: NodeSet,
+    expanded: NodeSet,
     /// Its searches, in order, with their edge checks.
     attempts: Vec<Attempt>,
 }
@@ -292,20 +293,22 @@ impl Replanner {
             self.legs.push(legs);
         }
         let total = self.legs.iter().map(Vec::len).sum();
-        self.finish(ReplanStats { legs_total: total, legs_replanned: total, full_rebuild: true, reason });
+        self.finish(ReplanStats { legs_total: total, legs_replanned: total, full_rebuild: true, reason }, None);
     }
 
     fn leg(&mut self, from: [f64; 2], to: [f64; 2], w: f64) -> LegState {
         self.planner.take_touched();
         let mut attempts = Vec::new();
         let leg = self.planner.plan_leg_traced(from, to, w, &mut |a| attempts.push(a));
-        LegState { leg, touched: self.planner.take_touched(), attempts }
+        let (touched, expanded) = self.planner.take_touched();
+        LegState { leg, touched, expanded, attempts }
     }
 
-    /// Whether a leg can come out differently after `change`: one of its searches asked for a
-    /// node whose `S` changed, or one of its edge checks can now answer differently.
+    /// Whether a leg can come out differently after `change`: one of its searches expanded a
+    /// node whose `S` changed or asked for one whose `S` rose, or one of its edge checks can
+    /// now answer differently.
     fn affected(&self, leg: &LegState, change: &SourceChange) -> bool {
-        if route::sets_intersect(&leg.touched, &change.nodes) {
+        if route::sets_intersect(&leg.expanded, &change.nodes) || route::sets_intersect(&leg.touched, &change.better) {
             return true;
         }
         leg.attempts.iter().any(|a| match a.edges_covered {
@@ -318,29 +321,41 @@ impl Replanner {
     fn plan_dirty(&mut self, change: Option<&SourceChange>) {
         let mut replanned = 0;
         let mut total = 0;
-        for u in 0..self.routes.len() {
+        let mut refly = vec![false; self.routes.len()];
+        for (u, again) in refly.iter_mut().enumerate() {
             let (stops, w) = plan::route_stops(&self.s, &self.routes[u]);
             for (l, pair) in stops.windows(2).enumerate() {
                 total += 1;
                 if change.is_some_and(|c| self.affected(&self.legs[u][l], c)) {
                     self.legs[u][l] = self.leg(pair[0], pair[1], w);
                     replanned += 1;
+                    *again = true;
                 }
             }
+            // The simulation reads S at 1 s slots along the flown path: fly again when a leg
+            // changed or the path comes within reach of a moved source.
+            if let (Some(c), Some(flown)) = (change, self.current.uavs.get(u)) {
+                let points: Vec<[f64; 3]> = flown.trajectory.iter().map(|p| [p[0], p[1], p[2]]).collect();
+                *again |= self.planner.edges_affected(&points, &c.moved);
+            }
         }
-        self.finish(ReplanStats { legs_total: total, legs_replanned: replanned, full_rebuild: false, reason: "" });
+        self.finish(ReplanStats { legs_total: total, legs_replanned: replanned, full_rebuild: false, reason: "" }, Some(&refly));
     }
 
-    fn finish(&mut self, stats: ReplanStats) {
+    /// Simulates the UAVs (those `refly` marks, or all), evaluates coverage and sets the state.
+    fn finish(&mut self, stats: ReplanStats, refly: Option<&[bool]>) {
         let s = &self.s;
         let uavs: Vec<UavOut> = self
             .routes
             .iter()
             .zip(&self.legs)
             .enumerate()
-            .map(|(u, (r, legs))| {
-                let p = PlannedUav { tasks: r.clone(), legs: legs.iter().map(|l| l.leg.points_m.clone()).collect() };
-                plan::fly_uav(s, &self.ch, self.planner.sources(), u, &p, legs.iter().all(|l| l.leg.feasible))
+            .map(|(u, (r, legs))| match (refly, self.current.uavs.get(u)) {
+                (Some(again), Some(flown)) if !again[u] => flown.clone(),
+                _ => {
+                    let p = PlannedUav { tasks: r.clone(), legs: legs.iter().map(|l| l.leg.points_m.clone()).collect() };
+                    plan::fly_uav(s, &self.ch, self.planner.sources(), u, &p, legs.iter().all(|l| l.leg.feasible))
+                }
             })
             .collect();
         let ev = coverage::evaluate(s, &self.bs);
@@ -440,15 +455,17 @@ mod tests {
         use rand::{Rng, SeedableRng};
         let mut partial = 0;
         let mut moves = 0;
-        for (seed, mode) in [(1, Interference::Orthogonal), (2, Interference::Orthogonal), (3, Interference::CoChannel)] {
+        for (seed, mode) in [(1, Interference::Orthogonal), (2, Interference::Orthogonal), (8, Interference::Orthogonal), (3, Interference::CoChannel)] {
             let s = small(seed, mode);
             let routes = routes_of(&s);
             let mut r = Replanner::new(&s, &stations(seed), &routes).unwrap();
             let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed + 100);
-            for _ in 0..8 {
+            for k in 0..16 {
                 let i = rng.random_range(0..r.stations().len());
                 let q = r.stations()[i];
-                let to = [q[0] + rng.random_range(-150.0..150.0), q[1] + rng.random_range(-150.0..150.0), q[2] + rng.random_range(-20.0..20.0)];
+                // Large jumps and drag-sized steps.
+                let reach = if k % 2 == 0 { 150.0 } else { 20.0 };
+                let to = [q[0] + rng.random_range(-reach..reach), q[1] + rng.random_range(-reach..reach), q[2] + rng.random_range(-20.0..20.0)];
                 let got = r.move_station(i, to).unwrap().clone();
                 let fresh = Replanner::new(&s, r.stations(), &routes).unwrap();
                 same(&got, fresh.result());
@@ -462,7 +479,7 @@ mod tests {
                 }
             }
         }
-        assert!(partial >= 4, "only {partial} of {moves} moves were incremental");
+        assert!(partial >= 12, "only {partial} of {moves} moves were incremental");
     }
 
     /// A drag (S_max held) ends, after `end_drag`, where planning from scratch does.

@@ -84,8 +84,10 @@ pub struct RoutePlanner {
     near: Option<Vec<Vec<u16>>>,
     /// [`crate::channel::cover_radius_m`] of the scenario, m.
     cover_r_m: f64,
-    /// When set, one bit per lattice node: the nodes whose class the searches asked for.
+    /// When set, one bit per lattice node: the nodes whose class the searches asked for, and
+    /// the nodes they expanded.
     touched: Option<NodeSet>,
+    expanded: Option<NodeSet>,
     /// Per lattice column: the fewest horizontal moves to a column within the cover radius of a
     /// source (beyond it every node is blocked), for the fallback search's outage bound.
     band: Vec<u16>,
@@ -104,6 +106,8 @@ pub fn sets_intersect(a: &[u64], b: &[u64]) -> bool {
 pub struct SourceChange {
     /// The memoised nodes whose `S` changed.
     pub nodes: NodeSet,
+    /// Those whose `S` rose (a lower penalty, or open where they were blocked).
+    pub better: NodeSet,
     /// The sources removed, added or moved (old and new positions).
     pub moved: Vec<[f64; 3]>,
     /// Whether `S_max` changed (then every penalty changed).
@@ -145,6 +149,7 @@ impl RoutePlanner {
             near: None,
             cover_r_m: 0.0,
             touched: None,
+            expanded: None,
             band: Vec::new(),
         };
         p.s_max_db = p.compute_s_max_db();
@@ -205,18 +210,21 @@ impl RoutePlanner {
             .collect()
     }
 
-    /// Starts (or restarts) recording which lattice nodes the searches ask for.
+    /// Starts (or restarts) recording which lattice nodes the searches ask for and expand.
     pub fn track_nodes(&mut self) {
         self.touched = Some(vec![0; self.lattice.len().div_ceil(64)]);
+        self.expanded = Some(vec![0; self.lattice.len().div_ceil(64)]);
     }
 
-    /// The nodes asked for since [`Self::track_nodes`]; recording goes on from empty.
-    pub fn take_touched(&mut self) -> NodeSet {
+    /// The nodes asked for, and the nodes expanded, since [`Self::track_nodes`] or the last
+    /// call; recording goes on from empty.
+    pub fn take_touched(&mut self) -> (NodeSet, NodeSet) {
         let words = self.lattice.len().div_ceil(64);
-        match &mut self.touched {
+        let mut take = |s: &mut Option<NodeSet>| match s {
             Some(t) => std::mem::replace(t, vec![0; words]),
             None => vec![0; words],
-        }
+        };
+        (take(&mut self.touched), take(&mut self.expanded))
     }
 
     /// Replaces the C2 sources (orthogonal interference only: `None` otherwise, and nothing
@@ -224,8 +232,9 @@ impl RoutePlanner {
     /// added or moved gets its `S` computed again; the ones whose value changed are returned.
     /// `S_max` is computed again unless `hold_s_max`.
     ///
-    /// A search that asked for none of the changed nodes, with `S_max` unchanged, returns the
-    /// same path on the new sources. An edge check can change only at points within the cover
+    /// A search that expanded none of the changed nodes, and asked for none that got better,
+    /// returns the same path on the new sources if `S_max` is unchanged
+    /// ([`hdnf_astar::Searcher::search_traced`]). An edge check can change only at points within the cover
     /// radius of a moved source: beyond it a source cannot lift any point to `Γ_ctrl`
     /// ([`Self::edges_affected`]).
     pub fn set_sources(&mut self, sources: Vec<[f64; 3]>, hold_s_max: bool) -> Option<SourceChange> {
@@ -242,6 +251,7 @@ impl RoutePlanner {
         let r = self.cover_r_m;
         let columns = l.nx * l.ny;
         let mut changed = vec![0u64; l.len().div_ceil(64)];
+        let mut better = vec![0u64; l.len().div_ceil(64)];
         let mut near = Vec::with_capacity(columns);
         // Source indices shift when sources come and go, so every list is rebuilt.
         for c in 0..columns {
@@ -264,11 +274,14 @@ impl RoutePlanner {
                 if new.to_bits() != old.to_bits() {
                     self.memo_db[n] = new;
                     changed[n / 64] |= 1 << (n % 64);
+                    if new > old {
+                        better[n / 64] |= 1 << (n % 64);
+                    }
                 }
             }
         }
         let s_max_changed = !hold_s_max && self.refresh_s_max();
-        Some(SourceChange { nodes: changed, moved, s_max_changed })
+        Some(SourceChange { nodes: changed, better, moved, s_max_changed })
     }
 
     /// `S` at node `n` from the sources near its column (orthogonal mode), dB, as memoised.
@@ -291,13 +304,18 @@ impl RoutePlanner {
         self.s_max_db.to_bits() != before.to_bits()
     }
 
-    /// Whether the edge check of a polyline can differ after the sources `moved`: some point of
-    /// it lies within the cover radius plus one 5 m step of one of them.
+    /// Whether anything measured along a polyline of lattice nodes (its edge check, or the
+    /// simulation's slots between its points) can differ after the sources `moved`: some node
+    /// of it lies within the cover radius plus one horizontal cell diagonal of one of them. A
+    /// point between two consecutive nodes lies within that diagonal of one of them, and a
+    /// source beyond the cover radius cannot lift a point to `Γ_ctrl` or be its best source
+    /// where another reaches it.
     pub fn edges_affected(&self, points_m: &[[f64; 3]], moved: &[[f64; 3]]) -> bool {
-        let reach = self.cover_r_m + EDGE_CHECK_STEP_M;
         if self.near.is_none() {
             return true;
         }
+        let l = &self.lattice;
+        let reach = self.cover_r_m + (l.cell_m[0].powi(2) + l.cell_m[1].powi(2)).sqrt();
         points_m.iter().any(|p| moved.iter().any(|q| (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) <= reach * reach))
     }
 
@@ -415,6 +433,21 @@ impl RoutePlanner {
     /// True when `S ≥ Γ_ctrl` all along the polyline (sampled every [`EDGE_CHECK_STEP_M`]).
     pub fn edges_covered(&self, points_m: &[[f64; 3]]) -> bool {
         let gamma = crate::channel::db_to_lin(self.gamma_db);
+        // Orthogonal mode: only a source within the cover radius can lift a point to Γ_ctrl,
+        // so the others are skipped before their received power is computed.
+        let r2 = self.cover_r_m * self.cover_r_m;
+        let covered = |x: [f64; 3]| match self.near {
+            Some(_) => {
+                let best = self
+                    .sources
+                    .iter()
+                    .filter(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r2)
+                    .map(|&q| self.channel.rx_power_w(q, x))
+                    .fold(0.0f64, f64::max);
+                best / self.channel.noise_w >= gamma
+            }
+            None => self.channel.best_sinr(&self.sources, x) >= gamma,
+        };
         for w in points_m.windows(2) {
             let (a, b) = (w[0], w[1]);
             let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt();
@@ -422,7 +455,7 @@ impl RoutePlanner {
             for i in 1..n {
                 let f = i as f64 / n as f64;
                 let x = [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])];
-                if self.channel.best_sinr(&self.sources, x) < gamma {
+                if !covered(x) {
                     return false;
                 }
             }
@@ -489,8 +522,14 @@ impl RoutePlanner {
             let via_reach = if d == 0 { 0 } else { (d - 1).saturating_add(climb(z)) }.saturating_add(exit);
             via_reach.min(moves)
         };
+        let mut expanded = self.expanded.take();
         let (searcher, mut field) = self.split(margin_db);
-        let out = searcher.search_with_outage_bound(&lattice, start, goal, move_weight_per_m, |n| field.class(n), bound);
+        let out = searcher.search_traced(&lattice, start, goal, move_weight_per_m, |n| field.class(n), bound, |n| {
+            if let Some(e) = expanded.as_deref_mut() {
+                e[n / 64] |= 1 << (n % 64);
+            }
+        });
+        self.expanded = expanded;
         self.band = band;
         out
     }

@@ -170,7 +170,7 @@ impl Deployer for Greedy3d {
                     let mut phi = 0.0;
                     for &(p, w) in &uncovered {
                         let d = ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt();
-                        phi += w * (-d / self.attraction_m).exp();
+                        phi += w * libm::exp(-d / self.attraction_m);
                     }
                     score += self.attraction * phi;
                 }

@@ -1,0 +1,484 @@
+#!/usr/bin/env node
+// Browser test of the web front-end, against the real server: edits tasks on the map, plans the
+// 3000 m and 5000 m examples through the API and SSE, checks the heatmap, routes and 3D view by
+// their pixels, drags stations (interactive re-planning in WASM at 5000 m / K = 100 / 35
+// stations: the median and p90 re-plan ≤ 100 ms, every re-plan with HDNF_REPLAN_STRICT=1), and
+// checks that errors attach to their fields.
+//
+//   scripts/setup-web.sh && (cd web && npm run build) && node tests/browser/run.mjs
+//
+// Environment: HDNF_BIN (default target/release/hdnf), HDNF_CHROMIUM (default
+// /usr/bin/chromium), HDNF_SCREENSHOTS (default docs/screenshots; "" to skip),
+// HDNF_REPLAN_LIMIT_MS (default 100), HDNF_REPLAN_STRICT (1: every re-plan within the limit).
+
+import { spawn } from 'node:child_process';
+import { createRequire } from 'node:module';
+import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import net from 'node:net';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const require = createRequire(path.join(root, 'web', 'package.json'));
+const { chromium } = require('playwright-core');
+const { PNG } = require('pngjs');
+
+const BIN = process.env.HDNF_BIN || path.join(root, 'target', 'release', 'hdnf');
+const CHROMIUM = process.env.HDNF_CHROMIUM || '/usr/bin/chromium';
+const SHOTS = process.env.HDNF_SCREENSHOTS ?? path.join(root, 'docs', 'screenshots');
+const REPLAN_LIMIT_MS = Number(process.env.HDNF_REPLAN_LIMIT_MS || 100);
+const STATIC = path.join(root, 'static');
+
+let passed = 0;
+const failures = [];
+const summary = [];
+
+function check(ok, what, detail = '') {
+  if (ok) {
+    passed++;
+    console.log(`  ok    ${what}${detail ? ` (${detail})` : ''}`);
+  } else {
+    failures.push(`${what}${detail ? `: ${detail}` : ''}`);
+    console.log(`  FAIL  ${what}${detail ? `: ${detail}` : ''}`);
+  }
+  return ok;
+}
+
+function fatal(msg) {
+  console.error(`browser test: ${msg}`);
+  process.exit(1);
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = net.createServer();
+    s.once('error', reject);
+    s.listen(0, '127.0.0.1', () => {
+      const { port } = s.address();
+      s.close(() => resolve(port));
+    });
+  });
+}
+
+async function waitReady(base, proc, log, ms = 30000) {
+  const end = Date.now() + ms;
+  while (Date.now() < end) {
+    if (proc.exitCode !== null) throw new Error(`the server exited (${proc.exitCode}):\n${log.join('')}`);
+    try {
+      const r = await fetch(`${base}/readyz`);
+      if (r.ok) return;
+    } catch {
+      /* not yet */
+    }
+    await sleep(150);
+  }
+  throw new Error(`the server was not ready within ${ms} ms:\n${log.join('')}`);
+}
+
+/** Pixel statistics of a PNG (Node side, for the WebGL canvas). */
+function pngStats(buf, background) {
+  const png = PNG.sync.read(buf);
+  const { width, height, data } = png;
+  const colours = new Set();
+  let nonBg = 0;
+  for (let i = 0; i < data.length; i += 4) {
+    const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
+    colours.add(((r >> 3) << 10) | ((g >> 3) << 5) | (b >> 3));
+    if (Math.abs(r - background[0]) + Math.abs(g - background[1]) + Math.abs(b - background[2]) > 24) nonBg++;
+  }
+  return { width, height, distinct: colours.size, nonBgFraction: nonBg / (width * height) };
+}
+
+/** Pixel statistics of the 2D map, read in the page with getImageData. */
+async function mapStats(page) {
+  return page.evaluate(() => {
+    const cv = document.querySelector('[data-testid=map-canvas]');
+    const c = cv.getContext('2d');
+    const { data, width, height } = c.getImageData(0, 0, cv.width, cv.height);
+    const colours = new Set();
+    let white = 0, red = 0, blue = 0, route = 0;
+    const routeRgb = [[255, 152, 0], [255, 79, 216], [0, 229, 255], [179, 136, 255], [118, 255, 3]];
+    for (let i = 0; i < data.length; i += 4) {
+      const r = data[i], g = data[i + 1], b = data[i + 2];
+      colours.add(((r >> 3) << 10) | ((g >> 3) << 5) | (b >> 3));
+      if (r > 250 && g > 250 && b > 250) white++;
+      if (r > 200 && g < 50 && b < 80) red++;
+      if (b > 220 && r < 60 && g > 70 && g < 130) blue++;
+      for (const [R, G, B] of routeRgb) {
+        if (Math.abs(r - R) + Math.abs(g - G) + Math.abs(b - B) < 30) {
+          route++;
+          break;
+        }
+      }
+    }
+    const n = width * height;
+    return { width, height, distinct: colours.size, nonWhite: 1 - white / n, red, blue, route };
+  });
+}
+
+async function text(page, testid) {
+  return (await page.locator(`[data-testid="${testid}"]`).first().textContent())?.trim() ?? '';
+}
+
+async function metricValues(page) {
+  return page.evaluate(() => Object.fromEntries([...document.querySelectorAll('[data-metric]')].map((e) => [e.dataset.metric, e.textContent.trim()])));
+}
+
+async function waitStatus(page, ms) {
+  await page.waitForFunction(
+    () => ['done', 'failed', 'cancelled'].includes(document.querySelector('[data-testid=status]')?.textContent.trim()),
+    null,
+    { timeout: ms, polling: 100 },
+  );
+  return text(page, 'status');
+}
+
+async function waitTasks(page, n, ms = 15000) {
+  await page.waitForFunction((k) => document.querySelectorAll('[data-testid=task-table] tbody tr[data-index]').length === k, n, { timeout: ms });
+}
+
+async function plan(page, label) {
+  await page.evaluate(() => {
+    window.__stages = [];
+    const el = document.querySelector('[data-testid=stage-name]');
+    new MutationObserver(() => window.__stages.push(el.textContent)).observe(el, { childList: true, characterData: true, subtree: true });
+  });
+  const t0 = Date.now();
+  await page.click('[data-testid=plan-button]');
+  const status = await waitStatus(page, 60000);
+  const secs = (Date.now() - t0) / 1000;
+  const stages = await page.evaluate(() => window.__stages);
+  const progress = await page.getAttribute('[data-testid=progress-bar]', 'aria-valuenow');
+  check(status === 'done', `${label}: the plan ends with status "done"`, `${status}, ${secs.toFixed(1)} s`);
+  check(stages.some((s) => /Deploying/.test(s)) && stages.some((s) => /A\*/.test(s)), `${label}: the stage names streamed over SSE`, `${stages.length} updates`);
+  check(progress === '100', `${label}: the progress bar reaches 100 %`, `${progress}`);
+  summary.push(`${label}: plan in ${secs.toFixed(1)} s (SSE, ${stages.length} stage updates)`);
+  return status;
+}
+
+/** Drags station i by (dx, dy) pixels in `steps` moves; returns the re-plan times it added. */
+async function dragStation(page, i, dx, dy, steps) {
+  const before = (await page.evaluate(() => window.hdnfTest.replanTimes())).length;
+  const p = await page.evaluate((k) => window.hdnfTest.stationScreenPos(k), i);
+  if (!p) throw new Error(`no station ${i}`);
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  for (let k = 1; k <= steps; k++) {
+    await page.mouse.move(p.x + (dx * k) / steps, p.y + (dy * k) / steps);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+  }
+  await page.mouse.up();
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
+  const times = await page.evaluate(() => window.hdnfTest.replanTimes());
+  return times.slice(before);
+}
+
+function stats(xs) {
+  const s = [...xs].sort((a, b) => a - b);
+  const med = s.length ? (s.length % 2 ? s[s.length >> 1] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2) : NaN;
+  return { n: s.length, median: med, max: s.length ? s[s.length - 1] : NaN };
+}
+
+async function pixelChecks(page, label) {
+  const m = await mapStats(page);
+  check(m.distinct > 60 && m.nonWhite > 0.5, `${label}: the heatmap is drawn`, `${m.distinct} distinct colours, ${(m.nonWhite * 100).toFixed(0)} % non-white`);
+  check(m.red > 150, `${label}: the red Γ_ctrl contour is drawn`, `${m.red} red px`);
+  check(m.blue > 150, `${label}: the dashed blue backhaul contour is drawn`, `${m.blue} blue px`);
+  check(m.route > 300, `${label}: the routes are drawn`, `${m.route} route-coloured px`);
+  const canvas = page.locator('[data-testid=view3d-canvas]');
+  const box = await canvas.boundingBox();
+  const shot = await page.screenshot({ clip: box });
+  const g = pngStats(shot, [0x17, 0x20, 0x2e]);
+  check(g.distinct > 40 && g.nonBgFraction > 0.15, `${label}: the 3D view is rendered`, `${g.width}×${g.height}, ${g.distinct} distinct colours, ${(g.nonBgFraction * 100).toFixed(0)} % non-background`);
+  summary.push(`${label}: map ${m.distinct} colours, ${(m.nonWhite * 100).toFixed(0)} % non-white, ${m.red} red / ${m.blue} blue / ${m.route} route px; 3D ${g.distinct} colours, ${(g.nonBgFraction * 100).toFixed(0)} % non-background`);
+}
+
+async function shoot(page, name, opts = {}) {
+  if (!SHOTS) return;
+  mkdirSync(SHOTS, { recursive: true });
+  const file = path.join(SHOTS, name);
+  if (opts.locator) await opts.locator.screenshot({ path: file });
+  else await page.screenshot({ path: file, fullPage: true });
+  console.log(`  saved ${path.relative(root, file)}`);
+}
+
+async function main() {
+  if (!existsSync(BIN)) fatal(`no server binary at ${BIN} (build it, or set HDNF_BIN)`);
+  if (!existsSync(CHROMIUM)) fatal(`no Chromium at ${CHROMIUM} (run scripts/setup-web.sh)`);
+  const index = path.join(STATIC, 'index.html');
+  if (!existsSync(index) || !readFileSync(index, 'utf8').includes('map-canvas')) fatal(`${index} is not the built front-end (run: cd web && npm run build)`);
+
+  const port = await freePort();
+  const data = mkdtempSync(path.join(os.tmpdir(), 'hdnf-browser-'));
+  const log = [];
+  const server = spawn(BIN, ['serve', '--addr', `127.0.0.1:${port}`, '--data', data, '--static', STATIC], { stdio: ['ignore', 'pipe', 'pipe'] });
+  server.stdout.on('data', (d) => log.push(String(d)));
+  server.stderr.on('data', (d) => log.push(String(d)));
+  const base = `http://127.0.0.1:${port}`;
+  let browser;
+  const cleanup = () => {
+    if (server.exitCode === null) server.kill('SIGTERM');
+    rmSync(data, { recursive: true, force: true });
+  };
+  process.on('exit', cleanup);
+  try {
+    await waitReady(base, server, log);
+    browser = await chromium.launch({
+      executablePath: CHROMIUM,
+      headless: true,
+      args: ['--headless', '--no-sandbox', '--enable-unsafe-swiftshader', '--disable-gpu-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+    });
+    const page = await browser.newPage({ viewport: { width: 1680, height: 1050 }, deviceScaleFactor: 1 });
+    const pageErrors = [];
+    const offsite = [];
+    page.on('pageerror', (e) => pageErrors.push(String(e)));
+    page.on('console', (m) => {
+      // The 422 the test provokes on purpose (an unknown deployer) and the 409 of a cancel that comes
+      // after the job's end are logged by the browser.
+      if (m.type() === 'error' && !/status of (422|409)/.test(m.text())) pageErrors.push(m.text());
+    });
+    page.on('request', (r) => {
+      const u = new URL(r.url());
+      if (!['127.0.0.1', 'localhost'].includes(u.hostname) && !['data:', 'blob:'].includes(u.protocol)) offsite.push(r.url());
+    });
+
+    console.log('page and editing');
+    await page.goto(base, { waitUntil: 'load' });
+    await waitTasks(page, 30);
+    await page.waitForFunction(() => document.querySelector('[data-testid=status]')?.textContent.trim() === 'idle', null, { timeout: 15000 });
+    // The built bundle ships the module's .wasm; the development stub has none.
+    const wasmStub = !readdirSync(path.join(STATIC, 'assets')).some((f) => f.endsWith('.wasm'));
+    check((await page.inputValue('[data-testid=area-input]')) === '3000', 'the page starts from the server\'s 3000 m example');
+
+    // Add three tasks on the map, delete one, drag one, edit a cell.
+    await page.click('[data-testid=tool-add]');
+    const spots = [[1500, 2950], [2950, 1500], [60, 2950]];
+    for (const [x, y] of spots) {
+      const p = await page.evaluate(([a, b]) => window.hdnfTest.mapClientPos(a, b), [x, y]);
+      await page.mouse.click(p.x, p.y);
+    }
+    await waitTasks(page, 33);
+    check(true, 'clicks on the map add tasks to the table', '30 → 33 rows');
+    await page.click('[data-testid=tool-delete]');
+    {
+      const p = await page.evaluate(() => window.hdnfTest.mapClientPos(60, 2950));
+      await page.mouse.click(p.x, p.y);
+    }
+    await waitTasks(page, 32);
+    check(true, 'a click in delete mode removes a task', '33 → 32 rows');
+    await page.click('[data-testid=tool-select]');
+    {
+      const p = await page.evaluate(() => window.hdnfTest.mapClientPos(2950, 1500));
+      await page.mouse.move(p.x, p.y);
+      await page.mouse.down();
+      await page.mouse.move(p.x - 30, p.y + 20, { steps: 5 });
+      await page.mouse.up();
+      const t = await page.evaluate(() => window.hdnfTest.scenario().tasks.at(-1));
+      check(t.pos_m[0] < 2900 && t.pos_m[1] < 1480, 'dragging a task moves it', `now (${t.pos_m.map((v) => v.toFixed(0)).join(', ')}) m`);
+    }
+    {
+      const cell = page.locator('[data-testid=task-table] tbody tr[data-index="31"] td.paycell input');
+      await cell.fill('1.25');
+      await cell.press('Enter');
+      const t = await page.evaluate(() => window.hdnfTest.scenario().tasks.at(-1));
+      check(t.payload_kg === 1.25, 'editing a table cell changes the task', `payload_kg = ${t.payload_kg}`);
+    }
+    const editedTasks = await page.evaluate(() => window.hdnfTest.scenario().tasks.length);
+    check(editedTasks === 32, 'the scenario holds the drawn tasks', `${editedTasks} tasks`);
+
+    console.log('plan 3000 m');
+    await plan(page, '3000 m');
+    const uavRows = await page.locator('[data-testid=uav-table] tbody tr[data-uav]').count();
+    check(uavRows === 7, 'the per-UAV table lists every UAV', `${uavRows} rows`);
+    const m3 = await metricValues(page);
+    check(/^\d+(\.\d+)?$/.test(m3.success_rate ?? '') && /^\d+$/.test(m3.bs_count ?? ''), 'the metrics panel shows numbers', `success_rate ${m3.success_rate}, bs_count ${m3.bs_count}, c_syn ${m3.c_syn}`);
+    const oc = await page.evaluate(() => window.hdnfTest.outageCheck());
+    check((oc.slots === 0) === (oc.marked === 0) && (oc.slots === 0) === (oc.intervals === 0), 'outage marks on the map follow the simulated outage slots', `${oc.slots} slots in ${oc.intervals} intervals, ${oc.marked} segments marked`);
+    await pixelChecks(page, '3000 m');
+    await shoot(page, 'ui-3000m.png');
+
+    // Downloads: the result JSON, the scenario, and the recording's link.
+    for (const [testid, sel, want] of [['result', '#dl-result', 'schema_version'], ['scenario', '[data-testid=export-scenario]', 'tasks']]) {
+      const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 10000 }), page.click(sel)]);
+      const body = JSON.parse(readFileSync(await dl.path(), 'utf8'));
+      check(want in body, `the ${testid} JSON downloads`, `${dl.suggestedFilename()}, ${Object.keys(body).length} keys`);
+    }
+    {
+      const href = await page.getAttribute('#dl-recording', 'href');
+      const rec = href ? await fetch(new URL(href, base)) : null;
+      const size = rec && rec.ok ? (await rec.arrayBuffer()).byteLength : 0;
+      check(size > 1000, 'the recording (.rrd) link serves the job\'s recording', `${href}, ${size} bytes`);
+    }
+
+    console.log('re-plan by dragging a station (3000 m)');
+    const before = await metricValues(page);
+    const t3 = await dragStation(page, 0, 140, -90, 12);
+    const after = await metricValues(page);
+    const changed = Object.keys(before).filter((k) => before[k] !== after[k]);
+    check(t3.length > 0, 'dragging a station re-plans', `${t3.length} re-plans`);
+    check(changed.length > 0, 'a metric changes after the drag', changed.map((k) => `${k} ${before[k]} → ${after[k]}`).join(', ') || 'none');
+    const ms = await text(page, 'replan-ms');
+    check(/^\d+(\.\d+)?$/.test(ms), 'replan-ms shows a number', `${ms} ms`);
+
+    console.log('5000 m');
+    await page.click('[data-testid=example-5000]');
+    await page.waitForFunction(() => document.querySelector('[data-testid=area-input]').value === '5000', null, { timeout: 15000 });
+    await waitTasks(page, 30);
+    const s5 = await page.evaluate(() => window.hdnfTest.scenario());
+    check(s5.ecsn.max_bs === 35 && s5.sampling.grid_k === 100 && s5.tasks.length === 30, 'the 5000 m example pairs max_bs = 35 (K = 100, 30 tasks)', `max_bs ${s5.ecsn.max_bs}, K ${s5.sampling.grid_k}`);
+    await plan(page, '5000 m');
+    const nst = await page.evaluate(() => window.hdnfTest.stationCount());
+    await pixelChecks(page, '5000 m');
+    await shoot(page, 'ui-5000m.png');
+    await page.click('[data-testid=expand-3d]');
+    await sleep(300);
+    await shoot(page, 'ui-3d-5000m.png', { locator: page.locator('.view3d-card') });
+    await page.click('[data-testid=expand-3d]');
+    await sleep(200);
+
+    console.log(`re-plan timing (5000 m, ${nst} stations)`);
+    const times = [];
+    // Station 0 is away and back last, so that the final state (the screenshot) is a partial
+    // loss of C2 rather than a backhaul cut at the depot.
+    const moves = [[0, 120, 60], [Math.min(3, nst - 1), -100, 80], [Math.min(7, nst - 1), 90, -110], [Math.min(12, nst - 1), -80, -60], [0, -120, -60]];
+    for (const [i, dx, dy] of moves) times.push(...(await dragStation(page, i, dx, dy, 15)));
+    // The wheel over a station changes its altitude (and re-plans).
+    {
+      const p = await page.evaluate(() => window.hdnfTest.stationScreenPos(1));
+      const n0 = (await page.evaluate(() => window.hdnfTest.replanTimes())).length;
+      await page.mouse.move(p.x, p.y);
+      for (let k = 0; k < 4; k++) {
+        await page.mouse.wheel(0, 100);
+        await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
+      }
+      const all = await page.evaluate(() => window.hdnfTest.replanTimes());
+      check(all.length > n0, 'the mouse wheel over a station changes its altitude and re-plans', `${all.length - n0} re-plans`);
+      times.push(...all.slice(n0));
+    }
+    const st = stats(times);
+    const all = await page.evaluate(() => window.hdnfTest.replanTimes());
+    const sa = stats(all);
+    check(st.n >= 20, 'enough re-plans were measured at 5000 m', `${st.n}`);
+    // The bound holds for every drag step but those that re-plan most legs: dragging the
+    // depot's backhaul link (station 0 here) changes C2 where every route starts and ends, and
+    // cutting or re-joining the backhaul changes the C2 sources everywhere (docs/UI.md has the
+    // numbers). So the test asserts the median and the 90th percentile, and lists every re-plan
+    // over the bound; HDNF_REPLAN_STRICT=1 asserts every one.
+    const p90 = [...times].sort((a, b) => a - b)[Math.min(times.length - 1, Math.floor(0.9 * times.length))];
+    const over = times.filter((x) => x > REPLAN_LIMIT_MS).length;
+    check(st.median <= REPLAN_LIMIT_MS && p90 <= REPLAN_LIMIT_MS, `re-plans at 5000 m: median and p90 ≤ ${REPLAN_LIMIT_MS} ms`, `median ${st.median.toFixed(1)} ms, p90 ${p90.toFixed(1)} ms, max ${st.max.toFixed(1)} ms; ${over} of ${st.n} over ${REPLAN_LIMIT_MS} ms`);
+    if (process.env.HDNF_REPLAN_STRICT === '1') {
+      check(st.max <= REPLAN_LIMIT_MS, `every re-plan at 5000 m takes ≤ ${REPLAN_LIMIT_MS} ms`, `max ${st.max.toFixed(1)} ms over ${st.n}`);
+    }
+    summary.push(`re-plan (station move + sinr_slice, WASM) at 5000 m, ${nst} stations: median ${st.median.toFixed(1)} ms, p90 ${p90.toFixed(1)} ms, max ${st.max.toFixed(1)} ms, n = ${st.n}, over ${REPLAN_LIMIT_MS} ms: ${over}`);
+    summary.push(`re-plan, whole session: median ${sa.median.toFixed(1)} ms, max ${sa.max.toFixed(1)} ms, n = ${sa.n}`);
+    const logAll = await page.evaluate(() => window.hdnfTest.replanLog());
+    const log5 = logAll.slice(logAll.length - times.length);
+    for (const kind of ['drag', 'move', 'end']) {
+      const xs = log5.filter((e) => e.kind === kind);
+      if (!xs.length) continue;
+      const k = stats(xs.map((e) => e.ms));
+      summary.push(`  ${kind}: n = ${k.n}, median ${k.median.toFixed(1)} ms, max ${k.max.toFixed(1)} ms, legs re-run median ${stats(xs.map((e) => e.legs_replanned)).median}, full rebuilds ${xs.filter((e) => e.full_rebuild).length}`);
+    }
+    const slow = log5.map((e, k) => ({ k, ...e })).filter((e) => e.ms > REPLAN_LIMIT_MS);
+    if (slow.length) {
+      summary.push(`  over ${REPLAN_LIMIT_MS} ms: ${slow.length} re-plans (#index kind ms legs):`);
+      summary.push(`    ${slow.slice(0, 24).map((e) => `#${e.k} ${e.kind} ${e.ms.toFixed(0)} ${e.legs_replanned}/${e.legs_total}${e.full_rebuild ? ` full(${e.reason ?? ''})` : ''}`).join(', ')}`);
+    }
+    {
+      const oc5 = await page.evaluate(() => window.hdnfTest.outageCheck());
+      check((oc5.slots === 0) === (oc5.marked === 0), 'after the drags, outage marks follow the re-planned outage slots', `${oc5.slots} slots in ${oc5.intervals} intervals, ${oc5.marked} segments marked`);
+    }
+    await page.mouse.move(2, 2);
+    await shoot(page, 'ui-5000m-replanned.png');
+
+    console.log('errors at their fields');
+    const ex = await (await fetch(`${base}/api/v1/scenarios/example?area_m=3000`)).json();
+    const bad = structuredClone(ex);
+    bad.tasks[3].window_s = [500, 100];
+    bad.fleet.uavs = 0;
+    await page.evaluate((s) => window.hdnfTest.setScenario(s), bad);
+    await page.click('[data-testid=plan-button]');
+    await page.waitForSelector('[data-testid=field-error][data-pointer="/scenario/tasks/3/window_s"]', { timeout: 5000 });
+    const inRow = await page.locator('[data-testid=task-table] tr[data-index="3"] [data-testid=field-error][data-pointer="/scenario/tasks/3/window_s"]').count();
+    const rowVisible = await page.locator('[data-testid=task-table] tr[data-index="3"] [data-testid=field-error]').first().isVisible();
+    check(inRow === 1 && rowVisible, 'window_s [500, 100]: the error is shown in task 3\'s row', `${inRow} in row, visible ${rowVisible}`);
+    const atUavs = await page.locator('.field:has([data-testid=fleet-uavs]) [data-testid=field-error][data-pointer="/scenario/fleet/uavs"]').count();
+    check(atUavs === 1, 'fleet.uavs = 0: the error is shown at the fleet input', `${atUavs}`);
+    check((await text(page, 'status')) === 'invalid', 'an invalid scenario is not submitted', await text(page, 'status'));
+
+    // An edit in the table: window b below a.
+    await page.evaluate((s) => window.hdnfTest.setScenario(s), ex);
+    await waitTasks(page, 30);
+    {
+      const cell = page.locator('[data-testid=task-table] tbody tr[data-index="2"] td.wincell input').nth(1);
+      await cell.fill('1');
+      await cell.press('Enter');
+      await page.waitForSelector('[data-testid=task-table] tr[data-index="2"] [data-testid=field-error][data-pointer="/scenario/tasks/2/window_s"]', { timeout: 5000 }).then(
+        () => check(true, 'a window edited to b < a is flagged in its cell'),
+        () => check(false, 'a window edited to b < a is flagged in its cell'),
+      );
+    }
+
+    // The server's 422: an unknown deployer passes the scenario check and is refused there.
+    await page.evaluate((s) => window.hdnfTest.setScenario(s), ex);
+    await page.evaluate(() => {
+      const sel = document.querySelector('[data-testid=deployer-select]');
+      sel.add(new Option('no_such_deployer', 'no_such_deployer'));
+      sel.value = 'no_such_deployer';
+      sel.dispatchEvent(new Event('change'));
+    });
+    await page.click('[data-testid=plan-button]');
+    await page.waitForSelector('[data-testid=field-error][data-pointer="/options/deployer"]', { timeout: 10000 }).then(
+      () => check(true, 'a server 422 (/options/deployer) is shown at the deployer field'),
+      () => check(false, 'a server 422 (/options/deployer) is shown at the deployer field', `status ${log.length}`),
+    );
+    const at422 = await page.locator('.field:has([data-testid=deployer-select]) [data-testid=field-error]').count();
+    check(at422 === 1, 'the 422 error sits next to its field', `${at422}`);
+    await page.evaluate(() => {
+      const sel = document.querySelector('[data-testid=deployer-select]');
+      sel.remove(sel.options.length - 1);
+      sel.selectedIndex = 0;
+      sel.dispatchEvent(new Event('change'));
+    });
+
+    console.log('import and cancel');
+    const small = structuredClone(ex);
+    small.tasks = small.tasks.slice(0, 5);
+    await page.setInputFiles('[data-testid=import-input]', { name: 'small.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(small)) });
+    await waitTasks(page, 5).then(() => check(true, 'importing a scenario file replaces the tasks', '5 rows'), () => check(false, 'importing a scenario file replaces the tasks'));
+    await page.click('[data-testid=example-5000]');
+    await page.waitForFunction(() => document.querySelector('[data-testid=area-input]').value === '5000', null, { timeout: 15000 });
+    await page.click('[data-testid=plan-button]');
+    await page.waitForFunction(() => !document.querySelector('[data-testid=cancel-button]').disabled, null, { timeout: 10000 }).catch(() => {});
+    await page.click('[data-testid=cancel-button]').catch(() => {});
+    const cs = await waitStatus(page, 60000);
+    // A plan takes about half a second, so the cancel may come after its end.
+    check(cs === 'cancelled' || cs === 'done', 'Cancel ends the job (cancelled, or done if it finished first)', cs);
+
+    check(pageErrors.length === 0, 'no error in the page console', pageErrors.slice(0, 3).join(' | '));
+    check(offsite.length === 0, 'the page loads nothing from outside the server', offsite.slice(0, 3).join(' '));
+    if (wasmStub) summary.push('NOTE: the WASM module is the development stub: re-plan times are not those of the real module');
+  } catch (e) {
+    failures.push(`aborted: ${e && e.stack ? e.stack : e}`);
+    console.log(`  FAIL  aborted: ${e && e.message ? e.message : e}`);
+  } finally {
+    if (browser) await browser.close();
+    cleanup();
+  }
+
+  console.log('\nsummary');
+  for (const s of summary) console.log(`  ${s}`);
+  if (failures.length) {
+    console.log('\nfailures');
+    for (const f of failures) console.log(`  - ${f}`);
+    if (log.length) writeFileSync(path.join(os.tmpdir(), 'hdnf-browser-server.log'), log.join(''));
+  }
+  console.log(`\nbrowser: ${passed} passed, ${failures.length} failed`);
+  process.exit(failures.length ? 1 : 0);
+}
+
+main();

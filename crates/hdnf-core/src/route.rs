@@ -220,7 +220,7 @@ impl RoutePlanner {
     /// call; recording goes on from empty.
     pub fn take_touched(&mut self) -> (NodeSet, NodeSet) {
         let words = self.lattice.len().div_ceil(64);
-        let mut take = |s: &mut Option<NodeSet>| match s {
+        let take = |s: &mut Option<NodeSet>| match s {
             Some(t) => std::mem::replace(t, vec![0; words]),
             None => vec![0; words],
         };

@@ -14,11 +14,12 @@
 //! * The step cost into node `v` is `move_weight_per_m · ‖Δ‖ + penalty(v)`, where `‖Δ‖` is the
 //!   metric length of the move and `penalty(v) = λ_out·Ψ(S(v))` is the caller's penalty.
 //! * The heuristic is `move_weight_per_m` times the length of the shortest path from `v` to the
-//!   goal on the *empty* lattice (every node open, no horizontal rule; [`LatticeDistances`]):
-//!   admissible and consistent, because every penalty is non-negative and the real graph is a
-//!   subgraph of that one. It is much tighter than the straight-line distance: lattice paths are
-//!   up to 8 % longer than the straight line, and with the Euclidean heuristic the search had to
-//!   fill that whole gap around long legs.
+//!   goal on the lattice with no blocked node (the horizontal rule kept;
+//!   [`LatticeDistances::to_goal`]): admissible and consistent, because every penalty is
+//!   non-negative and the real graph is a subgraph of that one. It is much tighter than the
+//!   straight-line distance: lattice paths are up to 8 % longer than the straight line, they must
+//!   climb to the horizontal layer and come down, and with the Euclidean heuristic the search had
+//!   to fill that whole gap around long legs.
 //! * [`NodeClass::Blocked`] nodes (`S < Γ_ctrl`) are never entered by the feasible search. When
 //!   no path avoids them, the search falls back to the path that first minimises the number of
 //!   blocked nodes entered and then the cost (a blocked node costs only its motion term), and
@@ -311,6 +312,7 @@ pub struct LatticeDistances {
     nx: usize,
     ny: usize,
     cell_m: [f64; 3],
+    min_horizontal_layer: usize,
     table: Vec<f64>,
 }
 
@@ -345,7 +347,26 @@ impl LatticeDistances {
         for v in &mut table {
             *v *= 1.0 - 1e-12;
         }
-        LatticeDistances { nx, ny, cell_m: lattice.cell_m, table }
+        LatticeDistances { nx, ny, cell_m: lattice.cell_m, min_horizontal_layer: lattice.min_horizontal_layer, table }
+    }
+
+    /// The search's heuristic, metres: the shortest path from node coordinates `c` to `goal` on
+    /// the lattice with the horizontal rule but no blocked node. To change column a path first
+    /// climbs to the horizontal layer `m` (if below it), crosses at or above it, and comes down
+    /// to the goal: `(a − z)·Δz + D(Δx, Δy, |a − b|) + (b − z_goal)·Δz` with `a = max(z, m)`,
+    /// `b = max(z_goal, m)`. It is an exact distance on a graph that contains every real path,
+    /// so it is admissible and consistent, and it no longer lets a path leave the ground at a
+    /// diagonal for free.
+    #[inline]
+    pub fn to_goal(&self, c: [i64; 3], goal: [i64; 3]) -> f64 {
+        let (dx, dy) = (c[0].abs_diff(goal[0]) as usize, c[1].abs_diff(goal[1]) as usize);
+        if dx == 0 && dy == 0 {
+            return self.get(0, 0, c[2].abs_diff(goal[2]) as usize);
+        }
+        let m = self.min_horizontal_layer as i64;
+        let (a, b) = (c[2].max(m), goal[2].max(m));
+        let vertical = ((a - c[2]) + (b - goal[2])) as f64 * self.cell_m[2] * (1.0 - 1e-12);
+        vertical + self.get(dx, dy, a.abs_diff(b) as usize)
     }
 
     /// The shortest empty-lattice path length for a displacement of `(dx, dy, dz)` cells (in
@@ -358,17 +379,18 @@ impl LatticeDistances {
         self.table.get(dx + self.nx * (dy + self.ny * dz)).copied().unwrap_or(f64::INFINITY)
     }
 
-    /// The shortest empty-lattice path length between nodes `a` and `b` of `lattice` (which
-    /// must have this table's shape), metres; `None` when either is out of range.
+    /// [`Self::to_goal`] between nodes `a` and `b` of `lattice` (which must have this table's
+    /// shape), metres; `None` when either is out of range.
     pub fn between(&self, lattice: &Lattice, a: usize, b: usize) -> Option<f64> {
         let (ax, ay, az) = lattice.coords(a)?;
         let (bx, by, bz) = lattice.coords(b)?;
-        Some(self.get(ax.abs_diff(bx), ay.abs_diff(by), az.abs_diff(bz)))
+        Some(self.to_goal([ax as i64, ay as i64, az as i64], [bx as i64, by as i64, bz as i64]))
     }
 
     fn fits(&self, lattice: &Lattice) -> bool {
         self.nx == lattice.nx.max(1)
             && self.ny == lattice.ny.max(1)
+            && self.min_horizontal_layer == lattice.min_horizontal_layer
             && self.table.len() == self.nx * self.ny * lattice.nz.max(1)
             && self.cell_m == lattice.cell_m
     }
@@ -826,12 +848,7 @@ struct RunCtx {
 impl RunCtx {
     #[inline]
     fn heuristic(&self, c: [i64; 3]) -> f64 {
-        self.move_weight_per_m
-            * self.distances.get(
-                c[0].abs_diff(self.goal_c[0]) as usize,
-                c[1].abs_diff(self.goal_c[1]) as usize,
-                c[2].abs_diff(self.goal_c[2]) as usize,
-            )
+        self.move_weight_per_m * self.distances.to_goal(c, self.goal_c)
     }
 }
 

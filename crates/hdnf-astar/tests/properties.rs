@@ -396,3 +396,26 @@ fn open_lattice_asks_few_classes() {
     assert!((path.cost - 59.0 * 50.0).abs() < 1e-9);
     assert!(asked < 60 * 30, "asked {asked} classes");
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    /// On a lattice with no blocked node and no penalty, the heuristic is the exact distance:
+    /// the optimal cost from every start equals it (so it is as tight as an admissible
+    /// heuristic can be there, and never above the truth).
+    #[test]
+    fn heuristic_is_exact_on_an_open_lattice(
+        nx in 2usize..9, ny in 2usize..9, nz in 2usize..6,
+        cell in [0.5f64..100.0, 0.5f64..100.0, 0.5f64..100.0],
+        minh in 0usize..3, ends in (0.0f64..1.0, 0.0f64..1.0),
+    ) {
+        let lattice = Lattice { nx, ny, nz, cell_m: cell, min_horizontal_layer: minh.min(nz - 1) };
+        let n = lattice.len();
+        let (start, goal) = (((ends.0 * n as f64) as usize).min(n - 1), ((ends.1 * n as f64) as usize).min(n - 1));
+        let d = hdnf_astar::LatticeDistances::new(&lattice);
+        let h = d.between(&lattice, start, goal).expect("in range");
+        let path = astar(&lattice, start, goal, 1.0, |_| NodeClass::Open { penalty: 0.0 }).expect("reachable");
+        prop_assert!(h <= path.cost * (1.0 + 1e-12), "heuristic {} above the optimum {}", h, path.cost);
+        prop_assert!((path.cost - h).abs() <= 1e-9 * path.cost.max(1.0), "heuristic {} vs optimum {}", h, path.cost);
+    }
+}

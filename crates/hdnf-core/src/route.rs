@@ -11,6 +11,10 @@ use crate::scenario::Scenario;
 /// ε_Ψ of eq. 33, dB.
 pub const EPS_PSI_DB: f64 = 0.1;
 
+/// Above this many moved sources, [`RoutePlanner::set_sources`] drops the memo around them
+/// instead of recomputing it.
+const MANY_MOVED_SOURCES: usize = 4;
+
 /// Spacing of the check of a leg's edges, m.
 pub const EDGE_CHECK_STEP_M: f64 = 5.0;
 
@@ -268,6 +272,16 @@ impl RoutePlanner {
                 let n = c + columns * iz;
                 let old = self.memo_db[n];
                 if old.is_nan() {
+                    continue;
+                }
+                if moved.len() > MANY_MOVED_SOURCES {
+                    // A large change (the backhaul cut or joined again): recomputing every node
+                    // to find which ones changed costs more than the searches that follow. Drop
+                    // the memo entry and count the node as changed and better, which can only
+                    // re-plan more legs, never fewer.
+                    self.memo_db[n] = f32::NAN;
+                    changed[n / 64] |= 1 << (n % 64);
+                    better[n / 64] |= 1 << (n % 64);
                     continue;
                 }
                 let new = self.near_sinr_db(n);

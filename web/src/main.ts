@@ -972,7 +972,6 @@ class App {
       replanLog: () => this.replanLog.map((e) => ({ ...e })),
       scenario: () => structuredClone(this.scenario),
       setScenario: (obj: unknown) => this.setScenario(obj),
-      /** Max |JS point SINR − WASM slice| (dB) over the slice's samples above -150 dB. */
       /** Outage slots in the result, and the segments marked for them. */
       outageCheck: () => ({
         slots: this.view?.uavs.reduce((a, u) => a + u.outage_slots, 0) ?? 0,

@@ -375,6 +375,13 @@ async function main() {
     }
     summary.push(`re-plan (station move + sinr_slice, WASM) at 5000 m, ${nst} stations: median ${st.median.toFixed(1)} ms, p90 ${p90.toFixed(1)} ms, max ${st.max.toFixed(1)} ms, n = ${st.n}, over ${REPLAN_LIMIT_MS} ms: ${over}`);
     summary.push(`re-plan, whole session: median ${sa.median.toFixed(1)} ms, max ${sa.max.toFixed(1)} ms, n = ${sa.n}`);
+    {
+      // The WASM cost alone: station 0 dragged 15 steps out and back on a fresh re-planner,
+      // nothing drawn in between (reported, not asserted).
+      const b = await page.evaluate(() => window.hdnfTest.benchDrag(0, 15, 60, 30));
+      const bs = stats(b.map((e) => e.ms));
+      summary.push(`  station 0 out 900 m and back, WASM only (no drawing): median ${bs.median.toFixed(1)} ms, max ${bs.max.toFixed(1)} ms over ${bs.n} steps (legs re-planned at the max: ${b.reduce((m, e) => (e.ms > m.ms ? e : m), b[0]).legs}/37)`);
+    }
     const logAll = await page.evaluate(() => window.hdnfTest.replanLog());
     const log5 = logAll.slice(logAll.length - times.length);
     for (const kind of ['drag', 'move', 'end']) {

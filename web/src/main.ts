@@ -980,6 +980,26 @@ class App {
       }),
       outageSegments: () => this.outage.reduce((a, f) => a + f.filter(Boolean).length, 0),
       stationCount: () => this.view?.deployment.bs.length ?? 0,
+      /**
+       * Times a drag of station `i` out by `steps` steps of (dx, dy) m and back, on a fresh
+       * re-planner of the current plan, with nothing drawn in between: the WASM cost alone, for
+       * comparison with the times measured while the page redraws.
+       */
+      benchDrag: (i: number, steps: number, dx: number, dy: number) => {
+        if (!this.planned || !this.result) return [];
+        const r = this.result;
+        const rp = new Replanner(scenarioJson(this.planned), JSON.stringify(r.deployment.bs), JSON.stringify(r.uavs.map((u) => u.tasks)));
+        const q = r.deployment.bs[i];
+        const ks = [...Array(steps).keys()].map((k) => k + 1);
+        const out: { ms: number; legs: number }[] = [];
+        for (const k of [...ks, ...ks.reverse().slice(1), 0]) {
+          const t0 = performance.now();
+          const st = JSON.parse(rp.drag_station(i, q[0] + dx * k, q[1] + dy * k, q[2])).stats;
+          out.push({ ms: performance.now() - t0, legs: st.legs_replanned });
+        }
+        rp.free();
+        return out;
+      },
     };
   }
 }

@@ -45,6 +45,12 @@ export class View3D {
   private sliceMesh: THREE.Mesh | null = null;
   private sliceTexture: THREE.CanvasTexture | null = null;
   private lineMaterials: LineMaterial[] = [];
+  /**
+   * Materials of the dynamic objects, kept across updates (marked `shared`, so `disposeGroup`
+   * leaves them alone): three.js compiles a WebGL program per material kind, and disposing and
+   * recreating them at every re-plan compiled the shaders again each time.
+   */
+  private materials = new Map<string, THREE.Material>();
   private data: Scene3DData | null = null;
   private areaKey = '';
   private sliceAlt = 100;
@@ -186,13 +192,26 @@ export class View3D {
     this.staticGroup.add(new THREE.LineSegments(box, new THREE.LineBasicMaterial({ color: '#6c7d96', transparent: true, opacity: 0.6 })));
   }
 
+  /** The material `key` names, made by `make` the first time. */
+  private shared<T extends THREE.Material>(key: string, make: () => T): T {
+    let m = this.materials.get(key) as T | undefined;
+    if (!m) {
+      m = make();
+      (m as unknown as { shared: boolean }).shared = true;
+      // Drawn after the translucent slice plane (see `update`).
+      m.transparent = true;
+      this.materials.set(key, m);
+    }
+    return m;
+  }
+
   private fatLine(points: THREE.Vector3[], colour: string, widthPx: number, segments = false): THREE.Object3D {
     const flat: number[] = [];
     for (const p of points) flat.push(p.x, p.y, p.z);
-    const mat = new LineMaterial({ color: new THREE.Color(colour).getHex(), linewidth: widthPx, worldUnits: false });
+    const mat = this.shared(`fat:${colour}:${widthPx}`, () => new LineMaterial({ color: new THREE.Color(colour).getHex(), linewidth: widthPx, worldUnits: false }));
     const r = this.host.getBoundingClientRect();
     mat.resolution.set(Math.max(1, r.width), Math.max(1, r.height));
-    this.lineMaterials.push(mat);
+    if (!this.lineMaterials.includes(mat)) this.lineMaterials.push(mat);
     if (segments) {
       const g = new LineSegmentsGeometry();
       g.setPositions(flat);
@@ -218,27 +237,22 @@ export class View3D {
       if (first || areaChanged) this.resetCamera();
     }
     disposeGroup(this.dynGroup);
-    this.lineMaterials = [];
     const span = Math.max(s.area_m[0], s.area_m[1]);
     const r = span / 150;
 
     // Depot.
-    const depot = new THREE.Mesh(new THREE.BoxGeometry(r * 1.6, r * 1.6, r * 1.6), new THREE.MeshLambertMaterial({ color: '#f5f5f5' }));
+    const lambert = (colour: string, emissive = '#000000') =>
+      this.shared(`lambert:${colour}:${emissive}`, () => new THREE.MeshLambertMaterial({ color: colour, emissive }));
+    const depot = new THREE.Mesh(new THREE.BoxGeometry(r * 1.6, r * 1.6, r * 1.6), lambert('#f5f5f5'));
     depot.position.copy(this.toThree(s.depot_m[0], s.depot_m[1], 0)).add(new THREE.Vector3(0, r * 0.8, 0));
     this.dynGroup.add(depot);
 
     // Tasks.
     const taskGeom = new THREE.CylinderGeometry(r * 0.55, r * 0.55, r * 0.5, 16);
-    const taskMats = new Map<string, THREE.Material>();
     for (const t of s.tasks) {
       if (!Array.isArray(t.pos_m)) continue;
       const colour = d.taskColour.get(t.id) ?? '#ffffff';
-      let m = taskMats.get(colour);
-      if (!m) {
-        m = new THREE.MeshLambertMaterial({ color: colour });
-        taskMats.set(colour, m);
-      }
-      const mesh = new THREE.Mesh(taskGeom, m);
+      const mesh = new THREE.Mesh(taskGeom, lambert(colour));
       mesh.position.copy(this.toThree(t.pos_m[0], t.pos_m[1], 0)).add(new THREE.Vector3(0, r * 0.25, 0));
       this.dynGroup.add(mesh);
     }
@@ -249,7 +263,7 @@ export class View3D {
     d.stations.forEach((q, i) => {
       const sel = i === d.selectedStation;
       const colour = sel ? '#ffd600' : d.reaches[i] === false ? '#8f8f8f' : '#ffffff';
-      const m = new THREE.Mesh(stGeom, new THREE.MeshLambertMaterial({ color: colour, emissive: sel ? '#554400' : '#000000' }));
+      const m = new THREE.Mesh(stGeom, lambert(colour, sel ? '#554400' : '#000000'));
       const p = this.toThree(q[0], q[1], q[2]);
       m.position.copy(p);
       this.dynGroup.add(m);
@@ -258,7 +272,7 @@ export class View3D {
     if (stems.length) {
       const g = new THREE.BufferGeometry();
       g.setAttribute('position', new THREE.Float32BufferAttribute(stems, 3));
-      this.dynGroup.add(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: '#8d9bb0' })));
+      this.dynGroup.add(new THREE.LineSegments(g, this.shared('basic:#8d9bb0', () => new THREE.LineBasicMaterial({ color: '#8d9bb0' }))));
     }
     const nodes: THREE.Vector3[] = [this.toThree(s.depot_m[0], s.depot_m[1], s.depot_m[2]), ...d.stations.map((q) => this.toThree(q[0], q[1], q[2]))];
     const linkPts: THREE.Vector3[] = [];

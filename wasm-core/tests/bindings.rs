@@ -65,8 +65,8 @@ fn evaluate_equals_native_cli_on_conformance_vectors() {
         let native: Value = serde_json::from_str(&read(c["native"].as_str().unwrap())).unwrap();
         let wasm: Value = serde_json::from_str(&evaluate(&scenario, &deployment).map_err(|e| message(e.into())).unwrap()).unwrap();
         let d = max_diff(&wasm, &native, name);
-        // The same code; only libm's last bits may differ between the two targets.
-        assert!(d <= 1e-9, "{name}: WASM and native evaluate differ by {d}");
+        // The same code, and the same `libm` on both targets: the same bits.
+        assert!(d == 0.0, "{name}: WASM and native evaluate differ by {d}");
         console_log!("{name}: WASM evaluate = native CLI (max |diff| {d:e})");
     }
 }

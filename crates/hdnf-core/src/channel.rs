@@ -124,6 +124,26 @@ impl Channel {
         self.rx_1m_w / (d * d) * libm::exp(-excess_db * (std::f64::consts::LN_10 / 10.0))
     }
 
+    /// The largest received power at `x` over `sources`, W (0 with none).
+    pub fn best_rx_power_w(&self, sources: impl IntoIterator<Item = [f64; 3]>, x: [f64; 3]) -> f64 {
+        sources.into_iter().map(|q| self.rx_power_w(q, x)).fold(0.0f64, f64::max)
+    }
+
+    /// [`Self::best_sinr`], skipping (with orthogonal interference) the sources farther than
+    /// `cover_r_m` horizontally from `x`. With [`cover_radius_m`] as the radius this changes no
+    /// value at or above `Γ_ctrl`, since a farther source cannot reach it; only how far below
+    /// it an uncovered point reads. With co-channel interference every source counts.
+    pub fn sinr_within(&self, sources: &[[f64; 3]], x: [f64; 3], cover_r_m: f64) -> f64 {
+        match self.interference {
+            Interference::Orthogonal => {
+                let r2 = cover_r_m * cover_r_m;
+                let near = sources.iter().copied().filter(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r2);
+                self.best_rx_power_w(near, x) / self.noise_w
+            }
+            Interference::CoChannel => self.best_sinr(sources, x),
+        }
+    }
+
     /// `S(x)`: the best SINR (linear) at `x` over `sources` under this channel's interference model.
     /// With no source it is 0.
     pub fn best_sinr(&self, sources: &[[f64; 3]], x: [f64; 3]) -> f64 {

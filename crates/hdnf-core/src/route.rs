@@ -300,15 +300,9 @@ impl RoutePlanner {
 
     /// `S` at node `n` from the sources near its column (orthogonal mode), dB, as memoised.
     fn near_sinr_db(&mut self, n: usize) -> f32 {
-        let columns = self.lattice.nx * self.lattice.ny;
-        let x = node_pos(&self.lattice, n);
-        let best = match &self.near {
-            Some(near) => near[n % columns].iter().map(|&i| self.channel.rx_power_w(self.sources[i as usize], x)).fold(0.0f64, f64::max),
-            None => 0.0,
-        };
         self.evaluations += 1;
-        let db = lin_to_db(best / self.channel.noise_w);
-        if db.is_finite() { db as f32 } else { -1e30 }
+        let near = self.near.as_deref().map(|near| near[n % (self.lattice.nx * self.lattice.ny)].as_slice());
+        memo_value(near_sinr(&self.channel, &self.sources, near, node_pos(&self.lattice, n)))
     }
 
     /// Computes `S_max` again from the current sources; true when it changed.
@@ -401,11 +395,8 @@ impl RoutePlanner {
         if !m.is_nan() {
             return m as f64;
         }
-        let x = node_pos(&self.lattice, n);
-        let v = lin_to_db(self.channel.best_sinr(&self.sources, x));
         self.evaluations += 1;
-        // -inf (no source at all) is stored as a very low value.
-        self.memo_db[n] = if v.is_finite() { v as f32 } else { -1e30 };
+        self.memo_db[n] = memo_value(self.channel.best_sinr(&self.sources, node_pos(&self.lattice, n)));
         self.memo_db[n] as f64
     }
 
@@ -447,21 +438,9 @@ impl RoutePlanner {
     /// True when `S ≥ Γ_ctrl` all along the polyline (sampled every [`EDGE_CHECK_STEP_M`]).
     pub fn edges_covered(&self, points_m: &[[f64; 3]]) -> bool {
         let gamma = crate::channel::db_to_lin(self.gamma_db);
-        // Orthogonal mode: only a source within the cover radius can lift a point to Γ_ctrl,
+        // Only a source within the cover radius can lift a point to Γ_ctrl (orthogonal mode),
         // so the others are skipped before their received power is computed.
-        let r2 = self.cover_r_m * self.cover_r_m;
-        let covered = |x: [f64; 3]| match self.near {
-            Some(_) => {
-                let best = self
-                    .sources
-                    .iter()
-                    .filter(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r2)
-                    .map(|&q| self.channel.rx_power_w(q, x))
-                    .fold(0.0f64, f64::max);
-                best / self.channel.noise_w >= gamma
-            }
-            None => self.channel.best_sinr(&self.sources, x) >= gamma,
-        };
+        let covered = |x: [f64; 3]| self.channel.sinr_within(&self.sources, x, self.cover_r_m) >= gamma;
         for w in points_m.windows(2) {
             let (a, b) = (w[0], w[1]);
             let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt();
@@ -595,21 +574,9 @@ impl Field<'_> {
         }
         let mut v = self.memo[n];
         if v.is_nan() {
-            let x = node_pos(&self.lattice, n);
-            let sinr = match self.near {
-                Some(near) => {
-                    let columns = self.lattice.nx * self.lattice.ny;
-                    let best = near[n % columns]
-                        .iter()
-                        .map(|&i| self.channel.rx_power_w(self.sources[i as usize], x))
-                        .fold(0.0f64, f64::max);
-                    best / self.channel.noise_w
-                }
-                None => self.channel.best_sinr(self.sources, x),
-            };
-            let db = lin_to_db(sinr);
+            let near = self.near.map(|near| near[n % (self.lattice.nx * self.lattice.ny)].as_slice());
             *self.evaluations += 1;
-            v = if db.is_finite() { db as f32 } else { -1e30 };
+            v = memo_value(near_sinr(self.channel, self.sources, near, node_pos(&self.lattice, n)));
             self.memo[n] = v;
         }
         if (v as f64) < self.gamma_db + self.margin_db {
@@ -620,6 +587,21 @@ impl Field<'_> {
             Some(p) => NodeClass::Open { penalty: self.lambda_out * p },
         }
     }
+}
+
+/// `S` (linear) at `x`: over the sources of a column's near list (orthogonal mode), or over
+/// every source (`None`: co-channel).
+fn near_sinr(channel: &Channel, sources: &[[f64; 3]], near: Option<&[u16]>, x: [f64; 3]) -> f64 {
+    match near {
+        Some(list) => channel.best_rx_power_w(list.iter().map(|&i| sources[i as usize]), x) / channel.noise_w,
+        None => channel.best_sinr(sources, x),
+    }
+}
+
+/// A SINR as the memo stores it: dB in `f32`, with `-inf` (no source at all) as a very low value.
+fn memo_value(sinr_lin: f64) -> f32 {
+    let db = lin_to_db(sinr_lin);
+    if db.is_finite() { db as f32 } else { -1e30 }
 }
 
 /// Position of a lattice node, m.

@@ -120,21 +120,7 @@ pub fn fly(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], uav: &PlannedUav) -
     let t_end = traj.last().map(|p| p[3]).unwrap_or(0.0);
     let n_slots = if traj.len() > 1 { t_end.floor() as usize + 1 } else { 0 };
     let mut slot_sinr_db = Vec::with_capacity(n_slots);
-    let cull_r2 = match ch.interference {
-        crate::scenario::Interference::Orthogonal => Some(crate::channel::cover_radius_m(s, ch).powi(2)),
-        crate::scenario::Interference::CoChannel => None,
-    };
-    let sinr_at = |x: [f64; 3]| match cull_r2 {
-        Some(r2) => {
-            let best = sources
-                .iter()
-                .filter(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r2)
-                .map(|&q| ch.rx_power_w(q, x))
-                .fold(0.0f64, f64::max);
-            best / ch.noise_w
-        }
-        None => ch.best_sinr(sources, x),
-    };
+    let cover_r_m = crate::channel::cover_radius_m(s, ch);
     let mut outage_slots = 0;
     let mut first_outage_s = None;
     let mut seg = 0usize;
@@ -150,7 +136,7 @@ pub fn fly(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], uav: &PlannedUav) -
         let pos = [a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]), a[2] + u * (b[2] - a[2])];
         let db = match last_pos {
             Some((p, v)) if p == pos => v,
-            _ => lin_to_db(sinr_at(pos)),
+            _ => lin_to_db(ch.sinr_within(sources, pos, cover_r_m)),
         };
         last_pos = Some((pos, db));
         if db < gamma {

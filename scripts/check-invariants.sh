@@ -15,6 +15,13 @@ for crate in hdnf-core hdnf-vrp hdnf-astar; do
   fi
 done
 
+# 1b. Inference does not pull in training: the ONNX deployers (hdnf-policy) run on tract alone.
+found=$(cargo tree -p hdnf-policy -e normal --prefix none --format '{p}' --locked 2>/dev/null | sort -u | grep -E '^candle-' || true)
+if [ -n "$found" ]; then
+  echo "invariant broken: hdnf-policy depends on $(echo "$found" | tr '\n' ' ')" >&2
+  fail=1
+fi
+
 # 2. The domain crates do no IO: no files, sockets, processes or stdout in their sources.
 io=$(grep -rnE 'std::(fs|net|process)|println!|eprintln!|std::io::(stdin|stdout|stderr)' \
        crates/hdnf-core/src crates/hdnf-vrp/src crates/hdnf-astar/src | grep -vE '^\S+:\s*//' | grep -v '#\[cfg(test)\]' || true)

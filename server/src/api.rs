@@ -323,13 +323,13 @@ pub(crate) async fn example(q: Result<Query<ExampleQuery>, axum::extract::reject
 /// The deployers, with the policies loaded.
 #[utoipa::path(get, path = "/api/v1/deployers", tag = "model", responses((status = 200, body = Vec<DeployerInfo>)))]
 pub(crate) async fn deployers() -> axum::Json<Vec<DeployerInfo>> {
-    let list = hdnf_core::deploy::BUILTIN
-        .iter()
-        .filter_map(|n| deployer(n).map(|d| (n, d)))
-        .map(|(n, d)| DeployerInfo {
-            name: n.to_string(),
-            kind: "builtin".into(),
-            default: *n == hdnf_core::deploy::DEFAULT_DEPLOYER,
+    let list = crate::registry::names()
+        .into_iter()
+        .filter_map(|(n, kind)| deployer(&n).map(|d| (n, kind, d)))
+        .map(|(n, kind, d)| DeployerInfo {
+            default: n == hdnf_core::deploy::DEFAULT_DEPLOYER,
+            name: n,
+            kind: kind.into(),
             uses_all_stations: d.uses_all_stations(),
         })
         .collect();

@@ -6,6 +6,7 @@ use anyhow::Context;
 use clap::{Parser, Subcommand};
 use hdnf_core::scenario::{Deployment, InputError, Scenario};
 use hdnf_core::{coverage, deploy, generator, plan};
+use hdnf_server::registry;
 
 /// Emergency UAV delivery planner: the HDNF pipeline from the command line.
 #[derive(Parser, Debug)]
@@ -143,6 +144,46 @@ pub enum Cmd {
     },
     /// List the deployers.
     Deployers,
+    /// Train a learned deployer (paper Algorithm 2) on the CPU and export it to ONNX.
+    Train {
+        /// One of hdnf, hdnf_no_per, hdnf_no_backbone, maddpg, matd3_2d.
+        #[arg(long)]
+        deployer: String,
+        /// Episodes to train to (over resumes).
+        #[arg(long, default_value_t = 300)]
+        episodes: usize,
+        /// Seed of the initialisation, the exploration, the sampling and the training scenarios.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// The exported policy; the CSV log and the checkpoint directory go beside it
+        /// (`NAME.csv`, `NAME.ckpt/`).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Continue from the checkpoint beside `--out`, if there is one.
+        #[arg(long)]
+        resume: bool,
+        /// Episodes between checkpoints.
+        #[arg(long, default_value_t = 25)]
+        checkpoint_every: usize,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+        /// Multiplies the rewards the learner sees (the log keeps them unscaled).
+        #[arg(long, default_value_t = 0.1)]
+        reward_scale: f64,
+        /// Use the mean of R_topo over the agents instead of eq. 26's sum.
+        #[arg(long)]
+        topo_mean: bool,
+    },
+    /// Draw the training figures (reward per episode, training time) from the CSV logs.
+    TrainFigures {
+        /// Directory with the NAME.csv logs.
+        #[arg(long, default_value = "models")]
+        logs: PathBuf,
+        /// Output directory (PNG and SVG).
+        #[arg(long, default_value = "docs/results/training")]
+        out: PathBuf,
+    },
 }
 
 /// How a command failed: bad input (exit 2) or anything else (exit 1).
@@ -223,8 +264,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 (Some(p), _) => load_scenario(p)?,
                 (None, _) => plan::example_scenario(),
             };
-            let dep = deploy::builtin(&deployer).ok_or_else(|| {
-                CliError::Input(format!("--deployer: unknown deployer `{deployer}`; known: {}", deploy::BUILTIN.join(", ")))
+            let dep = registry::deployer(&deployer).ok_or_else(|| {
+                CliError::Input(format!("--deployer: unknown deployer `{deployer}`; known: {}", registry::known()))
             })?;
             let opts = plan::PlanOptions { strict, local_search: !no_local_search, energy_reserve, max_replans };
             let mut snapshots: Vec<Vec<[f64; 3]>> = Vec::new();
@@ -290,8 +331,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             let seeds = crate::compare::parse_seeds(&seeds).map_err(CliError::Input)?;
             let deployers: Vec<String> = deployers.split(',').map(|d| d.trim().to_string()).collect();
             for d in &deployers {
-                if deploy::builtin(d).is_none() {
-                    return Err(CliError::Input(format!("--deployers: unknown deployer `{d}`; known: {}", deploy::BUILTIN.join(", "))));
+                if registry::deployer(d).is_none() {
+                    return Err(CliError::Input(format!("--deployers: unknown deployer `{d}`; known: {}", registry::known())));
                 }
             }
             let modes = interference
@@ -346,10 +387,14 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             };
             crate::serve::serve(addr, &data, static_dir, cfg, std::time::Duration::from_secs_f64(grace_s))
         }
+        Cmd::Train { deployer, episodes, seed, out, resume, checkpoint_every, quiet, reward_scale, topo_mean } => {
+            crate::train::train(&deployer, episodes, seed, out, resume, checkpoint_every, quiet, reward_scale, topo_mean)
+        }
+        Cmd::TrainFigures { logs, out } => crate::train::figures(&logs, &out),
         Cmd::Deployers => {
-            for name in deploy::BUILTIN {
-                let marker = if *name == deploy::DEFAULT_DEPLOYER { " (default)" } else { "" };
-                println!("{name}{marker}");
+            for (name, kind) in registry::names() {
+                let marker = if name == deploy::DEFAULT_DEPLOYER { " (default)" } else { "" };
+                println!("{name}\t{kind}{marker}");
             }
             Ok(())
         }

@@ -3,7 +3,6 @@
 
 use std::sync::Mutex;
 
-use hdnf_core::deploy;
 use hdnf_core::generator::{GenSpec, generate};
 use hdnf_core::plan::{self, PlanOptions};
 use hdnf_core::scenario::Interference;
@@ -62,7 +61,7 @@ pub fn run(g: &Grid) -> anyhow::Result<Vec<Row>> {
                 let Some((area_m, max_bs, seed, mode, name)) = jobs.get(i).cloned() else { return };
                 let mut s = generate(&GenSpec { area_m, tasks: g.tasks, max_bs, seed });
                 s.radio.interference = mode;
-                let Some(dep) = deploy::builtin(&name) else {
+                let Some(dep) = hdnf_server::registry::deployer(&name) else {
                     if let Ok(mut e) = errors.lock() {
                         e.push(format!("unknown deployer {name}"));
                     }

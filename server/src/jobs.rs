@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
-use hdnf_core::deploy::{self, Deployer};
+use hdnf_core::deploy::Deployer;
 use hdnf_core::plan::{self, PlanError, PlanEvent};
 use tokio::sync::broadcast;
 
@@ -454,7 +454,7 @@ fn view_of(rec: &JobRecord, events: usize, last: Option<String>) -> JobView {
 
 /// A deployer by name.
 pub fn deployer(name: &str) -> Option<Box<dyn Deployer>> {
-    deploy::builtin(name)
+    crate::registry::deployer(name)
 }
 
 /// Checks what the scenario's own validation does not: the options, with pointers.
@@ -469,7 +469,7 @@ pub fn check_request(req: &PlanRequest) -> Result<(), ApiError> {
     if deployer(&o.deployer).is_none() {
         errors.push(FieldProblem {
             pointer: "/options/deployer".into(),
-            detail: format!("unknown deployer `{}`; known: {}", o.deployer, deploy::BUILTIN.join(", ")),
+            detail: format!("unknown deployer `{}`; known: {}", o.deployer, crate::registry::known()),
         });
     }
     if !(o.energy_reserve.is_finite() && (0.0..=0.9).contains(&o.energy_reserve)) {

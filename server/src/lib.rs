@@ -8,6 +8,7 @@ pub mod model;
 pub mod openapi;
 pub mod problem;
 pub mod recording;
+pub mod registry;
 pub mod store;
 
 pub use api::{AppState, app};

@@ -8,6 +8,7 @@ use clap::Parser;
 mod cli;
 mod compare;
 mod serve;
+mod train;
 
 fn main() -> ExitCode {
     // No input may crash the program with a backtrace: report any bug as one line.

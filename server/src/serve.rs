@@ -19,6 +19,11 @@ pub fn serve(addr: SocketAddr, data: &Path, static_dir: PathBuf, cfg: Config, gr
         .with_writer(std::io::stderr)
         .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
         .init();
+    // The learned policies: loaded and made runnable once, before the first request.
+    match hdnf_server::registry::policies() {
+        Ok(p) => tracing::info!(policies = p.len(), "learned deployers loaded: {}", p.iter().map(|p| p.name()).collect::<Vec<_>>().join(", ")),
+        Err(e) => tracing::warn!("no learned deployers: {e}"),
+    }
     let store = Store::open(data).map_err(|e| CliError::Input(format!("--data: {e}")))?;
     let jobs = Jobs::start(store, cfg.clone()).map_err(|e| CliError::Other(anyhow::anyhow!("{e}")))?;
     let (queued, _) = jobs.counts();

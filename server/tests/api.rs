@@ -109,6 +109,9 @@ async fn health_model_and_docs_routes() {
     let d = json_of(&b);
     assert!(d.as_array().unwrap().iter().any(|x| x["name"] == "greedy3d" && x["default"] == true));
     assert!(d.as_array().unwrap().iter().any(|x| x["name"] == "grid" && x["uses_all_stations"] == true));
+    for name in ["hdnf", "hdnf_no_per", "hdnf_no_backbone", "maddpg", "matd3_2d"] {
+        assert!(d.as_array().unwrap().iter().any(|x| x["name"] == name && x["kind"] == "policy"), "{name} listed as a policy: {d}");
+    }
 
     let (s, _, b) = get(&f.app, "/api/v1/scenarios/example?area_m=4000&tasks=12&seed=3").await;
     assert_eq!(s, StatusCode::OK);

@@ -162,3 +162,31 @@ fn vrptw_on_c101() {
     assert!(v["vehicles"].as_u64().unwrap() <= 3);
     assert!(v["unassigned"].as_array().is_some_and(|u| !u.is_empty()), "3 vehicles cannot serve C101: {out}");
 }
+
+#[test]
+fn learned_deployers_are_listed_and_plan() {
+    let (code, out, err) = hdnf(&["deployers"]);
+    assert_eq!(code, 0, "{err}");
+    for name in ["greedy3d\tbuiltin (default)", "grid\tbuiltin", "hdnf\tpolicy", "hdnf_no_per\tpolicy", "hdnf_no_backbone\tpolicy", "maddpg\tpolicy", "matd3_2d\tpolicy"] {
+        assert!(out.lines().any(|l| l == name), "`hdnf deployers` lists {name:?}: {out}");
+    }
+    // The shipped policy plans the embedded example at 5000 m with 35 stations.
+    let s = tmp("learned.json", &hdnf(&["scenario", "--area", "5000", "--tasks", "30", "--seed", "100"]).1);
+    let (code, out, err) = hdnf(&["plan", "--scenario", s.to_str().unwrap(), "--deployer", "hdnf"]);
+    assert_eq!(code, 0, "{err}");
+    let r: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let bs = r["deployment"]["bs"].as_array().unwrap().len();
+    assert!(bs <= 35, "{bs} stations");
+    assert!(r["metrics"]["success_rate"].as_f64().unwrap() >= 0.0);
+}
+
+#[test]
+fn train_rejects_bad_flags_with_exit_2() {
+    check_bad(&["train", "--deployer", "nope"], "--deployer");
+    check_bad(&["train", "--deployer", "hdnf", "--episodes", "0"], "--episodes");
+    check_bad(&["train", "--deployer", "hdnf", "--out", "x.txt"], "--out");
+    check_bad(&["train", "--deployer", "hdnf", "--reward-scale", "0"], "--reward-scale");
+    let empty = std::env::temp_dir().join(format!("hdnf-no-logs-{}", std::process::id()));
+    std::fs::create_dir_all(&empty).unwrap();
+    check_bad(&["train-figures", "--logs", empty.to_str().unwrap()], "--logs");
+}

@@ -23,15 +23,21 @@ use crate::scenario::Scenario;
 #[derive(Debug, Clone, PartialEq)]
 pub struct EnvConfig {
     /// Δt of eq. 30: the physical time of one decision step, s. With `fleet.speed_mps` = 20 m/s a
-    /// station moves at most 200 m per axis and step.
+    /// station moves at most 80 m per axis and step (2 km over an episode). With Δt = 10 s one
+    /// step spanned the whole altitude range, and the trained policies jumped between its ends.
     pub dt_s: f64,
     /// T_step: decision steps per episode.
     pub t_steps: usize,
     /// k: the nearest neighbours in `n_topo`.
     pub k_neighbours: usize,
     /// Side of the downsampled outage grid the network sees (the K×K grid of eq. 27 is
-    /// average-pooled to this many cells per side).
+    /// average-pooled to this many cells per side: 10, so 300–500 m cells over 3000–5000 m).
     pub grid_side: usize,
+    /// The `matd3_2d` baseline: stations fly at one altitude (the cruise altitude clamped into
+    /// `ecsn.alt_m`, as the `grid` baseline), `v_cmd`'s vertical part is ignored, and the
+    /// demand is the ground's only: the grid keeps its terminal channel, `h_metric` reports
+    /// `[C_term, 0, 0, C_conn]`, and `R_vol = (γ_t + γ_v + γ_c)·C_term`.
+    pub planar: bool,
     /// δ_th: a station is deployed when its gate exceeds this.
     pub gate_threshold: f64,
     /// λ_conn of R_net.
@@ -48,15 +54,18 @@ pub struct EnvConfig {
     pub w_h: f64,
     /// 𝔳: the nearest neighbours of the collision term.
     pub v_nearest: usize,
+    /// R_topo divided by N_BS (the mean over agents instead of eq. 26's sum).
+    pub topo_mean: bool,
 }
 
 impl Default for EnvConfig {
     fn default() -> Self {
         EnvConfig {
-            dt_s: 10.0,
+            dt_s: 4.0,
             t_steps: 25,
             k_neighbours: 4,
-            grid_side: 20,
+            grid_side: 10,
+            planar: false,
             gate_threshold: 0.5,
             lambda_conn: 5.0,
             lambda_cap: 1.0,
@@ -65,6 +74,7 @@ impl Default for EnvConfig {
             delta_safe_m: 250.0,
             w_h: 0.5,
             v_nearest: 2,
+            topo_mean: false,
         }
     }
 }
@@ -76,7 +86,7 @@ pub struct Reward {
     pub vol: f64,
     /// `λ_conn C_conn + λ_cap (c_syn − C̄_req)`.
     pub net: f64,
-    /// `−Σ_i [Σ_{j∈N_i} η_coll exp(−‖q_i−q_j‖²/δ²) + w_h h_i/h_max]`.
+    /// `−Σ_i [Σ_{j∈N_i} η_coll exp(−‖q_i−q_j‖²/δ²) + w_h h_i/h_max]`, over all agents.
     pub topo: f64,
 }
 
@@ -113,7 +123,7 @@ impl Env {
     /// An episode's start: agents on a lattice over the area at mid altitude, all gates open.
     pub fn new(s: &Scenario, cfg: EnvConfig) -> Env {
         let n = s.ecsn.max_bs;
-        let h = 0.5 * (s.ecsn.alt_m[0] + s.ecsn.alt_m[1]);
+        let h = if cfg.planar { planar_alt_m(s) } else { 0.5 * (s.ecsn.alt_m[0] + s.ecsn.alt_m[1]) };
         let q = crate::deploy::grid_positions(s.area_m, n, h);
         let mut env = Env {
             ch: Channel::new(s),
@@ -145,8 +155,15 @@ impl Env {
         &self.grid
     }
 
-    /// `[C_term, C_vert, C_corr, C_conn]` of the open stations.
+    /// `[C_term, C_vert, C_corr, C_conn]` of the open stations (`[C_term, 0, 0, C_conn]` when
+    /// planar).
     pub fn h_metric(&self) -> [f64; 4] {
+        let m = self.metrics;
+        if self.cfg.planar { [m[0], 0.0, 0.0, m[3]] } else { m }
+    }
+
+    /// `[C_term, C_vert, C_corr, C_conn]` of the open stations, whatever the demand.
+    pub fn metrics(&self) -> [f64; 4] {
         self.metrics
     }
 
@@ -155,6 +172,10 @@ impl Env {
         let ev = coverage::evaluate(&self.s, &bs);
         self.metrics = [ev.c_term, ev.c_vert, ev.c_corr, ev.c_conn];
         self.grid = outage_grid(&self.s, &self.smp, &ev.sinr_db, self.cfg.grid_side);
+        if self.cfg.planar {
+            let g = self.cfg.grid_side.clamp(1, self.s.sampling.grid_k.max(1));
+            self.grid[g * g..].iter_mut().for_each(|v| *v = 0.0);
+        }
     }
 
     /// Every agent's observation, in a fixed layout: `q_i` (3, normalised), `h_metric` (4),
@@ -171,7 +192,7 @@ impl Env {
             .map(|i| {
                 let qi = self.q[i];
                 let mut o = vec![qi[0] / w, qi[1] / hgt, (qi[2] - lo) / span];
-                o.extend_from_slice(&self.metrics);
+                o.extend_from_slice(&self.h_metric());
                 let mut others: Vec<(f64, usize)> =
                     (0..self.q.len()).filter(|&j| j != i).map(|j| (dist2(qi, self.q[j]), j)).collect();
                 others.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
@@ -226,7 +247,8 @@ impl Env {
         for (i, a) in actions.iter().enumerate().take(self.q.len()) {
             let c = |x: f64| if x.is_finite() { x.clamp(-1.0, 1.0) } else { 0.0 };
             let q = self.q[i];
-            self.q[i] = crate::deploy::clamp(&self.s, [q[0] + v * c(a[0]), q[1] + v * c(a[1]), q[2] + v * c(a[2])]);
+            let dz = if self.cfg.planar { 0.0 } else { v * c(a[2]) };
+            self.q[i] = crate::deploy::clamp(&self.s, [q[0] + v * c(a[0]), q[1] + v * c(a[1]), q[2] + dz]);
             self.gate[i] = if a[3].is_finite() { a[3].clamp(0.0, 1.0) } else { 0.0 };
         }
         self.refresh();
@@ -243,19 +265,30 @@ impl Env {
         let c_syn = coverage::c_syn(&self.s, &self.ch, &self.smp, &bs);
         let h_max = self.s.ecsn.alt_m[1].max(1.0);
         let d2 = self.cfg.delta_safe_m * self.cfg.delta_safe_m;
+        // Eq. 26's sum runs over all N_BS agents, deployed or not: the gate then costs
+        // nothing, and which stations to keep is left to coverage, connectivity and pruning.
         let mut topo = 0.0;
-        for (i, &qi) in bs.iter().enumerate() {
-            let mut near: Vec<f64> = bs.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, &qj)| dist2(qi, qj)).collect();
+        for (i, &qi) in self.q.iter().enumerate() {
+            let mut near: Vec<f64> = self.q.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, &qj)| dist2(qi, qj)).collect();
             near.sort_by(f64::total_cmp);
             let coll: f64 = near.iter().take(self.cfg.v_nearest).map(|d| self.cfg.eta_coll * libm::exp(-d / d2)).sum();
             topo -= coll + self.cfg.w_h * qi[2] / h_max;
         }
+        if self.cfg.topo_mean && !self.q.is_empty() {
+            topo /= self.q.len() as f64;
+        }
         Reward {
-            vol: gt * ct + gv * cv + gc * cc,
+            vol: if self.cfg.planar { (gt + gv + gc) * ct } else { gt * ct + gv * cv + gc * cc },
             net: self.cfg.lambda_conn * conn + self.cfg.lambda_cap * (c_syn - self.cfg.c_req),
             topo,
         }
     }
+}
+
+/// The one altitude of the planar (`matd3_2d`) baseline: the cruise altitude, clamped into
+/// `ecsn.alt_m`.
+pub fn planar_alt_m(s: &Scenario) -> f64 {
+    s.fleet.cruise_alt_m.clamp(s.ecsn.alt_m[0], s.ecsn.alt_m[1])
 }
 
 fn dist2(a: [f64; 3], b: [f64; 3]) -> f64 {
@@ -339,9 +372,10 @@ mod tests {
         let mut e = env();
         let before = e.q.clone();
         e.step(&vec![[0.5, 0.25, 0.0, 1.0]; n]);
+        let vdt = e.s.fleet.speed_mps * e.config().dt_s;
         for (a, b) in before.iter().zip(&e.q) {
-            assert!(((b[0] - a[0]) - 100.0).abs() < 1e-9 || b[0] == 3000.0);
-            assert!(((b[1] - a[1]) - 50.0).abs() < 1e-9 || b[1] == 3000.0);
+            assert!(((b[0] - a[0]) - 0.5 * vdt).abs() < 1e-9 || b[0] == 3000.0);
+            assert!(((b[1] - a[1]) - 0.25 * vdt).abs() < 1e-9 || b[1] == 3000.0);
         }
     }
 
@@ -367,8 +401,24 @@ mod tests {
             let norm = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
             assert!(norm == 0.0 || (norm - 1.0).abs() < 1e-9, "v_guide is a unit vector");
         }
-        assert_eq!(e.grid().len(), 3 * 20 * 20);
+        assert_eq!(e.grid().len(), 3 * 10 * 10);
         assert!(e.grid().iter().all(|v| (0.0..=1.0).contains(v)));
+    }
+
+    #[test]
+    fn the_planar_baseline_keeps_its_altitude_and_sees_the_ground_only() {
+        let s = generate(&GenSpec { area_m: 3000.0, tasks: 12, max_bs: 6, seed: 2 });
+        let mut e = Env::new(&s, EnvConfig { planar: true, ..EnvConfig::default() });
+        let n = e.q.len();
+        for _ in 0..3 {
+            e.step(&vec![[0.3, 0.2, 1.0, 1.0]; n]);
+        }
+        assert!(e.q.iter().all(|q| q[2] == planar_alt_m(&s)));
+        let g = e.config().grid_side;
+        assert!(e.grid()[g * g..].iter().all(|v| *v == 0.0));
+        let [ct, cv, cc, _] = e.h_metric();
+        assert_eq!((cv, cc), (0.0, 0.0));
+        assert!((e.reward_terms().vol - 8.0 * ct).abs() < 1e-12);
     }
 
     #[test]
@@ -401,8 +451,11 @@ mod tests {
         assert!((step.terms.net - (5.0 * conn + (c_syn - 0.5))).abs() < 1e-12);
         assert!(step.terms.topo < 0.0);
         assert!((step.reward - (step.terms.vol + step.terms.net + step.terms.topo)).abs() < 1e-12);
-        // No station deployed: no topology penalty.
-        let step = e.step(&vec![[0.0, 0.0, 0.0, 0.0]; n]);
-        assert_eq!(step.terms.topo, 0.0);
+        // The topology term counts every agent, whatever its gate.
+        let closed = e.step(&vec![[0.0, 0.0, 0.0, 0.0]; n]);
+        assert_eq!(closed.terms.topo, step.terms.topo);
+        let h_max = e.s.ecsn.alt_m[1];
+        let floor: f64 = e.q.iter().map(|q| 0.5 * q[2] / h_max).sum();
+        assert!(closed.terms.topo <= -floor + 1e-12);
     }
 }

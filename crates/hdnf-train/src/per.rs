@@ -189,6 +189,25 @@ impl<T> PrioritizedReplay<T> {
             .collect()
     }
 
+    /// Everything the buffer holds, for a checkpoint: the items, each slot's tree leaf
+    /// (`p^α`), the next slot to write and the largest priority seen.
+    pub fn parts(&self) -> (&[T], Vec<f64>, usize, f64) {
+        let leaves = (0..self.items.len()).map(|i| self.tree.get(i)).collect();
+        (&self.items, leaves, self.next, self.max_priority)
+    }
+
+    /// A buffer restored from [`PrioritizedReplay::parts`].
+    pub fn from_parts(cfg: PerConfig, items: Vec<T>, leaves: &[f64], next: usize, max_priority: f64) -> PrioritizedReplay<T> {
+        let mut r = PrioritizedReplay::new(cfg);
+        for (i, &l) in leaves.iter().enumerate().take(items.len()) {
+            r.tree.set(i, l);
+        }
+        r.items = items;
+        r.next = next % r.cfg.capacity;
+        r.max_priority = max_priority;
+        r
+    }
+
     /// Sets the priorities of sampled slots from their TD errors: `p = |δ| + ε`.
     pub fn update_priorities(&mut self, indices: &[usize], td_errors: &[f64]) {
         for (&i, &d) in indices.iter().zip(td_errors) {

@@ -1,0 +1,232 @@
+//! # hdnf-plot: figures as PNG and SVG
+//!
+//! Plain functions over numbers, drawn with plotters. Text uses the bundled DejaVu Sans
+//! (`assets/`, its licence beside it) through ab_glyph, so a figure looks the same on every
+//! machine and no system font is looked up.
+
+use std::path::Path;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Why a figure could not be drawn.
+#[derive(Debug, thiserror::Error)]
+pub enum PlotError {
+    /// plotters failed (a backend or a layout error).
+    #[error("drawing {path}: {message}")]
+    Draw {
+        /// The file.
+        path: String,
+        /// What happened.
+        message: String,
+    },
+    /// Nothing to draw.
+    #[error("no data for {0}")]
+    Empty(String),
+}
+
+static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+
+fn register_font() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    });
+}
+
+/// A colour per series, distinguishable in print (Okabe–Ito).
+pub const PALETTE: [RGBColor; 8] = [
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+    RGBColor(86, 180, 233),
+    RGBColor(120, 120, 120),
+    RGBColor(0, 0, 0),
+];
+
+/// One line of a [`line_chart`]: its name, its points, and optionally a faint raw trace drawn
+/// under it.
+pub struct Series {
+    /// Legend text.
+    pub name: String,
+    /// `(x, y)`.
+    pub points: Vec<(f64, f64)>,
+    /// Drawn first, thin and light.
+    pub raw: Vec<(f64, f64)>,
+}
+
+/// Labels of a chart.
+pub struct Labels<'a> {
+    /// Caption.
+    pub title: &'a str,
+    /// x axis, with unit.
+    pub x: &'a str,
+    /// y axis, with unit.
+    pub y: &'a str,
+}
+
+fn draw_err(path: &Path, e: impl std::fmt::Display) -> PlotError {
+    PlotError::Draw { path: path.display().to_string(), message: e.to_string() }
+}
+
+/// Writes `base.svg` and `base.png` (1000 × 600 px), drawn by `svg_f` and `png_f` (the same
+/// drawing, once per backend).
+pub fn both(
+    base: &Path,
+    svg_f: impl Fn(&DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
+    png_f: impl Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<(), String>,
+) -> Result<(), PlotError> {
+    register_font();
+    if let Some(dir) = base.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| draw_err(base, e))?;
+    }
+    let svg = base.with_extension("svg");
+    {
+        let root = SVGBackend::new(&svg, (1000, 600)).into_drawing_area();
+        svg_f(&root).map_err(|e| draw_err(&svg, e))?;
+        root.present().map_err(|e| draw_err(&svg, e))?;
+    }
+    let png = base.with_extension("png");
+    {
+        let root = BitMapBackend::new(&png, (1000, 600)).into_drawing_area();
+        png_f(&root).map_err(|e| draw_err(&png, e))?;
+        root.present().map_err(|e| draw_err(&png, e))?;
+    }
+    Ok(())
+}
+
+fn range(vals: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in vals.filter(|v| v.is_finite()) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if lo > hi {
+        return None;
+    }
+    let pad = ((hi - lo) * 0.05).max(1e-9);
+    Some((lo - pad, hi + pad))
+}
+
+/// Lines over a shared x axis, with a legend. Writes `base.png` and `base.svg`.
+///
+/// ```no_run
+/// use hdnf_plot::{Labels, Series, line_chart};
+/// let s = Series { name: "a".into(), points: vec![(0.0, 1.0), (1.0, 2.0)], raw: vec![] };
+/// line_chart(std::path::Path::new("/tmp/fig"), &[s], &Labels { title: "t", x: "x", y: "y" }).unwrap();
+/// ```
+pub fn line_chart(base: &Path, series: &[Series], labels: &Labels<'_>) -> Result<(), PlotError> {
+    // The y range follows the lines, not the raw traces (whose spikes are clipped).
+    let xs = range(series.iter().flat_map(|s| s.points.iter().chain(&s.raw).map(|p| p.0)));
+    let ys = range(series.iter().flat_map(|s| s.points.iter().map(|p| p.1)));
+    let (Some(xr), Some(yr)) = (xs, ys) else { return Err(PlotError::Empty(base.display().to_string())) };
+    fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, series: &[Series], labels: &Labels<'_>, xr: (f64, f64), yr: (f64, f64)) -> Result<(), String> {
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let mut chart = ChartBuilder::on(root)
+            .caption(labels.title, ("sans-serif", 26))
+            .margin(16)
+            .x_label_area_size(50)
+            .y_label_area_size(80)
+            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .x_desc(labels.x)
+            .y_desc(labels.y)
+            .label_style(("sans-serif", 16))
+            .axis_desc_style(("sans-serif", 18))
+            .light_line_style(RGBColor(245, 245, 245))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        for (k, s) in series.iter().enumerate() {
+            let c = PALETTE[k % PALETTE.len()];
+            if !s.raw.is_empty() {
+                chart.draw_series(LineSeries::new(s.raw.iter().copied(), c.mix(0.18).stroke_width(1))).map_err(|e| e.to_string())?;
+            }
+        }
+        for (k, s) in series.iter().enumerate() {
+            let c = PALETTE[k % PALETTE.len()];
+            chart
+                .draw_series(LineSeries::new(s.points.iter().copied(), c.stroke_width(3)))
+                .map_err(|e| e.to_string())?
+                .label(s.name.clone())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .background_style(WHITE.mix(0.9))
+            .border_style(RGBColor(180, 180, 180))
+            .label_font(("sans-serif", 16))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        Ok(())
+    }
+    both(base, |r| draw(r, series, labels, xr, yr), |r| draw(r, series, labels, xr, yr))
+}
+
+/// Vertical bars, one per `(name, value)`, with the value printed above each. Writes
+/// `base.png` and `base.svg`.
+pub fn bar_chart(base: &Path, bars: &[(String, f64)], labels: &Labels<'_>) -> Result<(), PlotError> {
+    if bars.is_empty() {
+        return Err(PlotError::Empty(base.display().to_string()));
+    }
+    let top = bars.iter().map(|b| b.1).fold(0.0f64, f64::max).max(1e-9) * 1.15;
+    fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, bars: &[(String, f64)], labels: &Labels<'_>, top: f64) -> Result<(), String> {
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let n = bars.len();
+        let names: Vec<String> = bars.iter().map(|b| b.0.clone()).collect();
+        let mut chart = ChartBuilder::on(root)
+            .caption(labels.title, ("sans-serif", 26))
+            .margin(16)
+            .x_label_area_size(50)
+            .y_label_area_size(80)
+            .build_cartesian_2d(-0.5f64..(n as f64 - 0.5), 0.0..top)
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(n)
+            .x_label_formatter(&|x| {
+                let i = x.round();
+                if (x - i).abs() < 1e-6 && i >= 0.0 { names.get(i as usize).cloned().unwrap_or_default() } else { String::new() }
+            })
+            .x_desc(labels.x)
+            .y_desc(labels.y)
+            .label_style(("sans-serif", 16))
+            .axis_desc_style(("sans-serif", 18))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        for (k, (_, v)) in bars.iter().enumerate() {
+            let c = PALETTE[k % PALETTE.len()];
+            let x = k as f64;
+            chart.draw_series(std::iter::once(Rectangle::new([(x - 0.35, 0.0), (x + 0.35, *v)], c.filled()))).map_err(|e| e.to_string())?;
+            chart
+                .draw_series(std::iter::once(Text::new(format!("{v:.0}"), (x - 0.12, *v + top * 0.02), ("sans-serif", 16))))
+                .map_err(|e| e.to_string())?;
+        }
+        Ok(())
+    }
+    both(base, |r| draw(r, bars, labels, top), |r| draw(r, bars, labels, top))
+}
+
+/// The trailing moving average of `ys` over `window` points.
+///
+/// ```
+/// assert_eq!(hdnf_plot::moving_average(&[1.0, 3.0, 5.0], 2), vec![1.0, 2.0, 4.0]);
+/// ```
+pub fn moving_average(ys: &[f64], window: usize) -> Vec<f64> {
+    let w = window.max(1);
+    let mut out = Vec::with_capacity(ys.len());
+    let mut sum = 0.0;
+    for (i, y) in ys.iter().enumerate() {
+        sum += y;
+        if i >= w {
+            sum -= ys[i - w];
+        }
+        out.push(sum / (i + 1).min(w) as f64);
+    }
+    out
+}

@@ -1,0 +1,850 @@
+//! The training loop of Algorithm 2 for the five learned deployers, with checkpoints and resume.
+//!
+//! One episode: a scenario is drawn from the SPEC §7 generator (the area size and `max_bs` drawn
+//! from the paper's five configurations, 30 tasks, a training seed ≥ 10 000 so that the
+//! evaluation seeds are never seen), the agents act for `T_step` steps with Gaussian exploration
+//! noise, and after every environment step the learner takes one update from the replay buffer.
+
+use std::path::Path;
+
+use candle_core::{Device, Tensor};
+use hdnf_core::env::{Env, EnvConfig};
+use hdnf_core::generator::{GenSpec, generate};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use crate::net::{Actor, ActorSpec, Adam, Critic, CriticSpec, Params, soft_update, tensor3};
+use crate::per::{PerConfig, PrioritizedReplay};
+use crate::td3::{self, Td3Config};
+
+/// What went wrong.
+#[derive(Debug, thiserror::Error)]
+pub enum TrainError {
+    /// A tensor operation failed.
+    #[error("tensor: {0}")]
+    Tensor(#[from] candle_core::Error),
+    /// Reading or writing a checkpoint failed.
+    #[error("{0}")]
+    Io(#[from] std::io::Error),
+    /// A checkpoint does not match this run.
+    #[error("checkpoint: {0}")]
+    Checkpoint(String),
+    /// The deployer name is not a learned one.
+    #[error("unknown learned deployer {0:?} (one of: {list})", list = LEARNED.join(", "))]
+    UnknownDeployer(String),
+}
+
+/// The learned deployers.
+pub const LEARNED: &[&str] = &["hdnf", "hdnf_no_per", "hdnf_no_backbone", "maddpg", "matd3_2d"];
+
+/// The update rule.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Rule {
+    /// Twin critics with the minimum target, target smoothing, delayed actor updates.
+    Matd3,
+    /// One critic, no smoothing, no delay.
+    Maddpg,
+}
+
+/// How one learned deployer differs from `hdnf`.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Variant {
+    /// Its name.
+    pub name: &'static str,
+    /// Its update rule.
+    pub rule: Rule,
+    /// Prioritised replay (false: uniform, α = 0).
+    pub per: bool,
+    /// One backbone shared by the agents (false: one encoder per agent slot).
+    pub shared_backbone: bool,
+    /// Ground-only demand, one altitude, 2D motion.
+    pub planar: bool,
+}
+
+impl Variant {
+    /// The variant called `name`.
+    pub fn by_name(name: &str) -> Result<Variant, TrainError> {
+        let base = Variant { name: "hdnf", rule: Rule::Matd3, per: true, shared_backbone: true, planar: false };
+        Ok(match name {
+            "hdnf" => base,
+            "hdnf_no_per" => Variant { name: "hdnf_no_per", per: false, ..base },
+            "hdnf_no_backbone" => Variant { name: "hdnf_no_backbone", shared_backbone: false, ..base },
+            "maddpg" => Variant { name: "maddpg", rule: Rule::Maddpg, ..base },
+            "matd3_2d" => Variant { name: "matd3_2d", planar: true, ..base },
+            other => return Err(TrainError::UnknownDeployer(other.to_string())),
+        })
+    }
+}
+
+/// Everything a training run depends on.
+#[derive(Debug, Clone)]
+pub struct TrainConfig {
+    /// The deployer.
+    pub variant: Variant,
+    /// Episodes.
+    pub episodes: usize,
+    /// The seed of the initialisation, the exploration and the sampling.
+    pub seed: u64,
+    /// The environment.
+    pub env: EnvConfig,
+    /// `(area side m, max_bs)` pairs an episode draws from.
+    pub configs: Vec<(f64, usize)>,
+    /// Tasks per scenario.
+    pub tasks: usize,
+    /// Agent slots (the most agents the policy serves).
+    pub slots: usize,
+    /// α_θ (Table I: 1e-4).
+    pub actor_lr: f64,
+    /// α_φ (Table I: 5e-4).
+    pub critic_lr: f64,
+    /// |B| (Table I: 128).
+    pub batch: usize,
+    /// |D| (Table I: 10⁶).
+    pub buffer: usize,
+    /// σ of the exploration noise (Table I: 0.2).
+    pub sigma: f64,
+    /// The TD3 settings (γ, τ, d, smoothing).
+    pub td3: Td3Config,
+    /// Rewards are multiplied by this before they are learned from (the episode log keeps
+    /// them unscaled).
+    pub reward_scale: f64,
+    /// Updates start once the buffer holds this many transitions.
+    pub warmup: usize,
+    /// Episodes between validations (the exported actor is the best validated one).
+    pub validate_every: usize,
+    /// Backbone width.
+    pub hidden: usize,
+    /// Critic width.
+    pub critic_hidden: usize,
+    /// Huber loss (δ = 1, on the scaled rewards) for the critics instead of the squared error:
+    /// the collision term's TD errors of thousands otherwise dominate every batch.
+    pub huber: bool,
+    /// Weight of the mean squared `v_cmd` in the actor's loss (keeps the actor out of `tanh`'s
+    /// saturation where the critic extrapolates; 0 turns it off).
+    pub action_reg: f64,
+}
+
+impl TrainConfig {
+    /// Table I's settings for `variant`, over the paper's five configurations.
+    pub fn new(variant: Variant, episodes: usize, seed: u64) -> TrainConfig {
+        TrainConfig {
+            variant,
+            episodes,
+            seed,
+            env: EnvConfig { planar: variant.planar, ..EnvConfig::default() },
+            configs: vec![(3000.0, 15), (3500.0, 20), (4000.0, 25), (4500.0, 30), (5000.0, 35)],
+            tasks: 30,
+            slots: 35,
+            actor_lr: 1e-4,
+            critic_lr: 5e-4,
+            batch: 128,
+            buffer: 1_000_000,
+            sigma: 0.2,
+            td3: if variant.rule == Rule::Maddpg { Td3Config { policy_delay: 1, ..Td3Config::default() } } else { Td3Config::default() },
+            reward_scale: 0.1,
+            warmup: 256,
+            validate_every: 10,
+            hidden: 64,
+            critic_hidden: 64,
+            huber: true,
+            action_reg: 0.5,
+        }
+    }
+
+    /// The actor's sizes.
+    pub fn actor_spec(&self) -> ActorSpec {
+        let k = self.env.k_neighbours;
+        let g = self.env.grid_side;
+        ActorSpec {
+            obs_dim: obs_dim(&self.env),
+            grid_len: 3 * g * g,
+            flag_index: 3 + 4 + 3 * k,
+            hidden: self.hidden,
+            grid_hidden: 32,
+            head_hidden: 32,
+            per_agent: if self.variant.shared_backbone { None } else { Some(self.slots) },
+        }
+    }
+
+    fn critic_spec(&self) -> CriticSpec {
+        let g = self.env.grid_side;
+        CriticSpec { obs_dim: obs_dim(&self.env), grid_len: 3 * g * g, hidden: self.critic_hidden, grid_hidden: 32, slots: self.slots }
+    }
+}
+
+/// `D` for an environment configuration.
+pub fn obs_dim(env: &EnvConfig) -> usize {
+    3 + 4 + 3 * env.k_neighbours + 1 + 3
+}
+
+/// One episode's line of the CSV log.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct EpisodeLog {
+    /// 1-based.
+    pub episode: usize,
+    /// Scenario.
+    pub area_m: f64,
+    /// Scenario.
+    pub max_bs: usize,
+    /// Σ over the steps of `R_vol + R_net + R_topo`.
+    pub reward: f64,
+    /// Σ R_vol.
+    pub r_vol: f64,
+    /// Σ R_net.
+    pub r_net: f64,
+    /// Σ R_topo.
+    pub r_topo: f64,
+    /// At the last step.
+    pub c_term: f64,
+    /// At the last step.
+    pub c_vert: f64,
+    /// At the last step.
+    pub c_corr: f64,
+    /// At the last step.
+    pub c_conn: f64,
+    /// Stations whose gate is open at the last step.
+    pub deployed: usize,
+    /// Learner updates so far.
+    pub updates: u64,
+    /// Wall time since the start of training (over resumes), s.
+    pub wall_s: f64,
+    /// The noise-free validation return after this episode, when one was run (every
+    /// `validate_every` episodes).
+    pub val_reward: Option<f64>,
+}
+
+/// The CSV header of [`EpisodeLog`].
+pub const CSV_HEADER: &str = "episode,area_m,max_bs,reward,r_vol,r_net,r_topo,c_term,c_vert,c_corr,c_conn,deployed,updates,wall_s,val_reward";
+
+impl EpisodeLog {
+    /// One CSV line (no newline).
+    pub fn csv(&self) -> String {
+        format!(
+            "{},{},{},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{},{},{:.3},{}",
+            self.episode,
+            self.area_m,
+            self.max_bs,
+            self.reward,
+            self.r_vol,
+            self.r_net,
+            self.r_topo,
+            self.c_term,
+            self.c_vert,
+            self.c_corr,
+            self.c_conn,
+            self.deployed,
+            self.updates,
+            self.wall_s,
+            self.val_reward.map(|v| format!("{v:.6}")).unwrap_or_default()
+        )
+    }
+}
+
+/// A transition, padded to the agent slots: `[obs A·D | act A·4 | mask A | grid | r | done |
+/// obs' A·D | grid']`.
+type Transition = Box<[f32]>;
+
+/// The learner's state: networks, targets, optimisers, replay, RNG and counters.
+pub struct Trainer {
+    /// The run's settings.
+    pub cfg: TrainConfig,
+    /// The online actor.
+    pub actor: Actor,
+    actor_t: Actor,
+    critics: Vec<(Critic, Critic, Adam)>,
+    actor_opt: Adam,
+    replay: PrioritizedReplay<Transition>,
+    rng: ChaCha8Rng,
+    /// Episodes done.
+    pub episode: usize,
+    /// Learner updates done.
+    pub updates: u64,
+    /// Wall time of earlier sessions (for resume), s.
+    pub wall_before_s: f64,
+    /// The actor with the best validation return so far (what is exported).
+    pub best: Actor,
+    /// Its validation return (−∞ before the first validation).
+    pub best_val: f64,
+    dev: Device,
+}
+
+impl Trainer {
+    /// A fresh learner.
+    pub fn new(cfg: TrainConfig) -> Result<Trainer, TrainError> {
+        let dev = Device::Cpu;
+        let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+        let actor = Actor::new(cfg.actor_spec(), &mut rng, &dev)?;
+        let actor_t = actor.with_params(actor.params.deep_clone()?)?;
+        let n_critics = if cfg.variant.rule == Rule::Matd3 { 2 } else { 1 };
+        let mut critics = Vec::new();
+        for _ in 0..n_critics {
+            let c = Critic::new(cfg.critic_spec(), &mut rng, &dev)?;
+            let ct = c.with_params(c.params.deep_clone()?)?;
+            let opt = Adam::new(&c.params, cfg.critic_lr)?;
+            critics.push((c, ct, opt));
+        }
+        let actor_opt = Adam::new(&actor.params, cfg.actor_lr)?;
+        let replay = PrioritizedReplay::new(per_config(&cfg));
+        let best = actor.with_params(actor.params.deep_clone()?)?;
+        Ok(Trainer { actor, actor_t, critics, actor_opt, replay, rng, episode: 0, updates: 0, wall_before_s: 0.0, best, best_val: f64::NEG_INFINITY, dev, cfg })
+    }
+
+    fn layout(&self) -> Layout {
+        Layout::new(self.cfg.slots, obs_dim(&self.cfg.env), 3 * self.cfg.env.grid_side * self.cfg.env.grid_side)
+    }
+
+    /// The actor's actions for one environment state (no noise), `[N][4]`.
+    pub fn act(&self, obs: &[Vec<f64>], grid: &[f64]) -> Result<Vec<[f64; 4]>, TrainError> {
+        policy_actions(&self.actor, obs, grid, &self.dev)
+    }
+
+    /// The mean return of the current actor, without noise, on one validation scenario per
+    /// configuration (seeds 50 000 + k, never trained on nor evaluated on); it becomes the
+    /// exported actor when it beats the best so far.
+    pub fn validate(&mut self) -> Result<f64, TrainError> {
+        let mut total = 0.0;
+        for (k, &(area_m, max_bs)) in self.cfg.configs.iter().enumerate() {
+            let s = generate(&GenSpec { area_m, tasks: self.cfg.tasks, max_bs: max_bs.min(self.cfg.slots), seed: 50_000 + k as u64 });
+            let mut env = Env::new(&s, self.cfg.env.clone());
+            loop {
+                let a = self.act(&env.observations(), env.grid())?;
+                let step = env.step(&a);
+                total += step.reward;
+                if step.done {
+                    break;
+                }
+            }
+        }
+        let mean = total / self.cfg.configs.len().max(1) as f64;
+        if mean > self.best_val {
+            self.best_val = mean;
+            for ((_, b), (_, a)) in self.best.params.vars.iter().zip(&self.actor.params.vars) {
+                b.set(a.as_tensor())?;
+            }
+        }
+        Ok(mean)
+    }
+
+    /// Runs one episode (acting, storing, learning) and returns its log line.
+    pub fn run_episode(&mut self, started: std::time::Instant) -> Result<EpisodeLog, TrainError> {
+        let ep = self.episode;
+        let (area_m, max_bs) = self.cfg.configs[self.rng.random_range(0..self.cfg.configs.len())];
+        let max_bs = max_bs.min(self.cfg.slots);
+        let s = generate(&GenSpec { area_m, tasks: self.cfg.tasks, max_bs, seed: 10_000 + self.cfg.seed * 100_000 + ep as u64 });
+        let mut env = Env::new(&s, self.cfg.env.clone());
+        let lay = self.layout();
+        let (mut r_sum, mut vol, mut net, mut topo) = (0.0, 0.0, 0.0, 0.0);
+        let mut obs = env.observations();
+        let mut grid = env.grid().to_vec();
+        loop {
+            let mut act = self.act(&obs, &grid)?;
+            for a in act.iter_mut() {
+                for (k, x) in a.iter_mut().enumerate() {
+                    let noisy = *x + self.cfg.sigma * gaussian(&mut self.rng);
+                    *x = if k < 3 { noisy.clamp(-1.0, 1.0) } else { noisy.clamp(0.0, 1.0) };
+                }
+            }
+            let step = env.step(&act);
+            let obs2 = env.observations();
+            let grid2 = env.grid().to_vec();
+            r_sum += step.reward;
+            vol += step.terms.vol;
+            net += step.terms.net;
+            topo += step.terms.topo;
+            self.replay.push(lay.pack(&obs, &act, &grid, step.reward * self.cfg.reward_scale, step.done, &obs2, &grid2));
+            if self.replay.len() >= self.cfg.warmup.max(self.cfg.batch) {
+                self.update()?;
+            }
+            obs = obs2;
+            grid = grid2;
+            if step.done {
+                break;
+            }
+        }
+        self.episode += 1;
+        let [c_term, c_vert, c_corr, c_conn] = env.metrics();
+        Ok(EpisodeLog {
+            episode: self.episode,
+            area_m,
+            max_bs,
+            reward: r_sum,
+            r_vol: vol,
+            r_net: net,
+            r_topo: topo,
+            c_term,
+            c_vert,
+            c_corr,
+            c_conn,
+            deployed: env.deployment().len(),
+            updates: self.updates,
+            wall_s: self.wall_before_s + started.elapsed().as_secs_f64(),
+            val_reward: None,
+        })
+    }
+
+    /// One learner update: the critics on the (smoothed, minimum) target, then, every `d`-th
+    /// update, the actor and the soft update of every target.
+    pub fn update(&mut self) -> Result<(), TrainError> {
+        let lay = self.layout();
+        let b = self.cfg.batch;
+        let picks = self.replay.sample(b, self.updates, &mut self.rng);
+        let items: Vec<&[f32]> = picks.iter().filter_map(|p| self.replay.get(p.index).map(|t| &t[..])).collect();
+        let batch = lay.unpack(&items, &self.dev)?;
+        let w = Tensor::from_vec(picks.iter().map(|p| p.weight as f32).collect::<Vec<_>>(), (b, 1), &self.dev)?;
+
+        // Targets, off the graph.
+        let mu_next = self.actor_t.forward(&batch.obs2, &batch.grid2)?.detach();
+        let next_act = if self.cfg.variant.rule == Rule::Matd3 {
+            let mut v = mu_next.flatten_all()?.to_vec1::<f32>()?;
+            for (k, x) in v.iter_mut().enumerate() {
+                let eps = self.cfg.td3.target_noise * gaussian(&mut self.rng);
+                *x = if k % 4 < 3 {
+                    td3::smoothed_action(*x as f64, eps, &self.cfg.td3) as f32
+                } else {
+                    (*x as f64 + eps.clamp(-self.cfg.td3.noise_clip, self.cfg.td3.noise_clip)).clamp(0.0, 1.0) as f32
+                };
+            }
+            Tensor::from_vec(v, mu_next.shape(), &self.dev)?
+        } else {
+            mu_next
+        };
+        let q_next: Vec<Vec<f32>> = self
+            .critics
+            .iter()
+            .map(|(_, ct, _)| ct.forward(&batch.obs2, &next_act, &batch.mask, &batch.grid2).and_then(|q| q.flatten_all()?.to_vec1::<f32>()))
+            .collect::<Result<_, _>>()?;
+        let y: Vec<f32> = (0..b)
+            .map(|i| {
+                let (r, done) = (batch.r[i] as f64, batch.done[i]);
+                let yi = if q_next.len() == 2 {
+                    td3::td3_target(r, done, self.cfg.td3.gamma, q_next[0][i] as f64, q_next[1][i] as f64)
+                } else {
+                    td3::ddpg_target(r, done, self.cfg.td3.gamma, q_next[0][i] as f64)
+                };
+                yi as f32
+            })
+            .collect();
+        let y = Tensor::from_vec(y, (b, 1), &self.dev)?;
+
+        // Critics: Σ_k mean(w · (Q_k − y)²), one backward pass.
+        let mut loss: Option<Tensor> = None;
+        let mut td: Vec<f64> = Vec::new();
+        for (k, (c, _, _)) in self.critics.iter().enumerate() {
+            let q = c.forward(&batch.obs, &batch.act, &batch.mask, &batch.grid)?;
+            let err = q.sub(&y)?;
+            if k == 0 {
+                td = err.flatten_all()?.to_vec1::<f32>()?.into_iter().map(f64::from).collect();
+            }
+            let per = if self.cfg.huber {
+                // 0.5·q² + (|e| − q), q = min(|e|, 1)
+                let a = err.abs()?;
+                let q = a.clamp(0.0, 1.0)?;
+                q.sqr()?.affine(0.5, 0.0)?.add(&a.sub(&q)?)?
+            } else {
+                err.sqr()?
+            };
+            let l = per.mul(&w)?.mean_all()?;
+            loss = Some(match loss {
+                None => l,
+                Some(acc) => acc.add(&l)?,
+            });
+        }
+        if let Some(loss) = loss {
+            let grads = loss.backward()?;
+            for (c, _, opt) in self.critics.iter_mut() {
+                opt.apply(&c.params, &grads)?;
+            }
+        }
+        let indices: Vec<usize> = picks.iter().map(|p| p.index).collect();
+        self.replay.update_priorities(&indices, &td);
+        self.updates += 1;
+
+        if td3::policy_update_due(self.updates, self.cfg.td3.policy_delay) {
+            let a = self.actor.forward(&batch.obs, &batch.grid)?;
+            let q = self.critics[0].0.forward(&batch.obs, &a, &batch.mask, &batch.grid)?;
+            let mut loss = q.mean_all()?.neg()?;
+            if self.cfg.action_reg > 0.0 {
+                let v2 = a.narrow(2, 0, 3)?.sqr()?.broadcast_mul(&batch.mask)?.sum_all()?;
+                let n = batch.mask.sum_all()?.to_vec0::<f32>()?.max(1.0) as f64 * 3.0;
+                loss = loss.add(&v2.affine(self.cfg.action_reg / n, 0.0)?)?;
+            }
+            self.actor_opt.step(&self.actor.params, &loss)?;
+            let tau = self.cfg.td3.tau;
+            soft_update(&self.actor_t.params, &self.actor.params, tau)?;
+            for (c, ct, _) in &self.critics {
+                soft_update(&ct.params, &c.params, tau)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Writes a checkpoint into `dir` (weights and optimiser moments as safetensors, the replay
+    /// buffer as raw little-endian numbers, the counters and the RNG position as JSON).
+    pub fn save_checkpoint(&self, dir: &Path, wall_s: f64) -> Result<(), TrainError> {
+        std::fs::create_dir_all(dir)?;
+        let mut tensors: Vec<(String, Tensor)> = Vec::new();
+        let mut put = |prefix: &str, p: &Params| {
+            for (n, v) in &p.vars {
+                tensors.push((format!("{prefix}.{n}"), v.as_tensor().clone()));
+            }
+        };
+        put("actor", &self.actor.params);
+        put("actor_t", &self.actor_t.params);
+        put("actor_best", &self.best.params);
+        for (k, (c, ct, _)) in self.critics.iter().enumerate() {
+            put(&format!("critic{k}"), &c.params);
+            put(&format!("critic{k}_t"), &ct.params);
+        }
+        let mut put_opt = |prefix: &str, o: &Adam| {
+            for (k, (m, v)) in o.m.iter().zip(&o.v).enumerate() {
+                tensors.push((format!("{prefix}.m.{k}"), m.clone()));
+                tensors.push((format!("{prefix}.v.{k}"), v.clone()));
+            }
+        };
+        put_opt("adam_actor", &self.actor_opt);
+        for (k, (_, _, o)) in self.critics.iter().enumerate() {
+            put_opt(&format!("adam_critic{k}"), o);
+        }
+        let map: std::collections::HashMap<String, Tensor> = tensors.into_iter().collect();
+        candle_core::safetensors::save(&map, dir.join("weights.safetensors"))?;
+
+        let (items, leaves, next, max_priority) = self.replay.parts();
+        let mut bytes = Vec::with_capacity(items.iter().map(|t| t.len() * 4).sum::<usize>() + leaves.len() * 8);
+        for t in items {
+            for x in t.iter() {
+                bytes.extend_from_slice(&x.to_le_bytes());
+            }
+        }
+        for l in &leaves {
+            bytes.extend_from_slice(&l.to_le_bytes());
+        }
+        std::fs::write(dir.join("replay.bin"), bytes)?;
+        let state = serde_json::json!({
+            "variant": self.cfg.variant.name,
+            "seed": self.cfg.seed,
+            "episode": self.episode,
+            "updates": self.updates,
+            "wall_s": wall_s,
+            "best_val": if self.best_val.is_finite() { serde_json::json!(self.best_val) } else { serde_json::Value::Null },
+            "rng_word_pos": self.rng.get_word_pos().to_string(),
+            "replay_len": items.len(),
+            "transition_len": self.layout().len(),
+            "replay_next": next,
+            "replay_max_priority": max_priority,
+            "adam_t": std::iter::once(self.actor_opt.t).chain(self.critics.iter().map(|c| c.2.t)).collect::<Vec<_>>(),
+        });
+        std::fs::write(dir.join("state.json"), serde_json::to_vec_pretty(&state).unwrap_or_default())?;
+        Ok(())
+    }
+
+    /// Restores a checkpoint written by [`Trainer::save_checkpoint`] for the same deployer and
+    /// seed.
+    pub fn load_checkpoint(&mut self, dir: &Path) -> Result<(), TrainError> {
+        let bad = |m: String| TrainError::Checkpoint(m);
+        let state: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.join("state.json"))?).map_err(|e| bad(e.to_string()))?;
+        if state["variant"] != self.cfg.variant.name || state["seed"] != self.cfg.seed {
+            return Err(bad(format!("it is for {} with seed {}, not {} with seed {}", state["variant"], state["seed"], self.cfg.variant.name, self.cfg.seed)));
+        }
+        let map = candle_core::safetensors::load(dir.join("weights.safetensors"), &self.dev)?;
+        let restore = |prefix: &str, p: &Params| -> Result<(), TrainError> {
+            for (n, v) in &p.vars {
+                let t = map.get(&format!("{prefix}.{n}")).ok_or_else(|| bad(format!("missing {prefix}.{n}")))?;
+                v.set(t)?;
+            }
+            Ok(())
+        };
+        restore("actor", &self.actor.params)?;
+        restore("actor_t", &self.actor_t.params)?;
+        restore("actor_best", &self.best.params)?;
+        for (k, (c, ct, _)) in self.critics.iter().enumerate() {
+            restore(&format!("critic{k}"), &c.params)?;
+            restore(&format!("critic{k}_t"), &ct.params)?;
+        }
+        let adam_t: Vec<u64> = serde_json::from_value(state["adam_t"].clone()).map_err(|e| bad(e.to_string()))?;
+        let restore_opt = |prefix: &str, o: &mut Adam, t: u64| -> Result<(), TrainError> {
+            for k in 0..o.m.len() {
+                o.m[k] = map.get(&format!("{prefix}.m.{k}")).cloned().ok_or_else(|| bad(format!("missing {prefix}.m.{k}")))?;
+                o.v[k] = map.get(&format!("{prefix}.v.{k}")).cloned().ok_or_else(|| bad(format!("missing {prefix}.v.{k}")))?;
+            }
+            o.t = t;
+            Ok(())
+        };
+        restore_opt("adam_actor", &mut self.actor_opt, adam_t.first().copied().unwrap_or(0))?;
+        for (k, (_, _, o)) in self.critics.iter_mut().enumerate() {
+            restore_opt(&format!("adam_critic{k}"), o, adam_t.get(k + 1).copied().unwrap_or(0))?;
+        }
+        let len = state["replay_len"].as_u64().unwrap_or(0) as usize;
+        let tl = self.layout().len();
+        if state["transition_len"].as_u64() != Some(tl as u64) {
+            return Err(bad("the transition layout differs".into()));
+        }
+        let bytes = std::fs::read(dir.join("replay.bin"))?;
+        if bytes.len() != len * tl * 4 + len * 8 {
+            return Err(bad("replay.bin has the wrong size".into()));
+        }
+        let (fb, lb) = bytes.split_at(len * tl * 4);
+        let floats: Vec<f32> = fb.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+        let items: Vec<Transition> = floats.chunks_exact(tl).map(|c| c.to_vec().into_boxed_slice()).collect();
+        let leaves: Vec<f64> = lb.chunks_exact(8).map(|c| f64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]])).collect();
+        let next = state["replay_next"].as_u64().unwrap_or(0) as usize;
+        let maxp = state["replay_max_priority"].as_f64().unwrap_or(1.0);
+        self.replay = PrioritizedReplay::from_parts(per_config(&self.cfg), items, &leaves, next, maxp);
+        let pos: u128 = state["rng_word_pos"].as_str().and_then(|s| s.parse().ok()).ok_or_else(|| bad("rng_word_pos".into()))?;
+        self.rng.set_word_pos(pos);
+        self.episode = state["episode"].as_u64().unwrap_or(0) as usize;
+        self.updates = state["updates"].as_u64().unwrap_or(0);
+        self.wall_before_s = state["wall_s"].as_f64().unwrap_or(0.0);
+        self.best_val = state["best_val"].as_f64().unwrap_or(f64::NEG_INFINITY);
+        Ok(())
+    }
+}
+
+fn per_config(cfg: &TrainConfig) -> PerConfig {
+    let total_updates = (cfg.episodes * cfg.env.t_steps) as u64;
+    PerConfig {
+        capacity: cfg.buffer,
+        alpha: if cfg.variant.per { 0.6 } else { 0.0 },
+        beta_steps: total_updates.max(1),
+        ..PerConfig::default()
+    }
+}
+
+/// The actor's actions for one state: observations `[N][D]` and the grid, `[N][4]`.
+pub fn policy_actions(actor: &Actor, obs: &[Vec<f64>], grid: &[f64], dev: &Device) -> Result<Vec<[f64; 4]>, TrainError> {
+    let n = obs.len();
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    let d = actor.spec.obs_dim;
+    let flat: Vec<f32> = obs.iter().flat_map(|o| o.iter().map(|&x| x as f32)).collect();
+    let o = tensor3(&flat, 1, n, d, dev)?;
+    let g = Tensor::from_vec(grid.iter().map(|&x| x as f32).collect::<Vec<_>>(), (1, grid.len()), dev)?;
+    let a = actor.forward(&o, &g)?.flatten_all()?.to_vec1::<f32>()?;
+    Ok(a.chunks_exact(4).map(|c| [c[0] as f64, c[1] as f64, c[2] as f64, c[3] as f64]).collect())
+}
+
+/// A standard normal draw (Box–Muller).
+fn gaussian(rng: &mut impl Rng) -> f64 {
+    let u1: f64 = rng.random::<f64>().max(1e-300);
+    let u2: f64 = rng.random();
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+}
+
+/// Where each part of a packed transition sits.
+struct Layout {
+    a: usize,
+    d: usize,
+    g: usize,
+}
+
+/// A batch as tensors.
+struct Batch {
+    obs: Tensor,
+    act: Tensor,
+    mask: Tensor,
+    grid: Tensor,
+    r: Vec<f32>,
+    done: Vec<bool>,
+    obs2: Tensor,
+    grid2: Tensor,
+}
+
+impl Layout {
+    fn new(a: usize, d: usize, g: usize) -> Layout {
+        Layout { a, d, g }
+    }
+
+    fn len(&self) -> usize {
+        2 * self.a * self.d + 4 * self.a + self.a + 2 * self.g + 2
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn pack(&self, obs: &[Vec<f64>], act: &[[f64; 4]], grid: &[f64], r: f64, done: bool, obs2: &[Vec<f64>], grid2: &[f64]) -> Transition {
+        let mut t = vec![0f32; self.len()];
+        let mut off = 0;
+        let put_obs = |t: &mut [f32], off: usize, obs: &[Vec<f64>]| {
+            for (i, o) in obs.iter().enumerate().take(self.a) {
+                for (k, &x) in o.iter().enumerate().take(self.d) {
+                    t[off + i * self.d + k] = x as f32;
+                }
+            }
+        };
+        put_obs(&mut t, off, obs);
+        off += self.a * self.d;
+        for (i, a) in act.iter().enumerate().take(self.a) {
+            for k in 0..4 {
+                t[off + i * 4 + k] = a[k] as f32;
+            }
+        }
+        off += self.a * 4;
+        for i in 0..obs.len().min(self.a) {
+            t[off + i] = 1.0;
+        }
+        off += self.a;
+        for (k, &x) in grid.iter().enumerate().take(self.g) {
+            t[off + k] = x as f32;
+        }
+        off += self.g;
+        t[off] = r as f32;
+        t[off + 1] = if done { 1.0 } else { 0.0 };
+        off += 2;
+        put_obs(&mut t, off, obs2);
+        off += self.a * self.d;
+        for (k, &x) in grid2.iter().enumerate().take(self.g) {
+            t[off + k] = x as f32;
+        }
+        t.into_boxed_slice()
+    }
+
+    fn unpack(&self, items: &[&[f32]], dev: &Device) -> candle_core::Result<Batch> {
+        let b = items.len();
+        let (a, d, g) = (self.a, self.d, self.g);
+        let mut obs = Vec::with_capacity(b * a * d);
+        let mut act = Vec::with_capacity(b * a * 4);
+        let mut mask = Vec::with_capacity(b * a);
+        let mut grid = Vec::with_capacity(b * g);
+        let mut obs2 = Vec::with_capacity(b * a * d);
+        let mut grid2 = Vec::with_capacity(b * g);
+        let (mut r, mut done) = (Vec::with_capacity(b), Vec::with_capacity(b));
+        for t in items {
+            let mut off = 0;
+            obs.extend_from_slice(&t[off..off + a * d]);
+            off += a * d;
+            act.extend_from_slice(&t[off..off + a * 4]);
+            off += a * 4;
+            mask.extend_from_slice(&t[off..off + a]);
+            off += a;
+            grid.extend_from_slice(&t[off..off + g]);
+            off += g;
+            r.push(t[off]);
+            done.push(t[off + 1] > 0.5);
+            off += 2;
+            obs2.extend_from_slice(&t[off..off + a * d]);
+            off += a * d;
+            grid2.extend_from_slice(&t[off..off + g]);
+        }
+        Ok(Batch {
+            obs: Tensor::from_vec(obs, (b, a, d), dev)?,
+            act: Tensor::from_vec(act, (b, a, 4), dev)?,
+            mask: Tensor::from_vec(mask, (b, a, 1), dev)?,
+            grid: Tensor::from_vec(grid, (b, g), dev)?,
+            r,
+            done,
+            obs2: Tensor::from_vec(obs2, (b, a, d), dev)?,
+            grid2: Tensor::from_vec(grid2, (b, g), dev)?,
+        })
+    }
+}
+
+/// Where a run writes.
+#[derive(Debug, Clone)]
+pub struct RunPaths {
+    /// The exported policy.
+    pub onnx: std::path::PathBuf,
+    /// The CSV log, one line per episode.
+    pub log: std::path::PathBuf,
+    /// The checkpoint directory.
+    pub checkpoint: std::path::PathBuf,
+}
+
+impl RunPaths {
+    /// `models/NAME.onnx` → `models/NAME.csv` and `models/NAME.ckpt/`.
+    pub fn beside(onnx: &Path) -> RunPaths {
+        RunPaths { onnx: onnx.to_path_buf(), log: onnx.with_extension("csv"), checkpoint: onnx.with_extension("ckpt") }
+    }
+}
+
+/// What a finished run reports.
+#[derive(Debug, Clone)]
+pub struct Summary {
+    /// Episodes trained (over resumes).
+    pub episodes: usize,
+    /// Learner updates.
+    pub updates: u64,
+    /// Training wall time (over resumes), s.
+    pub wall_s: f64,
+    /// Mean episode reward over the last tenth of the episodes.
+    pub final_reward: f64,
+    /// The exported actor's validation return.
+    pub best_val: f64,
+}
+
+/// Trains (or, with `resume` and a checkpoint present, continues), logging each episode to
+/// `paths.log` and `on_episode`, checkpointing every `checkpoint_every` episodes and at the end,
+/// then exports the actor to `paths.onnx`.
+pub fn run(cfg: TrainConfig, paths: &RunPaths, resume: bool, checkpoint_every: usize, on_episode: &mut dyn FnMut(&EpisodeLog)) -> Result<Summary, TrainError> {
+    use std::io::Write;
+    let mut t = Trainer::new(cfg)?;
+    let mut lines: Vec<String> = Vec::new();
+    if resume && paths.checkpoint.join("state.json").exists() {
+        t.load_checkpoint(&paths.checkpoint)?;
+        // Keep the log lines up to the checkpoint.
+        if let Ok(text) = std::fs::read_to_string(&paths.log) {
+            lines = text.lines().skip(1).take(t.episode).map(str::to_string).collect();
+        }
+        if lines.len() != t.episode {
+            return Err(TrainError::Checkpoint(format!("{} holds {} episodes, the checkpoint {}", paths.log.display(), lines.len(), t.episode)));
+        }
+    }
+    if let Some(dir) = paths.log.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)?;
+    }
+    let mut log = std::fs::File::create(&paths.log)?;
+    writeln!(log, "{CSV_HEADER}")?;
+    for l in &lines {
+        writeln!(log, "{l}")?;
+    }
+    let mut rewards: Vec<f64> = lines.iter().filter_map(|l| l.split(',').nth(3)?.parse().ok()).collect();
+    let started = std::time::Instant::now();
+    let mut wall_s = t.wall_before_s;
+    while t.episode < t.cfg.episodes {
+        let mut e = t.run_episode(started)?;
+        // On a fixed schedule (not at the end of a run), so that a resumed run validates where
+        // the uninterrupted one does.
+        if t.cfg.validate_every > 0 && t.episode % t.cfg.validate_every == 0 {
+            e.val_reward = Some(t.validate()?);
+            e.wall_s = t.wall_before_s + started.elapsed().as_secs_f64();
+        }
+        writeln!(log, "{}", e.csv())?;
+        log.flush()?;
+        rewards.push(e.reward);
+        wall_s = e.wall_s;
+        on_episode(&e);
+        if checkpoint_every > 0 && t.episode % checkpoint_every == 0 && t.episode < t.cfg.episodes {
+            t.save_checkpoint(&paths.checkpoint, wall_s)?;
+        }
+    }
+    t.save_checkpoint(&paths.checkpoint, wall_s)?;
+    // The best validated actor, or the last one if no validation ran.
+    let chosen = if t.best_val.is_finite() { &t.best } else { &t.actor };
+    let model = crate::onnx::export(chosen, &metadata(&t, wall_s))?;
+    if let Some(dir) = paths.onnx.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)?;
+    }
+    std::fs::write(&paths.onnx, crate::onnx::to_bytes(&model))?;
+    let tail = (rewards.len() / 10).max(1);
+    let final_reward = rewards.iter().rev().take(tail).sum::<f64>() / tail.min(rewards.len()).max(1) as f64;
+    Ok(Summary { episodes: t.episode, updates: t.updates, wall_s, final_reward, best_val: t.best_val })
+}
+
+/// The `hdnf.*` metadata of an exported policy.
+pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, String> {
+    let c = &t.cfg;
+    [
+        ("contract", "1".to_string()),
+        ("deployer", c.variant.name.to_string()),
+        ("episodes", t.episode.to_string()),
+        ("seed", c.seed.to_string()),
+        ("train_wall_s", format!("{wall_s:.1}")),
+        ("best_validation_return", format!("{:.3}", t.best_val)),
+        ("grid_side", c.env.grid_side.to_string()),
+        ("k_neighbours", c.env.k_neighbours.to_string()),
+        ("t_steps", c.env.t_steps.to_string()),
+        ("dt_s", c.env.dt_s.to_string()),
+        ("planar", c.env.planar.to_string()),
+        ("slots", c.slots.to_string()),
+    ]
+    .into_iter()
+    .map(|(k, v)| (k.to_string(), v))
+    .collect()
+}

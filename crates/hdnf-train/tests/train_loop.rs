@@ -1,0 +1,104 @@
+//! The training loop: deterministic for a seed, exact across a checkpoint and resume, and it
+//! writes the documented CSV log and an ONNX policy that loads.
+
+use hdnf_train::train::{self, CSV_HEADER, RunPaths, TrainConfig, Variant};
+
+/// A small run: one 3000 m configuration with 6 stations, small batches, so that updates start
+/// after a few episodes.
+fn small(name: &str, episodes: usize) -> TrainConfig {
+    let mut c = TrainConfig::new(Variant::by_name(name).unwrap(), episodes, 5);
+    c.configs = vec![(3000.0, 6)];
+    c.tasks = 8;
+    c.slots = 8;
+    c.batch = 16;
+    c.warmup = 40;
+    c.env.t_steps = 10;
+    c.validate_every = 3;
+    c
+}
+
+fn log(paths: &RunPaths) -> Vec<String> {
+    let text = std::fs::read_to_string(&paths.log).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some(CSV_HEADER));
+    // Every column but the wall time (the 14th).
+    lines
+        .map(|l| l.split(',').enumerate().filter(|(i, _)| *i != 13).map(|(_, v)| v).collect::<Vec<_>>().join(","))
+        .collect()
+}
+
+fn weights(paths: &RunPaths) -> Vec<f32> {
+    let bytes = std::fs::read(&paths.onnx).unwrap();
+    let a = hdnf_train::onnx::actor_from_onnx(&bytes, &candle_core::Device::Cpu).unwrap();
+    a.params.vars.iter().flat_map(|(_, v)| v.flatten_all().unwrap().to_vec1::<f32>().unwrap()).collect()
+}
+
+#[test]
+fn same_seed_same_run_and_resume_is_exact() {
+    let dir = std::env::temp_dir().join(format!("hdnf-train-test-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    for name in ["hdnf", "maddpg", "hdnf_no_backbone"] {
+        let a = RunPaths::beside(&dir.join(format!("a/{name}.onnx")));
+        let b = RunPaths::beside(&dir.join(format!("b/{name}.onnx")));
+        let c = RunPaths::beside(&dir.join(format!("c/{name}.onnx")));
+        let s = train::run(small(name, 8), &a, false, 0, &mut |_| {}).unwrap();
+        assert_eq!(s.episodes, 8);
+        assert!(s.updates > 0, "{name}: the learner never updated");
+        train::run(small(name, 8), &b, false, 0, &mut |_| {}).unwrap();
+        assert_eq!(log(&a), log(&b), "{name}: the same seed gives the same episodes");
+        assert_eq!(weights(&a), weights(&b), "{name}: and the same policy");
+        // Stop after 4 episodes (a checkpoint), then resume to 8.
+        train::run(small(name, 4), &c, false, 0, &mut |_| {}).unwrap();
+        let mut seen = Vec::new();
+        let s = train::run(small(name, 8), &c, true, 0, &mut |e| seen.push(e.episode)).unwrap();
+        assert_eq!(seen, vec![5, 6, 7, 8], "{name}: resume starts after the checkpoint");
+        assert_eq!(s.episodes, 8);
+        assert_eq!(log(&a), log(&c), "{name}: resuming gives the uninterrupted run");
+        assert_eq!(weights(&a), weights(&c), "{name}: and its policy");
+        // A different seed gives a different run.
+        let d = RunPaths::beside(&dir.join(format!("d/{name}.onnx")));
+        let mut other = small(name, 8);
+        other.seed = 6;
+        train::run(other, &d, false, 0, &mut |_| {}).unwrap();
+        assert_ne!(log(&a), log(&d));
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_checkpoint_of_another_run_is_refused() {
+    let dir = std::env::temp_dir().join(format!("hdnf-train-test-refuse-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let p = RunPaths::beside(&dir.join("x.onnx"));
+    train::run(small("hdnf", 2), &p, false, 0, &mut |_| {}).unwrap();
+    let err = train::run(small("maddpg", 3), &p, true, 0, &mut |_| {}).err().expect("a checkpoint of hdnf cannot resume maddpg");
+    assert!(err.to_string().contains("checkpoint"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_log_and_the_policy_follow_their_contracts() {
+    let dir = std::env::temp_dir().join(format!("hdnf-train-test-log-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let p = RunPaths::beside(&dir.join("matd3_2d.onnx"));
+    train::run(small("matd3_2d", 3), &p, false, 0, &mut |_| {}).unwrap();
+    let text = std::fs::read_to_string(&p.log).unwrap();
+    let rows: Vec<Vec<f64>> =
+        text.lines().skip(1).map(|l| l.split(',').map(|v| if v.is_empty() { f64::NAN } else { v.parse().unwrap() }).collect()).collect();
+    assert_eq!(rows.len(), 3);
+    for (i, r) in rows.iter().enumerate() {
+        assert_eq!(r.len(), CSV_HEADER.split(',').count());
+        assert_eq!(r[0], (i + 1) as f64);
+        // reward = r_vol + r_net + r_topo
+        assert!((r[3] - (r[4] + r[5] + r[6])).abs() < 1e-4, "{r:?}");
+        // Planar: ground-only volume reward, 8·C_term per step at most.
+        assert!(r[4] <= 8.0 * 10.0 + 1e-9);
+    }
+    // The last episode carries the validation return of the exported actor.
+    assert!(rows[2][14].is_finite() && rows[0][14].is_nan());
+    let policy = hdnf_policy::Policy::from_bytes("matd3_2d", &std::fs::read(&p.onnx).unwrap()).unwrap();
+    assert!(policy.meta().env.planar);
+    assert_eq!(policy.meta().env.t_steps, 10);
+    assert_eq!(policy.meta().slots, Some(8));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,0 +1,164 @@
+//! `hdnf train` and `hdnf train-figures`: thin shells over `hdnf-train` and `hdnf-plot`.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+use hdnf_train::train::{self as tr, RunPaths, TrainConfig, Variant};
+
+use crate::cli::CliError;
+
+/// Trains one learned deployer, with a progress bar, and prints where it wrote.
+#[allow(clippy::too_many_arguments)]
+pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, resume: bool, checkpoint_every: usize, quiet: bool, reward_scale: f64, topo_mean: bool) -> Result<(), CliError> {
+    let variant = Variant::by_name(deployer).map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
+    if !(1..=100_000).contains(&episodes) {
+        return Err(CliError::Input(format!("--episodes: {episodes} is outside [1, 100000]")));
+    }
+    let out = out.unwrap_or_else(|| PathBuf::from(format!("models/{deployer}.onnx")));
+    if out.extension().and_then(|e| e.to_str()) != Some("onnx") {
+        return Err(CliError::Input(format!("--out: {} must end in .onnx", out.display())));
+    }
+    let paths = RunPaths::beside(&out);
+    keep_heap();
+    if !(reward_scale.is_finite() && reward_scale > 0.0) {
+        return Err(CliError::Input(format!("--reward-scale: {reward_scale} must be positive")));
+    }
+    let mut cfg = TrainConfig::new(variant, episodes, seed);
+    cfg.reward_scale = reward_scale;
+    cfg.env.topo_mean = topo_mean;
+    let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(episodes as u64) };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} episodes, {elapsed} (eta {eta}) {msg}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    bar.set_prefix(deployer.to_string());
+    let mut avg = Vec::new();
+    let summary = tr::run(cfg, &paths, resume, checkpoint_every, &mut |e| {
+        avg.push(e.reward);
+        let w = avg.len().min(20);
+        let mean = avg[avg.len() - w..].iter().sum::<f64>() / w as f64;
+        bar.set_position(e.episode as u64);
+        bar.set_message(format!("reward {:.1} (mean of last {w}: {mean:.1}), C_conn {:.2}, {} open", e.reward, e.c_conn, e.deployed));
+    })
+    .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
+    bar.finish_and_clear();
+    println!(
+        "{deployer}: {} episodes, {} updates, {:.1} s; mean reward of the last tenth {:.2}; exported the best validated actor (return {:.2}); wrote {}, {} and {}/",
+        summary.episodes,
+        summary.updates,
+        summary.wall_s,
+        summary.final_reward,
+        summary.best_val,
+        paths.onnx.display(),
+        paths.log.display(),
+        paths.checkpoint.display()
+    );
+    Ok(())
+}
+
+/// Training allocates and frees batch-sized tensors thousands of times; glibc's default is to
+/// hand such blocks back to the kernel and fault them in again, which cost a quarter of the
+/// training time here. Keep them in the heap instead.
+fn keep_heap() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only changes allocator tunables; it is called before the training
+    // threads start.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20);
+        libc::mallopt(libc::M_TRIM_THRESHOLD, i32::MAX);
+        libc::mallopt(libc::M_TOP_PAD, 512 << 20);
+    }
+}
+
+/// One training log, parsed.
+struct Log {
+    name: String,
+    episode: Vec<f64>,
+    reward: Vec<f64>,
+    /// `(episode, validation return)`.
+    val: Vec<(f64, f64)>,
+    wall_s: f64,
+}
+
+fn read_log(path: &Path) -> Result<Log, CliError> {
+    let text = std::fs::read_to_string(path).map_err(|e| CliError::Input(format!("--logs: cannot read {}: {e}", path.display())))?;
+    let mut lines = text.lines();
+    if lines.next() != Some(tr::CSV_HEADER) {
+        return Err(CliError::Input(format!("--logs: {} is not an hdnf training log", path.display())));
+    }
+    let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or("?").to_string();
+    let (mut episode, mut reward, mut val, mut wall_s) = (Vec::new(), Vec::new(), Vec::new(), 0.0);
+    for (i, l) in lines.enumerate() {
+        let f: Vec<&str> = l.split(',').collect();
+        let num = |k: usize| -> Result<f64, CliError> {
+            f.get(k).and_then(|v| v.parse::<f64>().ok()).ok_or_else(|| CliError::Input(format!("--logs: {} line {}: bad field {k}", path.display(), i + 2)))
+        };
+        episode.push(num(0)?);
+        reward.push(num(3)?);
+        wall_s = num(13)?;
+        if let Some(v) = f.get(14).filter(|v| !v.is_empty()) {
+            let v = v.parse::<f64>().map_err(|_| CliError::Input(format!("--logs: {} line {}: bad val_reward", path.display(), i + 2)))?;
+            val.push((num(0)?, v));
+        }
+    }
+    Ok(Log { name, episode, reward, val, wall_s })
+}
+
+/// The reward-convergence and training-time figures of the logs in `logs`.
+pub fn figures(logs: &Path, out: &Path) -> Result<(), CliError> {
+    let mut all = Vec::new();
+    for name in tr::LEARNED {
+        let p = logs.join(format!("{name}.csv"));
+        if p.exists() {
+            all.push(read_log(&p)?);
+        }
+    }
+    if all.is_empty() {
+        return Err(CliError::Input(format!("--logs: no training log (NAME.csv) in {}", logs.display())));
+    }
+    let series: Vec<hdnf_plot::Series> = all
+        .iter()
+        .map(|l| {
+            let ma = hdnf_plot::moving_average(&l.reward, 20);
+            hdnf_plot::Series {
+                name: l.name.clone(),
+                points: l.episode.iter().copied().zip(ma).collect(),
+                raw: l.episode.iter().copied().zip(l.reward.iter().copied()).collect(),
+            }
+        })
+        .collect();
+    hdnf_plot::line_chart(
+        &out.join("reward_convergence"),
+        &series,
+        &hdnf_plot::Labels { title: "Total reward per episode (line: mean of the last 20)", x: "episode", y: "total reward (sum over the episode's steps)" },
+    )
+    .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
+    let val: Vec<hdnf_plot::Series> =
+        all.iter().filter(|l| !l.val.is_empty()).map(|l| hdnf_plot::Series { name: l.name.clone(), points: l.val.clone(), raw: vec![] }).collect();
+    if !val.is_empty() {
+        hdnf_plot::line_chart(
+            &out.join("validation_return"),
+            &val,
+            &hdnf_plot::Labels { title: "Validation return (no exploration noise, 5 fixed scenarios)", x: "episode", y: "mean total reward per scenario" },
+        )
+        .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
+    }
+    let same = all.iter().map(|l| l.episode.len()).min().unwrap_or(0);
+    let bars: Vec<(String, f64)> = all.iter().map(|l| (l.name.clone(), l.wall_s)).collect();
+    hdnf_plot::bar_chart(
+        &out.join("training_time"),
+        &bars,
+        &hdnf_plot::Labels { title: &format!("Training wall time to {same} episodes (2-core AMD EPYC; core sharing: docs/LEARNED.md)"), x: "deployer", y: "wall time (s)" },
+    )
+    .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
+    let mut csv = String::from("deployer,episodes,wall_s,final_reward_mean_last_tenth\n");
+    for l in &all {
+        let tail = (l.reward.len() / 10).max(1).min(l.reward.len());
+        let m = l.reward[l.reward.len() - tail..].iter().sum::<f64>() / tail.max(1) as f64;
+        csv.push_str(&format!("{},{},{:.1},{:.3}\n", l.name, l.episode.len(), l.wall_s, m));
+    }
+    std::fs::write(out.join("training.csv"), csv).with_context(|| format!("writing {}", out.display()))?;
+    println!("wrote {}/reward_convergence, validation_return and training_time (.png, .svg) and training.csv", out.display());
+    Ok(())
+}

@@ -116,6 +116,10 @@ pub enum Cmd {
         /// Most Stage One re-plans per plan (0 to 8).
         #[arg(long, default_value_t = plan::MAX_REPLANS)]
         max_replans: usize,
+        /// Count every station as a C2 source, linked to the depot or not
+        /// (`radio.c2_end_to_end = false`: the paper's link-level model, SPEC §11).
+        #[arg(long)]
+        link_level_c2: bool,
     },
     /// Serve the HTTP API and the UI from one origin.
     Serve {
@@ -323,7 +327,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             }
             print_json(&out)
         }
-        Cmd::Compare { seeds, deployers, interference, areas, tasks, threads, csv, max_replans } => {
+        Cmd::Compare { seeds, deployers, interference, areas, tasks, threads, csv, max_replans, link_level_c2 } => {
             if max_replans > 8 {
                 return Err(CliError::Input(format!("--max-replans: {max_replans} is outside [0, 8]")));
             }
@@ -355,7 +359,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             }
             let threads = threads.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)).clamp(1, 64);
             let options = plan::PlanOptions { max_replans, ..Default::default() };
-            let grid = crate::compare::Grid { configs, seeds, tasks, deployers, modes, threads, options };
+            let grid = crate::compare::Grid { configs, seeds, tasks, deployers, modes, threads, options, c2_end_to_end: !link_level_c2 };
             let rows = crate::compare::run(&grid)?;
             if let Some(path) = csv {
                 std::fs::write(&path, crate::compare::csv(&rows)).with_context(|| format!("writing {}", path.display()))?;

@@ -32,6 +32,9 @@ pub struct Grid {
     pub modes: Vec<Interference>,
     pub threads: usize,
     pub options: PlanOptions,
+    /// `radio.c2_end_to_end` of every scenario (false: the paper's link-level model, where a
+    /// station serves whether or not it reaches the depot).
+    pub c2_end_to_end: bool,
 }
 
 /// Runs every combination, on `threads` threads.
@@ -61,6 +64,7 @@ pub fn run(g: &Grid) -> anyhow::Result<Vec<Row>> {
                 let Some((area_m, max_bs, seed, mode, name)) = jobs.get(i).cloned() else { return };
                 let mut s = generate(&GenSpec { area_m, tasks: g.tasks, max_bs, seed });
                 s.radio.interference = mode;
+                s.radio.c2_end_to_end = g.c2_end_to_end;
                 let Some(dep) = hdnf_server::registry::deployer(&name) else {
                     if let Ok(mut e) = errors.lock() {
                         e.push(format!("unknown deployer {name}"));

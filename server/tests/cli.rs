@@ -190,3 +190,25 @@ fn train_rejects_bad_flags_with_exit_2() {
     std::fs::create_dir_all(&empty).unwrap();
     check_bad(&["train-figures", "--logs", empty.to_str().unwrap()], "--logs");
 }
+
+#[test]
+fn compare_can_use_the_link_level_c2_model() {
+    let dir = std::env::temp_dir().join(format!("hdnf-cmp-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let success = |extra: &[&str], name: &str| -> f64 {
+        let csv = dir.join(name);
+        let mut args = vec!["compare", "--seeds", "3", "--areas", "3000", "--deployers", "grid", "--interference", "orthogonal", "--csv", csv.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let (code, _, err) = hdnf(&args);
+        assert_eq!(code, 0, "{err}");
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+        let k = header.iter().position(|h| *h == "success_rate").unwrap();
+        text.lines().nth(1).unwrap().split(',').nth(k).unwrap().parse().unwrap()
+    };
+    // The grid's stations do not reach the depot: end to end they relay nothing, link-level
+    // they serve.
+    let e2e = success(&[], "e2e.csv");
+    let link = success(&["--link-level-c2"], "link.csv");
+    assert!(link > e2e + 0.3, "link-level {link} vs end-to-end {e2e}");
+}

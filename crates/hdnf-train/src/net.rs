@@ -8,7 +8,7 @@
 //! serves, with a mask), each agent's observation of `D` numbers (`hdnf_core::env`'s layout),
 //! and the downsampled outage grid flattened to `3·G·G`.
 
-use candle_core::{D, DType, Device, Result, Tensor, Var};
+use candle_core::{D, Device, Result, Tensor, Var};
 use rand::Rng;
 
 /// A named, ordered set of trainable tensors.
@@ -43,6 +43,12 @@ impl Params {
     /// Number of scalars.
     pub fn len_scalars(&self) -> usize {
         self.vars.iter().map(|(_, v)| v.elem_count()).sum()
+    }
+
+    /// The layer `name` (its `name.w` and `name.b`).
+    pub fn linear(&self, name: &str) -> Result<Linear> {
+        let t = |n: String| self.get(&n).cloned().ok_or_else(|| candle_core::Error::Msg(format!("missing parameter {n}")));
+        Ok(Linear { w: t(format!("{name}.w"))?, b: t(format!("{name}.b"))? })
     }
 }
 
@@ -132,12 +138,14 @@ impl Actor {
 
     /// The same architecture over other parameters (a target network, a loaded checkpoint).
     pub fn with_params(&self, params: Params) -> Result<Actor> {
-        let t = |n: &str| -> Result<Tensor> {
-            params.get(n).cloned().ok_or_else(|| candle_core::Error::Msg(format!("missing parameter {n}")))
-        };
-        let l = |n: &str| -> Result<Linear> { Ok(Linear { w: t(&format!("{n}.w"))?, b: t(&format!("{n}.b"))? }) };
+        Actor::from_params(self.spec, params)
+    }
+
+    /// An actor of `spec` over `params` (named as [`ACTOR_LAYERS`]).
+    pub fn from_params(spec: ActorSpec, params: Params) -> Result<Actor> {
+        let l = |n: &str| params.linear(n);
         Ok(Actor {
-            spec: self.spec,
+            spec,
             grid_enc: l("grid_enc")?,
             grid_proj: l("grid_proj")?,
             obs_in: l("obs_in")?,
@@ -256,10 +264,7 @@ impl Critic {
 
     /// The same architecture over other parameters.
     pub fn with_params(&self, params: Params) -> Result<Critic> {
-        let t = |n: &str| -> Result<Tensor> {
-            params.get(n).cloned().ok_or_else(|| candle_core::Error::Msg(format!("missing parameter {n}")))
-        };
-        let l = |n: &str| -> Result<Linear> { Ok(Linear { w: t(&format!("{n}.w"))?, b: t(&format!("{n}.b"))? }) };
+        let l = |n: &str| params.linear(n);
         Ok(Critic { spec: self.spec, l1: l("l1")?, l2: l("l2")?, grid_enc: l("grid_enc")?, l3: l("l3")?, l4: l("l4")?, params })
     }
 
@@ -341,8 +346,6 @@ pub fn tensor3(data: &[f32], b: usize, a: usize, n: usize, dev: &Device) -> Resu
     Tensor::from_slice(data, (b, a, n), dev)
 }
 
-/// The f32 dtype everything uses.
-pub const DTYPE: DType = DType::F32;
 
 #[cfg(test)]
 mod tests {

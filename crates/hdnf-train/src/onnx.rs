@@ -217,6 +217,5 @@ pub fn actor_from_onnx(bytes: &[u8], dev: &candle_core::Device) -> Result<Actor,
         head_hidden: h0[1],
         per_agent,
     };
-    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(0);
-    Actor::new(spec, &mut rng, dev)?.with_params(params)
+    Actor::from_params(spec, params)
 }

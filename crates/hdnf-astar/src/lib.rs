@@ -570,6 +570,114 @@ impl Neighbourhood {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Outages to go
+// ---------------------------------------------------------------------------------------------
+
+/// A lower bound on the blocked nodes that a path from each node to a goal still enters, for
+/// the fallback run of [`Searcher::search_with_outage_bound`]: exact near the goal, and a
+/// constant cap beyond.
+///
+/// [`OutagesToGo::run`] runs a 0-1 BFS backwards from the goal (moves are symmetric, and
+/// entering `v` costs `[v blocked]`), settling nodes in order of their count. It stops when
+/// it has settled `max_nodes` nodes, or `max_level0` nodes at count 0 (the goal lies in a
+/// large open region, where the bound would be 0 anyway). So a leg that ends in a small dead
+/// zone gets the exact count near its end for the price of that zone. With `L` the smallest
+/// count among the nodes not settled, the bound is `min(d(v), L)`, where `d(v)` is the BFS
+/// distance so far (`u32::MAX` for a node not reached). It is admissible, because every node
+/// not settled has a true count of at least `L`, and consistent, because the exact count is,
+/// and capping it at `L` keeps it so.
+///
+/// ```
+/// use hdnf_astar::{Lattice, Neighbourhood, OutagesToGo};
+///
+/// // A 5 × 1 × 1 strip, horizontal moves allowed; cells 1 and 2 are blocked.
+/// let lattice = Lattice::new(5, 1, 1, [10.0, 10.0, 10.0], 0)?;
+/// let hood = Neighbourhood::new(&lattice)?;
+/// let mut field = OutagesToGo::default();
+/// field.run(&hood, 4, |v| v == 1 || v == 2, usize::MAX, usize::MAX);
+/// assert_eq!((0..5).map(|v| field.at(v)).collect::<Vec<_>>(), [2, 1, 0, 0, 0]);
+/// // Settling at most three nodes (4, 3 and 2, all at count 0): 1 beyond them.
+/// field.run(&hood, 4, |v| v == 1 || v == 2, 3, usize::MAX);
+/// assert_eq!((0..5).map(|v| field.at(v)).collect::<Vec<_>>(), [1, 1, 0, 0, 0]);
+/// # Ok::<(), hdnf_astar::LatticeError>(())
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct OutagesToGo {
+    dist: Vec<u32>,
+    settled: Vec<bool>,
+    /// The nodes whose `dist` is set, to reset them for the next run.
+    reached: Vec<u32>,
+    deque: std::collections::VecDeque<u32>,
+    cap: u32,
+}
+
+impl OutagesToGo {
+    /// The backwards 0-1 BFS from `goal` over the classes `blocked(v)`, stopped after
+    /// `max_nodes` settled nodes, or `max_level0` settled at count 0. `blocked` is asked at most
+    /// once per node, only for the nodes the BFS settles. The buffers of the last run are
+    /// reused.
+    pub fn run(&mut self, hood: &Neighbourhood, goal: usize, mut blocked: impl FnMut(usize) -> bool, max_nodes: usize, max_level0: usize) {
+        let len = hood.lattice().len();
+        if self.dist.len() != len {
+            self.dist = vec![u32::MAX; len];
+            self.settled = vec![false; len];
+            self.reached.clear();
+        }
+        for &v in &self.reached {
+            self.dist[v as usize] = u32::MAX;
+            self.settled[v as usize] = false;
+        }
+        self.reached.clear();
+        self.deque.clear();
+        self.cap = 0;
+        if goal >= len {
+            return;
+        }
+        let (dist, settled, reached, deque) = (&mut self.dist, &mut self.settled, &mut self.reached, &mut self.deque);
+        dist[goal] = 0;
+        reached.push(goal as u32);
+        deque.push_back(goal as u32);
+        let mut count = 0usize;
+        while let Some(v) = deque.pop_front() {
+            let v = v as usize;
+            if settled[v] {
+                continue;
+            }
+            let d = dist[v];
+            if count >= max_nodes || (d == 0 && count >= max_level0) {
+                // Every node with a count below `d` is settled (0-1 BFS order).
+                self.cap = d;
+                return;
+            }
+            settled[v] = true;
+            count += 1;
+            let w = u32::from(blocked(v));
+            let next = d + w;
+            hood.for_each(v, |u, _| {
+                if !settled[u] && next < dist[u] {
+                    if dist[u] == u32::MAX {
+                        reached.push(u as u32);
+                    }
+                    dist[u] = next;
+                    if w == 0 {
+                        deque.push_front(u as u32);
+                    } else {
+                        deque.push_back(u as u32);
+                    }
+                }
+            });
+        }
+        self.cap = u32::MAX;
+    }
+
+    /// The bound at node `v` (0 before a run, and out of range).
+    #[inline]
+    pub fn at(&self, v: usize) -> u32 {
+        self.dist.get(v).map_or(0, |&d| d.min(self.cap))
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
 // Search API
 // ---------------------------------------------------------------------------------------------
 
@@ -952,7 +1060,7 @@ impl Searcher {
         class: impl FnMut(usize) -> NodeClass,
         outage_bound: impl Fn(usize) -> u32,
     ) -> Result<Path, SearchError> {
-        self.search_traced(lattice, start, goal, move_weight_per_m, class, outage_bound, |_| {})
+        self.search_runs(lattice, start, goal, move_weight_per_m, class, outage_bound, |_| {}, true)
     }
 
     /// [`Self::search_with_outage_bound`], calling `on_expand(v)` for every node the search
@@ -964,8 +1072,15 @@ impl Searcher {
     /// became cheaper (open with a lower penalty, or open where it was blocked). A node that
     /// was only generated sits in the open list with a key at least the goal's, and a higher
     /// cost only raises it.
+    ///
+    /// The first run is made only if `feasible_run`. A caller that knows that every path from
+    /// `start` to `goal` enters a blocked node (`outage_bound(start) > 0` proves it) passes
+    /// `false`: the lexicographic run returns the same path, and the first run, which would
+    /// search every open node reachable from `start` before it gave up, is saved. Should a path
+    /// avoid every blocked node after all, the result is a cheapest such path, with
+    /// `feasible = true`.
     #[allow(clippy::too_many_arguments)]
-    pub fn search_traced(
+    pub fn search_runs(
         &mut self,
         lattice: &Lattice,
         start: usize,
@@ -974,6 +1089,7 @@ impl Searcher {
         mut class: impl FnMut(usize) -> NodeClass,
         outage_bound: impl Fn(usize) -> u32,
         mut on_expand: impl FnMut(usize),
+        feasible_run: bool,
     ) -> Result<Path, SearchError> {
         self.prepare(lattice)?;
         let len = lattice.len();
@@ -1019,13 +1135,18 @@ impl Searcher {
 
         // The goal must be entered by every path: if it is blocked, skip the feasible run.
         let goal_blocked = self.class_of(goal, &mut class)? == f64::INFINITY;
-        if !goal_blocked
+        if feasible_run
+            && !goal_blocked
             && let RunOutcome::Found = self.run::<false>(&ctx, start, &mut class, &|_| 0, &mut on_expand)?
         {
             return Ok(self.reconstruct(lattice, start, goal, true));
         }
         match self.run::<true>(&ctx, start, &mut class, &outage_bound, &mut on_expand)? {
-            RunOutcome::Found => Ok(self.reconstruct(lattice, start, goal, false)),
+            RunOutcome::Found => {
+                let mut p = self.reconstruct(lattice, start, goal, false);
+                p.feasible = p.outage_nodes == 0;
+                Ok(p)
+            }
             RunOutcome::Exhausted => Err(SearchError::Unreachable { start, goal }),
         }
     }

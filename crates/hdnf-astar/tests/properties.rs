@@ -5,7 +5,7 @@ use std::cell::RefCell;
 use std::cmp::{Ordering, Reverse};
 use std::collections::{BinaryHeap, VecDeque};
 
-use hdnf_astar::{Lattice, Neighbourhood, NodeClass, Path, SearchError, Searcher, astar};
+use hdnf_astar::{Lattice, Neighbourhood, NodeClass, OutagesToGo, Path, SearchError, Searcher, astar};
 use proptest::prelude::*;
 
 #[derive(Debug, Clone)]
@@ -359,6 +359,52 @@ proptest! {
             }
             (Err(a), Err(b)) => prop_assert_eq!(a, b),
             (a, b) => return Err(TestCaseError::fail(format!("without the bound {a:?}, with it {b:?}"))),
+        }
+    }
+
+    /// The backwards BFS of `OutagesToGo` is exact with no budget, and with any budget an
+    /// admissible, consistent bound, exact wherever it is below its cap; as the search's bound
+    /// it leaves the optimum unchanged, with the first run skipped or not.
+    #[test]
+    fn outages_to_go_is_a_consistent_bound(c in case_strategy(), budget in prop_oneof![Just(usize::MAX), 0usize..200], level0 in prop_oneof![Just(usize::MAX), 0usize..50]) {
+        let exact = outages_to_goal(&c);
+        let hood = Neighbourhood::new(&c.lattice).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let blocked = |v: usize| is_blocked(c.classes[v]);
+        let mut field = OutagesToGo::default();
+        // A first run elsewhere, to check that the buffers are reset.
+        field.run(&hood, c.start, blocked, usize::MAX, usize::MAX);
+        field.run(&hood, c.goal, blocked, budget, level0);
+        for (v, &want) in exact.iter().enumerate() {
+            // `outages_to_goal` writes 0 where the goal is out of reach.
+            let reachable = want != 0 || v == c.goal || field.at(v) == 0;
+            if budget == usize::MAX && level0 == usize::MAX && reachable {
+                prop_assert_eq!(field.at(v), want, "node {}", v);
+            }
+            if want != 0 || v == c.goal {
+                prop_assert!(field.at(v) <= want, "node {}: bound {} > exact {}", v, field.at(v), want);
+            }
+            let mut bad = None;
+            hood.for_each(v, |u, _| {
+                if field.at(v) > u32::from(blocked(u)).saturating_add(field.at(u)) {
+                    bad = Some(u);
+                }
+            });
+            prop_assert!(bad.is_none(), "not consistent on {} -> {:?}", v, bad);
+        }
+        prop_assert_eq!(field.at(c.goal), 0);
+        let plain = astar(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v]);
+        let bounded = Searcher::new(&c.lattice).search_with_outage_bound(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], |v| field.at(v));
+        let skipped = Searcher::new(&c.lattice).search_runs(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], |v| field.at(v), |_| {}, false);
+        for other in [bounded, skipped] {
+            match (&plain, other) {
+                (Ok(a), Ok(b)) => {
+                    prop_assert_eq!(a.feasible, b.feasible);
+                    prop_assert_eq!(a.outage_nodes, b.outage_nodes);
+                    prop_assert!(close(a.cost, b.cost), "cost {} without the bound, {} with it", a.cost, b.cost);
+                }
+                (Err(a), Err(b)) => prop_assert_eq!(a, &b),
+                (a, b) => return Err(TestCaseError::fail(format!("without the bound {a:?}, with it {b:?}"))),
+            }
         }
     }
 

@@ -59,6 +59,9 @@ pub struct Channel {
     pub interference: Interference,
     /// `tx_w · 10^(−fspl_const_db/10)`, W·m²: the received power at 1 m before excess loss.
     rx_1m_w: f64,
+    /// `rx_1m_w · 10^(−min(η_LoS, η_NLoS)/10) · (1 + 1e-9)`: an upper bound on `d² ·` the
+    /// received power.
+    rx_bound_1m_w: f64,
 }
 
 impl Channel {
@@ -80,6 +83,7 @@ impl Channel {
             noise_w: dbm_to_w(r.noise_dbm_per_hz) * r.bandwidth_mhz * 1e6,
             interference: r.interference,
             rx_1m_w: 0.0,
+            rx_bound_1m_w: 0.0,
         }
         .folded()
     }
@@ -87,6 +91,8 @@ impl Channel {
     /// Fills in the derived constants.
     fn folded(mut self) -> Channel {
         self.rx_1m_w = self.tx_w * db_to_lin(-self.fspl_const_db);
+        let min_excess_db = self.eta_los_db.min(self.eta_nlos_db);
+        self.rx_bound_1m_w = self.rx_1m_w * libm::exp(-min_excess_db * (std::f64::consts::LN_10 / 10.0)) * (1.0 + 1e-9);
         self
     }
 
@@ -125,8 +131,23 @@ impl Channel {
     }
 
     /// The largest received power at `x` over `sources`, W (0 with none).
+    ///
+    /// The excess loss is at least `min(η_LoS, η_NLoS)`, so a source's power is at most
+    /// `rx_1m_w / d² · 10^(−min η/10)`. A source whose bound (raised by a relative 1e-9, far
+    /// above rounding) does not exceed the best so far cannot change the maximum, and its
+    /// elevation angle and LoS probability are not computed. The result is the same maximum,
+    /// bit for bit.
     pub fn best_rx_power_w(&self, sources: impl IntoIterator<Item = [f64; 3]>, x: [f64; 3]) -> f64 {
-        sources.into_iter().map(|q| self.rx_power_w(q, x)).fold(0.0f64, f64::max)
+        let mut best = 0.0f64;
+        for q in sources {
+            let (dx, dy, dz) = (q[0] - x[0], q[1] - x[1], q[2] - x[2]);
+            let d2 = (dx * dx + dy * dy + dz * dz).max(1.0);
+            if self.rx_bound_1m_w / d2 <= best {
+                continue;
+            }
+            best = best.max(self.rx_power_w(q, x));
+        }
+        best
     }
 
     /// [`Self::best_sinr`], skipping (with orthogonal interference) the sources farther than

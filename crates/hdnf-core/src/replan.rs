@@ -12,7 +12,7 @@
 //! moved, appeared or disappeared, and re-plans a leg only if one of its searches expanded a
 //! node whose `S` changed or asked for one whose `S` rose, or one of its edge checks now
 //! answers differently. Otherwise its searches would return the same paths
-//! ([`hdnf_astar::Searcher::search_traced`] says why). Two cases re-plan every leg:
+//! ([`hdnf_astar::Searcher::search_runs`] says why). Two cases re-plan every leg:
 //! - co-channel interference (a station's interference reaches everywhere);
 //! - a move that changes `S_max` of eq. 33 (every penalty changes).
 //!
@@ -140,6 +140,10 @@ struct LegState {
     expanded: NodeSet,
     /// Its searches, in order, with their edge checks.
     attempts: Vec<Attempt>,
+    /// Its ground nodes, and whether its first search was [`RoutePlanner::provably_blocked`]
+    /// (and so skipped the A*'s first run).
+    ends: (usize, usize),
+    provably_blocked: bool,
 }
 
 /// Fixed Stage One routes on a deployment that moves.
@@ -298,19 +302,28 @@ impl Replanner {
 
     fn leg(&mut self, from: [f64; 2], to: [f64; 2], w: f64) -> LegState {
         self.planner.take_touched();
+        let ends = (self.planner.ground_node(from), self.planner.ground_node(to));
+        let provably_blocked = self.planner.provably_blocked(ends.0, ends.1);
         let mut attempts = Vec::new();
         let leg = self.planner.plan_leg_traced(from, to, w, &mut |a| attempts.push(a));
         let (touched, expanded) = self.planner.take_touched();
-        LegState { leg, touched, expanded, attempts }
+        LegState { leg, touched, expanded, attempts, ends, provably_blocked }
     }
 
     /// Whether a leg can come out differently after `change`: one of its searches expanded a
     /// node whose `S` changed or asked for one whose `S` rose, or one of its edge checks can
-    /// now answer differently.
-    fn affected(&self, leg: &LegState, change: &SourceChange) -> bool {
+    /// now answer differently, or its search skipped the A*'s first run and the proof that
+    /// allowed it no longer holds.
+    fn affected(&mut self, u: usize, l: usize, change: &SourceChange) -> bool {
+        let leg = &self.legs[u][l];
         if route::sets_intersect(&leg.expanded, &change.nodes) || route::sets_intersect(&leg.touched, &change.better) {
             return true;
         }
+        let (ends, skipped) = (leg.ends, leg.provably_blocked);
+        if skipped && !self.planner.provably_blocked(ends.0, ends.1) {
+            return true;
+        }
+        let leg = &self.legs[u][l];
         leg.attempts.iter().any(|a| match a.edges_covered {
             Some(before) => self.planner.edges_affected(&a.points_m, &change.moved) && self.planner.edges_covered(&a.points_m) != before,
             None => false,
@@ -326,7 +339,9 @@ impl Replanner {
             let (stops, w) = plan::route_stops(&self.s, &self.routes[u]);
             for (l, pair) in stops.windows(2).enumerate() {
                 total += 1;
-                if change.is_some_and(|c| self.affected(&self.legs[u][l], c)) {
+                if let Some(c) = change
+                    && self.affected(u, l, c)
+                {
                     self.legs[u][l] = self.leg(pair[0], pair[1], w);
                     replanned += 1;
                     *again = true;
@@ -421,6 +436,7 @@ pub fn sinr_slice_db(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], alt_m: f6
 mod tests {
     use super::*;
     use crate::generator::{GenSpec, generate};
+    use crate::route::RoutePlanner;
     use crate::scenario::Interference;
 
     fn small(seed: u64, interference: Interference) -> Scenario {
@@ -497,6 +513,42 @@ mod tests {
             let fresh = Replanner::new(&s, r.stations(), &routes).unwrap();
             same(&got, fresh.result());
         }
+    }
+
+    /// Cutting the backhaul at the depot and joining it again, as the browser test does:
+    /// station 0 dragged away (every leg falls back to the fewest-outage search, most of them
+    /// skipping the first run), other stations dragged while it is away, then station 0
+    /// dragged back. After every step and every `end_drag`, the same as planning from scratch.
+    #[test]
+    fn cut_and_rejoin_is_exact() {
+        let mut s = generate(&GenSpec { area_m: 5000.0, tasks: 30, max_bs: 35, seed: 0 });
+        s.sampling.grid_k = 60;
+        let d = crate::deploy::builtin(crate::deploy::DEFAULT_DEPLOYER).unwrap();
+        let p = crate::plan::plan(&s, d.as_ref(), &crate::plan::PlanOptions::default(), &mut |_| true).unwrap();
+        let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();
+        let mut r = Replanner::new(&s, &p.deployment.bs, &routes).unwrap();
+        let n = r.stations().len();
+        let (mut skipped, mut cut) = (0, false);
+        for (i, dx, dy) in [(0, 900.0, -450.0), (3.min(n - 1), -750.0, -600.0), (7.min(n - 1), 675.0, 825.0), (0, -900.0, 450.0)] {
+            let q = r.stations()[i];
+            for k in 1..=5 {
+                let f = k as f64 / 5.0;
+                let got = r.drag_station(i, [q[0] + dx * f, q[1] + dy * f, q[2]]).unwrap().clone();
+                cut |= got.deployment.reaches_depot.iter().all(|x| !x);
+                skipped = skipped.max(r.legs.iter().flatten().filter(|l| l.provably_blocked).count());
+                // A drag holds S_max: compare with a fresh re-planner after the same drag.
+                let mut fresh = Replanner::new(&s, &p.deployment.bs, &routes).unwrap();
+                fresh.bs = r.bs.clone();
+                fresh.planner = RoutePlanner::new(&s, &fresh.bs);
+                fresh.planner.set_s_max_db(r.planner.s_max_db());
+                fresh.plan_all("first");
+                same(&got, fresh.result());
+            }
+            let got = r.end_drag().clone();
+            same(&got, Replanner::new(&s, r.stations(), &routes).unwrap().result());
+        }
+        assert!(cut, "station 0 never cut the backhaul");
+        assert!(skipped >= 10, "only {skipped} legs skipped the first run");
     }
 
     /// The re-planner on a plan's own routes and stations reproduces the plan's UAVs and

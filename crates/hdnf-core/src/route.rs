@@ -2,7 +2,7 @@
 //! and SINR computed only at the nodes the search considers, memoised across every leg and UAV
 //! of one deployment.
 
-use hdnf_astar::{Lattice, NodeClass, Searcher};
+use hdnf_astar::{Lattice, Neighbourhood, NodeClass, OutagesToGo, Searcher};
 
 use crate::backhaul;
 use crate::channel::{Channel, lin_to_db};
@@ -14,6 +14,13 @@ pub const EPS_PSI_DB: f64 = 0.1;
 /// Above this many moved sources, [`RoutePlanner::set_sources`] drops the memo around them
 /// instead of recomputing it.
 const MANY_MOVED_SOURCES: usize = 4;
+
+/// Nodes the backwards BFS of a provably blocked leg settles before it stops at the next
+/// complete level ([`OutagesToGo`]).
+const OUTAGE_BFS_NODES: usize = 8_000;
+
+/// ... or when it has settled this many at count 0: the goal lies in a large open region.
+const OUTAGE_BFS_LEVEL0_NODES: usize = 2_000;
 
 /// Spacing of the check of a leg's edges, m.
 pub const EDGE_CHECK_STEP_M: f64 = 5.0;
@@ -95,7 +102,23 @@ pub struct RoutePlanner {
     /// Per lattice column: the fewest horizontal moves to a column within the cover radius of a
     /// source (beyond it every node is blocked), for the fallback search's outage bound.
     band: Vec<u16>,
+    /// Per lattice column, whether a node at a horizontal layer (`z ≥ min_horizontal_layer`)
+    /// has `S ≥ Γ_ctrl`: [`COLUMN_UNKNOWN`], [`COLUMN_OPEN`] or [`COLUMN_BLOCKED`], computed
+    /// when a leg first needs it and forgotten around the sources that move.
+    flight: Vec<u8>,
+    /// The 8-connected components of the open columns of `flight` (`u32::MAX` for a blocked
+    /// one); empty when out of date.
+    flight_comp: Vec<u32>,
+    /// The lattice's moves, for [`OutagesToGo`].
+    hood: Option<std::sync::Arc<Neighbourhood>>,
+    /// The last [`OutagesToGo`] and its `(goal, margin)`; forgotten when the sources change.
+    to_go: OutagesToGo,
+    to_go_key: Option<(usize, u64)>,
 }
+
+const COLUMN_UNKNOWN: u8 = 0;
+const COLUMN_OPEN: u8 = 1;
+const COLUMN_BLOCKED: u8 = 2;
 
 /// A set of lattice nodes, one bit each.
 pub type NodeSet = Vec<u64>;
@@ -155,6 +178,11 @@ impl RoutePlanner {
             touched: None,
             expanded: None,
             band: Vec::new(),
+            flight: vec![COLUMN_UNKNOWN; lattice.nx * lattice.ny],
+            flight_comp: Vec::new(),
+            hood: Neighbourhood::new(&lattice).ok().map(std::sync::Arc::new),
+            to_go: OutagesToGo::default(),
+            to_go_key: None,
         };
         p.s_max_db = p.compute_s_max_db();
         // Interference only lowers the SINR, so the radius bounds both modes.
@@ -203,6 +231,159 @@ impl RoutePlanner {
         dist
     }
 
+    /// Whether `S ≥ Γ_ctrl` at node `n` (memoised).
+    fn open(&mut self, n: usize) -> bool {
+        let mut v = self.memo_db[n];
+        if v.is_nan() {
+            // As the search's `Field::class` fills it.
+            v = self.near_sinr_db(n);
+            self.memo_db[n] = v;
+        }
+        v as f64 >= self.gamma_db
+    }
+
+    /// How many of the nodes of column `c` at layers `lo..hi` are below `Γ_ctrl`.
+    fn blocked_in(&mut self, c: usize, lo: usize, hi: usize) -> u32 {
+        let columns = self.lattice.nx * self.lattice.ny;
+        (lo..hi.min(self.lattice.nz)).filter(|&z| !self.open(c + columns * z)).count() as u32
+    }
+
+    /// Fills `flight` where unknown, and its components.
+    fn ensure_flight(&mut self) {
+        if !self.flight_comp.is_empty() {
+            return;
+        }
+        let l = self.lattice;
+        let columns = l.nx * l.ny;
+        for c in 0..columns {
+            if self.flight[c] != COLUMN_UNKNOWN {
+                continue;
+            }
+            // Beyond the cover radius every node is blocked; else look from the top down.
+            let open = self.band[c] == 0 && (l.min_horizontal_layer..l.nz).rev().any(|z| self.open(c + columns * z));
+            self.flight[c] = if open { COLUMN_OPEN } else { COLUMN_BLOCKED };
+        }
+        let mut comp = vec![u32::MAX; columns];
+        let mut next = 0;
+        let mut stack = Vec::new();
+        for c0 in 0..columns {
+            if self.flight[c0] != COLUMN_OPEN || comp[c0] != u32::MAX {
+                continue;
+            }
+            comp[c0] = next;
+            stack.push(c0);
+            while let Some(c) = stack.pop() {
+                for n in column_neighbours(&l, c) {
+                    if self.flight[n] == COLUMN_OPEN && comp[n] == u32::MAX {
+                        comp[n] = next;
+                        stack.push(n);
+                    }
+                }
+            }
+            next += 1;
+        }
+        self.flight_comp = comp;
+    }
+
+    /// The blocked nodes that every path between the ground nodes `start` and `goal` (in
+    /// different columns) enters at its ends: climbing in the start's column to the horizontal
+    /// layer (layers `1..=m`), and coming down in the goal's column (layers `0..m`), with `m`
+    /// the lattice's `min_horizontal_layer`.
+    fn end_outages(&mut self, start: usize, goal: usize) -> (u32, u32) {
+        let columns = self.lattice.nx * self.lattice.ny;
+        let m = self.lattice.min_horizontal_layer;
+        (self.blocked_in(start % columns, start / columns + 1, m + 1), self.blocked_in(goal % columns, 0, m))
+    }
+
+    /// True when every path between the ground nodes `start` and `goal` provably enters a node
+    /// below `Γ_ctrl`: it must climb or come down through one at its ends, or the goal's column
+    /// has no open node at a horizontal layer, or no column next to the start's lies in the
+    /// goal's component of such columns (a path moves between columns only at the horizontal
+    /// layers, so between components it crosses a column where each of those nodes is
+    /// blocked). Then the A*'s first run, which would search every open node reachable from
+    /// the start before it gave up, is skipped
+    /// ([`hdnf_astar::Searcher::search_runs`]).
+    pub fn provably_blocked(&mut self, start: usize, goal: usize) -> bool {
+        let columns = self.lattice.nx * self.lattice.ny;
+        let (sc, gc) = (start % columns, goal % columns);
+        if sc == gc {
+            return false;
+        }
+        self.ensure_flight();
+        let target = self.flight_comp[gc];
+        if target == u32::MAX {
+            return true;
+        }
+        let l = self.lattice;
+        if !column_neighbours(&l, sc).any(|n| self.flight_comp[n] == target) {
+            return true;
+        }
+        self.end_outages(start, goal) != (0, 0)
+    }
+
+    /// [`OutagesToGo`] from `goal`, with nodes below `Γ_ctrl + margin_db` blocked, into
+    /// `self.to_go`; reused while the sources and the goal stay the same.
+    fn outages_to_go(&mut self, goal: usize, margin_db: f64) {
+        let key = (goal, margin_db.to_bits());
+        if self.to_go_key == Some(key) {
+            return;
+        }
+        let threshold = self.gamma_db + margin_db;
+        let Some(hood) = self.hood.clone() else { return };
+        let mut field = std::mem::take(&mut self.to_go);
+        field.run(&hood, goal, |v| {
+            self.open(v);
+            (self.memo_db[v] as f64) < threshold
+        }, OUTAGE_BFS_NODES, OUTAGE_BFS_LEVEL0_NODES);
+        self.to_go = field;
+        self.to_go_key = Some(key);
+    }
+
+    /// A lower bound on the blocked nodes still to come from each node to `goal`, for a leg
+    /// from `start` ([`Self::provably_blocked`] computed `flight`). Per column, the fewest
+    /// columns without an open node at a horizontal layer that a path from it to the goal's
+    /// column enters (a 0-1 BFS from the goal's column), plus the blocked nodes of the climb at
+    /// the start and the descent at the goal. Consistent: a horizontal move changes the column
+    /// term by at most the entered column's weight, and a weight of 1 means the node entered is
+    /// blocked; a vertical move in the start's or the goal's column changes the end terms by
+    /// exactly the node entered.
+    fn column_outage_bound(&mut self, start: usize, goal: usize) -> ColumnBound {
+        let l = self.lattice;
+        let columns = l.nx * l.ny;
+        let m = l.min_horizontal_layer;
+        let (sc, gc) = (start % columns, goal % columns);
+        let mut dist = vec![u32::MAX; columns];
+        let mut deque = std::collections::VecDeque::new();
+        dist[gc] = 0;
+        deque.push_back(gc);
+        while let Some(c) = deque.pop_front() {
+            // Entering `c` from a neighbour costs its weight.
+            let w = u32::from(self.flight[c] != COLUMN_OPEN);
+            let d = dist[c] + w;
+            for n in column_neighbours(&l, c) {
+                if d < dist[n] {
+                    dist[n] = d;
+                    if w == 0 {
+                        deque.push_front(n);
+                    } else {
+                        deque.push_back(n);
+                    }
+                }
+            }
+        }
+        // `climb[z]`: blocked nodes among layers z+1..=m of the start's column;
+        // `descent[z]`: among layers 0..z of the goal's column (z ≤ m).
+        let mut climb = vec![0u32; m + 1];
+        for z in (0..m).rev() {
+            climb[z] = climb[z + 1] + u32::from(!self.open(sc + columns * (z + 1)));
+        }
+        let mut descent = vec![0u32; m + 1];
+        for z in 1..=m {
+            descent[z] = descent[z - 1] + u32::from(!self.open(gc + columns * (z - 1)));
+        }
+        ColumnBound { columns, start_column: sc, goal_column: gc, dist, climb, descent }
+    }
+
     /// The sources within the cover radius of column `c`, in source order.
     fn near_list(&self, c: usize) -> Vec<u16> {
         let (x, r) = (node_pos(&self.lattice, c), self.cover_r_m);
@@ -238,7 +419,7 @@ impl RoutePlanner {
     ///
     /// A search that expanded none of the changed nodes, and asked for none that got better,
     /// returns the same path on the new sources if `S_max` is unchanged
-    /// ([`hdnf_astar::Searcher::search_traced`]). An edge check can change only at points within the cover
+    /// ([`hdnf_astar::Searcher::search_runs`]). An edge check can change only at points within the cover
     /// radius of a moved source: beyond it a source cannot lift any point to `Γ_ctrl`
     /// ([`Self::edges_affected`]).
     pub fn set_sources(&mut self, sources: Vec<[f64; 3]>, hold_s_max: bool) -> Option<SourceChange> {
@@ -263,11 +444,14 @@ impl RoutePlanner {
         }
         self.near = Some(near);
         self.band = self.compute_band();
+        self.flight_comp.clear();
+        self.to_go_key = None;
         for c in 0..columns {
             let x = node_pos(&l, c);
             if !moved.iter().any(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r) {
                 continue;
             }
+            self.flight[c] = COLUMN_UNKNOWN;
             for iz in 0..l.nz {
                 let n = c + columns * iz;
                 let old = self.memo_db[n];
@@ -346,6 +530,12 @@ impl RoutePlanner {
     /// so it is taken over the 3×3×3 nodes around each source's nearest node.
     pub fn s_max_db(&self) -> f64 {
         self.s_max_db
+    }
+
+    /// Sets `S_max` (as a drag holds it), for tests that plan from scratch on held values.
+    #[cfg(test)]
+    pub(crate) fn set_s_max_db(&mut self, v: f64) {
+        self.s_max_db = v;
     }
 
     fn compute_s_max_db(&mut self) -> f64 {
@@ -489,6 +679,14 @@ impl RoutePlanner {
         let lattice = self.lattice;
         let columns = lattice.nx * lattice.ny;
         let (gx, gy, gz) = (goal % lattice.nx, (goal / lattice.nx) % lattice.ny, goal / columns);
+        // When the geometry proves the leg infeasible, the first run is skipped, and the
+        // lexicographic run gets a second bound: the columns beyond reach it must still cross.
+        let blocked = self.provably_blocked(start, goal);
+        let column_bound = if blocked { Some(self.column_outage_bound(start, goal)) } else { None };
+        if blocked {
+            self.outages_to_go(goal, margin_db);
+        }
+        let to_go = blocked.then(|| std::mem::take(&mut self.to_go));
         let band = std::mem::take(&mut self.band);
         let min_layer = lattice.min_horizontal_layer;
         // The fallback's outage bound, from two facts: beyond the cover radius every node is
@@ -513,17 +711,23 @@ impl RoutePlanner {
             };
             let d = u32::from(band.get(n % columns).copied().unwrap_or(0));
             let via_reach = if d == 0 { 0 } else { (d - 1).saturating_add(climb(z)) }.saturating_add(exit);
-            via_reach.min(moves)
+            let across = column_bound.as_ref().map_or(0, |b| b.at(n));
+            let near_goal = to_go.as_ref().map_or(0, |t| t.at(n));
+            via_reach.min(moves).max(across).max(near_goal)
         };
         let mut expanded = self.expanded.take();
         let (searcher, mut field) = self.split(margin_db);
-        let out = searcher.search_traced(&lattice, start, goal, move_weight_per_m, |n| field.class(n), bound, |n| {
+        let on_expand = |n: usize| {
             if let Some(e) = expanded.as_deref_mut() {
                 e[n / 64] |= 1 << (n % 64);
             }
-        });
+        };
+        let out = searcher.search_runs(&lattice, start, goal, move_weight_per_m, |n| field.class(n), bound, on_expand, !blocked);
         self.expanded = expanded;
         self.band = band;
+        if let Some(t) = to_go {
+            self.to_go = t;
+        }
         out
     }
 
@@ -604,10 +808,78 @@ fn memo_value(sinr_lin: f64) -> f32 {
     if db.is_finite() { db as f32 } else { -1e30 }
 }
 
+/// [`RoutePlanner::column_outage_bound`], evaluated per node.
+struct ColumnBound {
+    columns: usize,
+    start_column: usize,
+    goal_column: usize,
+    dist: Vec<u32>,
+    climb: Vec<u32>,
+    descent: Vec<u32>,
+}
+
+impl ColumnBound {
+    fn at(&self, n: usize) -> u32 {
+        let (c, z) = (n % self.columns, n / self.columns);
+        let m = self.descent.len() - 1;
+        if c == self.goal_column {
+            return self.descent[z.min(m)];
+        }
+        let climb = if c == self.start_column { self.climb.get(z).copied().unwrap_or(0) } else { 0 };
+        self.dist[c].saturating_add(self.descent[m]).saturating_add(climb)
+    }
+}
+
+/// The up to 8 columns next to column `c`.
+fn column_neighbours(l: &Lattice, c: usize) -> impl Iterator<Item = usize> {
+    let (x, y) = ((c % l.nx) as i64, (c / l.nx) as i64);
+    let (nx, ny) = (l.nx as i64, l.ny as i64);
+    (-1i64..=1)
+        .flat_map(move |dy| (-1i64..=1).map(move |dx| (x + dx, y + dy)))
+        .filter(move |&(u, v)| (u, v) != (x, y) && u >= 0 && v >= 0 && u < nx && v < ny)
+        .map(move |(u, v)| (u + nx * v) as usize)
+}
+
 /// Position of a lattice node, m.
 pub fn node_pos(l: &Lattice, n: usize) -> [f64; 3] {
     let ix = n % l.nx;
     let iy = (n / l.nx) % l.ny;
     let iz = n / (l.nx * l.ny);
     [(ix as f64 + 0.5) * l.cell_m[0], (iy as f64 + 0.5) * l.cell_m[1], iz as f64 * l.cell_m[2]]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generator::{GenSpec, generate};
+
+    /// Two stations far apart: a leg between them provably crosses an outage, and its search
+    /// (first run skipped) gives what the plain search gives. A third station between them
+    /// removes the proof.
+    #[test]
+    fn provably_blocked_follows_the_geometry() {
+        let mut s = generate(&GenSpec { area_m: 4000.0, tasks: 2, max_bs: 3, seed: 1 });
+        s.sampling.grid_k = 40;
+        let ch = Channel::new(&s);
+        let r = crate::channel::cover_radius_m(&s, &ch);
+        assert!(r < 1000.0, "cover radius {r} m");
+        let (a, b) = ([600.0, 2000.0, 100.0], [3400.0, 2000.0, 100.0]);
+        let mut p = RoutePlanner::with_sources(&s, ch.clone(), vec![a, b]);
+        let (start, goal) = (p.ground_node([600.0, 2000.0]), p.ground_node([3400.0, 2000.0]));
+        assert!(p.provably_blocked(start, goal));
+        assert!(!p.provably_blocked(start, start));
+        let leg = p.plan_leg([600.0, 2000.0], [3400.0, 2000.0], 1.0);
+        assert!(!leg.feasible && leg.outage_nodes > 0);
+        // The same search with both runs (the first one finds nothing).
+        let lattice = p.lattice;
+        let (searcher, mut field) = p.split(0.0);
+        let plain = searcher.search(&lattice, start, goal, 1.0, |n| field.class(n)).unwrap();
+        assert_eq!((plain.outage_nodes, plain.feasible), (leg.outage_nodes, false));
+        assert!((plain.cost - leg.cost).abs() <= 1e-9 * plain.cost);
+        // A chain of stations closes the gap.
+        let chain: Vec<[f64; 3]> = (0..=7).map(|k| [600.0 + 400.0 * k as f64, 2000.0, 100.0]).collect();
+        p.set_sources(chain, false);
+        assert!(!p.provably_blocked(start, goal));
+        assert!(p.plan_leg([600.0, 2000.0], [3400.0, 2000.0], 1.0).feasible);
+    }
 }

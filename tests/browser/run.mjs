@@ -384,6 +384,11 @@ async function main() {
     }
     const logAll = await page.evaluate(() => window.hdnfTest.replanLog());
     const log5 = logAll.slice(logAll.length - times.length);
+    {
+      const log3 = logAll.slice(0, logAll.length - times.length);
+      const slow3 = log3.map((e, k) => ({ k, ...e })).sort((a, b) => b.ms - a.ms).slice(0, 3);
+      summary.push(`  3000 m re-plans: n = ${log3.length}, slowest: ${slow3.map((e) => `#${e.k} ${e.kind} ${e.ms.toFixed(0)} ms ${e.legs_replanned}/${e.legs_total}${e.reason ? ` (${e.reason})` : ''}`).join(', ')}`);
+    }
     for (const kind of ['drag', 'move', 'end']) {
       const xs = log5.filter((e) => e.kind === kind);
       if (!xs.length) continue;

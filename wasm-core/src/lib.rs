@@ -114,8 +114,8 @@ impl Replanner {
         to_json(r)
     }
 
-    /// Ends a drag: `S_max` is computed again and, if it changed, every leg re-planned, so the
-    /// result is exact again.
+    /// Ends a drag: `S_max` is computed again and, if it changed, every leg that asked for an
+    /// open node re-planned, so the result is exact again.
     pub fn end_drag(&mut self) -> Result<String, JsError> {
         to_json(self.inner.end_drag())
     }

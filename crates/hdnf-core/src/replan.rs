@@ -12,9 +12,10 @@
 //! moved, appeared or disappeared, and re-plans a leg only if one of its searches expanded a
 //! node whose `S` changed or asked for one whose `S` rose, or one of its edge checks now
 //! answers differently. Otherwise its searches would return the same paths
-//! ([`hdnf_astar::Searcher::search_runs`] says why). Two cases re-plan every leg:
-//! - co-channel interference (a station's interference reaches everywhere);
-//! - a move that changes `S_max` of eq. 33 (every penalty changes).
+//! ([`hdnf_astar::Searcher::search_runs`] says why). Co-channel interference re-plans every
+//! leg (a station's interference reaches everywhere). A move that changes `S_max` of eq. 33
+//! changes the penalty of every open node, and re-plans every leg whose searches asked for
+//! one; a leg that crossed only blocked nodes (a region cut off from the depot) keeps its path.
 //!
 //! The simulation and the coverage metrics are recomputed in full after every move; they are
 //! cheap next to the A*.
@@ -114,9 +115,10 @@ pub struct ReplanStats {
     pub legs_replanned: usize,
     /// Every leg was re-planned (see [`ReplanStats::reason`]).
     pub full_rebuild: bool,
-    /// Why every leg was re-planned: `first` (the first plan), `co_channel` (interference
-    /// reaches everywhere), `s_max` (the
-    /// move changed `S_max` of eq. 33); empty when only the affected legs were.
+    /// Why: `first` (the first plan) and `co_channel` (interference reaches everywhere)
+    /// re-plan every leg; `s_max` (the update changed `S_max` of eq. 33, and so the penalty
+    /// of every open node) re-plans the legs whose searches asked for an open node, with the
+    /// affected ones; empty when only the affected legs were re-planned.
     pub reason: &'static str,
 }
 
@@ -245,14 +247,11 @@ impl Replanner {
         self.update(index, to, true)
     }
 
-    /// Ends a drag: computes `S_max` again; if it changed, re-plans every leg (`reason`
-    /// `s_max`), else changes nothing (`legs_replanned` 0).
+    /// Ends a drag: computes `S_max` again; if it changed, re-plans every leg whose searches
+    /// asked for an open node (`reason` `s_max`), else changes nothing (`legs_replanned` 0).
     pub fn end_drag(&mut self) -> &Replanned {
-        if self.planner.refresh_s_max() {
-            self.plan_all("s_max");
-        } else {
-            self.plan_dirty(None);
-        }
+        let s_max = self.planner.refresh_s_max();
+        self.plan_dirty(None, s_max);
         &self.current
     }
 
@@ -270,7 +269,7 @@ impl Replanner {
         self.bs = bs;
         if sources.as_slice() == self.planner.sources() {
             // The station relays no C2, before or after: no leg can change.
-            self.plan_dirty(None);
+            self.plan_dirty(None, false);
             return Ok(&self.current);
         }
         match self.planner.set_sources(sources, hold_s_max) {
@@ -278,9 +277,7 @@ impl Replanner {
                 self.planner = RoutePlanner::new(&self.s, &self.bs);
                 self.plan_all("co_channel");
             }
-            // Every penalty changed; the memo (S per node) stays valid where it was kept.
-            Some(c) if c.s_max_changed => self.plan_all("s_max"),
-            Some(c) => self.plan_dirty(Some(&c)),
+            Some(c) => self.plan_dirty(Some(&c), c.s_max_changed),
         }
         Ok(&self.current)
     }
@@ -330,18 +327,23 @@ impl Replanner {
         })
     }
 
-    /// Re-plans the legs `change` can affect (`None`: no leg).
-    fn plan_dirty(&mut self, change: Option<&SourceChange>) {
+    /// Re-plans the legs `change` can affect (`None`: no leg), and with `s_max_changed` also
+    /// those whose searches asked for an open node. `S_max` enters only the penalties of open
+    /// nodes (eq. 33): a blocked node costs its motion term whatever `S_max` is, and the
+    /// classes, the bounds and the edge checks depend on `S` against `Γ_ctrl` only. So a leg
+    /// that asked for no open node, as one that crosses a region cut off from the depot, comes
+    /// out the same.
+    fn plan_dirty(&mut self, change: Option<&SourceChange>, s_max_changed: bool) {
         let mut replanned = 0;
         let mut total = 0;
         let mut refly = vec![false; self.routes.len()];
+        let open = s_max_changed.then(|| self.planner.open_nodes());
         for (u, again) in refly.iter_mut().enumerate() {
             let (stops, w) = plan::route_stops(&self.s, &self.routes[u]);
             for (l, pair) in stops.windows(2).enumerate() {
                 total += 1;
-                if let Some(c) = change
-                    && self.affected(u, l, c)
-                {
+                let penalties = open.as_ref().is_some_and(|o| route::sets_intersect(&self.legs[u][l].touched, o));
+                if penalties || change.is_some_and(|c| self.affected(u, l, c)) {
                     self.legs[u][l] = self.leg(pair[0], pair[1], w);
                     replanned += 1;
                     *again = true;
@@ -354,7 +356,8 @@ impl Replanner {
                 *again |= self.planner.edges_affected(&points, &c.moved);
             }
         }
-        self.finish(ReplanStats { legs_total: total, legs_replanned: replanned, full_rebuild: false, reason: "" }, Some(&refly));
+        let reason = if s_max_changed { "s_max" } else { "" };
+        self.finish(ReplanStats { legs_total: total, legs_replanned: replanned, full_rebuild: false, reason }, Some(&refly));
     }
 
     /// Simulates the UAVs (those `refly` marks, or all), evaluates coverage and sets the state.

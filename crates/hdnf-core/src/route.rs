@@ -17,7 +17,7 @@ const MANY_MOVED_SOURCES: usize = 4;
 
 /// Nodes the backwards BFS of a provably blocked leg settles before it stops at the next
 /// complete level ([`OutagesToGo`]).
-const OUTAGE_BFS_NODES: usize = 8_000;
+const OUTAGE_BFS_NODES: usize = 3_000;
 
 /// ... or when it has settled this many at count 0: the goal lies in a large open region.
 const OUTAGE_BFS_LEVEL0_NODES: usize = 2_000;
@@ -114,6 +114,9 @@ pub struct RoutePlanner {
     /// The last [`OutagesToGo`] and its `(goal, margin)`; forgotten when the sources change.
     to_go: OutagesToGo,
     to_go_key: Option<(usize, u64)>,
+    /// The last column distances of [`Self::column_outage_bound`] and their goal column;
+    /// forgotten when `flight` changes.
+    col_dist: Option<(usize, std::sync::Arc<Vec<u32>>)>,
 }
 
 const COLUMN_UNKNOWN: u8 = 0;
@@ -183,6 +186,7 @@ impl RoutePlanner {
             hood: Neighbourhood::new(&lattice).ok().map(std::sync::Arc::new),
             to_go: OutagesToGo::default(),
             to_go_key: None,
+            col_dist: None,
         };
         p.s_max_db = p.compute_s_max_db();
         // Interference only lowers the SINR, so the radius bounds both modes.
@@ -273,12 +277,13 @@ impl RoutePlanner {
             comp[c0] = next;
             stack.push(c0);
             while let Some(c) = stack.pop() {
-                for n in column_neighbours(&l, c) {
-                    if self.flight[n] == COLUMN_OPEN && comp[n] == u32::MAX {
+                let flight = &self.flight;
+                for_each_column_neighbour(&l, c, |n| {
+                    if flight[n] == COLUMN_OPEN && comp[n] == u32::MAX {
                         comp[n] = next;
                         stack.push(n);
                     }
-                }
+                });
             }
             next += 1;
         }
@@ -315,7 +320,9 @@ impl RoutePlanner {
             return true;
         }
         let l = self.lattice;
-        if !column_neighbours(&l, sc).any(|n| self.flight_comp[n] == target) {
+        let mut joined = false;
+        for_each_column_neighbour(&l, sc, |n| joined |= self.flight_comp[n] == target);
+        if !joined {
             return true;
         }
         self.end_outages(start, goal) != (0, 0)
@@ -352,25 +359,14 @@ impl RoutePlanner {
         let columns = l.nx * l.ny;
         let m = l.min_horizontal_layer;
         let (sc, gc) = (start % columns, goal % columns);
-        let mut dist = vec![u32::MAX; columns];
-        let mut deque = std::collections::VecDeque::new();
-        dist[gc] = 0;
-        deque.push_back(gc);
-        while let Some(c) = deque.pop_front() {
-            // Entering `c` from a neighbour costs its weight.
-            let w = u32::from(self.flight[c] != COLUMN_OPEN);
-            let d = dist[c] + w;
-            for n in column_neighbours(&l, c) {
-                if d < dist[n] {
-                    dist[n] = d;
-                    if w == 0 {
-                        deque.push_front(n);
-                    } else {
-                        deque.push_back(n);
-                    }
-                }
+        let dist = match &self.col_dist {
+            Some((g, d)) if *g == gc => d.clone(),
+            _ => {
+                let d = std::sync::Arc::new(self.column_distances(gc));
+                self.col_dist = Some((gc, d.clone()));
+                d
             }
-        }
+        };
         // `climb[z]`: blocked nodes among layers z+1..=m of the start's column;
         // `descent[z]`: among layers 0..z of the goal's column (z ≤ m).
         let mut climb = vec![0u32; m + 1];
@@ -382,6 +378,31 @@ impl RoutePlanner {
             descent[z] = descent[z - 1] + u32::from(!self.open(gc + columns * (z - 1)));
         }
         ColumnBound { columns, start_column: sc, goal_column: gc, dist, climb, descent }
+    }
+
+    /// The 0-1 BFS of [`Self::column_outage_bound`] from the goal's column `gc`.
+    fn column_distances(&self, gc: usize) -> Vec<u32> {
+        let l = self.lattice;
+        let mut dist = vec![u32::MAX; l.nx * l.ny];
+        let mut deque = std::collections::VecDeque::new();
+        dist[gc] = 0;
+        deque.push_back(gc);
+        while let Some(c) = deque.pop_front() {
+            // Entering `c` from a neighbour costs its weight.
+            let w = u32::from(self.flight[c] != COLUMN_OPEN);
+            let d = dist[c] + w;
+            for_each_column_neighbour(&l, c, |n| {
+                if d < dist[n] {
+                    dist[n] = d;
+                    if w == 0 {
+                        deque.push_front(n);
+                    } else {
+                        deque.push_back(n);
+                    }
+                }
+            });
+        }
+        dist
     }
 
     /// The sources within the cover radius of column `c`, in source order.
@@ -446,6 +467,7 @@ impl RoutePlanner {
         self.band = self.compute_band();
         self.flight_comp.clear();
         self.to_go_key = None;
+        self.col_dist = None;
         for c in 0..columns {
             let x = node_pos(&l, c);
             if !moved.iter().any(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r) {
@@ -487,6 +509,17 @@ impl RoutePlanner {
         self.evaluations += 1;
         let near = self.near.as_deref().map(|near| near[n % (self.lattice.nx * self.lattice.ny)].as_slice());
         memo_value(near_sinr(&self.channel, &self.sources, near, node_pos(&self.lattice, n)))
+    }
+
+    /// The memoised nodes with `S ≥ Γ_ctrl`, one bit each.
+    pub fn open_nodes(&self) -> NodeSet {
+        let mut set = vec![0u64; self.memo_db.len().div_ceil(64)];
+        for (n, &v) in self.memo_db.iter().enumerate() {
+            if v as f64 >= self.gamma_db {
+                set[n / 64] |= 1 << (n % 64);
+            }
+        }
+        set
     }
 
     /// Computes `S_max` again from the current sources; true when it changed.
@@ -678,15 +711,58 @@ impl RoutePlanner {
     ) -> Result<hdnf_astar::Path, hdnf_astar::SearchError> {
         let lattice = self.lattice;
         let columns = lattice.nx * lattice.ny;
-        let (gx, gy, gz) = (goal % lattice.nx, (goal / lattice.nx) % lattice.ny, goal / columns);
         // When the geometry proves the leg infeasible, the first run is skipped, and the
         // lexicographic run gets a second bound: the columns beyond reach it must still cross.
         let blocked = self.provably_blocked(start, goal);
+        // A fallback leg from a dead zone into a covered region is searched the other way.
+        // Forwards, the extra cost that the covered end asks for (climbing to where its open
+        // nodes are) comes last, where the heuristic cannot see it, and the search fills every
+        // layer of the dead zone first; backwards it comes first, and the dead zone, where
+        // the heuristic is exact, is crossed along one path. Path costs differ between the
+        // directions only by the two end nodes' terms, the same for every path, so the optimum
+        // is the same path set.
+        let reverse = blocked && self.flight[start % columns] != COLUMN_OPEN && self.flight[goal % columns] == COLUMN_OPEN;
+        if reverse {
+            let mut p = self.search_one_way(goal, start, move_weight_per_m, margin_db, true)?;
+            p.nodes.reverse();
+            let (searcher_start, searcher_goal) = (goal, start);
+            let (_, mut field) = self.split(margin_db);
+            let term = |c: NodeClass| match c {
+                NodeClass::Blocked => (1, 0.0),
+                NodeClass::Open { penalty } => (0, penalty),
+            };
+            // Forwards the leg enters `goal` and not `start`; backwards the other way round.
+            let (o_in, pen_in) = term(field.class(searcher_start));
+            let (o_out, pen_out) = term(field.class(searcher_goal));
+            p.outage_nodes = (p.outage_nodes + o_in).saturating_sub(o_out);
+            p.cost = p.cost + pen_in - pen_out;
+            p.feasible = p.outage_nodes == 0;
+            return Ok(p);
+        }
+        self.search_one_way(start, goal, move_weight_per_m, margin_db, blocked)
+    }
+
+    /// [`Self::search_nodes`] in the given direction; `blocked`: the leg is provably blocked.
+    fn search_one_way(
+        &mut self,
+        start: usize,
+        goal: usize,
+        move_weight_per_m: f64,
+        margin_db: f64,
+        blocked: bool,
+    ) -> Result<hdnf_astar::Path, hdnf_astar::SearchError> {
+        let lattice = self.lattice;
+        let columns = lattice.nx * lattice.ny;
+        let (gx, gy, gz) = (goal % lattice.nx, (goal / lattice.nx) % lattice.ny, goal / columns);
         let column_bound = if blocked { Some(self.column_outage_bound(start, goal)) } else { None };
-        if blocked {
+        // The backwards BFS pays off when the start lies in a covered region, which the
+        // fallback would otherwise search through before it leaves (a start in a dead zone
+        // gets a tight bound from the columns already).
+        let want_bfs = blocked && self.flight[start % columns] == COLUMN_OPEN;
+        if want_bfs {
             self.outages_to_go(goal, margin_db);
         }
-        let to_go = blocked.then(|| std::mem::take(&mut self.to_go));
+        let to_go = want_bfs.then(|| std::mem::take(&mut self.to_go));
         let band = std::mem::take(&mut self.band);
         let min_layer = lattice.min_horizontal_layer;
         // The fallback's outage bound, from two facts: beyond the cover radius every node is
@@ -813,7 +889,7 @@ struct ColumnBound {
     columns: usize,
     start_column: usize,
     goal_column: usize,
-    dist: Vec<u32>,
+    dist: std::sync::Arc<Vec<u32>>,
     climb: Vec<u32>,
     descent: Vec<u32>,
 }
@@ -830,14 +906,17 @@ impl ColumnBound {
     }
 }
 
-/// The up to 8 columns next to column `c`.
-fn column_neighbours(l: &Lattice, c: usize) -> impl Iterator<Item = usize> {
-    let (x, y) = ((c % l.nx) as i64, (c / l.nx) as i64);
-    let (nx, ny) = (l.nx as i64, l.ny as i64);
-    (-1i64..=1)
-        .flat_map(move |dy| (-1i64..=1).map(move |dx| (x + dx, y + dy)))
-        .filter(move |&(u, v)| (u, v) != (x, y) && u >= 0 && v >= 0 && u < nx && v < ny)
-        .map(move |(u, v)| (u + nx * v) as usize)
+/// Calls `f` for each of the up to 8 columns next to column `c`.
+#[inline]
+fn for_each_column_neighbour(l: &Lattice, c: usize, mut f: impl FnMut(usize)) {
+    let (x, y) = (c % l.nx, c / l.nx);
+    for v in y.saturating_sub(1)..=(y + 1).min(l.ny - 1) {
+        for u in x.saturating_sub(1)..=(x + 1).min(l.nx - 1) {
+            if (u, v) != (x, y) {
+                f(u + l.nx * v);
+            }
+        }
+    }
 }
 
 /// Position of a lattice node, m.

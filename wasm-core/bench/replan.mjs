@@ -51,13 +51,13 @@ for (let i = 0; i < bs.length; i++) {
   const t = performance.now();
   const e = JSON.parse(rp.end_drag());
   ends.push(performance.now() - t);
-  if (e.stats.full_rebuild) endRebuilds.push(i);
+  if (e.stats.reason === 's_max') endRebuilds.push({ i, legs: e.stats.legs_replanned, total: e.stats.legs_total });
   perStation.push(worst);
 }
 const over = perStation.filter((x) => x > 100).length;
 console.log(`stations ${bs.length}, drag steps ${steps.length}: median ${fmt(q(steps, 0.5))} ms, p90 ${fmt(q(steps, 0.9))}, p95 ${fmt(q(steps, 0.95))}, max ${fmt(q(steps, 1))}; ` +
   `legs re-planned ${replanned}/${legs} (${(100 * replanned / legs).toFixed(1)} %); stations whose worst step > 100 ms: ${over} ` +
   `(${perStation.map((x, i) => [i, x]).filter(([, x]) => x > 100).map(([i, x]) => `station ${i}: ${x.toFixed(0)} ms, ${cut[i]} stations cut off from the depot`).join('; ') || 'none'})`);
-console.log(`end_drag: median ${fmt(q(ends, 0.5))} ms, max ${fmt(q(ends, 1))}, ${endRebuilds.length} of ${ends.length} re-planned every leg (S_max changed: station${endRebuilds.length === 1 ? '' : 's'} ${endRebuilds.join(', ') || '-'})`);
+console.log(`end_drag: median ${fmt(q(ends, 0.5))} ms, max ${fmt(q(ends, 1))}; S_max changed at ${endRebuilds.length} of ${ends.length} (${endRebuilds.map((e) => `station ${e.i}: ${e.legs}/${e.total} legs re-planned`).join(', ') || '-'})`);
 console.log(`sinr_slice 100x100: median ${fmt(q(slices, 0.5))} ms; from scratch (new Replanner): median ${fmt(q(scratch, 0.5))} ms; ` +
   `ratio from scratch / drag step median ${(q(scratch, 0.5) / q(steps, 0.5)).toFixed(0)}x`);

@@ -4,6 +4,10 @@
 //! `end_drag`. In the same run, the obvious alternative: re-planning every route from scratch
 //! (`Replanner::new`) on the planned deployment.
 //!
+//! Then, for each seed, every leg planned from scratch on the deployment as planned, with the
+//! backhaul cut at the depot, and with three stations moved and the backhaul joined again (the
+//! browser test's worst case).
+//!
 //! `cargo bench -p hdnf-core --bench replan` prints medians for seeds 0–2; under
 //! `cargo test --benches` it drags one station as a smoke test.
 
@@ -54,12 +58,12 @@ fn main() {
                 slices.push(t.elapsed().as_secs_f64() * 1e3);
             }
             let t = Instant::now();
-            end_rebuilds += r.end_drag().stats.full_rebuild as usize;
+            end_rebuilds += (r.end_drag().stats.reason == "s_max") as usize;
             ends.push(t.elapsed().as_secs_f64() * 1e3);
         }
         eprintln!(
             "seed {seed}: {} drag steps: median {:.1} ms, p95 {:.1}, max {:.1}; legs re-planned {replanned}/{legs} ({:.1} %); \
-             end_drag median {:.1} ms, {end_rebuilds} re-planned every leg; slice 100x100 median {:.1} ms; \
+             end_drag median {:.1} ms, {end_rebuilds} changed S_max; slice 100x100 median {:.1} ms; \
              from scratch median {:.1} ms = {:.0}x the drag step median",
             steps.len(),
             quantile(&steps, 0.5),
@@ -71,5 +75,32 @@ fn main() {
             quantile(&scratch, 0.5),
             quantile(&scratch, 0.5) / quantile(&steps, 0.5),
         );
+        // The browser test's worst case: station 0 (the depot's backhaul link) dragged 1 km
+        // away cuts every station off from the depot; three others dragged meanwhile; station 0
+        // back joins most of them again. Planning every leg from scratch in each state bounds a
+        // re-plan there (the cut, the re-join and the end of a drag that changes S_max).
+        let mut cut = bs.clone();
+        cut[0][0] += 900.0;
+        cut[0][1] -= 450.0;
+        let mut rejoined = cut.clone();
+        let n = bs.len();
+        for (i, dx, dy) in [(3.min(n - 1), -750.0, -600.0), (7.min(n - 1), 675.0, 825.0), (12.min(n - 1), -600.0, 450.0)] {
+            rejoined[i][0] += dx;
+            rejoined[i][1] += dy;
+        }
+        rejoined[0] = bs[0];
+        let mut line = format!("seed {seed}: every leg from scratch (median of {}):", if full { 5 } else { 1 });
+        for (name, q) in [("as planned", &bs), ("backhaul cut at the depot", &cut), ("three stations moved, joined again", &rejoined)] {
+            let mut t = Vec::new();
+            let mut outages = 0;
+            for _ in 0..if full { 5 } else { 1 } {
+                let t0 = Instant::now();
+                let r = Replanner::new(&s, q, &routes).expect("replanner");
+                t.push(t0.elapsed().as_secs_f64() * 1e3);
+                outages = r.result().metrics.outage_slots;
+            }
+            line += &format!(" {name} {:.1} ms ({outages} outage slots);", quantile(&t, 0.5));
+        }
+        eprintln!("{line}");
     }
 }

@@ -172,12 +172,9 @@ pub enum Cmd {
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
-        /// Multiplies the rewards the learner sees (the log keeps them unscaled).
-        #[arg(long, default_value_t = 0.1)]
-        reward_scale: f64,
-        /// Use the mean of R_topo over the agents instead of eq. 26's sum.
-        #[arg(long)]
-        topo_mean: bool,
+        /// Settings that depart from the shipped runs, for experiments.
+        #[command(flatten)]
+        knobs: crate::train::TrainKnobs,
     },
     /// Draw the training figures (reward per episode, training time) from the CSV logs.
     TrainFigures {
@@ -391,8 +388,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             };
             crate::serve::serve(addr, &data, static_dir, cfg, std::time::Duration::from_secs_f64(grace_s))
         }
-        Cmd::Train { deployer, episodes, seed, out, resume, checkpoint_every, quiet, reward_scale, topo_mean } => {
-            crate::train::train(&deployer, episodes, seed, out, resume, checkpoint_every, quiet, reward_scale, topo_mean)
+        Cmd::Train { deployer, episodes, seed, out, resume, checkpoint_every, quiet, knobs } => {
+            crate::train::train(&deployer, episodes, seed, out, resume, checkpoint_every, quiet, &knobs)
         }
         Cmd::TrainFigures { logs, out } => crate::train::figures(&logs, &out),
         Cmd::Deployers => {

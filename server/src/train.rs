@@ -7,9 +7,27 @@ use hdnf_train::train::{self as tr, RunPaths, TrainConfig, Variant};
 
 use crate::cli::CliError;
 
+/// `hdnf train`'s settings that depart from the shipped runs, for experiments.
+#[derive(Debug, Clone, clap::Args)]
+pub struct TrainKnobs {
+    /// Multiplies the rewards the learner sees (the log keeps them unscaled).
+    #[arg(long, default_value_t = 0.1)]
+    pub reward_scale: f64,
+    /// Use the mean of R_topo over the agents instead of eq. 26's sum.
+    #[arg(long)]
+    pub topo_mean: bool,
+    /// Let the exploration σ fall linearly from Table I's 0.2 to this (default: stay at 0.2).
+    #[arg(long)]
+    pub sigma_final: Option<f64>,
+    /// Episodes over which σ falls to --sigma-final.
+    #[arg(long, default_value_t = 300)]
+    pub sigma_decay_episodes: usize,
+}
+
 /// Trains one learned deployer, with a progress bar, and prints where it wrote.
 #[allow(clippy::too_many_arguments)]
-pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, resume: bool, checkpoint_every: usize, quiet: bool, reward_scale: f64, topo_mean: bool) -> Result<(), CliError> {
+pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, resume: bool, checkpoint_every: usize, quiet: bool, knobs: &TrainKnobs) -> Result<(), CliError> {
+    let TrainKnobs { reward_scale, topo_mean, sigma_final, sigma_decay_episodes } = *knobs;
     let variant = Variant::by_name(deployer).map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
     if !(1..=100_000).contains(&episodes) {
         return Err(CliError::Input(format!("--episodes: {episodes} is outside [1, 100000]")));
@@ -23,9 +41,16 @@ pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, r
     if !(reward_scale.is_finite() && reward_scale > 0.0) {
         return Err(CliError::Input(format!("--reward-scale: {reward_scale} must be positive")));
     }
+    if let Some(x) = sigma_final
+        && !(x.is_finite() && (0.0..=1.0).contains(&x))
+    {
+        return Err(CliError::Input(format!("--sigma-final: {x} is outside [0, 1]")));
+    }
     let mut cfg = TrainConfig::new(variant, episodes, seed);
     cfg.reward_scale = reward_scale;
     cfg.env.topo_mean = topo_mean;
+    cfg.sigma_final = sigma_final.unwrap_or(cfg.sigma);
+    cfg.sigma_decay_episodes = sigma_decay_episodes;
     let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(episodes as u64) };
     bar.set_style(
         indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} episodes, {elapsed} (eta {eta}) {msg}")

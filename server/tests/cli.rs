@@ -186,6 +186,7 @@ fn train_rejects_bad_flags_with_exit_2() {
     check_bad(&["train", "--deployer", "hdnf", "--episodes", "0"], "--episodes");
     check_bad(&["train", "--deployer", "hdnf", "--out", "x.txt"], "--out");
     check_bad(&["train", "--deployer", "hdnf", "--reward-scale", "0"], "--reward-scale");
+    check_bad(&["train", "--deployer", "hdnf", "--sigma-final", "2"], "--sigma-final");
     let empty = std::env::temp_dir().join(format!("hdnf-no-logs-{}", std::process::id()));
     std::fs::create_dir_all(&empty).unwrap();
     check_bad(&["train-figures", "--logs", empty.to_str().unwrap()], "--logs");

@@ -101,8 +101,16 @@ pub struct TrainConfig {
     pub batch: usize,
     /// |D| (Table I: 10⁶).
     pub buffer: usize,
-    /// σ of the exploration noise (Table I: 0.2).
+    /// σ of the exploration noise at the first episode (Table I: 0.2).
     pub sigma: f64,
+    /// σ after [`TrainConfig::sigma_decay_episodes`]: it falls linearly from `sigma` to this
+    /// and stays there. Table I gives one σ, and the shipped runs keep it (`sigma_final =
+    /// sigma`); `hdnf train --sigma-final` tries a schedule (docs/LEARNED.md has one such
+    /// run). The schedule depends on the episode index only, so a resumed run follows it
+    /// exactly.
+    pub sigma_final: f64,
+    /// Episodes over which σ falls to `sigma_final`.
+    pub sigma_decay_episodes: usize,
     /// The TD3 settings (γ, τ, d, smoothing).
     pub td3: Td3Config,
     /// Rewards are multiplied by this before they are learned from (the episode log keeps
@@ -125,6 +133,27 @@ pub struct TrainConfig {
 }
 
 impl TrainConfig {
+    /// The exploration σ of episode `ep` (0-based): linear from `sigma` to `sigma_final` over
+    /// `sigma_decay_episodes`, then constant.
+    ///
+    /// ```
+    /// use hdnf_train::train::{TrainConfig, Variant};
+    /// let mut c = TrainConfig::new(Variant::by_name("hdnf").unwrap(), 400, 0);
+    /// assert_eq!(c.sigma_at(399), 0.2); // Table I's constant σ by default
+    /// c.sigma_final = 0.05;
+    /// assert_eq!(c.sigma_at(0), 0.2);
+    /// assert!((c.sigma_at(150) - 0.125).abs() < 1e-12);
+    /// assert_eq!(c.sigma_at(300), 0.05);
+    /// assert_eq!(c.sigma_at(399), 0.05);
+    /// ```
+    pub fn sigma_at(&self, ep: usize) -> f64 {
+        if self.sigma_decay_episodes == 0 || ep >= self.sigma_decay_episodes {
+            return self.sigma_final;
+        }
+        let f = ep as f64 / self.sigma_decay_episodes as f64;
+        self.sigma + (self.sigma_final - self.sigma) * f
+    }
+
     /// Table I's settings for `variant`, over the paper's five configurations.
     pub fn new(variant: Variant, episodes: usize, seed: u64) -> TrainConfig {
         TrainConfig {
@@ -140,6 +169,8 @@ impl TrainConfig {
             batch: 128,
             buffer: 1_000_000,
             sigma: 0.2,
+            sigma_final: 0.2,
+            sigma_decay_episodes: 300,
             td3: if variant.rule == Rule::Maddpg { Td3Config { policy_delay: 1, ..Td3Config::default() } } else { Td3Config::default() },
             reward_scale: 0.1,
             warmup: 256,
@@ -338,9 +369,10 @@ impl Trainer {
         let mut grid = env.grid().to_vec();
         loop {
             let mut act = self.act(&obs, &grid)?;
+            let sigma = self.cfg.sigma_at(ep);
             for a in act.iter_mut() {
                 for (k, x) in a.iter_mut().enumerate() {
-                    let noisy = *x + self.cfg.sigma * gaussian(&mut self.rng);
+                    let noisy = *x + sigma * gaussian(&mut self.rng);
                     *x = if k < 3 { noisy.clamp(-1.0, 1.0) } else { noisy.clamp(0.0, 1.0) };
                 }
             }
@@ -843,6 +875,7 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
         ("dt_s", c.env.dt_s.to_string()),
         ("planar", c.env.planar.to_string()),
         ("slots", c.slots.to_string()),
+        ("sigma", if c.sigma_final == c.sigma { c.sigma.to_string() } else { format!("{} -> {} over {} episodes", c.sigma, c.sigma_final, c.sigma_decay_episodes) }),
     ]
     .into_iter()
     .map(|(k, v)| (k.to_string(), v))

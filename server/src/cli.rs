@@ -121,6 +121,25 @@ pub enum Cmd {
         #[arg(long)]
         link_level_c2: bool,
     },
+    /// Regenerate one of the paper's Section V evaluations (docs/REPRODUCTION.md): its CSV,
+    /// its figures (PNG and SVG) and a Markdown summary.
+    Experiment {
+        /// Which one (`all`: each into OUT/NAME/).
+        #[arg(value_enum)]
+        name: crate::experiment::Name,
+        /// Seeds, as `0..9` (inclusive), `4` or `1,2,3`.
+        #[arg(long, default_value = "0..9")]
+        seeds: String,
+        /// Output directory (default: docs/results/NAME, or docs/results for `all`).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+    },
     /// Serve the HTTP API and the UI from one origin.
     Serve {
         /// Address to listen on.
@@ -392,6 +411,22 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             crate::train::train(&deployer, episodes, seed, out, resume, checkpoint_every, quiet, &knobs)
         }
         Cmd::TrainFigures { logs, out } => crate::train::figures(&logs, &out),
+        Cmd::Experiment { name, seeds, out, threads, quiet } => {
+            let seeds = crate::compare::parse_seeds(&seeds).map_err(CliError::Input)?;
+            if seeds.len() > 1000 {
+                return Err(CliError::Input(format!("--seeds: {} seeds, at most 1000", seeds.len())));
+            }
+            let threads = match threads {
+                Some(0) => return Err(CliError::Input("--threads: must be at least 1".into())),
+                Some(t) => t.min(256),
+                None => std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
+            };
+            let out = out.unwrap_or_else(|| {
+                let base = PathBuf::from("docs/results");
+                if name == crate::experiment::Name::All { base } else { base.join(format!("{name:?}").to_lowercase()) }
+            });
+            crate::experiment::run(&crate::experiment::Request { name, seeds, out, threads, quiet })
+        }
         Cmd::Deployers => {
             for (name, kind) in registry::names() {
                 let marker = if name == deploy::DEFAULT_DEPLOYER { " (default)" } else { "" };

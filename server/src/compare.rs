@@ -39,6 +39,11 @@ pub struct Grid {
 
 /// Runs every combination, on `threads` threads.
 pub fn run(g: &Grid) -> anyhow::Result<Vec<Row>> {
+    run_with(g, &|| {})
+}
+
+/// [`run`], calling `done` after every plan (for a progress bar).
+pub fn run_with(g: &Grid, done: &(dyn Fn() + Sync)) -> anyhow::Result<Vec<Row>> {
     let mut jobs = Vec::new();
     for &(area_m, max_bs) in &g.configs {
         for &seed in &g.seeds {
@@ -71,7 +76,9 @@ pub fn run(g: &Grid) -> anyhow::Result<Vec<Row>> {
                     }
                     return;
                 };
-                match plan::plan(&s, dep.as_ref(), &g.options, &mut |_| true) {
+                let planned = plan::plan(&s, dep.as_ref(), &g.options, &mut |_| true);
+                done();
+                match planned {
                     Ok(r) => {
                         let m = &r.metrics;
                         if let Ok(mut rows) = rows.lock() {

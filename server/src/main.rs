@@ -7,6 +7,7 @@ use clap::Parser;
 
 mod cli;
 mod compare;
+mod experiment;
 mod serve;
 mod train;
 

@@ -131,10 +131,13 @@ pub fn line_chart(base: &Path, series: &[Series], labels: &Labels<'_>) -> Result
             .y_label_area_size(80)
             .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
             .map_err(|e| e.to_string())?;
+        // Whole numbers on a wide axis (episodes, metres) need no decimals.
+        let whole = xr.1 - xr.0 > 50.0;
         chart
             .configure_mesh()
             .x_desc(labels.x)
             .y_desc(labels.y)
+            .x_label_formatter(&|x| if whole { format!("{x:.0}") } else { format!("{x}") })
             .label_style(("sans-serif", 16))
             .axis_desc_style(("sans-serif", 18))
             .light_line_style(RGBColor(245, 245, 245))
@@ -142,6 +145,10 @@ pub fn line_chart(base: &Path, series: &[Series], labels: &Labels<'_>) -> Result
             .map_err(|e| e.to_string())?;
         for (k, s) in series.iter().enumerate() {
             let c = PALETTE[k % PALETTE.len()];
+            // A few points each (one per configuration, say): mark them.
+            if s.points.len() <= 30 {
+                chart.draw_series(s.points.iter().map(|&p| Circle::new(p, 4, c.filled()))).map_err(|e| e.to_string())?;
+            }
             if !s.raw.is_empty() {
                 chart.draw_series(LineSeries::new(s.raw.iter().copied(), c.mix(0.18).stroke_width(1))).map_err(|e| e.to_string())?;
             }
@@ -229,4 +236,60 @@ pub fn moving_average(ys: &[f64], window: usize) -> Vec<f64> {
         out.push(sum / (i + 1).min(w) as f64);
     }
     out
+}
+
+/// One panel of [`graph_panels`]: a caption, node positions (any units; each panel is scaled
+/// to fit) and edges as index pairs.
+pub struct GraphPanel {
+    /// Caption of the panel.
+    pub title: String,
+    /// `(x, y)` per node.
+    pub nodes: Vec<(f64, f64)>,
+    /// `(i, j)` per edge.
+    pub edges: Vec<(usize, usize)>,
+}
+
+/// Graphs side by side, one panel each, with node 0 drawn as a square (the depot). Writes
+/// `base.png` and `base.svg`.
+///
+/// ```no_run
+/// use hdnf_plot::{GraphPanel, graph_panels};
+/// let p = GraphPanel { title: "chain".into(), nodes: vec![(0.0, 0.0), (1.0, 0.0)], edges: vec![(0, 1)] };
+/// graph_panels(std::path::Path::new("/tmp/graphs"), "topologies", &[p]).unwrap();
+/// ```
+pub fn graph_panels(base: &Path, title: &str, panels: &[GraphPanel]) -> Result<(), PlotError> {
+    if panels.is_empty() || panels.iter().any(|p| p.nodes.is_empty()) {
+        return Err(PlotError::Empty(base.display().to_string()));
+    }
+    fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, title: &str, panels: &[GraphPanel]) -> Result<(), String> {
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let root = root.titled(title, ("sans-serif", 26)).map_err(|e| e.to_string())?;
+        for (area, p) in root.split_evenly((1, panels.len())).iter().zip(panels) {
+            let xr = range(p.nodes.iter().map(|n| n.0)).unwrap_or((0.0, 1.0));
+            let yr = range(p.nodes.iter().map(|n| n.1)).unwrap_or((0.0, 1.0));
+            let pad = |r: (f64, f64)| {
+                let w = (r.1 - r.0).max(1.0) * 0.15;
+                (r.0 - w)..(r.1 + w)
+            };
+            let mut chart = ChartBuilder::on(area)
+                .caption(&p.title, ("sans-serif", 20))
+                .margin(20)
+                .build_cartesian_2d(pad(xr), pad(yr))
+                .map_err(|e| e.to_string())?;
+            for &(i, j) in &p.edges {
+                if let (Some(a), Some(b)) = (p.nodes.get(i), p.nodes.get(j)) {
+                    chart.draw_series(std::iter::once(PathElement::new(vec![*a, *b], RGBColor(60, 60, 60).stroke_width(2)))).map_err(|e| e.to_string())?;
+                }
+            }
+            for (k, n) in p.nodes.iter().enumerate() {
+                if k == 0 {
+                    chart.draw_series(std::iter::once(EmptyElement::at(*n) + Rectangle::new([(-9, -9), (9, 9)], BLACK.filled()))).map_err(|e| e.to_string())?;
+                } else {
+                    chart.draw_series(std::iter::once(Circle::new(*n, 9, PALETTE[0].filled()))).map_err(|e| e.to_string())?;
+                }
+            }
+        }
+        Ok(())
+    }
+    both(base, |r| draw(r, title, panels), |r| draw(r, title, panels))
 }

@@ -1,0 +1,227 @@
+//! `hdnf experiment NAME`: the paper's Section V evaluations, each writing its raw numbers
+//! (CSV), its figures (PNG and SVG) and a short Markdown summary into one directory
+//! (docs/REPRODUCTION.md lists them with the paper's claims).
+//!
+//! - `scaling`: outage slots, deployed stations and task success against the area size, for
+//!   every scheme, under SPEC §11's end-to-end C2 and the paper's link-level C2.
+//! - `topologies`: chain, tree and mesh backhaul graphs with their λ2.
+//! - `training`: the training figures of the learned deployers, from `models/*.csv`.
+//! - `all`: every one of them, into `OUT/NAME/`.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use hdnf_core::generator::paired_max_bs;
+use hdnf_core::plan::PlanOptions;
+use hdnf_core::scenario::Interference;
+use hdnf_plot::{GraphPanel, Labels, Series};
+
+use crate::cli::CliError;
+use crate::compare::{self, Row};
+
+/// The experiments.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Name {
+    /// Outage slots, stations and success rate against the area size (Fig. benchmark_metrics).
+    Scaling,
+    /// Chain, tree and mesh backhaul topologies with their λ2 (Fig. connectivity_illustration).
+    Topologies,
+    /// The learned deployers' reward and training-time figures, from models/*.csv.
+    Training,
+    /// Every experiment above, each into OUT/NAME/.
+    All,
+}
+
+impl Name {
+    fn dir(self) -> &'static str {
+        match self {
+            Name::Scaling => "scaling",
+            Name::Topologies => "topologies",
+            Name::Training => "training",
+            Name::All => "",
+        }
+    }
+}
+
+/// The schemes every comparison runs, in the paper's order, then the non-learned optimiser.
+pub const SCHEMES: [&str; 7] = ["hdnf", "matd3_2d", "maddpg", "grid", "hdnf_no_per", "hdnf_no_backbone", "greedy3d"];
+
+/// The paper's five configurations: the area side, paired with `max_bs`.
+pub const AREAS_M: [f64; 5] = [3000.0, 3500.0, 4000.0, 4500.0, 5000.0];
+
+/// What `hdnf experiment` was asked for.
+pub struct Request {
+    pub name: Name,
+    pub seeds: Vec<u64>,
+    pub out: PathBuf,
+    pub threads: usize,
+    pub quiet: bool,
+}
+
+/// Runs the requested experiment(s).
+pub fn run(req: &Request) -> Result<(), CliError> {
+    let names = if req.name == Name::All { vec![Name::Scaling, Name::Topologies, Name::Training] } else { vec![req.name] };
+    for name in names {
+        let dir = if req.name == Name::All { req.out.join(name.dir()) } else { req.out.clone() };
+        std::fs::create_dir_all(&dir).map_err(|e| CliError::Input(format!("--out: cannot create {}: {e}", dir.display())))?;
+        let t0 = std::time::Instant::now();
+        match name {
+            Name::Scaling => scaling(req, &dir)?,
+            Name::Topologies => topologies(&dir)?,
+            Name::Training => crate::train::figures(Path::new("models"), &dir)?,
+            Name::All => {}
+        }
+        eprintln!("{}: {:.1} s, wrote {}", name.dir(), t0.elapsed().as_secs_f64(), dir.display());
+    }
+    Ok(())
+}
+
+fn write(path: &Path, text: &str) -> Result<(), CliError> {
+    std::fs::write(path, text).map_err(|e| CliError::Other(anyhow::anyhow!("cannot write {}: {e}", path.display())))
+}
+
+fn plot_err(e: hdnf_plot::PlotError) -> CliError {
+    CliError::Other(anyhow::anyhow!("{e}"))
+}
+
+/// The C2 models of SPEC §11 that `scaling` runs: `(name, radio.c2_end_to_end)`.
+const C2_MODELS: [(&str, bool); 2] = [("end_to_end", true), ("link_level", false)];
+
+fn scaling(req: &Request, dir: &Path) -> Result<(), CliError> {
+    let configs: Vec<(f64, usize)> = AREAS_M.iter().map(|&a| (a, paired_max_bs(a))).collect();
+    let total = configs.len() * req.seeds.len() * SCHEMES.len() * C2_MODELS.len();
+    let bar = if req.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(total as u64) };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("scaling [{bar:30}] {pos}/{len} plans, {elapsed} (eta {eta})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    let mut all: Vec<(&str, Row)> = Vec::new();
+    for (model, end_to_end) in C2_MODELS {
+        let grid = compare::Grid {
+            configs: configs.clone(),
+            seeds: req.seeds.clone(),
+            tasks: 30,
+            deployers: SCHEMES.iter().map(|s| s.to_string()).collect(),
+            modes: vec![Interference::Orthogonal],
+            threads: req.threads,
+            options: PlanOptions::default(),
+            c2_end_to_end: end_to_end,
+        };
+        let rows = compare::run_with(&grid, &|| bar.inc(1)).map_err(CliError::Other)?;
+        all.extend(rows.into_iter().map(|r| (model, r)));
+    }
+    bar.finish_and_clear();
+    let mut csv = String::from("c2_model,area_m,max_bs,seed,scheme,success_rate,outage_slots,bs_count,c_syn,c_conn\n");
+    for (model, r) in &all {
+        let _ = writeln!(csv, "{model},{},{},{},{},{:.6},{},{},{:.6},{:.6}", r.area_m, r.max_bs, r.seed, r.deployer, r.success_rate, r.outage_slots, r.bs_count, r.c_syn, r.c_conn);
+    }
+    write(&dir.join("scaling.csv"), &csv)?;
+    let mean = |model: &str, scheme: &str, area: f64, f: &dyn Fn(&Row) -> f64| -> f64 {
+        let xs: Vec<f64> = all.iter().filter(|(m, r)| *m == model && r.deployer == scheme && r.area_m == area).map(|(_, r)| f(r)).collect();
+        if xs.is_empty() { f64::NAN } else { xs.iter().sum::<f64>() / xs.len() as f64 }
+    };
+    let metrics: [(&str, &str, &dyn Fn(&Row) -> f64); 3] = [
+        ("outage_slots", "total outage slots (1 s)", &|r: &Row| r.outage_slots as f64),
+        ("bs_count", "deployed UAV-BSs", &|r: &Row| r.bs_count as f64),
+        ("success_rate", "task success rate", &|r: &Row| r.success_rate),
+    ];
+    let mut md = format!(
+        "# scaling\n\n`hdnf experiment scaling --seeds {}`: 30 tasks, orthogonal channels, the paper's five \
+         configurations (3000 m with 15 stations … 5000 m with 35), every scheme on the same scenario of each seed. \
+         Means over {} seeds; every run is in scaling.csv.\n",
+        seeds_text(&req.seeds),
+        req.seeds.len()
+    );
+    for (model, _) in C2_MODELS {
+        let _ = writeln!(md, "\n## C2 model `{model}`\n");
+        for (key, label, f) in &metrics {
+            let series: Vec<Series> = SCHEMES
+                .iter()
+                .map(|s| Series { name: s.to_string(), points: AREAS_M.iter().map(|&a| (a, mean(model, s, a, *f))).filter(|p| p.1.is_finite()).collect(), raw: vec![] })
+                .collect();
+            let title = format!("{label} against the area ({model} C2)");
+            hdnf_plot::line_chart(&dir.join(format!("{key}_{model}")), &series, &Labels { title: &title, x: "area side (m)", y: label }).map_err(plot_err)?;
+            let _ = writeln!(md, "![{label}]({key}_{model}.png)\n");
+            let _ = writeln!(md, "| {label} | {} |", AREAS_M.iter().map(|a| format!("{a} m")).collect::<Vec<_>>().join(" | "));
+            let _ = writeln!(md, "|---|{}", "---:|".repeat(AREAS_M.len()));
+            for s in SCHEMES {
+                let cells: Vec<String> = AREAS_M.iter().map(|&a| fmt_metric(key, mean(model, s, a, *f))).collect();
+                let _ = writeln!(md, "| {s} | {} |", cells.join(" | "));
+            }
+            md.push('\n');
+        }
+    }
+    write(&dir.join("scaling.md"), &md)?;
+    Ok(())
+}
+
+fn fmt_metric(key: &str, v: f64) -> String {
+    match key {
+        "success_rate" => format!("{:.1} %", 100.0 * v),
+        _ => format!("{v:.1}"),
+    }
+}
+
+fn seeds_text(seeds: &[u64]) -> String {
+    match (seeds.first(), seeds.last()) {
+        (Some(a), Some(b)) if seeds.len() > 1 && seeds.windows(2).all(|w| w[1] == w[0] + 1) => format!("{a}..{b}"),
+        _ => seeds.iter().map(|s| s.to_string()).collect::<Vec<_>>().join(","),
+    }
+}
+
+/// One backbone graph of `topologies`: a name, node positions (node 0 the depot) and edges.
+fn topology_graphs() -> Vec<(&'static str, Vec<(f64, f64)>, Vec<(usize, usize)>)> {
+    // Seven nodes: the depot and six stations.
+    let chain: Vec<(f64, f64)> = (0..7).map(|i| (i as f64, 0.0)).collect();
+    let tree = vec![(0.0, 0.0), (-2.0, -1.0), (0.0, -1.0), (2.0, -1.0), (-3.0, -2.0), (-1.0, -2.0), (2.0, -2.0)];
+    // A ring of six stations with its three diameters, the depot below linked to the three
+    // nearest.
+    let mesh: Vec<(f64, f64)> = (0..7)
+        .map(|i| {
+            if i == 0 {
+                (0.0, -3.2)
+            } else {
+                let a = (30.0 + 60.0 * (i - 1) as f64).to_radians();
+                (2.0 * a.cos(), 2.0 * a.sin())
+            }
+        })
+        .collect();
+    let mut mesh_edges: Vec<(usize, usize)> = vec![(0, 4), (0, 5), (0, 6)];
+    mesh_edges.extend((1..7).map(|i| (i, if i == 6 { 1 } else { i + 1 })));
+    mesh_edges.extend([(1, 4), (2, 5), (3, 6)]);
+    vec![
+        ("chain", chain, (0..6).map(|i| (i, i + 1)).collect()),
+        ("tree", tree, vec![(0, 1), (0, 2), (0, 3), (1, 4), (1, 5), (3, 6)]),
+        ("mesh", mesh, mesh_edges),
+    ]
+}
+
+fn topologies(dir: &Path) -> Result<(), CliError> {
+    let lambda_req = hdnf_core::scenario::Weights::default().lambda_req;
+    let mut csv = String::from("topology,nodes,edges,lambda2,c_conn\n");
+    let mut panels = Vec::new();
+    let mut md = String::from(
+        "# topologies\n\n`hdnf experiment topologies`: three backhaul graphs of the depot and six stations, with the \
+         algebraic connectivity λ2 of their Laplacian (`hdnf_core::backhaul::lambda2`) and C_conn = min(λ2 / λ_req, 1) \
+         (SPEC §4).\n\n| topology | nodes | edges | λ2 | C_conn |\n|---|---:|---:|---:|---:|\n",
+    );
+    for (name, nodes, edges) in topology_graphs() {
+        let n = nodes.len();
+        let mut adj = vec![vec![false; n]; n];
+        for &(i, j) in &edges {
+            adj[i][j] = true;
+            adj[j][i] = true;
+        }
+        let l2 = hdnf_core::backhaul::lambda2(&adj);
+        let c_conn = (l2.max(0.0) / lambda_req).min(1.0);
+        let _ = writeln!(csv, "{name},{n},{},{l2:.6},{c_conn:.6}", edges.len());
+        let _ = writeln!(md, "| {name} | {n} | {} | {l2:.3} | {c_conn:.3} |", edges.len());
+        panels.push(GraphPanel { title: format!("{name}: λ2 = {l2:.3}"), nodes, edges });
+    }
+    md.push_str("\n![topologies](topologies.png)\n");
+    hdnf_plot::graph_panels(&dir.join("topologies"), "backhaul topologies (square: the depot)", &panels).map_err(plot_err)?;
+    write(&dir.join("topologies.csv"), &csv)?;
+    write(&dir.join("topologies.md"), &md)?;
+    Ok(())
+}

@@ -1,0 +1,88 @@
+//! `hdnf experiment` regenerates the committed numbers of docs/results/: the topologies
+//! exactly, and the scaling runs of one seed row by row (docs/REPRODUCTION.md cites both).
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn run(args: &[&str]) -> (i32, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_hdnf")).args(args).current_dir(repo()).output().expect("run hdnf");
+    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stderr).into_owned())
+}
+
+fn out_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("hdnf-experiment-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// The CSV's rows as maps from its header's names.
+fn rows(path: &Path) -> Vec<HashMap<String, String>> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().unwrap_or_default().split(',').map(str::to_string).collect();
+    lines.map(|l| header.iter().cloned().zip(l.split(',').map(str::to_string)).collect()).collect()
+}
+
+fn close(a: &str, b: &str, tol: f64) -> bool {
+    match (a.parse::<f64>(), b.parse::<f64>()) {
+        (Ok(x), Ok(y)) => (x - y).abs() <= tol * (1.0 + y.abs()),
+        _ => a == b,
+    }
+}
+
+#[test]
+fn topologies_match_the_committed_csv() {
+    let out = out_dir("topologies");
+    let (code, err) = run(&["experiment", "topologies", "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let got = rows(&out.join("topologies.csv"));
+    let want = rows(&repo().join("docs/results/topologies/topologies.csv"));
+    assert_eq!(got, want);
+    // The closed forms: λ2 of the path on 7 nodes is 2 − 2 cos(π/7).
+    let chain: f64 = got[0]["lambda2"].parse().unwrap();
+    assert!((chain - (2.0 - 2.0 * (std::f64::consts::PI / 7.0).cos())).abs() < 1e-6, "{chain}");
+    for f in ["topologies.png", "topologies.svg", "topologies.md"] {
+        assert!(out.join(f).metadata().map(|m| m.len() > 200).unwrap_or(false), "{f}");
+    }
+}
+
+/// Seed 0 of `scaling`, every scheme and both C2 models, against the committed runs.
+#[test]
+fn scaling_seed_0_matches_the_committed_csv() {
+    let out = out_dir("scaling");
+    let (code, err) = run(&["experiment", "scaling", "--seeds", "0", "--quiet", "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let got = rows(&out.join("scaling.csv"));
+    let want: Vec<_> = rows(&repo().join("docs/results/scaling/scaling.csv")).into_iter().filter(|r| r["seed"] == "0").collect();
+    assert_eq!(got.len(), 70, "5 areas × 7 schemes × 2 C2 models");
+    assert_eq!(got.len(), want.len());
+    let key = |r: &HashMap<String, String>| (r["c2_model"].clone(), r["area_m"].clone(), r["scheme"].clone());
+    let want: HashMap<_, _> = want.into_iter().map(|r| (key(&r), r)).collect();
+    for g in &got {
+        let w = want.get(&key(g)).unwrap_or_else(|| panic!("no committed row for {:?}", key(g)));
+        for (col, tol) in [("success_rate", 1e-9), ("outage_slots", 0.0), ("bs_count", 0.0), ("c_syn", 1e-6), ("c_conn", 1e-6)] {
+            assert!(close(&g[col], &w[col], tol), "{:?} {col}: {} now, {} committed", key(g), g[col], w[col]);
+        }
+    }
+    for f in ["success_rate_end_to_end.png", "bs_count_link_level.svg", "scaling.md"] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+}
+
+#[test]
+fn bad_experiment_input_exits_2() {
+    for (args, names) in [
+        (vec!["experiment", "nonsense"], "nonsense"),
+        (vec!["experiment", "scaling", "--seeds", "x"], "--seeds"),
+        (vec!["experiment", "scaling", "--threads", "0"], "--threads"),
+    ] {
+        let (code, err) = run(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(names), "{args:?}: {err}");
+    }
+}

@@ -423,7 +423,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             };
             let out = out.unwrap_or_else(|| {
                 let base = PathBuf::from("docs/results");
-                if name == crate::experiment::Name::All { base } else { base.join(format!("{name:?}").to_lowercase()) }
+                if name == crate::experiment::Name::All { base } else { base.join(name.dir()) }
             });
             crate::experiment::run(&crate::experiment::Request { name, seeds, out, threads, quiet })
         }

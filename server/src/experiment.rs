@@ -4,6 +4,8 @@
 //!
 //! - `scaling`: outage slots, deployed stations and task success against the area size, for
 //!   every scheme, under SPEC §11's end-to-end C2 and the paper's link-level C2.
+//! - `sinr-phases`: the probability that the C2 SINR meets a threshold of 14 … 24 dB in each
+//!   flight phase (terminal, vertical, corridor), `hdnf` against `matd3_2d`, per area.
 //! - `topologies`: chain, tree and mesh backhaul graphs with their λ2.
 //! - `training`: the training figures of the learned deployers, from `models/*.csv`.
 //! - `all`: every one of them, into `OUT/NAME/`.
@@ -24,6 +26,8 @@ use crate::compare::{self, Row};
 pub enum Name {
     /// Outage slots, stations and success rate against the area size (Fig. benchmark_metrics).
     Scaling,
+    /// C2 satisfaction probability per phase against the threshold, hdnf against 2D-only (Fig. sinr_stage_probability).
+    SinrPhases,
     /// Chain, tree and mesh backhaul topologies with their λ2 (Fig. connectivity_illustration).
     Topologies,
     /// The learned deployers' reward and training-time figures, from models/*.csv.
@@ -33,9 +37,10 @@ pub enum Name {
 }
 
 impl Name {
-    fn dir(self) -> &'static str {
+    pub fn dir(self) -> &'static str {
         match self {
             Name::Scaling => "scaling",
+            Name::SinrPhases => "sinr-phases",
             Name::Topologies => "topologies",
             Name::Training => "training",
             Name::All => "",
@@ -60,13 +65,14 @@ pub struct Request {
 
 /// Runs the requested experiment(s).
 pub fn run(req: &Request) -> Result<(), CliError> {
-    let names = if req.name == Name::All { vec![Name::Scaling, Name::Topologies, Name::Training] } else { vec![req.name] };
+    let names = if req.name == Name::All { vec![Name::Scaling, Name::SinrPhases, Name::Topologies, Name::Training] } else { vec![req.name] };
     for name in names {
         let dir = if req.name == Name::All { req.out.join(name.dir()) } else { req.out.clone() };
         std::fs::create_dir_all(&dir).map_err(|e| CliError::Input(format!("--out: cannot create {}: {e}", dir.display())))?;
         let t0 = std::time::Instant::now();
         match name {
             Name::Scaling => scaling(req, &dir)?,
+            Name::SinrPhases => sinr_phases(req, &dir)?,
             Name::Topologies => topologies(&dir)?,
             Name::Training => crate::train::figures(Path::new("models"), &dir)?,
             Name::All => {}
@@ -168,6 +174,121 @@ fn seeds_text(seeds: &[u64]) -> String {
         (Some(a), Some(b)) if seeds.len() > 1 && seeds.windows(2).all(|w| w[1] == w[0] + 1) => format!("{a}..{b}"),
         _ => seeds.iter().map(|s| s.to_string()).collect::<Vec<_>>().join(","),
     }
+}
+
+/// The thresholds of `sinr-phases`, dB.
+const THRESHOLDS_DB: [f64; 6] = [14.0, 16.0, 18.0, 20.0, 22.0, 24.0];
+
+/// The phases of SPEC §5, in the order of `coverage::SinrDb`.
+const PHASES: [&str; 3] = ["terminal", "vertical", "corridor"];
+
+fn sinr_phases(req: &Request, dir: &Path) -> Result<(), CliError> {
+    use hdnf_core::generator::{GenSpec, generate};
+    let schemes = ["hdnf", "matd3_2d"];
+    let mut jobs = Vec::new();
+    for &area in &AREAS_M {
+        for &seed in &req.seeds {
+            for scheme in schemes {
+                jobs.push((area, seed, scheme));
+            }
+        }
+    }
+    let bar = if req.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(jobs.len() as u64) };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("sinr-phases [{bar:30}] {pos}/{len} plans, {elapsed} (eta {eta})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    // (area, seed, scheme) -> per phase, the fraction of samples at or above each threshold.
+    type Probs = [[f64; THRESHOLDS_DB.len()]; 3];
+    let results: std::sync::Mutex<Vec<(f64, u64, &str, Probs)>> = std::sync::Mutex::new(Vec::new());
+    let errors = std::sync::Mutex::new(Vec::new());
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    std::thread::scope(|scope| {
+        for _ in 0..req.threads.max(1) {
+            scope.spawn(|| loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(&(area, seed, scheme)) = jobs.get(i) else { return };
+                let s = generate(&GenSpec { area_m: area, tasks: 30, max_bs: paired_max_bs(area), seed });
+                let outcome = hdnf_server::registry::deployer(scheme)
+                    .ok_or_else(|| format!("unknown deployer {scheme}"))
+                    .and_then(|d| hdnf_core::plan::plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).map_err(|e| format!("{area} m seed {seed} {scheme}: {e}")));
+                bar.inc(1);
+                match outcome {
+                    Ok(r) => {
+                        let ev = hdnf_core::coverage::evaluate(&s, &r.deployment.bs);
+                        let mut p = [[0.0; THRESHOLDS_DB.len()]; 3];
+                        for (k, xs) in [&ev.sinr_db.terminal, &ev.sinr_db.vertical, &ev.sinr_db.corridor].into_iter().enumerate() {
+                            for (t, &g) in THRESHOLDS_DB.iter().enumerate() {
+                                p[k][t] = if xs.is_empty() { f64::NAN } else { xs.iter().filter(|&&x| x >= g).count() as f64 / xs.len() as f64 };
+                            }
+                        }
+                        if let Ok(mut v) = results.lock() {
+                            v.push((area, seed, scheme, p));
+                        }
+                    }
+                    Err(e) => {
+                        if let Ok(mut v) = errors.lock() {
+                            v.push(e);
+                        }
+                    }
+                }
+            });
+        }
+    });
+    bar.finish_and_clear();
+    if let Some(e) = errors.into_inner().unwrap_or_default().first() {
+        return Err(CliError::Other(anyhow::anyhow!("{e}")));
+    }
+    let mut results = results.into_inner().unwrap_or_default();
+    results.sort_by(|a, b| (a.0 as u64, a.1, a.2).cmp(&(b.0 as u64, b.1, b.2)));
+    let mut csv = String::from("area_m,seed,scheme,phase,threshold_db,probability\n");
+    for (area, seed, scheme, p) in &results {
+        for (k, phase) in PHASES.iter().enumerate() {
+            for (t, g) in THRESHOLDS_DB.iter().enumerate() {
+                let _ = writeln!(csv, "{area},{seed},{scheme},{phase},{g},{:.6}", p[k][t]);
+            }
+        }
+    }
+    write(&dir.join("sinr_phases.csv"), &csv)?;
+    let mean = |scheme: &str, area: Option<f64>, k: usize, t: usize| -> f64 {
+        let xs: Vec<f64> = results.iter().filter(|r| r.2 == scheme && area.is_none_or(|a| r.0 == a)).map(|r| r.3[k][t]).filter(|x| x.is_finite()).collect();
+        if xs.is_empty() { f64::NAN } else { xs.iter().sum::<f64>() / xs.len() as f64 }
+    };
+    let mut md = format!(
+        "# sinr-phases\n\n`hdnf experiment sinr-phases --seeds {}`: for each scheme's planned deployment (30 tasks, \
+         orthogonal channels), the share of SPEC §5's samples of each flight phase whose C2 SINR (every station \
+         counted, as `hdnf evaluate`) is at least the threshold. Means over {} seeds; every value is in \
+         sinr_phases.csv.\n",
+        seeds_text(&req.seeds),
+        req.seeds.len()
+    );
+    for (k, phase) in PHASES.iter().enumerate() {
+        let mut series = Vec::new();
+        for scheme in schemes {
+            for area in [3000.0, 5000.0] {
+                series.push(Series {
+                    name: format!("{scheme}, {area} m"),
+                    points: THRESHOLDS_DB.iter().enumerate().map(|(t, &g)| (g, mean(scheme, Some(area), k, t))).filter(|p| p.1.is_finite()).collect(),
+                    raw: vec![],
+                });
+            }
+        }
+        let title = format!("{phase} phase: P(SINR ≥ threshold)");
+        hdnf_plot::line_chart(&dir.join(format!("sinr_{phase}")), &series, &Labels { title: &title, x: "threshold (dB)", y: "C2 satisfaction probability" }).map_err(plot_err)?;
+        let _ = writeln!(md, "\n## {phase}\n\n![{phase}](sinr_{phase}.png)\n");
+        let _ = writeln!(md, "| scheme, area | {} |", THRESHOLDS_DB.iter().map(|g| format!("{g} dB")).collect::<Vec<_>>().join(" | "));
+        let _ = writeln!(md, "|---|{}", "---:|".repeat(THRESHOLDS_DB.len()));
+        for scheme in schemes {
+            for area in AREAS_M.iter().map(|&a| Some(a)).chain([None]) {
+                let cells: Vec<String> = (0..THRESHOLDS_DB.len()).map(|t| format!("{:.3}", mean(scheme, area, k, t))).collect();
+                let name = area.map_or_else(|| format!("**{scheme}, all**"), |a| format!("{scheme}, {a} m"));
+                let _ = writeln!(md, "| {name} | {} |", cells.join(" | "));
+            }
+        }
+    }
+    write(&dir.join("sinr_phases.md"), &md)?;
+    Ok(())
 }
 
 /// One backbone graph of `topologies`: a name, node positions (node 0 the depot) and edges.

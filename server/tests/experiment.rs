@@ -74,6 +74,26 @@ fn scaling_seed_0_matches_the_committed_csv() {
     }
 }
 
+/// Seed 0 of `sinr-phases` (10 plans) against the committed values.
+#[test]
+fn sinr_phases_seed_0_matches_the_committed_csv() {
+    let out = out_dir("sinr-phases");
+    let (code, err) = run(&["experiment", "sinr-phases", "--seeds", "0", "--quiet", "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let got = rows(&out.join("sinr_phases.csv"));
+    let want: Vec<_> = rows(&repo().join("docs/results/sinr-phases/sinr_phases.csv")).into_iter().filter(|r| r["seed"] == "0").collect();
+    assert_eq!(got.len(), 5 * 2 * 3 * 6, "5 areas × 2 schemes × 3 phases × 6 thresholds");
+    assert_eq!(got.len(), want.len());
+    for (g, w) in got.iter().zip(&want) {
+        for col in ["area_m", "scheme", "phase", "threshold_db"] {
+            assert_eq!(g[col], w[col]);
+        }
+        assert!(close(&g["probability"], &w["probability"], 1e-9), "{g:?} against {w:?}");
+        let p: f64 = g["probability"].parse().unwrap();
+        assert!((0.0..=1.0).contains(&p));
+    }
+}
+
 #[test]
 fn bad_experiment_input_exits_2() {
     for (args, names) in [

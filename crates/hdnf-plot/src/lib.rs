@@ -161,9 +161,24 @@ pub fn line_chart(base: &Path, series: &[Series], labels: &Labels<'_>) -> Result
                 .label(s.name.clone())
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
         }
+        // The legend goes to the corner whose quarter of the plot holds the fewest points.
+        let corner = |right: bool, upper: bool| {
+            let (x0, x1) = if right { (xr.0 + 0.6 * (xr.1 - xr.0), xr.1) } else { (xr.0, xr.0 + 0.4 * (xr.1 - xr.0)) };
+            let (y0, y1) = if upper { (yr.0 + 0.6 * (yr.1 - yr.0), yr.1) } else { (yr.0, yr.0 + 0.4 * (yr.1 - yr.0)) };
+            series.iter().flat_map(|s| s.points.iter()).filter(|p| p.0 >= x0 && p.0 <= x1 && p.1 >= y0 && p.1 <= y1).count()
+        };
+        let position = [
+            (corner(true, false), SeriesLabelPosition::LowerRight),
+            (corner(true, true), SeriesLabelPosition::UpperRight),
+            (corner(false, false), SeriesLabelPosition::LowerLeft),
+            (corner(false, true), SeriesLabelPosition::UpperLeft),
+        ]
+        .into_iter()
+        .min_by_key(|c| c.0)
+        .map_or(SeriesLabelPosition::LowerRight, |c| c.1);
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
+            .position(position)
             .background_style(WHITE.mix(0.9))
             .border_style(RGBColor(180, 180, 180))
             .label_font(("sans-serif", 16))

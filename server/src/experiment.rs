@@ -6,6 +6,8 @@
 //!   every scheme, under SPEC §11's end-to-end C2 and the paper's link-level C2.
 //! - `sinr-phases`: the probability that the C2 SINR meets a threshold of 14 … 24 dB in each
 //!   flight phase (terminal, vertical, corridor), `hdnf` against `matd3_2d`, per area.
+//! - `weights`: the coordinated C2 metric c_syn of the planned deployment over the phase
+//!   weights (ω_t, ω_v, ω_c), as a ternary plot.
 //! - `topologies`: chain, tree and mesh backhaul graphs with their λ2.
 //! - `training`: the training figures of the learned deployers, from `models/*.csv`.
 //! - `all`: every one of them, into `OUT/NAME/`.
@@ -28,6 +30,8 @@ pub enum Name {
     Scaling,
     /// C2 satisfaction probability per phase against the threshold, hdnf against 2D-only (Fig. sinr_stage_probability).
     SinrPhases,
+    /// c_syn over the phase weights (ω_t, ω_v, ω_c), a ternary plot (Fig. weight_impact).
+    Weights,
     /// Chain, tree and mesh backhaul topologies with their λ2 (Fig. connectivity_illustration).
     Topologies,
     /// The learned deployers' reward and training-time figures, from models/*.csv.
@@ -41,6 +45,7 @@ impl Name {
         match self {
             Name::Scaling => "scaling",
             Name::SinrPhases => "sinr-phases",
+            Name::Weights => "weights",
             Name::Topologies => "topologies",
             Name::Training => "training",
             Name::All => "",
@@ -65,7 +70,7 @@ pub struct Request {
 
 /// Runs the requested experiment(s).
 pub fn run(req: &Request) -> Result<(), CliError> {
-    let names = if req.name == Name::All { vec![Name::Scaling, Name::SinrPhases, Name::Topologies, Name::Training] } else { vec![req.name] };
+    let names = if req.name == Name::All { vec![Name::Scaling, Name::SinrPhases, Name::Weights, Name::Topologies, Name::Training] } else { vec![req.name] };
     for name in names {
         let dir = if req.name == Name::All { req.out.join(name.dir()) } else { req.out.clone() };
         std::fs::create_dir_all(&dir).map_err(|e| CliError::Input(format!("--out: cannot create {}: {e}", dir.display())))?;
@@ -73,6 +78,7 @@ pub fn run(req: &Request) -> Result<(), CliError> {
         match name {
             Name::Scaling => scaling(req, &dir)?,
             Name::SinrPhases => sinr_phases(req, &dir)?,
+            Name::Weights => weights(req, &dir)?,
             Name::Topologies => topologies(&dir)?,
             Name::Training => crate::train::figures(Path::new("models"), &dir)?,
             Name::All => {}
@@ -96,12 +102,7 @@ const C2_MODELS: [(&str, bool); 2] = [("end_to_end", true), ("link_level", false
 fn scaling(req: &Request, dir: &Path) -> Result<(), CliError> {
     let configs: Vec<(f64, usize)> = AREAS_M.iter().map(|&a| (a, paired_max_bs(a))).collect();
     let total = configs.len() * req.seeds.len() * SCHEMES.len() * C2_MODELS.len();
-    let bar = if req.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(total as u64) };
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("scaling [{bar:30}] {pos}/{len} plans, {elapsed} (eta {eta})")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
-            .progress_chars("=> "),
-    );
+    let bar = progress(req, "scaling", total);
     let mut all: Vec<(&str, Row)> = Vec::new();
     for (model, end_to_end) in C2_MODELS {
         let grid = compare::Grid {
@@ -162,6 +163,52 @@ fn scaling(req: &Request, dir: &Path) -> Result<(), CliError> {
     Ok(())
 }
 
+/// A progress bar over `total` plans (hidden with `--quiet`).
+fn progress(req: &Request, label: &str, total: usize) -> indicatif::ProgressBar {
+    let bar = if req.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(total as u64) };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(&format!("{label} [{{bar:30}}] {{pos}}/{{len}} plans, {{elapsed}} (eta {{eta}})"))
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    bar
+}
+
+/// Runs `f` on every job on `req.threads` threads, with a progress bar; the results come back
+/// in the jobs' order, or the first error.
+fn parallel<J: Sync, R: Send>(req: &Request, label: &str, jobs: &[J], f: impl Fn(&J) -> Result<R, String> + Sync) -> Result<Vec<R>, CliError> {
+    let bar = progress(req, label, jobs.len());
+    let slots: Vec<std::sync::Mutex<Option<Result<R, String>>>> = jobs.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    std::thread::scope(|scope| {
+        for _ in 0..req.threads.max(1) {
+            scope.spawn(|| loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(job) = jobs.get(i) else { return };
+                let out = f(job);
+                bar.inc(1);
+                if let Ok(mut slot) = slots[i].lock() {
+                    *slot = Some(out);
+                }
+            });
+        }
+    });
+    bar.finish_and_clear();
+    slots
+        .into_iter()
+        .map(|m| match m.into_inner() {
+            Ok(Some(r)) => r.map_err(|e| CliError::Other(anyhow::anyhow!("{e}"))),
+            _ => Err(CliError::Other(anyhow::anyhow!("{label}: a worker stopped"))),
+        })
+        .collect()
+}
+
+/// Plans `s` with the deployer `name`.
+fn plan_with(s: &hdnf_core::scenario::Scenario, name: &str) -> Result<hdnf_core::plan::PlanResult, String> {
+    let d = hdnf_server::registry::deployer(name).ok_or_else(|| format!("unknown deployer {name}"))?;
+    hdnf_core::plan::plan(s, d.as_ref(), &PlanOptions::default(), &mut |_| true).map_err(|e| format!("{name}: {e}"))
+}
+
 fn fmt_metric(key: &str, v: f64) -> String {
     match key {
         "success_rate" => format!("{:.1} %", 100.0 * v),
@@ -193,55 +240,22 @@ fn sinr_phases(req: &Request, dir: &Path) -> Result<(), CliError> {
             }
         }
     }
-    let bar = if req.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(jobs.len() as u64) };
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("sinr-phases [{bar:30}] {pos}/{len} plans, {elapsed} (eta {eta})")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
-            .progress_chars("=> "),
-    );
-    // (area, seed, scheme) -> per phase, the fraction of samples at or above each threshold.
+    // Per phase, the fraction of samples at or above each threshold.
     type Probs = [[f64; THRESHOLDS_DB.len()]; 3];
-    let results: std::sync::Mutex<Vec<(f64, u64, &str, Probs)>> = std::sync::Mutex::new(Vec::new());
-    let errors = std::sync::Mutex::new(Vec::new());
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    std::thread::scope(|scope| {
-        for _ in 0..req.threads.max(1) {
-            scope.spawn(|| loop {
-                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                let Some(&(area, seed, scheme)) = jobs.get(i) else { return };
-                let s = generate(&GenSpec { area_m: area, tasks: 30, max_bs: paired_max_bs(area), seed });
-                let outcome = hdnf_server::registry::deployer(scheme)
-                    .ok_or_else(|| format!("unknown deployer {scheme}"))
-                    .and_then(|d| hdnf_core::plan::plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).map_err(|e| format!("{area} m seed {seed} {scheme}: {e}")));
-                bar.inc(1);
-                match outcome {
-                    Ok(r) => {
-                        let ev = hdnf_core::coverage::evaluate(&s, &r.deployment.bs);
-                        let mut p = [[0.0; THRESHOLDS_DB.len()]; 3];
-                        for (k, xs) in [&ev.sinr_db.terminal, &ev.sinr_db.vertical, &ev.sinr_db.corridor].into_iter().enumerate() {
-                            for (t, &g) in THRESHOLDS_DB.iter().enumerate() {
-                                p[k][t] = if xs.is_empty() { f64::NAN } else { xs.iter().filter(|&&x| x >= g).count() as f64 / xs.len() as f64 };
-                            }
-                        }
-                        if let Ok(mut v) = results.lock() {
-                            v.push((area, seed, scheme, p));
-                        }
-                    }
-                    Err(e) => {
-                        if let Ok(mut v) = errors.lock() {
-                            v.push(e);
-                        }
-                    }
-                }
-            });
+    let probs: Vec<Probs> = parallel(req, "sinr-phases", &jobs, |&(area, seed, scheme)| {
+        let s = generate(&GenSpec { area_m: area, tasks: 30, max_bs: paired_max_bs(area), seed });
+        let r = plan_with(&s, scheme).map_err(|e| format!("{area} m seed {seed}: {e}"))?;
+        let ev = hdnf_core::coverage::evaluate(&s, &r.deployment.bs);
+        let mut p = [[0.0; THRESHOLDS_DB.len()]; 3];
+        for (k, xs) in [&ev.sinr_db.terminal, &ev.sinr_db.vertical, &ev.sinr_db.corridor].into_iter().enumerate() {
+            for (t, &g) in THRESHOLDS_DB.iter().enumerate() {
+                p[k][t] = if xs.is_empty() { f64::NAN } else { xs.iter().filter(|&&x| x >= g).count() as f64 / xs.len() as f64 };
+            }
         }
-    });
-    bar.finish_and_clear();
-    if let Some(e) = errors.into_inner().unwrap_or_default().first() {
-        return Err(CliError::Other(anyhow::anyhow!("{e}")));
-    }
-    let mut results = results.into_inner().unwrap_or_default();
-    results.sort_by(|a, b| (a.0 as u64, a.1, a.2).cmp(&(b.0 as u64, b.1, b.2)));
+        Ok(p)
+    })?;
+    let results: Vec<(f64, u64, &str, Probs)> = jobs.iter().zip(probs).map(|(&(a, seed, scheme), p)| (a, seed, scheme, p)).collect();
+
     let mut csv = String::from("area_m,seed,scheme,phase,threshold_db,probability\n");
     for (area, seed, scheme, p) in &results {
         for (k, phase) in PHASES.iter().enumerate() {
@@ -288,6 +302,73 @@ fn sinr_phases(req: &Request, dir: &Path) -> Result<(), CliError> {
         }
     }
     write(&dir.join("sinr_phases.md"), &md)?;
+    Ok(())
+}
+
+/// The phase weights of `weights`: the simplex in steps of 0.1 (66 points).
+fn weight_grid() -> Vec<[f64; 3]> {
+    let mut out = Vec::new();
+    for i in 0..=10u32 {
+        for j in 0..=(10 - i) {
+            let (t, v) = (f64::from(i) / 10.0, f64::from(j) / 10.0);
+            out.push([t, v, (1.0 - t - v).max(0.0)]);
+        }
+    }
+    out
+}
+
+fn weights(req: &Request, dir: &Path) -> Result<(), CliError> {
+    use hdnf_core::generator::{GenSpec, generate};
+    const AREA_M: f64 = 3000.0;
+    let grid = weight_grid();
+    let jobs: Vec<([f64; 3], u64)> = grid.iter().flat_map(|&w| req.seeds.iter().map(move |&seed| (w, seed))).collect();
+    let deployer = hdnf_core::deploy::DEFAULT_DEPLOYER;
+    let metrics = parallel(req, "weights", &jobs, |&(w, seed)| {
+        let mut s = generate(&GenSpec { area_m: AREA_M, tasks: 30, max_bs: paired_max_bs(AREA_M), seed });
+        s.weights.phase = w;
+        let r = plan_with(&s, deployer).map_err(|e| format!("weights {w:?} seed {seed}: {e}"))?;
+        Ok((r.metrics.c_syn, r.metrics.success_rate, r.metrics.bs_count))
+    })?;
+    let results: Vec<([f64; 3], u64, f64, f64, usize)> = jobs.iter().zip(metrics).map(|(&(w, seed), (c, sr, n))| (w, seed, c, sr, n)).collect();
+    let mut csv = String::from("omega_t,omega_v,omega_c,seed,c_syn,success_rate,bs_count\n");
+    for (w, seed, c, sr, n) in &results {
+        let _ = writeln!(csv, "{:.1},{:.1},{:.1},{seed},{c:.6},{sr:.6},{n}", w[0], w[1], w[2]);
+    }
+    write(&dir.join("weights.csv"), &csv)?;
+    let mean_at = |w: &[f64; 3], f: &dyn Fn(&([f64; 3], u64, f64, f64, usize)) -> f64| -> f64 {
+        let xs: Vec<f64> = results.iter().filter(|r| r.0.iter().zip(w).all(|(a, b)| (a - b).abs() < 1e-9)).map(f).collect();
+        if xs.is_empty() { f64::NAN } else { xs.iter().sum::<f64>() / xs.len() as f64 }
+    };
+    let points: Vec<(f64, f64, f64, f64)> = grid.iter().map(|w| (w[0], w[1], w[2], mean_at(w, &|r| r.2))).filter(|p| p.3.is_finite()).collect();
+    hdnf_plot::ternary(&dir.join("weights"), &format!("c_syn of the planned deployment ({deployer}, {AREA_M} m)"), ["ω_t = 1 (terminal)", "ω_v = 1 (vertical)", "ω_c = 1 (corridor)"], "c_syn", &points).map_err(plot_err)?;
+    let best = points.iter().copied().fold(None::<(f64, f64, f64, f64)>, |b, p| if b.is_none_or(|b| p.3 > b.3) { Some(p) } else { b });
+    let worst = points.iter().copied().fold(None::<(f64, f64, f64, f64)>, |b, p| if b.is_none_or(|b| p.3 < b.3) { Some(p) } else { b });
+    let default = hdnf_core::scenario::Weights::default().phase;
+    let mut md = format!(
+        "# weights\n\n`hdnf experiment weights --seeds {}`: the default deployer (`{deployer}`) plans the {AREA_M} m \
+         configuration (30 tasks, 15 stations) with the phase weights (ω_t, ω_v, ω_c) of eq. 25 on a 0.1 grid of \
+         the simplex (66 points), and the plot shows the mean c_syn of its deployment over {} seeds. The weights \
+         enter c_syn directly and the pruning of Algorithm 3 (which keeps c_syn within ε). Every run is in \
+         weights.csv.\n\n![weights](weights.png)\n\n",
+        seeds_text(&req.seeds),
+        req.seeds.len()
+    );
+    for (name, p) in [("highest", best), ("lowest", worst)] {
+        if let Some(p) = p {
+            let _ = writeln!(md, "- {name} c_syn: {:.3} at (ω_t, ω_v, ω_c) = ({:.1}, {:.1}, {:.1})", p.3, p.0, p.1, p.2);
+        }
+    }
+    let _ = writeln!(
+        md,
+        "- SPEC's default weights ({:.1}, {:.1}, {:.1}): c_syn {:.3}, success rate {:.1} %, {:.1} stations",
+        default[0],
+        default[1],
+        default[2],
+        mean_at(&default, &|r| r.2),
+        100.0 * mean_at(&default, &|r| r.3),
+        mean_at(&default, &|r| r.4 as f64)
+    );
+    write(&dir.join("weights.md"), &md)?;
     Ok(())
 }
 

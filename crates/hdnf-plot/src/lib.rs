@@ -308,3 +308,63 @@ pub fn graph_panels(base: &Path, title: &str, panels: &[GraphPanel]) -> Result<(
     }
     both(base, |r| draw(r, title, panels), |r| draw(r, title, panels))
 }
+
+/// A perceptually ordered colour for `t` in [0, 1] (dark blue → green → yellow, close to
+/// viridis, by linear interpolation between five of its stops).
+pub fn viridis(t: f64) -> RGBColor {
+    const STOPS: [(f64, f64, f64); 5] = [(68.0, 1.0, 84.0), (59.0, 82.0, 139.0), (33.0, 145.0, 140.0), (94.0, 201.0, 98.0), (253.0, 231.0, 37.0)];
+    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 } * (STOPS.len() - 1) as f64;
+    let i = (t.floor() as usize).min(STOPS.len() - 2);
+    let f = t - i as f64;
+    let (a, b) = (STOPS[i], STOPS[i + 1]);
+    let mix = |x: f64, y: f64| (x + (y - x) * f).round() as u8;
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// A ternary plot: one coloured dot per point `(a, b, c, value)` with `a + b + c = 1`, the
+/// corners named by `corners` (`a = 1`, `b = 1`, `c = 1`), and a colour bar for `value`. Writes
+/// `base.png` and `base.svg`.
+///
+/// ```no_run
+/// hdnf_plot::ternary(std::path::Path::new("/tmp/t"), "t", ["a", "b", "c"], "v", &[(1.0, 0.0, 0.0, 0.5)]).unwrap();
+/// ```
+pub fn ternary(base: &Path, title: &str, corners: [&str; 3], value: &str, points: &[(f64, f64, f64, f64)]) -> Result<(), PlotError> {
+    let Some((lo, hi)) = range(points.iter().map(|p| p.3)) else { return Err(PlotError::Empty(base.display().to_string())) };
+    // Corner a at the lower left, b at the lower right, c at the top: a point sits at
+    // (b + c/2, c·√3/2).
+    fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, title: &str, corners: [&str; 3], value: &str, points: &[(f64, f64, f64, f64)], lo: f64, hi: f64) -> Result<(), String> {
+        let h = 3f64.sqrt() / 2.0;
+        let xy = |b: f64, c: f64| (b + c / 2.0, c * h);
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let root = root.titled(title, ("sans-serif", 26)).map_err(|e| e.to_string())?;
+        let (left, right) = root.split_horizontally(820);
+        let mut chart = ChartBuilder::on(&left).margin(40).build_cartesian_2d(-0.15f64..1.15, -0.12f64..1.0).map_err(|e| e.to_string())?;
+        let tri = vec![xy(0.0, 0.0), xy(1.0, 0.0), xy(0.0, 1.0), xy(0.0, 0.0)];
+        chart.draw_series(std::iter::once(PathElement::new(tri, BLACK.stroke_width(2)))).map_err(|e| e.to_string())?;
+        let span = (hi - lo).max(1e-12);
+        chart
+            .draw_series(points.iter().map(|&(_, b, c, v)| Circle::new(xy(b, c), 11, viridis((v - lo) / span).filled())))
+            .map_err(|e| e.to_string())?;
+        let font = ("sans-serif", 18);
+        for (pos, name) in [(xy(0.0, 0.0), corners[0]), (xy(1.0, 0.0), corners[1]), (xy(0.0, 1.0), corners[2])] {
+            let (dx, dy) = if pos.1 > 0.5 { (-0.05, 0.06) } else if pos.0 < 0.5 { (-0.13, -0.05) } else { (0.0, -0.05) };
+            chart.draw_series(std::iter::once(Text::new(name.to_string(), (pos.0 + dx, pos.1 + dy), font))).map_err(|e| e.to_string())?;
+        }
+        // The colour bar.
+        let mut bar = ChartBuilder::on(&right)
+            .margin(40)
+            .margin_left(10)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.0f64..1.0, lo..hi)
+            .map_err(|e| e.to_string())?;
+        bar.configure_mesh().disable_mesh().disable_x_axis().y_desc(value).label_style(("sans-serif", 15)).axis_desc_style(("sans-serif", 17)).draw().map_err(|e| e.to_string())?;
+        let n = 60;
+        bar.draw_series((0..n).map(|k| {
+            let (y0, y1) = (lo + span * k as f64 / n as f64, lo + span * (k + 1) as f64 / n as f64);
+            Rectangle::new([(0.0, y0), (1.0, y1)], viridis((k as f64 + 0.5) / n as f64).filled())
+        }))
+        .map_err(|e| e.to_string())?;
+        Ok(())
+    }
+    both(base, |r| draw(r, title, corners, value, points, lo, hi), |r| draw(r, title, corners, value, points, lo, hi))
+}

@@ -15,8 +15,8 @@ pub const EPS_PSI_DB: f64 = 0.1;
 /// instead of recomputing it.
 const MANY_MOVED_SOURCES: usize = 4;
 
-/// Nodes the backwards BFS of a provably blocked leg settles before it stops at the next
-/// complete level ([`OutagesToGo`]).
+/// Nodes the backwards BFS of a provably blocked leg settles at most ([`OutagesToGo`]): of the
+/// budgets tried (0 to 20 000), the cheapest for the browser test's cut and re-join.
 const OUTAGE_BFS_NODES: usize = 3_000;
 
 /// ... or when it has settled this many at count 0: the goal lies in a large open region.

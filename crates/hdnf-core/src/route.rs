@@ -725,15 +725,15 @@ impl RoutePlanner {
         if reverse {
             let mut p = self.search_one_way(goal, start, move_weight_per_m, margin_db, true)?;
             p.nodes.reverse();
-            let (searcher_start, searcher_goal) = (goal, start);
+            // The backwards search started at `goal` and ended at `start`.
             let (_, mut field) = self.split(margin_db);
             let term = |c: NodeClass| match c {
                 NodeClass::Blocked => (1, 0.0),
                 NodeClass::Open { penalty } => (0, penalty),
             };
             // Forwards the leg enters `goal` and not `start`; backwards the other way round.
-            let (o_in, pen_in) = term(field.class(searcher_start));
-            let (o_out, pen_out) = term(field.class(searcher_goal));
+            let (o_in, pen_in) = term(field.class(goal));
+            let (o_out, pen_out) = term(field.class(start));
             p.outage_nodes = (p.outage_nodes + o_in).saturating_sub(o_out);
             p.cost = p.cost + pen_in - pen_out;
             p.feasible = p.outage_nodes == 0;

@@ -139,6 +139,12 @@ pub enum Cmd {
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
+        /// Interference mode of every scenario (SPEC §3): `orthogonal` or `co_channel`.
+        #[arg(long, default_value = "orthogonal")]
+        interference: String,
+        /// Energy model of every scenario (SPEC §6): `carried_payload` or `paper_linear`.
+        #[arg(long, default_value = "carried_payload")]
+        energy_model: String,
     },
     /// Serve the HTTP API and the UI from one origin.
     Serve {
@@ -375,7 +381,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             }
             let threads = threads.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)).clamp(1, 64);
             let options = plan::PlanOptions { max_replans, ..Default::default() };
-            let grid = crate::compare::Grid { configs, seeds, tasks, deployers, modes, threads, options, c2_end_to_end: !link_level_c2 };
+            let grid = crate::compare::Grid { configs, seeds, tasks, deployers, modes, threads, options, c2_end_to_end: !link_level_c2, energy_model: Default::default() };
             let rows = crate::compare::run(&grid)?;
             if let Some(path) = csv {
                 std::fs::write(&path, crate::compare::csv(&rows)).with_context(|| format!("writing {}", path.display()))?;
@@ -411,7 +417,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             crate::train::train(&deployer, episodes, seed, out, resume, checkpoint_every, quiet, &knobs)
         }
         Cmd::TrainFigures { logs, out } => crate::train::figures(&logs, &out),
-        Cmd::Experiment { name, seeds, out, threads, quiet } => {
+        Cmd::Experiment { name, seeds, out, threads, quiet, interference, energy_model } => {
+            let models = crate::experiment::Models::parse(&interference, &energy_model).map_err(CliError::Input)?;
             let seeds = crate::compare::parse_seeds(&seeds).map_err(CliError::Input)?;
             if seeds.len() > 1000 {
                 return Err(CliError::Input(format!("--seeds: {} seeds, at most 1000", seeds.len())));
@@ -423,9 +430,10 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             };
             let out = out.unwrap_or_else(|| {
                 let base = PathBuf::from("docs/results");
+                let base = if models == crate::experiment::Models::DEFAULT { base } else { base.join("models").join(models.dir()) };
                 if name == crate::experiment::Name::All { base } else { base.join(name.dir()) }
             });
-            crate::experiment::run(&crate::experiment::Request { name, seeds, out, threads, quiet })
+            crate::experiment::run(&crate::experiment::Request { name, seeds, out, threads, quiet, models })
         }
         Cmd::Deployers => {
             for (name, kind) in registry::names() {

@@ -5,7 +5,7 @@ use std::sync::Mutex;
 
 use hdnf_core::generator::{GenSpec, generate};
 use hdnf_core::plan::{self, PlanOptions};
-use hdnf_core::scenario::Interference;
+use hdnf_core::scenario::{EnergyModel, Interference};
 
 /// One run's numbers.
 #[derive(Debug, Clone)]
@@ -20,6 +20,10 @@ pub struct Row {
     pub bs_count: usize,
     pub c_syn: f64,
     pub c_conn: f64,
+    /// Mean arrival time of the completed tasks, s (none when no task was completed).
+    pub mean_delivery_s: Option<f64>,
+    /// Energy spent / completed tasks, kJ (none when no task was completed).
+    pub energy_per_success_kj: Option<f64>,
     pub total_ms: f64,
 }
 
@@ -35,6 +39,8 @@ pub struct Grid {
     /// `radio.c2_end_to_end` of every scenario (false: the paper's link-level model, where a
     /// station serves whether or not it reaches the depot).
     pub c2_end_to_end: bool,
+    /// `fleet.energy_model` of every scenario (SPEC §6).
+    pub energy_model: EnergyModel,
 }
 
 /// Runs every combination, on `threads` threads.
@@ -70,6 +76,7 @@ pub fn run_with(g: &Grid, done: &(dyn Fn() + Sync)) -> anyhow::Result<Vec<Row>> 
                 let mut s = generate(&GenSpec { area_m, tasks: g.tasks, max_bs, seed });
                 s.radio.interference = mode;
                 s.radio.c2_end_to_end = g.c2_end_to_end;
+                s.fleet.energy_model = g.energy_model;
                 let Some(dep) = hdnf_server::registry::deployer(&name) else {
                     if let Ok(mut e) = errors.lock() {
                         e.push(format!("unknown deployer {name}"));
@@ -93,6 +100,8 @@ pub fn run_with(g: &Grid, done: &(dyn Fn() + Sync)) -> anyhow::Result<Vec<Row>> 
                                 bs_count: m.bs_count,
                                 c_syn: m.c_syn,
                                 c_conn: m.c_conn,
+                                mean_delivery_s: m.mean_delivery_s,
+                                energy_per_success_kj: m.energy_per_success_kj,
                                 total_ms: r.timings_ms.total,
                             });
                         }

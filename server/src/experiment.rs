@@ -4,38 +4,56 @@
 //!
 //! - `scaling`: outage slots, deployed stations and task success against the area size, for
 //!   every scheme, under SPEC §11's end-to-end C2 and the paper's link-level C2.
+//! - `distributions`: boxplots over the runs of `scaling` of the success rate, the outage
+//!   slots, the mean delivery time and the energy per successful task.
 //! - `sinr-phases`: the probability that the C2 SINR meets a threshold of 14 … 24 dB in each
 //!   flight phase (terminal, vertical, corridor), `hdnf` against `matd3_2d`, per area.
+//! - `heatmaps`: SINR slices at the cruise altitude per scheme at 3000 m and 5000 m, with the
+//!   coverage boundary, the backhaul-threshold line and the stretches flown in outage.
+//! - `trajectories`: the same plans' 3D routes in an isometric view.
 //! - `weights`: the coordinated C2 metric c_syn of the planned deployment over the phase
 //!   weights (ω_t, ω_v, ω_c), as a ternary plot.
 //! - `topologies`: chain, tree and mesh backhaul graphs with their λ2.
 //! - `training`: the training figures of the learned deployers, from `models/*.csv`.
+//! - `models`: the experiments whose numbers depend on them under both interference modes
+//!   (SPEC §3) and both energy models (SPEC §6).
 //! - `all`: every one of them, into `OUT/NAME/`.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
 
 use hdnf_core::generator::paired_max_bs;
 use hdnf_core::plan::PlanOptions;
-use hdnf_core::scenario::Interference;
-use hdnf_plot::{GraphPanel, Labels, Series};
+use hdnf_core::scenario::{EnergyModel, Interference, Scenario};
+use hdnf_plot::{BoxPanel, GraphPanel, Labels, Series};
 
 use crate::cli::CliError;
 use crate::compare::{self, Row};
+
+mod maps;
 
 /// The experiments.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Name {
     /// Outage slots, stations and success rate against the area size (Fig. benchmark_metrics).
     Scaling,
+    /// Boxplots of success, outage slots, delivery time and energy per success (Fig. benchmark_boxplot).
+    Distributions,
     /// C2 satisfaction probability per phase against the threshold, hdnf against 2D-only (Fig. sinr_stage_probability).
     SinrPhases,
+    /// Coverage heatmaps per scheme at 3000 m and 5000 m (Fig. heatmap_panel).
+    Heatmaps,
+    /// 3D delivery trajectories per scheme, isometric (Fig. isometric_panel).
+    Trajectories,
     /// c_syn over the phase weights (ω_t, ω_v, ω_c), a ternary plot (Fig. weight_impact).
     Weights,
     /// Chain, tree and mesh backhaul topologies with their λ2 (Fig. connectivity_illustration).
     Topologies,
     /// The learned deployers' reward and training-time figures, from models/*.csv.
     Training,
+    /// The model-dependent experiments under both interference modes and both energy models.
+    Models,
     /// Every experiment above, each into OUT/NAME/.
     All,
 }
@@ -44,10 +62,14 @@ impl Name {
     pub fn dir(self) -> &'static str {
         match self {
             Name::Scaling => "scaling",
+            Name::Distributions => "distributions",
             Name::SinrPhases => "sinr-phases",
+            Name::Heatmaps => "heatmaps",
+            Name::Trajectories => "trajectories",
             Name::Weights => "weights",
             Name::Topologies => "topologies",
             Name::Training => "training",
+            Name::Models => "models",
             Name::All => "",
         }
     }
@@ -59,6 +81,57 @@ pub const SCHEMES: [&str; 7] = ["hdnf", "matd3_2d", "maddpg", "grid", "hdnf_no_p
 /// The paper's five configurations: the area side, paired with `max_bs`.
 pub const AREAS_M: [f64; 5] = [3000.0, 3500.0, 4000.0, 4500.0, 5000.0];
 
+/// The models of SPEC §3 (interference) and §6 (delivery energy) every scenario of an
+/// experiment uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Models {
+    pub interference: Interference,
+    pub energy: EnergyModel,
+}
+
+impl Models {
+    /// SPEC's defaults: orthogonal channels, carried payload.
+    pub const DEFAULT: Models = Models { interference: Interference::Orthogonal, energy: EnergyModel::CarriedPayload };
+
+    /// The four combinations, the default first.
+    pub const ALL: [Models; 4] = [
+        Models::DEFAULT,
+        Models { interference: Interference::Orthogonal, energy: EnergyModel::PaperLinear },
+        Models { interference: Interference::CoChannel, energy: EnergyModel::CarriedPayload },
+        Models { interference: Interference::CoChannel, energy: EnergyModel::PaperLinear },
+    ];
+
+    /// From the CLI's `--interference` and `--energy-model`.
+    pub fn parse(interference: &str, energy: &str) -> Result<Models, String> {
+        let interference = match interference {
+            "orthogonal" => Interference::Orthogonal,
+            "co_channel" => Interference::CoChannel,
+            other => return Err(format!("--interference: unknown mode `{other}` (orthogonal, co_channel)")),
+        };
+        let energy = match energy {
+            "carried_payload" => EnergyModel::CarriedPayload,
+            "paper_linear" => EnergyModel::PaperLinear,
+            other => return Err(format!("--energy-model: unknown model `{other}` (carried_payload, paper_linear)")),
+        };
+        Ok(Models { interference, energy })
+    }
+
+    /// `INTERFERENCE-ENERGY`, the directory of `models`' results.
+    pub fn dir(self) -> String {
+        format!("{}-{}", self.interference.as_str(), self.energy.as_str())
+    }
+
+    fn apply(self, s: &mut Scenario) {
+        s.radio.interference = self.interference;
+        s.fleet.energy_model = self.energy;
+    }
+
+    /// For the summaries: "orthogonal channels, carried-payload energy".
+    fn text(self) -> String {
+        format!("`{}` interference, `{}` energy", self.interference.as_str(), self.energy.as_str())
+    }
+}
+
 /// What `hdnf experiment` was asked for.
 pub struct Request {
     pub name: Name,
@@ -66,25 +139,53 @@ pub struct Request {
     pub out: PathBuf,
     pub threads: usize,
     pub quiet: bool,
+    pub models: Models,
 }
+
+/// The runs of `scaling` per model combination, shared with `distributions` and `models` so
+/// that `all` plans each of them once.
+#[derive(Default)]
+struct Cache {
+    scaling: Mutex<Vec<(Models, Arc<Vec<(&'static str, Row)>>)>>,
+}
+
+/// One experiment under one model combination.
+struct Ctx<'a> {
+    req: &'a Request,
+    models: Models,
+    cache: &'a Cache,
+}
+
+/// The experiments of `all`, in order.
+const EVERY: [Name; 9] = [Name::Scaling, Name::Distributions, Name::SinrPhases, Name::Heatmaps, Name::Trajectories, Name::Weights, Name::Topologies, Name::Training, Name::Models];
 
 /// Runs the requested experiment(s).
 pub fn run(req: &Request) -> Result<(), CliError> {
-    let names = if req.name == Name::All { vec![Name::Scaling, Name::SinrPhases, Name::Weights, Name::Topologies, Name::Training] } else { vec![req.name] };
+    let names: Vec<Name> = if req.name == Name::All { EVERY.to_vec() } else { vec![req.name] };
+    let cache = Cache::default();
     for name in names {
         let dir = if req.name == Name::All { req.out.join(name.dir()) } else { req.out.clone() };
-        std::fs::create_dir_all(&dir).map_err(|e| CliError::Input(format!("--out: cannot create {}: {e}", dir.display())))?;
-        let t0 = std::time::Instant::now();
-        match name {
-            Name::Scaling => scaling(req, &dir)?,
-            Name::SinrPhases => sinr_phases(req, &dir)?,
-            Name::Weights => weights(req, &dir)?,
-            Name::Topologies => topologies(&dir)?,
-            Name::Training => crate::train::figures(Path::new("models"), &dir)?,
-            Name::All => {}
-        }
-        eprintln!("{}: {:.1} s, wrote {}", name.dir(), t0.elapsed().as_secs_f64(), dir.display());
+        run_one(&Ctx { req, models: req.models, cache: &cache }, name, &dir)?;
     }
+    Ok(())
+}
+
+fn run_one(ctx: &Ctx<'_>, name: Name, dir: &Path) -> Result<(), CliError> {
+    std::fs::create_dir_all(dir).map_err(|e| CliError::Input(format!("--out: cannot create {}: {e}", dir.display())))?;
+    let t0 = std::time::Instant::now();
+    match name {
+        Name::Scaling => scaling(ctx, dir)?,
+        Name::Distributions => distributions(ctx, dir)?,
+        Name::SinrPhases => sinr_phases(ctx, dir)?,
+        Name::Heatmaps => maps::heatmaps(ctx, dir)?,
+        Name::Trajectories => maps::trajectories(ctx, dir)?,
+        Name::Weights => weights(ctx, dir)?,
+        Name::Topologies => topologies(dir)?,
+        Name::Training => crate::train::figures(Path::new("models"), dir)?,
+        Name::Models => models(ctx, dir)?,
+        Name::All => {}
+    }
+    eprintln!("{}: {:.1} s, wrote {}", name.dir(), t0.elapsed().as_secs_f64(), dir.display());
     Ok(())
 }
 
@@ -99,29 +200,64 @@ fn plot_err(e: hdnf_plot::PlotError) -> CliError {
 /// The C2 models of SPEC §11 that `scaling` runs: `(name, radio.c2_end_to_end)`.
 const C2_MODELS: [(&str, bool); 2] = [("end_to_end", true), ("link_level", false)];
 
-fn scaling(req: &Request, dir: &Path) -> Result<(), CliError> {
+/// The runs of `scaling` under `ctx.models`: every scheme, area and seed, under both C2
+/// models (from the cache when an earlier experiment planned them).
+fn scaling_rows(ctx: &Ctx<'_>) -> Result<Arc<Vec<(&'static str, Row)>>, CliError> {
+    if let Some(rows) = ctx.cache.scaling.lock().ok().and_then(|c| c.iter().find(|e| e.0 == ctx.models).map(|e| e.1.clone())) {
+        return Ok(rows);
+    }
+    let req = ctx.req;
     let configs: Vec<(f64, usize)> = AREAS_M.iter().map(|&a| (a, paired_max_bs(a))).collect();
     let total = configs.len() * req.seeds.len() * SCHEMES.len() * C2_MODELS.len();
     let bar = progress(req, "scaling", total);
-    let mut all: Vec<(&str, Row)> = Vec::new();
+    let mut all: Vec<(&'static str, Row)> = Vec::new();
     for (model, end_to_end) in C2_MODELS {
         let grid = compare::Grid {
             configs: configs.clone(),
             seeds: req.seeds.clone(),
             tasks: 30,
             deployers: SCHEMES.iter().map(|s| s.to_string()).collect(),
-            modes: vec![Interference::Orthogonal],
+            modes: vec![ctx.models.interference],
             threads: req.threads,
             options: PlanOptions::default(),
             c2_end_to_end: end_to_end,
+            energy_model: ctx.models.energy,
         };
         let rows = compare::run_with(&grid, &|| bar.inc(1)).map_err(CliError::Other)?;
         all.extend(rows.into_iter().map(|r| (model, r)));
     }
     bar.finish_and_clear();
-    let mut csv = String::from("c2_model,area_m,max_bs,seed,scheme,success_rate,outage_slots,bs_count,c_syn,c_conn\n");
-    for (model, r) in &all {
-        let _ = writeln!(csv, "{model},{},{},{},{},{:.6},{},{},{:.6},{:.6}", r.area_m, r.max_bs, r.seed, r.deployer, r.success_rate, r.outage_slots, r.bs_count, r.c_syn, r.c_conn);
+    let all = Arc::new(all);
+    if let Ok(mut c) = ctx.cache.scaling.lock() {
+        c.push((ctx.models, all.clone()));
+    }
+    Ok(all)
+}
+
+fn opt(x: Option<f64>) -> String {
+    x.map_or(String::new(), |v| format!("{v:.6}"))
+}
+
+fn scaling(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
+    let req = ctx.req;
+    let all = scaling_rows(ctx)?;
+    let mut csv = String::from("c2_model,area_m,max_bs,seed,scheme,success_rate,outage_slots,bs_count,c_syn,c_conn,mean_delivery_s,energy_per_success_kj\n");
+    for (model, r) in all.iter() {
+        let _ = writeln!(
+            csv,
+            "{model},{},{},{},{},{:.6},{},{},{:.6},{:.6},{},{}",
+            r.area_m,
+            r.max_bs,
+            r.seed,
+            r.deployer,
+            r.success_rate,
+            r.outage_slots,
+            r.bs_count,
+            r.c_syn,
+            r.c_conn,
+            opt(r.mean_delivery_s),
+            opt(r.energy_per_success_kj)
+        );
     }
     write(&dir.join("scaling.csv"), &csv)?;
     let mean = |model: &str, scheme: &str, area: f64, f: &dyn Fn(&Row) -> f64| -> f64 {
@@ -134,10 +270,12 @@ fn scaling(req: &Request, dir: &Path) -> Result<(), CliError> {
         ("success_rate", "task success rate", &|r: &Row| r.success_rate),
     ];
     let mut md = format!(
-        "# scaling\n\n`hdnf experiment scaling --seeds {}`: 30 tasks, orthogonal channels, the paper's five \
+        "# scaling\n\n`hdnf experiment scaling --seeds {}{}`: 30 tasks, {}, the paper's five \
          configurations (3000 m with 15 stations … 5000 m with 35), every scheme on the same scenario of each seed. \
          Means over {} seeds; every run is in scaling.csv.\n",
         seeds_text(&req.seeds),
+        models_flags(ctx.models),
+        ctx.models.text(),
         req.seeds.len()
     );
     for (model, _) in C2_MODELS {
@@ -160,6 +298,172 @@ fn scaling(req: &Request, dir: &Path) -> Result<(), CliError> {
         }
     }
     write(&dir.join("scaling.md"), &md)?;
+    Ok(())
+}
+
+/// The metrics of `distributions`: CSV column, caption, y axis, and the value of a run (none
+/// where it is undefined: no task completed).
+const DIST_METRICS: [(&str, &str, &str, fn(&Row) -> Option<f64>); 4] = [
+    ("success_rate", "task success rate", "success rate", |r| Some(r.success_rate)),
+    ("outage_slots", "total outage slots", "outage slots (1 s each)", |r| Some(r.outage_slots as f64)),
+    ("mean_delivery_s", "mean delivery time of the successful tasks", "time (s)", |r| r.mean_delivery_s),
+    ("energy_per_success_kj", "energy per successful task", "energy (kJ)", |r| r.energy_per_success_kj),
+];
+
+/// The `p`-quantile of sorted `xs` (linear interpolation).
+fn quantile(xs: &[f64], p: f64) -> f64 {
+    if xs.is_empty() {
+        return f64::NAN;
+    }
+    let h = p * (xs.len() - 1) as f64;
+    let (i, f) = (h.floor() as usize, h.fract());
+    xs[i] + (xs[(i + 1).min(xs.len() - 1)] - xs[i]) * f
+}
+
+fn distributions(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
+    let req = ctx.req;
+    let all = scaling_rows(ctx)?;
+    let mut csv = String::from("c2_model,area_m,seed,scheme");
+    for (key, ..) in DIST_METRICS {
+        let _ = write!(csv, ",{key}");
+    }
+    csv.push('\n');
+    for (model, r) in all.iter() {
+        let _ = write!(csv, "{model},{},{},{}", r.area_m, r.seed, r.deployer);
+        for (.., f) in DIST_METRICS {
+            let _ = write!(csv, ",{}", opt(f(r)));
+        }
+        csv.push('\n');
+    }
+    write(&dir.join("distributions.csv"), &csv)?;
+    let values = |model: &str, scheme: &str, area: Option<f64>, f: fn(&Row) -> Option<f64>| -> Vec<f64> {
+        let mut xs: Vec<f64> = all.iter().filter(|(m, r)| *m == model && r.deployer == scheme && area.is_none_or(|a| r.area_m == a)).filter_map(|(_, r)| f(r)).collect();
+        xs.sort_by(f64::total_cmp);
+        xs
+    };
+    let mut md = format!(
+        "# distributions\n\n`hdnf experiment distributions --seeds {}{}`: the runs of `scaling` (30 tasks, {}, \
+         the five configurations, {} seeds), as boxplots per scheme: the box spans the quartiles, the thick line is \
+         the median, the whiskers reach the most extreme runs within 1.5 IQR, and every run is a dot. The mean \
+         delivery time and the energy per successful task exist only for runs that completed a task; the tables \
+         give how many did. Every run is in distributions.csv.\n",
+        seeds_text(&req.seeds),
+        models_flags(ctx.models),
+        ctx.models.text(),
+        req.seeds.len()
+    );
+    for (model, _) in C2_MODELS {
+        let _ = writeln!(md, "\n## C2 model `{model}`\n");
+        for (scope, area) in [("all areas", None), ("5000 m", Some(5000.0))] {
+            let panels: Vec<BoxPanel> = DIST_METRICS
+                .iter()
+                .map(|&(_, caption, y, f)| BoxPanel { title: caption.to_string(), y_label: y.to_string(), groups: SCHEMES.iter().map(|sch| (sch.to_string(), values(model, sch, area, f))).collect() })
+                .collect();
+            let file = format!("boxplots_{model}_{}", if area.is_some() { "5000m" } else { "all" });
+            let runs = if area.is_some() { req.seeds.len() } else { req.seeds.len() * AREAS_M.len() };
+            let title = format!("{model} C2, {scope}: {runs} runs per scheme ({})", ctx.models.text().replace('`', ""));
+            hdnf_plot::box_panels(&dir.join(&file), &title, &panels, 2).map_err(plot_err)?;
+            let _ = writeln!(md, "### {scope}\n\n![{model}, {scope}]({file}.png)\n");
+            let _ = writeln!(md, "| scheme | {} |", DIST_METRICS.iter().map(|m| format!("{}: median [IQR] (runs)", m.0)).collect::<Vec<_>>().join(" | "));
+            let _ = writeln!(md, "|---|{}", "---:|".repeat(DIST_METRICS.len()));
+            for sch in SCHEMES {
+                let cells: Vec<String> = DIST_METRICS
+                    .iter()
+                    .map(|&(key, .., f)| {
+                        let xs = values(model, sch, area, f);
+                        let fmtv = |v: f64| if key == "success_rate" { format!("{:.1} %", 100.0 * v) } else { format!("{v:.1}") };
+                        if xs.is_empty() { "– (0)".to_string() } else { format!("{} [{}, {}] ({})", fmtv(quantile(&xs, 0.5)), fmtv(quantile(&xs, 0.25)), fmtv(quantile(&xs, 0.75)), xs.len()) }
+                    })
+                    .collect();
+                let _ = writeln!(md, "| {sch} | {} |", cells.join(" | "));
+            }
+            md.push('\n');
+        }
+    }
+    write(&dir.join("distributions.md"), &md)?;
+    Ok(())
+}
+
+/// `models`: the experiments whose numbers depend on the interference or the energy model,
+/// under each combination other than the default (whose results are the top-level ones),
+/// into `OUT/INTERFERENCE-ENERGY/NAME/`, and a summary across all four.
+fn models(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
+    let req = ctx.req;
+    for m in Models::ALL.into_iter().filter(|&m| m != Models::DEFAULT) {
+        let sub = Ctx { req, models: m, cache: ctx.cache };
+        // The energy model enters neither the SINR nor a deployment, so `sinr-phases` and
+        // `weights` (c_syn) under `paper_linear` would repeat `carried_payload`'s numbers.
+        let names: &[Name] = if m.energy == EnergyModel::CarriedPayload {
+            &[Name::Scaling, Name::Distributions, Name::SinrPhases, Name::Heatmaps, Name::Trajectories, Name::Weights]
+        } else {
+            &[Name::Scaling, Name::Distributions, Name::Heatmaps, Name::Trajectories]
+        };
+        for &n in names {
+            run_one(&sub, n, &dir.join(m.dir()).join(n.dir()))?;
+        }
+    }
+    // The summary: means over the areas and seeds per combination, C2 model and scheme.
+    let mut rows: Vec<(Models, &'static str, &'static str, [f64; 5])> = Vec::new();
+    for m in Models::ALL {
+        let all = scaling_rows(&Ctx { req, models: m, cache: ctx.cache })?;
+        for (c2, _) in C2_MODELS {
+            for sch in SCHEMES {
+                let sel: Vec<&Row> = all.iter().filter(|(c, r)| *c == c2 && r.deployer == sch).map(|(_, r)| r).collect();
+                let mean = |f: &dyn Fn(&Row) -> Option<f64>| {
+                    let xs: Vec<f64> = sel.iter().filter_map(|r| f(r)).collect();
+                    if xs.is_empty() { f64::NAN } else { xs.iter().sum::<f64>() / xs.len() as f64 }
+                };
+                rows.push((
+                    m,
+                    c2,
+                    sch,
+                    [mean(&|r| Some(r.success_rate)), mean(&|r| Some(r.outage_slots as f64)), mean(&|r| Some(r.bs_count as f64)), mean(&|r| Some(r.c_syn)), mean(&|r| r.energy_per_success_kj)],
+                ));
+            }
+        }
+    }
+    let cols = ["success_rate", "outage_slots", "bs_count", "c_syn", "energy_per_success_kj"];
+    let mut csv = format!("interference,energy_model,c2_model,scheme,{}\n", cols.join(","));
+    for (m, c2, sch, v) in &rows {
+        let _ = writeln!(csv, "{},{},{c2},{sch},{}", m.interference.as_str(), m.energy.as_str(), v.iter().map(|x| format!("{x:.6}")).collect::<Vec<_>>().join(","));
+    }
+    write(&dir.join("models.csv"), &csv)?;
+    let mut md = format!(
+        "# models\n\n`hdnf experiment models --seeds {}`: the experiments whose numbers depend on SPEC §3's interference \
+         mode or §6's energy model, under each combination. The default (`orthogonal`, `carried_payload`) is the \
+         top level of docs/results/; the others are here:\n\n",
+        seeds_text(&req.seeds)
+    );
+    for m in Models::ALL.into_iter().filter(|&m| m != Models::DEFAULT) {
+        let d = m.dir();
+        let _ = write!(md, "- {}: [scaling]({d}/scaling/scaling.md), [distributions]({d}/distributions/distributions.md), ", m.text());
+        if m.energy == EnergyModel::CarriedPayload {
+            let _ = write!(md, "[sinr-phases]({d}/sinr-phases/sinr_phases.md), [weights]({d}/weights/weights.md), ");
+        }
+        let _ = writeln!(md, "[heatmaps]({d}/heatmaps/heatmaps.md), [trajectories]({d}/trajectories/trajectories.md)");
+    }
+    md.push_str(
+        "\nThe energy model enters neither the SINR nor any deployment, so `sinr-phases` and `weights` under \
+         `paper_linear` would repeat the `carried_payload` numbers and are not run again. `topologies` and \
+         `training` depend on neither model.\n\nMeans over the five configurations and the seeds (models.csv):\n",
+    );
+    for (c2, _) in C2_MODELS {
+        let _ = writeln!(md, "\n## C2 model `{c2}`\n");
+        for (k, col) in cols.iter().enumerate() {
+            let _ = writeln!(md, "| {col} | {} |", Models::ALL.iter().map(|m| format!("{} / {}", m.interference.as_str(), m.energy.as_str())).collect::<Vec<_>>().join(" | "));
+            let _ = writeln!(md, "|---|{}", "---:|".repeat(Models::ALL.len()));
+            for sch in SCHEMES {
+                let cells: Vec<String> = Models::ALL
+                    .iter()
+                    .map(|&m| rows.iter().find(|r| r.0 == m && r.1 == c2 && r.2 == sch).map_or(f64::NAN, |r| r.3[k]))
+                    .map(|v| if *col == "success_rate" { format!("{:.1} %", 100.0 * v) } else { format!("{v:.2}") })
+                    .collect();
+                let _ = writeln!(md, "| {sch} | {} |", cells.join(" | "));
+            }
+            md.push('\n');
+        }
+    }
+    write(&dir.join("models.md"), &md)?;
     Ok(())
 }
 
@@ -216,6 +520,11 @@ fn fmt_metric(key: &str, v: f64) -> String {
     }
 }
 
+/// The CLI flags that select `models` (none for the defaults).
+fn models_flags(models: Models) -> String {
+    if models == Models::DEFAULT { String::new() } else { format!(" --interference {} --energy-model {}", models.interference.as_str(), models.energy.as_str()) }
+}
+
 fn seeds_text(seeds: &[u64]) -> String {
     match (seeds.first(), seeds.last()) {
         (Some(a), Some(b)) if seeds.len() > 1 && seeds.windows(2).all(|w| w[1] == w[0] + 1) => format!("{a}..{b}"),
@@ -229,8 +538,9 @@ const THRESHOLDS_DB: [f64; 6] = [14.0, 16.0, 18.0, 20.0, 22.0, 24.0];
 /// The phases of SPEC §5, in the order of `coverage::SinrDb`.
 const PHASES: [&str; 3] = ["terminal", "vertical", "corridor"];
 
-fn sinr_phases(req: &Request, dir: &Path) -> Result<(), CliError> {
+fn sinr_phases(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
     use hdnf_core::generator::{GenSpec, generate};
+    let req = ctx.req;
     let schemes = ["hdnf", "matd3_2d"];
     let mut jobs = Vec::new();
     for &area in &AREAS_M {
@@ -243,7 +553,8 @@ fn sinr_phases(req: &Request, dir: &Path) -> Result<(), CliError> {
     // Per phase, the fraction of samples at or above each threshold.
     type Probs = [[f64; THRESHOLDS_DB.len()]; 3];
     let probs: Vec<Probs> = parallel(req, "sinr-phases", &jobs, |&(area, seed, scheme)| {
-        let s = generate(&GenSpec { area_m: area, tasks: 30, max_bs: paired_max_bs(area), seed });
+        let mut s = generate(&GenSpec { area_m: area, tasks: 30, max_bs: paired_max_bs(area), seed });
+        ctx.models.apply(&mut s);
         let r = plan_with(&s, scheme).map_err(|e| format!("{area} m seed {seed}: {e}"))?;
         let ev = hdnf_core::coverage::evaluate(&s, &r.deployment.bs);
         let mut p = [[0.0; THRESHOLDS_DB.len()]; 3];
@@ -270,11 +581,13 @@ fn sinr_phases(req: &Request, dir: &Path) -> Result<(), CliError> {
         if xs.is_empty() { f64::NAN } else { xs.iter().sum::<f64>() / xs.len() as f64 }
     };
     let mut md = format!(
-        "# sinr-phases\n\n`hdnf experiment sinr-phases --seeds {}`: for each scheme's planned deployment (30 tasks, \
-         orthogonal channels), the share of SPEC §5's samples of each flight phase whose C2 SINR (every station \
+        "# sinr-phases\n\n`hdnf experiment sinr-phases --seeds {}{}`: for each scheme's planned deployment (30 tasks, \
+         {}), the share of SPEC §5's samples of each flight phase whose C2 SINR (every station \
          counted, as `hdnf evaluate`) is at least the threshold. Means over {} seeds; every value is in \
          sinr_phases.csv.\n",
         seeds_text(&req.seeds),
+        models_flags(ctx.models),
+        ctx.models.text(),
         req.seeds.len()
     );
     for (k, phase) in PHASES.iter().enumerate() {
@@ -317,8 +630,9 @@ fn weight_grid() -> Vec<[f64; 3]> {
     out
 }
 
-fn weights(req: &Request, dir: &Path) -> Result<(), CliError> {
+fn weights(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
     use hdnf_core::generator::{GenSpec, generate};
+    let req = ctx.req;
     const AREA_M: f64 = 3000.0;
     let grid = weight_grid();
     let jobs: Vec<([f64; 3], u64)> = grid.iter().flat_map(|&w| req.seeds.iter().map(move |&seed| (w, seed))).collect();
@@ -326,6 +640,7 @@ fn weights(req: &Request, dir: &Path) -> Result<(), CliError> {
     let metrics = parallel(req, "weights", &jobs, |&(w, seed)| {
         let mut s = generate(&GenSpec { area_m: AREA_M, tasks: 30, max_bs: paired_max_bs(AREA_M), seed });
         s.weights.phase = w;
+        ctx.models.apply(&mut s);
         let r = plan_with(&s, deployer).map_err(|e| format!("weights {w:?} seed {seed}: {e}"))?;
         Ok((r.metrics.c_syn, r.metrics.success_rate, r.metrics.bs_count))
     })?;
@@ -345,12 +660,14 @@ fn weights(req: &Request, dir: &Path) -> Result<(), CliError> {
     let worst = points.iter().copied().fold(None::<(f64, f64, f64, f64)>, |b, p| if b.is_none_or(|b| p.3 < b.3) { Some(p) } else { b });
     let default = hdnf_core::scenario::Weights::default().phase;
     let mut md = format!(
-        "# weights\n\n`hdnf experiment weights --seeds {}`: the default deployer (`{deployer}`) plans the {AREA_M} m \
-         configuration (30 tasks, 15 stations) with the phase weights (ω_t, ω_v, ω_c) of eq. 25 on a 0.1 grid of \
+        "# weights\n\n`hdnf experiment weights --seeds {}{}`: the default deployer (`{deployer}`) plans the {AREA_M} m \
+         configuration (30 tasks, 15 stations, {}) with the phase weights (ω_t, ω_v, ω_c) of eq. 25 on a 0.1 grid of \
          the simplex (66 points), and the plot shows the mean c_syn of its deployment over {} seeds. The weights \
          enter c_syn directly and the pruning of Algorithm 3 (which keeps c_syn within ε). Every run is in \
          weights.csv.\n\n![weights](weights.png)\n\n",
         seeds_text(&req.seeds),
+        models_flags(ctx.models),
+        ctx.models.text(),
         req.seeds.len()
     );
     for (name, p) in [("highest", best), ("lowest", worst)] {

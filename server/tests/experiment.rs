@@ -1,5 +1,7 @@
 //! `hdnf experiment` regenerates the committed numbers of docs/results/: the topologies
-//! exactly, and the scaling runs of one seed row by row (docs/REPRODUCTION.md cites both).
+//! exactly, and one seed of `scaling` (which `distributions` draws), `sinr-phases`,
+//! `heatmaps` and, for `models`, `sinr-phases` under co-channel interference, row by row
+//! (docs/REPRODUCTION.md cites them).
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -65,7 +67,7 @@ fn scaling_seed_0_matches_the_committed_csv() {
     let want: HashMap<_, _> = want.into_iter().map(|r| (key(&r), r)).collect();
     for g in &got {
         let w = want.get(&key(g)).unwrap_or_else(|| panic!("no committed row for {:?}", key(g)));
-        for (col, tol) in [("success_rate", 1e-9), ("outage_slots", 0.0), ("bs_count", 0.0), ("c_syn", 1e-6), ("c_conn", 1e-6)] {
+        for (col, tol) in [("success_rate", 1e-9), ("outage_slots", 0.0), ("bs_count", 0.0), ("c_syn", 1e-6), ("c_conn", 1e-6), ("mean_delivery_s", 1e-6), ("energy_per_success_kj", 1e-6)] {
             assert!(close(&g[col], &w[col], tol), "{:?} {col}: {} now, {} committed", key(g), g[col], w[col]);
         }
     }
@@ -94,12 +96,59 @@ fn sinr_phases_seed_0_matches_the_committed_csv() {
     }
 }
 
+/// Seed 0 of `heatmaps` (28 plans): each panel's plan and the covered share of its map.
+#[test]
+fn heatmaps_seed_0_match_the_committed_csv() {
+    let out = out_dir("heatmaps");
+    let (code, err) = run(&["experiment", "heatmaps", "--seeds", "0", "--quiet", "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let got = rows(&out.join("heatmaps.csv"));
+    let want = rows(&repo().join("docs/results/heatmaps/heatmaps.csv"));
+    assert_eq!(got.len(), 2 * 2 * 7, "2 areas × 2 C2 models × 7 schemes");
+    assert_eq!(got.len(), want.len());
+    for (g, w) in got.iter().zip(&want) {
+        for (col, tol) in [("area_m", 0.0), ("c2_model", 0.0), ("scheme", 0.0), ("bs_count", 0.0), ("outage_slots", 0.0), ("uavs_with_outage", 0.0), ("success_rate", 1e-9), ("covered_share_cruise", 1e-6), ("tasks_uncovered_cruise", 0.0)] {
+            assert!(close(&g[col], &w[col], tol), "{col}: {g:?} against {w:?}");
+        }
+    }
+    // The non-learned optimiser flies no outage slot at either area (SPEC §11, end-to-end).
+    assert!(got.iter().filter(|r| r["scheme"] == "greedy3d" && r["c2_model"] == "end_to_end").all(|r| r["outage_slots"] == "0"));
+    for f in ["heatmap_3000m_end_to_end.png", "heatmap_5000m_link_level.svg", "heatmaps.md"] {
+        assert!(out.join(f).metadata().map(|m| m.len() > 1000).unwrap_or(false), "{f}");
+    }
+}
+
+/// `models`' numbers come from the same code under other models: seed 0 of `sinr-phases` under
+/// co-channel interference against `models`' committed CSV.
+#[test]
+fn co_channel_sinr_phases_seed_0_match_the_committed_csv() {
+    let out = out_dir("models-co-channel");
+    let (code, err) = run(&["experiment", "sinr-phases", "--seeds", "0", "--interference", "co_channel", "--quiet", "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let got = rows(&out.join("sinr_phases.csv"));
+    let want: Vec<_> = rows(&repo().join("docs/results/models/co_channel-carried_payload/sinr-phases/sinr_phases.csv")).into_iter().filter(|r| r["seed"] == "0").collect();
+    assert_eq!(got.len(), want.len());
+    assert!(!got.is_empty());
+    for (g, w) in got.iter().zip(&want) {
+        assert!(close(&g["probability"], &w["probability"], 1e-9), "{g:?} against {w:?}");
+    }
+    // For each area, scheme and phase, the probability falls as the threshold rises.
+    for w in got.windows(2) {
+        if w[0]["area_m"] == w[1]["area_m"] && w[0]["scheme"] == w[1]["scheme"] && w[0]["phase"] == w[1]["phase"] {
+            let (a, b): (f64, f64) = (w[0]["probability"].parse().unwrap(), w[1]["probability"].parse().unwrap());
+            assert!(b <= a + 1e-12, "{:?} then {:?}", w[0], w[1]);
+        }
+    }
+}
+
 #[test]
 fn bad_experiment_input_exits_2() {
     for (args, names) in [
         (vec!["experiment", "nonsense"], "nonsense"),
         (vec!["experiment", "scaling", "--seeds", "x"], "--seeds"),
         (vec!["experiment", "scaling", "--threads", "0"], "--threads"),
+        (vec!["experiment", "scaling", "--interference", "loud"], "--interference"),
+        (vec!["experiment", "scaling", "--energy-model", "x"], "--energy-model"),
     ] {
         let (code, err) = run(&args);
         assert_eq!(code, 2, "{args:?}: {err}");

@@ -9,6 +9,9 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+mod panels;
+pub use panels::{BoxPanel, HeatPanel, HeatScale, IsoPanel, box_panels, heatmap_panels, isometric_panels};
+
 /// Why a figure could not be drawn.
 #[derive(Debug, thiserror::Error)]
 pub enum PlotError {
@@ -78,26 +81,36 @@ pub fn both(
     svg_f: impl Fn(&DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
     png_f: impl Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<(), String>,
 ) -> Result<(), PlotError> {
+    both_sized(base, (1000, 600), svg_f, png_f)
+}
+
+/// [`both`], at `size_px` (width, height).
+pub fn both_sized(
+    base: &Path,
+    size_px: (u32, u32),
+    svg_f: impl Fn(&DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
+    png_f: impl Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<(), String>,
+) -> Result<(), PlotError> {
     register_font();
     if let Some(dir) = base.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(|e| draw_err(base, e))?;
     }
     let svg = base.with_extension("svg");
     {
-        let root = SVGBackend::new(&svg, (1000, 600)).into_drawing_area();
+        let root = SVGBackend::new(&svg, size_px).into_drawing_area();
         svg_f(&root).map_err(|e| draw_err(&svg, e))?;
         root.present().map_err(|e| draw_err(&svg, e))?;
     }
     let png = base.with_extension("png");
     {
-        let root = BitMapBackend::new(&png, (1000, 600)).into_drawing_area();
+        let root = BitMapBackend::new(&png, size_px).into_drawing_area();
         png_f(&root).map_err(|e| draw_err(&png, e))?;
         root.present().map_err(|e| draw_err(&png, e))?;
     }
     Ok(())
 }
 
-fn range(vals: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+pub(crate) fn range(vals: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for v in vals.filter(|v| v.is_finite()) {
         lo = lo.min(v);

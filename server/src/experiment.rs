@@ -285,7 +285,7 @@ fn scaling(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
                 .iter()
                 .map(|s| Series { name: s.to_string(), points: AREAS_M.iter().map(|&a| (a, mean(model, s, a, *f))).filter(|p| p.1.is_finite()).collect(), raw: vec![] })
                 .collect();
-            let title = format!("{label} against the area ({model} C2)");
+            let title = format!("{label} against the area ({model} C2){}", models_suffix(ctx.models));
             hdnf_plot::line_chart(&dir.join(format!("{key}_{model}")), &series, &Labels { title: &title, x: "area side (m)", y: label }).map_err(plot_err)?;
             let _ = writeln!(md, "![{label}]({key}_{model}.png)\n");
             let _ = writeln!(md, "| {label} | {} |", AREAS_M.iter().map(|a| format!("{a} m")).collect::<Vec<_>>().join(" | "));
@@ -520,6 +520,11 @@ fn fmt_metric(key: &str, v: f64) -> String {
     }
 }
 
+/// For a figure's title: ", co_channel, paper_linear" (nothing for the defaults).
+fn models_suffix(models: Models) -> String {
+    if models == Models::DEFAULT { String::new() } else { format!(", {}, {}", models.interference.as_str(), models.energy.as_str()) }
+}
+
 /// The CLI flags that select `models` (none for the defaults).
 fn models_flags(models: Models) -> String {
     if models == Models::DEFAULT { String::new() } else { format!(" --interference {} --energy-model {}", models.interference.as_str(), models.energy.as_str()) }
@@ -601,7 +606,7 @@ fn sinr_phases(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
                 });
             }
         }
-        let title = format!("{phase} phase: P(SINR ≥ threshold)");
+        let title = format!("{phase} phase: P(SINR ≥ threshold){}", models_suffix(ctx.models));
         hdnf_plot::line_chart(&dir.join(format!("sinr_{phase}")), &series, &Labels { title: &title, x: "threshold (dB)", y: "C2 satisfaction probability" }).map_err(plot_err)?;
         let _ = writeln!(md, "\n## {phase}\n\n![{phase}](sinr_{phase}.png)\n");
         let _ = writeln!(md, "| scheme, area | {} |", THRESHOLDS_DB.iter().map(|g| format!("{g} dB")).collect::<Vec<_>>().join(" | "));
@@ -655,7 +660,7 @@ fn weights(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
         if xs.is_empty() { f64::NAN } else { xs.iter().sum::<f64>() / xs.len() as f64 }
     };
     let points: Vec<(f64, f64, f64, f64)> = grid.iter().map(|w| (w[0], w[1], w[2], mean_at(w, &|r| r.2))).filter(|p| p.3.is_finite()).collect();
-    hdnf_plot::ternary(&dir.join("weights"), &format!("c_syn of the planned deployment ({deployer}, {AREA_M} m)"), ["ω_t = 1 (terminal)", "ω_v = 1 (vertical)", "ω_c = 1 (corridor)"], "c_syn", &points).map_err(plot_err)?;
+    hdnf_plot::ternary(&dir.join("weights"), &format!("c_syn of the planned deployment ({deployer}, {AREA_M} m){}", models_suffix(ctx.models)), ["ω_t = 1 (terminal)", "ω_v = 1 (vertical)", "ω_c = 1 (corridor)"], "c_syn", &points).map_err(plot_err)?;
     let best = points.iter().copied().fold(None::<(f64, f64, f64, f64)>, |b, p| if b.is_none_or(|b| p.3 > b.3) { Some(p) } else { b });
     let worst = points.iter().copied().fold(None::<(f64, f64, f64, f64)>, |b, p| if b.is_none_or(|b| p.3 < b.3) { Some(p) } else { b });
     let default = hdnf_core::scenario::Weights::default().phase;

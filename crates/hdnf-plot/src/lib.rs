@@ -137,8 +137,13 @@ pub fn line_chart(base: &Path, series: &[Series], labels: &Labels<'_>) -> Result
     let (Some(xr), Some(yr)) = (xs, ys) else { return Err(PlotError::Empty(base.display().to_string())) };
     fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, series: &[Series], labels: &Labels<'_>, xr: (f64, f64), yr: (f64, f64)) -> Result<(), String> {
         root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let mut chart = ChartBuilder::on(root)
-            .caption(labels.title, ("sans-serif", 26))
+        let root = root.titled(labels.title, ("sans-serif", 26)).map_err(|e| e.to_string())?;
+        // The legend sits right of the plot, so that it covers no point: as wide as the
+        // longest name (about 9 px a character at 16 px).
+        let longest = series.iter().map(|s| s.name.chars().count()).max().unwrap_or(0) as u32;
+        let legend_w = (longest * 9 + 60).min(root.dim_in_pixel().0 / 3);
+        let (plot, legend) = root.split_horizontally(root.dim_in_pixel().0 - legend_w);
+        let mut chart = ChartBuilder::on(&plot)
             .margin(16)
             .x_label_area_size(50)
             .y_label_area_size(80)
@@ -170,33 +175,14 @@ pub fn line_chart(base: &Path, series: &[Series], labels: &Labels<'_>) -> Result
             let c = PALETTE[k % PALETTE.len()];
             chart
                 .draw_series(LineSeries::new(s.points.iter().copied(), c.stroke_width(3)))
-                .map_err(|e| e.to_string())?
-                .label(s.name.clone())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+                .map_err(|e| e.to_string())?;
         }
-        // The legend goes to the corner whose quarter of the plot holds the fewest points.
-        let corner = |right: bool, upper: bool| {
-            let (x0, x1) = if right { (xr.0 + 0.6 * (xr.1 - xr.0), xr.1) } else { (xr.0, xr.0 + 0.4 * (xr.1 - xr.0)) };
-            let (y0, y1) = if upper { (yr.0 + 0.6 * (yr.1 - yr.0), yr.1) } else { (yr.0, yr.0 + 0.4 * (yr.1 - yr.0)) };
-            series.iter().flat_map(|s| s.points.iter()).filter(|p| p.0 >= x0 && p.0 <= x1 && p.1 >= y0 && p.1 <= y1).count()
-        };
-        let position = [
-            (corner(true, false), SeriesLabelPosition::LowerRight),
-            (corner(true, true), SeriesLabelPosition::UpperRight),
-            (corner(false, false), SeriesLabelPosition::LowerLeft),
-            (corner(false, true), SeriesLabelPosition::UpperLeft),
-        ]
-        .into_iter()
-        .min_by_key(|c| c.0)
-        .map_or(SeriesLabelPosition::LowerRight, |c| c.1);
-        chart
-            .configure_series_labels()
-            .position(position)
-            .background_style(WHITE.mix(0.9))
-            .border_style(RGBColor(180, 180, 180))
-            .label_font(("sans-serif", 16))
-            .draw()
-            .map_err(|e| e.to_string())?;
+        for (k, s) in series.iter().enumerate() {
+            let c = PALETTE[k % PALETTE.len()];
+            let y = 40 + 26 * k as i32;
+            legend.draw(&PathElement::new(vec![(4, y), (30, y)], c.stroke_width(3))).map_err(|e| e.to_string())?;
+            legend.draw(&Text::new(s.name.clone(), (36, y - 9), ("sans-serif", 16))).map_err(|e| e.to_string())?;
+        }
         Ok(())
     }
     both(base, |r| draw(r, series, labels, xr, yr), |r| draw(r, series, labels, xr, yr))

@@ -9,7 +9,7 @@ use hdnf_core::plan::{PlanResult, UavOut};
 use hdnf_core::scenario::Scenario;
 use hdnf_plot::{HeatPanel, HeatScale, IsoPanel};
 
-use super::{C2_MODELS, Ctx, SCHEMES, models_flags, parallel, plan_with, plot_err, write};
+use super::{C2_MODELS, Ctx, SCHEMES, models_flags, models_suffix, parallel, plan_with, plot_err, write};
 use crate::cli::CliError;
 
 /// The areas of both figures (the paper's smallest and largest).
@@ -162,7 +162,7 @@ pub(super) fn heatmaps(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
             });
         }
         let file = format!("heatmap_{area:.0}m_{c2}");
-        let title = format!("{area:.0} m × {area:.0} m, seed {seed}, {c2} C2: coverage at {alt:.0} m");
+        let title = format!("{area:.0} m × {area:.0} m, seed {seed}, {c2} C2{}: coverage at {alt:.0} m", models_suffix(ctx.models));
         hdnf_plot::heatmap_panels(&dir.join(&file), &title, &panels, &scale, 4).map_err(plot_err)?;
         let _ = writeln!(md, "\n## {area:.0} m, `{c2}` C2\n\n![{area:.0} m, {c2}]({file}.png)\n");
         let _ = writeln!(md, "| scheme | stations | share of the map covered | tasks uncovered | outage slots | UAVs with an outage | success rate |\n|---|---:|---:|---:|---:|---:|---:|");
@@ -246,7 +246,7 @@ pub(super) fn trajectories(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
                 outage_paths_m: r.result.uavs.iter().flat_map(outage_paths).collect(),
             });
         }
-        let title = format!("{area:.0} m × {area:.0} m, seed {seed}, {c2} C2: 3D routes (x, y, altitude in m)");
+        let title = format!("{area:.0} m × {area:.0} m, seed {seed}, {c2} C2{}: 3D routes (x, y, altitude in m)", models_suffix(ctx.models));
         hdnf_plot::isometric_panels(&dir.join(format!("isometric_{area:.0}m_{c2}")), &title, &panels, 4).map_err(plot_err)?;
     }
     write(&dir.join("trajectories.csv"), &csv)?;

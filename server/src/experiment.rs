@@ -15,7 +15,7 @@
 //!   weights (ω_t, ω_v, ω_c), as a ternary plot.
 //! - `topologies`: chain, tree and mesh backhaul graphs with their λ2.
 //! - `training`: the training figures of the learned deployers, from `models/*.csv`.
-//! - `models`: the experiments whose numbers depend on them under both interference modes
+//! - `models`: every experiment whose numbers depend on them under both interference modes
 //!   (SPEC §3) and both energy models (SPEC §6).
 //! - `all`: every one of them, into `OUT/NAME/`.
 
@@ -126,7 +126,7 @@ impl Models {
         s.fleet.energy_model = self.energy;
     }
 
-    /// For the summaries: "orthogonal channels, carried-payload energy".
+    /// For the summaries: "`orthogonal` interference, `carried_payload` energy".
     fn text(self) -> String {
         format!("`{}` interference, `{}` energy", self.interference.as_str(), self.energy.as_str())
     }
@@ -391,14 +391,10 @@ fn models(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
     let req = ctx.req;
     for m in Models::ALL.into_iter().filter(|&m| m != Models::DEFAULT) {
         let sub = Ctx { req, models: m, cache: ctx.cache };
-        // The energy model enters neither the SINR nor a deployment, so `sinr-phases` and
-        // `weights` (c_syn) under `paper_linear` would repeat `carried_payload`'s numbers.
-        let names: &[Name] = if m.energy == EnergyModel::CarriedPayload {
-            &[Name::Scaling, Name::Distributions, Name::SinrPhases, Name::Heatmaps, Name::Trajectories, Name::Weights]
-        } else {
-            &[Name::Scaling, Name::Distributions, Name::Heatmaps, Name::Trajectories]
-        };
-        for &n in names {
+        // The energy model changes which tasks Stage One can assign, and so the corridors a
+        // deployer covers: every experiment runs under every combination.
+        let names = [Name::Scaling, Name::Distributions, Name::SinrPhases, Name::Heatmaps, Name::Trajectories, Name::Weights];
+        for n in names {
             run_one(&sub, n, &dir.join(m.dir()).join(n.dir()))?;
         }
     }
@@ -436,16 +432,18 @@ fn models(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
     );
     for m in Models::ALL.into_iter().filter(|&m| m != Models::DEFAULT) {
         let d = m.dir();
-        let _ = write!(md, "- {}: [scaling]({d}/scaling/scaling.md), [distributions]({d}/distributions/distributions.md), ", m.text());
-        if m.energy == EnergyModel::CarriedPayload {
-            let _ = write!(md, "[sinr-phases]({d}/sinr-phases/sinr_phases.md), [weights]({d}/weights/weights.md), ");
-        }
-        let _ = writeln!(md, "[heatmaps]({d}/heatmaps/heatmaps.md), [trajectories]({d}/trajectories/trajectories.md)");
+        let _ = writeln!(
+            md,
+            "- {}: [scaling]({d}/scaling/scaling.md), [distributions]({d}/distributions/distributions.md), \
+             [sinr-phases]({d}/sinr-phases/sinr_phases.md), [heatmaps]({d}/heatmaps/heatmaps.md), \
+             [trajectories]({d}/trajectories/trajectories.md), [weights]({d}/weights/weights.md)",
+            m.text()
+        );
     }
     md.push_str(
-        "\nThe energy model enters neither the SINR nor any deployment, so `sinr-phases` and `weights` under \
-         `paper_linear` would repeat the `carried_payload` numbers and are not run again. `topologies` and \
-         `training` depend on neither model.\n\nMeans over the five configurations and the seeds (models.csv):\n",
+        "\nThe energy model enters the deployments too: it decides which tasks Stage One can assign, and so \
+         which corridors a deployer covers. `topologies` and `training` depend on neither model.\n\nMeans over \
+         the five configurations and the seeds (models.csv):\n",
     );
     for (c2, _) in C2_MODELS {
         let _ = writeln!(md, "\n## C2 model `{c2}`\n");

@@ -353,7 +353,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             if max_replans > 8 {
                 return Err(CliError::Input(format!("--max-replans: {max_replans} is outside [0, 8]")));
             }
-            use hdnf_core::scenario::{Interference, limits};
+            use hdnf_core::scenario::limits;
             let seeds = crate::compare::parse_seeds(&seeds).map_err(CliError::Input)?;
             let deployers: Vec<String> = deployers.split(',').map(|d| d.trim().to_string()).collect();
             for d in &deployers {
@@ -363,11 +363,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             }
             let modes = interference
                 .split(',')
-                .map(|m| match m.trim() {
-                    "orthogonal" => Ok(Interference::Orthogonal),
-                    "co_channel" => Ok(Interference::CoChannel),
-                    other => Err(CliError::Input(format!("--interference: unknown mode `{other}` (orthogonal, co_channel)"))),
-                })
+                .map(|m| crate::compare::parse_interference(m.trim()).map_err(CliError::Input))
                 .collect::<Result<Vec<_>, _>>()?;
             let configs = areas
                 .split(',')

@@ -185,6 +185,14 @@ pub fn csv(rows: &[Row]) -> String {
     out
 }
 
+/// An interference mode by its JSON name, as `--interference` takes it.
+pub fn parse_interference(name: &str) -> Result<Interference, String> {
+    [Interference::Orthogonal, Interference::CoChannel]
+        .into_iter()
+        .find(|m| m.as_str() == name)
+        .ok_or_else(|| format!("--interference: unknown mode `{name}` (orthogonal, co_channel)"))
+}
+
 /// Parses `0..9` (inclusive), `3`, or `1,4,7`.
 pub fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {
     let bad = || format!("--seeds: `{text}` is not a seed list (e.g. 0..9, 5, or 1,2,3)");

@@ -103,11 +103,7 @@ impl Models {
 
     /// From the CLI's `--interference` and `--energy-model`.
     pub fn parse(interference: &str, energy: &str) -> Result<Models, String> {
-        let interference = match interference {
-            "orthogonal" => Interference::Orthogonal,
-            "co_channel" => Interference::CoChannel,
-            other => return Err(format!("--interference: unknown mode `{other}` (orthogonal, co_channel)")),
-        };
+        let interference = compare::parse_interference(interference)?;
         let energy = match energy {
             "carried_payload" => EnergyModel::CarriedPayload,
             "paper_linear" => EnergyModel::PaperLinear,
@@ -310,7 +306,8 @@ const DIST_METRICS: [(&str, &str, &str, fn(&Row) -> Option<f64>); 4] = [
     ("energy_per_success_kj", "energy per successful task", "energy (kJ)", |r| r.energy_per_success_kj),
 ];
 
-/// The `p`-quantile of sorted `xs` (linear interpolation).
+/// The `p`-quantile of sorted `xs` (linear interpolation), in f64: the tables print what
+/// plotters' `Quartiles` (f32) would round.
 fn quantile(xs: &[f64], p: f64) -> f64 {
     if xs.is_empty() {
         return f64::NAN;

@@ -385,9 +385,11 @@ async function main() {
     const logAll = await page.evaluate(() => window.hdnfTest.replanLog());
     const log5 = logAll.slice(logAll.length - times.length);
     {
+      const slowest = (log, n) => log.map((e, k) => ({ k, ...e })).sort((a, b) => b.ms - a.ms).slice(0, n)
+        .map((e) => `#${e.k} ${e.kind} ${e.ms.toFixed(0)} ms ${e.legs_replanned}/${e.legs_total}${e.reason ? ` (${e.reason})` : ''}`).join(', ');
       const log3 = logAll.slice(0, logAll.length - times.length);
-      const slow3 = log3.map((e, k) => ({ k, ...e })).sort((a, b) => b.ms - a.ms).slice(0, 3);
-      summary.push(`  3000 m re-plans: n = ${log3.length}, slowest: ${slow3.map((e) => `#${e.k} ${e.kind} ${e.ms.toFixed(0)} ms ${e.legs_replanned}/${e.legs_total}${e.reason ? ` (${e.reason})` : ''}`).join(', ')}`);
+      summary.push(`  3000 m re-plans: n = ${log3.length}, slowest: ${slowest(log3, 3)}`);
+      summary.push(`  5000 m re-plans: n = ${log5.length}, slowest: ${slowest(log5, 5)}`);
     }
     for (const kind of ['drag', 'move', 'end']) {
       const xs = log5.filter((e) => e.kind === kind);

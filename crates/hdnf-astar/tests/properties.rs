@@ -5,7 +5,7 @@ use std::cell::RefCell;
 use std::cmp::{Ordering, Reverse};
 use std::collections::{BinaryHeap, VecDeque};
 
-use hdnf_astar::{Lattice, Neighbourhood, NodeClass, OutagesToGo, Path, SearchError, Searcher, astar};
+use hdnf_astar::{ColumnCostToGo, Lattice, Neighbourhood, NodeClass, OutagesToGo, Path, SearchError, Searcher, astar};
 use proptest::prelude::*;
 
 #[derive(Debug, Clone)]
@@ -394,7 +394,7 @@ proptest! {
         prop_assert_eq!(field.at(c.goal), 0);
         let plain = astar(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v]);
         let bounded = Searcher::new(&c.lattice).search_with_outage_bound(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], |v| field.at(v));
-        let skipped = Searcher::new(&c.lattice).search_runs(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], |v| field.at(v), |_| {}, false);
+        let skipped = Searcher::new(&c.lattice).search_runs(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], |v| field.at(v), |_| 0.0, |_| {}, false);
         for other in [bounded, skipped] {
             match (&plain, other) {
                 (Ok(a), Ok(b)) => {
@@ -463,5 +463,132 @@ proptest! {
         let path = astar(&lattice, start, goal, 1.0, |_| NodeClass::Open { penalty: 0.0 }).expect("reachable");
         prop_assert!(h <= path.cost * (1.0 + 1e-12), "heuristic {} above the optimum {}", h, path.cost);
         prop_assert!((path.cost - h).abs() <= 1e-9 * path.cost.max(1.0), "heuristic {} vs optimum {}", h, path.cost);
+    }
+}
+
+/// Per column, the smallest penalty of an open node at a horizontal layer (`None`: none is
+/// open), scaled by `frac` ≤ 1: a lower bound for `ColumnCostToGo`.
+fn column_penalties(c: &Case, frac: f64) -> Vec<Option<f64>> {
+    let l = &c.lattice;
+    let columns = l.nx * l.ny;
+    (0..columns)
+        .map(|col| {
+            (l.min_horizontal_layer..l.nz)
+                .filter_map(|z| match c.classes[col + columns * z] {
+                    NodeClass::Open { penalty } => Some(penalty * frac),
+                    NodeClass::Blocked => None,
+                })
+                .fold(None, |m: Option<f64>, p| Some(m.map_or(p, |m| m.min(p))))
+        })
+        .collect()
+}
+
+/// Reference column costs: Dijkstra from the goal's column over the 8-connected columns, where
+/// entering a column costs `w` times the horizontal move's length plus its penalty (none for the
+/// goal's column; a column with `None` is never entered).
+fn column_costs(c: &Case, pens: &[Option<f64>]) -> Vec<f64> {
+    let l = &c.lattice;
+    let columns = l.nx * l.ny;
+    let gc = c.goal % columns;
+    let mut dist = vec![f64::INFINITY; columns];
+    let mut heap = BinaryHeap::from([Reverse((F(0.0), gc))]);
+    dist[gc] = 0.0;
+    while let Some(Reverse((F(d), x))) = heap.pop() {
+        if d > dist[x] {
+            continue;
+        }
+        let p = if x == gc { Some(0.0) } else { pens[x] };
+        let Some(p) = p else { continue };
+        let (ix, iy) = ((x % l.nx) as i64, (x / l.nx) as i64);
+        for dy in -1i64..=1 {
+            for dx in -1i64..=1 {
+                let (u, v) = (ix + dx, iy + dy);
+                if (dx, dy) == (0, 0) || u < 0 || v < 0 || u >= l.nx as i64 || v >= l.ny as i64 {
+                    continue;
+                }
+                let y = u as usize + l.nx * v as usize;
+                let len = ((dx as f64 * l.cell_m[0]).powi(2) + (dy as f64 * l.cell_m[1]).powi(2)).sqrt();
+                let nd = d + c.w * len + p;
+                if nd < dist[y] {
+                    dist[y] = nd;
+                    heap.push(Reverse((F(nd), y)));
+                }
+            }
+        }
+    }
+    dist
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 1000, ..ProptestConfig::default() })]
+
+    /// The penalty bound of `ColumnCostToGo` is admissible and consistent on every move into an
+    /// open node, and a search that uses it returns a path of the cost Dijkstra finds (or the
+    /// same fallback optimum).
+    #[test]
+    fn column_cost_to_go_keeps_the_optimum(c in case_strategy(), frac in prop_oneof![Just(1.0f64), 0.0f64..1.0]) {
+        let pens = column_penalties(&c, frac);
+        let mut to_go = ColumnCostToGo::default();
+        to_go.run(&c.lattice, c.start, c.goal, c.w, |col| pens[col]);
+        let hood = Neighbourhood::new(&c.lattice).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        for v in 0..c.lattice.len() {
+            let b = to_go.bound(&c.lattice, v);
+            prop_assert!(b >= 0.0);
+            let mut bad = None;
+            hood.for_each(v, |u, len_m| {
+                // Moving v → u into an open node.
+                if !is_blocked(c.classes[u]) && b > step_cost(&c, len_m, u) + to_go.bound(&c.lattice, u) + 1e-9 * b.max(1.0) {
+                    bad = Some(u);
+                }
+            });
+            prop_assert!(bad.is_none(), "not consistent on {} -> {:?}", v, bad);
+        }
+        prop_assert_eq!(to_go.bound(&c.lattice, c.goal), 0.0);
+        let plain = astar(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v]);
+        let bounded = Searcher::new(&c.lattice).search_runs(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], |_| 0, |v| to_go.bound(&c.lattice, v), |_| {}, true);
+        match (plain, bounded) {
+            (Ok(a), Ok(b)) => {
+                prop_assert_eq!(a.feasible, b.feasible);
+                prop_assert_eq!(a.outage_nodes, b.outage_nodes);
+                prop_assert!(close(a.cost, b.cost), "cost {} vs {} with the bound", a.cost, b.cost);
+                if a.feasible {
+                    let (_, ref_cost, _) = walk_cost(&c, &reference(&c, false).ok_or_else(|| TestCaseError::fail("no reference"))?.2)?;
+                    prop_assert!(close(b.cost, ref_cost), "cost {} vs Dijkstra {}", b.cost, ref_cost);
+                }
+            }
+            (Err(a), Err(b)) => prop_assert_eq!(a, b),
+            (a, b) => prop_assert!(false, "{:?} vs {:?}", a, b),
+        }
+    }
+
+    /// Lowering column penalties outside the shadow of a set of columns leaves the bound at
+    /// each of those columns no higher than the new exact column cost.
+    #[test]
+    fn shadow_covers_every_lowering_that_matters(
+        c in case_strategy(),
+        picks in proptest::collection::vec(0usize..1000, 1..8),
+        lower in proptest::collection::vec((0usize..1000, 0.0f64..1.0), 1..20),
+    ) {
+        let l = &c.lattice;
+        let columns = l.nx * l.ny;
+        let pens = column_penalties(&c, 1.0);
+        let mut old = ColumnCostToGo::default();
+        old.run(l, c.start, c.goal, c.w, |col| pens[col]);
+        let asked: Vec<usize> = picks.iter().map(|&p| p % columns).collect();
+        let mut shadow = vec![0u64; columns.div_ceil(64)];
+        old.shadow(l, asked.iter().copied(), &mut shadow);
+        let in_shadow = |col: usize| shadow[col / 64] >> (col % 64) & 1 == 1;
+        // Lower (or open) some columns outside the shadow.
+        let mut new_pens = pens.clone();
+        for &(col, f) in &lower {
+            let col = col % columns;
+            if !in_shadow(col) {
+                new_pens[col] = Some(new_pens[col].map_or(0.0, |p| p * f));
+            }
+        }
+        let exact = column_costs(&c, &new_pens);
+        for &col in &asked {
+            prop_assert!(old.column(col) <= exact[col] * (1.0 + 1e-9) + 1e-9, "column {}: old bound {} > new cost {}", col, old.column(col), exact[col]);
+        }
     }
 }

@@ -8,6 +8,10 @@
 //! backhaul cut at the depot, and with three stations moved and the backhaul joined again (the
 //! browser test's worst case).
 //!
+//! Last, for the same three states, every leg planned with the penalty bound of long legs
+//! (`hdnf_astar::ColumnCostToGo`) and without it: times, nodes expanded, and a check that the
+//! paths are the same.
+//!
 //! `cargo bench -p hdnf-core --bench replan` prints medians for seeds 0–2; under
 //! `cargo test --benches` it drags one station as a smoke test.
 
@@ -18,6 +22,7 @@ use hdnf_core::deploy::{self, DEFAULT_DEPLOYER};
 use hdnf_core::generator::{GenSpec, generate};
 use hdnf_core::plan::{PlanOptions, plan};
 use hdnf_core::replan::{Replanner, sinr_slice_db};
+use hdnf_core::route::RoutePlanner;
 
 fn quantile(v: &[f64], p: f64) -> f64 {
     let mut v = v.to_vec();
@@ -100,6 +105,38 @@ fn main() {
                 outages = r.result().metrics.outage_slots;
             }
             line += &format!(" {name} {:.1} ms ({outages} outage slots);", quantile(&t, 0.5));
+        }
+        eprintln!("{line}");
+        // The penalty bound of long legs' feasible searches against none (the distance
+        // heuristic alone), on the same states: every leg of every route with a fresh
+        // `RoutePlanner`, the same paths either way.
+        let mut line = format!("seed {seed}: every leg, A* only, penalty bound on / off (median of {}):", if full { 5 } else { 1 });
+        for (name, q) in [("as planned", &bs), ("backhaul cut", &cut), ("joined again", &rejoined)] {
+            let mut out = Vec::new();
+            for on in [true, false] {
+                let (mut t, mut expansions, mut legs) = (Vec::new(), 0, Vec::new());
+                for _ in 0..if full { 5 } else { 1 } {
+                    let t0 = Instant::now();
+                    let mut rp = RoutePlanner::new(&s, q);
+                    rp.set_cost_bound(on);
+                    legs.clear();
+                    for route in &routes {
+                        let tasks: Vec<&hdnf_core::scenario::Task> = route.iter().filter_map(|id| s.tasks.iter().find(|t| t.id == *id)).collect();
+                        let payload: f64 = tasks.iter().map(|t| t.payload_kg).sum();
+                        let w = s.weights.omega_e * s.fleet.energy_j_per_m_kg * payload;
+                        let depot = [s.depot_m[0], s.depot_m[1]];
+                        let stops: Vec<[f64; 2]> = std::iter::once(depot).chain(tasks.iter().map(|t| t.pos_m)).chain(std::iter::once(depot)).collect();
+                        for pair in stops.windows(2) {
+                            legs.push(rp.plan_leg(pair[0], pair[1], w));
+                        }
+                    }
+                    t.push(t0.elapsed().as_secs_f64() * 1e3);
+                    expansions = rp.expansions();
+                }
+                out.push((quantile(&t, 0.5), expansions, legs.clone()));
+            }
+            assert!(out[0].2 == out[1].2, "{name}: the penalty bound changed a path");
+            line += &format!(" {name} {:.1} / {:.1} ms, {} / {} nodes expanded;", out[0].0, out[1].0, out[0].1, out[1].1);
         }
         eprintln!("{line}");
     }

@@ -96,6 +96,14 @@ impl Channel {
         self
     }
 
+    /// Whether the mean received power never rises with the horizontal distance at a fixed
+    /// height difference: true when the LoS probability grows with the elevation angle
+    /// (`α > 0`, `β ≥ 0`) and NLoS loses at least as much as LoS (the free-space term always
+    /// grows). Route planning bounds `S` over a column from this.
+    pub fn power_falls_with_distance(&self) -> bool {
+        self.alpha > 0.0 && self.beta >= 0.0 && self.eta_nlos_db >= self.eta_los_db
+    }
+
     /// LoS probability of an elevation angle in degrees (eq. 2).
     pub fn p_los(&self, theta_deg: f64) -> f64 {
         1.0 / (1.0 + self.alpha * libm::exp(-self.beta * (theta_deg - self.alpha)))

@@ -11,7 +11,10 @@
 //! depot) computes `S` again at the memoised nodes within that radius of every C2 source that
 //! moved, appeared or disappeared, and re-plans a leg only if one of its searches expanded a
 //! node whose `S` changed or asked for one whose `S` rose, or one of its edge checks now
-//! answers differently. Otherwise its searches would return the same paths
+//! answers differently; or its search used the penalty bound of long legs and the bound on `S`
+//! rose in the bound's shadow ([`hdnf_astar::ColumnCostToGo::shadow`]); or it has no
+//! C2-feasible path and a source appeared at a new position (its outage bounds read nodes it
+//! never asked for). Otherwise its searches would return the same paths
 //! ([`hdnf_astar::Searcher::search_runs`] says why). Co-channel interference re-plans every
 //! leg (a station's interference reaches everywhere). A move that changes `S_max` of eq. 33
 //! changes the penalty of every open node, and re-plans every leg whose searches asked for
@@ -146,6 +149,9 @@ struct LegState {
     /// (and so skipped the A*'s first run).
     ends: (usize, usize),
     provably_blocked: bool,
+    /// The columns where a higher `S` could lower the penalty bound its searches used (one bit
+    /// per column, [`RoutePlanner::take_shadow`]).
+    shadow: Vec<u64>,
 }
 
 /// Fixed Stage One routes on a deployment that moves.
@@ -299,12 +305,14 @@ impl Replanner {
 
     fn leg(&mut self, from: [f64; 2], to: [f64; 2], w: f64) -> LegState {
         self.planner.take_touched();
+        self.planner.take_shadow();
         let ends = (self.planner.ground_node(from), self.planner.ground_node(to));
         let provably_blocked = self.planner.provably_blocked(ends.0, ends.1);
         let mut attempts = Vec::new();
         let leg = self.planner.plan_leg_traced(from, to, w, &mut |a| attempts.push(a));
         let (touched, expanded) = self.planner.take_touched();
-        LegState { leg, touched, expanded, attempts, ends, provably_blocked }
+        let shadow = self.planner.take_shadow();
+        LegState { leg, touched, expanded, attempts, ends, provably_blocked, shadow }
     }
 
     /// Whether a leg can come out differently after `change`: one of its searches expanded a
@@ -313,7 +321,19 @@ impl Replanner {
     /// allowed it no longer holds.
     fn affected(&mut self, u: usize, l: usize, change: &SourceChange) -> bool {
         let leg = &self.legs[u][l];
-        if route::sets_intersect(&leg.expanded, &change.nodes) || route::sets_intersect(&leg.touched, &change.better) {
+        if route::sets_intersect(&leg.expanded, &change.nodes)
+            || route::sets_intersect(&leg.touched, &change.better)
+            || route::sets_intersect(&leg.shadow, &change.columns_up)
+        {
+            return true;
+        }
+        // A fallback search's outage bounds (SPEC §10's fewest-outage path) read the classes
+        // of nodes it never asked for: which columns lie within reach of a source, which have
+        // an open node at a horizontal layer, and the backwards count from the goal. A source
+        // at a new position can lower the outages still to come anywhere around it, so the
+        // old bounds may overestimate them. Without one, every `S` is at most what it was, and
+        // the bounds stay below the outages to come.
+        if !leg.leg.feasible && change.moved.iter().any(|q| self.planner.sources().contains(q)) {
             return true;
         }
         let (ends, skipped) = (leg.ends, leg.provably_blocked);
@@ -499,6 +519,35 @@ mod tests {
             }
         }
         assert!(partial >= 12, "only {partial} of {moves} moves were incremental");
+    }
+
+    /// Many drag-sized moves on partly covered deployments, each compared with planning from
+    /// scratch. Here a leg with no C2-feasible path kept a fallback path after a station moved
+    /// closer, though its outage bounds (from columns it never asked for) no longer held: seed
+    /// 10, second move, 43 outage nodes where planning from scratch finds 42. Such legs are now
+    /// re-planned whenever a source appears at a new position.
+    #[test]
+    fn many_small_moves_are_exact() {
+        use rand::{Rng, SeedableRng};
+        let (mut partial, mut moves) = (0, 0);
+        for seed in 10..16 {
+            let mut s = generate(&GenSpec { area_m: 3000.0, tasks: 8, max_bs: 8, seed });
+            s.sampling.grid_k = 50;
+            let routes = routes_of(&s);
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+            let bs: Vec<[f64; 3]> = (0..8).map(|_| [rng.random_range(100.0..2900.0), rng.random_range(100.0..2900.0), rng.random_range(30.0..200.0)]).collect();
+            let mut r = Replanner::new(&s, &bs, &routes).unwrap();
+            for _ in 0..25 {
+                let i = rng.random_range(0..r.stations().len());
+                let q = r.stations()[i];
+                let to = [q[0] + rng.random_range(-80.0..80.0), q[1] + rng.random_range(-80.0..80.0), q[2] + rng.random_range(-10.0..10.0)];
+                let got = r.move_station(i, to).unwrap().clone();
+                same(&got, Replanner::new(&s, r.stations(), &routes).unwrap().result());
+                moves += 1;
+                partial += usize::from(got.stats.legs_replanned < got.stats.legs_total);
+            }
+        }
+        assert!(partial * 2 > moves, "only {partial} of {moves} moves were incremental");
     }
 
     /// A drag (S_max held) ends, after `end_drag`, where planning from scratch does.

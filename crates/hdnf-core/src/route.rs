@@ -2,7 +2,7 @@
 //! and SINR computed only at the nodes the search considers, memoised across every leg and UAV
 //! of one deployment.
 
-use hdnf_astar::{Lattice, Neighbourhood, NodeClass, OutagesToGo, Searcher};
+use hdnf_astar::{ColumnCostToGo, Lattice, Neighbourhood, NodeClass, OutagesToGo, Searcher};
 
 use crate::backhaul;
 use crate::channel::{Channel, lin_to_db};
@@ -44,6 +44,13 @@ pub fn lattice(s: &Scenario) -> Lattice {
         min_horizontal_layer: min_layer.min(nz.saturating_sub(1)),
     }
 }
+
+/// Width of the distance bins of the column SINR bound ([`RoutePlanner`]'s `up_tables`), m.
+const UP_BIN_M: f64 = 2.0;
+
+/// Legs whose ends lie at least this many columns apart (Chebyshev) get the penalty bound
+/// [`ColumnCostToGo`] in their feasible search; on shorter ones the search is small already.
+const COST_BOUND_MIN_COLUMNS: usize = 12;
 
 /// The penalty Ψ of eq. 33 (dB inputs): `None` for an outage node (`S < Γ_ctrl`).
 ///
@@ -117,6 +124,23 @@ pub struct RoutePlanner {
     /// The last column distances of [`Self::column_outage_bound`] and their goal column;
     /// forgotten when `flight` changes.
     col_dist: Option<(usize, std::sync::Arc<Vec<u32>>)>,
+    /// Per lattice column, an upper bound on `S` (dB) at its horizontal layers, from the
+    /// sources within the cover radius (`NaN` until needed; forgotten around the sources that
+    /// move), for the penalty bound of the feasible search. Empty when the channel model does
+    /// not let received power fall with distance at every height difference (then no bound).
+    col_up: Vec<f64>,
+    /// Per source altitude (its bits): the largest received power over the horizontal layers,
+    /// W, at horizontal distances `k·UP_BIN_M` (received power falls with the distance at
+    /// every height difference, so a bin's first value bounds the bin).
+    up_tables: Vec<(u64, std::sync::Arc<Vec<f64>>)>,
+    cost_to_go: ColumnCostToGo,
+    /// Whether long legs get the penalty bound (on unless [`Self::set_cost_bound`] turns it off).
+    cost_bound_on: bool,
+    /// Nodes the searches expanded so far.
+    expansions: usize,
+    /// When set (with `touched`), one bit per column: the columns where a higher `S` could
+    /// lower a penalty bound that the searches used ([`ColumnCostToGo::shadow`]).
+    shadow: Option<Vec<u64>>,
 }
 
 const COLUMN_UNKNOWN: u8 = 0;
@@ -142,6 +166,9 @@ pub struct SourceChange {
     pub moved: Vec<[f64; 3]>,
     /// Whether `S_max` changed (then every penalty changed).
     pub s_max_changed: bool,
+    /// One bit per column: the columns whose bound on `S` may have risen (every column within
+    /// the cover radius of a moved source whose bound rose, or was not known).
+    pub columns_up: Vec<u64>,
 }
 
 /// One search of [`RoutePlanner::plan_leg_traced`]: its path and, when it was checked, what
@@ -187,7 +214,16 @@ impl RoutePlanner {
             to_go: OutagesToGo::default(),
             to_go_key: None,
             col_dist: None,
+            col_up: Vec::new(),
+            up_tables: Vec::new(),
+            cost_to_go: ColumnCostToGo::default(),
+            cost_bound_on: true,
+            expansions: 0,
+            shadow: None,
         };
+        if p.channel.power_falls_with_distance() {
+            p.col_up = vec![f64::NAN; lattice.nx * lattice.ny];
+        }
         p.s_max_db = p.compute_s_max_db();
         // Interference only lowers the SINR, so the radius bounds both modes.
         p.cover_r_m = crate::channel::cover_radius_m(s, &p.channel);
@@ -418,6 +454,7 @@ impl RoutePlanner {
 
     /// Starts (or restarts) recording which lattice nodes the searches ask for and expand.
     pub fn track_nodes(&mut self) {
+        self.shadow = Some(vec![0; (self.lattice.nx * self.lattice.ny).div_ceil(64)]);
         self.touched = Some(vec![0; self.lattice.len().div_ceil(64)]);
         self.expanded = Some(vec![0; self.lattice.len().div_ceil(64)]);
     }
@@ -431,6 +468,16 @@ impl RoutePlanner {
             None => vec![0; words],
         };
         (take(&mut self.touched), take(&mut self.expanded))
+    }
+
+    /// The columns where a higher `S` could lower a penalty bound that the searches used, since
+    /// [`Self::track_nodes`] or the last call (one bit per column); recording goes on from empty.
+    pub fn take_shadow(&mut self) -> Vec<u64> {
+        let words = (self.lattice.nx * self.lattice.ny).div_ceil(64);
+        match &mut self.shadow {
+            Some(t) => std::mem::replace(t, vec![0; words]),
+            None => vec![0; words],
+        }
     }
 
     /// Replaces the C2 sources (orthogonal interference only: `None` otherwise, and nothing
@@ -468,12 +515,19 @@ impl RoutePlanner {
         self.flight_comp.clear();
         self.to_go_key = None;
         self.col_dist = None;
+        let mut columns_up = vec![0u64; columns.div_ceil(64)];
         for c in 0..columns {
             let x = node_pos(&l, c);
             if !moved.iter().any(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r) {
                 continue;
             }
             self.flight[c] = COLUMN_UNKNOWN;
+            if let Some(&old) = self.col_up.get(c) {
+                self.col_up[c] = f64::NAN;
+                if old.is_nan() || self.col_up_db(c) > old {
+                    columns_up[c / 64] |= 1 << (c % 64);
+                }
+            }
             for iz in 0..l.nz {
                 let n = c + columns * iz;
                 let old = self.memo_db[n];
@@ -501,7 +555,63 @@ impl RoutePlanner {
             }
         }
         let s_max_changed = !hold_s_max && self.refresh_s_max();
-        Some(SourceChange { nodes: changed, better, moved, s_max_changed })
+        Some(SourceChange { nodes: changed, better, moved, s_max_changed, columns_up })
+    }
+
+    /// [`Self::col_up`] at column `c`, computed when unknown (`INFINITY` with no bound).
+    fn col_up_db(&mut self, c: usize) -> f64 {
+        let Some(&v) = self.col_up.get(c) else { return f64::INFINITY };
+        if !v.is_nan() {
+            return v;
+        }
+        let x = node_pos(&self.lattice, c);
+        let r = self.cover_r_m;
+        let mut best = 0.0f64;
+        for i in 0..self.sources.len() {
+            let q = self.sources[i];
+            let d = ((q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2)).sqrt();
+            if d > r {
+                continue;
+            }
+            let k = (d / UP_BIN_M).floor() as usize;
+            if let Some(&p) = self.up_table(q[2]).get(k) {
+                best = best.max(p);
+            }
+        }
+        // Interference only lowers the SINR, so this bounds both modes. The 1e-3 dB covers
+        // the memo's rounding of `S` to `f32`.
+        let db = lin_to_db(best / self.channel.noise_w);
+        let db = if db.is_finite() { db + 1e-3 } else { -1e30 };
+        self.col_up[c] = db;
+        db
+    }
+
+    /// The table of `up_tables` for a source at `alt_m`, built when first needed.
+    fn up_table(&mut self, alt_m: f64) -> std::sync::Arc<Vec<f64>> {
+        if let Some((_, t)) = self.up_tables.iter().find(|(a, _)| *a == alt_m.to_bits()) {
+            return t.clone();
+        }
+        let l = self.lattice;
+        let bins = (self.cover_r_m / UP_BIN_M).ceil() as usize + 2;
+        let t: Vec<f64> = (0..bins)
+            .map(|k| {
+                let d = k as f64 * UP_BIN_M;
+                (l.min_horizontal_layer..l.nz).map(|z| self.channel.rx_power_w([0.0, 0.0, alt_m], [d, 0.0, z as f64 * l.cell_m[2]])).fold(0.0, f64::max)
+            })
+            .collect();
+        let t = std::sync::Arc::new(t);
+        self.up_tables.push((alt_m.to_bits(), t.clone()));
+        t
+    }
+
+    /// The lower bound on a column's penalty for [`ColumnCostToGo::run`]: `λ_out·Ψ` of the
+    /// column's bound on `S`, `None` where that bound is below `Γ_ctrl + margin_db`.
+    fn column_penalty(&mut self, c: usize, margin_db: f64) -> Option<f64> {
+        let up = self.col_up_db(c);
+        if up < self.gamma_db + margin_db {
+            return None;
+        }
+        Some(self.lambda_out * psi(up, self.s_max_db, self.gamma_db).unwrap_or(0.0))
     }
 
     /// `S` at node `n` from the sources near its column (orthogonal mode), dB, as memoised.
@@ -552,6 +662,17 @@ impl RoutePlanner {
     /// The C2 sources in use.
     pub fn sources(&self) -> &[[f64; 3]] {
         &self.sources
+    }
+
+    /// Turns the penalty bound of long legs' feasible searches ([`ColumnCostToGo`]) on or off;
+    /// the paths are the same either way (benchmarks compare the two).
+    pub fn set_cost_bound(&mut self, on: bool) {
+        self.cost_bound_on = on;
+    }
+
+    /// How many nodes the searches expanded so far.
+    pub fn expansions(&self) -> usize {
+        self.expansions
     }
 
     /// How many node SINRs were computed so far.
@@ -791,15 +912,43 @@ impl RoutePlanner {
             let near_goal = to_go.as_ref().map_or(0, |t| t.at(n));
             via_reach.min(moves).max(across).max(near_goal)
         };
+        // The feasible run of a long leg gets the penalties still to come as a bound
+        // ([`ColumnCostToGo`]).
+        let (sx, sy) = (start % lattice.nx, (start / lattice.nx) % lattice.ny);
+        let with_cost = self.cost_bound_on && !blocked && !self.col_up.is_empty() && sx.abs_diff(gx).max(sy.abs_diff(gy)) >= COST_BOUND_MIN_COLUMNS;
+        let mut to_go_cost = std::mem::take(&mut self.cost_to_go);
+        if with_cost {
+            to_go_cost.run(&lattice, start, goal, move_weight_per_m, |c| self.column_penalty(c, margin_db));
+        }
+        let cost_bound = |n: usize| if with_cost { to_go_cost.bound(&lattice, n) } else { 0.0 };
         let mut expanded = self.expanded.take();
+        let touched_before = if with_cost { self.touched.clone() } else { None };
+        let mut expansions = 0usize;
         let (searcher, mut field) = self.split(margin_db);
         let on_expand = |n: usize| {
+            expansions += 1;
             if let Some(e) = expanded.as_deref_mut() {
                 e[n / 64] |= 1 << (n % 64);
             }
         };
-        let out = searcher.search_runs(&lattice, start, goal, move_weight_per_m, |n| field.class(n), bound, on_expand, !blocked);
+        let out = searcher.search_runs(&lattice, start, goal, move_weight_per_m, |n| field.class(n), bound, cost_bound, on_expand, !blocked);
         self.expanded = expanded;
+        self.expansions += expansions;
+        if with_cost && let (Some(t), Some(sh)) = (self.touched.as_deref(), self.shadow.as_deref_mut()) {
+            // The columns this search asked for: the bits it added to `touched`.
+            let before = touched_before.unwrap_or_default();
+            let mut asked = vec![false; columns];
+            for (i, &word) in t.iter().enumerate() {
+                let mut bits = word & !before.get(i).copied().unwrap_or(0);
+                while bits != 0 {
+                    let b = bits.trailing_zeros() as usize;
+                    bits &= bits - 1;
+                    asked[(i * 64 + b) % columns] = true;
+                }
+            }
+            to_go_cost.shadow(&lattice, (0..columns).filter(|&c| asked[c]), sh);
+        }
+        self.cost_to_go = to_go_cost;
         self.band = band;
         if let Some(t) = to_go {
             self.to_go = t;
@@ -931,6 +1080,38 @@ pub fn node_pos(l: &Lattice, n: usize) -> [f64; 3] {
 mod tests {
     use super::*;
     use crate::generator::{GenSpec, generate};
+
+    /// The column bound on `S` is at least `S` at every covered node of the column at a
+    /// horizontal layer, for stations at any altitude, and it follows a moved station.
+    #[test]
+    fn column_bound_is_above_every_node() {
+        let mut s = generate(&GenSpec { area_m: 3000.0, tasks: 2, max_bs: 4, seed: 3 });
+        s.sampling.grid_k = 60;
+        let ch = Channel::new(&s);
+        let mut sources = vec![[700.0, 900.0, 35.0], [1500.0, 1600.0, 120.0], [2300.0, 800.0, 195.0], [1400.0, 1500.0, 0.0]];
+        let mut p = RoutePlanner::with_sources(&s, ch, sources.clone());
+        assert!(!p.col_up.is_empty());
+        let l = p.lattice;
+        let columns = l.nx * l.ny;
+        for round in 0..2 {
+            let (mut tight, mut open) = (0, 0);
+            for c in 0..columns {
+                let up = p.col_up_db(c);
+                let best = (l.min_horizontal_layer..l.nz).map(|z| p.node_sinr_db(c + columns * z)).fold(f64::NEG_INFINITY, f64::max);
+                // Below Γ_ctrl a node is blocked whatever its `S`; a source beyond the cover
+                // radius (which the bound leaves out) cannot lift it there.
+                if best >= p.gamma_db {
+                    assert!(up >= best, "round {round}, column {c}: bound {up} dB below S = {best} dB");
+                    open += 1;
+                    tight += usize::from(up - best < 0.5);
+                }
+            }
+            // Within half a dB of the best node in most covered columns.
+            assert!(open > 100 && tight * 10 > open * 9, "{tight} of {open} covered columns within 0.5 dB");
+            sources[1] = [1650.0, 1500.0, 60.0];
+            p.set_sources(sources.clone(), false);
+        }
+    }
 
     /// Two stations far apart: a leg between them provably crosses an outage, and its search
     /// (first run skipped) gives what the plain search gives. A third station between them

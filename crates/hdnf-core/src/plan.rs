@@ -467,9 +467,9 @@ pub(crate) fn metrics(s: &Scenario, uavs: &[UavOut], bs_count: usize, ev: &Evalu
 /// The backhaul links `[i, j]`, `i < j`, of an adjacency matrix (node 0 is the depot).
 pub(crate) fn links(adjacency: &[Vec<bool>]) -> Vec<[usize; 2]> {
     let mut links = Vec::new();
-    for i in 0..adjacency.len() {
-        for j in (i + 1)..adjacency.len() {
-            if adjacency[i][j] {
+    for (i, row) in adjacency.iter().enumerate() {
+        for (j, &linked) in row.iter().enumerate().skip(i + 1) {
+            if linked {
                 links.push([i, j]);
             }
         }
@@ -627,16 +627,6 @@ pub fn plan(
     })
 }
 
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn outage_intervals_group_consecutive_slots() {
-        let db = [20.0, 10.0, 11.0, 20.0, 5.0, 20.0, 13.9, 13.9];
-        assert_eq!(super::outage_intervals_s(&db, 14.0), vec![[1.0, 2.0], [4.0, 4.0], [6.0, 7.0]]);
-        assert!(super::outage_intervals_s(&[15.0; 4], 14.0).is_empty());
-    }
-}
-
 /// A readable summary of a result.
 pub fn summary(s: &Scenario, r: &PlanResult) -> String {
     use std::fmt::Write;
@@ -692,4 +682,14 @@ pub fn summary(s: &Scenario, r: &PlanResult) -> String {
         t.total, t.stage_one, t.deploy, t.prune, t.astar, t.simulate, t.evaluate
     );
     o
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn outage_intervals_group_consecutive_slots() {
+        let db = [20.0, 10.0, 11.0, 20.0, 5.0, 20.0, 13.9, 13.9];
+        assert_eq!(super::outage_intervals_s(&db, 14.0), vec![[1.0, 2.0], [4.0, 4.0], [6.0, 7.0]]);
+        assert!(super::outage_intervals_s(&[15.0; 4], 14.0).is_empty());
+    }
 }

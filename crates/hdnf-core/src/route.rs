@@ -48,6 +48,9 @@ pub fn lattice(s: &Scenario) -> Lattice {
 /// Width of the distance bins of the column SINR bound ([`RoutePlanner`]'s `up_tables`), m.
 const UP_BIN_M: f64 = 2.0;
 
+/// Tables of `up_tables` kept at most (one per station altitude in use).
+const UP_TABLES_MAX: usize = 64;
+
 /// Legs whose ends lie at least this many columns apart (Chebyshev) get the penalty bound
 /// [`ColumnCostToGo`] in their feasible search; on shorter ones the search is small already.
 const COST_BOUND_MIN_COLUMNS: usize = 12;
@@ -600,6 +603,10 @@ impl RoutePlanner {
             })
             .collect();
         let t = std::sync::Arc::new(t);
+        if self.up_tables.len() >= UP_TABLES_MAX {
+            // Altitudes come and go as stations are lifted; keep the memory bounded.
+            self.up_tables.clear();
+        }
         self.up_tables.push((alt_m.to_bits(), t.clone()));
         t
     }
@@ -922,7 +929,6 @@ impl RoutePlanner {
         }
         let cost_bound = |n: usize| if with_cost { to_go_cost.bound(&lattice, n) } else { 0.0 };
         let mut expanded = self.expanded.take();
-        let touched_before = if with_cost { self.touched.clone() } else { None };
         let mut expansions = 0usize;
         let (searcher, mut field) = self.split(margin_db);
         let on_expand = |n: usize| {
@@ -935,11 +941,12 @@ impl RoutePlanner {
         self.expanded = expanded;
         self.expansions += expansions;
         if with_cost && let (Some(t), Some(sh)) = (self.touched.as_deref(), self.shadow.as_deref_mut()) {
-            // The columns this search asked for: the bits it added to `touched`.
-            let before = touched_before.unwrap_or_default();
+            // The columns asked for: every column the leg's searches asked for so far, a
+            // superset of this search's (a retry with a margin asks again for nodes the first
+            // search asked for, and `touched` keeps only one bit).
             let mut asked = vec![false; columns];
             for (i, &word) in t.iter().enumerate() {
-                let mut bits = word & !before.get(i).copied().unwrap_or(0);
+                let mut bits = word;
                 while bits != 0 {
                     let b = bits.trailing_zeros() as usize;
                     bits &= bits - 1;

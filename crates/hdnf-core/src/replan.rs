@@ -521,8 +521,8 @@ mod tests {
         assert!(partial >= 12, "only {partial} of {moves} moves were incremental");
     }
 
-    /// Many drag-sized moves on partly covered deployments, each compared with planning from
-    /// scratch. Here a leg with no C2-feasible path kept a fallback path after a station moved
+    /// Many drag-sized moves on partly covered deployments (300, over 12 of them), each
+    /// compared with planning from scratch. Here a leg with no C2-feasible path kept a fallback path after a station moved
     /// closer, though its outage bounds (from columns it never asked for) no longer held: seed
     /// 10, second move, 43 outage nodes where planning from scratch finds 42. Such legs are now
     /// re-planned whenever a source appears at a new position.
@@ -530,7 +530,7 @@ mod tests {
     fn many_small_moves_are_exact() {
         use rand::{Rng, SeedableRng};
         let (mut partial, mut moves) = (0, 0);
-        for seed in 10..16 {
+        for seed in 10..22 {
             let mut s = generate(&GenSpec { area_m: 3000.0, tasks: 8, max_bs: 8, seed });
             s.sampling.grid_k = 50;
             let routes = routes_of(&s);

@@ -568,14 +568,17 @@ impl RoutePlanner {
             return v;
         }
         let x = node_pos(&self.lattice, c);
-        let r = self.cover_r_m;
+        // The sources that `S` at the column's nodes counts: its near list (orthogonal mode), or
+        // those within the cover radius, chosen by the same test (co-channel).
+        let r2 = self.cover_r_m * self.cover_r_m;
+        let chosen: Vec<usize> = match self.near.as_deref() {
+            Some(near) => near[c].iter().map(|&i| i as usize).collect(),
+            None => (0..self.sources.len()).filter(|&i| (self.sources[i][0] - x[0]).powi(2) + (self.sources[i][1] - x[1]).powi(2) <= r2).collect(),
+        };
         let mut best = 0.0f64;
-        for i in 0..self.sources.len() {
+        for i in chosen {
             let q = self.sources[i];
             let d = ((q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2)).sqrt();
-            if d > r {
-                continue;
-            }
             let k = (d / UP_BIN_M).floor() as usize;
             if let Some(&p) = self.up_table(q[2]).get(k) {
                 best = best.max(p);

@@ -1036,6 +1036,8 @@ pub enum SearchError {
         /// The goal index.
         goal: usize,
     },
+    /// The search expanded [`FallbackHint::max_expansions`] nodes without reaching the goal.
+    BudgetExhausted,
 }
 
 impl fmt::Display for SearchError {
@@ -1062,6 +1064,7 @@ impl fmt::Display for SearchError {
                 f,
                 "penalty {penalty} of node {node} must be finite and non-negative"
             ),
+            SearchError::BudgetExhausted => write!(f, "the search ran out of its expansion budget"),
             SearchError::Unreachable { start, goal } => {
                 write!(
                     f,
@@ -1187,6 +1190,30 @@ impl OpenList {
         } else {
             self.feasible.pop().map(|Reverse(key)| key as u32)
         }
+    }
+}
+
+/// What a caller knows beyond the outage bound, for [`Searcher::search_runs`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FallbackHint {
+    /// A lower bound on the blocked nodes that every path from `start` to `goal` enters
+    /// (`goal` counted, `start` not), for the fallback run; 0 when none is known.
+    ///
+    /// The fallback run then orders its nodes by `max(outages so far + outage_bound(v),
+    /// outage_floor)` instead of the first term alone, and reopens a closed node when it finds
+    /// a better label (the key is no longer consistent, only admissible). Where the outage
+    /// bound undershoots the optimum across a whole open region (every node of the region has
+    /// the same optimum), this saves searching the region level by level before the optimum's
+    /// level is reached. The result is the same optimum.
+    pub outage_floor: u32,
+    /// The search gives up with [`SearchError::BudgetExhausted`] after this many expansions
+    /// (both runs together).
+    pub max_expansions: usize,
+}
+
+impl Default for FallbackHint {
+    fn default() -> FallbackHint {
+        FallbackHint { outage_floor: 0, max_expansions: usize::MAX }
     }
 }
 
@@ -1345,7 +1372,7 @@ impl Searcher {
         class: impl FnMut(usize) -> NodeClass,
         outage_bound: impl Fn(usize) -> u32,
     ) -> Result<Path, SearchError> {
-        self.search_runs(lattice, start, goal, move_weight_per_m, class, outage_bound, |_| 0.0, |_| {}, true)
+        self.search_runs(lattice, start, goal, move_weight_per_m, class, outage_bound, |_| 0.0, |_| {}, true, FallbackHint::default())
     }
 
     /// [`Self::search_with_outage_bound`], calling `on_expand(v)` for every node the search
@@ -1371,6 +1398,9 @@ impl Searcher {
     /// search every open node reachable from `start` before it gave up, is saved. Should a path
     /// avoid every blocked node after all, the result is a cheapest such path, with
     /// `feasible = true`.
+    ///
+    /// `hint` gives the fallback run a floor on the optimum's outages, and both runs a budget
+    /// ([`FallbackHint`]; `FallbackHint::default()` is neither).
     #[allow(clippy::too_many_arguments)]
     pub fn search_runs(
         &mut self,
@@ -1383,6 +1413,7 @@ impl Searcher {
         cost_bound: impl Fn(usize) -> f64,
         mut on_expand: impl FnMut(usize),
         feasible_run: bool,
+        hint: FallbackHint,
     ) -> Result<Path, SearchError> {
         self.prepare(lattice)?;
         let len = lattice.len();
@@ -1428,13 +1459,14 @@ impl Searcher {
 
         // The goal must be entered by every path: if it is blocked, skip the feasible run.
         let goal_blocked = self.class_of(goal, &mut class)? == f64::INFINITY;
+        let mut budget = hint.max_expansions;
         if feasible_run
             && !goal_blocked
-            && let RunOutcome::Found = self.run::<false>(&ctx, start, &mut class, &|_| 0, &cost_bound, &mut on_expand)?
+            && let RunOutcome::Found = self.run::<false>(&ctx, start, &mut class, &|_| 0, &cost_bound, &mut on_expand, 0, &mut budget)?
         {
             return Ok(self.reconstruct(lattice, start, goal, true));
         }
-        match self.run::<true>(&ctx, start, &mut class, &outage_bound, &|_| 0.0, &mut on_expand)? {
+        match self.run::<true>(&ctx, start, &mut class, &outage_bound, &|_| 0.0, &mut on_expand, hint.outage_floor, &mut budget)? {
             RunOutcome::Found => {
                 let mut p = self.reconstruct(lattice, start, goal, false);
                 p.feasible = p.outage_nodes == 0;
@@ -1473,8 +1505,13 @@ impl Searcher {
         outage_bound: &impl Fn(usize) -> u32,
         cost_bound: &impl Fn(usize) -> f64,
         on_expand: &mut impl FnMut(usize),
+        outage_floor: u32,
+        budget: &mut usize,
     ) -> Result<RunOutcome, SearchError> {
         let base = self.base;
+        // With a floor the keys are admissible but not consistent, so a closed node may still
+        // get a better label, and is then opened again.
+        let reopen = FALLBACK && outage_floor > 0;
         let open = base + if FALLBACK { 3 } else { 1 };
         let closed = open + 1;
         let Some(hood) = self.hood.as_ref() else {
@@ -1499,7 +1536,7 @@ impl Searcher {
         {
             *o = 0;
         }
-        let start_o = if FALLBACK { outage_bound(start) } else { 0 };
+        let start_o = if FALLBACK { outage_bound(start).max(outage_floor) } else { 0 };
         heap.push::<FALLBACK>(start_o, start_h, 0.0, start as u32);
 
         while let Some(u) = heap.pop::<FALLBACK>() {
@@ -1513,6 +1550,10 @@ impl Searcher {
             if u == ctx.goal {
                 return Ok(RunOutcome::Found);
             }
+            if *budget == 0 {
+                return Err(SearchError::BudgetExhausted);
+            }
+            *budget -= 1;
             let g_u = su.g;
             let o_u = if FALLBACK {
                 outages.get(u).copied().unwrap_or(0)
@@ -1527,7 +1568,7 @@ impl Searcher {
                 let mv = &hood.moves[k];
                 let v = u.wrapping_add_signed(mv.delta);
                 let Some(sv) = nodes.get_mut(v) else { continue };
-                if sv.stamp == closed {
+                if sv.stamp == closed && !reopen {
                     continue;
                 }
                 if sv.stamp < base {
@@ -1547,7 +1588,8 @@ impl Searcher {
                     // No feasible path from `v` reaches the goal.
                     continue;
                 }
-                let better = sv.stamp != open
+                let labelled = sv.stamp == open || sv.stamp == closed;
+                let better = !labelled
                     || if FALLBACK {
                         (o_v, g_v) < (outages.get(v).copied().unwrap_or(0), sv.g)
                     } else {
@@ -1568,7 +1610,7 @@ impl Searcher {
                 if !FALLBACK {
                     h = h.max(cost_bound(v));
                 }
-                let key_o = if FALLBACK { o_v.saturating_add(outage_bound(v)) } else { 0 };
+                let key_o = if FALLBACK { o_v.saturating_add(outage_bound(v)).max(outage_floor) } else { 0 };
                 heap.push::<FALLBACK>(key_o, g_v + h, g_v, v as u32);
             }
         }

@@ -5,7 +5,7 @@ use std::cell::RefCell;
 use std::cmp::{Ordering, Reverse};
 use std::collections::{BinaryHeap, VecDeque};
 
-use hdnf_astar::{ColumnCostToGo, Lattice, Neighbourhood, NodeClass, OutagesToGo, Path, SearchError, Searcher, astar};
+use hdnf_astar::{ColumnCostToGo, FallbackHint, Lattice, Neighbourhood, NodeClass, OutagesToGo, Path, SearchError, Searcher, astar};
 use proptest::prelude::*;
 
 #[derive(Debug, Clone)]
@@ -362,6 +362,41 @@ proptest! {
         }
     }
 
+    /// A floor on the optimum's outages (anything up to the true minimum, over a loose
+    /// outage bound) leaves the outage count and the cost unchanged, and so does a budget the
+    /// search does not run out of; a search that runs out says so.
+    #[test]
+    fn outage_floor_keeps_the_optimum(
+        c in case_strategy(),
+        alpha in prop_oneof![Just(0.0f64), 0.0f64..1.0],
+        floor_frac in prop_oneof![2 => Just(1.0f64), 1 => 0.0f64..1.0],
+        budget in prop_oneof![Just(usize::MAX), 0usize..60],
+    ) {
+        let exact = outages_to_goal(&c);
+        let bound = |v: usize| (alpha * exact[v] as f64).floor() as u32;
+        let plain = astar(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v]);
+        let floor = min_outages(&c).map_or(0, |m| (floor_frac * m as f64).floor() as u32);
+        let hint = FallbackHint { outage_floor: floor, max_expansions: budget };
+        let expansions = RefCell::new(0usize);
+        let hinted = Searcher::new(&c.lattice).search_runs(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], bound, |_| 0.0, |_| *expansions.borrow_mut() += 1, floor == 0, hint);
+        match (plain, hinted) {
+            (Ok(a), Ok(b)) => {
+                prop_assert_eq!(a.feasible, b.feasible);
+                prop_assert_eq!(a.outage_nodes, b.outage_nodes);
+                prop_assert!(close(a.cost, b.cost), "cost {} without the floor, {} with it (floor {})", a.cost, b.cost, floor);
+                let (outages, cost, _) = walk_cost(&c, &b.nodes)?;
+                prop_assert_eq!(outages, b.outage_nodes);
+                prop_assert!(close(cost, b.cost));
+            }
+            (_, Err(SearchError::BudgetExhausted)) => {
+                prop_assert!(budget != usize::MAX);
+                prop_assert!(*expansions.borrow() > budget, "gave up after {} of {} expansions", expansions.borrow(), budget);
+            }
+            (Err(a), Err(b)) => prop_assert_eq!(a, b),
+            (a, b) => return Err(TestCaseError::fail(format!("without the floor {a:?}, with it {b:?}"))),
+        }
+    }
+
     /// The backwards BFS of `OutagesToGo` is exact with no budget, and with any budget an
     /// admissible, consistent bound, exact wherever it is below its cap; as the search's bound
     /// it leaves the optimum unchanged, with the first run skipped or not.
@@ -394,7 +429,7 @@ proptest! {
         prop_assert_eq!(field.at(c.goal), 0);
         let plain = astar(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v]);
         let bounded = Searcher::new(&c.lattice).search_with_outage_bound(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], |v| field.at(v));
-        let skipped = Searcher::new(&c.lattice).search_runs(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], |v| field.at(v), |_| 0.0, |_| {}, false);
+        let skipped = Searcher::new(&c.lattice).search_runs(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], |v| field.at(v), |_| 0.0, |_| {}, false, FallbackHint::default());
         for other in [bounded, skipped] {
             match (&plain, other) {
                 (Ok(a), Ok(b)) => {
@@ -545,7 +580,7 @@ proptest! {
         }
         prop_assert_eq!(to_go.bound(&c.lattice, c.goal), 0.0);
         let plain = astar(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v]);
-        let bounded = Searcher::new(&c.lattice).search_runs(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], |_| 0, |v| to_go.bound(&c.lattice, v), |_| {}, true);
+        let bounded = Searcher::new(&c.lattice).search_runs(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], |_| 0, |v| to_go.bound(&c.lattice, v), |_| {}, true, FallbackHint::default());
         match (plain, bounded) {
             (Ok(a), Ok(b)) => {
                 prop_assert_eq!(a.feasible, b.feasible);

@@ -9,8 +9,9 @@
 //! browser test's worst case).
 //!
 //! Last, for the same three states, every leg planned with the penalty bound of long legs
-//! (`hdnf_astar::ColumnCostToGo`) and without it: times, nodes expanded, and a check that the
-//! paths are the same.
+//! (`hdnf_astar::ColumnCostToGo`) and without it, then with the outage floor of fallback legs
+//! from a covered region (`hdnf_astar::FallbackHint`) and without it: times, nodes expanded,
+//! and a check that the paths are the same.
 //!
 //! `cargo bench -p hdnf-core --bench replan` prints medians for seeds 0–2; under
 //! `cargo test --benches` it drags one station as a smoke test.
@@ -108,36 +109,42 @@ fn main() {
         }
         eprintln!("{line}");
         // The penalty bound of long legs' feasible searches against none (the distance
-        // heuristic alone), on the same states: every leg of every route with a fresh
-        // `RoutePlanner`, the same paths either way.
-        let mut line = format!("seed {seed}: every leg, A* only, penalty bound on / off (median of {}):", if full { 5 } else { 1 });
-        for (name, q) in [("as planned", &bs), ("backhaul cut", &cut), ("joined again", &rejoined)] {
-            let mut out = Vec::new();
-            for on in [true, false] {
-                let (mut t, mut expansions, mut legs) = (Vec::new(), 0, Vec::new());
-                for _ in 0..if full { 5 } else { 1 } {
-                    let t0 = Instant::now();
-                    let mut rp = RoutePlanner::new(&s, q);
-                    rp.set_cost_bound(on);
-                    legs.clear();
-                    for route in &routes {
-                        let tasks: Vec<&hdnf_core::scenario::Task> = route.iter().filter_map(|id| s.tasks.iter().find(|t| t.id == *id)).collect();
-                        let payload: f64 = tasks.iter().map(|t| t.payload_kg).sum();
-                        let w = s.weights.omega_e * s.fleet.energy_j_per_m_kg * payload;
-                        let depot = [s.depot_m[0], s.depot_m[1]];
-                        let stops: Vec<[f64; 2]> = std::iter::once(depot).chain(tasks.iter().map(|t| t.pos_m)).chain(std::iter::once(depot)).collect();
-                        for pair in stops.windows(2) {
-                            legs.push(rp.plan_leg(pair[0], pair[1], w));
-                        }
+        // heuristic alone), and the outage floor of fallback legs from a covered region against
+        // none, on the same states: every leg of every route with a fresh `RoutePlanner`, the
+        // same paths either way.
+        let every_leg = |q: &Vec<[f64; 3]>, set: &dyn Fn(&mut RoutePlanner)| {
+            let (mut t, mut expansions, mut legs) = (Vec::new(), 0, Vec::new());
+            for _ in 0..if full { 5 } else { 1 } {
+                let t0 = Instant::now();
+                let mut rp = RoutePlanner::new(&s, q);
+                set(&mut rp);
+                legs.clear();
+                for route in &routes {
+                    let tasks: Vec<&hdnf_core::scenario::Task> = route.iter().filter_map(|id| s.tasks.iter().find(|t| t.id == *id)).collect();
+                    let payload: f64 = tasks.iter().map(|t| t.payload_kg).sum();
+                    let w = s.weights.omega_e * s.fleet.energy_j_per_m_kg * payload;
+                    let depot = [s.depot_m[0], s.depot_m[1]];
+                    let stops: Vec<[f64; 2]> = std::iter::once(depot).chain(tasks.iter().map(|t| t.pos_m)).chain(std::iter::once(depot)).collect();
+                    for pair in stops.windows(2) {
+                        legs.push(rp.plan_leg(pair[0], pair[1], w));
                     }
-                    t.push(t0.elapsed().as_secs_f64() * 1e3);
-                    expansions = rp.expansions();
                 }
-                out.push((quantile(&t, 0.5), expansions, legs.clone()));
+                t.push(t0.elapsed().as_secs_f64() * 1e3);
+                expansions = rp.expansions();
             }
-            assert!(out[0].2 == out[1].2, "{name}: the penalty bound changed a path");
-            line += &format!(" {name} {:.1} / {:.1} ms, {} / {} nodes expanded;", out[0].0, out[1].0, out[0].1, out[1].1);
+            (quantile(&t, 0.5), expansions, legs)
+        };
+        let toggles: [(&str, fn(&mut RoutePlanner, bool)); 2] =
+            [("penalty bound", |rp, on| rp.set_cost_bound(on)), ("outage floor", |rp, on| rp.set_outage_floor(on))];
+        for (what, toggle) in toggles {
+            let mut line = format!("seed {seed}: every leg, A* only, {what} on / off (median of {}):", if full { 5 } else { 1 });
+            for (name, q) in [("as planned", &bs), ("backhaul cut", &cut), ("joined again", &rejoined)] {
+                let on = every_leg(q, &|rp| toggle(rp, true));
+                let off = every_leg(q, &|rp| toggle(rp, false));
+                assert!(on.2 == off.2, "{name}: the {what} changed a path");
+                line += &format!(" {name} {:.1} / {:.1} ms, {} / {} nodes expanded;", on.0, off.0, on.1, off.1);
+            }
+            eprintln!("{line}");
         }
-        eprintln!("{line}");
     }
 }

@@ -2,7 +2,7 @@
 //! and SINR computed only at the nodes the search considers, memoised across every leg and UAV
 //! of one deployment.
 
-use hdnf_astar::{ColumnCostToGo, Lattice, Neighbourhood, NodeClass, OutagesToGo, Searcher};
+use hdnf_astar::{ColumnCostToGo, FallbackHint, Lattice, Neighbourhood, NodeClass, OutagesToGo, Searcher};
 
 use crate::backhaul;
 use crate::channel::{Channel, lin_to_db};
@@ -54,6 +54,13 @@ const UP_TABLES_MAX: usize = 64;
 /// Legs whose ends lie at least this many columns apart (Chebyshev) get the penalty bound
 /// [`ColumnCostToGo`] in their feasible search; on shorter ones the search is small already.
 const COST_BOUND_MIN_COLUMNS: usize = 12;
+/// A fallback leg from a covered region into a dead zone is first searched forwards with this
+/// many expansions; only if that does not reach the goal does a backwards search look for a
+/// floor on the optimum's outages ([`RoutePlanner::search_nodes`]), with at most
+/// [`FLOOR_PROBE_EXPANSIONS`].
+const FLOOR_TRY_EXPANSIONS: usize = 3_000;
+/// See [`FLOOR_TRY_EXPANSIONS`].
+const FLOOR_PROBE_EXPANSIONS: usize = 5_000;
 
 /// The penalty Ψ of eq. 33 (dB inputs): `None` for an outage node (`S < Γ_ctrl`).
 ///
@@ -139,6 +146,9 @@ pub struct RoutePlanner {
     cost_to_go: ColumnCostToGo,
     /// Whether long legs get the penalty bound (on unless [`Self::set_cost_bound`] turns it off).
     cost_bound_on: bool,
+    /// Whether fallback legs from a covered region may get an outage floor (see
+    /// [`Self::set_outage_floor`]).
+    floor_on: bool,
     /// Nodes the searches expanded so far.
     expansions: usize,
     /// When set (with `touched`), one bit per column: the columns where a higher `S` could
@@ -221,6 +231,7 @@ impl RoutePlanner {
             up_tables: Vec::new(),
             cost_to_go: ColumnCostToGo::default(),
             cost_bound_on: true,
+            floor_on: true,
             expansions: 0,
             shadow: None,
         };
@@ -680,6 +691,13 @@ impl RoutePlanner {
         self.cost_bound_on = on;
     }
 
+    /// Turns the outage floor of fallback legs from a covered region on or off (a backwards
+    /// search for the optimum's outages, where the forward search runs long; see
+    /// [`Self::search_nodes`]); the paths are the same either way (benchmarks compare the two).
+    pub fn set_outage_floor(&mut self, on: bool) {
+        self.floor_on = on;
+    }
+
     /// How many nodes the searches expanded so far.
     pub fn expansions(&self) -> usize {
         self.expansions
@@ -854,26 +872,59 @@ impl RoutePlanner {
         // is the same path set.
         let reverse = blocked && self.flight[start % columns] != COLUMN_OPEN && self.flight[goal % columns] == COLUMN_OPEN;
         if reverse {
-            let mut p = self.search_one_way(goal, start, move_weight_per_m, margin_db, true)?;
+            let mut p = self.search_one_way(goal, start, move_weight_per_m, margin_db, true, 0, usize::MAX)?;
             p.nodes.reverse();
-            // The backwards search started at `goal` and ended at `start`.
-            let (_, mut field) = self.split(margin_db);
-            let term = |c: NodeClass| match c {
-                NodeClass::Blocked => (1, 0.0),
-                NodeClass::Open { penalty } => (0, penalty),
-            };
-            // Forwards the leg enters `goal` and not `start`; backwards the other way round.
-            let (o_in, pen_in) = term(field.class(goal));
-            let (o_out, pen_out) = term(field.class(start));
-            p.outage_nodes = (p.outage_nodes + o_in).saturating_sub(o_out);
-            p.cost = p.cost + pen_in - pen_out;
+            let (outages, cost) = self.forward_terms(start, goal, p.outage_nodes, p.cost, margin_db);
+            p.outage_nodes = outages;
+            p.cost = cost;
             p.feasible = p.outage_nodes == 0;
             return Ok(p);
         }
-        self.search_one_way(start, goal, move_weight_per_m, margin_db, blocked)
+        if self.floor_on && blocked && self.flight[start % columns] == COLUMN_OPEN && self.flight[goal % columns] != COLUMN_OPEN {
+            return self.search_from_region(start, goal, move_weight_per_m, margin_db);
+        }
+        self.search_one_way(start, goal, move_weight_per_m, margin_db, blocked, 0, usize::MAX)
     }
 
-    /// [`Self::search_nodes`] in the given direction; `blocked`: the leg is provably blocked.
+    /// The search of a provably blocked leg from a covered region (a column with an open node
+    /// at a horizontal layer) into a dead zone.
+    ///
+    /// Every node of the region has the same fewest outages to the goal, and where the outage
+    /// bound undershoots it, the search fills the whole region, every layer of it, before it
+    /// looks further. So a search that runs long is stopped, a search the other way (from the
+    /// dead zone, where the bound is tight, so usually short) tells the optimum's outages, and
+    /// the search starts again with them as a floor ([`FallbackHint`]). The result is the same
+    /// optimum as without (the replan benchmark checks that the paths are the same, too).
+    fn search_from_region(&mut self, start: usize, goal: usize, move_weight_per_m: f64, margin_db: f64) -> Result<hdnf_astar::Path, hdnf_astar::SearchError> {
+        match self.search_one_way(start, goal, move_weight_per_m, margin_db, true, 0, FLOOR_TRY_EXPANSIONS) {
+            Err(hdnf_astar::SearchError::BudgetExhausted) => {}
+            out => return out,
+        }
+        let mut floor = 0;
+        if let Ok(p) = self.search_one_way(goal, start, move_weight_per_m, margin_db, true, 0, FLOOR_PROBE_EXPANSIONS) {
+            floor = self.forward_terms(start, goal, p.outage_nodes, p.cost, margin_db).0 as u32;
+        }
+        self.search_one_way(start, goal, move_weight_per_m, margin_db, true, floor, usize::MAX)
+    }
+
+    /// The outages and cost from `start` to `goal` of a path searched from `goal` to `start`
+    /// with these: forwards the leg enters `goal` and not `start`, backwards the other way
+    /// round.
+    fn forward_terms(&mut self, start: usize, goal: usize, outages: usize, cost: f64, margin_db: f64) -> (usize, f64) {
+        let (_, mut field) = self.split(margin_db);
+        let term = |c: NodeClass| match c {
+            NodeClass::Blocked => (1, 0.0),
+            NodeClass::Open { penalty } => (0, penalty),
+        };
+        let (o_in, pen_in) = term(field.class(goal));
+        let (o_out, pen_out) = term(field.class(start));
+        ((outages + o_in).saturating_sub(o_out), cost + pen_in - pen_out)
+    }
+
+    /// [`Self::search_nodes`] in the given direction; `blocked`: the leg is provably blocked;
+    /// `floor`: a floor on the optimum's outages (used where it exceeds the outage bound at
+    /// `start`); the search gives up after `max_expansions`.
+    #[allow(clippy::too_many_arguments)]
     fn search_one_way(
         &mut self,
         start: usize,
@@ -881,6 +932,8 @@ impl RoutePlanner {
         move_weight_per_m: f64,
         margin_db: f64,
         blocked: bool,
+        floor: u32,
+        max_expansions: usize,
     ) -> Result<hdnf_astar::Path, hdnf_astar::SearchError> {
         let lattice = self.lattice;
         let columns = lattice.nx * lattice.ny;
@@ -940,7 +993,8 @@ impl RoutePlanner {
                 e[n / 64] |= 1 << (n % 64);
             }
         };
-        let out = searcher.search_runs(&lattice, start, goal, move_weight_per_m, |n| field.class(n), bound, cost_bound, on_expand, !blocked);
+        let hint = FallbackHint { outage_floor: if floor > bound(start) { floor } else { 0 }, max_expansions };
+        let out = searcher.search_runs(&lattice, start, goal, move_weight_per_m, |n| field.class(n), bound, cost_bound, on_expand, !blocked, hint);
         self.expanded = expanded;
         self.expansions += expansions;
         if with_cost && let (Some(t), Some(sh)) = (self.touched.as_deref(), self.shadow.as_deref_mut()) {

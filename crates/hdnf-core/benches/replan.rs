@@ -13,7 +13,8 @@
 //! from a covered region (`hdnf_astar::FallbackHint`) and without it: times, nodes expanded,
 //! and a check that the paths are the same.
 //!
-//! `cargo bench -p hdnf-core --bench replan` prints medians for seeds 0–2; under
+//! `cargo bench -p hdnf-core --bench replan` prints medians for seeds 0–2 (`REPLAN_SEEDS=0,1,5`
+//! for others); under
 //! `cargo test --benches` it drags one station as a smoke test.
 
 use std::time::Instant;
@@ -33,8 +34,14 @@ fn quantile(v: &[f64], p: f64) -> f64 {
 
 fn main() {
     let full = std::env::args().any(|a| a == "--bench");
-    let seeds: &[u64] = if full { &[0, 1, 2] } else { &[0] };
-    for &seed in seeds {
+    // `REPLAN_SEEDS=0,1,2,3,4,5` for other seeds.
+    let seeds: Vec<u64> = match std::env::var("REPLAN_SEEDS") {
+        Ok(v) => v.split(',').filter_map(|x| x.trim().parse().ok()).collect(),
+        Err(_) if full => vec![0, 1, 2],
+        Err(_) => vec![0],
+    };
+    let mut floor_totals = [0usize; 2];
+    for &seed in &seeds {
         let s = generate(&GenSpec { area_m: 5000.0, tasks: 30, max_bs: 35, seed });
         let d = deploy::builtin(DEFAULT_DEPLOYER).expect("default deployer");
         let p = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).expect("plan");
@@ -142,9 +149,14 @@ fn main() {
                 let on = every_leg(q, &|rp| toggle(rp, true));
                 let off = every_leg(q, &|rp| toggle(rp, false));
                 assert!(on.2 == off.2, "{name}: the {what} changed a path");
+                if what == "outage floor" && name != "as planned" {
+                    floor_totals[0] += on.1;
+                    floor_totals[1] += off.1;
+                }
                 line += &format!(" {name} {:.1} / {:.1} ms, {} / {} nodes expanded;", on.0, off.0, on.1, off.1);
             }
             eprintln!("{line}");
         }
     }
+    eprintln!("seeds {seeds:?}: nodes expanded with the backhaul cut and joined again, all seeds: outage floor on {} / off {}", floor_totals[0], floor_totals[1]);
 }

@@ -56,7 +56,7 @@ const UP_TABLES_MAX: usize = 64;
 const COST_BOUND_MIN_COLUMNS: usize = 12;
 /// A fallback leg from a covered region into a dead zone is first searched forwards with this
 /// many expansions; only if that does not reach the goal does a backwards search look for a
-/// floor on the optimum's outages ([`RoutePlanner::search_nodes`]), with at most
+/// floor on the optimum's outages (`RoutePlanner::search_from_region`), with at most
 /// [`FLOOR_PROBE_EXPANSIONS`].
 const FLOOR_TRY_EXPANSIONS: usize = 3_000;
 /// See [`FLOOR_TRY_EXPANSIONS`].

@@ -13,8 +13,9 @@
 //! node whose `S` changed or asked for one whose `S` rose, or one of its edge checks now
 //! answers differently; or its search used the penalty bound of long legs and the bound on `S`
 //! rose in the bound's shadow ([`hdnf_astar::ColumnCostToGo::shadow`]); or it has no
-//! C2-feasible path and a source appeared at a new position (its outage bounds read nodes it
-//! never asked for). Otherwise its searches would return the same paths
+//! C2-feasible path and the outage bounds its searches read at the nodes they asked for
+//! changed, or the way they branched (the bounds read nodes it never asked for:
+//! [`RoutePlanner::bound_digest`] computes them again). Otherwise its searches would return the same paths
 //! ([`hdnf_astar::Searcher::search_runs`] says why). Co-channel interference re-plans every
 //! leg (a station's interference reaches everywhere). A move that changes `S_max` of eq. 33
 //! changes the penalty of every open node, and re-plans every leg whose searches asked for
@@ -43,7 +44,7 @@ use crate::channel::Channel;
 use crate::coverage;
 use crate::deploy;
 use crate::plan::{self, Metrics, UavOut};
-use crate::route::{self, Attempt, Leg, NodeSet, RoutePlanner, SourceChange};
+use crate::route::{self, Attempt, BoundCall, Leg, NodeSet, RoutePlanner, SourceChange};
 use crate::scenario::{Scenario, limits};
 use crate::sim::PlannedUav;
 
@@ -152,6 +153,10 @@ struct LegState {
     /// The columns where a higher `S` could lower the penalty bound its searches used (one bit
     /// per column, [`RoutePlanner::take_shadow`]).
     shadow: Vec<u64>,
+    /// Without a C2-feasible path: its searches, and what their outage bounds read
+    /// ([`RoutePlanner::bound_digest`] over `touched`); empty otherwise.
+    bound_calls: Vec<BoundCall>,
+    bounds: Vec<u32>,
 }
 
 /// Fixed Stage One routes on a deployment that moves.
@@ -290,6 +295,7 @@ impl Replanner {
 
     fn plan_all(&mut self, reason: &'static str) {
         self.planner.track_nodes();
+        self.planner.track_bounds();
         self.legs = Vec::with_capacity(self.routes.len());
         for u in 0..self.routes.len() {
             let (stops, w) = plan::route_stops(&self.s, &self.routes[u]);
@@ -306,13 +312,21 @@ impl Replanner {
     fn leg(&mut self, from: [f64; 2], to: [f64; 2], w: f64) -> LegState {
         self.planner.take_touched();
         self.planner.take_shadow();
+        self.planner.take_bound_calls();
         let ends = (self.planner.ground_node(from), self.planner.ground_node(to));
         let provably_blocked = self.planner.provably_blocked(ends.0, ends.1);
         let mut attempts = Vec::new();
         let leg = self.planner.plan_leg_traced(from, to, w, &mut |a| attempts.push(a));
         let (touched, expanded) = self.planner.take_touched();
         let shadow = self.planner.take_shadow();
-        LegState { leg, touched, expanded, attempts, ends, provably_blocked, shadow }
+        let (bound_calls, bounds) = if leg.feasible {
+            (Vec::new(), Vec::new())
+        } else {
+            let calls = self.planner.take_bound_calls();
+            let bounds = self.planner.bound_digest(&calls, &touched);
+            (calls, bounds)
+        };
+        LegState { leg, touched, expanded, attempts, ends, provably_blocked, shadow, bound_calls, bounds }
     }
 
     /// Whether a leg can come out differently after `change`: one of its searches expanded a
@@ -329,12 +343,20 @@ impl Replanner {
         }
         // A fallback search's outage bounds (SPEC §10's fewest-outage path) read the classes
         // of nodes it never asked for: which columns lie within reach of a source, which have
-        // an open node at a horizontal layer, and the backwards count from the goal. A source
-        // at a new position can lower the outages still to come anywhere around it, so the
-        // old bounds may overestimate them. Without one, every `S` is at most what it was, and
-        // the bounds stay below the outages to come.
-        if !leg.leg.feasible && change.moved.iter().any(|q| self.planner.sources().contains(q)) {
-            return true;
+        // an open node at a horizontal layer, and the backwards count from the goal. Any
+        // moved source can change them anywhere around it (a lower bound reorders the search,
+        // a higher one too, and between paths of equal outages and cost the order decides),
+        // and can change which way the search goes. So the leg is planned again unless it
+        // would branch the same way and every bound it read is what it was.
+        if !leg.leg.feasible && !change.moved.is_empty() {
+            let (ends, skipped) = (leg.ends, leg.provably_blocked);
+            if self.planner.provably_blocked(ends.0, ends.1) != skipped {
+                return true;
+            }
+            let leg = &self.legs[u][l];
+            if self.planner.bound_digest(&leg.bound_calls, &leg.touched) != leg.bounds {
+                return true;
+            }
         }
         let (ends, skipped) = (leg.ends, leg.provably_blocked);
         if skipped && !self.planner.provably_blocked(ends.0, ends.1) {

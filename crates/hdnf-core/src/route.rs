@@ -154,6 +154,8 @@ pub struct RoutePlanner {
     /// When set (with `touched`), one bit per column: the columns where a higher `S` could
     /// lower a penalty bound that the searches used ([`ColumnCostToGo::shadow`]).
     shadow: Option<Vec<u64>>,
+    /// When set, the searches run, for [`Self::bound_digest`].
+    bound_calls: Option<Vec<BoundCall>>,
 }
 
 const COLUMN_UNKNOWN: u8 = 0;
@@ -234,6 +236,7 @@ impl RoutePlanner {
             floor_on: true,
             expansions: 0,
             shadow: None,
+            bound_calls: None,
         };
         if p.channel.power_falls_with_distance() {
             p.col_up = vec![f64::NAN; lattice.nx * lattice.ny];
@@ -937,44 +940,17 @@ impl RoutePlanner {
     ) -> Result<hdnf_astar::Path, hdnf_astar::SearchError> {
         let lattice = self.lattice;
         let columns = lattice.nx * lattice.ny;
-        let (gx, gy, gz) = (goal % lattice.nx, (goal / lattice.nx) % lattice.ny, goal / columns);
-        let column_bound = if blocked { Some(self.column_outage_bound(start, goal)) } else { None };
-        // The backwards BFS pays off when the start lies in a covered region, which the
-        // fallback would otherwise search through before it leaves (a start in a dead zone
-        // gets a tight bound from the columns already).
-        let want_bfs = blocked && self.flight[start % columns] == COLUMN_OPEN;
-        if want_bfs {
-            self.outages_to_go(goal, margin_db);
+        let (gx, gy) = (goal % lattice.nx, (goal / lattice.nx) % lattice.ny);
+        if let Some(calls) = self.bound_calls.as_mut() {
+            let call = BoundCall { start, goal, margin_db, blocked };
+            // The outage floor's searches repeat the first one's bound.
+            if !calls.contains(&call) {
+                calls.push(call);
+            }
         }
-        let to_go = want_bfs.then(|| std::mem::take(&mut self.to_go));
+        let outage_bound = self.outage_bound(start, goal, margin_db, blocked);
         let band = std::mem::take(&mut self.band);
-        let min_layer = lattice.min_horizontal_layer;
-        // The fallback's outage bound, from two facts: beyond the cover radius every node is
-        // blocked, and a change of column needs the horizontal layer.
-        // - A path that reaches a column within some source's reach first climbs to the
-        //   horizontal layer in its own column, then crosses at least `d − 1` more columns out
-        //   of reach (`d`: its column's `band`); and from that reach to the goal it crosses
-        //   `d_goal` columns out of reach and comes down to the goal (`exit`).
-        // - A path that never does makes every move left to the goal through blocked nodes.
-        // The smaller of the two is admissible and consistent: each move changes either by at
-        // most one, and only entering a blocked node can lower it.
-        let climb = |z: usize| min_layer.saturating_sub(z) as u32;
-        let d_goal = u32::from(band.get(goal % columns).copied().unwrap_or(0));
-        let exit = if d_goal == 0 { 0 } else { d_goal.saturating_add(climb(gz)) };
-        let bound = |n: usize| {
-            let (x, y, z) = (n % lattice.nx, (n / lattice.nx) % lattice.ny, n / columns);
-            let across_xy = x.abs_diff(gx).max(y.abs_diff(gy));
-            let moves = if across_xy == 0 {
-                z.abs_diff(gz) as u32
-            } else {
-                (across_xy.max(z.abs_diff(gz)) as u32).max(climb(z) + across_xy as u32 + climb(gz))
-            };
-            let d = u32::from(band.get(n % columns).copied().unwrap_or(0));
-            let via_reach = if d == 0 { 0 } else { (d - 1).saturating_add(climb(z)) }.saturating_add(exit);
-            let across = column_bound.as_ref().map_or(0, |b| b.at(n));
-            let near_goal = to_go.as_ref().map_or(0, |t| t.at(n));
-            via_reach.min(moves).max(across).max(near_goal)
-        };
+        let bound = |n: usize| outage_bound.at(&band, n);
         // The feasible run of a long leg gets the penalties still to come as a bound
         // ([`ColumnCostToGo`]).
         let (sx, sy) = (start % lattice.nx, (start / lattice.nx) % lattice.ny);
@@ -1014,8 +990,71 @@ impl RoutePlanner {
         }
         self.cost_to_go = to_go_cost;
         self.band = band;
-        if let Some(t) = to_go {
+        if let Some(t) = outage_bound.to_go {
             self.to_go = t;
+        }
+        out
+    }
+
+    /// The fallback run's outage bound for a search from `start` to `goal` (it takes
+    /// `self.to_go` when it uses it; [`OutageBound::to_go`] gives it back).
+    fn outage_bound(&mut self, start: usize, goal: usize, margin_db: f64, blocked: bool) -> OutageBound {
+        let lattice = self.lattice;
+        let columns = lattice.nx * lattice.ny;
+        let column_bound = if blocked { Some(self.column_outage_bound(start, goal)) } else { None };
+        // The backwards BFS pays off when the start lies in a covered region, which the
+        // fallback would otherwise search through before it leaves (a start in a dead zone
+        // gets a tight bound from the columns already).
+        let want_bfs = blocked && self.flight[start % columns] == COLUMN_OPEN;
+        if want_bfs {
+            self.outages_to_go(goal, margin_db);
+        }
+        let to_go = want_bfs.then(|| std::mem::take(&mut self.to_go));
+        let min_layer = lattice.min_horizontal_layer;
+        let gz = goal / columns;
+        let climb = min_layer.saturating_sub(gz) as u32;
+        let d_goal = u32::from(self.band.get(goal % columns).copied().unwrap_or(0));
+        let exit = if d_goal == 0 { 0 } else { d_goal.saturating_add(climb) };
+        OutageBound { lattice, goal, exit, column_bound, to_go }
+    }
+
+    /// Starts recording the searches' outage bounds (see [`Self::take_bound_calls`]).
+    pub fn track_bounds(&mut self) {
+        self.bound_calls = Some(Vec::new());
+    }
+
+    /// The searches run since [`Self::track_bounds`] or the last call, for
+    /// [`Self::bound_digest`]; recording goes on from empty.
+    pub fn take_bound_calls(&mut self) -> Vec<BoundCall> {
+        self.bound_calls.as_mut().map(std::mem::take).unwrap_or_default()
+    }
+
+    /// What the outage bounds of `calls` read, on the current sources: for each call, whether
+    /// the columns of its ends have an open node at a horizontal layer, then its bound at every
+    /// node of `nodes`. A search whose classes did not change and whose digest did not change
+    /// runs the same way: these are all it reads of nodes it never asked for.
+    pub fn bound_digest(&mut self, calls: &[BoundCall], nodes: &[u64]) -> Vec<u32> {
+        let columns = self.lattice.nx * self.lattice.ny;
+        let mut out = Vec::new();
+        if calls.is_empty() {
+            return out;
+        }
+        self.ensure_flight();
+        for c in calls {
+            out.push(u32::from(self.flight[c.start % columns]) << 8 | u32::from(self.flight[c.goal % columns]));
+            let ob = self.outage_bound(c.start, c.goal, c.margin_db, c.blocked);
+            for (i, &word) in nodes.iter().enumerate() {
+                let mut bits = word;
+                while bits != 0 {
+                    let b = bits.trailing_zeros() as usize;
+                    bits &= bits - 1;
+                    out.push(ob.at(&self.band, i * 64 + b));
+                }
+            }
+            out.push(ob.at(&self.band, c.start));
+            if let Some(t) = ob.to_go {
+                self.to_go = t;
+            }
         }
         out
     }
@@ -1095,6 +1134,56 @@ fn near_sinr(channel: &Channel, sources: &[[f64; 3]], near: Option<&[u16]>, x: [
 fn memo_value(sinr_lin: f64) -> f32 {
     let db = lin_to_db(sinr_lin);
     if db.is_finite() { db as f32 } else { -1e30 }
+}
+
+/// One search of [`RoutePlanner::search_nodes`], as [`RoutePlanner::bound_digest`] needs it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoundCall {
+    start: usize,
+    goal: usize,
+    margin_db: f64,
+    blocked: bool,
+}
+
+/// The fallback run's lower bound on the blocked nodes still to come, from two facts: beyond
+/// the cover radius every node is blocked, and a change of column needs the horizontal layer.
+/// - A path that reaches a column within some source's reach first climbs to the horizontal
+///   layer in its own column, then crosses at least `d − 1` more columns out of reach (`d`: its
+///   column's `band`); and from that reach to the goal it crosses `d_goal` columns out of reach
+///   and comes down to the goal (`exit`).
+/// - A path that never does makes every move left to the goal through blocked nodes.
+///
+/// The smaller of the two is admissible and consistent: each move changes either by at most
+/// one, and only entering a blocked node can lower it. With a provably blocked leg, the larger
+/// of that and [`ColumnBound`] (and of [`OutagesToGo`] from a covered start).
+struct OutageBound {
+    lattice: Lattice,
+    goal: usize,
+    exit: u32,
+    column_bound: Option<ColumnBound>,
+    to_go: Option<OutagesToGo>,
+}
+
+impl OutageBound {
+    fn at(&self, band: &[u16], n: usize) -> u32 {
+        let l = &self.lattice;
+        let columns = l.nx * l.ny;
+        let min_layer = l.min_horizontal_layer;
+        let (gx, gy, gz) = (self.goal % l.nx, (self.goal / l.nx) % l.ny, self.goal / columns);
+        let climb = |z: usize| min_layer.saturating_sub(z) as u32;
+        let (x, y, z) = (n % l.nx, (n / l.nx) % l.ny, n / columns);
+        let across_xy = x.abs_diff(gx).max(y.abs_diff(gy));
+        let moves = if across_xy == 0 {
+            z.abs_diff(gz) as u32
+        } else {
+            (across_xy.max(z.abs_diff(gz)) as u32).max(climb(z) + across_xy as u32 + climb(gz))
+        };
+        let d = u32::from(band.get(n % columns).copied().unwrap_or(0));
+        let via_reach = if d == 0 { 0 } else { (d - 1).saturating_add(climb(z)) }.saturating_add(self.exit);
+        let across = self.column_bound.as_ref().map_or(0, |b| b.at(n));
+        let near_goal = self.to_go.as_ref().map_or(0, |t| t.at(n));
+        via_reach.min(moves).max(across).max(near_goal)
+    }
 }
 
 /// [`RoutePlanner::column_outage_bound`], evaluated per node.

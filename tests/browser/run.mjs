@@ -2,14 +2,15 @@
 // Browser test of the web front-end, against the real server: edits tasks on the map, plans the
 // 3000 m and 5000 m examples through the API and SSE, checks the heatmap, routes and 3D view by
 // their pixels, drags stations (interactive re-planning in WASM at 5000 m / K = 100 / 35
-// stations: the median and p90 re-plan ≤ 100 ms, every re-plan with HDNF_REPLAN_STRICT=1), and
+// stations: every re-plan ≤ 100 ms, only the median and p90 with HDNF_REPLAN_STRICT=0), and
 // checks that errors attach to their fields.
 //
 //   scripts/setup-web.sh && (cd web && npm run build) && node tests/browser/run.mjs
 //
 // Environment: HDNF_BIN (default target/release/hdnf), HDNF_CHROMIUM (default
 // /usr/bin/chromium), HDNF_SCREENSHOTS (default docs/screenshots; "" to skip),
-// HDNF_REPLAN_LIMIT_MS (default 100), HDNF_REPLAN_STRICT (1: every re-plan within the limit).
+// HDNF_REPLAN_LIMIT_MS (default 100), HDNF_REPLAN_STRICT (default 1: every re-plan within the
+// limit; 0: the median and the 90th percentile).
 
 import { spawn } from 'node:child_process';
 import { createRequire } from 'node:module';
@@ -362,15 +363,15 @@ async function main() {
     const all = await page.evaluate(() => window.hdnfTest.replanTimes());
     const sa = stats(all);
     check(st.n >= 20, 'enough re-plans were measured at 5000 m', `${st.n}`);
-    // The bound holds for every drag step but those that re-plan most legs: dragging the
-    // depot's backhaul link (station 0 here) changes C2 where every route starts and ends, and
-    // cutting or re-joining the backhaul changes the C2 sources everywhere (docs/UI.md has the
-    // numbers). So the test asserts the median and the 90th percentile, and lists every re-plan
-    // over the bound; HDNF_REPLAN_STRICT=1 asserts every one.
+    // The slowest steps are those that re-plan most legs: dragging the depot's backhaul link
+    // (station 0 here) changes C2 where every route starts and ends, and cutting or re-joining
+    // the backhaul changes the C2 sources everywhere (docs/UI.md has the numbers). Every
+    // re-plan must stay within the bound; HDNF_REPLAN_STRICT=0 asserts only the median and
+    // the 90th percentile (for a loaded machine), and lists every re-plan over the bound.
     const p90 = [...times].sort((a, b) => a - b)[Math.min(times.length - 1, Math.floor(0.9 * times.length))];
     const over = times.filter((x) => x > REPLAN_LIMIT_MS).length;
     check(st.median <= REPLAN_LIMIT_MS && p90 <= REPLAN_LIMIT_MS, `re-plans at 5000 m: median and p90 ≤ ${REPLAN_LIMIT_MS} ms`, `median ${st.median.toFixed(1)} ms, p90 ${p90.toFixed(1)} ms, max ${st.max.toFixed(1)} ms; ${over} of ${st.n} over ${REPLAN_LIMIT_MS} ms`);
-    if (process.env.HDNF_REPLAN_STRICT === '1') {
+    if (process.env.HDNF_REPLAN_STRICT !== '0') {
       check(st.max <= REPLAN_LIMIT_MS, `every re-plan at 5000 m takes ≤ ${REPLAN_LIMIT_MS} ms`, `max ${st.max.toFixed(1)} ms over ${st.n}`);
     }
     summary.push(`re-plan (station move + sinr_slice, WASM) at 5000 m, ${nst} stations: median ${st.median.toFixed(1)} ms, p90 ${p90.toFixed(1)} ms, max ${st.max.toFixed(1)} ms, n = ${st.n}, over ${REPLAN_LIMIT_MS} ms: ${over}`);

@@ -14,7 +14,8 @@
 //! and a check that the paths are the same.
 //!
 //! `cargo bench -p hdnf-core --bench replan` prints medians for seeds 0–2 (`REPLAN_SEEDS=0,1,5`
-//! for others); under
+//! for others; `REPLAN_VERIFY=1` moves instead of dragging and checks every step against
+//! planning from scratch); under
 //! `cargo test --benches` it drags one station as a smoke test.
 
 use std::time::Instant;
@@ -40,6 +41,9 @@ fn main() {
         Err(_) if full => vec![0, 1, 2],
         Err(_) => vec![0],
     };
+    // `REPLAN_VERIFY=1`: every step moves the station (`S_max` recomputed, as from scratch)
+    // and is checked against planning from scratch.
+    let verify = std::env::var("REPLAN_VERIFY").is_ok_and(|v| v == "1");
     let mut floor_totals = [0usize; 2];
     for &seed in &seeds {
         let s = generate(&GenSpec { area_m: 5000.0, tasks: 30, max_bs: 35, seed });
@@ -62,10 +66,14 @@ fn main() {
             for k in 1..=10 {
                 let to = [q[0] + 13.7 * k as f64, q[1] + 7.1 * k as f64, q[2]];
                 let t = Instant::now();
-                let out = r.drag_station(i, to).expect("drag");
+                let out = if verify { r.move_station(i, to) } else { r.drag_station(i, to) }.expect("drag");
                 steps.push(t.elapsed().as_secs_f64() * 1e3);
                 legs += out.stats.legs_total;
                 replanned += out.stats.legs_replanned;
+                if verify {
+                    let fresh = Replanner::new(&s, r.stations(), &routes).expect("replanner");
+                    assert_eq!(r.result().uavs, fresh.result().uavs, "seed {seed}, station {i}, step {k}: the re-plan differs from planning from scratch");
+                }
                 let t = Instant::now();
                 std::hint::black_box(sinr_slice_db(&s, &ch, r.sources(), 100.0, 100));
                 slices.push(t.elapsed().as_secs_f64() * 1e3);

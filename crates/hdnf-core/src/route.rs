@@ -345,12 +345,14 @@ impl RoutePlanner {
 
     /// The blocked nodes that every path between the ground nodes `start` and `goal` (in
     /// different columns) enters at its ends: climbing in the start's column to the horizontal
-    /// layer (layers `1..=m`), and coming down in the goal's column (layers `0..m`), with `m`
-    /// the lattice's `min_horizontal_layer`.
+    /// layer (layers `1..=m`), and coming down in the goal's column (layers `0..=m`), with `m`
+    /// the lattice's `min_horizontal_layer`. A horizontal move needs both ends at layer `m` or
+    /// above, so a path enters the goal's column at layer `m` or above and comes down through
+    /// every layer below.
     fn end_outages(&mut self, start: usize, goal: usize) -> (u32, u32) {
         let columns = self.lattice.nx * self.lattice.ny;
         let m = self.lattice.min_horizontal_layer;
-        (self.blocked_in(start % columns, start / columns + 1, m + 1), self.blocked_in(goal % columns, 0, m))
+        (self.blocked_in(start % columns, start / columns + 1, m + 1), self.blocked_in(goal % columns, 0, m + 1))
     }
 
     /// True when every path between the ground nodes `start` and `goal` provably enters a node
@@ -1294,5 +1296,42 @@ mod tests {
         p.set_sources(chain, false);
         assert!(!p.provably_blocked(start, goal));
         assert!(p.plan_leg([600.0, 2000.0], [3400.0, 2000.0], 1.0).feasible);
+    }
+
+    /// The proof is sound: on random deployments, every leg it calls blocked has no C2-feasible
+    /// path (both runs of the plain A*), and the goal's column at the horizontal layer counts.
+    #[test]
+    fn provably_blocked_legs_have_no_feasible_path() {
+        use rand::{Rng, SeedableRng};
+        let mut s = generate(&GenSpec { area_m: 3000.0, tasks: 2, max_bs: 3, seed: 4 });
+        s.sampling.grid_k = 30;
+        let ch = Channel::new(&s);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let (mut proven, mut at_layer_m) = (0, 0);
+        for _ in 0..40 {
+            let sources: Vec<[f64; 3]> = (0..rng.random_range(2..7))
+                .map(|_| [rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0), rng.random_range(30.0..200.0)])
+                .collect();
+            let mut p = RoutePlanner::with_sources(&s, ch.clone(), sources);
+            let m = p.lattice.min_horizontal_layer;
+            let columns = p.lattice.nx * p.lattice.ny;
+            for _ in 0..15 {
+                let (a, b) = ([rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)], [rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)]);
+                let (start, goal) = (p.ground_node(a), p.ground_node(b));
+                if !p.provably_blocked(start, goal) {
+                    continue;
+                }
+                proven += 1;
+                let gc = goal % columns;
+                if p.blocked_in(gc, 0, m) == 0 && p.blocked_in(gc, m, m + 1) == 1 {
+                    at_layer_m += 1;
+                }
+                let lattice = p.lattice;
+                let (searcher, mut field) = p.split(0.0);
+                let plain = searcher.search(&lattice, start, goal, 1.0, |n| field.class(n)).unwrap();
+                assert!(!plain.feasible && plain.outage_nodes > 0, "{a:?} -> {b:?}");
+            }
+        }
+        assert!(proven > 20 && at_layer_m > 0, "{proven} proven, {at_layer_m} by the goal's layer m alone");
     }
 }

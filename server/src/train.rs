@@ -22,12 +22,28 @@ pub struct TrainKnobs {
     /// Episodes over which σ falls to --sigma-final.
     #[arg(long, default_value_t = 300)]
     pub sigma_decay_episodes: usize,
+    /// Cap |δ| at this before it becomes a replay priority (default 1, the Huber loss's
+    /// threshold; `inf` for none).
+    #[arg(long)]
+    pub priority_cap: Option<f64>,
+    /// Let the actor's learning rate fall linearly from Table I's 1e-4 to this by the last
+    /// episode (default: stay at 1e-4).
+    #[arg(long)]
+    pub actor_lr_final: Option<f64>,
+    /// Where v_guide points: `centroid` (the whole grid's outage centroid) or `voronoi` (that of
+    /// the agent's own cells).
+    #[arg(long, default_value = "centroid")]
+    pub guide: String,
+    /// Store the end of an episode as a terminal state (by default the target bootstraps
+    /// through it: the episode ends at a time limit the observation does not show).
+    #[arg(long)]
+    pub terminal_at_time_limit: bool,
 }
 
 /// Trains one learned deployer, with a progress bar, and prints where it wrote.
 #[allow(clippy::too_many_arguments)]
 pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, resume: bool, checkpoint_every: usize, quiet: bool, knobs: &TrainKnobs) -> Result<(), CliError> {
-    let TrainKnobs { reward_scale, topo_mean, sigma_final, sigma_decay_episodes } = *knobs;
+    let TrainKnobs { reward_scale, topo_mean, sigma_final, sigma_decay_episodes, priority_cap, actor_lr_final, ref guide, terminal_at_time_limit } = *knobs;
     let variant = Variant::by_name(deployer).map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
     if !(1..=100_000).contains(&episodes) {
         return Err(CliError::Input(format!("--episodes: {episodes} is outside [1, 100000]")));
@@ -46,7 +62,30 @@ pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, r
     {
         return Err(CliError::Input(format!("--sigma-final: {x} is outside [0, 1]")));
     }
+    if let Some(x) = priority_cap
+        && (x.is_nan() || x <= 0.0)
+    {
+        return Err(CliError::Input(format!("--priority-cap: {x} must be positive")));
+    }
+    if let Some(x) = actor_lr_final
+        && !(x.is_finite() && (0.0..=1.0).contains(&x))
+    {
+        return Err(CliError::Input(format!("--actor-lr-final: {x} is outside [0, 1]")));
+    }
+    let guide = match guide.as_str() {
+        "voronoi" => hdnf_core::env::Guide::Voronoi,
+        "centroid" => hdnf_core::env::Guide::Centroid,
+        g => return Err(CliError::Input(format!("--guide: {g:?} is neither \"voronoi\" nor \"centroid\""))),
+    };
     let mut cfg = TrainConfig::new(variant, episodes, seed);
+    cfg.env.guide = guide;
+    cfg.bootstrap_time_limit = !terminal_at_time_limit;
+    if let Some(x) = priority_cap {
+        cfg.priority_cap = x;
+    }
+    if let Some(x) = actor_lr_final {
+        cfg.actor_lr_final = x;
+    }
     cfg.reward_scale = reward_scale;
     cfg.env.topo_mean = topo_mean;
     cfg.sigma_final = sigma_final.unwrap_or(cfg.sigma);
@@ -159,6 +198,15 @@ pub fn figures(logs: &Path, out: &Path) -> Result<(), CliError> {
         &hdnf_plot::Labels { title: "Total reward per episode (line: mean of the last 20)", x: "episode", y: "total reward (sum over the episode's steps)" },
     )
     .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
+    // `hdnf` alone, on its own scale (the others' collapses set the scale of the first).
+    if let Some(h) = series.iter().find(|s| s.name == "hdnf") {
+        hdnf_plot::line_chart(
+            &out.join("reward_convergence_hdnf"),
+            std::slice::from_ref(h),
+            &hdnf_plot::Labels { title: "hdnf: total reward per episode (line: mean of the last 20)", x: "episode", y: "total reward (sum over the episode's steps)" },
+        )
+        .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
+    }
     let val: Vec<hdnf_plot::Series> =
         all.iter().filter(|l| !l.val.is_empty()).map(|l| hdnf_plot::Series { name: l.name.clone(), points: l.val.clone(), raw: vec![] }).collect();
     if !val.is_empty() {
@@ -184,6 +232,6 @@ pub fn figures(logs: &Path, out: &Path) -> Result<(), CliError> {
         csv.push_str(&format!("{},{},{:.1},{:.3}\n", l.name, l.episode.len(), l.wall_s, m));
     }
     std::fs::write(out.join("training.csv"), csv).with_context(|| format!("writing {}", out.display()))?;
-    println!("wrote {}/reward_convergence, validation_return and training_time (.png, .svg) and training.csv", out.display());
+    println!("wrote {}/reward_convergence, reward_convergence_hdnf, validation_return and training_time (.png, .svg) and training.csv", out.display());
     Ok(())
 }

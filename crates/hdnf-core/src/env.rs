@@ -56,6 +56,20 @@ pub struct EnvConfig {
     pub v_nearest: usize,
     /// R_topo divided by N_BS (the mean over agents instead of eq. 26's sum).
     pub topo_mean: bool,
+    /// Where `v_guide` points.
+    pub guide: Guide,
+}
+
+/// Where an agent's `v_guide` points, horizontally (its vertical part points to the middle
+/// altitude).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Guide {
+    /// To the outage-weighted centroid of the whole grid, the same point for every agent.
+    Centroid,
+    /// To the outage-weighted centroid of the grid cells nearer to this agent than to any
+    /// other (its Voronoi cell, as in Lloyd's algorithm for coverage control); nowhere when its
+    /// cells have no outage.
+    Voronoi,
 }
 
 impl Default for EnvConfig {
@@ -75,6 +89,7 @@ impl Default for EnvConfig {
             w_h: 0.5,
             v_nearest: 2,
             topo_mean: false,
+            guide: Guide::Centroid,
         }
     }
 }
@@ -181,15 +196,16 @@ impl Env {
     /// Every agent's observation, in a fixed layout: `q_i` (3, normalised), `h_metric` (4),
     /// `n_topo` (3k: the k nearest neighbours' offsets normalised by the area and the altitude
     /// range, zero-padded), `l_i` (1: 1 above the middle altitude), `v_guide` (3: the unit
-    /// vector towards the outage-weighted centroid of the grid, z towards the middle altitude).
+    /// vector towards the [`Guide`] target, z towards the middle altitude; zero at the target).
     pub fn observations(&self) -> Vec<Observation> {
         let [w, hgt] = self.s.area_m;
         let [lo, hi] = self.s.ecsn.alt_m;
         let span = (hi - lo).max(1.0);
         let mid = 0.5 * (lo + hi);
-        let target = self.guide_target();
+        let targets = self.guide_targets();
         (0..self.q.len())
             .map(|i| {
+                let target = targets[i];
                 let qi = self.q[i];
                 let mut o = vec![qi[0] / w, qi[1] / hgt, (qi[2] - lo) / span];
                 o.extend_from_slice(&self.h_metric());
@@ -223,21 +239,52 @@ impl Env {
         3 + 4 + 3 * self.cfg.k_neighbours + 1 + 3
     }
 
-    fn guide_target(&self) -> [f64; 2] {
+    /// Each agent's horizontal `v_guide` target ([`Guide`]). With [`Guide::Voronoi`], an
+    /// agent whose cells have no outage gets its own position; with [`Guide::Centroid`] and no
+    /// outage anywhere, every agent gets the area's centre.
+    fn guide_targets(&self) -> Vec<[f64; 2]> {
         let g = self.cfg.grid_side.max(1);
         let [w, h] = self.s.area_m;
-        let (mut sx, mut sy, mut sw) = (0.0, 0.0, 0.0);
-        for c in 0..3 {
-            for r in 0..g {
-                for col in 0..g {
-                    let v = self.grid[(c * g + r) * g + col];
-                    sx += v * (col as f64 + 0.5) * w / g as f64;
-                    sy += v * (r as f64 + 0.5) * h / g as f64;
-                    sw += v;
+        let cell = |r: usize, col: usize| ((col as f64 + 0.5) * w / g as f64, (r as f64 + 0.5) * h / g as f64);
+        let n = self.q.len();
+        if self.cfg.guide == Guide::Centroid {
+            let (mut sx, mut sy, mut sw) = (0.0, 0.0, 0.0);
+            for c in 0..3 {
+                for r in 0..g {
+                    for col in 0..g {
+                        let v = self.grid[(c * g + r) * g + col];
+                        sx += v * (col as f64 + 0.5) * w / g as f64;
+                        sy += v * (r as f64 + 0.5) * h / g as f64;
+                        sw += v;
+                    }
                 }
             }
+            let t = if sw > 0.0 { [sx / sw, sy / sw] } else { [0.5 * w, 0.5 * h] };
+            return vec![t; n];
         }
-        if sw > 0.0 { [sx / sw, sy / sw] } else { [0.5 * w, 0.5 * h] }
+        // Per agent: Σ v·x, Σ v·y and Σ v over its cells (the nearest agent's; ties to the
+        // lowest index), v summed over the three channels.
+        let mut acc = vec![[0.0f64; 3]; n];
+        for r in 0..g {
+            for col in 0..g {
+                let v: f64 = (0..3).map(|c| self.grid[(c * g + r) * g + col]).sum();
+                if v <= 0.0 || n == 0 {
+                    continue;
+                }
+                let (x, y) = cell(r, col);
+                let d2 = |q: &[f64; 3]| (q[0] - x).powi(2) + (q[1] - y).powi(2);
+                let mut owner = 0;
+                for j in 1..n {
+                    if d2(&self.q[j]) < d2(&self.q[owner]) {
+                        owner = j;
+                    }
+                }
+                acc[owner][0] += v * x;
+                acc[owner][1] += v * y;
+                acc[owner][2] += v;
+            }
+        }
+        acc.iter().zip(&self.q).map(|(a, q)| if a[2] > 0.0 { [a[0] / a[2], a[1] / a[2]] } else { [q[0], q[1]] }).collect()
     }
 
     /// Applies `[v_cmd (3), gate]` per agent: eq. 30, `q ← Clip(q + v_max·v_cmd·Δt)`, with
@@ -403,6 +450,38 @@ mod tests {
         }
         assert_eq!(e.grid().len(), 3 * 10 * 10);
         assert!(e.grid().iter().all(|v| (0.0..=1.0).contains(v)));
+    }
+
+    #[test]
+    fn v_guide_points_into_each_agents_own_cells() {
+        // Outage in two corner cells only; three agents, one near each corner and one in the
+        // third corner, at the middle altitude.
+        let check = |guide: Guide, expect: [[f64; 3]; 3]| {
+            let mut e = env();
+            e.cfg.guide = guide;
+            let [lo, hi] = e.s.ecsn.alt_m;
+            let mid = 0.5 * (lo + hi);
+            e.q = vec![[100.0, 100.0, mid], [2900.0, 2900.0, mid], [2900.0, 100.0, mid]];
+            e.gate = vec![1.0; 3];
+            e.grid = vec![0.0; 300];
+            e.grid[0] = 1.0; // terminal channel, row 0, column 0: centre (150, 150)
+            e.grid[200 + 99] = 0.5; // vertical channel, row 9, column 9: centre (2850, 2850)
+            for (i, o) in e.observations().iter().enumerate() {
+                let g = &o[o.len() - 3..];
+                for k in 0..3 {
+                    assert!((g[k] - expect[i][k]).abs() < 1e-9, "{guide:?}, agent {i}: {g:?}, expected {:?}", expect[i]);
+                }
+            }
+        };
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        check(Guide::Voronoi, [[h, h, 0.0], [-h, -h, 0.0], [0.0; 3]]);
+        // The centroid of the whole grid, (150·1 + 2850·0.5)/1.5 = 1050 on both axes.
+        let to = |x: f64, y: f64| {
+            let (dx, dy) = (1050.0 - x, 1050.0 - y);
+            let n = (dx * dx + dy * dy).sqrt();
+            [dx / n, dy / n, 0.0]
+        };
+        check(Guide::Centroid, [to(100.0, 100.0), to(2900.0, 2900.0), to(2900.0, 100.0)]);
     }
 
     #[test]

@@ -17,9 +17,10 @@
 //! - opset 13 or any other that tract reads;
 //! - optional metadata (`metadata_props`), each a decimal or `true`/`false`:
 //!   `hdnf.grid_side` (G, default 10), `hdnf.k_neighbours` (default 4), `hdnf.t_steps` (default
-//!   25), `hdnf.dt_s` (default 10), `hdnf.planar` (default false), and `hdnf.slots`, the most
+//!   25), `hdnf.dt_s` (default 4), `hdnf.planar` (default false), and `hdnf.slots`, the most
 //!   agents the model serves (default: no limit). Missing keys take the defaults of
-//!   `hdnf_core::env::EnvConfig`.
+//!   `hdnf_core::env::EnvConfig`; and `hdnf.guide`, `centroid` (the default) or `voronoi`
+//!   (`hdnf_core::env::Guide`).
 //!
 //! The models the repository ships (`models/*.onnx`) are embedded in the binary: see
 //! [`shipped`].
@@ -27,7 +28,7 @@
 use std::sync::Arc;
 
 use hdnf_core::deploy::{DeployContext, DeployError, Deployer, SnapshotFn};
-use hdnf_core::env::{Env, EnvConfig};
+use hdnf_core::env::{Env, EnvConfig, Guide};
 use tract_onnx::prelude::*;
 
 /// Why a model could not be used.
@@ -112,6 +113,11 @@ impl Policy {
             t_steps: num("t_steps", d.t_steps as f64)? as usize,
             dt_s: num("dt_s", d.dt_s)?,
             planar: matches!(get("planar"), Some("true") | Some("1")),
+            guide: match get("guide") {
+                None | Some("centroid") => Guide::Centroid,
+                Some("voronoi") => Guide::Voronoi,
+                Some(v) => return Err(contract(format!("metadata hdnf.guide = {v:?} is neither \"voronoi\" nor \"centroid\""))),
+            },
             ..d
         };
         if env.grid_side == 0 || env.t_steps == 0 || env.t_steps > 1000 || env.grid_side > 200 {

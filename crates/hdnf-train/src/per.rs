@@ -92,12 +92,16 @@ pub struct PerConfig {
     pub beta_steps: u64,
     /// Added to |δ| so that no transition gets priority 0.
     pub eps: f64,
+    /// |δ| is capped at this before it becomes a priority (∞: Schaul et al.'s `|δ| + ε`).
+    /// With a Huber loss of threshold δ_H, an error beyond δ_H gives no larger gradient, so a
+    /// cap of δ_H stops a few huge errors from taking over the sampling.
+    pub priority_cap: f64,
 }
 
 impl Default for PerConfig {
     /// α = 0.6 and β₀ = 0.4, the values of Schaul et al. (the paper gives none).
     fn default() -> Self {
-        PerConfig { capacity: 1_000_000, alpha: 0.6, beta0: 0.4, beta_steps: 100_000, eps: 1e-6 }
+        PerConfig { capacity: 1_000_000, alpha: 0.6, beta0: 0.4, beta_steps: 100_000, eps: 1e-6, priority_cap: f64::INFINITY }
     }
 }
 
@@ -208,13 +212,13 @@ impl<T> PrioritizedReplay<T> {
         r
     }
 
-    /// Sets the priorities of sampled slots from their TD errors: `p = |δ| + ε`.
+    /// Sets the priorities of sampled slots from their TD errors: `p = min(|δ|, cap) + ε`.
     pub fn update_priorities(&mut self, indices: &[usize], td_errors: &[f64]) {
         for (&i, &d) in indices.iter().zip(td_errors) {
             if i >= self.items.len() || !d.is_finite() {
                 continue;
             }
-            let p = d.abs() + self.cfg.eps;
+            let p = d.abs().min(self.cfg.priority_cap) + self.cfg.eps;
             self.max_priority = self.max_priority.max(p);
             self.tree.set(i, p.powf(self.cfg.alpha));
         }
@@ -227,13 +231,27 @@ mod tests {
     use rand::SeedableRng;
 
     fn filled(alpha: f64, priorities: &[f64]) -> PrioritizedReplay<usize> {
-        let mut b = PrioritizedReplay::new(PerConfig { capacity: priorities.len(), alpha, beta0: 0.4, beta_steps: 1000, eps: 0.0 });
+        let mut b = PrioritizedReplay::new(PerConfig { capacity: priorities.len(), alpha, beta0: 0.4, beta_steps: 1000, eps: 0.0, priority_cap: f64::INFINITY });
         for i in 0..priorities.len() {
             b.push(i);
         }
         let idx: Vec<usize> = (0..priorities.len()).collect();
         b.update_priorities(&idx, priorities);
         b
+    }
+
+    /// With a cap, an error beyond it gets the cap's priority, and so does the next insertion
+    /// (the largest priority so far).
+    #[test]
+    fn priorities_are_capped() {
+        let mut b = PrioritizedReplay::new(PerConfig { capacity: 4, alpha: 1.0, beta0: 0.4, beta_steps: 10, eps: 0.0, priority_cap: 1.0 });
+        for i in 0..3 {
+            b.push(i);
+        }
+        b.update_priorities(&[0, 1, 2], &[-50.0, 0.25, 1.0]);
+        b.push(3);
+        let p: Vec<f64> = (0..4).map(|i| b.probability(i)).collect();
+        assert_eq!(p, [1.0 / 3.25, 0.25 / 3.25, 1.0 / 3.25, 1.0 / 3.25]);
     }
 
     /// Sampling frequencies match `p^α / Σ p^α`: a χ² goodness-of-fit test.

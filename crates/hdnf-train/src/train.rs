@@ -127,6 +127,18 @@ pub struct TrainConfig {
     /// Huber loss (δ = 1, on the scaled rewards) for the critics instead of the squared error:
     /// the collision term's TD errors of thousands otherwise dominate every batch.
     pub huber: bool,
+    /// |δ| is capped at this before it becomes a replay priority (`PerConfig::priority_cap`;
+    /// ∞: none). 1, the Huber loss's threshold: a larger error gives no larger gradient, and
+    /// without the cap the collision term's errors took over the sampling (docs/LEARNED.md).
+    pub priority_cap: f64,
+    /// Whether the target bootstraps through the end of an episode. An episode ends only at
+    /// T_step, a time limit the observation does not show, so the state at its end has the
+    /// same value as any other (Pardo et al. 2018, "Time limits in reinforcement learning");
+    /// storing it as terminal (`false`) gives the same state two different targets.
+    pub bootstrap_time_limit: bool,
+    /// The actor's learning rate at the last episode: it falls linearly from `actor_lr` at the
+    /// first episode (equal to `actor_lr`: constant, as Table I gives it).
+    pub actor_lr_final: f64,
     /// Weight of the mean squared `v_cmd` in the actor's loss (keeps the actor out of `tanh`'s
     /// saturation where the critic extrapolates; 0 turns it off).
     pub action_reg: f64,
@@ -154,6 +166,26 @@ impl TrainConfig {
         self.sigma + (self.sigma_final - self.sigma) * f
     }
 
+    /// The actor's learning rate during episode `ep` (0-based): linear from `actor_lr` at the
+    /// first episode to `actor_lr_final` at the last.
+    ///
+    /// ```
+    /// use hdnf_train::train::{TrainConfig, Variant};
+    /// let mut c = TrainConfig::new(Variant::by_name("hdnf").unwrap(), 5, 0);
+    /// assert_eq!(c.actor_lr_at(4), 1e-4); // constant by default
+    /// c.actor_lr_final = 1e-5;
+    /// assert_eq!(c.actor_lr_at(0), 1e-4);
+    /// assert!((c.actor_lr_at(2) - 5.5e-5).abs() < 1e-15);
+    /// assert!((c.actor_lr_at(4) - 1e-5).abs() < 1e-15);
+    /// ```
+    pub fn actor_lr_at(&self, ep: usize) -> f64 {
+        if self.episodes <= 1 {
+            return self.actor_lr;
+        }
+        let f = (ep.min(self.episodes - 1)) as f64 / (self.episodes - 1) as f64;
+        self.actor_lr + (self.actor_lr_final - self.actor_lr) * f
+    }
+
     /// Table I's settings for `variant`, over the paper's five configurations.
     pub fn new(variant: Variant, episodes: usize, seed: u64) -> TrainConfig {
         TrainConfig {
@@ -178,6 +210,9 @@ impl TrainConfig {
             hidden: 64,
             critic_hidden: 64,
             huber: true,
+            priority_cap: 1.0,
+            bootstrap_time_limit: true,
+            actor_lr_final: 1e-4,
             action_reg: 0.5,
         }
     }
@@ -367,6 +402,7 @@ impl Trainer {
         let (mut r_sum, mut vol, mut net, mut topo) = (0.0, 0.0, 0.0, 0.0);
         let mut obs = env.observations();
         let mut grid = env.grid().to_vec();
+        self.actor_opt.lr = self.cfg.actor_lr_at(ep);
         loop {
             let mut act = self.act(&obs, &grid)?;
             let sigma = self.cfg.sigma_at(ep);
@@ -383,7 +419,8 @@ impl Trainer {
             vol += step.terms.vol;
             net += step.terms.net;
             topo += step.terms.topo;
-            self.replay.push(lay.pack(&obs, &act, &grid, step.reward * self.cfg.reward_scale, step.done, &obs2, &grid2));
+            let terminal = step.done && !self.cfg.bootstrap_time_limit;
+            self.replay.push(lay.pack(&obs, &act, &grid, step.reward * self.cfg.reward_scale, terminal, &obs2, &grid2));
             if self.replay.len() >= self.cfg.warmup.max(self.cfg.batch) {
                 self.update()?;
             }
@@ -637,6 +674,7 @@ fn per_config(cfg: &TrainConfig) -> PerConfig {
         capacity: cfg.buffer,
         alpha: if cfg.variant.per { 0.6 } else { 0.0 },
         beta_steps: total_updates.max(1),
+        priority_cap: cfg.priority_cap,
         ..PerConfig::default()
     }
 }
@@ -874,7 +912,15 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
         ("t_steps", c.env.t_steps.to_string()),
         ("dt_s", c.env.dt_s.to_string()),
         ("planar", c.env.planar.to_string()),
+        ("guide", match c.env.guide {
+            hdnf_core::env::Guide::Centroid => "centroid",
+            hdnf_core::env::Guide::Voronoi => "voronoi",
+        }
+        .to_string()),
         ("slots", c.slots.to_string()),
+        ("priority_cap", c.priority_cap.to_string()),
+        ("bootstrap_time_limit", c.bootstrap_time_limit.to_string()),
+        ("actor_lr", if c.actor_lr_final == c.actor_lr { c.actor_lr.to_string() } else { format!("{} -> {}", c.actor_lr, c.actor_lr_final) }),
         ("sigma", if c.sigma_final == c.sigma { c.sigma.to_string() } else { format!("{} -> {} over {} episodes", c.sigma, c.sigma_final, c.sigma_decay_episodes) }),
     ]
     .into_iter()

@@ -170,6 +170,17 @@ pub fn sets_intersect(a: &[u64], b: &[u64]) -> bool {
     a.iter().zip(b).any(|(x, y)| x & y != 0)
 }
 
+/// The nodes of a node set, in increasing order.
+fn set_nodes(set: &[u64]) -> impl Iterator<Item = usize> + '_ {
+    set.iter().enumerate().flat_map(|(i, &word)| {
+        std::iter::successors((word != 0).then_some(word), |&bits| {
+            let rest = bits & (bits - 1);
+            (rest != 0).then_some(rest)
+        })
+        .map(move |bits| i * 64 + bits.trailing_zeros() as usize)
+    })
+}
+
 /// What [`RoutePlanner::set_sources`] changed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SourceChange {
@@ -980,13 +991,8 @@ impl RoutePlanner {
             // superset of this search's (a retry with a margin asks again for nodes the first
             // search asked for, and `touched` keeps only one bit).
             let mut asked = vec![false; columns];
-            for (i, &word) in t.iter().enumerate() {
-                let mut bits = word;
-                while bits != 0 {
-                    let b = bits.trailing_zeros() as usize;
-                    bits &= bits - 1;
-                    asked[(i * 64 + b) % columns] = true;
-                }
+            for n in set_nodes(t) {
+                asked[n % columns] = true;
             }
             to_go_cost.shadow(&lattice, (0..columns).filter(|&c| asked[c]), sh);
         }
@@ -1045,14 +1051,7 @@ impl RoutePlanner {
         for c in calls {
             out.push(u32::from(self.flight[c.start % columns]) << 8 | u32::from(self.flight[c.goal % columns]));
             let ob = self.outage_bound(c.start, c.goal, c.margin_db, c.blocked);
-            for (i, &word) in nodes.iter().enumerate() {
-                let mut bits = word;
-                while bits != 0 {
-                    let b = bits.trailing_zeros() as usize;
-                    bits &= bits - 1;
-                    out.push(ob.at(&self.band, i * 64 + b));
-                }
-            }
+            out.extend(set_nodes(nodes).map(|n| ob.at(&self.band, n)));
             out.push(ob.at(&self.band, c.start));
             if let Some(t) = ob.to_go {
                 self.to_go = t;
@@ -1298,6 +1297,15 @@ mod tests {
         assert!(p.plan_leg([600.0, 2000.0], [3400.0, 2000.0], 1.0).feasible);
     }
 
+    #[test]
+    fn set_nodes_lists_every_bit() {
+        let check = |set: &[u64], expect: &[usize]| assert_eq!(set_nodes(set).collect::<Vec<_>>(), expect);
+        check(&[], &[]);
+        check(&[0, 0], &[]);
+        check(&[0b1011, 0], &[0, 1, 3]);
+        check(&[1 << 63, 1, 0, u64::MAX >> 62], &[63, 64, 192, 193]);
+    }
+
     /// The proof is sound: on random deployments, every leg it calls blocked has no C2-feasible
     /// path (both runs of the plain A*), and the goal's column at the horizontal layer counts.
     #[test]
@@ -1328,7 +1336,7 @@ mod tests {
                 }
                 let lattice = p.lattice;
                 let (searcher, mut field) = p.split(0.0);
-                let plain = searcher.search(&lattice, start, goal, 1.0, |n| field.class(n)).unwrap();
+                let plain = searcher.search(&lattice, start, goal, 1.0, |n| field.class(n)).expect("search");
                 assert!(!plain.feasible && plain.outage_nodes > 0, "{a:?} -> {b:?}");
             }
         }

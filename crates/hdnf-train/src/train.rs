@@ -171,7 +171,7 @@ impl TrainConfig {
     ///
     /// ```
     /// use hdnf_train::train::{TrainConfig, Variant};
-    /// let mut c = TrainConfig::new(Variant::by_name("hdnf").unwrap(), 5, 0);
+    /// let mut c = TrainConfig::new(Variant::by_name("hdnf").expect("a learner"), 5, 0);
     /// assert_eq!(c.actor_lr_at(4), 1e-4); // constant by default
     /// c.actor_lr_final = 1e-5;
     /// assert_eq!(c.actor_lr_at(0), 1e-4);

@@ -253,17 +253,24 @@ async fn ndjson_stream_runs_to_done() {
     assert_eq!(lines.iter().filter(|l| l["event"] == "trajectory").count(), 7);
 }
 
-#[tokio::test]
-async fn cancel_queue_limit_and_shutdown() {
-    let f = fixture(1, 2);
+/// A 5000 m scenario that keeps a worker busy for a while.
+fn big_scenario() -> Value {
     let mut big = scenario();
     big["area_m"] = json!([5000, 5000]);
     big["sampling"] = json!({"grid_k": 100});
     big["ecsn"] = json!({"max_bs": 35});
+    big
+}
+
+#[tokio::test]
+async fn a_full_queue_refuses_and_a_queued_job_cancels_at_once() {
+    // No worker, so nothing leaves the queue while the test fills it: of 6 submissions exactly
+    // the first 2 fit.
+    let f = fixture(0, 2);
     let mut ids = Vec::new();
     let mut refused = 0;
     for _ in 0..6 {
-        let (s, h, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": big})).await;
+        let (s, h, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": big_scenario()})).await;
         if s == StatusCode::TOO_MANY_REQUESTS {
             check_problem(s, &h, &b, StatusCode::TOO_MANY_REQUESTS, &[]);
             let ra: u64 = h.get(header::RETRY_AFTER).unwrap().to_str().unwrap().parse().unwrap();
@@ -274,25 +281,42 @@ async fn cancel_queue_limit_and_shutdown() {
             ids.push(json_of(&b)["id"].as_str().unwrap().to_string());
         }
     }
-    assert!(refused >= 3, "a queue of 2 behind one worker refuses at least 3 of 6");
-    // Cancel the last accepted (queued) job: at once.
+    assert_eq!((ids.len(), refused), (2, 4), "a queue of 2 takes 2 of 6 and refuses 4");
+    // Cancel a queued job: at once, and it frees its place.
     let last = ids.last().unwrap().clone();
     let (s, _, b) = call(&f.app, "POST", &format!("/api/v1/jobs/{last}/cancel"), None, Vec::new()).await;
     assert_eq!(s, StatusCode::ACCEPTED);
     assert_eq!(json_of(&b)["status"], "cancelled");
     let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{last}/result")).await;
     check_problem(s, &h, &b, StatusCode::CONFLICT, &[]);
-    // Cancel the running one: the worker stops at the next stage boundary.
-    let first = ids[0].clone();
-    let (s, _, _) = call(&f.app, "POST", &format!("/api/v1/jobs/{first}/cancel"), None, Vec::new()).await;
-    assert!(s == StatusCode::ACCEPTED || s == StatusCode::CONFLICT);
-    let v = wait_done(&f.app, &first).await;
-    assert!(v["status"] == "cancelled" || v["status"] == "done");
-    // A job still running: its result is not there yet.
-    if ids.len() > 2 {
-        let (s, _, _) = get(&f.app, &format!("/api/v1/jobs/{}/result", ids[1])).await;
-        assert!(s == StatusCode::CONFLICT || s == StatusCode::OK);
+    let (s, _, _) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": scenario()})).await;
+    assert_eq!(s, StatusCode::ACCEPTED, "the cancelled job's place is free again");
+    // A job that has not run: its result is not there yet.
+    let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{}/result", ids[0])).await;
+    check_problem(s, &h, &b, StatusCode::CONFLICT, &[]);
+}
+
+#[tokio::test]
+async fn a_running_job_cancels_and_shutdown_refuses() {
+    let f = fixture(1, 2);
+    let (s, _, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": big_scenario()})).await;
+    assert_eq!(s, StatusCode::ACCEPTED);
+    let id = json_of(&b)["id"].as_str().unwrap().to_string();
+    // Cancel it once the worker has it (or it is already over): the worker stops at the next
+    // stage boundary.
+    let t0 = Instant::now();
+    loop {
+        let (_, _, b) = get(&f.app, &format!("/api/v1/jobs/{id}")).await;
+        if json_of(&b)["status"] != "queued" {
+            break;
+        }
+        assert!(t0.elapsed() < Duration::from_secs(60), "the worker never took job {id}");
+        tokio::time::sleep(Duration::from_millis(5)).await;
     }
+    let (s, _, _) = call(&f.app, "POST", &format!("/api/v1/jobs/{id}/cancel"), None, Vec::new()).await;
+    assert!(s == StatusCode::ACCEPTED || s == StatusCode::CONFLICT, "{s}");
+    let v = wait_done(&f.app, &id).await;
+    assert!(v["status"] == "cancelled" || v["status"] == "done", "{v}");
     // Shutdown: not ready, and submissions get 503.
     let jobs = f.jobs.clone();
     tokio::task::spawn_blocking(move || jobs.shutdown(Duration::from_millis(10))).await.unwrap();

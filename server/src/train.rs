@@ -38,12 +38,16 @@ pub struct TrainKnobs {
     /// through it: the episode ends at a time limit the observation does not show).
     #[arg(long)]
     pub terminal_at_time_limit: bool,
+    /// The coverage terms of the reward and the observation count only the stations that the
+    /// backhaul joins to the depot (end-to-end C2, SPEC §11), not every open station.
+    #[arg(long)]
+    pub end_to_end_reward: bool,
 }
 
 /// Trains one learned deployer, with a progress bar, and prints where it wrote.
 #[allow(clippy::too_many_arguments)]
 pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, resume: bool, checkpoint_every: usize, quiet: bool, knobs: &TrainKnobs) -> Result<(), CliError> {
-    let TrainKnobs { reward_scale, topo_mean, sigma_final, sigma_decay_episodes, priority_cap, actor_lr_final, ref guide, terminal_at_time_limit } = *knobs;
+    let TrainKnobs { reward_scale, topo_mean, sigma_final, sigma_decay_episodes, priority_cap, actor_lr_final, ref guide, terminal_at_time_limit, end_to_end_reward } = *knobs;
     let variant = Variant::by_name(deployer).map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
     if !(1..=100_000).contains(&episodes) {
         return Err(CliError::Input(format!("--episodes: {episodes} is outside [1, 100000]")));
@@ -79,6 +83,7 @@ pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, r
     };
     let mut cfg = TrainConfig::new(variant, episodes, seed);
     cfg.env.guide = guide;
+    cfg.env.end_to_end = end_to_end_reward;
     cfg.bootstrap_time_limit = !terminal_at_time_limit;
     if let Some(x) = priority_cap {
         cfg.priority_cap = x;

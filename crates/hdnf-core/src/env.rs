@@ -58,6 +58,11 @@ pub struct EnvConfig {
     pub topo_mean: bool,
     /// Where `v_guide` points.
     pub guide: Guide,
+    /// The coverage terms (`h_metric`, the outage grid, `R_vol` and `c_syn` of `R_net`) count
+    /// only the open stations that the backhaul joins to the depot, as the mission simulation
+    /// does under `radio.c2_end_to_end` (SPEC §11); `C_conn` stays that of every open station.
+    /// Off: every open station counts (the paper's link-level terms).
+    pub end_to_end: bool,
 }
 
 /// Where an agent's `v_guide` points, horizontally (its vertical part points to the middle
@@ -90,6 +95,7 @@ impl Default for EnvConfig {
             v_nearest: 2,
             topo_mean: false,
             guide: Guide::Centroid,
+            end_to_end: false,
         }
     }
 }
@@ -182,10 +188,23 @@ impl Env {
         self.metrics
     }
 
+    /// The open stations that count as C2 sources in the coverage terms (every open one, or with
+    /// [`EnvConfig::end_to_end`] those the backhaul joins to the depot).
+    pub fn c2_stations(&self) -> Vec<[f64; 3]> {
+        let bs = self.deployment();
+        if !(self.cfg.end_to_end && self.s.radio.c2_end_to_end) {
+            return bs;
+        }
+        let bh = crate::backhaul::analyse(&self.s, &self.ch, &bs);
+        bs.into_iter().zip(bh.reaches_depot.into_iter().skip(1)).filter(|(_, r)| *r).map(|(q, _)| q).collect()
+    }
+
     fn refresh(&mut self) {
         let bs = self.deployment();
-        let ev = coverage::evaluate(&self.s, &bs);
-        self.metrics = [ev.c_term, ev.c_vert, ev.c_corr, ev.c_conn];
+        let src = self.c2_stations();
+        let ev = coverage::evaluate(&self.s, &src);
+        let c_conn = if src.len() == bs.len() { ev.c_conn } else { crate::backhaul::analyse(&self.s, &self.ch, &bs).c_conn };
+        self.metrics = [ev.c_term, ev.c_vert, ev.c_corr, c_conn];
         self.grid = outage_grid(&self.s, &self.smp, &ev.sinr_db, self.cfg.grid_side);
         if self.cfg.planar {
             let g = self.cfg.grid_side.clamp(1, self.s.sampling.grid_k.max(1));
@@ -308,7 +327,7 @@ impl Env {
     pub fn reward_terms(&self) -> Reward {
         let [gt, gv, gc] = self.s.weights.coverage_reward;
         let [ct, cv, cc, conn] = self.metrics;
-        let bs = self.deployment();
+        let bs = self.c2_stations();
         let c_syn = coverage::c_syn(&self.s, &self.ch, &self.smp, &bs);
         let h_max = self.s.ecsn.alt_m[1].max(1.0);
         let d2 = self.cfg.delta_safe_m * self.cfg.delta_safe_m;
@@ -482,6 +501,28 @@ mod tests {
             [dx / n, dy / n, 0.0]
         };
         check(Guide::Centroid, [to(100.0, 100.0), to(2900.0, 2900.0), to(2900.0, 100.0)]);
+    }
+
+    #[test]
+    fn end_to_end_terms_count_only_the_stations_joined_to_the_depot() {
+        let s = generate(&GenSpec { area_m: 5000.0, tasks: 12, max_bs: 35, seed: 2 });
+        let link = Env::new(&s, EnvConfig::default());
+        let e2e = Env::new(&s, EnvConfig { end_to_end: true, ..EnvConfig::default() });
+        // The starting lattice (833 m apart, beyond the ~600 m backhaul) joins one station to
+        // the depot.
+        let joined = crate::backhaul::analyse(&s, &Channel::new(&s), &link.deployment()).reaches_depot;
+        assert_eq!(e2e.c2_stations().len(), joined.iter().skip(1).filter(|r| **r).count());
+        assert!(e2e.c2_stations().len() < link.c2_stations().len());
+        assert_eq!(link.c2_stations(), link.deployment());
+        let ev = coverage::evaluate(&s, &e2e.c2_stations());
+        assert_eq!(e2e.metrics()[..3], [ev.c_term, ev.c_vert, ev.c_corr]);
+        assert_eq!(e2e.metrics()[3], link.metrics()[3], "C_conn is every open station's");
+        assert!(e2e.metrics()[2] < link.metrics()[2] && e2e.reward_terms().vol < link.reward_terms().vol);
+        // Under the link-level radio both agree.
+        let mut ll = s.clone();
+        ll.radio.c2_end_to_end = false;
+        let e = Env::new(&ll, EnvConfig { end_to_end: true, ..EnvConfig::default() });
+        assert_eq!(e.metrics(), Env::new(&ll, EnvConfig::default()).metrics());
     }
 
     #[test]

@@ -19,8 +19,9 @@
 //!   `hdnf.grid_side` (G, default 10), `hdnf.k_neighbours` (default 4), `hdnf.t_steps` (default
 //!   25), `hdnf.dt_s` (default 4), `hdnf.planar` (default false), and `hdnf.slots`, the most
 //!   agents the model serves (default: no limit). Missing keys take the defaults of
-//!   `hdnf_core::env::EnvConfig`; and `hdnf.guide`, `centroid` (the default) or `voronoi`
-//!   (`hdnf_core::env::Guide`).
+//!   `hdnf_core::env::EnvConfig`; `hdnf.guide`, `centroid` (the default) or `voronoi`
+//!   (`hdnf_core::env::Guide`); and `hdnf.end_to_end` (default false: the observation's coverage
+//!   counts every open station; true: only those the backhaul joins to the depot).
 //!
 //! The models the repository ships (`models/*.onnx`) are embedded in the binary: see
 //! [`shipped`].
@@ -113,6 +114,7 @@ impl Policy {
             t_steps: num("t_steps", d.t_steps as f64)? as usize,
             dt_s: num("dt_s", d.dt_s)?,
             planar: matches!(get("planar"), Some("true") | Some("1")),
+            end_to_end: matches!(get("end_to_end"), Some("true") | Some("1")),
             guide: match get("guide") {
                 None | Some("centroid") => Guide::Centroid,
                 Some("voronoi") => Guide::Voronoi,

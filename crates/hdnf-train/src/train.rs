@@ -917,6 +917,7 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
             hdnf_core::env::Guide::Voronoi => "voronoi",
         }
         .to_string()),
+        ("end_to_end", c.env.end_to_end.to_string()),
         ("slots", c.slots.to_string()),
         ("priority_cap", c.priority_cap.to_string()),
         ("bootstrap_time_limit", c.bootstrap_time_limit.to_string()),

@@ -71,10 +71,20 @@ fn fresh_exports_of_each_architecture_agree() {
             }
         }
         actor = actor.with_params(params).unwrap();
-        let meta: BTreeMap<String, String> = [("planar".to_string(), cfg.env.planar.to_string())].into();
+        // The environment settings travel in the metadata: here `hdnf`'s export asks for the
+        // end-to-end terms and the Voronoi guide, the others for the defaults.
+        let e2e = name == "hdnf";
+        let meta: BTreeMap<String, String> = [
+            ("planar".to_string(), cfg.env.planar.to_string()),
+            ("end_to_end".to_string(), e2e.to_string()),
+            ("guide".to_string(), if e2e { "voronoi" } else { "centroid" }.to_string()),
+        ]
+        .into();
         let bytes = onnx::to_bytes(&onnx::export(&actor, &meta).unwrap());
         let policy = Policy::from_bytes(name, &bytes).unwrap();
         assert_eq!(policy.meta().env.planar, cfg.env.planar);
+        assert_eq!(policy.meta().env.end_to_end, e2e);
+        assert_eq!(policy.meta().env.guide == hdnf_core::env::Guide::Voronoi, e2e);
         // The candle actor rebuilt from the file is the same network.
         let rebuilt = onnx::actor_from_onnx(&bytes, &Device::Cpu).unwrap();
         assert_eq!(rebuilt.spec, actor.spec);

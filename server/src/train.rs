@@ -42,12 +42,16 @@ pub struct TrainKnobs {
     /// backhaul joins to the depot (end-to-end C2, SPEC §11), not every open station.
     #[arg(long)]
     pub end_to_end_reward: bool,
+    /// Start each episode on a lattice of this pitch (m) over the depot, the `max_bs` points
+    /// nearest to it, instead of a lattice over the whole area.
+    #[arg(long)]
+    pub start_pitch_m: Option<f64>,
 }
 
 /// Trains one learned deployer, with a progress bar, and prints where it wrote.
 #[allow(clippy::too_many_arguments)]
 pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, resume: bool, checkpoint_every: usize, quiet: bool, knobs: &TrainKnobs) -> Result<(), CliError> {
-    let TrainKnobs { reward_scale, topo_mean, sigma_final, sigma_decay_episodes, priority_cap, actor_lr_final, ref guide, terminal_at_time_limit, end_to_end_reward } = *knobs;
+    let TrainKnobs { reward_scale, topo_mean, sigma_final, sigma_decay_episodes, priority_cap, actor_lr_final, ref guide, terminal_at_time_limit, end_to_end_reward, start_pitch_m } = *knobs;
     let variant = Variant::by_name(deployer).map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
     if !(1..=100_000).contains(&episodes) {
         return Err(CliError::Input(format!("--episodes: {episodes} is outside [1, 100000]")));
@@ -84,6 +88,12 @@ pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, r
     let mut cfg = TrainConfig::new(variant, episodes, seed);
     cfg.env.guide = guide;
     cfg.env.end_to_end = end_to_end_reward;
+    if let Some(p) = start_pitch_m
+        && !(p.is_finite() && (10.0..=10_000.0).contains(&p))
+    {
+        return Err(CliError::Input(format!("--start-pitch-m: {p} is outside [10, 10000]")));
+    }
+    cfg.env.start_pitch_m = start_pitch_m;
     cfg.bootstrap_time_limit = !terminal_at_time_limit;
     if let Some(x) = priority_cap {
         cfg.priority_cap = x;

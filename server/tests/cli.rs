@@ -187,6 +187,10 @@ fn train_rejects_bad_flags_with_exit_2() {
     check_bad(&["train", "--deployer", "hdnf", "--out", "x.txt"], "--out");
     check_bad(&["train", "--deployer", "hdnf", "--reward-scale", "0"], "--reward-scale");
     check_bad(&["train", "--deployer", "hdnf", "--sigma-final", "2"], "--sigma-final");
+    check_bad(&["train", "--deployer", "hdnf", "--priority-cap", "0"], "--priority-cap");
+    check_bad(&["train", "--deployer", "hdnf", "--actor-lr-final", "2"], "--actor-lr-final");
+    check_bad(&["train", "--deployer", "hdnf", "--guide", "north"], "--guide");
+    check_bad(&["train", "--deployer", "hdnf", "--start-pitch-m", "0"], "--start-pitch-m");
     let empty = std::env::temp_dir().join(format!("hdnf-no-logs-{}", std::process::id()));
     std::fs::create_dir_all(&empty).unwrap();
     check_bad(&["train-figures", "--logs", empty.to_str().unwrap()], "--logs");

@@ -63,6 +63,12 @@ pub struct EnvConfig {
     /// does under `radio.c2_end_to_end` (SPEC §11); `C_conn` stays that of every open station.
     /// Off: every open station counts (the paper's link-level terms).
     pub end_to_end: bool,
+    /// Where an episode starts: `None`, a lattice over the whole area
+    /// ([`crate::deploy::grid_positions`]); `Some(pitch)`, a lattice of that pitch (m) over the
+    /// depot, its `max_bs` points nearest to the depot
+    /// ([`crate::deploy::depot_lattice_positions`]), one connected cluster when the pitch is
+    /// below the backhaul's reach.
+    pub start_pitch_m: Option<f64>,
 }
 
 /// Where an agent's `v_guide` points, horizontally (its vertical part points to the middle
@@ -96,6 +102,7 @@ impl Default for EnvConfig {
             topo_mean: false,
             guide: Guide::Centroid,
             end_to_end: false,
+            start_pitch_m: None,
         }
     }
 }
@@ -141,11 +148,15 @@ pub struct Env {
 }
 
 impl Env {
-    /// An episode's start: agents on a lattice over the area at mid altitude, all gates open.
+    /// An episode's start: agents on a lattice ([`EnvConfig::start_pitch_m`]) at mid altitude (the
+    /// planar baseline: its one altitude), all gates open.
     pub fn new(s: &Scenario, cfg: EnvConfig) -> Env {
         let n = s.ecsn.max_bs;
         let h = if cfg.planar { planar_alt_m(s) } else { 0.5 * (s.ecsn.alt_m[0] + s.ecsn.alt_m[1]) };
-        let q = crate::deploy::grid_positions(s.area_m, n, h);
+        let q = match cfg.start_pitch_m {
+            None => crate::deploy::grid_positions(s.area_m, n, h),
+            Some(p) => crate::deploy::depot_lattice_positions(s.area_m, [s.depot_m[0], s.depot_m[1]], n, p, h),
+        };
         let mut env = Env {
             ch: Channel::new(s),
             smp: coverage::samples(s),
@@ -523,6 +534,19 @@ mod tests {
         ll.radio.c2_end_to_end = false;
         let e = Env::new(&ll, EnvConfig { end_to_end: true, ..EnvConfig::default() });
         assert_eq!(e.metrics(), Env::new(&ll, EnvConfig::default()).metrics());
+    }
+
+    #[test]
+    fn a_start_over_the_depot_is_one_connected_cluster() {
+        for (area, max_bs) in [(3000.0, 15), (5000.0, 35)] {
+            let s = generate(&GenSpec { area_m: area, tasks: 12, max_bs, seed: 4 });
+            let e = Env::new(&s, EnvConfig { start_pitch_m: Some(500.0), end_to_end: true, ..EnvConfig::default() });
+            assert_eq!(e.q.len(), max_bs);
+            assert_eq!(e.q[0][..2], s.depot_m[..2]);
+            assert!(e.q.iter().all(|q| q[2] == 0.5 * (s.ecsn.alt_m[0] + s.ecsn.alt_m[1])));
+            assert_eq!(e.c2_stations().len(), max_bs, "{area} m: every station joins the depot");
+            assert!(e.metrics()[3] > 0.0);
+        }
     }
 
     #[test]

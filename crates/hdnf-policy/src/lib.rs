@@ -20,8 +20,10 @@
 //!   25), `hdnf.dt_s` (default 4), `hdnf.planar` (default false), and `hdnf.slots`, the most
 //!   agents the model serves (default: no limit). Missing keys take the defaults of
 //!   `hdnf_core::env::EnvConfig`; `hdnf.guide`, `centroid` (the default) or `voronoi`
-//!   (`hdnf_core::env::Guide`); and `hdnf.end_to_end` (default false: the observation's coverage
-//!   counts every open station; true: only those the backhaul joins to the depot).
+//!   (`hdnf_core::env::Guide`); `hdnf.end_to_end` (default false: the observation's coverage
+//!   counts every open station; true: only those the backhaul joins to the depot); and
+//!   `hdnf.start_pitch_m` (default empty: the episode starts on a lattice over the area; a
+//!   pitch in m: on a lattice of that pitch over the depot).
 //!
 //! The models the repository ships (`models/*.onnx`) are embedded in the binary: see
 //! [`shipped`].
@@ -115,6 +117,10 @@ impl Policy {
             dt_s: num("dt_s", d.dt_s)?,
             planar: matches!(get("planar"), Some("true") | Some("1")),
             end_to_end: matches!(get("end_to_end"), Some("true") | Some("1")),
+            start_pitch_m: match get("start_pitch_m") {
+                None | Some("") => None,
+                Some(_) => Some(num("start_pitch_m", 0.0)?).filter(|p| *p > 0.0),
+            },
             guide: match get("guide") {
                 None | Some("centroid") => Guide::Centroid,
                 Some("voronoi") => Guide::Voronoi,

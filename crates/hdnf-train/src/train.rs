@@ -918,6 +918,7 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
         }
         .to_string()),
         ("end_to_end", c.env.end_to_end.to_string()),
+        ("start_pitch_m", c.env.start_pitch_m.map(|p| p.to_string()).unwrap_or_default()),
         ("slots", c.slots.to_string()),
         ("priority_cap", c.priority_cap.to_string()),
         ("bootstrap_time_limit", c.bootstrap_time_limit.to_string()),

@@ -78,6 +78,7 @@ fn fresh_exports_of_each_architecture_agree() {
             ("planar".to_string(), cfg.env.planar.to_string()),
             ("end_to_end".to_string(), e2e.to_string()),
             ("guide".to_string(), if e2e { "voronoi" } else { "centroid" }.to_string()),
+            ("start_pitch_m".to_string(), if e2e { "500" } else { "" }.to_string()),
         ]
         .into();
         let bytes = onnx::to_bytes(&onnx::export(&actor, &meta).unwrap());
@@ -85,6 +86,7 @@ fn fresh_exports_of_each_architecture_agree() {
         assert_eq!(policy.meta().env.planar, cfg.env.planar);
         assert_eq!(policy.meta().env.end_to_end, e2e);
         assert_eq!(policy.meta().env.guide == hdnf_core::env::Guide::Voronoi, e2e);
+        assert_eq!(policy.meta().env.start_pitch_m, e2e.then_some(500.0));
         // The candle actor rebuilt from the file is the same network.
         let rebuilt = onnx::actor_from_onnx(&bytes, &Device::Cpu).unwrap();
         assert_eq!(rebuilt.spec, actor.spec);

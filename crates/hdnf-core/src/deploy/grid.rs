@@ -51,3 +51,37 @@ pub fn grid_positions(area_m: [f64; 2], n: usize, h_m: f64) -> Vec<[f64; 3]> {
     }
     out
 }
+
+/// `n` positions at altitude `h_m` on a square lattice of pitch `pitch_m` through the depot's
+/// ground point `depot_xy_m`, inside `[0, W] × [0, H]`: the `n` lattice points nearest to the
+/// depot (ties in lattice order). Each chosen point but the depot's has a lattice neighbour
+/// nearer to the depot, so with a pitch below the backhaul's reach the stations form one
+/// connected cluster over the depot. When the area holds fewer than `n` points they repeat.
+///
+/// ```
+/// let q = hdnf_core::deploy::depot_lattice_positions([3000.0, 3000.0], [200.0, 100.0], 4, 500.0, 100.0);
+/// assert_eq!(q, vec![[200.0, 100.0, 100.0], [700.0, 100.0, 100.0], [200.0, 600.0, 100.0], [700.0, 600.0, 100.0]]);
+/// ```
+pub fn depot_lattice_positions(area_m: [f64; 2], depot_xy_m: [f64; 2], n: usize, pitch_m: f64, h_m: f64) -> Vec<[f64; 3]> {
+    if n == 0 || !(pitch_m.is_finite() && pitch_m > 0.0) {
+        return Vec::new();
+    }
+    let [w, h] = area_m;
+    let [dx, dy] = [depot_xy_m[0].clamp(0.0, w), depot_xy_m[1].clamp(0.0, h)];
+    let steps = |from: f64, to: f64| (((to - from) / pitch_m).floor() as i64).max(0);
+    let (i_lo, i_hi) = (-steps(0.0, dx), steps(dx, w));
+    let (j_lo, j_hi) = (-steps(0.0, dy), steps(dy, h));
+    let mut pts: Vec<(i64, i64, i64)> = Vec::new();
+    for j in j_lo..=j_hi {
+        for i in i_lo..=i_hi {
+            pts.push((i * i + j * j, j, i));
+        }
+    }
+    pts.sort();
+    (0..n)
+        .map(|k| {
+            let (_, j, i) = pts[k % pts.len()];
+            [dx + i as f64 * pitch_m, dy + j as f64 * pitch_m, h_m]
+        })
+        .collect()
+}

@@ -9,7 +9,7 @@ mod grid;
 
 pub use demand::{Demand, DemandSet};
 pub use greedy::Greedy3d;
-pub use grid::{Grid, grid_positions};
+pub use grid::{Grid, depot_lattice_positions, grid_positions};
 
 use crate::backhaul;
 use crate::channel::Channel;

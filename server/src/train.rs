@@ -30,28 +30,35 @@ pub struct TrainKnobs {
     /// episode (default: stay at 1e-4).
     #[arg(long)]
     pub actor_lr_final: Option<f64>,
-    /// Where v_guide points: `centroid` (the whole grid's outage centroid) or `voronoi` (that of
-    /// the agent's own cells).
-    #[arg(long, default_value = "centroid")]
-    pub guide: String,
+    /// Where v_guide points: `voronoi` (the outage centroid of the agent's own cells; the
+    /// default) or `centroid` (that of the whole grid).
+    #[arg(long)]
+    pub guide: Option<String>,
     /// Store the end of an episode as a terminal state (by default the target bootstraps
     /// through it: the episode ends at a time limit the observation does not show).
     #[arg(long)]
     pub terminal_at_time_limit: bool,
-    /// The coverage terms of the reward and the observation count only the stations that the
-    /// backhaul joins to the depot (end-to-end C2, SPEC §11), not every open station.
+    /// The coverage terms of the reward and the observation count every open station (the
+    /// paper's link-level terms); by default only those the backhaul joins to the depot
+    /// (end-to-end C2, SPEC §11).
     #[arg(long)]
-    pub end_to_end_reward: bool,
+    pub link_level_reward: bool,
     /// Start each episode on a lattice of this pitch (m) over the depot, the `max_bs` points
-    /// nearest to it, instead of a lattice over the whole area.
+    /// nearest to it (default 500).
     #[arg(long)]
     pub start_pitch_m: Option<f64>,
+    /// Start each episode on a lattice over the whole area instead (ignores --start-pitch-m).
+    #[arg(long)]
+    pub start_area_lattice: bool,
+    /// δ_safe of R_topo's collision term, m (default 100; Table I: 250).
+    #[arg(long)]
+    pub delta_safe_m: Option<f64>,
 }
 
 /// Trains one learned deployer, with a progress bar, and prints where it wrote.
 #[allow(clippy::too_many_arguments)]
 pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, resume: bool, checkpoint_every: usize, quiet: bool, knobs: &TrainKnobs) -> Result<(), CliError> {
-    let TrainKnobs { reward_scale, topo_mean, sigma_final, sigma_decay_episodes, priority_cap, actor_lr_final, ref guide, terminal_at_time_limit, end_to_end_reward, start_pitch_m } = *knobs;
+    let TrainKnobs { reward_scale, topo_mean, sigma_final, sigma_decay_episodes, priority_cap, actor_lr_final, ref guide, terminal_at_time_limit, link_level_reward, start_pitch_m, start_area_lattice, delta_safe_m } = *knobs;
     let variant = Variant::by_name(deployer).map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
     if !(1..=100_000).contains(&episodes) {
         return Err(CliError::Input(format!("--episodes: {episodes} is outside [1, 100000]")));
@@ -80,20 +87,36 @@ pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, r
     {
         return Err(CliError::Input(format!("--actor-lr-final: {x} is outside [0, 1]")));
     }
-    let guide = match guide.as_str() {
-        "voronoi" => hdnf_core::env::Guide::Voronoi,
-        "centroid" => hdnf_core::env::Guide::Centroid,
-        g => return Err(CliError::Input(format!("--guide: {g:?} is neither \"voronoi\" nor \"centroid\""))),
-    };
+    // Every knob left out keeps `TrainConfig::new`'s value (what the shipped runs used).
     let mut cfg = TrainConfig::new(variant, episodes, seed);
-    cfg.env.guide = guide;
-    cfg.env.end_to_end = end_to_end_reward;
+    match guide.as_deref() {
+        None => {}
+        Some("voronoi") => cfg.env.guide = hdnf_core::env::Guide::Voronoi,
+        Some("centroid") => cfg.env.guide = hdnf_core::env::Guide::Centroid,
+        Some(g) => return Err(CliError::Input(format!("--guide: {g:?} is neither \"voronoi\" nor \"centroid\""))),
+    }
+    if link_level_reward {
+        cfg.env.end_to_end = false;
+    }
     if let Some(p) = start_pitch_m
         && !(p.is_finite() && (10.0..=10_000.0).contains(&p))
     {
         return Err(CliError::Input(format!("--start-pitch-m: {p} is outside [10, 10000]")));
     }
-    cfg.env.start_pitch_m = start_pitch_m;
+    if start_pitch_m.is_some() {
+        cfg.env.start_pitch_m = start_pitch_m;
+    }
+    if start_area_lattice {
+        cfg.env.start_pitch_m = None;
+    }
+    if let Some(d) = delta_safe_m
+        && !(d.is_finite() && (1.0..=10_000.0).contains(&d))
+    {
+        return Err(CliError::Input(format!("--delta-safe-m: {d} is outside [1, 10000]")));
+    }
+    if let Some(d) = delta_safe_m {
+        cfg.env.delta_safe_m = d;
+    }
     cfg.bootstrap_time_limit = !terminal_at_time_limit;
     if let Some(x) = priority_cap {
         cfg.priority_cap = x;

@@ -191,6 +191,7 @@ fn train_rejects_bad_flags_with_exit_2() {
     check_bad(&["train", "--deployer", "hdnf", "--actor-lr-final", "2"], "--actor-lr-final");
     check_bad(&["train", "--deployer", "hdnf", "--guide", "north"], "--guide");
     check_bad(&["train", "--deployer", "hdnf", "--start-pitch-m", "0"], "--start-pitch-m");
+    check_bad(&["train", "--deployer", "hdnf", "--delta-safe-m", "0"], "--delta-safe-m");
     let empty = std::env::temp_dir().join(format!("hdnf-no-logs-{}", std::process::id()));
     std::fs::create_dir_all(&empty).unwrap();
     check_bad(&["train-figures", "--logs", empty.to_str().unwrap()], "--logs");

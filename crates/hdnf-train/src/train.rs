@@ -186,13 +186,25 @@ impl TrainConfig {
         self.actor_lr + (self.actor_lr_final - self.actor_lr) * f
     }
 
-    /// Table I's settings for `variant`, over the paper's five configurations.
+    /// Table I's settings for `variant`, over the paper's five configurations, with the
+    /// environment of docs/LEARNED.md: the coverage terms count the stations the backhaul
+    /// joins to the depot (end-to-end C2, as the plan is judged), each episode starts on a
+    /// 500 m lattice over the depot (connected), δ_safe is 100 m (Table I: 250 m, which at
+    /// that pitch outweighs every other term), and `v_guide` points into each agent's own
+    /// Voronoi cell.
     pub fn new(variant: Variant, episodes: usize, seed: u64) -> TrainConfig {
         TrainConfig {
             variant,
             episodes,
             seed,
-            env: EnvConfig { planar: variant.planar, ..EnvConfig::default() },
+            env: EnvConfig {
+                planar: variant.planar,
+                end_to_end: true,
+                start_pitch_m: Some(500.0),
+                delta_safe_m: 100.0,
+                guide: hdnf_core::env::Guide::Voronoi,
+                ..EnvConfig::default()
+            },
             configs: vec![(3000.0, 15), (3500.0, 20), (4000.0, 25), (4500.0, 30), (5000.0, 35)],
             tasks: 30,
             slots: 35,

@@ -202,19 +202,25 @@ impl Env {
     /// The open stations that count as C2 sources in the coverage terms (every open one, or with
     /// [`EnvConfig::end_to_end`] those the backhaul joins to the depot).
     pub fn c2_stations(&self) -> Vec<[f64; 3]> {
-        let bs = self.deployment();
+        self.c2_split(self.deployment()).0
+    }
+
+    /// The C2 sources among `bs`, and `bs`'s C_conn when the backhaul had to be analysed to
+    /// choose them.
+    fn c2_split(&self, bs: Vec<[f64; 3]>) -> (Vec<[f64; 3]>, Option<f64>) {
         if !(self.cfg.end_to_end && self.s.radio.c2_end_to_end) {
-            return bs;
+            return (bs, None);
         }
-        let bh = crate::backhaul::analyse(&self.s, &self.ch, &bs);
-        bs.into_iter().zip(bh.reaches_depot.into_iter().skip(1)).filter(|(_, r)| *r).map(|(q, _)| q).collect()
+        let bh = backhaul::analyse(&self.s, &self.ch, &bs);
+        let src = bs.into_iter().zip(bh.reaches_depot.into_iter().skip(1)).filter(|(_, r)| *r).map(|(q, _)| q).collect();
+        (src, Some(bh.c_conn))
     }
 
     fn refresh(&mut self) {
-        let bs = self.deployment();
-        let src = self.c2_stations();
+        let (src, c_conn) = self.c2_split(self.deployment());
         let ev = coverage::evaluate(&self.s, &src);
-        let c_conn = if src.len() == bs.len() { ev.c_conn } else { crate::backhaul::analyse(&self.s, &self.ch, &bs).c_conn };
+        // C_conn is every open station's: with end-to-end terms `src` may be fewer.
+        let c_conn = c_conn.unwrap_or(ev.c_conn);
         self.metrics = [ev.c_term, ev.c_vert, ev.c_corr, c_conn];
         self.grid = outage_grid(&self.s, &self.smp, &ev.sinr_db, self.cfg.grid_side);
         if self.cfg.planar {

@@ -50,7 +50,7 @@ pub enum Cmd {
         /// Use the embedded default scenario (3000 m, 30 tasks, 15 stations, seed 0).
         #[arg(long, conflicts_with = "scenario")]
         example: bool,
-        /// Deployer: see `hdnf deployers`.
+        /// Deployer: see `hdnf deployers`, or a path to an `.onnx` policy.
         #[arg(long, default_value = deploy::DEFAULT_DEPLOYER)]
         deployer: String,
         /// Write the result JSON here instead of stdout.
@@ -95,7 +95,7 @@ pub enum Cmd {
         /// Seeds, as `0..9` (inclusive), `4` or `1,2,3`.
         #[arg(long, default_value = "0..9")]
         seeds: String,
-        /// Deployers, comma-separated.
+        /// Deployers, comma-separated (names, or paths to `.onnx` policies).
         #[arg(long, default_value = "grid,greedy3d")]
         deployers: String,
         /// Interference modes, comma-separated (`orthogonal`, `co_channel`).
@@ -290,9 +290,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 (Some(p), _) => load_scenario(p)?,
                 (None, _) => plan::example_scenario(),
             };
-            let dep = registry::deployer(&deployer).ok_or_else(|| {
-                CliError::Input(format!("--deployer: unknown deployer `{deployer}`; known: {}", registry::known()))
-            })?;
+            let dep = registry::deployer_or_file(&deployer).map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
             let opts = plan::PlanOptions { strict, local_search: !no_local_search, energy_reserve, max_replans };
             let mut snapshots: Vec<Vec<[f64; 3]>> = Vec::new();
             let mut keep = |ev: plan::PlanEvent| {
@@ -357,8 +355,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             let seeds = crate::compare::parse_seeds(&seeds).map_err(CliError::Input)?;
             let deployers: Vec<String> = deployers.split(',').map(|d| d.trim().to_string()).collect();
             for d in &deployers {
-                if registry::deployer(d).is_none() {
-                    return Err(CliError::Input(format!("--deployers: unknown deployer `{d}`; known: {}", registry::known())));
+                if let Err(e) = registry::deployer_or_file(d) {
+                    return Err(CliError::Input(format!("--deployers: {e}")));
                 }
             }
             let modes = interference

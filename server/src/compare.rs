@@ -77,11 +77,14 @@ pub fn run_with(g: &Grid, done: &(dyn Fn() + Sync)) -> anyhow::Result<Vec<Row>> 
                 s.radio.interference = mode;
                 s.radio.c2_end_to_end = g.c2_end_to_end;
                 s.fleet.energy_model = g.energy_model;
-                let Some(dep) = hdnf_server::registry::deployer(&name) else {
-                    if let Ok(mut e) = errors.lock() {
-                        e.push(format!("unknown deployer {name}"));
+                let dep = match hdnf_server::registry::deployer_or_file(&name) {
+                    Ok(d) => d,
+                    Err(m) => {
+                        if let Ok(mut e) = errors.lock() {
+                            e.push(m);
+                        }
+                        return;
                     }
-                    return;
                 };
                 let planned = plan::plan(&s, dep.as_ref(), &g.options, &mut |_| true);
                 done();

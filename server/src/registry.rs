@@ -26,6 +26,26 @@ pub fn deployer(name: &str) -> Option<Box<dyn Deployer>> {
     Some(Box::new(LearnedDeployer::new(p.clone())))
 }
 
+/// Policies loaded from files by [`deployer_or_file`], by path, once each.
+static FILES: std::sync::Mutex<Vec<(String, Arc<Policy>)>> = std::sync::Mutex::new(Vec::new());
+
+/// The deployer called `name`, or, for a name ending in `.onnx`, the policy in that file
+/// (docs/LEARNED.md has its contract), loaded and made runnable once per process. For the CLI
+/// only: the server never reads files a request names.
+pub fn deployer_or_file(name: &str) -> Result<Box<dyn Deployer>, String> {
+    if !name.ends_with(".onnx") {
+        return deployer(name).ok_or_else(|| format!("unknown deployer `{name}`; known: {}, or a path to an .onnx policy", known()));
+    }
+    let mut files = FILES.lock().map_err(|_| "the policy cache is poisoned".to_string())?;
+    if let Some((_, p)) = files.iter().find(|(n, _)| n == name) {
+        return Ok(Box::new(LearnedDeployer::new(p.clone())));
+    }
+    let bytes = std::fs::read(name).map_err(|e| format!("cannot read {name}: {e}"))?;
+    let p = Arc::new(Policy::from_bytes(name, &bytes).map_err(|e| format!("{name}: {e}"))?);
+    files.push((name.to_string(), p.clone()));
+    Ok(Box::new(LearnedDeployer::new(p)))
+}
+
 /// Every deployer name, built-in first, with its kind (`builtin` or `policy`).
 pub fn names() -> Vec<(String, &'static str)> {
     let mut v: Vec<(String, &'static str)> = deploy::BUILTIN.iter().map(|n| (n.to_string(), "builtin")).collect();

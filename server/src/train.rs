@@ -26,10 +26,14 @@ pub struct TrainKnobs {
     /// threshold; `inf` for none).
     #[arg(long)]
     pub priority_cap: Option<f64>,
-    /// Let the actor's learning rate fall linearly from Table I's 1e-4 to this by the last
-    /// episode (default: stay at 1e-4).
+    /// Let the actor's learning rate fall linearly from Table I's 1e-4 to this by episode
+    /// --actor-lr-decay-episodes (default 1e-5; 1e-4 keeps Table I's constant rate).
     #[arg(long)]
     pub actor_lr_final: Option<f64>,
+    /// The episode at which the actor's learning rate reaches --actor-lr-final, and stays
+    /// (default 400).
+    #[arg(long)]
+    pub actor_lr_decay_episodes: Option<usize>,
     /// Where v_guide points: `voronoi` (the outage centroid of the agent's own cells; the
     /// default) or `centroid` (that of the whole grid).
     #[arg(long)]
@@ -53,12 +57,19 @@ pub struct TrainKnobs {
     /// δ_safe of R_topo's collision term, m (default 100; Table I: 250).
     #[arg(long)]
     pub delta_safe_m: Option<f64>,
+    /// What ranks the validated actors: `success` (the task success of the whole plan on the
+    /// validation scenarios; the default) or `return` (the noise-free episode return).
+    #[arg(long)]
+    pub select: Option<String>,
+    /// Validation scenarios per configuration (1 to 20; default 2).
+    #[arg(long)]
+    pub validation_scenarios: Option<usize>,
 }
 
 /// Trains one learned deployer, with a progress bar, and prints where it wrote.
 #[allow(clippy::too_many_arguments)]
 pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, resume: bool, checkpoint_every: usize, quiet: bool, knobs: &TrainKnobs) -> Result<(), CliError> {
-    let TrainKnobs { reward_scale, topo_mean, sigma_final, sigma_decay_episodes, priority_cap, actor_lr_final, ref guide, terminal_at_time_limit, link_level_reward, start_pitch_m, start_area_lattice, delta_safe_m } = *knobs;
+    let TrainKnobs { reward_scale, topo_mean, sigma_final, sigma_decay_episodes, priority_cap, actor_lr_final, actor_lr_decay_episodes, ref guide, terminal_at_time_limit, link_level_reward, start_pitch_m, start_area_lattice, delta_safe_m, ref select, validation_scenarios } = *knobs;
     let variant = Variant::by_name(deployer).map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
     if !(1..=100_000).contains(&episodes) {
         return Err(CliError::Input(format!("--episodes: {episodes} is outside [1, 100000]")));
@@ -98,6 +109,18 @@ pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, r
     if link_level_reward {
         cfg.env.end_to_end = false;
     }
+    match select.as_deref() {
+        None => {}
+        Some("return") => cfg.select = tr::Select::Return,
+        Some("success") => cfg.select = tr::Select::PlanSuccess,
+        Some(x) => return Err(CliError::Input(format!("--select: {x:?} is neither \"return\" nor \"success\""))),
+    }
+    if let Some(n) = validation_scenarios {
+        if !(1..=20).contains(&n) {
+            return Err(CliError::Input(format!("--validation-scenarios: {n} is outside [1, 20]")));
+        }
+        cfg.validation_scenarios = n;
+    }
     if let Some(p) = start_pitch_m
         && !(p.is_finite() && (10.0..=10_000.0).contains(&p))
     {
@@ -124,6 +147,12 @@ pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, r
     if let Some(x) = actor_lr_final {
         cfg.actor_lr_final = x;
     }
+    if let Some(n) = actor_lr_decay_episodes {
+        if !(1..=100_000).contains(&n) {
+            return Err(CliError::Input(format!("--actor-lr-decay-episodes: {n} is outside [1, 100000]")));
+        }
+        cfg.actor_lr_decay_episodes = n;
+    }
     cfg.reward_scale = reward_scale;
     cfg.env.topo_mean = topo_mean;
     cfg.sigma_final = sigma_final.unwrap_or(cfg.sigma);
@@ -146,12 +175,13 @@ pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, r
     .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
     bar.finish_and_clear();
     println!(
-        "{deployer}: {} episodes, {} updates, {:.1} s; mean reward of the last tenth {:.2}; exported the best validated actor (return {:.2}); wrote {}, {} and {}/",
+        "{deployer}: {} episodes, {} updates, {:.1} s; mean reward of the last tenth {:.2}; exported the best validated actor (score {:.4}, episode {}); wrote {}, {} and {}/",
         summary.episodes,
         summary.updates,
         summary.wall_s,
         summary.final_reward,
         summary.best_val,
+        summary.best_episode,
         paths.onnx.display(),
         paths.log.display(),
         paths.checkpoint.display()
@@ -180,17 +210,21 @@ struct Log {
     reward: Vec<f64>,
     /// `(episode, validation return)`.
     val: Vec<(f64, f64)>,
+    /// `(episode, validation task success)`, for runs that ranked by it.
+    val_success: Vec<(f64, f64)>,
     wall_s: f64,
 }
 
 fn read_log(path: &Path) -> Result<Log, CliError> {
     let text = std::fs::read_to_string(path).map_err(|e| CliError::Input(format!("--logs: cannot read {}: {e}", path.display())))?;
     let mut lines = text.lines();
-    if lines.next() != Some(tr::CSV_HEADER) {
+    // Logs written before the val_success column read as well.
+    let header = lines.next();
+    if header != Some(tr::CSV_HEADER) && header != tr::CSV_HEADER.strip_suffix(",val_success,val_outage_slots") {
         return Err(CliError::Input(format!("--logs: {} is not an hdnf training log", path.display())));
     }
     let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or("?").to_string();
-    let (mut episode, mut reward, mut val, mut wall_s) = (Vec::new(), Vec::new(), Vec::new(), 0.0);
+    let (mut episode, mut reward, mut val, mut val_success, mut wall_s) = (Vec::new(), Vec::new(), Vec::new(), Vec::new(), 0.0);
     for (i, l) in lines.enumerate() {
         let f: Vec<&str> = l.split(',').collect();
         let num = |k: usize| -> Result<f64, CliError> {
@@ -203,8 +237,12 @@ fn read_log(path: &Path) -> Result<Log, CliError> {
             let v = v.parse::<f64>().map_err(|_| CliError::Input(format!("--logs: {} line {}: bad val_reward", path.display(), i + 2)))?;
             val.push((num(0)?, v));
         }
+        if let Some(v) = f.get(15).filter(|v| !v.is_empty()) {
+            let v = v.parse::<f64>().map_err(|_| CliError::Input(format!("--logs: {} line {}: bad val_success", path.display(), i + 2)))?;
+            val_success.push((num(0)?, 100.0 * v));
+        }
     }
-    Ok(Log { name, episode, reward, val, wall_s })
+    Ok(Log { name, episode, reward, val, val_success, wall_s })
 }
 
 /// The reward-convergence and training-time figures of the logs in `logs`.
@@ -251,7 +289,20 @@ pub fn figures(logs: &Path, out: &Path) -> Result<(), CliError> {
         hdnf_plot::line_chart(
             &out.join("validation_return"),
             &val,
-            &hdnf_plot::Labels { title: "Validation return (no exploration noise, 5 fixed scenarios)", x: "episode", y: "mean total reward per scenario" },
+            &hdnf_plot::Labels { title: "Validation return (no exploration noise, fixed scenarios)", x: "episode", y: "mean total reward per scenario" },
+        )
+        .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
+    }
+    let success: Vec<hdnf_plot::Series> = all
+        .iter()
+        .filter(|l| !l.val_success.is_empty())
+        .map(|l| hdnf_plot::Series { name: l.name.clone(), points: l.val_success.clone(), raw: vec![] })
+        .collect();
+    if !success.is_empty() {
+        hdnf_plot::line_chart(
+            &out.join("validation_success"),
+            &success,
+            &hdnf_plot::Labels { title: "Validation task success of the whole plan (what ranks the actors)", x: "episode", y: "tasks completed (%)" },
         )
         .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
     }
@@ -270,6 +321,6 @@ pub fn figures(logs: &Path, out: &Path) -> Result<(), CliError> {
         csv.push_str(&format!("{},{},{:.1},{:.3}\n", l.name, l.episode.len(), l.wall_s, m));
     }
     std::fs::write(out.join("training.csv"), csv).with_context(|| format!("writing {}", out.display()))?;
-    println!("wrote {}/reward_convergence, reward_convergence_hdnf, validation_return and training_time (.png, .svg) and training.csv", out.display());
+    println!("wrote {}/reward_convergence, reward_convergence_hdnf, validation_return, validation_success and training_time (.png, .svg) and training.csv", out.display());
     Ok(())
 }

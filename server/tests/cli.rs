@@ -167,7 +167,7 @@ fn vrptw_on_c101() {
 fn learned_deployers_are_listed_and_plan() {
     let (code, out, err) = hdnf(&["deployers"]);
     assert_eq!(code, 0, "{err}");
-    for name in ["greedy3d\tbuiltin (default)", "grid\tbuiltin", "hdnf\tpolicy", "hdnf_no_per\tpolicy", "hdnf_no_backbone\tpolicy", "maddpg\tpolicy", "matd3_2d\tpolicy"] {
+    for name in ["greedy3d\tbuiltin (default)", "grid\tbuiltin", "depot_lattice\tbuiltin", "hdnf\tpolicy", "hdnf_no_per\tpolicy", "hdnf_no_backbone\tpolicy", "maddpg\tpolicy", "matd3_2d\tpolicy"] {
         assert!(out.lines().any(|l| l == name), "`hdnf deployers` lists {name:?}: {out}");
     }
     // The shipped policy plans the embedded example at 5000 m with 35 stations.
@@ -178,6 +178,25 @@ fn learned_deployers_are_listed_and_plan() {
     let bs = r["deployment"]["bs"].as_array().unwrap().len();
     assert!(bs <= 35, "{bs} stations");
     assert!(r["metrics"]["success_rate"].as_f64().unwrap() >= 0.0);
+}
+
+#[test]
+fn a_policy_file_plans_as_the_shipped_policy_it_holds() {
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/../models/hdnf.onnx");
+    let s = tmp("file-policy.json", &hdnf(&["scenario", "--area", "3000", "--tasks", "10", "--seed", "7"]).1);
+    let plan = |deployer: &str| -> serde_json::Value {
+        let (code, out, err) = hdnf(&["plan", "--scenario", s.to_str().unwrap(), "--deployer", deployer]);
+        assert_eq!(code, 0, "{deployer}: {err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    let (named, from_file) = (plan("hdnf"), plan(file));
+    assert_eq!(named["deployment"], from_file["deployment"]);
+    assert_eq!(named["metrics"]["success_rate"], from_file["metrics"]["success_rate"]);
+    // A missing file, and a file that is no ONNX model, are input errors.
+    check_bad(&["plan", "--example", "--deployer", "/nonexistent/p.onnx"], "--deployer");
+    let junk = tmp("junk.onnx", "not a model");
+    check_bad(&["plan", "--example", "--deployer", junk.to_str().unwrap()], "--deployer");
+    check_bad(&["compare", "--seeds", "1", "--deployers", junk.to_str().unwrap()], "--deployers");
 }
 
 #[test]
@@ -192,6 +211,9 @@ fn train_rejects_bad_flags_with_exit_2() {
     check_bad(&["train", "--deployer", "hdnf", "--guide", "north"], "--guide");
     check_bad(&["train", "--deployer", "hdnf", "--start-pitch-m", "0"], "--start-pitch-m");
     check_bad(&["train", "--deployer", "hdnf", "--delta-safe-m", "0"], "--delta-safe-m");
+    check_bad(&["train", "--deployer", "hdnf", "--select", "best"], "--select");
+    check_bad(&["train", "--deployer", "hdnf", "--actor-lr-decay-episodes", "0"], "--actor-lr-decay-episodes");
+    check_bad(&["train", "--deployer", "hdnf", "--validation-scenarios", "0"], "--validation-scenarios");
     let empty = std::env::temp_dir().join(format!("hdnf-no-logs-{}", std::process::id()));
     std::fs::create_dir_all(&empty).unwrap();
     check_bad(&["train-figures", "--logs", empty.to_str().unwrap()], "--logs");

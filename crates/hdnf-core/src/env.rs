@@ -552,6 +552,11 @@ mod tests {
             assert!(e.q.iter().all(|q| q[2] == 0.5 * (s.ecsn.alt_m[0] + s.ecsn.alt_m[1])));
             assert_eq!(e.c2_stations().len(), max_bs, "{area} m: every station joins the depot");
             assert!(e.metrics()[3] > 0.0);
+            // The `depot_lattice` deployer is this start, unmoved.
+            let ch = Channel::new(&s);
+            let ctx = crate::deploy::DeployContext { scenario: &s, channel: &ch, routes: &[] };
+            let q = crate::deploy::builtin("depot_lattice").expect("built in").deploy(&ctx, &mut |_| true).expect("deploys");
+            assert_eq!(q, e.deployment(), "{area} m");
         }
     }
 

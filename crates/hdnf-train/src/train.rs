@@ -29,6 +29,9 @@ pub enum TrainError {
     /// A checkpoint does not match this run.
     #[error("checkpoint: {0}")]
     Checkpoint(String),
+    /// A validation plan failed.
+    #[error("validation: {0}")]
+    Validation(String),
     /// The deployer name is not a learned one.
     #[error("unknown learned deployer {0:?} (one of: {list})", list = LEARNED.join(", "))]
     UnknownDeployer(String),
@@ -120,6 +123,11 @@ pub struct TrainConfig {
     pub warmup: usize,
     /// Episodes between validations (the exported actor is the best validated one).
     pub validate_every: usize,
+    /// Validation scenarios per configuration (seeds 50 000 + k + 100 j, never trained on nor
+    /// evaluated on).
+    pub validation_scenarios: usize,
+    /// What ranks the validated actors.
+    pub select: Select,
     /// Backbone width.
     pub hidden: usize,
     /// Critic width.
@@ -136,9 +144,15 @@ pub struct TrainConfig {
     /// same value as any other (Pardo et al. 2018, "Time limits in reinforcement learning");
     /// storing it as terminal (`false`) gives the same state two different targets.
     pub bootstrap_time_limit: bool,
-    /// The actor's learning rate at the last episode: it falls linearly from `actor_lr` at the
-    /// first episode (equal to `actor_lr`: constant, as Table I gives it).
+    /// The actor's learning rate from episode `actor_lr_decay_episodes` on: it falls linearly
+    /// from `actor_lr` at the first episode (equal to `actor_lr`: constant, as Table I gives
+    /// it). The shipped runs
+    /// let it fall to 1e-5: at a constant 1e-4 the `hdnf` reward curve kept collapsing (its
+    /// 20-episode mean fell to −306 at episode 360), and at 3e-5 it collapsed for good
+    /// (docs/LEARNED.md).
     pub actor_lr_final: f64,
+    /// The episode (1-based) at which the actor's learning rate reaches `actor_lr_final`.
+    pub actor_lr_decay_episodes: usize,
     /// Weight of the mean squared `v_cmd` in the actor's loss (keeps the actor out of `tanh`'s
     /// saturation where the critic extrapolates; 0 turns it off).
     pub action_reg: f64,
@@ -167,22 +181,28 @@ impl TrainConfig {
     }
 
     /// The actor's learning rate during episode `ep` (0-based): linear from `actor_lr` at the
-    /// first episode to `actor_lr_final` at the last.
+    /// first episode to `actor_lr_final` at episode `actor_lr_decay_episodes` (1-based), then
+    /// constant. It depends on the episode index only, not on the run's length, so a run
+    /// resumed to more episodes continues the schedule exactly.
     ///
     /// ```
     /// use hdnf_train::train::{TrainConfig, Variant};
-    /// let mut c = TrainConfig::new(Variant::by_name("hdnf").expect("a learner"), 5, 0);
-    /// assert_eq!(c.actor_lr_at(4), 1e-4); // constant by default
-    /// c.actor_lr_final = 1e-5;
-    /// assert_eq!(c.actor_lr_at(0), 1e-4);
+    /// let mut c = TrainConfig::new(Variant::by_name("hdnf").expect("a learner"), 400, 0);
+    /// assert_eq!(c.actor_lr_at(0), 1e-4); // Table I's rate at the first episode
+    /// assert!((c.actor_lr_at(399) - 1e-5).abs() < 1e-15); // a tenth of it at the 400th
+    /// assert_eq!(c.actor_lr_at(599), c.actor_lr_at(399)); // and after
+    /// c.actor_lr_decay_episodes = 5;
     /// assert!((c.actor_lr_at(2) - 5.5e-5).abs() < 1e-15);
     /// assert!((c.actor_lr_at(4) - 1e-5).abs() < 1e-15);
+    /// c.actor_lr_final = 1e-4;
+    /// assert_eq!(c.actor_lr_at(4), 1e-4); // constant, as Table I gives it
     /// ```
     pub fn actor_lr_at(&self, ep: usize) -> f64 {
-        if self.episodes <= 1 {
-            return self.actor_lr;
+        if self.actor_lr_decay_episodes <= 1 {
+            return self.actor_lr_final;
         }
-        let f = (ep.min(self.episodes - 1)) as f64 / (self.episodes - 1) as f64;
+        let last = self.actor_lr_decay_episodes - 1;
+        let f = (ep.min(last)) as f64 / last as f64;
         self.actor_lr + (self.actor_lr_final - self.actor_lr) * f
     }
 
@@ -191,7 +211,9 @@ impl TrainConfig {
     /// joins to the depot (end-to-end C2, as the plan is judged), each episode starts on a
     /// 500 m lattice over the depot (connected), δ_safe is 100 m (Table I: 250 m, which at
     /// that pitch outweighs every other term), and `v_guide` points into each agent's own
-    /// Voronoi cell.
+    /// Voronoi cell. The actor's learning rate falls from 1e-4 to 1e-5, and the exported actor
+    /// is the one whose plans complete the most validation tasks (two scenarios per
+    /// configuration).
     pub fn new(variant: Variant, episodes: usize, seed: u64) -> TrainConfig {
         TrainConfig {
             variant,
@@ -219,12 +241,15 @@ impl TrainConfig {
             reward_scale: 0.1,
             warmup: 256,
             validate_every: 10,
+            validation_scenarios: 2,
+            select: Select::PlanSuccess,
             hidden: 64,
             critic_hidden: 64,
             huber: true,
             priority_cap: 1.0,
             bootstrap_time_limit: true,
-            actor_lr_final: 1e-4,
+            actor_lr_final: 1e-5,
+            actor_lr_decay_episodes: 400,
             action_reg: 0.5,
         }
     }
@@ -248,6 +273,19 @@ impl TrainConfig {
         let g = self.env.grid_side;
         CriticSpec { obs_dim: obs_dim(&self.env), grid_len: 3 * g * g, hidden: self.critic_hidden, grid_hidden: 32, slots: self.slots }
     }
+}
+
+/// What ranks the validated actors (the best one is exported).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Select {
+    /// The mean noise-free episode return.
+    Return,
+    /// The task success rate of the whole pipeline (Stage One, the gate, Algorithm 3's pruning,
+    /// A* and the simulation, as `hdnf plan` runs it) on the validation scenarios, less 10⁻⁴
+    /// per outage slot ([`Validation::score`]). The return rewards coverage, which is not the same as delivering:
+    /// two actors of equal validation return completed 47 % and 35 % of the held-out tasks
+    /// (docs/LEARNED.md).
+    PlanSuccess,
 }
 
 /// `D` for an environment configuration.
@@ -289,16 +327,20 @@ pub struct EpisodeLog {
     /// The noise-free validation return after this episode, when one was run (every
     /// `validate_every` episodes).
     pub val_reward: Option<f64>,
+    /// The validation scenarios' task success rate, when [`Select::PlanSuccess`] validated.
+    pub val_success: Option<f64>,
+    /// Their mean outage slots per plan, likewise.
+    pub val_outage_slots: Option<f64>,
 }
 
 /// The CSV header of [`EpisodeLog`].
-pub const CSV_HEADER: &str = "episode,area_m,max_bs,reward,r_vol,r_net,r_topo,c_term,c_vert,c_corr,c_conn,deployed,updates,wall_s,val_reward";
+pub const CSV_HEADER: &str = "episode,area_m,max_bs,reward,r_vol,r_net,r_topo,c_term,c_vert,c_corr,c_conn,deployed,updates,wall_s,val_reward,val_success,val_outage_slots";
 
 impl EpisodeLog {
     /// One CSV line (no newline).
     pub fn csv(&self) -> String {
         format!(
-            "{},{},{},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{},{},{:.3},{}",
+            "{},{},{},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{},{},{:.3},{},{},{}",
             self.episode,
             self.area_m,
             self.max_bs,
@@ -313,7 +355,9 @@ impl EpisodeLog {
             self.deployed,
             self.updates,
             self.wall_s,
-            self.val_reward.map(|v| format!("{v:.6}")).unwrap_or_default()
+            self.val_reward.map(|v| format!("{v:.6}")).unwrap_or_default(),
+            self.val_success.map(|v| format!("{v:.6}")).unwrap_or_default(),
+            self.val_outage_slots.map(|v| format!("{v:.1}")).unwrap_or_default()
         )
     }
 }
@@ -339,10 +383,13 @@ pub struct Trainer {
     pub updates: u64,
     /// Wall time of earlier sessions (for resume), s.
     pub wall_before_s: f64,
-    /// The actor with the best validation return so far (what is exported).
+    /// The actor with the best validation score so far (what is exported).
     pub best: Actor,
-    /// Its validation return (−∞ before the first validation).
+    /// Its validation score (−∞ before the first validation): the return, or under
+    /// [`Select::PlanSuccess`] the success rate less 10⁻⁴ per outage slot.
     pub best_val: f64,
+    /// The episode after which it was validated (0 before the first validation).
+    pub best_episode: usize,
     dev: Device,
 }
 
@@ -364,7 +411,7 @@ impl Trainer {
         let actor_opt = Adam::new(&actor.params, cfg.actor_lr)?;
         let replay = PrioritizedReplay::new(per_config(&cfg));
         let best = actor.with_params(actor.params.deep_clone()?)?;
-        Ok(Trainer { actor, actor_t, critics, actor_opt, replay, rng, episode: 0, updates: 0, wall_before_s: 0.0, best, best_val: f64::NEG_INFINITY, dev, cfg })
+        Ok(Trainer { actor, actor_t, critics, actor_opt, replay, rng, episode: 0, updates: 0, wall_before_s: 0.0, best, best_val: f64::NEG_INFINITY, best_episode: 0, dev, cfg })
     }
 
     fn layout(&self) -> Layout {
@@ -376,31 +423,49 @@ impl Trainer {
         policy_actions(&self.actor, obs, grid, &self.dev)
     }
 
-    /// The mean return of the current actor, without noise, on one validation scenario per
-    /// configuration (seeds 50 000 + k, never trained on nor evaluated on); it becomes the
-    /// exported actor when it beats the best so far.
-    pub fn validate(&mut self) -> Result<f64, TrainError> {
-        let mut total = 0.0;
-        for (k, &(area_m, max_bs)) in self.cfg.configs.iter().enumerate() {
-            let s = generate(&GenSpec { area_m, tasks: self.cfg.tasks, max_bs: max_bs.min(self.cfg.slots), seed: 50_000 + k as u64 });
-            let mut env = Env::new(&s, self.cfg.env.clone());
-            loop {
-                let a = self.act(&env.observations(), env.grid())?;
-                let step = env.step(&a);
-                total += step.reward;
-                if step.done {
-                    break;
+    /// Validates the current actor, without noise, on `validation_scenarios` scenarios per
+    /// configuration (seeds 50 000 + k + 100 j, never trained on nor evaluated on); it becomes
+    /// the exported actor when its score (by [`TrainConfig::select`]) beats the best so far.
+    pub fn validate(&mut self) -> Result<Validation, TrainError> {
+        let (mut total, mut success, mut outage, mut runs) = (0.0, 0.0, 0.0, 0usize);
+        for j in 0..self.cfg.validation_scenarios.max(1) {
+            for (k, &(area_m, max_bs)) in self.cfg.configs.iter().enumerate() {
+                let seed = 50_000 + k as u64 + 100 * j as u64;
+                let s = generate(&GenSpec { area_m, tasks: self.cfg.tasks, max_bs: max_bs.min(self.cfg.slots), seed });
+                let mut env = Env::new(&s, self.cfg.env.clone());
+                loop {
+                    let a = self.act(&env.observations(), env.grid())?;
+                    let step = env.step(&a);
+                    total += step.reward;
+                    if step.done {
+                        break;
+                    }
+                }
+                runs += 1;
+                if self.cfg.select == Select::PlanSuccess {
+                    let fixed = Fixed(env.deployment());
+                    let r = hdnf_core::plan::plan(&s, &fixed, &hdnf_core::plan::PlanOptions::default(), &mut |_| true)
+                        .map_err(|e| TrainError::Validation(format!("seed {seed}: {e}")))?;
+                    success += r.metrics.success_rate;
+                    outage += r.metrics.outage_slots as f64;
                 }
             }
         }
-        let mean = total / self.cfg.configs.len().max(1) as f64;
-        if mean > self.best_val {
-            self.best_val = mean;
+        let n = runs.max(1) as f64;
+        let v = Validation {
+            ret: total / n,
+            success: (self.cfg.select == Select::PlanSuccess).then_some(success / n),
+            outage_slots: (self.cfg.select == Select::PlanSuccess).then_some(outage / n),
+        };
+        let score = v.score();
+        if score > self.best_val {
+            self.best_val = score;
+            self.best_episode = self.episode;
             for ((_, b), (_, a)) in self.best.params.vars.iter().zip(&self.actor.params.vars) {
                 b.set(a.as_tensor())?;
             }
         }
-        Ok(mean)
+        Ok(v)
     }
 
     /// Runs one episode (acting, storing, learning) and returns its log line.
@@ -460,6 +525,8 @@ impl Trainer {
             updates: self.updates,
             wall_s: self.wall_before_s + started.elapsed().as_secs_f64(),
             val_reward: None,
+            val_success: None,
+            val_outage_slots: None,
         })
     }
 
@@ -607,6 +674,7 @@ impl Trainer {
             "updates": self.updates,
             "wall_s": wall_s,
             "best_val": if self.best_val.is_finite() { serde_json::json!(self.best_val) } else { serde_json::Value::Null },
+            "best_episode": self.best_episode,
             "rng_word_pos": self.rng.get_word_pos().to_string(),
             "replay_len": items.len(),
             "transition_len": self.layout().len(),
@@ -676,6 +744,7 @@ impl Trainer {
         self.updates = state["updates"].as_u64().unwrap_or(0);
         self.wall_before_s = state["wall_s"].as_f64().unwrap_or(0.0);
         self.best_val = state["best_val"].as_f64().unwrap_or(f64::NEG_INFINITY);
+        self.best_episode = state["best_episode"].as_u64().unwrap_or(0) as usize;
         Ok(())
     }
 }
@@ -688,6 +757,51 @@ fn per_config(cfg: &TrainConfig) -> PerConfig {
         beta_steps: total_updates.max(1),
         priority_cap: cfg.priority_cap,
         ..PerConfig::default()
+    }
+}
+
+/// One validation's results.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Validation {
+    /// The mean noise-free episode return.
+    pub ret: f64,
+    /// The mean task success rate of the plans (under [`Select::PlanSuccess`]).
+    pub success: Option<f64>,
+    /// The mean outage slots of the plans (under [`Select::PlanSuccess`]).
+    pub outage_slots: Option<f64>,
+}
+
+impl Validation {
+    /// What ranks it: the return, or the success rate less 10⁻⁴ per outage slot, so that
+    /// both of the paper's targets (every task completed, no outage) count: 1 000 outage slots
+    /// per plan weigh as much as 10 points of success.
+    ///
+    /// ```
+    /// use hdnf_train::train::Validation;
+    /// assert_eq!(Validation { ret: 12.0, success: None, outage_slots: None }.score(), 12.0);
+    /// let a = Validation { ret: 1.0, success: Some(0.5), outage_slots: Some(30.0) };
+    /// let b = Validation { ret: 9.0, success: Some(0.5), outage_slots: Some(10.0) };
+    /// let c = Validation { ret: 0.0, success: Some(0.6), outage_slots: Some(900.0) };
+    /// assert!(b.score() > a.score() && c.score() > b.score());
+    /// ```
+    pub fn score(&self) -> f64 {
+        match (self.success, self.outage_slots) {
+            (Some(s), o) => s - 1e-4 * o.unwrap_or(0.0),
+            (None, _) => self.ret,
+        }
+    }
+}
+
+/// A deployer that returns the stations it holds (the validated actor's deployment, so that
+/// the validation plan runs the same pipeline as `hdnf plan`).
+struct Fixed(Vec<[f64; 3]>);
+
+impl hdnf_core::deploy::Deployer for Fixed {
+    fn name(&self) -> &str {
+        "validation"
+    }
+    fn deploy(&self, _: &hdnf_core::deploy::DeployContext<'_>, _: &mut hdnf_core::deploy::SnapshotFn<'_>) -> Result<Vec<[f64; 3]>, hdnf_core::deploy::DeployError> {
+        Ok(self.0.clone())
     }
 }
 
@@ -847,8 +961,10 @@ pub struct Summary {
     pub wall_s: f64,
     /// Mean episode reward over the last tenth of the episodes.
     pub final_reward: f64,
-    /// The exported actor's validation return.
+    /// The exported actor's validation score.
     pub best_val: f64,
+    /// The episode after which it was validated.
+    pub best_episode: usize,
 }
 
 /// Trains (or, with `resume` and a checkpoint present, continues), logging each episode to
@@ -884,7 +1000,10 @@ pub fn run(cfg: TrainConfig, paths: &RunPaths, resume: bool, checkpoint_every: u
         // On a fixed schedule (not at the end of a run), so that a resumed run validates where
         // the uninterrupted one does.
         if t.cfg.validate_every > 0 && t.episode % t.cfg.validate_every == 0 {
-            e.val_reward = Some(t.validate()?);
+            let v = t.validate()?;
+            e.val_reward = Some(v.ret);
+            e.val_success = v.success;
+            e.val_outage_slots = v.outage_slots;
             e.wall_s = t.wall_before_s + started.elapsed().as_secs_f64();
         }
         writeln!(log, "{}", e.csv())?;
@@ -906,7 +1025,7 @@ pub fn run(cfg: TrainConfig, paths: &RunPaths, resume: bool, checkpoint_every: u
     std::fs::write(&paths.onnx, crate::onnx::to_bytes(&model))?;
     let tail = (rewards.len() / 10).max(1);
     let final_reward = rewards.iter().rev().take(tail).sum::<f64>() / tail.min(rewards.len()).max(1) as f64;
-    Ok(Summary { episodes: t.episode, updates: t.updates, wall_s, final_reward, best_val: t.best_val })
+    Ok(Summary { episodes: t.episode, updates: t.updates, wall_s, final_reward, best_val: t.best_val, best_episode: t.best_episode })
 }
 
 /// The `hdnf.*` metadata of an exported policy.
@@ -918,7 +1037,12 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
         ("episodes", t.episode.to_string()),
         ("seed", c.seed.to_string()),
         ("train_wall_s", format!("{wall_s:.1}")),
-        ("best_validation_return", format!("{:.3}", t.best_val)),
+        ("selected_by", match c.select {
+            Select::Return => format!("validation return, {} scenarios", c.validation_scenarios.max(1) * c.configs.len()),
+            Select::PlanSuccess => format!("validation task success, {} scenarios", c.validation_scenarios.max(1) * c.configs.len()),
+        }),
+        ("best_validation_score", format!("{:.4}", t.best_val)),
+        ("best_validation_episode", t.best_episode.to_string()),
         ("grid_side", c.env.grid_side.to_string()),
         ("k_neighbours", c.env.k_neighbours.to_string()),
         ("t_steps", c.env.t_steps.to_string()),
@@ -934,7 +1058,7 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
         ("slots", c.slots.to_string()),
         ("priority_cap", c.priority_cap.to_string()),
         ("bootstrap_time_limit", c.bootstrap_time_limit.to_string()),
-        ("actor_lr", if c.actor_lr_final == c.actor_lr { c.actor_lr.to_string() } else { format!("{} -> {}", c.actor_lr, c.actor_lr_final) }),
+        ("actor_lr", if c.actor_lr_final == c.actor_lr { c.actor_lr.to_string() } else { format!("{} -> {} over {} episodes", c.actor_lr, c.actor_lr_final, c.actor_lr_decay_episodes) }),
         ("sigma", if c.sigma_final == c.sigma { c.sigma.to_string() } else { format!("{} -> {} over {} episodes", c.sigma, c.sigma_final, c.sigma_decay_episodes) }),
     ]
     .into_iter()

@@ -94,8 +94,15 @@ fn the_log_and_the_policy_follow_their_contracts() {
         // Planar: ground-only volume reward, 8·C_term per step at most.
         assert!(r[4] <= 8.0 * 10.0 + 1e-9);
     }
-    // The last episode carries the validation return of the exported actor.
+    // The last episode carries the validation return, and the task success and outage slots
+    // of the validation plans (the actors are ranked by those by default).
     assert!(rows[2][14].is_finite() && rows[0][14].is_nan());
+    assert!((0.0..=1.0).contains(&rows[2][15]) && rows[0][15].is_nan(), "{:?}", rows[2]);
+    assert!(rows[2][16] >= 0.0 && rows[0][16].is_nan(), "{:?}", rows[2]);
+    let model = <tract_onnx::pb::ModelProto as prost::Message>::decode(&std::fs::read(&p.onnx).unwrap()[..]).unwrap();
+    let meta: std::collections::BTreeMap<String, String> = model.metadata_props.iter().map(|e| (e.key.clone(), e.value.clone())).collect();
+    assert_eq!(meta.get("hdnf.best_validation_episode").map(String::as_str), Some("3"));
+    assert!(meta.get("hdnf.selected_by").is_some_and(|s| s.starts_with("validation task success")), "{meta:?}");
     let policy = hdnf_policy::Policy::from_bytes("matd3_2d", &std::fs::read(&p.onnx).unwrap()).unwrap();
     assert!(policy.meta().env.planar);
     assert_eq!(policy.meta().env.t_steps, 10);

@@ -25,6 +25,30 @@ impl Deployer for Grid {
     }
 }
 
+/// All `max_bs` stations on a 500 m lattice over the depot at the middle of `ecsn.alt_m`, one
+/// cluster linked to the depot: where the learned deployers' episodes start
+/// (`hdnf_core::env::EnvConfig::start_pitch_m`), left unmoved. A reference for what their
+/// motion adds; Algorithm 3 prunes it as it prunes theirs.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct DepotLattice;
+
+/// The pitch of [`DepotLattice`] and of the training episodes' start, m.
+pub const DEPOT_LATTICE_PITCH_M: f64 = 500.0;
+
+impl Deployer for DepotLattice {
+    fn name(&self) -> &str {
+        "depot_lattice"
+    }
+
+    fn deploy(&self, ctx: &DeployContext<'_>, snapshot: &mut SnapshotFn<'_>) -> Result<Vec<[f64; 3]>, DeployError> {
+        let s = ctx.scenario;
+        let h_m = 0.5 * (s.ecsn.alt_m[0] + s.ecsn.alt_m[1]);
+        let q = depot_lattice_positions(s.area_m, [s.depot_m[0], s.depot_m[1]], s.ecsn.max_bs, DEPOT_LATTICE_PITCH_M, h_m);
+        snapshot(&q);
+        Ok(q)
+    }
+}
+
 /// `n` positions on a lattice of rows over `[0, W] × [0, H]` at altitude `h_m`.
 ///
 /// ```

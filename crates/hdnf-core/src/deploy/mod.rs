@@ -9,7 +9,7 @@ mod grid;
 
 pub use demand::{Demand, DemandSet};
 pub use greedy::Greedy3d;
-pub use grid::{Grid, depot_lattice_positions, grid_positions};
+pub use grid::{DepotLattice, Grid, depot_lattice_positions, grid_positions};
 
 use crate::backhaul;
 use crate::channel::Channel;
@@ -20,7 +20,7 @@ use crate::scenario::Scenario;
 pub const DEFAULT_DEPLOYER: &str = "greedy3d";
 
 /// The deployers this crate provides.
-pub const BUILTIN: &[&str] = &["greedy3d", "grid"];
+pub const BUILTIN: &[&str] = &["greedy3d", "grid", "depot_lattice"];
 
 /// What a deployer sees.
 pub struct DeployContext<'a> {
@@ -69,6 +69,7 @@ pub fn builtin(name: &str) -> Option<Box<dyn Deployer>> {
     match name {
         "greedy3d" => Some(Box::new(Greedy3d::default())),
         "grid" => Some(Box::new(Grid)),
+        "depot_lattice" => Some(Box::new(DepotLattice)),
         _ => None,
     }
 }

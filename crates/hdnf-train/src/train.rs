@@ -153,6 +153,8 @@ pub struct TrainConfig {
     pub actor_lr_final: f64,
     /// The episode (1-based) at which the actor's learning rate reaches `actor_lr_final`.
     pub actor_lr_decay_episodes: usize,
+    /// Episodes over which PER's β is annealed to 1 (`T_step` updates per episode), then stays.
+    pub per_beta_episodes: usize,
     /// Weight of the mean squared `v_cmd` in the actor's loss (keeps the actor out of `tanh`'s
     /// saturation where the critic extrapolates; 0 turns it off).
     pub action_reg: f64,
@@ -250,6 +252,7 @@ impl TrainConfig {
             bootstrap_time_limit: true,
             actor_lr_final: 1e-5,
             actor_lr_decay_episodes: 400,
+            per_beta_episodes: 400,
             action_reg: 0.5,
         }
     }
@@ -750,7 +753,9 @@ impl Trainer {
 }
 
 fn per_config(cfg: &TrainConfig) -> PerConfig {
-    let total_updates = (cfg.episodes * cfg.env.t_steps) as u64;
+    // On a horizon of its own, not the run's length, so that a run resumed to more episodes
+    // anneals as one started at that length.
+    let total_updates = (cfg.per_beta_episodes * cfg.env.t_steps) as u64;
     PerConfig {
         capacity: cfg.buffer,
         alpha: if cfg.variant.per { 0.6 } else { 0.0 },

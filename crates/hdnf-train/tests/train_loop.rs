@@ -47,11 +47,13 @@ fn same_seed_same_run_and_resume_is_exact() {
         train::run(small(name, 8), &b, false, 0, &mut |_| {}).unwrap();
         assert_eq!(log(&a), log(&b), "{name}: the same seed gives the same episodes");
         assert_eq!(weights(&a), weights(&b), "{name}: and the same policy");
-        // Stop after 4 episodes (a checkpoint), then resume to 8.
-        train::run(small(name, 4), &c, false, 0, &mut |_| {}).unwrap();
+        // A run of 6 episodes (the learner updates from the 5th; a checkpoint at the end),
+        // resumed to 8: every schedule (σ, the actor's learning rate, PER's β) depends on the
+        // episode index, not the run's length, so it equals the uninterrupted 8.
+        train::run(small(name, 6), &c, false, 0, &mut |_| {}).unwrap();
         let mut seen = Vec::new();
         let s = train::run(small(name, 8), &c, true, 0, &mut |e| seen.push(e.episode)).unwrap();
-        assert_eq!(seen, vec![5, 6, 7, 8], "{name}: resume starts after the checkpoint");
+        assert_eq!(seen, vec![7, 8], "{name}: resume starts after the checkpoint");
         assert_eq!(s.episodes, 8);
         assert_eq!(log(&a), log(&c), "{name}: resuming gives the uninterrupted run");
         assert_eq!(weights(&a), weights(&c), "{name}: and its policy");

@@ -40,8 +40,10 @@ pub fn deployer_or_file(name: &str) -> Result<Box<dyn Deployer>, String> {
     if let Some((_, p)) = files.iter().find(|(n, _)| n == name) {
         return Ok(Box::new(LearnedDeployer::new(p.clone())));
     }
-    let bytes = std::fs::read(name).map_err(|e| format!("cannot read {name}: {e}"))?;
-    let p = Arc::new(Policy::from_bytes(name, &bytes).map_err(|e| format!("{name}: {e}"))?);
+    // One line, whatever the loader says (the CLI prints an input error on one line).
+    let one_line = |m: String| m.split_whitespace().collect::<Vec<_>>().join(" ");
+    let bytes = std::fs::read(name).map_err(|e| one_line(format!("cannot read {name}: {e}")))?;
+    let p = Arc::new(Policy::from_bytes(name, &bytes).map_err(|e| one_line(format!("{name}: {e}")))?);
     files.push((name.to_string(), p.clone()));
     Ok(Box::new(LearnedDeployer::new(p)))
 }

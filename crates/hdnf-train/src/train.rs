@@ -678,6 +678,8 @@ impl Trainer {
             "wall_s": wall_s,
             "best_val": if self.best_val.is_finite() { serde_json::json!(self.best_val) } else { serde_json::Value::Null },
             "best_episode": self.best_episode,
+            "select": self.cfg.select,
+            "validation_scenarios": self.cfg.validation_scenarios,
             "rng_word_pos": self.rng.get_word_pos().to_string(),
             "replay_len": items.len(),
             "transition_len": self.layout().len(),
@@ -696,6 +698,16 @@ impl Trainer {
         let state: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.join("state.json"))?).map_err(|e| bad(e.to_string()))?;
         if state["variant"] != self.cfg.variant.name || state["seed"] != self.cfg.seed {
             return Err(bad(format!("it is for {} with seed {}, not {} with seed {}", state["variant"], state["seed"], self.cfg.variant.name, self.cfg.seed)));
+        }
+        // Its best score compares only with scores of the same ranking (checkpoints from before
+        // the ranking was recorded ranked by the return on one scenario per configuration).
+        let select: Select = serde_json::from_value(state["select"].clone()).unwrap_or(Select::Return);
+        let scenarios = state["validation_scenarios"].as_u64().unwrap_or(1) as usize;
+        if (select, scenarios.max(1)) != (self.cfg.select, self.cfg.validation_scenarios.max(1)) {
+            return Err(bad(format!(
+                "it ranks actors by {select:?} on {scenarios} validation scenario(s) per configuration, this run by {:?} on {} (pass the same --select and --validation-scenarios)",
+                self.cfg.select, self.cfg.validation_scenarios
+            )));
         }
         let map = candle_core::safetensors::load(dir.join("weights.safetensors"), &self.dev)?;
         let restore = |prefix: &str, p: &Params| -> Result<(), TrainError> {
@@ -983,7 +995,17 @@ pub fn run(cfg: TrainConfig, paths: &RunPaths, resume: bool, checkpoint_every: u
         t.load_checkpoint(&paths.checkpoint)?;
         // Keep the log lines up to the checkpoint.
         if let Ok(text) = std::fs::read_to_string(&paths.log) {
-            lines = text.lines().skip(1).take(t.episode).map(str::to_string).collect();
+            // Lines of a log written before the last columns existed get them, empty.
+            let width = CSV_HEADER.split(',').count();
+            lines = text
+                .lines()
+                .skip(1)
+                .take(t.episode)
+                .map(|l| {
+                    let have = l.split(',').count();
+                    format!("{l}{}", ",".repeat(width.saturating_sub(have)))
+                })
+                .collect();
         }
         if lines.len() != t.episode {
             return Err(TrainError::Checkpoint(format!("{} holds {} episodes, the checkpoint {}", paths.log.display(), lines.len(), t.episode)));

@@ -75,6 +75,11 @@ fn a_checkpoint_of_another_run_is_refused() {
     train::run(small("hdnf", 2), &p, false, 0, &mut |_| {}).unwrap();
     let err = train::run(small("maddpg", 3), &p, true, 0, &mut |_| {}).err().expect("a checkpoint of hdnf cannot resume maddpg");
     assert!(err.to_string().contains("checkpoint"), "{err}");
+    // Nor one whose actors were ranked otherwise: its best score would not compare.
+    let mut by_return = small("hdnf", 3);
+    by_return.select = hdnf_train::train::Select::Return;
+    let err = train::run(by_return, &p, true, 0, &mut |_| {}).err().expect("a checkpoint ranked by task success cannot resume a run ranked by return");
+    assert!(err.to_string().contains("--select"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

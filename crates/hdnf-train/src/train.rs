@@ -224,7 +224,7 @@ impl TrainConfig {
             env: EnvConfig {
                 planar: variant.planar,
                 end_to_end: true,
-                start_pitch_m: Some(500.0),
+                start_pitch_m: Some(hdnf_core::deploy::DEPOT_LATTICE_PITCH_M),
                 delta_safe_m: 100.0,
                 guide: hdnf_core::env::Guide::Voronoi,
                 ..EnvConfig::default()
@@ -1064,9 +1064,9 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
         ("episodes", t.episode.to_string()),
         ("seed", c.seed.to_string()),
         ("train_wall_s", format!("{wall_s:.1}")),
-        ("selected_by", match c.select {
-            Select::Return => format!("validation return, {} scenarios", c.validation_scenarios.max(1) * c.configs.len()),
-            Select::PlanSuccess => format!("validation task success, {} scenarios", c.validation_scenarios.max(1) * c.configs.len()),
+        ("selected_by", {
+            let by = if c.select == Select::Return { "return" } else { "task success" };
+            format!("validation {by}, {} scenarios", c.validation_scenarios.max(1) * c.configs.len())
         }),
         ("best_validation_score", format!("{:.4}", t.best_val)),
         ("best_validation_episode", t.best_episode.to_string()),

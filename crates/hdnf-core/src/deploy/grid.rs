@@ -32,7 +32,8 @@ impl Deployer for Grid {
 #[derive(Debug, Clone, Copy, Default)]
 pub struct DepotLattice;
 
-/// The pitch of [`DepotLattice`] and of the training episodes' start, m.
+/// The pitch of [`DepotLattice`] and of the learned deployers' episode start
+/// (`hdnf_train::train::TrainConfig::new`), m.
 pub const DEPOT_LATTICE_PITCH_M: f64 = 500.0;
 
 impl Deployer for DepotLattice {

@@ -9,7 +9,7 @@ mod grid;
 
 pub use demand::{Demand, DemandSet};
 pub use greedy::Greedy3d;
-pub use grid::{DepotLattice, Grid, depot_lattice_positions, grid_positions};
+pub use grid::{DEPOT_LATTICE_PITCH_M, DepotLattice, Grid, depot_lattice_positions, grid_positions};
 
 use crate::backhaul;
 use crate::channel::Channel;

@@ -253,8 +253,20 @@ fn print_json<T: serde::Serialize>(v: &T) -> Result<(), CliError> {
     Ok(())
 }
 
+/// The policy kernels of `HDNF_POLICY_KERNELS` (`portable`, the default, or `native`: see
+/// `hdnf_policy::kernels`), fixed before any policy loads.
+fn select_policy_kernels() -> Result<(), CliError> {
+    use hdnf_policy::kernels::{self, Kernels};
+    let k = match std::env::var("HDNF_POLICY_KERNELS") {
+        Err(_) => Kernels::Portable,
+        Ok(v) => v.parse::<Kernels>().map_err(|e| CliError::Input(format!("HDNF_POLICY_KERNELS: {e}")))?,
+    };
+    kernels::select(k).map(|_| ()).map_err(|e| CliError::Input(format!("HDNF_POLICY_KERNELS: {e}")))
+}
+
 /// Runs one subcommand.
 pub fn run(cli: Cli) -> Result<(), CliError> {
+    select_policy_kernels()?;
     match cli.cmd {
         Cmd::Scenario { area, tasks, max_bs, seed } => {
             use hdnf_core::scenario::limits;
@@ -379,6 +391,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             let rows = crate::compare::run(&grid)?;
             if let Some(path) = csv {
                 std::fs::write(&path, crate::compare::csv(&rows)).with_context(|| format!("writing {}", path.display()))?;
+                let sidecar = path.with_extension("machine.json");
+                crate::machine::write(&sidecar).with_context(|| format!("writing {}", sidecar.display()))?;
             }
             print!("{}", crate::compare::markdown(&rows));
             Ok(())

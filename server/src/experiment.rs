@@ -181,6 +181,8 @@ fn run_one(ctx: &Ctx<'_>, name: Name, dir: &Path) -> Result<(), CliError> {
         Name::Models => models(ctx, dir)?,
         Name::All => {}
     }
+    let sidecar = dir.join("machine.json");
+    crate::machine::write(&sidecar).map_err(|e| CliError::Other(anyhow::anyhow!("cannot write {}: {e}", sidecar.display())))?;
     eprintln!("{}: {:.1} s, wrote {}", name.dir(), t0.elapsed().as_secs_f64(), dir.display());
     Ok(())
 }

@@ -8,6 +8,7 @@ use clap::Parser;
 mod cli;
 mod compare;
 mod experiment;
+mod machine;
 mod serve;
 mod train;
 

@@ -2,6 +2,10 @@
 //! exactly, and one seed of `scaling` (which `distributions` draws), `sinr-phases`,
 //! `heatmaps` and, for `models`, `sinr-phases` under co-channel interference, row by row
 //! (docs/REPRODUCTION.md cites them).
+//!
+//! The learned deployers' rows are as exact as the others': their policies run on tract's
+//! portable kernels, so their floats do not depend on the CPU (`hdnf_policy::kernels`,
+//! tests/kernels.rs). The tolerances below are the CSVs' printed precision.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -154,4 +158,39 @@ fn bad_experiment_input_exits_2() {
         assert_eq!(code, 2, "{args:?}: {err}");
         assert!(err.contains(names), "{args:?}: {err}");
     }
+}
+
+/// `docs/compare.csv` and `scaling.csv` share the runs of `grid` and `greedy3d` under
+/// orthogonal interference and end-to-end C2: they must agree there, and seed 0 of
+/// `hdnf compare` must reproduce `docs/compare.csv` (the timing column aside).
+#[test]
+fn compare_csv_matches_scaling_and_a_fresh_run() {
+    let compare = rows(&repo().join("docs/compare.csv"));
+    let scaling = rows(&repo().join("docs/results/scaling/scaling.csv"));
+    let key = |a: &str, s: &str, d: &str| (a.to_string(), s.to_string(), d.to_string());
+    let sc: HashMap<_, _> = scaling.iter().filter(|r| r["c2_model"] == "end_to_end").map(|r| (key(&r["area_m"], &r["seed"], &r["scheme"]), r)).collect();
+    let mut shared = 0;
+    for r in compare.iter().filter(|r| r["interference"] == "orthogonal") {
+        let Some(w) = sc.get(&key(&r["area_m"], &r["seed"], &r["deployer"])) else { continue };
+        shared += 1;
+        for col in ["success_rate", "outage_slots", "bs_count", "c_syn", "c_conn"] {
+            assert!(close(&r[col], &w[col], 1e-9), "{} {} {} {col}: compare.csv {}, scaling.csv {}", r["area_m"], r["seed"], r["deployer"], r[col], w[col]);
+        }
+    }
+    assert_eq!(shared, 100, "5 areas × 10 seeds × 2 deployers");
+    let out = out_dir("compare");
+    std::fs::create_dir_all(&out).unwrap();
+    let csv = out.join("compare.csv");
+    let (code, err) = run(&["compare", "--seeds", "0", "--csv", csv.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let got = rows(&csv);
+    let want: Vec<_> = compare.into_iter().filter(|r| r["seed"] == "0").collect();
+    assert_eq!(got.len(), 20, "5 areas × 2 deployers × 2 interference modes");
+    assert_eq!(got.len(), want.len());
+    for (mut g, mut w) in got.into_iter().zip(want) {
+        g.remove("plan_ms");
+        w.remove("plan_ms");
+        assert_eq!(g, w);
+    }
+    assert!(out.join("compare.machine.json").exists(), "the machine sidecar");
 }

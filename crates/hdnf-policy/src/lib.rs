@@ -30,6 +30,8 @@
 
 use std::sync::Arc;
 
+pub mod kernels;
+
 use hdnf_core::deploy::{DeployContext, DeployError, Deployer, SnapshotFn};
 use hdnf_core::env::{Env, EnvConfig, Guide};
 use tract_onnx::prelude::*;
@@ -89,9 +91,12 @@ impl std::fmt::Debug for Policy {
 }
 
 impl Policy {
-    /// Reads, types, optimises and makes runnable an ONNX model (once).
+    /// Reads, types, optimises and makes runnable an ONNX model (once), with the kernels of
+    /// [`kernels::in_force`] ([`kernels::Kernels::Portable`] unless another was selected).
     pub fn from_bytes(name: &str, bytes: &[u8]) -> Result<Policy, PolicyError> {
         let load = |e: TractError| PolicyError::Load { name: name.to_string(), message: format!("{e:#}") };
+        kernels::in_force();
+        kernels::check().map_err(|e| PolicyError::Load { name: name.to_string(), message: e.to_string() })?;
         let contract = |m: String| PolicyError::Contract { name: name.to_string(), message: m };
         let model = tract_onnx::onnx().model_for_read(&mut &bytes[..]).map_err(load)?;
         let mut raw = Vec::new();

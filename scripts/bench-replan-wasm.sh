@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Interactive re-planning in WASM, timed on node: plans the 5000 m / 35-station / 30-task
-# scenario of seeds 0, 1, 2 with the native CLI, then drags every station (wasm-core/bench/replan.mjs).
+# Interactive re-planning in WASM, timed on node: replays the browser test's 5000 m session
+# (wasm-core/bench/session.mjs; SESSION_ONLY=1 stops there), then plans the 5000 m / 35-station /
+# 30-task scenario of seeds 0, 1, 2 with the native CLI and drags every station
+# (wasm-core/bench/replan.mjs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="--remap-path-prefix=${CARGO_HOME:-${HOME:-/root}/.cargo}=/cargo"
@@ -11,6 +13,11 @@ target_dir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import js
 out="$target_dir/wasm-node"
 rm -rf "$out"
 "$wasm_bin/wasm-bindgen" --target nodejs --out-dir "$out" --out-name hdnf_wasm "$target_dir/wasm32-unknown-unknown/release/hdnf_wasm.wasm"
+"$target_dir/release/hdnf" scenario --area 5000 --tasks 30 --max-bs 35 --seed 0 > "$out/session.json"
+"$target_dir/release/hdnf" plan --scenario "$out/session.json" --out "$out/session-plan.json" >/dev/null 2>&1
+echo "== the browser's 5000 m session"
+node wasm-core/bench/session.mjs "$out" "$out/session.json" "$out/session-plan.json" crates/hdnf-core/benches/replan_session_5000m.json
+[ "${SESSION_ONLY:-0}" = 1 ] && exit 0
 for seed in ${SEEDS:-0 1 2}; do
   "$target_dir/release/hdnf" scenario --area 5000 --tasks 30 --max-bs 35 --seed "$seed" > "$out/s$seed.json"
   "$target_dir/release/hdnf" plan --scenario "$out/s$seed.json" --out "$out/r$seed.json" >/dev/null 2>&1

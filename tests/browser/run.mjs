@@ -2,15 +2,20 @@
 // Browser test of the web front-end, against the real server: edits tasks on the map, plans the
 // 3000 m and 5000 m examples through the API and SSE, checks the heatmap, routes and 3D view by
 // their pixels, drags stations (interactive re-planning in WASM at 5000 m / K = 100 / 35
-// stations: every re-plan ≤ 100 ms, only the median and p90 with HDNF_REPLAN_STRICT=0), and
+// stations: every re-plan within a bound with room for a slower machine, the median and the 90th
+// percentile within tight ones; the exact figures come from the replan benchmarks), and
 // checks that errors attach to their fields.
 //
 //   scripts/setup-web.sh && (cd web && npm run build) && node tests/browser/run.mjs
 //
 // Environment: HDNF_BIN (default target/release/hdnf), HDNF_CHROMIUM (default
 // /usr/bin/chromium), HDNF_SCREENSHOTS (default docs/screenshots; "" to skip),
-// HDNF_REPLAN_LIMIT_MS (default 100), HDNF_REPLAN_STRICT (default 1: every re-plan within the
-// limit; 0: the median and the 90th percentile).
+// HDNF_REPLAN_LIMIT_MS (default 200: about twice the slowest re-plan of the same session in the
+// WASM benchmark, scripts/bench-replan-wasm.sh, on the development machine; docs/UI.md),
+// HDNF_REPLAN_TYPICAL_MS (default 20: the median and the 90th percentile, about 8 times the
+// measured median), HDNF_REPLAN_STRICT (default 1: every re-plan within HDNF_REPLAN_LIMIT_MS; 0:
+// only the median and the 90th percentile), HDNF_REPLAN_SESSION (a path: the 5000 m
+// session's moves are written there, for the native replay of the replan bench).
 
 import { spawn } from 'node:child_process';
 import { createRequire } from 'node:module';
@@ -28,7 +33,8 @@ const { PNG } = require('pngjs');
 const BIN = process.env.HDNF_BIN || path.join(root, 'target', 'release', 'hdnf');
 const CHROMIUM = process.env.HDNF_CHROMIUM || '/usr/bin/chromium';
 const SHOTS = process.env.HDNF_SCREENSHOTS ?? path.join(root, 'docs', 'screenshots');
-const REPLAN_LIMIT_MS = Number(process.env.HDNF_REPLAN_LIMIT_MS || 100);
+const REPLAN_LIMIT_MS = Number(process.env.HDNF_REPLAN_LIMIT_MS || 200);
+const REPLAN_TYPICAL_MS = Number(process.env.HDNF_REPLAN_TYPICAL_MS || 20);
 const STATIC = path.join(root, 'static');
 
 let passed = 0;
@@ -370,7 +376,7 @@ async function main() {
     // the 90th percentile (for a loaded machine), and lists every re-plan over the bound.
     const p90 = [...times].sort((a, b) => a - b)[Math.min(times.length - 1, Math.floor(0.9 * times.length))];
     const over = times.filter((x) => x > REPLAN_LIMIT_MS).length;
-    check(st.median <= REPLAN_LIMIT_MS && p90 <= REPLAN_LIMIT_MS, `re-plans at 5000 m: median and p90 ≤ ${REPLAN_LIMIT_MS} ms`, `median ${st.median.toFixed(1)} ms, p90 ${p90.toFixed(1)} ms, max ${st.max.toFixed(1)} ms; ${over} of ${st.n} over ${REPLAN_LIMIT_MS} ms`);
+    check(st.median <= REPLAN_TYPICAL_MS && p90 <= REPLAN_TYPICAL_MS, `re-plans at 5000 m: median and p90 ≤ ${REPLAN_TYPICAL_MS} ms`, `median ${st.median.toFixed(1)} ms, p90 ${p90.toFixed(1)} ms, max ${st.max.toFixed(1)} ms; ${over} of ${st.n} over ${REPLAN_LIMIT_MS} ms`);
     if (process.env.HDNF_REPLAN_STRICT !== '0') {
       check(st.max <= REPLAN_LIMIT_MS, `every re-plan at 5000 m takes ≤ ${REPLAN_LIMIT_MS} ms`, `max ${st.max.toFixed(1)} ms over ${st.n}`);
     }
@@ -385,6 +391,13 @@ async function main() {
     }
     const logAll = await page.evaluate(() => window.hdnfTest.replanLog());
     const log5 = logAll.slice(logAll.length - times.length);
+    if (process.env.HDNF_REPLAN_SESSION) {
+      // The session's moves, in metres, for the native replay (`cargo bench -p hdnf-core --bench replan`).
+      const moves = log5.map((e) => ({ kind: e.kind, move: e.move ?? null, ms: Number(e.ms.toFixed(2)), legs_replanned: e.legs_replanned }));
+      const alt = await page.evaluate(() => window.hdnfTest.sliceAlt());
+      const lines = moves.map((m) => `  ${JSON.stringify(m)}`).join(',\n');
+      writeFileSync(process.env.HDNF_REPLAN_SESSION, `{\n "scenario": "hdnf scenario --area 5000 (the page example)",\n "slice_alt_m": ${alt},\n "moves": [\n${lines}\n ]\n}\n`);
+    }
     {
       const slowest = (log, n) => log.map((e, k) => ({ k, ...e })).sort((a, b) => b.ms - a.ms).slice(0, n)
         .map((e) => `#${e.k} ${e.kind} ${e.ms.toFixed(0)} ms ${e.legs_replanned}/${e.legs_total}${e.reason ? ` (${e.reason})` : ''}`).join(', ');

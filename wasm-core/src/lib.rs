@@ -79,7 +79,6 @@ pub fn sinr_slice(scenario_json: &str, bs_json: &str, alt_m: f64, n: usize) -> R
 #[wasm_bindgen]
 pub struct Replanner {
     inner: replan::Replanner,
-    channel: Channel,
 }
 
 #[wasm_bindgen]
@@ -91,8 +90,7 @@ impl Replanner {
         let s = scenario(scenario_json)?;
         let bs = stations(bs_json, &s)?;
         let routes: Vec<Vec<u64>> = parse_json(routes_json).map_err(|e| input_error("routes", e))?;
-        let channel = Channel::new(&s);
-        Ok(Replanner { inner: replan::Replanner::new(&s, &bs, &routes).map_err(replan_error)?, channel })
+        Ok(Replanner { inner: replan::Replanner::new(&s, &bs, &routes).map_err(replan_error)? })
     }
 
     /// The current state: `{deployment: {bs, reaches_depot, links}, uavs, metrics, stats}`.
@@ -120,8 +118,8 @@ impl Replanner {
         to_json(self.inner.end_drag())
     }
 
-    /// [`sinr_slice`] for the current stations.
-    pub fn sinr_slice(&self, alt_m: f64, n: usize) -> Vec<f32> {
-        replan::sinr_slice_db(self.inner.scenario(), &self.channel, self.inner.sources(), alt_m, n)
+    /// [`sinr_slice`] for the current stations (each source's grid kept between calls).
+    pub fn sinr_slice(&mut self, alt_m: f64, n: usize) -> Vec<f32> {
+        self.inner.sinr_slice_db(alt_m, n)
     }
 }

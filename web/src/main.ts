@@ -37,6 +37,8 @@ type ReplanKind = 'drag' | 'move' | 'end';
 
 interface ReplanLogEntry {
   kind: ReplanKind;
+  /** The move (station and position, m); none for the end of a drag. */
+  move?: StationMove;
   ms: number;
   legs_total: number;
   legs_replanned: number;
@@ -940,7 +942,7 @@ class App {
     const ms = performance.now() - t0;
     const r = JSON.parse(json) as ReplanResult;
     this.replanTimes.push(ms);
-    this.replanLog.push({ kind: kind === 'drag' && !canDrag ? 'move' : kind, ms, ...r.stats });
+    this.replanLog.push({ kind: kind === 'drag' && !canDrag ? 'move' : kind, move: m ? { ...m } : undefined, ms, ...r.stats });
     this.lastReplan = r;
     $<HTMLButtonElement>('dl-replan').disabled = false;
     this.view = { deployment: r.deployment, uavs: r.uavs, metrics: r.metrics };
@@ -970,6 +972,8 @@ class App {
       replanTimes: () => [...this.replanTimes],
       /** Each re-plan: its kind (drag step, move, end of drag), time and the module's stats. */
       replanLog: () => this.replanLog.map((e) => ({ ...e })),
+      /** The altitude of the heatmap slice, m. */
+      sliceAlt: () => this.sliceAlt,
       scenario: () => structuredClone(this.scenario),
       setScenario: (obj: unknown) => this.setScenario(obj),
       /** Outage slots in the result, and the segments marked for them. */

@@ -13,6 +13,9 @@
 //! from a covered region (`hdnf_astar::FallbackHint`) and without it: times, nodes expanded,
 //! and a check that the paths are the same.
 //!
+//! First of all it replays the browser test's 5000 m session (`replan_session_5000m.json`,
+//! `REPLAN_SESSION_ONLY=1` stops there) and prints its slowest re-plan against the target.
+//!
 //! `cargo bench -p hdnf-core --bench replan` prints medians for seeds 0–2 (`REPLAN_SEEDS=0,1,5`
 //! for others; `REPLAN_VERIFY=1` moves instead of dragging and checks every step against
 //! planning from scratch); under
@@ -20,11 +23,10 @@
 
 use std::time::Instant;
 
-use hdnf_core::channel::Channel;
 use hdnf_core::deploy::{self, DEFAULT_DEPLOYER};
 use hdnf_core::generator::{GenSpec, generate};
 use hdnf_core::plan::{PlanOptions, plan};
-use hdnf_core::replan::{Replanner, sinr_slice_db};
+use hdnf_core::replan::Replanner;
 use hdnf_core::route::RoutePlanner;
 
 fn quantile(v: &[f64], p: f64) -> f64 {
@@ -33,8 +35,80 @@ fn quantile(v: &[f64], p: f64) -> f64 {
     v[((p * v.len() as f64) as usize).min(v.len() - 1)]
 }
 
+/// The slowest re-plan of the browser's session should take at most this, natively and in WASM
+/// (docs/UI.md): twice that is what the browser test allows, for slower machines.
+const SESSION_TARGET_MS: f64 = 50.0;
+
+/// The browser test's 5000 m session (`HDNF_REPLAN_SESSION=… node tests/browser/run.mjs`
+/// writes one; `benches/replan_session_5000m.json` is committed), replayed natively on the
+/// same plan: every step as the page times it (the move, then the heatmap slice). Returns the
+/// times, ms, and prints the slowest.
+fn replay_session(rounds: usize) -> Vec<f64> {
+    #[derive(serde::Deserialize)]
+    struct Move {
+        i: usize,
+        x: f64,
+        y: f64,
+        h: f64,
+    }
+    #[derive(serde::Deserialize)]
+    struct Step {
+        kind: String,
+        #[serde(rename = "move")]
+        mv: Option<Move>,
+    }
+    #[derive(serde::Deserialize)]
+    struct Session {
+        slice_alt_m: f64,
+        moves: Vec<Step>,
+    }
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/benches/replan_session_5000m.json");
+    let text = std::fs::read_to_string(std::env::var("REPLAN_SESSION").unwrap_or_else(|_| path.into())).expect("the session file");
+    let session: Session = serde_json::from_str(&text).expect("a session");
+    let s = generate(&GenSpec { area_m: 5000.0, tasks: 30, max_bs: 35, seed: 0 });
+    let d = deploy::builtin(DEFAULT_DEPLOYER).expect("default deployer");
+    let p = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).expect("plan");
+    let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();
+    let mut worst = vec![0.0f64; session.moves.len()];
+    let mut legs = vec![0usize; session.moves.len()];
+    for _ in 0..rounds {
+        let mut r = Replanner::new(&s, &p.deployment.bs, &routes).expect("replanner");
+        r.sinr_slice_db(session.slice_alt_m, 100);
+        for (k, step) in session.moves.iter().enumerate() {
+            let t = Instant::now();
+            let out = match (step.kind.as_str(), &step.mv) {
+                ("end", _) => r.end_drag(),
+                ("drag", Some(m)) => r.drag_station(m.i, [m.x, m.y, m.h]).expect("drag"),
+                (_, Some(m)) => r.move_station(m.i, [m.x, m.y, m.h]).expect("move"),
+                (kind, None) => panic!("step {k}: a {kind} without a move"),
+            };
+            legs[k] = out.stats.legs_replanned;
+            std::hint::black_box(r.sinr_slice_db(session.slice_alt_m, 100));
+            let ms = t.elapsed().as_secs_f64() * 1e3;
+            // The fastest of the rounds: the machine's noise only ever adds.
+            worst[k] = if worst[k] == 0.0 { ms } else { worst[k].min(ms) };
+        }
+    }
+    let mut order: Vec<usize> = (0..worst.len()).collect();
+    order.sort_by(|&a, &b| worst[b].total_cmp(&worst[a]));
+    let slowest: Vec<String> = order.iter().take(5).map(|&k| format!("#{k} {} {:.1} ms {} legs", session.moves[k].kind, worst[k], legs[k])).collect();
+    let max = quantile(&worst, 1.0);
+    eprintln!(
+        "the browser's 5000 m session ({} re-plans, fastest of {rounds} rounds each): median {:.1} ms, max {max:.1} ms ({} the target of {SESSION_TARGET_MS} ms); slowest {}",
+        worst.len(),
+        quantile(&worst, 0.5),
+        if max <= SESSION_TARGET_MS { "within" } else { "over" },
+        slowest.join(", ")
+    );
+    worst
+}
+
 fn main() {
     let full = std::env::args().any(|a| a == "--bench");
+    replay_session(if full { 5 } else { 1 });
+    if std::env::var("REPLAN_SESSION_ONLY").is_ok_and(|v| v == "1") {
+        return;
+    }
     // `REPLAN_SEEDS=0,1,2,3,4,5` for other seeds.
     let seeds: Vec<u64> = match std::env::var("REPLAN_SEEDS") {
         Ok(v) => v.split(',').filter_map(|x| x.trim().parse().ok()).collect(),
@@ -59,7 +133,6 @@ fn main() {
         }
         let mut r = Replanner::new(&s, &bs, &routes).expect("replanner");
         assert_eq!(r.result().uavs, p.uavs, "the re-planner does not reproduce the plan");
-        let ch = Channel::new(&s);
         let (mut steps, mut ends, mut slices) = (Vec::new(), Vec::new(), Vec::new());
         let (mut legs, mut replanned, mut end_rebuilds) = (0usize, 0usize, 0usize);
         for (i, q) in bs.iter().enumerate().take(if full { bs.len() } else { 1 }) {
@@ -75,7 +148,7 @@ fn main() {
                     assert_eq!(r.result().uavs, fresh.result().uavs, "seed {seed}, station {i}, step {k}: the re-plan differs from planning from scratch");
                 }
                 let t = Instant::now();
-                std::hint::black_box(sinr_slice_db(&s, &ch, r.sources(), 100.0, 100));
+                std::hint::black_box(r.sinr_slice_db(100.0, 100));
                 slices.push(t.elapsed().as_secs_f64() * 1e3);
             }
             let t = Instant::now();

@@ -136,12 +136,19 @@ pub fn from_adjacency(s: &Scenario, adjacency: Vec<Vec<bool>>) -> Backhaul {
 /// The C2 sources a delivery UAV can use: the depot, plus every station (or, with
 /// `radio.c2_end_to_end`, every station that the backhaul joins to the depot).
 pub fn c2_sources(s: &Scenario, ch: &Channel, bs: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    if !s.radio.c2_end_to_end {
+        return nodes(s, bs);
+    }
+    c2_sources_of(s, bs, &analyse(s, ch, bs))
+}
+
+/// [`c2_sources`] of `bs` from its backhaul analysis `bh` (of the same stations).
+pub fn c2_sources_of(s: &Scenario, bs: &[[f64; 3]], bh: &Backhaul) -> Vec<[f64; 3]> {
     let all = nodes(s, bs);
     if !s.radio.c2_end_to_end {
         return all;
     }
-    let bh = analyse(s, ch, bs);
-    all.into_iter().zip(bh.reaches_depot).filter(|(_, r)| *r).map(|(q, _)| q).collect()
+    all.into_iter().zip(&bh.reaches_depot).filter(|(_, r)| **r).map(|(q, _)| q).collect()
 }
 
 #[cfg(test)]

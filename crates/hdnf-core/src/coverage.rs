@@ -120,15 +120,9 @@ pub fn sinr_db_at(ch: &Channel, sources: &[[f64; 3]], points: &[[f64; 3]]) -> Ve
 /// The link-level metrics of a deployment (every station counted, as in the paper).
 pub fn evaluate(s: &Scenario, bs: &[[f64; 3]]) -> Evaluation {
     let ch = Channel::new(s);
-    let sources = backhaul::nodes(s, bs);
-    let smp = samples(s);
-    let sinr_db = SinrDb {
-        terminal: sinr_db_at(&ch, &sources, &smp.terminal),
-        vertical: sinr_db_at(&ch, &sources, &smp.vertical),
-        corridor: sinr_db_at(&ch, &sources, &smp.corridor),
-    };
+    let table = PowerTable::new(s, &ch, &samples(s), bs);
     let bh = backhaul::analyse(s, &ch, bs);
-    from_sinr(s, sinr_db, bh.lambda2, bh.c_conn)
+    from_sinr(s, table.sinr_db(&ch), bh.lambda2, bh.c_conn)
 }
 
 /// Assembles an [`Evaluation`] from per-sample SINR and the backhaul numbers.
@@ -167,11 +161,15 @@ pub fn c_syn(s: &Scenario, ch: &Channel, smp: &Samples, bs: &[[f64; 3]]) -> f64 
 }
 
 /// Received powers from every source (depot first, then the stations) at every sample, so that
-/// `c_syn` of any subset of stations costs no channel evaluation.
+/// `c_syn` of any subset of stations costs no channel evaluation, and a moved station costs
+/// one column ([`PowerTable::set_station`]). [`evaluate`] reads its SINR from one, so the two
+/// agree bit for bit.
 #[derive(Debug, Clone)]
 pub struct PowerTable {
     layer_len: [usize; 3],
-    /// `pw[source][sample]`, W; samples are terminal, then vertical, then corridor.
+    /// The samples: terminal, then vertical, then corridor.
+    pts: Vec<[f64; 3]>,
+    /// `pw[source][sample]`, W.
     pw: Vec<Vec<f64>>,
 }
 
@@ -180,7 +178,32 @@ impl PowerTable {
     pub fn new(s: &Scenario, ch: &Channel, smp: &Samples, bs: &[[f64; 3]]) -> PowerTable {
         let pts: Vec<[f64; 3]> = smp.terminal.iter().chain(&smp.vertical).chain(&smp.corridor).copied().collect();
         let pw = backhaul::nodes(s, bs).iter().map(|&q| pts.iter().map(|&x| ch.rx_power_w(q, x)).collect()).collect();
-        PowerTable { layer_len: [smp.terminal.len(), smp.vertical.len(), smp.corridor.len()], pw }
+        PowerTable { layer_len: [smp.terminal.len(), smp.vertical.len(), smp.corridor.len()], pts, pw }
+    }
+
+    /// Tabulates station `i` (0-based, the depot not counted) again at `q`.
+    pub fn set_station(&mut self, ch: &Channel, i: usize, q: [f64; 3]) {
+        if let Some(row) = self.pw.get_mut(i + 1) {
+            for (p, &x) in row.iter_mut().zip(&self.pts) {
+                *p = ch.rx_power_w(q, x);
+            }
+        }
+    }
+
+    /// The SINR (dB) at every sample over the depot and every station (SPEC §5).
+    pub fn sinr_db(&self, ch: &Channel) -> SinrDb {
+        let mut powers = Vec::with_capacity(self.pw.len());
+        let mut all = (0..self.pts.len()).map(|k| {
+            powers.clear();
+            powers.extend(self.pw.iter().map(|row| row[k]));
+            lin_to_db(ch.best_sinr_from_powers(&powers))
+        });
+        let [t, v, c] = self.layer_len;
+        SinrDb {
+            terminal: all.by_ref().take(t).collect(),
+            vertical: all.by_ref().take(v).collect(),
+            corridor: all.take(c).collect(),
+        }
     }
 
     /// `c_syn` with only the stations `alive[i]` (the depot always serves).

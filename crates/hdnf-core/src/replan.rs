@@ -164,11 +164,30 @@ pub struct Replanner {
     s: Scenario,
     ch: Channel,
     bs: Vec<[f64; 3]>,
+    /// The backhaul of `bs` (analysed once per update, for the C2 sources and the result).
+    bh: backhaul::Backhaul,
+    /// The coverage samples' received powers from the depot and every station, a column per
+    /// station, kept up to date as the stations move.
+    powers: coverage::PowerTable,
     routes: Vec<Vec<usize>>,
     planner: RoutePlanner,
     legs: Vec<Vec<LegState>>,
     current: Replanned,
+    slice: SliceCache,
 }
+
+/// The heatmap slice's received power from each source on its grid, by the source's position,
+/// so that after a move [`Replanner::sinr_slice_db`] computes only the grids of the sources at
+/// new positions (orthogonal interference, where the best SINR is a maximum over them).
+#[derive(Default)]
+struct SliceCache {
+    /// The slice the grids are for: altitude (its bits) and side.
+    key: Option<(u64, usize)>,
+    grids: Vec<([u64; 3], Vec<f64>)>,
+}
+
+/// Largest slice side [`SliceCache`] keeps grids for (65 grids of 128² powers: 8.5 MB).
+const SLICE_CACHE_MAX_N: usize = 128;
 
 impl Replanner {
     /// Plans every route (task ids per UAV, in visit order) on the stations `bs`. The scenario
@@ -202,10 +221,14 @@ impl Replanner {
             clamped.push(deploy::clamp(s, *q));
         }
         let ch = Channel::new(s);
-        let planner = RoutePlanner::new(s, &clamped);
+        let bh = backhaul::analyse(s, &ch, &clamped);
+        let planner = RoutePlanner::with_sources(s, ch.clone(), backhaul::c2_sources_of(s, &clamped, &bh));
+        let powers = coverage::PowerTable::new(s, &ch, &coverage::samples(s), &clamped);
         let mut r = Replanner {
             s: s.clone(),
             ch,
+            bh,
+            powers,
             bs: clamped,
             routes: idx,
             planner,
@@ -216,6 +239,7 @@ impl Replanner {
                 metrics: empty_metrics(),
                 stats: ReplanStats { legs_total: 0, legs_replanned: 0, full_rebuild: true, reason: "first" },
             },
+            slice: SliceCache::default(),
         };
         r.plan_all("first");
         Ok(r)
@@ -239,6 +263,43 @@ impl Replanner {
     /// The C2 sources the routes are planned on (the depot first).
     pub fn sources(&self) -> &[[f64; 3]] {
         self.planner.sources()
+    }
+
+    /// [`sinr_slice_db`] of the current C2 sources, the same values; with orthogonal
+    /// interference each source's grid is kept by its position, so a move recomputes only the
+    /// grids of the sources that moved or joined at a new position.
+    pub fn sinr_slice_db(&mut self, alt_m: f64, n: usize) -> Vec<f32> {
+        let n = n.clamp(1, 512);
+        if self.ch.interference != crate::scenario::Interference::Orthogonal || n > SLICE_CACHE_MAX_N {
+            return sinr_slice_db(&self.s, &self.ch, self.planner.sources(), alt_m, n);
+        }
+        let key = (alt_m.to_bits(), n);
+        if self.slice.key != Some(key) {
+            self.slice = SliceCache { key: Some(key), grids: Vec::new() };
+        }
+        // Keep the grids of every node a source can come from: the depot and the stations.
+        let keep: Vec<[u64; 3]> = backhaul::nodes(&self.s, &self.bs).iter().map(|q| q.map(f64::to_bits)).collect();
+        self.slice.grids.retain(|(k, _)| keep.contains(k));
+        let (cw, chh) = (self.s.area_m[0] / n as f64, self.s.area_m[1] / n as f64);
+        let cell = |k: usize| [((k % n) as f64 + 0.5) * cw, ((k / n) as f64 + 0.5) * chh, alt_m];
+        let mut best = vec![0.0f64; n * n];
+        for q in self.planner.sources() {
+            let bits = q.map(f64::to_bits);
+            let i = match self.slice.grids.iter().position(|(k, _)| *k == bits) {
+                Some(i) => i,
+                None => {
+                    let grid = (0..n * n).map(|k| self.ch.rx_power_w(*q, cell(k))).collect();
+                    self.slice.grids.push((bits, grid));
+                    self.slice.grids.len() - 1
+                }
+            };
+            for (b, &p) in best.iter_mut().zip(&self.slice.grids[i].1) {
+                if p > *b {
+                    *b = p;
+                }
+            }
+        }
+        best.iter().map(|&p| slice_value(p / self.ch.noise_w)).collect()
     }
 
     /// Moves station `index` to `to` (clamped into the area and `ecsn.alt_m`) and brings the
@@ -276,7 +337,9 @@ impl Replanner {
         let to = deploy::clamp(&self.s, to);
         let mut bs = self.bs.clone();
         bs[index] = to;
-        let sources = backhaul::c2_sources(&self.s, &self.ch, &bs);
+        self.bh = backhaul::analyse(&self.s, &self.ch, &bs);
+        let sources = backhaul::c2_sources_of(&self.s, &bs, &self.bh);
+        self.powers.set_station(&self.ch, index, to);
         self.bs = bs;
         if sources.as_slice() == self.planner.sources() {
             // The station relays no C2, before or after: no leg can change.
@@ -285,7 +348,8 @@ impl Replanner {
         }
         match self.planner.set_sources(sources, hold_s_max) {
             None => {
-                self.planner = RoutePlanner::new(&self.s, &self.bs);
+                let sources = backhaul::c2_sources_of(&self.s, &self.bs, &self.bh);
+                self.planner = RoutePlanner::with_sources(&self.s, self.ch.clone(), sources);
                 self.plan_all("co_channel");
             }
             Some(c) => self.plan_dirty(Some(&c), c.s_max_changed),
@@ -418,8 +482,8 @@ impl Replanner {
                 }
             })
             .collect();
-        let ev = coverage::evaluate(s, &self.bs);
-        let bh = backhaul::analyse(s, &self.ch, &self.bs);
+        let bh = &self.bh;
+        let ev = coverage::from_sinr(s, self.powers.sinr_db(&self.ch), bh.lambda2, bh.c_conn);
         self.current = Replanned {
             deployment: ReplanDeployment {
                 bs: self.bs.clone(),
@@ -470,11 +534,16 @@ pub fn sinr_slice_db(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], alt_m: f6
     for iy in 0..n {
         for ix in 0..n {
             let x = [(ix as f64 + 0.5) * cw, (iy as f64 + 0.5) * chh, alt_m];
-            let db = crate::channel::lin_to_db(ch.best_sinr(sources, x));
-            out.push(if db.is_finite() { db.max(-200.0) as f32 } else { -200.0 });
+            out.push(slice_value(ch.best_sinr(sources, x)));
         }
     }
     out
+}
+
+/// A linear SINR as the slice holds it: dB, at least −200.
+fn slice_value(sinr_lin: f64) -> f32 {
+    let db = crate::channel::lin_to_db(sinr_lin);
+    if db.is_finite() { db.max(-200.0) as f32 } else { -200.0 }
 }
 
 #[cfg(test)]
@@ -611,8 +680,7 @@ mod tests {
                 cut |= got.deployment.reaches_depot.iter().all(|x| !x);
                 skipped = skipped.max(r.legs.iter().flatten().filter(|l| l.provably_blocked).count());
                 // A drag holds S_max: compare with a fresh re-planner after the same drag.
-                let mut fresh = Replanner::new(&s, &p.deployment.bs, &routes).unwrap();
-                fresh.bs = r.bs.clone();
+                let mut fresh = Replanner::new(&s, &r.bs, &routes).unwrap();
                 fresh.planner = RoutePlanner::new(&s, &fresh.bs);
                 fresh.planner.set_s_max_db(r.planner.s_max_db());
                 fresh.plan_all("first");
@@ -623,6 +691,21 @@ mod tests {
         }
         assert!(cut, "station 0 never cut the backhaul");
         assert!(skipped >= 10, "only {skipped} legs skipped the first run");
+    }
+
+    /// The kept grids of the heatmap slice give what computing it afresh gives, after moves
+    /// that cut a station off the backhaul and join it again.
+    #[test]
+    fn cached_slice_equals_the_direct_one() {
+        let s = small(9, Interference::Orthogonal);
+        let mut r = Replanner::new(&s, &stations(9), &routes_of(&s)).unwrap();
+        let ch = Channel::new(&s);
+        for (k, to) in [[300.0, 300.0, 80.0], [1900.0, 1900.0, 200.0], [310.0, 305.0, 90.0]].into_iter().enumerate() {
+            r.move_station(k % r.stations().len(), to).unwrap();
+            for (alt, n) in [(100.0, 40), (100.0, 40), (50.0, 17)] {
+                assert_eq!(r.sinr_slice_db(alt, n), sinr_slice_db(&s, &ch, r.sources(), alt, n));
+            }
+        }
     }
 
     /// The re-planner on a plan's own routes and stations reproduces the plan's UAVs and

@@ -48,6 +48,9 @@ pub fn lattice(s: &Scenario) -> Lattice {
 /// Width of the distance bins of the column SINR bound ([`RoutePlanner`]'s `up_tables`), m.
 const UP_BIN_M: f64 = 2.0;
 
+/// Column distance maps kept at most (one per goal column, 40 KB each at K = 100).
+const COL_DIST_KEPT: usize = 64;
+
 /// Tables of `up_tables` kept at most (one per station altitude in use).
 const UP_TABLES_MAX: usize = 64;
 
@@ -131,9 +134,9 @@ pub struct RoutePlanner {
     /// The last [`OutagesToGo`] and its `(goal, margin)`; forgotten when the sources change.
     to_go: OutagesToGo,
     to_go_key: Option<(usize, u64)>,
-    /// The last column distances of [`Self::column_outage_bound`] and their goal column;
-    /// forgotten when `flight` changes.
-    col_dist: Option<(usize, std::sync::Arc<Vec<u32>>)>,
+    /// The column distances of [`Self::column_outage_bound`] by goal column (at most
+    /// [`COL_DIST_KEPT`]); forgotten when `flight` changes.
+    col_dist: Vec<(usize, std::sync::Arc<Vec<u32>>)>,
     /// Per lattice column, an upper bound on `S` (dB) at its horizontal layers, from the
     /// sources within the cover radius (`NaN` until needed; forgotten around the sources that
     /// move), for the penalty bound of the feasible search. Empty when the channel model does
@@ -239,7 +242,7 @@ impl RoutePlanner {
             hood: Neighbourhood::new(&lattice).ok().map(std::sync::Arc::new),
             to_go: OutagesToGo::default(),
             to_go_key: None,
-            col_dist: None,
+            col_dist: Vec::new(),
             col_up: Vec::new(),
             up_tables: Vec::new(),
             cost_to_go: ColumnCostToGo::default(),
@@ -425,11 +428,14 @@ impl RoutePlanner {
         let columns = l.nx * l.ny;
         let m = l.min_horizontal_layer;
         let (sc, gc) = (start % columns, goal % columns);
-        let dist = match &self.col_dist {
-            Some((g, d)) if *g == gc => d.clone(),
-            _ => {
+        let dist = match self.col_dist.iter().find(|(g, _)| *g == gc) {
+            Some((_, d)) => d.clone(),
+            None => {
                 let d = std::sync::Arc::new(self.column_distances(gc));
-                self.col_dist = Some((gc, d.clone()));
+                if self.col_dist.len() >= COL_DIST_KEPT {
+                    self.col_dist.clear();
+                }
+                self.col_dist.push((gc, d.clone()));
                 d
             }
         };
@@ -443,30 +449,40 @@ impl RoutePlanner {
         for z in 1..=m {
             descent[z] = descent[z - 1] + u32::from(!self.open(gc + columns * (z - 1)));
         }
-        ColumnBound { columns, start_column: sc, goal_column: gc, dist, climb, descent }
+        ColumnBound { start_column: sc, goal_column: gc, dist, climb, descent }
     }
 
     /// The 0-1 BFS of [`Self::column_outage_bound`] from the goal's column `gc`.
     fn column_distances(&self, gc: usize) -> Vec<u32> {
-        let l = self.lattice;
-        let mut dist = vec![u32::MAX; l.nx * l.ny];
-        let mut deque = std::collections::VecDeque::new();
+        let (nx, ny) = (self.lattice.nx, self.lattice.ny);
+        let mut dist = vec![u32::MAX; nx * ny];
+        let mut done = vec![false; nx * ny];
+        let mut deque = std::collections::VecDeque::with_capacity(2 * nx * ny);
         dist[gc] = 0;
-        deque.push_back(gc);
+        deque.push_back(gc as u32);
         while let Some(c) = deque.pop_front() {
+            let c = c as usize;
+            // A 0-1 BFS pops a column first at its final distance; later pops are stale.
+            if std::mem::replace(&mut done[c], true) {
+                continue;
+            }
             // Entering `c` from a neighbour costs its weight.
             let w = u32::from(self.flight[c] != COLUMN_OPEN);
             let d = dist[c] + w;
-            for_each_column_neighbour(&l, c, |n| {
-                if d < dist[n] {
-                    dist[n] = d;
-                    if w == 0 {
-                        deque.push_front(n);
-                    } else {
-                        deque.push_back(n);
+            let (x, y) = (c % nx, c / nx);
+            for v in y.saturating_sub(1)..=(y + 1).min(ny - 1) {
+                let row = v * nx;
+                for n in row + x.saturating_sub(1)..=row + (x + 1).min(nx - 1) {
+                    if d < dist[n] {
+                        dist[n] = d;
+                        if w == 0 {
+                            deque.push_front(n as u32);
+                        } else {
+                            deque.push_back(n as u32);
+                        }
                     }
                 }
-            });
+            }
         }
         dist
     }
@@ -544,7 +560,7 @@ impl RoutePlanner {
         self.band = self.compute_band();
         self.flight_comp.clear();
         self.to_go_key = None;
-        self.col_dist = None;
+        self.col_dist.clear();
         let mut columns_up = vec![0u64; columns.div_ceil(64)];
         for c in 0..columns {
             let x = node_pos(&l, c);
@@ -1166,22 +1182,26 @@ struct OutageBound {
 }
 
 impl OutageBound {
+    /// The bound at node `n`. Called for every node the fallback run labels, so the node's
+    /// coordinates come from one pair of `u32` divisions (node indices fit in `u32`).
     fn at(&self, band: &[u16], n: usize) -> u32 {
         let l = &self.lattice;
-        let columns = l.nx * l.ny;
-        let min_layer = l.min_horizontal_layer;
-        let (gx, gy, gz) = (self.goal % l.nx, (self.goal / l.nx) % l.ny, self.goal / columns);
-        let climb = |z: usize| min_layer.saturating_sub(z) as u32;
-        let (x, y, z) = (n % l.nx, (n / l.nx) % l.ny, n / columns);
-        let across_xy = x.abs_diff(gx).max(y.abs_diff(gy));
-        let moves = if across_xy == 0 {
-            z.abs_diff(gz) as u32
-        } else {
-            (across_xy.max(z.abs_diff(gz)) as u32).max(climb(z) + across_xy as u32 + climb(gz))
+        let (nx, columns) = (l.nx as u32, (l.nx * l.ny) as u32);
+        let min_layer = l.min_horizontal_layer as u32;
+        let split = |n: u32| {
+            let z = n / columns;
+            let c = n - z * columns;
+            let y = c / nx;
+            (c - y * nx, y, z, c)
         };
-        let d = u32::from(band.get(n % columns).copied().unwrap_or(0));
+        let (gx, gy, gz, _) = split(self.goal as u32);
+        let (x, y, z, c) = split(n as u32);
+        let climb = |z: u32| min_layer.saturating_sub(z);
+        let across_xy = x.abs_diff(gx).max(y.abs_diff(gy));
+        let moves = if across_xy == 0 { z.abs_diff(gz) } else { across_xy.max(z.abs_diff(gz)).max(climb(z) + across_xy + climb(gz)) };
+        let d = u32::from(band.get(c as usize).copied().unwrap_or(0));
         let via_reach = if d == 0 { 0 } else { (d - 1).saturating_add(climb(z)) }.saturating_add(self.exit);
-        let across = self.column_bound.as_ref().map_or(0, |b| b.at(n));
+        let across = self.column_bound.as_ref().map_or(0, |b| b.at_column(c as usize, z as usize));
         let near_goal = self.to_go.as_ref().map_or(0, |t| t.at(n));
         via_reach.min(moves).max(across).max(near_goal)
     }
@@ -1189,7 +1209,6 @@ impl OutageBound {
 
 /// [`RoutePlanner::column_outage_bound`], evaluated per node.
 struct ColumnBound {
-    columns: usize,
     start_column: usize,
     goal_column: usize,
     dist: std::sync::Arc<Vec<u32>>,
@@ -1198,8 +1217,8 @@ struct ColumnBound {
 }
 
 impl ColumnBound {
-    fn at(&self, n: usize) -> u32 {
-        let (c, z) = (n % self.columns, n / self.columns);
+    /// The bound at the node of column `c` and layer `z`.
+    fn at_column(&self, c: usize, z: usize) -> u32 {
         let m = self.descent.len() - 1;
         if c == self.goal_column {
             return self.descent[z.min(m)];

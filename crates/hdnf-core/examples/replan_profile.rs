@@ -1,0 +1,68 @@
+//! The browser test's drags on the 5000 m scenario of a seed, in metres, through the re-planner:
+//! station 0 dragged 1 km out (cutting the backhaul at the depot), three others, station 0
+//! dragged back, each in 15 steps and an `end_drag`. Prints the slowest steps. For profiles:
+//!
+//! ```sh
+//! cargo build --release -p hdnf-core --example replan_profile
+//! valgrind --tool=callgrind --toggle-collect='*replan_profile::step*' target/release/examples/replan_profile 0
+//! HOT=77 valgrind --tool=callgrind --toggle-collect='*replan_profile::hot*' target/release/examples/replan_profile 0
+//! ```
+//!
+//! (`HOT=k` runs step `k` through `hot`, so that a profile can isolate it.) docs/UI.md cites it.
+
+use std::time::Instant;
+
+use hdnf_core::deploy::{self, DEFAULT_DEPLOYER};
+use hdnf_core::generator::{GenSpec, generate};
+use hdnf_core::plan::{PlanOptions, plan};
+use hdnf_core::replan::Replanner;
+
+type Step = (f64, usize, &'static str);
+
+#[inline(never)]
+fn hot(r: &mut Replanner, i: usize, to: [f64; 3], end: bool) -> Step {
+    timed(r, i, to, end)
+}
+
+#[inline(never)]
+fn timed(r: &mut Replanner, i: usize, to: [f64; 3], end: bool) -> Step {
+    let t = Instant::now();
+    let out = if end { r.end_drag().clone() } else { r.drag_station(i, to).expect("drag").clone() };
+    (t.elapsed().as_secs_f64() * 1e3, out.stats.legs_replanned, out.stats.reason)
+}
+
+#[inline(never)]
+fn step(r: &mut Replanner, i: usize, to: [f64; 3], end: bool, k: usize, hot_at: Option<usize>) -> Step {
+    if hot_at == Some(k) { hot(r, i, to, end) } else { timed(r, i, to, end) }
+}
+
+fn main() {
+    let seed: u64 = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(0);
+    let hot_at: Option<usize> = std::env::var("HOT").ok().and_then(|v| v.parse().ok());
+    let s = generate(&GenSpec { area_m: 5000.0, tasks: 30, max_bs: 35, seed });
+    let d = deploy::builtin(DEFAULT_DEPLOYER).expect("the default deployer");
+    let p = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).expect("a plan");
+    let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();
+    let bs = p.deployment.bs.clone();
+    let mut r = Replanner::new(&s, &bs, &routes).expect("a re-planner");
+    let n = bs.len();
+    let mut log = Vec::new();
+    for (i, dx, dy) in [(0usize, 900.0, -450.0), (3.min(n - 1), -750.0, -600.0), (7.min(n - 1), 675.0, 825.0), (12.min(n - 1), -600.0, 450.0), (0, -900.0, 450.0)] {
+        let q = r.stations()[i];
+        for k in 1..=15 {
+            let f = k as f64 / 15.0;
+            let x = step(&mut r, i, [q[0] + dx * f, q[1] + dy * f, q[2]], false, log.len(), hot_at);
+            log.push((i, format!("step {k}"), x));
+        }
+        let x = step(&mut r, i, [0.0; 3], true, log.len(), hot_at);
+        log.push((i, "end".to_string(), x));
+    }
+    let total: f64 = log.iter().map(|l| l.2.0).sum();
+    println!("seed {seed}: {} re-plans, {total:.1} ms in all", log.len());
+    let mut order: Vec<usize> = (0..log.len()).collect();
+    order.sort_by(|&a, &b| log[b].2.0.total_cmp(&log[a].2.0));
+    for &k in order.iter().take(6) {
+        let (i, what, (ms, legs, why)) = &log[k];
+        println!("  #{k} station {i} {what}: {ms:.1} ms, {legs} legs re-planned {why}");
+    }
+}

@@ -1,12 +1,18 @@
-//! The subcommands of `hdnf`.
+//! The subcommands of `hdnf`: arguments, and the calls they make. Every limit is checked where
+//! its rule lives (`PlanOptions::validate`, `GenSpec::validate`, …); this file only names the
+//! flag.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use clap::{Parser, Subcommand};
-use hdnf_core::scenario::{Deployment, InputError, Scenario};
-use hdnf_core::{coverage, deploy, generator, plan};
-use hdnf_server::registry;
+use hdnf_core::generator::{self, GenSpec};
+use hdnf_core::plan::{self, PlanOptions};
+use hdnf_core::scenario::{Deployment, FieldError, InputError, Scenario};
+use hdnf_core::{coverage, deploy};
+use hdnf_policy::registry;
+
+use crate::policy_file::deployer_or_file;
 
 /// Emergency UAV delivery planner: the HDNF pipeline from the command line.
 #[derive(Parser, Debug)]
@@ -14,6 +20,32 @@ use hdnf_server::registry;
 pub struct Cli {
     #[command(subcommand)]
     pub cmd: Cmd,
+}
+
+/// The Stage One options of `plan` (and the defaults of `compare`).
+#[derive(Debug, Clone, clap::Args)]
+pub struct PlanArgs {
+    /// The paper's strict Stage One: fail the whole plan if any task cannot be assigned.
+    #[arg(long)]
+    strict: bool,
+    /// Pure sequential insertion in Stage One, without local search.
+    #[arg(long)]
+    no_local_search: bool,
+    /// Share of the battery Stage One keeps in reserve for the flown path's 3D overhead.
+    #[arg(long, default_value_t = plan::DEFAULT_ENERGY_RESERVE)]
+    energy_reserve: f64,
+    /// Most Stage One re-plans when the flown path fails tasks on energy or time (0 to 8).
+    #[arg(long, default_value_t = plan::MAX_REPLANS)]
+    max_replans: usize,
+}
+
+impl PlanArgs {
+    /// The options, checked (the error names the flag).
+    fn options(&self) -> Result<PlanOptions, CliError> {
+        let o = PlanOptions { strict: self.strict, local_search: !self.no_local_search, energy_reserve: self.energy_reserve, max_replans: self.max_replans };
+        o.validate().map_err(|e| flag_error(&e))?;
+        Ok(o)
+    }
 }
 
 #[derive(Subcommand, Debug)]
@@ -56,18 +88,8 @@ pub enum Cmd {
         /// Write the result JSON here instead of stdout.
         #[arg(long)]
         out: Option<PathBuf>,
-        /// The paper's strict Stage One: fail the whole plan if any task cannot be assigned.
-        #[arg(long)]
-        strict: bool,
-        /// Pure sequential insertion in Stage One, without local search.
-        #[arg(long)]
-        no_local_search: bool,
-        /// Share of the battery Stage One keeps in reserve for the flown path's 3D overhead.
-        #[arg(long, default_value_t = plan::DEFAULT_ENERGY_RESERVE)]
-        energy_reserve: f64,
-        /// Most Stage One re-plans when the flown path fails tasks on energy or time (0 to 8).
-        #[arg(long, default_value_t = plan::MAX_REPLANS)]
-        max_replans: usize,
+        #[command(flatten)]
+        options: PlanArgs,
         /// Also write the mission recording for the Rerun viewer here (`.rrd`).
         #[arg(long)]
         rrd: Option<PathBuf>,
@@ -91,66 +113,17 @@ pub enum Cmd {
     },
     /// Compare deployers: `plan` over area sizes × seeds × interference modes, mean metrics as
     /// a Markdown table.
-    Compare {
-        /// Seeds, as `0..9` (inclusive), `4` or `1,2,3`.
-        #[arg(long, default_value = "0..9")]
-        seeds: String,
-        /// Deployers, comma-separated (names, or paths to `.onnx` policies).
-        #[arg(long, default_value = "grid,greedy3d")]
-        deployers: String,
-        /// Interference modes, comma-separated (`orthogonal`, `co_channel`).
-        #[arg(long, default_value = "orthogonal,co_channel")]
-        interference: String,
-        /// Area sides in m, comma-separated; `max_bs` is paired (15 at 3000 m … 35 at 5000 m).
-        #[arg(long, default_value = "3000,3500,4000,4500,5000")]
-        areas: String,
-        /// Tasks per scenario.
-        #[arg(long, default_value_t = 30)]
-        tasks: usize,
-        /// Worker threads (default: all cores).
-        #[arg(long)]
-        threads: Option<usize>,
-        /// Also write every run as CSV here.
-        #[arg(long)]
-        csv: Option<PathBuf>,
-        /// Most Stage One re-plans per plan (0 to 8).
-        #[arg(long, default_value_t = plan::MAX_REPLANS)]
-        max_replans: usize,
-        /// Count every station as a C2 source, linked to the depot or not
-        /// (`radio.c2_end_to_end = false`: the paper's link-level model, SPEC §11).
-        #[arg(long)]
-        link_level_c2: bool,
-    },
+    #[cfg(feature = "lab")]
+    Compare(crate::lab::CompareArgs),
     /// Regenerate one of the paper's Section V evaluations (docs/REPRODUCTION.md): its CSV,
     /// its figures (PNG and SVG) and a Markdown summary.
-    Experiment {
-        /// Which one (`all`: each into OUT/NAME/).
-        #[arg(value_enum)]
-        name: crate::experiment::Name,
-        /// Seeds, as `0..9` (inclusive), `4` or `1,2,3`.
-        #[arg(long, default_value = "0..9")]
-        seeds: String,
-        /// Output directory (default: docs/results/NAME, or docs/results for `all`).
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// Worker threads (default: all cores).
-        #[arg(long)]
-        threads: Option<usize>,
-        /// No progress bar.
-        #[arg(long)]
-        quiet: bool,
-        /// Interference mode of every scenario (SPEC §3): `orthogonal` or `co_channel`.
-        #[arg(long, default_value = "orthogonal")]
-        interference: String,
-        /// Energy model of every scenario (SPEC §6): `carried_payload` or `paper_linear`.
-        #[arg(long, default_value = "carried_payload")]
-        energy_model: String,
-    },
+    #[cfg(feature = "lab")]
+    Experiment(crate::lab::ExperimentArgs),
     /// Serve the HTTP API and the UI from one origin.
     Serve {
         /// Address to listen on.
         #[arg(long, default_value = "127.0.0.1:8080")]
-        addr: String,
+        addr: std::net::SocketAddr,
         /// Directory of the job store (created if missing).
         #[arg(long, default_value = "data")]
         data: PathBuf,
@@ -174,34 +147,10 @@ pub enum Cmd {
     /// List the deployers.
     Deployers,
     /// Train a learned deployer (paper Algorithm 2) on the CPU and export it to ONNX.
-    Train {
-        /// One of hdnf, hdnf_no_per, hdnf_no_backbone, maddpg, matd3_2d.
-        #[arg(long)]
-        deployer: String,
-        /// Episodes to train to (over resumes).
-        #[arg(long, default_value_t = 300)]
-        episodes: usize,
-        /// Seed of the initialisation, the exploration, the sampling and the training scenarios.
-        #[arg(long, default_value_t = 0)]
-        seed: u64,
-        /// The exported policy; the CSV log and the checkpoint directory go beside it
-        /// (`NAME.csv`, `NAME.ckpt/`).
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// Continue from the checkpoint beside `--out`, if there is one.
-        #[arg(long)]
-        resume: bool,
-        /// Episodes between checkpoints.
-        #[arg(long, default_value_t = 25)]
-        checkpoint_every: usize,
-        /// No progress bar.
-        #[arg(long)]
-        quiet: bool,
-        /// Settings that depart from the shipped runs, for experiments.
-        #[command(flatten)]
-        knobs: crate::train::TrainKnobs,
-    },
+    #[cfg(feature = "lab")]
+    Train(crate::train::TrainArgs),
     /// Draw the training figures (reward per episode, training time) from the CSV logs.
+    #[cfg(feature = "lab")]
     TrainFigures {
         /// Directory with the NAME.csv logs.
         #[arg(long, default_value = "models")]
@@ -227,6 +176,23 @@ impl From<anyhow::Error> for CliError {
     }
 }
 
+#[cfg(feature = "lab")]
+impl From<hdnf_lab::LabError> for CliError {
+    fn from(e: hdnf_lab::LabError) -> Self {
+        match e {
+            hdnf_lab::LabError::Input(m) => CliError::Input(m),
+            other => CliError::Other(anyhow::anyhow!(other)),
+        }
+    }
+}
+
+/// The first of a domain check's errors, its field named as the flag (`max_replans` →
+/// `--max-replans`).
+pub fn flag_error(errors: &[FieldError]) -> CliError {
+    let first = errors.first().map(|f| format!("--{}: {}", f.path.replace('_', "-"), f.message)).unwrap_or_else(|| "invalid arguments".into());
+    CliError::Input(first)
+}
+
 fn input_err(what: &str, e: InputError) -> CliError {
     let first = e.errors.first().map(|f| f.to_string()).unwrap_or_default();
     let more = if e.errors.len() > 1 { format!(" (and {} more)", e.errors.len() - 1) } else { String::new() };
@@ -234,7 +200,7 @@ fn input_err(what: &str, e: InputError) -> CliError {
     CliError::Input(format!("{what}: {first}{more}"))
 }
 
-fn read(flag: &str, path: &Path) -> Result<String, CliError> {
+pub fn read(flag: &str, path: &Path) -> Result<String, CliError> {
     let meta = std::fs::metadata(path).map_err(|e| CliError::Input(format!("{flag}: cannot read {}: {e}", path.display())))?;
     if meta.len() > hdnf_core::scenario::limits::MAX_JSON_BYTES as u64 * 4 {
         return Err(CliError::Input(format!("{flag}: {} is too large ({} bytes)", path.display(), meta.len())));
@@ -269,19 +235,13 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     select_policy_kernels()?;
     match cli.cmd {
         Cmd::Scenario { area, tasks, max_bs, seed } => {
-            use hdnf_core::scenario::limits;
-            if !(area.is_finite() && (1.0..=limits::MAX_AREA_M).contains(&area)) {
-                return Err(CliError::Input(format!("--area: {area} is outside [1, {}]", limits::MAX_AREA_M)));
-            }
-            if !(1..=limits::MAX_TASKS).contains(&tasks) {
-                return Err(CliError::Input(format!("--tasks: {tasks} is outside [1, {}]", limits::MAX_TASKS)));
-            }
-            let max_bs = max_bs.unwrap_or_else(|| generator::paired_max_bs(area));
-            if max_bs > limits::MAX_BS {
-                return Err(CliError::Input(format!("--max-bs: {max_bs} is outside [0, {}]", limits::MAX_BS)));
-            }
-            let s = generator::generate(&generator::GenSpec { area_m: area, tasks, max_bs, seed });
-            let text = serde_json::to_string_pretty(&s).context("serialising the scenario")?;
+            let spec = GenSpec { area_m: area, tasks, max_bs: max_bs.unwrap_or_else(|| generator::paired_max_bs(area)), seed };
+            spec.validate().map_err(|e| {
+                // The flags are `--area` and `--tasks`, and `--max-bs`.
+                let e: Vec<FieldError> = e.into_iter().map(|f| FieldError { path: if f.path == "area_m" { "area".into() } else { f.path }, ..f }).collect();
+                flag_error(&e)
+            })?;
+            let text = serde_json::to_string_pretty(&generator::generate(&spec)).context("serialising the scenario")?;
             println!("{text}");
             Ok(())
         }
@@ -291,19 +251,13 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             let d = Deployment::from_json(&text, &s).map_err(|e| input_err("deployment", e))?;
             print_json(&coverage::evaluate(&s, &d.bs))
         }
-        Cmd::Plan { scenario, example, deployer, out, strict, no_local_search, energy_reserve, max_replans, rrd, summary } => {
-            if max_replans > 8 {
-                return Err(CliError::Input(format!("--max-replans: {max_replans} is outside [0, 8]")));
-            }
-            if !(0.0..=0.9).contains(&energy_reserve) {
-                return Err(CliError::Input(format!("--energy-reserve: {energy_reserve} is outside [0, 0.9]")));
-            }
-            let s = match (&scenario, example) {
-                (Some(p), _) => load_scenario(p)?,
-                (None, _) => plan::example_scenario(),
+        Cmd::Plan { scenario, example: _, deployer, out, options, rrd, summary } => {
+            let opts = options.options()?;
+            let s = match &scenario {
+                Some(p) => load_scenario(p)?,
+                None => plan::example_scenario(),
             };
-            let dep = registry::deployer_or_file(&deployer).map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
-            let opts = plan::PlanOptions { strict, local_search: !no_local_search, energy_reserve, max_replans };
+            let dep = deployer_or_file(&deployer).map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
             let mut snapshots: Vec<Vec<[f64; 3]>> = Vec::new();
             let mut keep = |ev: plan::PlanEvent| {
                 if let plan::PlanEvent::DeploySnapshot { bs, .. } = ev {
@@ -334,72 +288,12 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             }
             Ok(())
         }
-        Cmd::Vrptw { file, fleet, no_local_search, seed } => {
-            let text = read("FILE", &file)?;
-            let mut inst = hdnf_vrp::solomon::parse(&text)
-                .map_err(|e| CliError::Input(format!("{}: {e}", file.display())))?;
-            if let Some(n) = fleet {
-                if n == 0 || n > 10_000 {
-                    return Err(CliError::Input(format!("--fleet: {n} is outside [1, 10000]")));
-                }
-                inst.vehicles = n;
-            }
-            let opts = hdnf_vrp::Options { local_search: !no_local_search, seed, ..hdnf_vrp::Options::default() };
-            let sol = hdnf_vrp::solve(&inst, &opts).map_err(|e| CliError::Input(format!("{}: {e}", file.display())))?;
-            let routes: Vec<Vec<u32>> = sol
-                .routes
-                .iter()
-                .filter(|r| !r.is_empty())
-                .map(|r| r.iter().map(|&i| inst.customers[i].id).collect())
-                .collect();
-            let unassigned: Vec<u32> = sol.unassigned.iter().map(|u| inst.customers[u.customer].id).collect();
-            let mut out = serde_json::json!({"distance": sol.distance, "vehicles": routes.len(), "routes": routes});
-            if !unassigned.is_empty() {
-                out["unassigned"] = serde_json::json!(unassigned);
-            }
-            print_json(&out)
-        }
-        Cmd::Compare { seeds, deployers, interference, areas, tasks, threads, csv, max_replans, link_level_c2 } => {
-            if max_replans > 8 {
-                return Err(CliError::Input(format!("--max-replans: {max_replans} is outside [0, 8]")));
-            }
-            use hdnf_core::scenario::limits;
-            let seeds = crate::compare::parse_seeds(&seeds).map_err(CliError::Input)?;
-            let deployers: Vec<String> = deployers.split(',').map(|d| d.trim().to_string()).collect();
-            for d in &deployers {
-                if let Err(e) = registry::deployer_or_file(d) {
-                    return Err(CliError::Input(format!("--deployers: {e}")));
-                }
-            }
-            let modes = interference
-                .split(',')
-                .map(|m| crate::compare::parse_interference(m.trim()).map_err(CliError::Input))
-                .collect::<Result<Vec<_>, _>>()?;
-            let configs = areas
-                .split(',')
-                .map(|a| match a.trim().parse::<f64>() {
-                    Ok(x) if x.is_finite() && (100.0..=limits::MAX_AREA_M).contains(&x) => Ok((x, generator::paired_max_bs(x))),
-                    _ => Err(CliError::Input(format!("--areas: `{a}` is not an area side in [100, {}] m", limits::MAX_AREA_M))),
-                })
-                .collect::<Result<Vec<_>, _>>()?;
-            if !(1..=limits::MAX_TASKS).contains(&tasks) {
-                return Err(CliError::Input(format!("--tasks: {tasks} is outside [1, {}]", limits::MAX_TASKS)));
-            }
-            let threads = threads.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)).clamp(1, 64);
-            let options = plan::PlanOptions { max_replans, ..Default::default() };
-            let grid = crate::compare::Grid { configs, seeds, tasks, deployers, modes, threads, options, c2_end_to_end: !link_level_c2, energy_model: Default::default() };
-            let rows = crate::compare::run(&grid)?;
-            if let Some(path) = csv {
-                std::fs::write(&path, crate::compare::csv(&rows)).with_context(|| format!("writing {}", path.display()))?;
-                let sidecar = path.with_extension("machine.json");
-                crate::machine::write(&sidecar).with_context(|| format!("writing {}", sidecar.display()))?;
-            }
-            print!("{}", crate::compare::markdown(&rows));
-            Ok(())
-        }
+        Cmd::Vrptw { file, fleet, no_local_search, seed } => vrptw(&file, fleet, no_local_search, seed),
+        #[cfg(feature = "lab")]
+        Cmd::Compare(args) => crate::lab::compare(args),
+        #[cfg(feature = "lab")]
+        Cmd::Experiment(args) => crate::lab::experiment(args),
         Cmd::Serve { addr, data, static_dir, workers, max_queue, job_timeout_s, grace_s } => {
-            let addr: std::net::SocketAddr =
-                addr.parse().map_err(|_| CliError::Input(format!("--addr: `{addr}` is not an address like 127.0.0.1:8080")))?;
             let workers = workers.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
             if !(1..=256).contains(&workers) {
                 return Err(CliError::Input(format!("--workers: {workers} is outside [1, 256]")));
@@ -414,34 +308,16 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 return Err(CliError::Input(format!("--grace-s: {grace_s} is outside [0, 3600]")));
             }
             let static_dir = static_dir.unwrap_or_else(default_static_dir);
-            let cfg = hdnf_server::jobs::Config {
-                workers,
-                max_queue,
-                job_timeout: std::time::Duration::from_secs_f64(job_timeout_s),
-            };
+            let cfg = hdnf_http::jobs::Config { workers, max_queue, job_timeout: std::time::Duration::from_secs_f64(job_timeout_s) };
             crate::serve::serve(addr, &data, static_dir, cfg, std::time::Duration::from_secs_f64(grace_s))
         }
-        Cmd::Train { deployer, episodes, seed, out, resume, checkpoint_every, quiet, knobs } => {
-            crate::train::train(&deployer, episodes, seed, out, resume, checkpoint_every, quiet, &knobs)
-        }
-        Cmd::TrainFigures { logs, out } => crate::train::figures(&logs, &out),
-        Cmd::Experiment { name, seeds, out, threads, quiet, interference, energy_model } => {
-            let models = crate::experiment::Models::parse(&interference, &energy_model).map_err(CliError::Input)?;
-            let seeds = crate::compare::parse_seeds(&seeds).map_err(CliError::Input)?;
-            if seeds.len() > 1000 {
-                return Err(CliError::Input(format!("--seeds: {} seeds, at most 1000", seeds.len())));
-            }
-            let threads = match threads {
-                Some(0) => return Err(CliError::Input("--threads: must be at least 1".into())),
-                Some(t) => t.min(256),
-                None => std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
-            };
-            let out = out.unwrap_or_else(|| {
-                let base = PathBuf::from("docs/results");
-                let base = if models == crate::experiment::Models::DEFAULT { base } else { base.join("models").join(models.dir()) };
-                if name == crate::experiment::Name::All { base } else { base.join(name.dir()) }
-            });
-            crate::experiment::run(&crate::experiment::Request { name, seeds, out, threads, quiet, models })
+        #[cfg(feature = "lab")]
+        Cmd::Train(args) => crate::train::train(&args),
+        #[cfg(feature = "lab")]
+        Cmd::TrainFigures { logs, out } => {
+            hdnf_lab::training::figures(&logs, &out)?;
+            println!("wrote the training figures (.png, .svg) and training.csv into {}", out.display());
+            Ok(())
         }
         Cmd::Deployers => {
             for (name, kind) in registry::names() {
@@ -451,6 +327,26 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             Ok(())
         }
     }
+}
+
+fn vrptw(file: &Path, fleet: Option<usize>, no_local_search: bool, seed: u64) -> Result<(), CliError> {
+    let text = read("FILE", file)?;
+    let mut inst = hdnf_vrp::solomon::parse(&text).map_err(|e| CliError::Input(format!("{}: {e}", file.display())))?;
+    if let Some(n) = fleet {
+        if n == 0 || n > 10_000 {
+            return Err(CliError::Input(format!("--fleet: {n} is outside [1, 10000]")));
+        }
+        inst.vehicles = n;
+    }
+    let opts = hdnf_vrp::Options { local_search: !no_local_search, seed, ..hdnf_vrp::Options::default() };
+    let sol = hdnf_vrp::solve(&inst, &opts).map_err(|e| CliError::Input(format!("{}: {e}", file.display())))?;
+    let routes: Vec<Vec<u32>> = sol.routes.iter().filter(|r| !r.is_empty()).map(|r| r.iter().map(|&i| inst.customers[i].id).collect()).collect();
+    let unassigned: Vec<u32> = sol.unassigned.iter().map(|u| inst.customers[u.customer].id).collect();
+    let mut out = serde_json::json!({"distance": sol.distance, "vehicles": routes.len(), "routes": routes});
+    if !unassigned.is_empty() {
+        out["unassigned"] = serde_json::json!(unassigned);
+    }
+    print_json(&out)
 }
 
 /// `static/` next to the current directory if there is one, else the checkout's.

@@ -1,15 +1,18 @@
-//! `hdnf`: the command line over the HDNF domain library. A thin shell: it reads files, calls
-//! `hdnf-core`, and prints JSON. Bad input exits with code 2 and one stderr line naming the field.
+//! `hdnf`: the command line over the HDNF domain library (`hdnf-core`), the service
+//! (`hdnf-http`) and, with the `lab` feature (the default), the research tooling (`hdnf-lab`,
+//! `hdnf-train`). A thin shell: it parses arguments, reads files, calls the libraries and prints.
+//! Bad input exits with code 2 and one stderr line naming the field.
 
 use std::process::ExitCode;
 
 use clap::Parser;
 
 mod cli;
-mod compare;
-mod experiment;
-mod machine;
+#[cfg(feature = "lab")]
+mod lab;
+mod policy_file;
 mod serve;
+#[cfg(feature = "lab")]
 mod train;
 
 fn main() -> ExitCode {

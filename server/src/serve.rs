@@ -5,9 +5,9 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use anyhow::Context;
-use hdnf_server::jobs::{Config, Jobs};
-use hdnf_server::store::Store;
-use hdnf_server::{AppState, app};
+use hdnf_http::jobs::{Config, Jobs};
+use hdnf_http::store::Store;
+use hdnf_http::{AppState, app};
 
 use crate::cli::CliError;
 
@@ -20,7 +20,7 @@ pub fn serve(addr: SocketAddr, data: &Path, static_dir: PathBuf, cfg: Config, gr
         .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
         .init();
     // The learned policies: loaded and made runnable once, before the first request.
-    match hdnf_server::registry::policies() {
+    match hdnf_policy::registry::policies() {
         Ok(p) => tracing::info!(policies = p.len(), "learned deployers loaded: {}", p.iter().map(|p| p.name()).collect::<Vec<_>>().join(", ")),
         Err(e) => tracing::warn!("no learned deployers: {e}"),
     }

@@ -1,11 +1,41 @@
-//! `hdnf train` and `hdnf train-figures`: thin shells over `hdnf-train` and `hdnf-plot`.
+//! `hdnf train`: a thin shell over `hdnf-train` (its figures are `hdnf-lab`'s).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use anyhow::Context;
-use hdnf_train::train::{self as tr, RunPaths, TrainConfig, Variant};
+use hdnf_core::env::Guide;
+use hdnf_train::train::{self as tr, RunPaths, Select, TrainConfig, Variant};
 
 use crate::cli::CliError;
+
+/// `hdnf train`'s arguments.
+#[derive(Debug, Clone, clap::Args)]
+pub struct TrainArgs {
+    /// One of hdnf, hdnf_no_per, hdnf_no_backbone, maddpg, matd3_2d.
+    #[arg(long)]
+    deployer: Variant,
+    /// Episodes to train to (over resumes).
+    #[arg(long, default_value_t = 300)]
+    episodes: usize,
+    /// Seed of the initialisation, the exploration, the sampling and the training scenarios.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// The exported policy; the CSV log and the checkpoint directory go beside it
+    /// (`NAME.csv`, `NAME.ckpt/`).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Continue from the checkpoint beside `--out`, if there is one.
+    #[arg(long)]
+    resume: bool,
+    /// Episodes between checkpoints.
+    #[arg(long, default_value_t = 25)]
+    checkpoint_every: usize,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+    /// Settings that depart from the shipped runs, for experiments.
+    #[command(flatten)]
+    knobs: TrainKnobs,
+}
 
 /// `hdnf train`'s settings that depart from the shipped runs, for experiments.
 #[derive(Debug, Clone, clap::Args)]
@@ -37,7 +67,7 @@ pub struct TrainKnobs {
     /// Where v_guide points: `voronoi` (the outage centroid of the agent's own cells; the
     /// default) or `centroid` (that of the whole grid).
     #[arg(long)]
-    pub guide: Option<String>,
+    pub guide: Option<Guide>,
     /// Store the end of an episode as a terminal state (by default the target bootstraps
     /// through it: the episode ends at a time limit the observation does not show).
     #[arg(long)]
@@ -60,21 +90,22 @@ pub struct TrainKnobs {
     /// What ranks the validated actors: `success` (the task success of the whole plan on the
     /// validation scenarios; the default) or `return` (the noise-free episode return).
     #[arg(long)]
-    pub select: Option<String>,
+    pub select: Option<Select>,
     /// Validation scenarios per configuration (1 to 20; default 2).
     #[arg(long)]
     pub validation_scenarios: Option<usize>,
 }
 
 /// Trains one learned deployer, with a progress bar, and prints where it wrote.
-#[allow(clippy::too_many_arguments)]
-pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, resume: bool, checkpoint_every: usize, quiet: bool, knobs: &TrainKnobs) -> Result<(), CliError> {
-    let TrainKnobs { reward_scale, topo_mean, sigma_final, sigma_decay_episodes, priority_cap, actor_lr_final, actor_lr_decay_episodes, ref guide, terminal_at_time_limit, link_level_reward, start_pitch_m, start_area_lattice, delta_safe_m, ref select, validation_scenarios } = *knobs;
-    let variant = Variant::by_name(deployer).map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
+pub fn train(args: &TrainArgs) -> Result<(), CliError> {
+    let TrainArgs { ref deployer, episodes, seed, ref out, resume, checkpoint_every, quiet, ref knobs } = *args;
+    let TrainKnobs { reward_scale, topo_mean, sigma_final, sigma_decay_episodes, priority_cap, actor_lr_final, actor_lr_decay_episodes, guide, terminal_at_time_limit, link_level_reward, start_pitch_m, start_area_lattice, delta_safe_m, select, validation_scenarios } = *knobs;
+    let variant = deployer.clone();
+    let deployer = variant.name;
     if !(1..=100_000).contains(&episodes) {
         return Err(CliError::Input(format!("--episodes: {episodes} is outside [1, 100000]")));
     }
-    let out = out.unwrap_or_else(|| PathBuf::from(format!("models/{deployer}.onnx")));
+    let out = out.clone().unwrap_or_else(|| PathBuf::from(format!("models/{deployer}.onnx")));
     if out.extension().and_then(|e| e.to_str()) != Some("onnx") {
         return Err(CliError::Input(format!("--out: {} must end in .onnx", out.display())));
     }
@@ -100,20 +131,14 @@ pub fn train(deployer: &str, episodes: usize, seed: u64, out: Option<PathBuf>, r
     }
     // Every knob left out keeps `TrainConfig::new`'s value (what the shipped runs used).
     let mut cfg = TrainConfig::new(variant, episodes, seed);
-    match guide.as_deref() {
-        None => {}
-        Some("voronoi") => cfg.env.guide = hdnf_core::env::Guide::Voronoi,
-        Some("centroid") => cfg.env.guide = hdnf_core::env::Guide::Centroid,
-        Some(g) => return Err(CliError::Input(format!("--guide: {g:?} is neither \"voronoi\" nor \"centroid\""))),
+    if let Some(g) = guide {
+        cfg.env.guide = g;
     }
     if link_level_reward {
         cfg.env.end_to_end = false;
     }
-    match select.as_deref() {
-        None => {}
-        Some("return") => cfg.select = tr::Select::Return,
-        Some("success") => cfg.select = tr::Select::PlanSuccess,
-        Some(x) => return Err(CliError::Input(format!("--select: {x:?} is neither \"return\" nor \"success\""))),
+    if let Some(x) = select {
+        cfg.select = x;
     }
     if let Some(n) = validation_scenarios {
         if !(1..=20).contains(&n) {
@@ -201,126 +226,4 @@ fn keep_heap() {
         libc::mallopt(libc::M_TRIM_THRESHOLD, i32::MAX);
         libc::mallopt(libc::M_TOP_PAD, 512 << 20);
     }
-}
-
-/// One training log, parsed.
-struct Log {
-    name: String,
-    episode: Vec<f64>,
-    reward: Vec<f64>,
-    /// `(episode, validation return)`.
-    val: Vec<(f64, f64)>,
-    /// `(episode, validation task success)`, for runs that ranked by it.
-    val_success: Vec<(f64, f64)>,
-    wall_s: f64,
-}
-
-fn read_log(path: &Path) -> Result<Log, CliError> {
-    let text = std::fs::read_to_string(path).map_err(|e| CliError::Input(format!("--logs: cannot read {}: {e}", path.display())))?;
-    let mut lines = text.lines();
-    // Logs written before the val_success column read as well.
-    let header = lines.next();
-    if header != Some(tr::CSV_HEADER) && header != tr::CSV_HEADER.strip_suffix(",val_success,val_outage_slots") {
-        return Err(CliError::Input(format!("--logs: {} is not an hdnf training log", path.display())));
-    }
-    let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or("?").to_string();
-    let (mut episode, mut reward, mut val, mut val_success, mut wall_s) = (Vec::new(), Vec::new(), Vec::new(), Vec::new(), 0.0);
-    for (i, l) in lines.enumerate() {
-        let f: Vec<&str> = l.split(',').collect();
-        let num = |k: usize| -> Result<f64, CliError> {
-            f.get(k).and_then(|v| v.parse::<f64>().ok()).ok_or_else(|| CliError::Input(format!("--logs: {} line {}: bad field {k}", path.display(), i + 2)))
-        };
-        episode.push(num(0)?);
-        reward.push(num(3)?);
-        wall_s = num(13)?;
-        if let Some(v) = f.get(14).filter(|v| !v.is_empty()) {
-            let v = v.parse::<f64>().map_err(|_| CliError::Input(format!("--logs: {} line {}: bad val_reward", path.display(), i + 2)))?;
-            val.push((num(0)?, v));
-        }
-        if let Some(v) = f.get(15).filter(|v| !v.is_empty()) {
-            let v = v.parse::<f64>().map_err(|_| CliError::Input(format!("--logs: {} line {}: bad val_success", path.display(), i + 2)))?;
-            val_success.push((num(0)?, 100.0 * v));
-        }
-    }
-    Ok(Log { name, episode, reward, val, val_success, wall_s })
-}
-
-/// The reward-convergence and training-time figures of the logs in `logs`.
-pub fn figures(logs: &Path, out: &Path) -> Result<(), CliError> {
-    let mut all = Vec::new();
-    for name in tr::LEARNED {
-        let p = logs.join(format!("{name}.csv"));
-        if p.exists() {
-            all.push(read_log(&p)?);
-        }
-    }
-    if all.is_empty() {
-        return Err(CliError::Input(format!("--logs: no training log (NAME.csv) in {}", logs.display())));
-    }
-    let series: Vec<hdnf_plot::Series> = all
-        .iter()
-        .map(|l| {
-            let ma = hdnf_plot::moving_average(&l.reward, 20);
-            hdnf_plot::Series {
-                name: l.name.clone(),
-                points: l.episode.iter().copied().zip(ma).collect(),
-                raw: l.episode.iter().copied().zip(l.reward.iter().copied()).collect(),
-            }
-        })
-        .collect();
-    hdnf_plot::line_chart(
-        &out.join("reward_convergence"),
-        &series,
-        &hdnf_plot::Labels { title: "Total reward per episode (line: mean of the last 20)", x: "episode", y: "total reward (sum over the episode's steps)" },
-    )
-    .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
-    // `hdnf` alone, on its own scale (the others' collapses set the scale of the first).
-    if let Some(h) = series.iter().find(|s| s.name == "hdnf") {
-        hdnf_plot::line_chart(
-            &out.join("reward_convergence_hdnf"),
-            std::slice::from_ref(h),
-            &hdnf_plot::Labels { title: "hdnf: total reward per episode (line: mean of the last 20)", x: "episode", y: "total reward (sum over the episode's steps)" },
-        )
-        .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
-    }
-    let val: Vec<hdnf_plot::Series> =
-        all.iter().filter(|l| !l.val.is_empty()).map(|l| hdnf_plot::Series { name: l.name.clone(), points: l.val.clone(), raw: vec![] }).collect();
-    if !val.is_empty() {
-        hdnf_plot::line_chart(
-            &out.join("validation_return"),
-            &val,
-            &hdnf_plot::Labels { title: "Validation return (no exploration noise, fixed scenarios)", x: "episode", y: "mean total reward per scenario" },
-        )
-        .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
-    }
-    let success: Vec<hdnf_plot::Series> = all
-        .iter()
-        .filter(|l| !l.val_success.is_empty())
-        .map(|l| hdnf_plot::Series { name: l.name.clone(), points: l.val_success.clone(), raw: vec![] })
-        .collect();
-    if !success.is_empty() {
-        hdnf_plot::line_chart(
-            &out.join("validation_success"),
-            &success,
-            &hdnf_plot::Labels { title: "Validation task success of the whole plan (what ranks the actors)", x: "episode", y: "tasks completed (%)" },
-        )
-        .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
-    }
-    let same = all.iter().map(|l| l.episode.len()).min().unwrap_or(0);
-    let bars: Vec<(String, f64)> = all.iter().map(|l| (l.name.clone(), l.wall_s)).collect();
-    hdnf_plot::bar_chart(
-        &out.join("training_time"),
-        &bars,
-        &hdnf_plot::Labels { title: &format!("Training wall time to {same} episodes (2-core AMD EPYC; core sharing: docs/LEARNED.md)"), x: "deployer", y: "wall time (s)" },
-    )
-    .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
-    let mut csv = String::from("deployer,episodes,wall_s,final_reward_mean_last_tenth\n");
-    for l in &all {
-        let tail = (l.reward.len() / 10).max(1).min(l.reward.len());
-        let m = l.reward[l.reward.len() - tail..].iter().sum::<f64>() / tail.max(1) as f64;
-        csv.push_str(&format!("{},{},{:.1},{:.3}\n", l.name, l.episode.len(), l.wall_s, m));
-    }
-    std::fs::write(out.join("training.csv"), csv).with_context(|| format!("writing {}", out.display()))?;
-    println!("wrote {}/reward_convergence, reward_convergence_hdnf, validation_return, validation_success and training_time (.png, .svg) and training.csv", out.display());
-    Ok(())
 }

@@ -2,6 +2,8 @@
 //! store, and check that every accepted job completes with the result a run without the crash
 //! gives (timings aside).
 
+// The small HTTP client the service tests share (one copy, in hdnf-http).
+#[path = "../../crates/hdnf-http/tests/common/mod.rs"]
 mod common;
 
 use std::net::{SocketAddr, TcpListener};

@@ -83,6 +83,8 @@ pub enum Guide {
     Voronoi,
 }
 
+crate::names::named_enum!(Guide { Centroid => "centroid", Voronoi => "voronoi" });
+
 impl Default for EnvConfig {
     fn default() -> Self {
         EnvConfig {

@@ -24,8 +24,51 @@ pub struct GenSpec {
     pub seed: u64,
 }
 
+impl GenSpec {
+    /// The spec for an area of side `area_m` with the paper's defaults: 30 tasks, `max_bs`
+    /// paired with the area ([`paired_max_bs`]), seed 0.
+    pub fn paper(area_m: f64) -> GenSpec {
+        GenSpec { area_m, tasks: 30, max_bs: paired_max_bs(area_m), seed: 0 }
+    }
+
+    /// Checks the limits of `scenario::limits`: every offending field, by its name (`area_m`,
+    /// `tasks`, `max_bs`).
+    ///
+    /// ```
+    /// use hdnf_core::generator::GenSpec;
+    /// assert!(GenSpec::paper(5000.0).validate().is_ok());
+    /// let e = GenSpec { tasks: 0, ..GenSpec::paper(3000.0) }.validate().unwrap_err();
+    /// assert_eq!((e[0].path.as_str(), e[0].message.as_str()), ("tasks", "0 is outside [1, 200]"));
+    /// ```
+    pub fn validate(&self) -> Result<(), Vec<crate::scenario::FieldError>> {
+        use crate::scenario::{FieldError, limits};
+        let mut errors = Vec::new();
+        if !(self.area_m.is_finite() && (1.0..=limits::MAX_AREA_M).contains(&self.area_m)) {
+            errors.push(FieldError { path: "area_m".into(), message: format!("{} is outside [1, {}]", self.area_m, limits::MAX_AREA_M) });
+        }
+        if !(1..=limits::MAX_TASKS).contains(&self.tasks) {
+            errors.push(FieldError { path: "tasks".into(), message: format!("{} is outside [1, {}]", self.tasks, limits::MAX_TASKS) });
+        }
+        if self.max_bs > limits::MAX_BS {
+            errors.push(FieldError { path: "max_bs".into(), message: format!("{} is outside [0, {}]", self.max_bs, limits::MAX_BS) });
+        }
+        if errors.is_empty() { Ok(()) } else { Err(errors) }
+    }
+}
+
 /// The paper's five configurations: (area side in m, `max_bs`).
 pub const PAPER_CONFIGS: [(f64, usize); 5] = [(3000.0, 15), (3500.0, 20), (4000.0, 25), (4500.0, 30), (5000.0, 35)];
+
+/// The area sides of [`PAPER_CONFIGS`], m.
+pub const PAPER_CONFIGS_AREAS_M: [f64; 5] = {
+    let mut a = [0.0; 5];
+    let mut i = 0;
+    while i < 5 {
+        a[i] = PAPER_CONFIGS[i].0;
+        i += 1;
+    }
+    a
+};
 
 /// `max_bs` paired with an area side by the paper (15 at 3000 m … 35 at 5000 m), interpolated
 /// linearly and clamped outside that range.

@@ -14,6 +14,7 @@ pub mod coverage;
 pub mod deploy;
 pub mod env;
 pub mod generator;
+pub mod names;
 pub mod plan;
 pub mod replan;
 pub mod route;

@@ -41,6 +41,36 @@ impl Default for PlanOptions {
     }
 }
 
+/// The most [`PlanOptions::max_replans`] a plan may ask for.
+pub const MAX_REPLANS_LIMIT: usize = 8;
+
+/// The largest [`PlanOptions::energy_reserve`].
+pub const MAX_ENERGY_RESERVE: f64 = 0.9;
+
+impl PlanOptions {
+    /// Checks the limits of the options: every offending field, by its name (`max_replans`,
+    /// `energy_reserve`), the CLI naming its flag and the service its JSON pointer.
+    ///
+    /// ```
+    /// use hdnf_core::plan::PlanOptions;
+    /// assert!(PlanOptions::default().validate().is_ok());
+    /// let e = PlanOptions { max_replans: 9, ..Default::default() }.validate().unwrap_err();
+    /// assert_eq!(e[0].path, "max_replans");
+    /// assert_eq!(e[0].message, "9 is outside [0, 8]");
+    /// ```
+    pub fn validate(&self) -> Result<(), Vec<crate::scenario::FieldError>> {
+        use crate::scenario::FieldError;
+        let mut errors = Vec::new();
+        if !(self.energy_reserve.is_finite() && (0.0..=MAX_ENERGY_RESERVE).contains(&self.energy_reserve)) {
+            errors.push(FieldError { path: "energy_reserve".into(), message: format!("{} is outside [0, {MAX_ENERGY_RESERVE}]", self.energy_reserve) });
+        }
+        if self.max_replans > MAX_REPLANS_LIMIT {
+            errors.push(FieldError { path: "max_replans".into(), message: format!("{} is outside [0, {MAX_REPLANS_LIMIT}]", self.max_replans) });
+        }
+        if errors.is_empty() { Ok(()) } else { Err(errors) }
+    }
+}
+
 /// Why a plan failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PlanError {

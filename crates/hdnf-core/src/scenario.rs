@@ -106,15 +106,7 @@ pub enum EnergyModel {
     PaperLinear,
 }
 
-impl EnergyModel {
-    /// The JSON name.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            EnergyModel::CarriedPayload => "carried_payload",
-            EnergyModel::PaperLinear => "paper_linear",
-        }
-    }
-}
+crate::names::named_enum!(EnergyModel { CarriedPayload => "carried_payload", PaperLinear => "paper_linear" });
 
 /// How C2 sources interfere (SPEC §3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -128,15 +120,7 @@ pub enum Interference {
     CoChannel,
 }
 
-impl Interference {
-    /// The JSON name.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Interference::Orthogonal => "orthogonal",
-            Interference::CoChannel => "co_channel",
-        }
-    }
-}
+crate::names::named_enum!(Interference { Orthogonal => "orthogonal", CoChannel => "co_channel" });
 
 /// Delivery UAVs (the DPN).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

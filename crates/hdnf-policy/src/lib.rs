@@ -31,6 +31,7 @@
 use std::sync::Arc;
 
 pub mod kernels;
+pub mod registry;
 
 use hdnf_core::deploy::{DeployContext, DeployError, Deployer, SnapshotFn};
 use hdnf_core::env::{Env, EnvConfig, Guide};
@@ -127,9 +128,8 @@ impl Policy {
                 Some(_) => Some(num("start_pitch_m", 0.0)?).filter(|p| *p > 0.0),
             },
             guide: match get("guide") {
-                None | Some("centroid") => Guide::Centroid,
-                Some("voronoi") => Guide::Voronoi,
-                Some(v) => return Err(contract(format!("metadata hdnf.guide = {v:?} is neither \"voronoi\" nor \"centroid\""))),
+                None => Guide::Centroid,
+                Some(v) => v.parse::<Guide>().map_err(|e| contract(format!("metadata hdnf.guide: {e}")))?,
             },
             ..d
         };

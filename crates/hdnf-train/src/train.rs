@@ -64,6 +64,14 @@ pub struct Variant {
     pub planar: bool,
 }
 
+impl std::str::FromStr for Variant {
+    type Err = TrainError;
+
+    fn from_str(name: &str) -> Result<Variant, TrainError> {
+        Variant::by_name(name)
+    }
+}
+
 impl Variant {
     /// The variant called `name`.
     pub fn by_name(name: &str) -> Result<Variant, TrainError> {
@@ -291,6 +299,33 @@ pub enum Select {
     PlanSuccess,
 }
 
+impl Select {
+    /// Both, in declaration order.
+    pub const ALL: &'static [Select] = &[Select::Return, Select::PlanSuccess];
+
+    /// Its name, as `--select` and the metadata write it.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Select::Return => "return",
+            Select::PlanSuccess => "success",
+        }
+    }
+}
+
+impl std::str::FromStr for Select {
+    type Err = hdnf_core::names::UnknownName;
+
+    fn from_str(s: &str) -> Result<Select, Self::Err> {
+        hdnf_core::names::parse(s, Select::ALL, Select::as_str)
+    }
+}
+
+impl std::fmt::Display for Select {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
 /// `D` for an environment configuration.
 pub fn obs_dim(env: &EnvConfig) -> usize {
     3 + 4 + 3 * env.k_neighbours + 1 + 3
@@ -362,6 +397,52 @@ impl EpisodeLog {
             self.val_success.map(|v| format!("{v:.6}")).unwrap_or_default(),
             self.val_outage_slots.map(|v| format!("{v:.1}")).unwrap_or_default()
         )
+    }
+
+    /// Reads a log that [`run`] wrote ([`CSV_HEADER`], then one [`EpisodeLog::csv`] line per
+    /// episode), by the header's names. Logs written before the last columns existed read too
+    /// (those columns are empty). The error names the line.
+    pub fn read_log(text: &str) -> Result<Vec<EpisodeLog>, String> {
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
+        let want: Vec<&str> = CSV_HEADER.split(',').collect();
+        // Every column the writer writes, in its order; the optional ones may be missing at the end.
+        let optional = ["val_success", "val_outage_slots"];
+        if header.len() > want.len() || header != want[..header.len()] || want[header.len()..].iter().any(|c| !optional.contains(c)) {
+            return Err("not an hdnf training log (its header is not the writer's)".into());
+        }
+        let mut out = Vec::new();
+        for (i, line) in lines.enumerate() {
+            let f: Vec<&str> = line.split(',').collect();
+            let bad = |col: &str| format!("line {}: bad {col}", i + 2);
+            let at = |col: &str| f.get(want.iter().position(|c| *c == col).unwrap_or(usize::MAX)).copied().unwrap_or("");
+            let num = |col: &str| at(col).parse::<f64>().map_err(|_| bad(col));
+            let int = |col: &str| at(col).parse::<u64>().map_err(|_| bad(col));
+            let opt = |col: &str| match at(col) {
+                "" => Ok(None),
+                v => v.parse::<f64>().map(Some).map_err(|_| bad(col)),
+            };
+            out.push(EpisodeLog {
+                episode: int("episode")? as usize,
+                area_m: num("area_m")?,
+                max_bs: int("max_bs")? as usize,
+                reward: num("reward")?,
+                r_vol: num("r_vol")?,
+                r_net: num("r_net")?,
+                r_topo: num("r_topo")?,
+                c_term: num("c_term")?,
+                c_vert: num("c_vert")?,
+                c_corr: num("c_corr")?,
+                c_conn: num("c_conn")?,
+                deployed: int("deployed")? as usize,
+                updates: int("updates")?,
+                wall_s: num("wall_s")?,
+                val_reward: opt("val_reward")?,
+                val_success: opt("val_success")?,
+                val_outage_slots: opt("val_outage_slots")?,
+            });
+        }
+        Ok(out)
     }
 }
 
@@ -1019,7 +1100,8 @@ pub fn run(cfg: TrainConfig, paths: &RunPaths, resume: bool, checkpoint_every: u
     for l in &lines {
         writeln!(log, "{l}")?;
     }
-    let mut rewards: Vec<f64> = lines.iter().filter_map(|l| l.split(',').nth(3)?.parse().ok()).collect();
+    let kept = EpisodeLog::read_log(&format!("{CSV_HEADER}\n{}", lines.join("\n"))).map_err(|e| TrainError::Checkpoint(format!("{}: {e}", paths.log.display())))?;
+    let mut rewards: Vec<f64> = kept.iter().map(|e| e.reward).collect();
     let started = std::time::Instant::now();
     let mut wall_s = t.wall_before_s;
     while t.episode < t.cfg.episodes {
@@ -1075,11 +1157,7 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
         ("t_steps", c.env.t_steps.to_string()),
         ("dt_s", c.env.dt_s.to_string()),
         ("planar", c.env.planar.to_string()),
-        ("guide", match c.env.guide {
-            hdnf_core::env::Guide::Centroid => "centroid",
-            hdnf_core::env::Guide::Voronoi => "voronoi",
-        }
-        .to_string()),
+        ("guide", c.env.guide.to_string()),
         ("end_to_end", c.env.end_to_end.to_string()),
         ("start_pitch_m", c.env.start_pitch_m.map(|p| p.to_string()).unwrap_or_default()),
         ("slots", c.slots.to_string()),

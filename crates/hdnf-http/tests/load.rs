@@ -1,7 +1,7 @@
 //! Load: 200 jobs over 20 concurrent connections on loopback against the real router. Every
 //! submission is accepted or refused with 429, and every accepted job completes. Prints the
 //! throughput and the p50/p99 job latencies (submission to result):
-//! `cargo test --release -p hdnf-server --test load -- --nocapture`.
+//! `cargo test --release -p hdnf-http --test load -- --nocapture`.
 
 mod common;
 
@@ -9,9 +9,9 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use common::http;
-use hdnf_server::jobs::{Config, Jobs};
-use hdnf_server::store::Store;
-use hdnf_server::{AppState, app};
+use hdnf_http::jobs::{Config, Jobs};
+use hdnf_http::store::Store;
+use hdnf_http::{AppState, app};
 use serde_json::{Value, json};
 use tokio::sync::Mutex;
 
@@ -25,7 +25,7 @@ async fn two_hundred_jobs_over_twenty_connections() {
     let workers = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(2);
     let jobs = Jobs::start(Store::open(&dir).unwrap(), Config { workers, max_queue: 64, job_timeout: Duration::from_secs(60) }).unwrap();
     let (_tx, rx) = tokio::sync::watch::channel(false);
-    let static_dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../static");
+    let static_dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../static");
     let router = app(AppState { jobs: jobs.clone(), static_dir, shutdown: rx });
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
     let addr = listener.local_addr().unwrap();

@@ -7,9 +7,9 @@ use std::time::{Duration, Instant};
 use axum::Router;
 use axum::body::{Body, to_bytes};
 use axum::http::{Request, StatusCode, header};
-use hdnf_server::jobs::{Config, Jobs};
-use hdnf_server::store::Store;
-use hdnf_server::{AppState, app};
+use hdnf_http::jobs::{Config, Jobs};
+use hdnf_http::store::Store;
+use hdnf_http::{AppState, app};
 use serde_json::{Value, json};
 use tower::ServiceExt;
 
@@ -33,7 +33,7 @@ fn fixture(workers: usize, max_queue: usize) -> Fixture {
     let store = Store::open(&data_dir()).expect("store");
     let jobs = Jobs::start(store, Config { workers, max_queue, job_timeout: Duration::from_secs(60) }).expect("jobs");
     let (tx, rx) = tokio::sync::watch::channel(false);
-    let static_dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../static");
+    let static_dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../static");
     Fixture { app: app(AppState { jobs: jobs.clone(), static_dir, shutdown: rx }), jobs, _tx: tx }
 }
 
@@ -333,12 +333,12 @@ async fn jobs_survive_a_restart() {
     let id = {
         // No worker: the job stays queued, as when the process dies before running it.
         let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(0)).unwrap();
-        let req: hdnf_server::model::PlanRequest = serde_json::from_value(json!({"scenario": scenario()})).unwrap();
+        let req: hdnf_http::model::PlanRequest = serde_json::from_value(json!({"scenario": scenario()})).unwrap();
         jobs.submit(req).unwrap().id
     };
     let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(1)).unwrap();
     let t0 = Instant::now();
-    while jobs.view(&id).unwrap().status != hdnf_server::store::JobStatus::Done {
+    while jobs.view(&id).unwrap().status != hdnf_http::store::JobStatus::Done {
         assert!(t0.elapsed() < Duration::from_secs(60), "the re-queued job did not finish");
         std::thread::sleep(Duration::from_millis(20));
     }
@@ -383,7 +383,7 @@ async fn the_time_limit_stops_a_plan() {
     let store = Store::open(&data_dir()).expect("store");
     let jobs = Jobs::start(store, Config { workers: 1, max_queue: 8, job_timeout: Duration::from_millis(1) }).expect("jobs");
     let (_tx, rx) = tokio::sync::watch::channel(false);
-    let static_dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../static");
+    let static_dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../static");
     let app = app(AppState { jobs: jobs.clone(), static_dir, shutdown: rx });
     let (s, _, b) = post_json(&app, "/api/v1/jobs", &json!({"scenario": scenario()})).await;
     assert_eq!(s, StatusCode::ACCEPTED);

@@ -323,7 +323,7 @@ pub(crate) async fn example(q: Result<Query<ExampleQuery>, axum::extract::reject
 /// The deployers, with the policies loaded.
 #[utoipa::path(get, path = "/api/v1/deployers", tag = "model", responses((status = 200, body = Vec<DeployerInfo>)))]
 pub(crate) async fn deployers() -> axum::Json<Vec<DeployerInfo>> {
-    let list = crate::registry::names()
+    let list = hdnf_policy::registry::names()
         .into_iter()
         .filter_map(|(n, kind)| deployer(&n).map(|d| (n, kind, d)))
         .map(|(n, kind, d)| DeployerInfo {

@@ -454,7 +454,7 @@ fn view_of(rec: &JobRecord, events: usize, last: Option<String>) -> JobView {
 
 /// A deployer by name.
 pub fn deployer(name: &str) -> Option<Box<dyn Deployer>> {
-    crate::registry::deployer(name)
+    hdnf_policy::registry::deployer(name)
 }
 
 /// Checks what the scenario's own validation does not: the options, with pointers.
@@ -469,7 +469,7 @@ pub fn check_request(req: &PlanRequest) -> Result<(), ApiError> {
     if deployer(&o.deployer).is_none() {
         errors.push(FieldProblem {
             pointer: "/options/deployer".into(),
-            detail: format!("unknown deployer `{}`; known: {}", o.deployer, crate::registry::known()),
+            detail: format!("unknown deployer `{}`; known: {}", o.deployer, hdnf_policy::registry::known()),
         });
     }
     if !(o.energy_reserve.is_finite() && (0.0..=0.9).contains(&o.energy_reserve)) {

@@ -1,6 +1,6 @@
 //! The HDNF service: plans as jobs over HTTP (axum), results and mission recordings, with an
 //! embedded store so that no accepted job is lost. `app(state)` builds the whole router; the
-//! `hdnf` binary (`src/main.rs`) is a thin shell over it and over `hdnf-core`.
+//! `hdnf` binary (`server/`) runs it (`hdnf serve`).
 
 pub mod api;
 pub mod jobs;
@@ -8,7 +8,6 @@ pub mod model;
 pub mod openapi;
 pub mod problem;
 pub mod recording;
-pub mod registry;
 pub mod store;
 
 pub use api::{AppState, app};

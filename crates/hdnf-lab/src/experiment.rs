@@ -28,8 +28,10 @@ use hdnf_core::plan::PlanOptions;
 use hdnf_core::scenario::{EnergyModel, Interference, Scenario};
 use hdnf_plot::{BoxPanel, GraphPanel, Labels, Series};
 
-use crate::cli::CliError;
+use crate::LabError;
 use crate::compare::{self, Row};
+use crate::error::write;
+use crate::stats::quantile;
 
 mod maps;
 
@@ -78,8 +80,8 @@ impl Name {
 /// The schemes every comparison runs, in the paper's order, then the non-learned optimiser.
 pub const SCHEMES: [&str; 7] = ["hdnf", "matd3_2d", "maddpg", "grid", "hdnf_no_per", "hdnf_no_backbone", "greedy3d"];
 
-/// The paper's five configurations: the area side, paired with `max_bs`.
-pub const AREAS_M: [f64; 5] = [3000.0, 3500.0, 4000.0, 4500.0, 5000.0];
+/// The area sides of the paper's five configurations (`generator::PAPER_CONFIGS`).
+const AREAS_M: [f64; 5] = hdnf_core::generator::PAPER_CONFIGS_AREAS_M;
 
 /// The models of SPEC §3 (interference) and §6 (delivery energy) every scenario of an
 /// experiment uses.
@@ -100,17 +102,6 @@ impl Models {
         Models { interference: Interference::CoChannel, energy: EnergyModel::CarriedPayload },
         Models { interference: Interference::CoChannel, energy: EnergyModel::PaperLinear },
     ];
-
-    /// From the CLI's `--interference` and `--energy-model`.
-    pub fn parse(interference: &str, energy: &str) -> Result<Models, String> {
-        let interference = compare::parse_interference(interference)?;
-        let energy = match energy {
-            "carried_payload" => EnergyModel::CarriedPayload,
-            "paper_linear" => EnergyModel::PaperLinear,
-            other => return Err(format!("--energy-model: unknown model `{other}` (carried_payload, paper_linear)")),
-        };
-        Ok(Models { interference, energy })
-    }
 
     /// `INTERFERENCE-ENERGY`, the directory of `models`' results.
     pub fn dir(self) -> String {
@@ -150,24 +141,26 @@ struct Ctx<'a> {
     req: &'a Request,
     models: Models,
     cache: &'a Cache,
+    /// Where a finished experiment says what it wrote.
+    report: &'a (dyn Fn(&str) + Sync),
 }
 
 /// The experiments of `all`, in order.
 const EVERY: [Name; 9] = [Name::Scaling, Name::Distributions, Name::SinrPhases, Name::Heatmaps, Name::Trajectories, Name::Weights, Name::Topologies, Name::Training, Name::Models];
 
-/// Runs the requested experiment(s).
-pub fn run(req: &Request) -> Result<(), CliError> {
+/// Runs the requested experiment(s); `report` gets one line per experiment written.
+pub fn run(req: &Request, report: &(dyn Fn(&str) + Sync)) -> Result<(), LabError> {
     let names: Vec<Name> = if req.name == Name::All { EVERY.to_vec() } else { vec![req.name] };
     let cache = Cache::default();
     for name in names {
         let dir = if req.name == Name::All { req.out.join(name.dir()) } else { req.out.clone() };
-        run_one(&Ctx { req, models: req.models, cache: &cache }, name, &dir)?;
+        run_one(&Ctx { req, models: req.models, cache: &cache, report }, name, &dir)?;
     }
     Ok(())
 }
 
-fn run_one(ctx: &Ctx<'_>, name: Name, dir: &Path) -> Result<(), CliError> {
-    std::fs::create_dir_all(dir).map_err(|e| CliError::Input(format!("--out: cannot create {}: {e}", dir.display())))?;
+fn run_one(ctx: &Ctx<'_>, name: Name, dir: &Path) -> Result<(), LabError> {
+    std::fs::create_dir_all(dir).map_err(|e| LabError::Input(format!("--out: cannot create {}: {e}", dir.display())))?;
     let t0 = std::time::Instant::now();
     match name {
         Name::Scaling => scaling(ctx, dir)?,
@@ -177,22 +170,14 @@ fn run_one(ctx: &Ctx<'_>, name: Name, dir: &Path) -> Result<(), CliError> {
         Name::Trajectories => maps::trajectories(ctx, dir)?,
         Name::Weights => weights(ctx, dir)?,
         Name::Topologies => topologies(dir)?,
-        Name::Training => crate::train::figures(Path::new("models"), dir)?,
+        Name::Training => crate::training::figures(Path::new("models"), dir)?,
         Name::Models => models(ctx, dir)?,
         Name::All => {}
     }
     let sidecar = dir.join("machine.json");
-    crate::machine::write(&sidecar).map_err(|e| CliError::Other(anyhow::anyhow!("cannot write {}: {e}", sidecar.display())))?;
-    eprintln!("{}: {:.1} s, wrote {}", name.dir(), t0.elapsed().as_secs_f64(), dir.display());
+    crate::machine::write(&sidecar).map_err(|source| LabError::Write { path: sidecar.clone(), source })?;
+    (ctx.report)(&format!("{}: {:.1} s, wrote {}", name.dir(), t0.elapsed().as_secs_f64(), dir.display()));
     Ok(())
-}
-
-fn write(path: &Path, text: &str) -> Result<(), CliError> {
-    std::fs::write(path, text).map_err(|e| CliError::Other(anyhow::anyhow!("cannot write {}: {e}", path.display())))
-}
-
-fn plot_err(e: hdnf_plot::PlotError) -> CliError {
-    CliError::Other(anyhow::anyhow!("{e}"))
 }
 
 /// The C2 models of SPEC §11 that `scaling` runs: `(name, radio.c2_end_to_end)`.
@@ -200,7 +185,7 @@ const C2_MODELS: [(&str, bool); 2] = [("end_to_end", true), ("link_level", false
 
 /// The runs of `scaling` under `ctx.models`: every scheme, area and seed, under both C2
 /// models (from the cache when an earlier experiment planned them).
-fn scaling_rows(ctx: &Ctx<'_>) -> Result<Arc<Vec<(&'static str, Row)>>, CliError> {
+fn scaling_rows(ctx: &Ctx<'_>) -> Result<Arc<Vec<(&'static str, Row)>>, LabError> {
     if let Some(rows) = ctx.cache.scaling.lock().ok().and_then(|c| c.iter().find(|e| e.0 == ctx.models).map(|e| e.1.clone())) {
         return Ok(rows);
     }
@@ -221,7 +206,7 @@ fn scaling_rows(ctx: &Ctx<'_>) -> Result<Arc<Vec<(&'static str, Row)>>, CliError
             c2_end_to_end: end_to_end,
             energy_model: ctx.models.energy,
         };
-        let rows = compare::run_with(&grid, &|| bar.inc(1)).map_err(CliError::Other)?;
+        let rows = compare::run(&grid, &compare::by_name, &|| bar.inc(1))?;
         all.extend(rows.into_iter().map(|r| (model, r)));
     }
     bar.finish_and_clear();
@@ -236,7 +221,7 @@ fn opt(x: Option<f64>) -> String {
     x.map_or(String::new(), |v| format!("{v:.6}"))
 }
 
-fn scaling(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
+fn scaling(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     let req = ctx.req;
     let all = scaling_rows(ctx)?;
     let mut csv = String::from("c2_model,area_m,max_bs,seed,scheme,success_rate,outage_slots,bs_count,c_syn,c_conn,mean_delivery_s,energy_per_success_kj\n");
@@ -284,7 +269,7 @@ fn scaling(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
                 .map(|s| Series { name: s.to_string(), points: AREAS_M.iter().map(|&a| (a, mean(model, s, a, *f))).filter(|p| p.1.is_finite()).collect(), raw: vec![] })
                 .collect();
             let title = format!("{label} against the area ({model} C2){}", models_suffix(ctx.models));
-            hdnf_plot::line_chart(&dir.join(format!("{key}_{model}")), &series, &Labels { title: &title, x: "area side (m)", y: label }).map_err(plot_err)?;
+            hdnf_plot::line_chart(&dir.join(format!("{key}_{model}")), &series, &Labels { title: &title, x: "area side (m)", y: label })?;
             let _ = writeln!(md, "![{label}]({key}_{model}.png)\n");
             let _ = writeln!(md, "| {label} | {} |", AREAS_M.iter().map(|a| format!("{a} m")).collect::<Vec<_>>().join(" | "));
             let _ = writeln!(md, "|---|{}", "---:|".repeat(AREAS_M.len()));
@@ -308,18 +293,7 @@ const DIST_METRICS: [(&str, &str, &str, fn(&Row) -> Option<f64>); 4] = [
     ("energy_per_success_kj", "energy per successful task", "energy (kJ)", |r| r.energy_per_success_kj),
 ];
 
-/// The `p`-quantile of sorted `xs` (linear interpolation), in f64: the tables print what
-/// plotters' `Quartiles` (f32) would round.
-fn quantile(xs: &[f64], p: f64) -> f64 {
-    if xs.is_empty() {
-        return f64::NAN;
-    }
-    let h = p * (xs.len() - 1) as f64;
-    let (i, f) = (h.floor() as usize, h.fract());
-    xs[i] + (xs[(i + 1).min(xs.len() - 1)] - xs[i]) * f
-}
-
-fn distributions(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
+fn distributions(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     let req = ctx.req;
     let all = scaling_rows(ctx)?;
     let mut csv = String::from("c2_model,area_m,seed,scheme");
@@ -361,7 +335,7 @@ fn distributions(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
             let file = format!("boxplots_{model}_{}", if area.is_some() { "5000m" } else { "all" });
             let runs = if area.is_some() { req.seeds.len() } else { req.seeds.len() * AREAS_M.len() };
             let title = format!("{model} C2, {scope}: {runs} runs per scheme ({})", ctx.models.text().replace('`', ""));
-            hdnf_plot::box_panels(&dir.join(&file), &title, &panels, 2).map_err(plot_err)?;
+            hdnf_plot::box_panels(&dir.join(&file), &title, &panels, 2)?;
             let _ = writeln!(md, "### {scope}\n\n![{model}, {scope}]({file}.png)\n");
             let _ = writeln!(md, "| scheme | {} |", DIST_METRICS.iter().map(|m| format!("{}: median [IQR] (runs)", m.0)).collect::<Vec<_>>().join(" | "));
             let _ = writeln!(md, "|---|{}", "---:|".repeat(DIST_METRICS.len()));
@@ -386,10 +360,10 @@ fn distributions(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
 /// `models`: the experiments whose numbers depend on the interference or the energy model,
 /// under each combination other than the default (whose results are the top-level ones),
 /// into `OUT/INTERFERENCE-ENERGY/NAME/`, and a summary across all four.
-fn models(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
+fn models(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     let req = ctx.req;
     for m in Models::ALL.into_iter().filter(|&m| m != Models::DEFAULT) {
-        let sub = Ctx { req, models: m, cache: ctx.cache };
+        let sub = Ctx { req, models: m, cache: ctx.cache, report: ctx.report };
         // The energy model changes which tasks Stage One can assign, and so the corridors a
         // deployer covers: every experiment runs under every combination.
         let names = [Name::Scaling, Name::Distributions, Name::SinrPhases, Name::Heatmaps, Name::Trajectories, Name::Weights];
@@ -400,7 +374,7 @@ fn models(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
     // The summary: means over the areas and seeds per combination, C2 model and scheme.
     let mut rows: Vec<(Models, &'static str, &'static str, [f64; 5])> = Vec::new();
     for m in Models::ALL {
-        let all = scaling_rows(&Ctx { req, models: m, cache: ctx.cache })?;
+        let all = scaling_rows(&Ctx { req, models: m, cache: ctx.cache, report: ctx.report })?;
         for (c2, _) in C2_MODELS {
             for sch in SCHEMES {
                 let sel: Vec<&Row> = all.iter().filter(|(c, r)| *c == c2 && r.deployer == sch).map(|(_, r)| r).collect();
@@ -477,36 +451,16 @@ fn progress(req: &Request, label: &str, total: usize) -> indicatif::ProgressBar 
 
 /// Runs `f` on every job on `req.threads` threads, with a progress bar; the results come back
 /// in the jobs' order, or the first error.
-fn parallel<J: Sync, R: Send>(req: &Request, label: &str, jobs: &[J], f: impl Fn(&J) -> Result<R, String> + Sync) -> Result<Vec<R>, CliError> {
+fn parallel<J: Sync, R: Send>(req: &Request, label: &str, jobs: &[J], f: impl Fn(&J) -> Result<R, String> + Sync) -> Result<Vec<R>, LabError> {
     let bar = progress(req, label, jobs.len());
-    let slots: Vec<std::sync::Mutex<Option<Result<R, String>>>> = jobs.iter().map(|_| std::sync::Mutex::new(None)).collect();
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    std::thread::scope(|scope| {
-        for _ in 0..req.threads.max(1) {
-            scope.spawn(|| loop {
-                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                let Some(job) = jobs.get(i) else { return };
-                let out = f(job);
-                bar.inc(1);
-                if let Ok(mut slot) = slots[i].lock() {
-                    *slot = Some(out);
-                }
-            });
-        }
-    });
+    let out = crate::parallel::map(jobs, req.threads, &|| bar.inc(1), f);
     bar.finish_and_clear();
-    slots
-        .into_iter()
-        .map(|m| match m.into_inner() {
-            Ok(Some(r)) => r.map_err(|e| CliError::Other(anyhow::anyhow!("{e}"))),
-            _ => Err(CliError::Other(anyhow::anyhow!("{label}: a worker stopped"))),
-        })
-        .collect()
+    out.into_iter().collect::<Result<Vec<R>, String>>().map_err(LabError::Plan)
 }
 
 /// Plans `s` with the deployer `name`.
 fn plan_with(s: &hdnf_core::scenario::Scenario, name: &str) -> Result<hdnf_core::plan::PlanResult, String> {
-    let d = hdnf_server::registry::deployer(name).ok_or_else(|| format!("unknown deployer {name}"))?;
+    let d = compare::by_name(name)?;
     hdnf_core::plan::plan(s, d.as_ref(), &PlanOptions::default(), &mut |_| true).map_err(|e| format!("{name}: {e}"))
 }
 
@@ -540,7 +494,7 @@ const THRESHOLDS_DB: [f64; 6] = [14.0, 16.0, 18.0, 20.0, 22.0, 24.0];
 /// The phases of SPEC §5, in the order of `coverage::SinrDb`.
 const PHASES: [&str; 3] = ["terminal", "vertical", "corridor"];
 
-fn sinr_phases(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
+fn sinr_phases(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     use hdnf_core::generator::{GenSpec, generate};
     let req = ctx.req;
     let schemes = ["hdnf", "matd3_2d"];
@@ -604,7 +558,7 @@ fn sinr_phases(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
             }
         }
         let title = format!("{phase} phase: P(SINR ≥ threshold){}", models_suffix(ctx.models));
-        hdnf_plot::line_chart(&dir.join(format!("sinr_{phase}")), &series, &Labels { title: &title, x: "threshold (dB)", y: "C2 satisfaction probability" }).map_err(plot_err)?;
+        hdnf_plot::line_chart(&dir.join(format!("sinr_{phase}")), &series, &Labels { title: &title, x: "threshold (dB)", y: "C2 satisfaction probability" })?;
         let _ = writeln!(md, "\n## {phase}\n\n![{phase}](sinr_{phase}.png)\n");
         let _ = writeln!(md, "| scheme, area | {} |", THRESHOLDS_DB.iter().map(|g| format!("{g} dB")).collect::<Vec<_>>().join(" | "));
         let _ = writeln!(md, "|---|{}", "---:|".repeat(THRESHOLDS_DB.len()));
@@ -632,7 +586,7 @@ fn weight_grid() -> Vec<[f64; 3]> {
     out
 }
 
-fn weights(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
+fn weights(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     use hdnf_core::generator::{GenSpec, generate};
     let req = ctx.req;
     const AREA_M: f64 = 3000.0;
@@ -657,7 +611,7 @@ fn weights(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
         if xs.is_empty() { f64::NAN } else { xs.iter().sum::<f64>() / xs.len() as f64 }
     };
     let points: Vec<(f64, f64, f64, f64)> = grid.iter().map(|w| (w[0], w[1], w[2], mean_at(w, &|r| r.2))).filter(|p| p.3.is_finite()).collect();
-    hdnf_plot::ternary(&dir.join("weights"), &format!("c_syn of the planned deployment ({deployer}, {AREA_M} m){}", models_suffix(ctx.models)), ["ω_t = 1 (terminal)", "ω_v = 1 (vertical)", "ω_c = 1 (corridor)"], "c_syn", &points).map_err(plot_err)?;
+    hdnf_plot::ternary(&dir.join("weights"), &format!("c_syn of the planned deployment ({deployer}, {AREA_M} m){}", models_suffix(ctx.models)), ["ω_t = 1 (terminal)", "ω_v = 1 (vertical)", "ω_c = 1 (corridor)"], "c_syn", &points)?;
     let best = points.iter().copied().fold(None::<(f64, f64, f64, f64)>, |b, p| if b.is_none_or(|b| p.3 > b.3) { Some(p) } else { b });
     let worst = points.iter().copied().fold(None::<(f64, f64, f64, f64)>, |b, p| if b.is_none_or(|b| p.3 < b.3) { Some(p) } else { b });
     let default = hdnf_core::scenario::Weights::default().phase;
@@ -718,7 +672,7 @@ fn topology_graphs() -> Vec<(&'static str, Vec<(f64, f64)>, Vec<(usize, usize)>)
     ]
 }
 
-fn topologies(dir: &Path) -> Result<(), CliError> {
+fn topologies(dir: &Path) -> Result<(), LabError> {
     let lambda_req = hdnf_core::scenario::Weights::default().lambda_req;
     let mut csv = String::from("topology,nodes,edges,lambda2,c_conn\n");
     let mut panels = Vec::new();
@@ -741,7 +695,7 @@ fn topologies(dir: &Path) -> Result<(), CliError> {
         panels.push(GraphPanel { title: format!("{name}: λ2 = {l2:.3}"), nodes, edges });
     }
     md.push_str("\n![topologies](topologies.png)\n");
-    hdnf_plot::graph_panels(&dir.join("topologies"), "backhaul topologies (square: the depot)", &panels).map_err(plot_err)?;
+    hdnf_plot::graph_panels(&dir.join("topologies"), "backhaul topologies (square: the depot)", &panels)?;
     write(&dir.join("topologies.csv"), &csv)?;
     write(&dir.join("topologies.md"), &md)?;
     Ok(())

@@ -9,8 +9,9 @@ use hdnf_core::plan::{PlanResult, UavOut};
 use hdnf_core::scenario::Scenario;
 use hdnf_plot::{HeatPanel, HeatScale, IsoPanel};
 
-use super::{C2_MODELS, Ctx, SCHEMES, models_flags, models_suffix, parallel, plan_with, plot_err, write};
-use crate::cli::CliError;
+use super::{C2_MODELS, Ctx, SCHEMES, models_flags, models_suffix, parallel, plan_with};
+use crate::error::write;
+use crate::LabError;
 
 /// The areas of both figures (the paper's smallest and largest).
 const MAP_AREAS_M: [f64; 2] = [3000.0, 5000.0];
@@ -29,7 +30,7 @@ struct MapRun {
     slice_db: Vec<f32>,
 }
 
-fn map_runs(ctx: &Ctx<'_>, label: &str, with_slice: bool) -> Result<(u64, Vec<MapRun>), CliError> {
+fn map_runs(ctx: &Ctx<'_>, label: &str, with_slice: bool) -> Result<(u64, Vec<MapRun>), LabError> {
     let seed = ctx.req.seeds.first().copied().unwrap_or(0);
     let mut jobs = Vec::new();
     for area in MAP_AREAS_M {
@@ -113,7 +114,7 @@ fn panel_caption(r: &MapRun) -> String {
     format!("{}: {} BSs, {} outage slots, {:.0} % done", r.scheme, m.bs_count, m.outage_slots, 100.0 * m.success_rate)
 }
 
-pub(super) fn heatmaps(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
+pub(super) fn heatmaps(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     let (seed, runs) = map_runs(ctx, "heatmaps", true)?;
     let Some(first) = runs.first() else { return Ok(()) };
     let radio = &first.scenario.radio;
@@ -163,7 +164,7 @@ pub(super) fn heatmaps(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
         }
         let file = format!("heatmap_{area:.0}m_{c2}");
         let title = format!("{area:.0} m × {area:.0} m, seed {seed}, {c2} C2{}: coverage at {alt:.0} m", models_suffix(ctx.models));
-        hdnf_plot::heatmap_panels(&dir.join(&file), &title, &panels, &scale, 4).map_err(plot_err)?;
+        hdnf_plot::heatmap_panels(&dir.join(&file), &title, &panels, &scale, 4)?;
         let _ = writeln!(md, "\n## {area:.0} m, `{c2}` C2\n\n![{area:.0} m, {c2}]({file}.png)\n");
         let _ = writeln!(md, "| scheme | stations | share of the map covered | tasks uncovered | outage slots | UAVs with an outage | success rate |\n|---|---:|---:|---:|---:|---:|---:|");
         for r in &sel {
@@ -202,7 +203,7 @@ fn path_stats(s: &Scenario, u: &UavOut) -> (f64, f64, f64) {
     (u.distance_m, climb, straight)
 }
 
-pub(super) fn trajectories(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
+pub(super) fn trajectories(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     let (seed, runs) = map_runs(ctx, "trajectories", false)?;
     let mut csv = String::from("area_m,c2_model,seed,scheme,uav,tasks,distance_m,altitude_change_m,straight_tour_m,outage_slots\n");
     let mut md = format!(
@@ -247,7 +248,7 @@ pub(super) fn trajectories(ctx: &Ctx<'_>, dir: &Path) -> Result<(), CliError> {
             });
         }
         let title = format!("{area:.0} m × {area:.0} m, seed {seed}, {c2} C2{}: 3D routes (x, y, altitude in m)", models_suffix(ctx.models));
-        hdnf_plot::isometric_panels(&dir.join(format!("isometric_{area:.0}m_{c2}")), &title, &panels, 4).map_err(plot_err)?;
+        hdnf_plot::isometric_panels(&dir.join(format!("isometric_{area:.0}m_{c2}")), &title, &panels, 4)?;
     }
     write(&dir.join("trajectories.csv"), &csv)?;
     write(&dir.join("trajectories.md"), &md)?;

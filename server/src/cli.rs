@@ -42,7 +42,12 @@ pub struct PlanArgs {
 impl PlanArgs {
     /// The options, checked (the error names the flag).
     fn options(&self) -> Result<PlanOptions, CliError> {
-        let o = PlanOptions { strict: self.strict, local_search: !self.no_local_search, energy_reserve: self.energy_reserve, max_replans: self.max_replans };
+        let o = PlanOptions {
+            strict: self.strict,
+            local_search: !self.no_local_search,
+            energy_reserve: self.energy_reserve,
+            max_replans: self.max_replans,
+        };
         o.validate().map_err(|e| flag_error(&e))?;
         Ok(o)
     }
@@ -189,23 +194,36 @@ impl From<hdnf_lab::LabError> for CliError {
 /// The first of a domain check's errors, its field named as the flag (`max_replans` →
 /// `--max-replans`).
 pub fn flag_error(errors: &[FieldError]) -> CliError {
-    let first = errors.first().map(|f| format!("--{}: {}", f.path.replace('_', "-"), f.message)).unwrap_or_else(|| "invalid arguments".into());
+    let first = errors
+        .first()
+        .map(|f| format!("--{}: {}", f.path.replace('_', "-"), f.message))
+        .unwrap_or_else(|| "invalid arguments".into());
     CliError::Input(first)
 }
 
 fn input_err(what: &str, e: InputError) -> CliError {
     let first = e.errors.first().map(|f| f.to_string()).unwrap_or_default();
-    let more = if e.errors.len() > 1 { format!(" (and {} more)", e.errors.len() - 1) } else { String::new() };
+    let more = if e.errors.len() > 1 {
+        format!(" (and {} more)", e.errors.len() - 1)
+    } else {
+        String::new()
+    };
     let first = first.replace('\n', " ");
     CliError::Input(format!("{what}: {first}{more}"))
 }
 
 pub fn read(flag: &str, path: &Path) -> Result<String, CliError> {
-    let meta = std::fs::metadata(path).map_err(|e| CliError::Input(format!("{flag}: cannot read {}: {e}", path.display())))?;
+    let meta = std::fs::metadata(path)
+        .map_err(|e| CliError::Input(format!("{flag}: cannot read {}: {e}", path.display())))?;
     if meta.len() > hdnf_core::scenario::limits::MAX_JSON_BYTES as u64 * 4 {
-        return Err(CliError::Input(format!("{flag}: {} is too large ({} bytes)", path.display(), meta.len())));
+        return Err(CliError::Input(format!(
+            "{flag}: {} is too large ({} bytes)",
+            path.display(),
+            meta.len()
+        )));
     }
-    std::fs::read_to_string(path).map_err(|e| CliError::Input(format!("{flag}: cannot read {}: {e}", path.display())))
+    std::fs::read_to_string(path)
+        .map_err(|e| CliError::Input(format!("{flag}: cannot read {}: {e}", path.display())))
 }
 
 fn load_scenario(path: &Path) -> Result<Scenario, CliError> {
@@ -225,39 +243,76 @@ fn select_policy_kernels() -> Result<(), CliError> {
     use hdnf_policy::kernels::{self, Kernels};
     let k = match std::env::var("HDNF_POLICY_KERNELS") {
         Err(_) => Kernels::Portable,
-        Ok(v) => v.parse::<Kernels>().map_err(|e| CliError::Input(format!("HDNF_POLICY_KERNELS: {e}")))?,
+        Ok(v) => v
+            .parse::<Kernels>()
+            .map_err(|e| CliError::Input(format!("HDNF_POLICY_KERNELS: {e}")))?,
     };
-    kernels::select(k).map(|_| ()).map_err(|e| CliError::Input(format!("HDNF_POLICY_KERNELS: {e}")))
+    kernels::select(k)
+        .map(|_| ())
+        .map_err(|e| CliError::Input(format!("HDNF_POLICY_KERNELS: {e}")))
 }
 
 /// Runs one subcommand.
 pub fn run(cli: Cli) -> Result<(), CliError> {
     select_policy_kernels()?;
     match cli.cmd {
-        Cmd::Scenario { area, tasks, max_bs, seed } => {
-            let spec = GenSpec { area_m: area, tasks, max_bs: max_bs.unwrap_or_else(|| generator::paired_max_bs(area)), seed };
+        Cmd::Scenario {
+            area,
+            tasks,
+            max_bs,
+            seed,
+        } => {
+            let spec = GenSpec {
+                area_m: area,
+                tasks,
+                max_bs: max_bs.unwrap_or_else(|| generator::paired_max_bs(area)),
+                seed,
+            };
             spec.validate().map_err(|e| {
                 // The flags are `--area` and `--tasks`, and `--max-bs`.
-                let e: Vec<FieldError> = e.into_iter().map(|f| FieldError { path: if f.path == "area_m" { "area".into() } else { f.path }, ..f }).collect();
+                let e: Vec<FieldError> = e
+                    .into_iter()
+                    .map(|f| FieldError {
+                        path: if f.path == "area_m" {
+                            "area".into()
+                        } else {
+                            f.path
+                        },
+                        ..f
+                    })
+                    .collect();
                 flag_error(&e)
             })?;
-            let text = serde_json::to_string_pretty(&generator::generate(&spec)).context("serialising the scenario")?;
+            let text = serde_json::to_string_pretty(&generator::generate(&spec))
+                .context("serialising the scenario")?;
             println!("{text}");
             Ok(())
         }
-        Cmd::Evaluate { scenario, deployment } => {
+        Cmd::Evaluate {
+            scenario,
+            deployment,
+        } => {
             let s = load_scenario(&scenario)?;
             let text = read("--deployment", &deployment)?;
             let d = Deployment::from_json(&text, &s).map_err(|e| input_err("deployment", e))?;
             print_json(&coverage::evaluate(&s, &d.bs))
         }
-        Cmd::Plan { scenario, example: _, deployer, out, options, rrd, summary } => {
+        Cmd::Plan {
+            scenario,
+            example: _,
+            deployer,
+            out,
+            options,
+            rrd,
+            summary,
+        } => {
             let opts = options.options()?;
             let s = match &scenario {
                 Some(p) => load_scenario(p)?,
                 None => plan::example_scenario(),
             };
-            let dep = deployer_or_file(&deployer).map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
+            let dep = deployer_or_file(&deployer)
+                .map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
             let mut snapshots: Vec<Vec<[f64; 3]>> = Vec::new();
             let mut keep = |ev: plan::PlanEvent| {
                 if let plan::PlanEvent::DeploySnapshot { bs, .. } = ev {
@@ -276,10 +331,12 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             };
             if let Some(path) = &out {
                 let text = serde_json::to_string_pretty(&result).context("serialising the plan")?;
-                std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))?;
+                std::fs::write(path, text)
+                    .with_context(|| format!("writing {}", path.display()))?;
             }
             if let Some(path) = &rrd {
-                hdnf_rrd::save(path, &s, &result, &snapshots).with_context(|| format!("writing {}", path.display()))?;
+                hdnf_rrd::save(path, &s, &result, &snapshots)
+                    .with_context(|| format!("writing {}", path.display()))?;
             }
             if summary || out.is_some() {
                 print!("{}", plan::summary(&s, &result));
@@ -288,40 +345,82 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             }
             Ok(())
         }
-        Cmd::Vrptw { file, fleet, no_local_search, seed } => vrptw(&file, fleet, no_local_search, seed),
+        Cmd::Vrptw {
+            file,
+            fleet,
+            no_local_search,
+            seed,
+        } => vrptw(&file, fleet, no_local_search, seed),
         #[cfg(feature = "lab")]
         Cmd::Compare(args) => crate::lab::compare(args),
         #[cfg(feature = "lab")]
         Cmd::Experiment(args) => crate::lab::experiment(args),
-        Cmd::Serve { addr, data, static_dir, workers, max_queue, job_timeout_s, grace_s } => {
-            let workers = workers.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+        Cmd::Serve {
+            addr,
+            data,
+            static_dir,
+            workers,
+            max_queue,
+            job_timeout_s,
+            grace_s,
+        } => {
+            let workers = workers.unwrap_or_else(|| {
+                std::thread::available_parallelism()
+                    .map(|n| n.get())
+                    .unwrap_or(1)
+            });
             if !(1..=256).contains(&workers) {
-                return Err(CliError::Input(format!("--workers: {workers} is outside [1, 256]")));
+                return Err(CliError::Input(format!(
+                    "--workers: {workers} is outside [1, 256]"
+                )));
             }
             if !(1..=100_000).contains(&max_queue) {
-                return Err(CliError::Input(format!("--max-queue: {max_queue} is outside [1, 100000]")));
+                return Err(CliError::Input(format!(
+                    "--max-queue: {max_queue} is outside [1, 100000]"
+                )));
             }
             if !(job_timeout_s.is_finite() && (0.1..=86_400.0).contains(&job_timeout_s)) {
-                return Err(CliError::Input(format!("--job-timeout-s: {job_timeout_s} is outside [0.1, 86400]")));
+                return Err(CliError::Input(format!(
+                    "--job-timeout-s: {job_timeout_s} is outside [0.1, 86400]"
+                )));
             }
             if !(grace_s.is_finite() && (0.0..=3600.0).contains(&grace_s)) {
-                return Err(CliError::Input(format!("--grace-s: {grace_s} is outside [0, 3600]")));
+                return Err(CliError::Input(format!(
+                    "--grace-s: {grace_s} is outside [0, 3600]"
+                )));
             }
             let static_dir = static_dir.unwrap_or_else(default_static_dir);
-            let cfg = hdnf_http::jobs::Config { workers, max_queue, job_timeout: std::time::Duration::from_secs_f64(job_timeout_s) };
-            crate::serve::serve(addr, &data, static_dir, cfg, std::time::Duration::from_secs_f64(grace_s))
+            let cfg = hdnf_http::jobs::Config {
+                workers,
+                max_queue,
+                job_timeout: std::time::Duration::from_secs_f64(job_timeout_s),
+            };
+            crate::serve::serve(
+                addr,
+                &data,
+                static_dir,
+                cfg,
+                std::time::Duration::from_secs_f64(grace_s),
+            )
         }
         #[cfg(feature = "lab")]
         Cmd::Train(args) => crate::train::train(&args),
         #[cfg(feature = "lab")]
         Cmd::TrainFigures { logs, out } => {
             hdnf_lab::training::figures(&logs, &out)?;
-            println!("wrote the training figures (.png, .svg) and training.csv into {}", out.display());
+            println!(
+                "wrote the training figures (.png, .svg) and training.csv into {}",
+                out.display()
+            );
             Ok(())
         }
         Cmd::Deployers => {
             for (name, kind) in registry::names() {
-                let marker = if name == deploy::DEFAULT_DEPLOYER { " (default)" } else { "" };
+                let marker = if name == deploy::DEFAULT_DEPLOYER {
+                    " (default)"
+                } else {
+                    ""
+                };
                 println!("{name}\t{kind}{marker}");
             }
             Ok(())
@@ -329,20 +428,43 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     }
 }
 
-fn vrptw(file: &Path, fleet: Option<usize>, no_local_search: bool, seed: u64) -> Result<(), CliError> {
+fn vrptw(
+    file: &Path,
+    fleet: Option<usize>,
+    no_local_search: bool,
+    seed: u64,
+) -> Result<(), CliError> {
     let text = read("FILE", file)?;
-    let mut inst = hdnf_vrp::solomon::parse(&text).map_err(|e| CliError::Input(format!("{}: {e}", file.display())))?;
+    let mut inst = hdnf_vrp::solomon::parse(&text)
+        .map_err(|e| CliError::Input(format!("{}: {e}", file.display())))?;
     if let Some(n) = fleet {
         if n == 0 || n > 10_000 {
-            return Err(CliError::Input(format!("--fleet: {n} is outside [1, 10000]")));
+            return Err(CliError::Input(format!(
+                "--fleet: {n} is outside [1, 10000]"
+            )));
         }
         inst.vehicles = n;
     }
-    let opts = hdnf_vrp::Options { local_search: !no_local_search, seed, ..hdnf_vrp::Options::default() };
-    let sol = hdnf_vrp::solve(&inst, &opts).map_err(|e| CliError::Input(format!("{}: {e}", file.display())))?;
-    let routes: Vec<Vec<u32>> = sol.routes.iter().filter(|r| !r.is_empty()).map(|r| r.iter().map(|&i| inst.customers[i].id).collect()).collect();
-    let unassigned: Vec<u32> = sol.unassigned.iter().map(|u| inst.customers[u.customer].id).collect();
-    let mut out = serde_json::json!({"distance": sol.distance, "vehicles": routes.len(), "routes": routes});
+    let opts = hdnf_vrp::Options {
+        local_search: !no_local_search,
+        seed,
+        ..hdnf_vrp::Options::default()
+    };
+    let sol = hdnf_vrp::solve(&inst, &opts)
+        .map_err(|e| CliError::Input(format!("{}: {e}", file.display())))?;
+    let routes: Vec<Vec<u32>> = sol
+        .routes
+        .iter()
+        .filter(|r| !r.is_empty())
+        .map(|r| r.iter().map(|&i| inst.customers[i].id).collect())
+        .collect();
+    let unassigned: Vec<u32> = sol
+        .unassigned
+        .iter()
+        .map(|u| inst.customers[u.customer].id)
+        .collect();
+    let mut out =
+        serde_json::json!({"distance": sol.distance, "vehicles": routes.len(), "routes": routes});
     if !unassigned.is_empty() {
         out["unassigned"] = serde_json::json!(unassigned);
     }

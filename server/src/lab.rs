@@ -21,15 +21,24 @@ impl std::str::FromStr for Seeds {
     fn from_str(text: &str) -> Result<Seeds, String> {
         let bad = || format!("`{text}` is not a seed list (e.g. 0..9, 5, or 1,2,3)");
         let seeds: Vec<u64> = if let Some((a, b)) = text.split_once("..") {
-            let (a, b): (u64, u64) = (a.trim().parse().map_err(|_| bad())?, b.trim().parse().map_err(|_| bad())?);
+            let (a, b): (u64, u64) = (
+                a.trim().parse().map_err(|_| bad())?,
+                b.trim().parse().map_err(|_| bad())?,
+            );
             if b < a || b - a >= 1000 {
                 return Err(bad());
             }
             (a..=b).collect()
         } else {
-            text.split(',').map(|p| p.trim().parse().map_err(|_| bad())).collect::<Result<_, _>>()?
+            text.split(',')
+                .map(|p| p.trim().parse().map_err(|_| bad()))
+                .collect::<Result<_, _>>()?
         };
-        if seeds.is_empty() || seeds.len() > 1000 { Err(bad()) } else { Ok(Seeds(seeds)) }
+        if seeds.is_empty() || seeds.len() > 1000 {
+            Err(bad())
+        } else {
+            Ok(Seeds(seeds))
+        }
     }
 }
 
@@ -38,7 +47,9 @@ fn threads(t: Option<usize>) -> Result<usize, CliError> {
     match t {
         Some(0) => Err(CliError::Input("--threads: must be at least 1".into())),
         Some(t) => Ok(t.min(256)),
-        None => Ok(std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)),
+        None => Ok(std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1)),
     }
 }
 
@@ -54,7 +65,11 @@ pub struct CompareArgs {
     #[arg(long, value_delimiter = ',', default_value = "orthogonal,co_channel")]
     interference: Vec<Interference>,
     /// Area sides in m, comma-separated; `max_bs` is paired (15 at 3000 m … 35 at 5000 m).
-    #[arg(long, value_delimiter = ',', default_value = "3000,3500,4000,4500,5000")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "3000,3500,4000,4500,5000"
+    )]
     areas: Vec<f64>,
     /// Tasks per scenario.
     #[arg(long, default_value_t = 30)]
@@ -75,17 +90,27 @@ pub struct CompareArgs {
 }
 
 pub fn compare(a: CompareArgs) -> Result<(), CliError> {
-    let options = plan::PlanOptions { max_replans: a.max_replans, ..Default::default() };
+    let options = plan::PlanOptions {
+        max_replans: a.max_replans,
+        ..Default::default()
+    };
     options.validate().map_err(|e| flag_error(&e))?;
     for d in &a.deployers {
         deployer_or_file(d).map_err(|e| CliError::Input(format!("--deployers: {e}")))?;
     }
     let mut configs = Vec::new();
     for &area in &a.areas {
-        let spec = GenSpec { tasks: a.tasks, ..GenSpec::paper(area) };
+        let spec = GenSpec {
+            tasks: a.tasks,
+            ..GenSpec::paper(area)
+        };
         spec.validate().map_err(|e| {
             let f = &e[0];
-            CliError::Input(format!("--{}: {}", if f.path == "area_m" { "areas" } else { &f.path }, f.message))
+            CliError::Input(format!(
+                "--{}: {}",
+                if f.path == "area_m" { "areas" } else { &f.path },
+                f.message
+            ))
         })?;
         configs.push((spec.area_m, spec.max_bs));
     }
@@ -102,9 +127,11 @@ pub fn compare(a: CompareArgs) -> Result<(), CliError> {
     };
     let rows = compare::run(&grid, &deployer_or_file, &|| {})?;
     if let Some(path) = a.csv {
-        std::fs::write(&path, compare::csv(&rows)).with_context(|| format!("writing {}", path.display()))?;
+        std::fs::write(&path, compare::csv(&rows))
+            .with_context(|| format!("writing {}", path.display()))?;
         let sidecar = path.with_extension("machine.json");
-        hdnf_lab::machine::write(&sidecar).with_context(|| format!("writing {}", sidecar.display()))?;
+        hdnf_lab::machine::write(&sidecar)
+            .with_context(|| format!("writing {}", sidecar.display()))?;
     }
     print!("{}", compare::markdown(&rows));
     Ok(())
@@ -136,13 +163,31 @@ pub struct ExperimentArgs {
 }
 
 pub fn experiment(a: ExperimentArgs) -> Result<(), CliError> {
-    let models = experiment::Models { interference: a.interference, energy: a.energy_model };
+    let models = experiment::Models {
+        interference: a.interference,
+        energy: a.energy_model,
+    };
     let out = a.out.unwrap_or_else(|| {
         let base = PathBuf::from("docs/results");
-        let base = if models == experiment::Models::DEFAULT { base } else { base.join("models").join(models.dir()) };
-        if a.name == experiment::Name::All { base } else { base.join(a.name.dir()) }
+        let base = if models == experiment::Models::DEFAULT {
+            base
+        } else {
+            base.join("models").join(models.dir())
+        };
+        if a.name == experiment::Name::All {
+            base
+        } else {
+            base.join(a.name.dir())
+        }
     });
-    let req = experiment::Request { name: a.name, seeds: a.seeds.0, out, threads: threads(a.threads)?, quiet: a.quiet, models };
+    let req = experiment::Request {
+        name: a.name,
+        seeds: a.seeds.0,
+        out,
+        threads: threads(a.threads)?,
+        quiet: a.quiet,
+        models,
+    };
     experiment::run(&req, &|line| eprintln!("{line}"))?;
     Ok(())
 }

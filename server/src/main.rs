@@ -18,7 +18,10 @@ mod train;
 fn main() -> ExitCode {
     // No input may crash the program with a backtrace: report any bug as one line.
     std::panic::set_hook(Box::new(|info| {
-        let msg = info.payload().downcast_ref::<&str>().map(|s| s.to_string())
+        let msg = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
             .or_else(|| info.payload().downcast_ref::<String>().cloned())
             .unwrap_or_else(|| "unknown".into());
         eprintln!("hdnf: internal error: {msg}");
@@ -33,8 +36,14 @@ fn main() -> ExitCode {
         Err(e) => {
             // One line, like every other input error.
             let text = e.render().to_string();
-            let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("invalid arguments");
-            eprintln!("hdnf: {} (see hdnf --help)", first.trim_start_matches("error: "));
+            let first = text
+                .lines()
+                .find(|l| !l.trim().is_empty())
+                .unwrap_or("invalid arguments");
+            eprintln!(
+                "hdnf: {} (see hdnf --help)",
+                first.trim_start_matches("error: ")
+            );
             return ExitCode::from(2);
         }
     };

@@ -11,23 +11,38 @@ use hdnf_http::{AppState, app};
 
 use crate::cli::CliError;
 
-pub fn serve(addr: SocketAddr, data: &Path, static_dir: PathBuf, cfg: Config, grace: Duration) -> Result<(), CliError> {
+pub fn serve(
+    addr: SocketAddr,
+    data: &Path,
+    static_dir: PathBuf,
+    cfg: Config,
+    grace: Duration,
+) -> Result<(), CliError> {
     tracing_subscriber::fmt()
         .with_env_filter(
-            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,tower_http=info")),
+            tracing_subscriber::EnvFilter::try_from_default_env()
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,tower_http=info")),
         )
         .with_writer(std::io::stderr)
         .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
         .init();
     // The learned policies: loaded and made runnable once, before the first request.
     match hdnf_policy::registry::policies() {
-        Ok(p) => tracing::info!(policies = p.len(), "learned deployers loaded: {}", p.iter().map(|p| p.name()).collect::<Vec<_>>().join(", ")),
+        Ok(p) => tracing::info!(
+            policies = p.len(),
+            "learned deployers loaded: {}",
+            p.iter().map(|p| p.name()).collect::<Vec<_>>().join(", ")
+        ),
         Err(e) => tracing::warn!("no learned deployers: {e}"),
     }
     let store = Store::open(data).map_err(|e| CliError::Input(format!("--data: {e}")))?;
-    let jobs = Jobs::start(store, cfg.clone()).map_err(|e| CliError::Other(anyhow::anyhow!("{e}")))?;
+    let jobs =
+        Jobs::start(store, cfg.clone()).map_err(|e| CliError::Other(anyhow::anyhow!("{e}")))?;
     let (queued, _) = jobs.counts();
-    let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build().context("starting the async runtime")?;
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .context("starting the async runtime")?;
     rt.block_on(async move {
         let listener = tokio::net::TcpListener::bind(addr).await.map_err(|e| CliError::Input(format!("--addr: cannot listen on {addr}: {e}")))?;
         let (tx, rx) = tokio::sync::watch::channel(false);

@@ -98,36 +98,76 @@ pub struct TrainKnobs {
 
 /// Trains one learned deployer, with a progress bar, and prints where it wrote.
 pub fn train(args: &TrainArgs) -> Result<(), CliError> {
-    let TrainArgs { ref deployer, episodes, seed, ref out, resume, checkpoint_every, quiet, ref knobs } = *args;
-    let TrainKnobs { reward_scale, topo_mean, sigma_final, sigma_decay_episodes, priority_cap, actor_lr_final, actor_lr_decay_episodes, guide, terminal_at_time_limit, link_level_reward, start_pitch_m, start_area_lattice, delta_safe_m, select, validation_scenarios } = *knobs;
-    let variant = deployer.clone();
+    let TrainArgs {
+        ref deployer,
+        episodes,
+        seed,
+        ref out,
+        resume,
+        checkpoint_every,
+        quiet,
+        ref knobs,
+    } = *args;
+    let TrainKnobs {
+        reward_scale,
+        topo_mean,
+        sigma_final,
+        sigma_decay_episodes,
+        priority_cap,
+        actor_lr_final,
+        actor_lr_decay_episodes,
+        guide,
+        terminal_at_time_limit,
+        link_level_reward,
+        start_pitch_m,
+        start_area_lattice,
+        delta_safe_m,
+        select,
+        validation_scenarios,
+    } = *knobs;
+    let variant = *deployer;
     let deployer = variant.name;
     if !(1..=100_000).contains(&episodes) {
-        return Err(CliError::Input(format!("--episodes: {episodes} is outside [1, 100000]")));
+        return Err(CliError::Input(format!(
+            "--episodes: {episodes} is outside [1, 100000]"
+        )));
     }
-    let out = out.clone().unwrap_or_else(|| PathBuf::from(format!("models/{deployer}.onnx")));
+    let out = out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("models/{deployer}.onnx")));
     if out.extension().and_then(|e| e.to_str()) != Some("onnx") {
-        return Err(CliError::Input(format!("--out: {} must end in .onnx", out.display())));
+        return Err(CliError::Input(format!(
+            "--out: {} must end in .onnx",
+            out.display()
+        )));
     }
     let paths = RunPaths::beside(&out);
     keep_heap();
     if !(reward_scale.is_finite() && reward_scale > 0.0) {
-        return Err(CliError::Input(format!("--reward-scale: {reward_scale} must be positive")));
+        return Err(CliError::Input(format!(
+            "--reward-scale: {reward_scale} must be positive"
+        )));
     }
     if let Some(x) = sigma_final
         && !(x.is_finite() && (0.0..=1.0).contains(&x))
     {
-        return Err(CliError::Input(format!("--sigma-final: {x} is outside [0, 1]")));
+        return Err(CliError::Input(format!(
+            "--sigma-final: {x} is outside [0, 1]"
+        )));
     }
     if let Some(x) = priority_cap
         && (x.is_nan() || x <= 0.0)
     {
-        return Err(CliError::Input(format!("--priority-cap: {x} must be positive")));
+        return Err(CliError::Input(format!(
+            "--priority-cap: {x} must be positive"
+        )));
     }
     if let Some(x) = actor_lr_final
         && !(x.is_finite() && (0.0..=1.0).contains(&x))
     {
-        return Err(CliError::Input(format!("--actor-lr-final: {x} is outside [0, 1]")));
+        return Err(CliError::Input(format!(
+            "--actor-lr-final: {x} is outside [0, 1]"
+        )));
     }
     // Every knob left out keeps `TrainConfig::new`'s value (what the shipped runs used).
     let mut cfg = TrainConfig::new(variant, episodes, seed);
@@ -142,14 +182,18 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
     }
     if let Some(n) = validation_scenarios {
         if !(1..=20).contains(&n) {
-            return Err(CliError::Input(format!("--validation-scenarios: {n} is outside [1, 20]")));
+            return Err(CliError::Input(format!(
+                "--validation-scenarios: {n} is outside [1, 20]"
+            )));
         }
         cfg.validation_scenarios = n;
     }
     if let Some(p) = start_pitch_m
         && !(p.is_finite() && (10.0..=10_000.0).contains(&p))
     {
-        return Err(CliError::Input(format!("--start-pitch-m: {p} is outside [10, 10000]")));
+        return Err(CliError::Input(format!(
+            "--start-pitch-m: {p} is outside [10, 10000]"
+        )));
     }
     if start_pitch_m.is_some() {
         cfg.env.start_pitch_m = start_pitch_m;
@@ -160,7 +204,9 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
     if let Some(d) = delta_safe_m
         && !(d.is_finite() && (1.0..=10_000.0).contains(&d))
     {
-        return Err(CliError::Input(format!("--delta-safe-m: {d} is outside [1, 10000]")));
+        return Err(CliError::Input(format!(
+            "--delta-safe-m: {d} is outside [1, 10000]"
+        )));
     }
     if let Some(d) = delta_safe_m {
         cfg.env.delta_safe_m = d;
@@ -174,7 +220,9 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
     }
     if let Some(n) = actor_lr_decay_episodes {
         if !(1..=100_000).contains(&n) {
-            return Err(CliError::Input(format!("--actor-lr-decay-episodes: {n} is outside [1, 100000]")));
+            return Err(CliError::Input(format!(
+                "--actor-lr-decay-episodes: {n} is outside [1, 100000]"
+            )));
         }
         cfg.actor_lr_decay_episodes = n;
     }
@@ -182,11 +230,17 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
     cfg.env.topo_mean = topo_mean;
     cfg.sigma_final = sigma_final.unwrap_or(cfg.sigma);
     cfg.sigma_decay_episodes = sigma_decay_episodes;
-    let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(episodes as u64) };
+    let bar = if quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        indicatif::ProgressBar::new(episodes as u64)
+    };
     bar.set_style(
-        indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} episodes, {elapsed} (eta {eta}) {msg}")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
-            .progress_chars("=> "),
+        indicatif::ProgressStyle::with_template(
+            "{prefix} [{bar:30}] {pos}/{len} episodes, {elapsed} (eta {eta}) {msg}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+        .progress_chars("=> "),
     );
     bar.set_prefix(deployer.to_string());
     let mut avg = Vec::new();
@@ -195,7 +249,10 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
         let w = avg.len().min(20);
         let mean = avg[avg.len() - w..].iter().sum::<f64>() / w as f64;
         bar.set_position(e.episode as u64);
-        bar.set_message(format!("reward {:.1} (mean of last {w}: {mean:.1}), C_conn {:.2}, {} open", e.reward, e.c_conn, e.deployed));
+        bar.set_message(format!(
+            "reward {:.1} (mean of last {w}: {mean:.1}), C_conn {:.2}, {} open",
+            e.reward, e.c_conn, e.deployed
+        ));
     })
     .map_err(|e| CliError::Other(anyhow::anyhow!(e)))?;
     bar.finish_and_clear();

@@ -5,7 +5,10 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn hdnf(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_hdnf")).args(args).output().expect("run hdnf");
+    let out = Command::new(env!("CARGO_BIN_EXE_hdnf"))
+        .args(args)
+        .output()
+        .expect("run hdnf");
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into_owned(),
@@ -36,8 +39,14 @@ fn check_bad(args: &[&str], names: &str) {
     assert_eq!(code, 2, "{args:?}: exit code (stderr: {err})");
     assert!(out.is_empty(), "{args:?}: nothing on stdout, got {out}");
     let lines: Vec<&str> = err.lines().filter(|l| !l.trim().is_empty()).collect();
-    assert!(err.contains(names), "{args:?}: stderr should name `{names}`: {err}");
-    assert!(!err.contains("panicked") && !err.contains("backtrace"), "{args:?}: {err}");
+    assert!(
+        err.contains(names),
+        "{args:?}: stderr should name `{names}`: {err}"
+    );
+    assert!(
+        !err.contains("panicked") && !err.contains("backtrace"),
+        "{args:?}: {err}"
+    );
     assert_eq!(lines.len(), 1, "{args:?}: one stderr line, got {err}");
 }
 
@@ -48,10 +57,25 @@ fn bad_input_exits_2_and_names_the_field() {
     let cases: Vec<(String, &str)> = vec![
         (GOOD.replace("[0, 2400]", "[2400, 0]"), "tasks[0].window_s"),
         (GOOD.replace("[900, 400]", "[9000, 400]"), "tasks[0].pos_m"),
-        (GOOD.replace("\"payload_kg\": 1.0", "\"payload_kg\": \"heavy\""), "tasks[0].payload_kg"),
-        (GOOD.replace("\"depot_m\"", "\"fleet\": {\"uavs\": 0}, \"depot_m\""), "fleet.uavs"),
-        (GOOD.replace("\"depot_m\"", "\"sampling\": {\"grid_k\": 5000}, \"depot_m\""), "sampling.grid_k"),
-        (GOOD.replace("\"depot_m\"", "\"colour\": 3, \"depot_m\""), "colour"),
+        (
+            GOOD.replace("\"payload_kg\": 1.0", "\"payload_kg\": \"heavy\""),
+            "tasks[0].payload_kg",
+        ),
+        (
+            GOOD.replace("\"depot_m\"", "\"fleet\": {\"uavs\": 0}, \"depot_m\""),
+            "fleet.uavs",
+        ),
+        (
+            GOOD.replace(
+                "\"depot_m\"",
+                "\"sampling\": {\"grid_k\": 5000}, \"depot_m\"",
+            ),
+            "sampling.grid_k",
+        ),
+        (
+            GOOD.replace("\"depot_m\"", "\"colour\": 3, \"depot_m\""),
+            "colour",
+        ),
         (GOOD.replace("\"area_m\": [3000, 3000],", ""), "area_m"),
         (GOOD[..40].to_string(), "scenario"),
     ];
@@ -64,10 +88,34 @@ fn bad_input_exits_2_and_names_the_field() {
     let good = tmp("good.json", GOOD);
     let good = good.to_str().unwrap();
     let bad_dep = tmp("bad_dep.json", r#"{"bs": [[100, 100, -5]]}"#);
-    check_bad(&["evaluate", "--scenario", good, "--deployment", bad_dep.to_str().unwrap()], "bs[0]");
-    check_bad(&["evaluate", "--scenario", "/no/such/file.json", "--deployment", dep], "--scenario");
-    check_bad(&["plan", "--scenario", good, "--deployer", "nope"], "--deployer");
-    check_bad(&["plan", "--scenario", good, "--energy-reserve", "2"], "--energy-reserve");
+    check_bad(
+        &[
+            "evaluate",
+            "--scenario",
+            good,
+            "--deployment",
+            bad_dep.to_str().unwrap(),
+        ],
+        "bs[0]",
+    );
+    check_bad(
+        &[
+            "evaluate",
+            "--scenario",
+            "/no/such/file.json",
+            "--deployment",
+            dep,
+        ],
+        "--scenario",
+    );
+    check_bad(
+        &["plan", "--scenario", good, "--deployer", "nope"],
+        "--deployer",
+    );
+    check_bad(
+        &["plan", "--scenario", good, "--energy-reserve", "2"],
+        "--energy-reserve",
+    );
     check_bad(&["scenario", "--area=-5"], "--area");
     check_bad(&["scenario", "--area", "wide"], "--area");
     check_bad(&["scenario", "--tasks", "100000"], "--tasks");
@@ -79,9 +127,13 @@ fn bad_input_exits_2_and_names_the_field() {
 
 #[test]
 fn scenario_is_seeded_and_valid() {
-    let (code, a, _) = hdnf(&["scenario", "--area", "3000", "--tasks", "30", "--max-bs", "15", "--seed", "0"]);
+    let (code, a, _) = hdnf(&[
+        "scenario", "--area", "3000", "--tasks", "30", "--max-bs", "15", "--seed", "0",
+    ]);
     assert_eq!(code, 0);
-    let (_, b, _) = hdnf(&["scenario", "--area", "3000", "--tasks", "30", "--max-bs", "15", "--seed", "0"]);
+    let (_, b, _) = hdnf(&[
+        "scenario", "--area", "3000", "--tasks", "30", "--max-bs", "15", "--seed", "0",
+    ]);
     assert_eq!(a, b, "same seed, same scenario");
     let v: serde_json::Value = serde_json::from_str(&a).unwrap();
     assert_eq!(v["tasks"].as_array().unwrap().len(), 30);
@@ -92,12 +144,34 @@ fn scenario_is_seeded_and_valid() {
 fn plan_has_the_documented_keys() {
     let p = tmp("plan.json", GOOD);
     let out = p.with_extension("result.json");
-    let (code, summary, err) = hdnf(&["plan", "--scenario", p.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let (code, summary, err) = hdnf(&[
+        "plan",
+        "--scenario",
+        p.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(code, 0, "{err}");
-    assert!(summary.contains("success"), "a readable summary on stdout: {summary}");
-    let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert!(
+        summary.contains("success"),
+        "a readable summary on stdout: {summary}"
+    );
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     assert!(r["deployment"]["bs"].is_array());
-    for k in ["outage_slots", "bs_count", "success_rate", "mean_delivery_s", "energy_per_success_kj", "c_term", "c_vert", "c_corr", "c_syn", "lambda2", "c_conn"] {
+    for k in [
+        "outage_slots",
+        "bs_count",
+        "success_rate",
+        "mean_delivery_s",
+        "energy_per_success_kj",
+        "c_term",
+        "c_vert",
+        "c_corr",
+        "c_syn",
+        "lambda2",
+        "c_conn",
+    ] {
         assert!(r["metrics"].get(k).is_some(), "metrics.{k}");
     }
     for k in ["interference", "energy_model", "deployer"] {
@@ -111,16 +185,30 @@ fn plan_has_the_documented_keys() {
     assert_eq!(uavs.len(), 7);
     let mut served = 0;
     for u in uavs {
-        for k in ["id", "tasks", "trajectory", "energy_kj", "outage_slots", "completed", "failed"] {
+        for k in [
+            "id",
+            "tasks",
+            "trajectory",
+            "energy_kj",
+            "outage_slots",
+            "completed",
+            "failed",
+        ] {
             assert!(u.get(k).is_some(), "uavs[].{k}");
         }
         let traj = u["trajectory"].as_array().unwrap();
         let last = traj.last().unwrap().as_array().unwrap();
         // Ends at the depot's cell node, on the ground, at the latest time.
-        assert!((last[0].as_f64().unwrap() - 200.0).abs() <= 15.0 && (last[1].as_f64().unwrap() - 100.0).abs() <= 15.0);
+        assert!(
+            (last[0].as_f64().unwrap() - 200.0).abs() <= 15.0
+                && (last[1].as_f64().unwrap() - 100.0).abs() <= 15.0
+        );
         assert_eq!(last[2].as_f64().unwrap(), 0.0);
         let ts: Vec<f64> = traj.iter().map(|p| p[3].as_f64().unwrap()).collect();
-        assert!(ts.windows(2).all(|w| w[0] <= w[1]), "time never runs backwards");
+        assert!(
+            ts.windows(2).all(|w| w[0] <= w[1]),
+            "time never runs backwards"
+        );
         served += u["tasks"].as_array().unwrap().len();
     }
     assert_eq!(served, 1);
@@ -131,10 +219,19 @@ fn plan_has_the_documented_keys() {
 fn evaluate_prints_the_spec_keys() {
     let s = tmp("eval.json", GOOD);
     let d = tmp("eval_dep.json", r#"{"bs": [[500, 300, 100]]}"#);
-    let (code, out, err) = hdnf(&["evaluate", "--scenario", s.to_str().unwrap(), "--deployment", d.to_str().unwrap()]);
+    let (code, out, err) = hdnf(&[
+        "evaluate",
+        "--scenario",
+        s.to_str().unwrap(),
+        "--deployment",
+        d.to_str().unwrap(),
+    ]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    for k in ["c_term", "c_vert", "c_corr", "cap_term", "cap_vert", "cap_corr", "c_syn", "lambda2", "c_conn"] {
+    for k in [
+        "c_term", "c_vert", "c_corr", "cap_term", "cap_vert", "cap_corr", "c_syn", "lambda2",
+        "c_conn",
+    ] {
         assert!(v[k].is_number(), "{k}");
     }
     assert_eq!(v["sinr_db"]["vertical"].as_array().unwrap().len(), 16);
@@ -152,7 +249,10 @@ fn vrptw_on_c101() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let routes = v["routes"].as_array().unwrap();
     assert_eq!(v["vehicles"].as_u64().unwrap() as usize, routes.len());
-    let mut seen: Vec<u64> = routes.iter().flat_map(|r| r.as_array().unwrap().iter().map(|c| c.as_u64().unwrap())).collect();
+    let mut seen: Vec<u64> = routes
+        .iter()
+        .flat_map(|r| r.as_array().unwrap().iter().map(|c| c.as_u64().unwrap()))
+        .collect();
     seen.sort();
     assert_eq!(seen, (1..=100).collect::<Vec<u64>>());
     assert!(v["distance"].as_f64().unwrap() < 828.94 * 1.05);
@@ -160,19 +260,46 @@ fn vrptw_on_c101() {
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!(v["vehicles"].as_u64().unwrap() <= 3);
-    assert!(v["unassigned"].as_array().is_some_and(|u| !u.is_empty()), "3 vehicles cannot serve C101: {out}");
+    assert!(
+        v["unassigned"].as_array().is_some_and(|u| !u.is_empty()),
+        "3 vehicles cannot serve C101: {out}"
+    );
 }
 
 #[test]
 fn learned_deployers_are_listed_and_plan() {
     let (code, out, err) = hdnf(&["deployers"]);
     assert_eq!(code, 0, "{err}");
-    for name in ["greedy3d\tbuiltin (default)", "grid\tbuiltin", "depot_lattice\tbuiltin", "hdnf\tpolicy", "hdnf_no_per\tpolicy", "hdnf_no_backbone\tpolicy", "maddpg\tpolicy", "matd3_2d\tpolicy"] {
-        assert!(out.lines().any(|l| l == name), "`hdnf deployers` lists {name:?}: {out}");
+    for name in [
+        "greedy3d\tbuiltin (default)",
+        "grid\tbuiltin",
+        "depot_lattice\tbuiltin",
+        "hdnf\tpolicy",
+        "hdnf_no_per\tpolicy",
+        "hdnf_no_backbone\tpolicy",
+        "maddpg\tpolicy",
+        "matd3_2d\tpolicy",
+    ] {
+        assert!(
+            out.lines().any(|l| l == name),
+            "`hdnf deployers` lists {name:?}: {out}"
+        );
     }
     // The shipped policy plans the embedded example at 5000 m with 35 stations.
-    let s = tmp("learned.json", &hdnf(&["scenario", "--area", "5000", "--tasks", "30", "--seed", "100"]).1);
-    let (code, out, err) = hdnf(&["plan", "--scenario", s.to_str().unwrap(), "--deployer", "hdnf"]);
+    let s = tmp(
+        "learned.json",
+        &hdnf(&[
+            "scenario", "--area", "5000", "--tasks", "30", "--seed", "100",
+        ])
+        .1,
+    );
+    let (code, out, err) = hdnf(&[
+        "plan",
+        "--scenario",
+        s.to_str().unwrap(),
+        "--deployer",
+        "hdnf",
+    ]);
     assert_eq!(code, 0, "{err}");
     let r: serde_json::Value = serde_json::from_str(&out).unwrap();
     let bs = r["deployment"]["bs"].as_array().unwrap().len();
@@ -183,40 +310,109 @@ fn learned_deployers_are_listed_and_plan() {
 #[test]
 fn a_policy_file_plans_as_the_shipped_policy_it_holds() {
     let file = concat!(env!("CARGO_MANIFEST_DIR"), "/../models/hdnf.onnx");
-    let s = tmp("file-policy.json", &hdnf(&["scenario", "--area", "3000", "--tasks", "10", "--seed", "7"]).1);
+    let s = tmp(
+        "file-policy.json",
+        &hdnf(&["scenario", "--area", "3000", "--tasks", "10", "--seed", "7"]).1,
+    );
     let plan = |deployer: &str| -> serde_json::Value {
-        let (code, out, err) = hdnf(&["plan", "--scenario", s.to_str().unwrap(), "--deployer", deployer]);
+        let (code, out, err) = hdnf(&[
+            "plan",
+            "--scenario",
+            s.to_str().unwrap(),
+            "--deployer",
+            deployer,
+        ]);
         assert_eq!(code, 0, "{deployer}: {err}");
         serde_json::from_str(&out).unwrap()
     };
     let (named, from_file) = (plan("hdnf"), plan(file));
     assert_eq!(named["deployment"], from_file["deployment"]);
-    assert_eq!(named["metrics"]["success_rate"], from_file["metrics"]["success_rate"]);
+    assert_eq!(
+        named["metrics"]["success_rate"],
+        from_file["metrics"]["success_rate"]
+    );
     // A missing file, and a file that is no ONNX model, are input errors.
-    check_bad(&["plan", "--example", "--deployer", "/nonexistent/p.onnx"], "--deployer");
+    check_bad(
+        &["plan", "--example", "--deployer", "/nonexistent/p.onnx"],
+        "--deployer",
+    );
     let junk = tmp("junk.onnx", "not a model");
-    check_bad(&["plan", "--example", "--deployer", junk.to_str().unwrap()], "--deployer");
-    check_bad(&["compare", "--seeds", "1", "--deployers", junk.to_str().unwrap()], "--deployers");
+    check_bad(
+        &["plan", "--example", "--deployer", junk.to_str().unwrap()],
+        "--deployer",
+    );
+    check_bad(
+        &[
+            "compare",
+            "--seeds",
+            "1",
+            "--deployers",
+            junk.to_str().unwrap(),
+        ],
+        "--deployers",
+    );
 }
 
 #[test]
 fn train_rejects_bad_flags_with_exit_2() {
     check_bad(&["train", "--deployer", "nope"], "--deployer");
-    check_bad(&["train", "--deployer", "hdnf", "--episodes", "0"], "--episodes");
+    check_bad(
+        &["train", "--deployer", "hdnf", "--episodes", "0"],
+        "--episodes",
+    );
     check_bad(&["train", "--deployer", "hdnf", "--out", "x.txt"], "--out");
-    check_bad(&["train", "--deployer", "hdnf", "--reward-scale", "0"], "--reward-scale");
-    check_bad(&["train", "--deployer", "hdnf", "--sigma-final", "2"], "--sigma-final");
-    check_bad(&["train", "--deployer", "hdnf", "--priority-cap", "0"], "--priority-cap");
-    check_bad(&["train", "--deployer", "hdnf", "--actor-lr-final", "2"], "--actor-lr-final");
-    check_bad(&["train", "--deployer", "hdnf", "--guide", "north"], "--guide");
-    check_bad(&["train", "--deployer", "hdnf", "--start-pitch-m", "0"], "--start-pitch-m");
-    check_bad(&["train", "--deployer", "hdnf", "--delta-safe-m", "0"], "--delta-safe-m");
-    check_bad(&["train", "--deployer", "hdnf", "--select", "best"], "--select");
-    check_bad(&["train", "--deployer", "hdnf", "--actor-lr-decay-episodes", "0"], "--actor-lr-decay-episodes");
-    check_bad(&["train", "--deployer", "hdnf", "--validation-scenarios", "0"], "--validation-scenarios");
+    check_bad(
+        &["train", "--deployer", "hdnf", "--reward-scale", "0"],
+        "--reward-scale",
+    );
+    check_bad(
+        &["train", "--deployer", "hdnf", "--sigma-final", "2"],
+        "--sigma-final",
+    );
+    check_bad(
+        &["train", "--deployer", "hdnf", "--priority-cap", "0"],
+        "--priority-cap",
+    );
+    check_bad(
+        &["train", "--deployer", "hdnf", "--actor-lr-final", "2"],
+        "--actor-lr-final",
+    );
+    check_bad(
+        &["train", "--deployer", "hdnf", "--guide", "north"],
+        "--guide",
+    );
+    check_bad(
+        &["train", "--deployer", "hdnf", "--start-pitch-m", "0"],
+        "--start-pitch-m",
+    );
+    check_bad(
+        &["train", "--deployer", "hdnf", "--delta-safe-m", "0"],
+        "--delta-safe-m",
+    );
+    check_bad(
+        &["train", "--deployer", "hdnf", "--select", "best"],
+        "--select",
+    );
+    check_bad(
+        &[
+            "train",
+            "--deployer",
+            "hdnf",
+            "--actor-lr-decay-episodes",
+            "0",
+        ],
+        "--actor-lr-decay-episodes",
+    );
+    check_bad(
+        &["train", "--deployer", "hdnf", "--validation-scenarios", "0"],
+        "--validation-scenarios",
+    );
     let empty = std::env::temp_dir().join(format!("hdnf-no-logs-{}", std::process::id()));
     std::fs::create_dir_all(&empty).unwrap();
-    check_bad(&["train-figures", "--logs", empty.to_str().unwrap()], "--logs");
+    check_bad(
+        &["train-figures", "--logs", empty.to_str().unwrap()],
+        "--logs",
+    );
 }
 
 #[test]
@@ -225,14 +421,33 @@ fn compare_can_use_the_link_level_c2_model() {
     std::fs::create_dir_all(&dir).unwrap();
     let success = |extra: &[&str], name: &str| -> f64 {
         let csv = dir.join(name);
-        let mut args = vec!["compare", "--seeds", "3", "--areas", "3000", "--deployers", "grid", "--interference", "orthogonal", "--csv", csv.to_str().unwrap()];
+        let mut args = vec![
+            "compare",
+            "--seeds",
+            "3",
+            "--areas",
+            "3000",
+            "--deployers",
+            "grid",
+            "--interference",
+            "orthogonal",
+            "--csv",
+            csv.to_str().unwrap(),
+        ];
         args.extend_from_slice(extra);
         let (code, _, err) = hdnf(&args);
         assert_eq!(code, 0, "{err}");
         let text = std::fs::read_to_string(&csv).unwrap();
         let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
         let k = header.iter().position(|h| *h == "success_rate").unwrap();
-        text.lines().nth(1).unwrap().split(',').nth(k).unwrap().parse().unwrap()
+        text.lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .nth(k)
+            .unwrap()
+            .parse()
+            .unwrap()
     };
     // The grid's stations do not reach the depot: end to end they relay nothing, link-level
     // they serve.

@@ -14,12 +14,24 @@ use common::http;
 use serde_json::{Value, json};
 
 fn free_port() -> u16 {
-    TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
+    TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
 }
 
 fn start(addr: SocketAddr, data: &std::path::Path) -> Child {
     Command::new(env!("CARGO_BIN_EXE_hdnf"))
-        .args(["serve", "--addr", &addr.to_string(), "--data", data.to_str().unwrap(), "--workers", "2"])
+        .args([
+            "serve",
+            "--addr",
+            &addr.to_string(),
+            "--data",
+            data.to_str().unwrap(),
+            "--workers",
+            "2",
+        ])
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
@@ -29,13 +41,21 @@ fn start(addr: SocketAddr, data: &std::path::Path) -> Child {
 async fn wait_up(addr: SocketAddr) {
     let t0 = Instant::now();
     while http(addr, "GET", "/healthz", None).await.map(|r| r.0).ok() != Some(200) {
-        assert!(t0.elapsed() < Duration::from_secs(30), "server did not come up");
+        assert!(
+            t0.elapsed() < Duration::from_secs(30),
+            "server did not come up"
+        );
         tokio::time::sleep(Duration::from_millis(50)).await;
     }
 }
 
 fn scenario(seed: u64) -> Value {
-    let s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec { area_m: 3000.0, tasks: 20, max_bs: 12, seed });
+    let s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec {
+        area_m: 3000.0,
+        tasks: 20,
+        max_bs: 12,
+        seed,
+    });
     serde_json::to_value(s).unwrap()
 }
 
@@ -57,9 +77,14 @@ async fn kill_9_loses_no_accepted_job() {
     let mut jobs = Vec::new();
     for seed in 0..8u64 {
         let body = json!({"scenario": scenario(seed)}).to_string();
-        let (status, _, b) = http(addr, "POST", "/api/v1/jobs", Some(&body)).await.unwrap();
+        let (status, _, b) = http(addr, "POST", "/api/v1/jobs", Some(&body))
+            .await
+            .unwrap();
         assert_eq!(status, 202, "{b}");
-        let id = serde_json::from_str::<Value>(&b).unwrap()["id"].as_str().unwrap().to_string();
+        let id = serde_json::from_str::<Value>(&b).unwrap()["id"]
+            .as_str()
+            .unwrap()
+            .to_string();
         jobs.push((seed, id));
     }
     // Wait until something runs, then crash.
@@ -68,7 +93,10 @@ async fn kill_9_loses_no_accepted_job() {
         let (_, _, b) = http(addr, "GET", "/healthz", None).await.unwrap();
         let h: Value = serde_json::from_str(&b).unwrap();
         if h["running"].as_u64().unwrap_or(0) > 0 {
-            assert!(h["queued"].as_u64().unwrap_or(0) > 0, "jobs are still queued at the crash");
+            assert!(
+                h["queued"].as_u64().unwrap_or(0) > 0,
+                "jobs are still queued at the crash"
+            );
             break;
         }
         assert!(t0.elapsed() < Duration::from_secs(30));
@@ -82,24 +110,38 @@ async fn kill_9_loses_no_accepted_job() {
     for (seed, id) in &jobs {
         let t0 = Instant::now();
         let got = loop {
-            let (status, _, b) = http(addr, "GET", &format!("/api/v1/jobs/{id}/result"), None).await.unwrap();
+            let (status, _, b) = http(addr, "GET", &format!("/api/v1/jobs/{id}/result"), None)
+                .await
+                .unwrap();
             if status == 200 {
                 break serde_json::from_str::<Value>(&b).unwrap();
             }
             assert_eq!(status, 409, "job {id}: {b}");
-            assert!(t0.elapsed() < Duration::from_secs(120), "job {id} never completed after the restart");
+            assert!(
+                t0.elapsed() < Duration::from_secs(120),
+                "job {id} never completed after the restart"
+            );
             tokio::time::sleep(Duration::from_millis(50)).await;
         };
         let s: hdnf_core::scenario::Scenario = serde_json::from_value(scenario(*seed)).unwrap();
         let dep = hdnf_core::deploy::builtin(hdnf_core::deploy::DEFAULT_DEPLOYER).unwrap();
-        let clean = hdnf_core::plan::plan(&s, dep.as_ref(), &Default::default(), &mut |_| true).unwrap();
+        let clean =
+            hdnf_core::plan::plan(&s, dep.as_ref(), &Default::default(), &mut |_| true).unwrap();
         // Both through the same JSON text, so that only the plans can differ.
         let clean: Value = serde_json::from_str(&serde_json::to_string(&clean).unwrap()).unwrap();
         let (got, clean) = (strip(got), strip(clean));
         if got != clean {
             let (g, c) = (got.to_string(), clean.to_string());
-            let at = g.bytes().zip(c.bytes()).position(|(a, b)| a != b).unwrap_or(0);
-            panic!("job {id} (seed {seed}) differs from a run without the crash at byte {at}: {} vs {}", &g[at.saturating_sub(80)..(at + 80).min(g.len())], &c[at.saturating_sub(80)..(at + 80).min(c.len())]);
+            let at = g
+                .bytes()
+                .zip(c.bytes())
+                .position(|(a, b)| a != b)
+                .unwrap_or(0);
+            panic!(
+                "job {id} (seed {seed}) differs from a run without the crash at byte {at}: {} vs {}",
+                &g[at.saturating_sub(80)..(at + 80).min(g.len())],
+                &c[at.saturating_sub(80)..(at + 80).min(c.len())]
+            );
         }
     }
     server.kill().unwrap();
@@ -119,21 +161,43 @@ async fn sigterm_is_graceful_and_keeps_the_queue() {
     let mut ids = Vec::new();
     for seed in 10..16u64 {
         let body = json!({"scenario": scenario(seed)}).to_string();
-        let (status, _, b) = http(addr, "POST", "/api/v1/jobs", Some(&body)).await.unwrap();
+        let (status, _, b) = http(addr, "POST", "/api/v1/jobs", Some(&body))
+            .await
+            .unwrap();
         assert_eq!(status, 202, "{b}");
-        ids.push(serde_json::from_str::<Value>(&b).unwrap()["id"].as_str().unwrap().to_string());
+        ids.push(
+            serde_json::from_str::<Value>(&b).unwrap()["id"]
+                .as_str()
+                .unwrap()
+                .to_string(),
+        );
     }
     // An open SSE stream on the last job (still queued): the shutdown must end it.
     let last = ids.last().unwrap().clone();
-    let stream = tokio::spawn(async move { http(addr, "GET", &format!("/api/v1/jobs/{last}/events"), None).await });
+    let stream = tokio::spawn(async move {
+        http(addr, "GET", &format!("/api/v1/jobs/{last}/events"), None).await
+    });
     tokio::time::sleep(Duration::from_millis(200)).await;
     let t0 = Instant::now();
-    let status = Command::new("kill").args(["-TERM", &server.id().to_string()]).status().unwrap();
+    let status = Command::new("kill")
+        .args(["-TERM", &server.id().to_string()])
+        .status()
+        .unwrap();
     assert!(status.success());
-    let exit = tokio::task::spawn_blocking(move || server.wait()).await.unwrap().unwrap();
+    let exit = tokio::task::spawn_blocking(move || server.wait())
+        .await
+        .unwrap()
+        .unwrap();
     assert!(exit.success(), "graceful exit, got {exit:?}");
-    assert!(t0.elapsed() < Duration::from_secs(15), "stopped within the grace period");
-    let (code, _, _) = tokio::time::timeout(Duration::from_secs(5), stream).await.expect("the SSE stream ended").unwrap().unwrap();
+    assert!(
+        t0.elapsed() < Duration::from_secs(15),
+        "stopped within the grace period"
+    );
+    let (code, _, _) = tokio::time::timeout(Duration::from_secs(5), stream)
+        .await
+        .expect("the SSE stream ended")
+        .unwrap()
+        .unwrap();
     assert_eq!(code, 200);
 
     let mut server = start(addr, &data);
@@ -141,12 +205,17 @@ async fn sigterm_is_graceful_and_keeps_the_queue() {
     for id in &ids {
         let t0 = Instant::now();
         loop {
-            let (status, _, b) = http(addr, "GET", &format!("/api/v1/jobs/{id}/result"), None).await.unwrap();
+            let (status, _, b) = http(addr, "GET", &format!("/api/v1/jobs/{id}/result"), None)
+                .await
+                .unwrap();
             if status == 200 {
                 break;
             }
             assert_eq!(status, 409, "job {id}: {b}");
-            assert!(t0.elapsed() < Duration::from_secs(120), "job {id} never completed after the restart");
+            assert!(
+                t0.elapsed() < Duration::from_secs(120),
+                "job {id} never completed after the restart"
+            );
             tokio::time::sleep(Duration::from_millis(50)).await;
         }
     }

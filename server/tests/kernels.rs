@@ -19,17 +19,24 @@ use hdnf_core::generator::PAPER_CONFIGS;
 
 fn hdnf(args: &[&str], env: &[(&str, &str)]) -> String {
     let mut c = Command::new(env!("CARGO_BIN_EXE_hdnf"));
-    c.args(args).env_remove("HDNF_POLICY_KERNELS").env_remove("TRACT_CPU_ISA");
+    c.args(args)
+        .env_remove("HDNF_POLICY_KERNELS")
+        .env_remove("TRACT_CPU_ISA");
     for (k, v) in env {
         c.env(k, v);
     }
     let out = c.output().expect("run hdnf");
-    assert!(out.status.success(), "hdnf {args:?} {env:?}: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "hdnf {args:?} {env:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
 /// tract's `TRACT_CPU_ISA` edit that leaves an x86-64 CPU with its baseline only.
-const X86_BASELINE: &str = "-avx,-avx2,-fma,-f16c,-avx512f,-avx512vnni,-avx512fp16,-avxvnni,-amx-int8,-amx-bf16";
+const X86_BASELINE: &str =
+    "-avx,-avx2,-fma,-f16c,-avx512f,-avx512vnni,-avx512fp16,-avxvnni,-amx-int8,-amx-bf16";
 
 fn dir() -> PathBuf {
     let d = std::env::temp_dir().join(format!("hdnf-kernels-test-{}", std::process::id()));
@@ -50,7 +57,18 @@ fn plans(env: &[(&str, &str)]) -> BTreeMap<(String, u32), serde_json::Value> {
     let mut jobs = Vec::new();
     for (area, max_bs) in PAPER_CONFIGS {
         let s = d.join(format!("s{area}.json"));
-        let text = hdnf(&["scenario", "--area", &area.to_string(), "--max-bs", &max_bs.to_string(), "--seed", "0"], &[]);
+        let text = hdnf(
+            &[
+                "scenario",
+                "--area",
+                &area.to_string(),
+                "--max-bs",
+                &max_bs.to_string(),
+                "--seed",
+                "0",
+            ],
+            &[],
+        );
         std::fs::write(&s, text).expect("write scenario");
         for p in &policies {
             jobs.push((p.clone(), area as u32, s.clone()));
@@ -63,8 +81,13 @@ fn plans(env: &[(&str, &str)]) -> BTreeMap<(String, u32), serde_json::Value> {
             sc.spawn(|| {
                 loop {
                     let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    let Some((p, area, s)) = jobs.get(i) else { break };
-                    let text = hdnf(&["plan", "--scenario", s.to_str().unwrap(), "--deployer", p], env);
+                    let Some((p, area, s)) = jobs.get(i) else {
+                        break;
+                    };
+                    let text = hdnf(
+                        &["plan", "--scenario", s.to_str().unwrap(), "--deployer", p],
+                        env,
+                    );
                     let mut v: serde_json::Value = serde_json::from_str(&text).expect("plan JSON");
                     v.as_object_mut().expect("object").remove("timings_ms");
                     out.lock().unwrap().insert((p.clone(), *area), v);
@@ -80,19 +103,33 @@ fn policy_plans_are_the_same_on_every_x86_64_cpu() {
     let portable = plans(&[]);
     assert_eq!(portable.len(), 25);
     if cfg!(target_arch = "x86_64") {
-        let baseline = plans(&[("HDNF_POLICY_KERNELS", "native"), ("TRACT_CPU_ISA", X86_BASELINE)]);
+        let baseline = plans(&[
+            ("HDNF_POLICY_KERNELS", "native"),
+            ("TRACT_CPU_ISA", X86_BASELINE),
+        ]);
         for (k, v) in &portable {
-            assert!(baseline[k] == *v, "{k:?}: the portable plan differs from tract's on a baseline x86-64 CPU");
+            assert!(
+                baseline[k] == *v,
+                "{k:?}: the portable plan differs from tract's on a baseline x86-64 CPU"
+            );
         }
     }
     // This CPU's own kernels: other last bits, so other deployments. (If tract ever ignored
     // the portable selection, the two would agree and this would fail.)
     let native = plans(&[("HDNF_POLICY_KERNELS", "native")]);
-    let moved = portable.iter().filter(|(k, v)| native[*k]["deployment"] != v["deployment"]).count();
-    eprintln!("with this CPU's own kernels, {moved} of 25 deployments differ from the portable ones");
+    let moved = portable
+        .iter()
+        .filter(|(k, v)| native[*k]["deployment"] != v["deployment"])
+        .count();
+    eprintln!(
+        "with this CPU's own kernels, {moved} of 25 deployments differ from the portable ones"
+    );
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx") {
-        assert!(moved > 0, "the native kernels gave the portable deployments: is the selection in force?");
+        assert!(
+            moved > 0,
+            "the native kernels gave the portable deployments: is the selection in force?"
+        );
     }
 }
 
@@ -105,5 +142,8 @@ fn a_bad_kernel_selection_exits_2() {
         .expect("run hdnf");
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(err.contains("HDNF_POLICY_KERNELS") && err.lines().count() == 1, "{err}");
+    assert!(
+        err.contains("HDNF_POLICY_KERNELS") && err.lines().count() == 1,
+        "{err}"
+    );
 }

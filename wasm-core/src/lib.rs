@@ -17,7 +17,11 @@ use hdnf_core::scenario::{Deployment, InputError, Scenario, parse_json};
 use wasm_bindgen::prelude::*;
 
 fn input_error(what: &str, e: InputError) -> JsError {
-    let first = e.errors.first().map(|f| format!("{what}{}: {}", f.pointer(), f.message)).unwrap_or_else(|| format!("{what}: {e}"));
+    let first = e
+        .errors
+        .first()
+        .map(|f| format!("{what}{}: {}", f.pointer(), f.message))
+        .unwrap_or_else(|| format!("{what}: {e}"));
     JsError::new(&first)
 }
 
@@ -34,7 +38,9 @@ fn scenario(text: &str) -> Result<Scenario, JsError> {
 }
 
 fn stations(text: &str, s: &Scenario) -> Result<Vec<[f64; 3]>, JsError> {
-    let d = Deployment { bs: parse_json(text).map_err(|e| input_error("bs", e))? };
+    let d = Deployment {
+        bs: parse_json(text).map_err(|e| input_error("bs", e))?,
+    };
     d.validate(s).map_err(|e| input_error("", e))?;
     Ok(d.bs)
 }
@@ -59,7 +65,14 @@ pub fn validate_scenario(scenario_json: &str) -> String {
     }
     let errors: Vec<Problem> = match Scenario::from_json(scenario_json) {
         Ok(_) => Vec::new(),
-        Err(e) => e.errors.iter().map(|f| Problem { pointer: f.pointer(), detail: f.message.clone() }).collect(),
+        Err(e) => e
+            .errors
+            .iter()
+            .map(|f| Problem {
+                pointer: f.pointer(),
+                detail: f.message.clone(),
+            })
+            .collect(),
     };
     serde_json::to_string(&errors).unwrap_or_else(|_| "[]".into())
 }
@@ -67,7 +80,12 @@ pub fn validate_scenario(scenario_json: &str) -> String {
 /// The best C2 SINR (dB) on an `n × n` grid at `alt_m` over the depot and the stations
 /// (`[[x, y, h], ...]`) the backhaul joins to it: `value[iy·n + ix]` at the cell centres.
 #[wasm_bindgen]
-pub fn sinr_slice(scenario_json: &str, bs_json: &str, alt_m: f64, n: usize) -> Result<Vec<f32>, JsError> {
+pub fn sinr_slice(
+    scenario_json: &str,
+    bs_json: &str,
+    alt_m: f64,
+    n: usize,
+) -> Result<Vec<f32>, JsError> {
     let s = scenario(scenario_json)?;
     let bs = stations(bs_json, &s)?;
     let ch = Channel::new(&s);
@@ -86,11 +104,18 @@ impl Replanner {
     /// Plans every route on the stations `bs_json` (`[[x, y, h], ...]`); `routes_json` is
     /// `[[task id, ...], ...]`, as `result.uavs[i].tasks`.
     #[wasm_bindgen(constructor)]
-    pub fn new(scenario_json: &str, bs_json: &str, routes_json: &str) -> Result<Replanner, JsError> {
+    pub fn new(
+        scenario_json: &str,
+        bs_json: &str,
+        routes_json: &str,
+    ) -> Result<Replanner, JsError> {
         let s = scenario(scenario_json)?;
         let bs = stations(bs_json, &s)?;
-        let routes: Vec<Vec<u64>> = parse_json(routes_json).map_err(|e| input_error("routes", e))?;
-        Ok(Replanner { inner: replan::Replanner::new(&s, &bs, &routes).map_err(replan_error)? })
+        let routes: Vec<Vec<u64>> =
+            parse_json(routes_json).map_err(|e| input_error("routes", e))?;
+        Ok(Replanner {
+            inner: replan::Replanner::new(&s, &bs, &routes).map_err(replan_error)?,
+        })
     }
 
     /// The current state: `{deployment: {bs, reaches_depot, links}, uavs, metrics, stats}`.
@@ -101,14 +126,20 @@ impl Replanner {
     /// Moves station `i` (clamped into the area and `ecsn.alt_m`) and re-plans; returns
     /// [`Replanner::result`].
     pub fn move_station(&mut self, i: usize, x: f64, y: f64, h: f64) -> Result<String, JsError> {
-        let r = self.inner.move_station(i, [x, y, h]).map_err(replan_error)?;
+        let r = self
+            .inner
+            .move_station(i, [x, y, h])
+            .map_err(replan_error)?;
         to_json(r)
     }
 
     /// One step of a drag of station `i`: as [`Replanner::move_station`], with `S_max` of
     /// eq. 33 held from before the drag (`hdnf_core::replan::Replanner::drag_station`).
     pub fn drag_station(&mut self, i: usize, x: f64, y: f64, h: f64) -> Result<String, JsError> {
-        let r = self.inner.drag_station(i, [x, y, h]).map_err(replan_error)?;
+        let r = self
+            .inner
+            .drag_station(i, [x, y, h])
+            .map_err(replan_error)?;
         to_json(r)
     }
 

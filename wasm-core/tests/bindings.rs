@@ -39,12 +39,18 @@ fn max_diff(a: &Value, b: &Value, path: &str) -> f64 {
         (Value::Number(x), Value::Number(y)) => (x.as_f64().unwrap() - y.as_f64().unwrap()).abs(),
         (Value::Array(x), Value::Array(y)) => {
             assert_eq!(x.len(), y.len(), "{path}: lengths differ");
-            x.iter().zip(y).enumerate().map(|(i, (p, q))| max_diff(p, q, &format!("{path}/{i}"))).fold(0.0, f64::max)
+            x.iter()
+                .zip(y)
+                .enumerate()
+                .map(|(i, (p, q))| max_diff(p, q, &format!("{path}/{i}")))
+                .fold(0.0, f64::max)
         }
         (Value::Object(x), Value::Object(y)) => {
             let (kx, ky): (Vec<_>, Vec<_>) = (x.keys().collect(), y.keys().collect());
             assert_eq!(kx, ky, "{path}: keys differ");
-            x.iter().map(|(k, v)| max_diff(v, &y[k], &format!("{path}/{k}"))).fold(0.0, f64::max)
+            x.iter()
+                .map(|(k, v)| max_diff(v, &y[k], &format!("{path}/{k}")))
+                .fold(0.0, f64::max)
         }
         _ => {
             assert_eq!(a, b, "{path}");
@@ -55,15 +61,25 @@ fn max_diff(a: &Value, b: &Value, path: &str) -> f64 {
 
 #[wasm_bindgen_test]
 fn evaluate_equals_native_cli_on_conformance_vectors() {
-    let manifest = env("HDNF_WASM_VECTORS").expect("HDNF_WASM_VECTORS must name the manifest that scripts/wasm-test.sh writes");
+    let manifest = env("HDNF_WASM_VECTORS")
+        .expect("HDNF_WASM_VECTORS must name the manifest that scripts/wasm-test.sh writes");
     let cases: Vec<Value> = serde_json::from_str(&read(&manifest)).unwrap();
-    assert!(cases.len() >= 6, "expected the 6 shared vectors, got {}", cases.len());
+    assert!(
+        cases.len() >= 6,
+        "expected the 6 shared vectors, got {}",
+        cases.len()
+    );
     for c in &cases {
         let name = c["name"].as_str().unwrap();
         let scenario = read(c["scenario"].as_str().unwrap());
         let deployment = read(c["deployment"].as_str().unwrap());
         let native: Value = serde_json::from_str(&read(c["native"].as_str().unwrap())).unwrap();
-        let wasm: Value = serde_json::from_str(&evaluate(&scenario, &deployment).map_err(|e| message(e.into())).unwrap()).unwrap();
+        let wasm: Value = serde_json::from_str(
+            &evaluate(&scenario, &deployment)
+                .map_err(|e| message(e.into()))
+                .unwrap(),
+        )
+        .unwrap();
         let d = max_diff(&wasm, &native, name);
         // The same code, and the same `libm` on both targets: the same bits.
         assert!(d == 0.0, "{name}: WASM and native evaluate differ by {d}");
@@ -72,7 +88,12 @@ fn evaluate_equals_native_cli_on_conformance_vectors() {
 }
 
 fn small_scenario() -> String {
-    let mut s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec { area_m: 2000.0, tasks: 6, max_bs: 6, seed: 3 });
+    let mut s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec {
+        area_m: 2000.0,
+        tasks: 6,
+        max_bs: 6,
+        seed: 3,
+    });
     s.sampling.grid_k = 30;
     serde_json::to_string(&s).unwrap()
 }
@@ -84,15 +105,33 @@ fn bad_input_names_the_field() {
     s["tasks"][1]["window_s"] = serde_json::json!([500.0, 100.0]);
     let text = s.to_string();
     let errors: Value = serde_json::from_str(&validate_scenario(&text)).unwrap();
-    let pointers: Vec<&str> = errors.as_array().unwrap().iter().map(|e| e["pointer"].as_str().unwrap()).collect();
+    let pointers: Vec<&str> = errors
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["pointer"].as_str().unwrap())
+        .collect();
     assert!(pointers.contains(&"/fleet/uavs"), "{pointers:?}");
     assert!(pointers.contains(&"/tasks/1/window_s"), "{pointers:?}");
     assert_eq!(validate_scenario(&small_scenario()), "[]");
     let e = message(evaluate(&text, r#"{"bs": []}"#).unwrap_err().into());
-    assert!(e.contains("/fleet/uavs") || e.contains("/tasks/1/window_s"), "{e}");
-    let e = message(Replanner::new(&small_scenario(), "[[1, 2]]", "[]").err().unwrap().into());
+    assert!(
+        e.contains("/fleet/uavs") || e.contains("/tasks/1/window_s"),
+        "{e}"
+    );
+    let e = message(
+        Replanner::new(&small_scenario(), "[[1, 2]]", "[]")
+            .err()
+            .unwrap()
+            .into(),
+    );
     assert!(e.starts_with("bs"), "{e}");
-    let e = message(Replanner::new(&small_scenario(), "[]", "[[999]]").err().unwrap().into());
+    let e = message(
+        Replanner::new(&small_scenario(), "[]", "[[999]]")
+            .err()
+            .unwrap()
+            .into(),
+    );
     assert!(e.contains("999"), "{e}");
 }
 
@@ -100,9 +139,21 @@ fn bad_input_names_the_field() {
 fn replanner_binding_matches_the_domain() {
     let text = small_scenario();
     let s = hdnf_core::scenario::Scenario::from_json(&text).unwrap();
-    let bs = vec![[500.0, 500.0, 100.0], [1200.0, 900.0, 120.0], [1500.0, 1500.0, 80.0]];
-    let routes: Vec<Vec<u64>> = vec![s.tasks.iter().map(|t| t.id).take(3).collect(), s.tasks.iter().map(|t| t.id).skip(3).collect()];
-    let mut r = Replanner::new(&text, &serde_json::to_string(&bs).unwrap(), &serde_json::to_string(&routes).unwrap()).unwrap();
+    let bs = vec![
+        [500.0, 500.0, 100.0],
+        [1200.0, 900.0, 120.0],
+        [1500.0, 1500.0, 80.0],
+    ];
+    let routes: Vec<Vec<u64>> = vec![
+        s.tasks.iter().map(|t| t.id).take(3).collect(),
+        s.tasks.iter().map(|t| t.id).skip(3).collect(),
+    ];
+    let mut r = Replanner::new(
+        &text,
+        &serde_json::to_string(&bs).unwrap(),
+        &serde_json::to_string(&routes).unwrap(),
+    )
+    .unwrap();
     let mut native = hdnf_core::replan::Replanner::new(&s, &bs, &routes).unwrap();
     let same = |js: String, n: &hdnf_core::replan::Replanned| {
         let a: Value = serde_json::from_str(&js).unwrap();
@@ -110,11 +161,23 @@ fn replanner_binding_matches_the_domain() {
         assert_eq!(a, b);
     };
     same(r.result().unwrap(), native.result());
-    same(r.move_station(1, 1300.0, 950.0, 110.0).unwrap(), native.move_station(1, [1300.0, 950.0, 110.0]).unwrap());
-    same(r.drag_station(0, 560.0, 470.0, 90.0).unwrap(), native.drag_station(0, [560.0, 470.0, 90.0]).unwrap());
+    same(
+        r.move_station(1, 1300.0, 950.0, 110.0).unwrap(),
+        native.move_station(1, [1300.0, 950.0, 110.0]).unwrap(),
+    );
+    same(
+        r.drag_station(0, 560.0, 470.0, 90.0).unwrap(),
+        native.drag_station(0, [560.0, 470.0, 90.0]).unwrap(),
+    );
     same(r.end_drag().unwrap(), native.end_drag());
     let z = r.sinr_slice(100.0, 20);
     assert_eq!(z.len(), 400);
-    let z2 = sinr_slice(&text, &serde_json::to_string(native.stations()).unwrap(), 100.0, 20).unwrap();
+    let z2 = sinr_slice(
+        &text,
+        &serde_json::to_string(native.stations()).unwrap(),
+        100.0,
+        20,
+    )
+    .unwrap();
     assert_eq!(z, z2);
 }

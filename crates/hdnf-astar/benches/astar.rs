@@ -178,7 +178,8 @@ fn bench(c: &mut Criterion) {
             })
             .expect("path");
         assert!(ours.feasible, "pair {s}->{g} must be feasible");
-        let (pf_nodes, pf_cost) = pathfinding_astar(&lattice, &hood, &distances, &classes, s, g).expect("pf");
+        let (pf_nodes, pf_cost) =
+            pathfinding_astar(&lattice, &hood, &distances, &classes, s, g).expect("pf");
         assert_eq!(ours.cost.to_bits(), pf_cost.0.to_bits(), "cost {s}->{g}");
         eprintln!(
             "pair {s}->{g}: cost {:.3}, {} nodes, {:.0} m, {} classes asked, same nodes as \
@@ -231,7 +232,8 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             let mut total = 0.0;
             for &(s, g) in &pairs {
-                let (_, cost) = pathfinding_astar(&lattice, &hood, &distances, &classes, s, g).expect("pf");
+                let (_, cost) =
+                    pathfinding_astar(&lattice, &hood, &distances, &classes, s, g).expect("pf");
                 total += cost.0;
             }
             black_box(total)

@@ -323,7 +323,10 @@ impl LatticeDistances {
         let moves: Vec<([usize; 3], f64)> = (1..8usize)
             .map(|m| {
                 let d = [m & 1, (m >> 1) & 1, (m >> 2) & 1];
-                (d, metric_length_m(lattice.cell_m, d[0] as i64, d[1] as i64, d[2] as i64))
+                (
+                    d,
+                    metric_length_m(lattice.cell_m, d[0] as i64, d[1] as i64, d[2] as i64),
+                )
             })
             .collect();
         let mut table = vec![f64::INFINITY; nx * ny * nz];
@@ -347,7 +350,13 @@ impl LatticeDistances {
         for v in &mut table {
             *v *= 1.0 - 1e-12;
         }
-        LatticeDistances { nx, ny, cell_m: lattice.cell_m, min_horizontal_layer: lattice.min_horizontal_layer, table }
+        LatticeDistances {
+            nx,
+            ny,
+            cell_m: lattice.cell_m,
+            min_horizontal_layer: lattice.min_horizontal_layer,
+            table,
+        }
     }
 
     /// The search's heuristic, metres: the shortest path from node coordinates `c` to `goal` on
@@ -359,7 +368,10 @@ impl LatticeDistances {
     /// diagonal for free.
     #[inline]
     pub fn to_goal(&self, c: [i64; 3], goal: [i64; 3]) -> f64 {
-        let (dx, dy) = (c[0].abs_diff(goal[0]) as usize, c[1].abs_diff(goal[1]) as usize);
+        let (dx, dy) = (
+            c[0].abs_diff(goal[0]) as usize,
+            c[1].abs_diff(goal[1]) as usize,
+        );
         if dx == 0 && dy == 0 {
             return self.get(0, 0, c[2].abs_diff(goal[2]) as usize);
         }
@@ -376,7 +388,10 @@ impl LatticeDistances {
         if dx >= self.nx || dy >= self.ny {
             return f64::INFINITY;
         }
-        self.table.get(dx + self.nx * (dy + self.ny * dz)).copied().unwrap_or(f64::INFINITY)
+        self.table
+            .get(dx + self.nx * (dy + self.ny * dz))
+            .copied()
+            .unwrap_or(f64::INFINITY)
     }
 
     /// [`Self::to_goal`] between nodes `a` and `b` of `lattice` (which must have this table's
@@ -384,7 +399,10 @@ impl LatticeDistances {
     pub fn between(&self, lattice: &Lattice, a: usize, b: usize) -> Option<f64> {
         let (ax, ay, az) = lattice.coords(a)?;
         let (bx, by, bz) = lattice.coords(b)?;
-        Some(self.to_goal([ax as i64, ay as i64, az as i64], [bx as i64, by as i64, bz as i64]))
+        Some(self.to_goal(
+            [ax as i64, ay as i64, az as i64],
+            [bx as i64, by as i64, bz as i64],
+        ))
     }
 
     fn fits(&self, lattice: &Lattice) -> bool {
@@ -616,15 +634,33 @@ impl OutagesToGo {
     /// `max_nodes` settled nodes, or `max_level0` settled at count 0. `blocked` is asked at most
     /// once per node, only for the nodes the BFS settles. The buffers of the last run are
     /// reused.
-    pub fn run(&mut self, hood: &Neighbourhood, goal: usize, mut blocked: impl FnMut(usize) -> bool, max_nodes: usize, max_level0: usize) {
+    pub fn run(
+        &mut self,
+        hood: &Neighbourhood,
+        goal: usize,
+        mut blocked: impl FnMut(usize) -> bool,
+        max_nodes: usize,
+        max_level0: usize,
+    ) {
         let len = hood.lattice().len();
-        reset_marked(&mut self.dist, &mut self.settled, &mut self.reached, len, u32::MAX);
+        reset_marked(
+            &mut self.dist,
+            &mut self.settled,
+            &mut self.reached,
+            len,
+            u32::MAX,
+        );
         self.deque.clear();
         self.cap = 0;
         if goal >= len {
             return;
         }
-        let (dist, settled, reached, deque) = (&mut self.dist, &mut self.settled, &mut self.reached, &mut self.deque);
+        let (dist, settled, reached, deque) = (
+            &mut self.dist,
+            &mut self.settled,
+            &mut self.reached,
+            &mut self.deque,
+        );
         dist[goal] = 0;
         reached.push(goal as u32);
         deque.push_back(goal as u32);
@@ -670,7 +706,13 @@ impl OutagesToGo {
 
 /// Makes per-node scratch arrays of `len` entries ready for a new run: resized (and filled with
 /// `init` / `false`) when the length differs, else reset only where the last run `reached`.
-fn reset_marked<T: Copy>(dist: &mut Vec<T>, settled: &mut Vec<bool>, reached: &mut Vec<u32>, len: usize, init: T) {
+fn reset_marked<T: Copy>(
+    dist: &mut Vec<T>,
+    settled: &mut Vec<bool>,
+    reached: &mut Vec<u32>,
+    len: usize,
+    init: T,
+) {
     if dist.len() != len {
         *dist = vec![init; len];
         *settled = vec![false; len];
@@ -758,9 +800,22 @@ impl ColumnCostToGo {
     /// lower bound, ≥ 0, on the penalty of any node of that column at a horizontal layer;
     /// `None` when none of them can be entered). `penalty` is asked at most once per column,
     /// only for the columns the search settles. The buffers of the last run are reused.
-    pub fn run(&mut self, lattice: &Lattice, start: usize, goal: usize, move_weight_per_m: f64, mut penalty: impl FnMut(usize) -> Option<f64>) {
+    pub fn run(
+        &mut self,
+        lattice: &Lattice,
+        start: usize,
+        goal: usize,
+        move_weight_per_m: f64,
+        mut penalty: impl FnMut(usize) -> Option<f64>,
+    ) {
         let columns = lattice.nx * lattice.ny;
-        reset_marked(&mut self.dist, &mut self.settled, &mut self.reached, columns, f64::INFINITY);
+        reset_marked(
+            &mut self.dist,
+            &mut self.settled,
+            &mut self.reached,
+            columns,
+            f64::INFINITY,
+        );
         self.heap.clear();
         self.cap = f64::INFINITY;
         self.goal = goal;
@@ -771,7 +826,10 @@ impl ColumnCostToGo {
         // The smallest extra length that a change of layer adds to a move between columns.
         let extra = [(1, 0), (0, 1), (1, 1)]
             .iter()
-            .map(|&(dx, dy)| metric_length_m(lattice.cell_m, dx, dy, 1) - metric_length_m(lattice.cell_m, dx, dy, 0))
+            .map(|&(dx, dy)| {
+                metric_length_m(lattice.cell_m, dx, dy, 1)
+                    - metric_length_m(lattice.cell_m, dx, dy, 0)
+            })
             .fold(f64::INFINITY, f64::min)
             .max(0.0);
         // As the distance heuristic: climb to `a = max(z, m)`, change layer to `b = max(z_goal, m)`
@@ -784,7 +842,12 @@ impl ColumnCostToGo {
             })
             .collect();
         // In the goal's column a path may also stay in it.
-        self.vertical_goal = self.vertical.iter().enumerate().map(|(z, &v)| v.min(w * cz * z.abs_diff(gz) as f64)).collect();
+        self.vertical_goal = self
+            .vertical
+            .iter()
+            .enumerate()
+            .map(|(z, &v)| v.min(w * cz * z.abs_diff(gz) as f64))
+            .collect();
         if columns == 0 || goal >= lattice.len() || start >= lattice.len() {
             return;
         }
@@ -875,7 +938,12 @@ impl ColumnCostToGo {
     /// the octile length on the columns, so `x` counts when that is below the bound at `c`. If
     /// no penalty falls in any column of `out`, every bound the search used is still below the
     /// new one, and the search's result stands (`hdnf_core::replan` relies on this).
-    pub fn shadow(&mut self, lattice: &Lattice, columns_asked: impl IntoIterator<Item = usize>, out: &mut [u64]) {
+    pub fn shadow(
+        &mut self,
+        lattice: &Lattice,
+        columns_asked: impl IntoIterator<Item = usize>,
+        out: &mut [u64],
+    ) {
         let columns = lattice.nx * lattice.ny;
         let w = self.move_weight_per_m;
         if self.dist.is_empty() || columns == 0 {
@@ -886,7 +954,10 @@ impl ColumnCostToGo {
         let (cx, cy) = (lattice.cell_m[0], lattice.cell_m[1]);
         let diag = metric_length_m(lattice.cell_m, 1, 1, 0);
         let octile = |c: usize| {
-            let (a, b) = ((c % lattice.nx).abs_diff(gx) as f64, (c / lattice.nx).abs_diff(gy) as f64);
+            let (a, b) = (
+                (c % lattice.nx).abs_diff(gx) as f64,
+                (c / lattice.nx).abs_diff(gy) as f64,
+            );
             let k = a.min(b);
             k * diag + (a - k) * cx + (b - k) * cy
         };
@@ -1213,7 +1284,10 @@ pub struct FallbackHint {
 
 impl Default for FallbackHint {
     fn default() -> FallbackHint {
-        FallbackHint { outage_floor: 0, max_expansions: usize::MAX }
+        FallbackHint {
+            outage_floor: 0,
+            max_expansions: usize::MAX,
+        }
     }
 }
 
@@ -1372,7 +1446,18 @@ impl Searcher {
         class: impl FnMut(usize) -> NodeClass,
         outage_bound: impl Fn(usize) -> u32,
     ) -> Result<Path, SearchError> {
-        self.search_runs(lattice, start, goal, move_weight_per_m, class, outage_bound, |_| 0.0, |_| {}, true, FallbackHint::default())
+        self.search_runs(
+            lattice,
+            start,
+            goal,
+            move_weight_per_m,
+            class,
+            outage_bound,
+            |_| 0.0,
+            |_| {},
+            true,
+            FallbackHint::default(),
+        )
     }
 
     /// [`Self::search_with_outage_bound`], calling `on_expand(v)` for every node the search
@@ -1462,11 +1547,29 @@ impl Searcher {
         let mut budget = hint.max_expansions;
         if feasible_run
             && !goal_blocked
-            && let RunOutcome::Found = self.run::<false>(&ctx, start, &mut class, &|_| 0, &cost_bound, &mut on_expand, 0, &mut budget)?
+            && let RunOutcome::Found = self.run::<false>(
+                &ctx,
+                start,
+                &mut class,
+                &|_| 0,
+                &cost_bound,
+                &mut on_expand,
+                0,
+                &mut budget,
+            )?
         {
             return Ok(self.reconstruct(lattice, start, goal, true));
         }
-        match self.run::<true>(&ctx, start, &mut class, &outage_bound, &|_| 0.0, &mut on_expand, hint.outage_floor, &mut budget)? {
+        match self.run::<true>(
+            &ctx,
+            start,
+            &mut class,
+            &outage_bound,
+            &|_| 0.0,
+            &mut on_expand,
+            hint.outage_floor,
+            &mut budget,
+        )? {
             RunOutcome::Found => {
                 let mut p = self.reconstruct(lattice, start, goal, false);
                 p.feasible = p.outage_nodes == 0;
@@ -1531,12 +1634,14 @@ impl Searcher {
             st.parent_move = NO_MOVE;
             st.stamp = open;
         }
-        if FALLBACK
-            && let Some(o) = outages.get_mut(start)
-        {
+        if FALLBACK && let Some(o) = outages.get_mut(start) {
             *o = 0;
         }
-        let start_o = if FALLBACK { outage_bound(start).max(outage_floor) } else { 0 };
+        let start_o = if FALLBACK {
+            outage_bound(start).max(outage_floor)
+        } else {
+            0
+        };
         heap.push::<FALLBACK>(start_o, start_h, 0.0, start as u32);
 
         while let Some(u) = heap.pop::<FALLBACK>() {
@@ -1601,16 +1706,18 @@ impl Searcher {
                 sv.g = g_v;
                 sv.parent_move = k as u8;
                 sv.stamp = open;
-                if FALLBACK
-                    && let Some(o) = outages.get_mut(v)
-                {
+                if FALLBACK && let Some(o) = outages.get_mut(v) {
                     *o = o_v;
                 }
                 let mut h = ctx.heuristic([c[0] + mv.d[0], c[1] + mv.d[1], c[2] + mv.d[2]]);
                 if !FALLBACK {
                     h = h.max(cost_bound(v));
                 }
-                let key_o = if FALLBACK { o_v.saturating_add(outage_bound(v)).max(outage_floor) } else { 0 };
+                let key_o = if FALLBACK {
+                    o_v.saturating_add(outage_bound(v)).max(outage_floor)
+                } else {
+                    0
+                };
                 heap.push::<FALLBACK>(key_o, g_v + h, g_v, v as u32);
             }
         }

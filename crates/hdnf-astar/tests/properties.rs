@@ -5,7 +5,10 @@ use std::cell::RefCell;
 use std::cmp::{Ordering, Reverse};
 use std::collections::{BinaryHeap, VecDeque};
 
-use hdnf_astar::{ColumnCostToGo, FallbackHint, Lattice, Neighbourhood, NodeClass, OutagesToGo, Path, SearchError, Searcher, astar};
+use hdnf_astar::{
+    ColumnCostToGo, FallbackHint, Lattice, Neighbourhood, NodeClass, OutagesToGo, Path,
+    SearchError, Searcher, astar,
+};
 use proptest::prelude::*;
 
 #[derive(Debug, Clone)]
@@ -334,7 +337,9 @@ fn outages_to_goal(c: &Case) -> Vec<u32> {
             }
         });
     }
-    dist.into_iter().map(|d| if d == u32::MAX { 0 } else { d }).collect()
+    dist.into_iter()
+        .map(|d| if d == u32::MAX { 0 } else { d })
+        .collect()
 }
 
 proptest! {
@@ -542,7 +547,8 @@ fn column_costs(c: &Case, pens: &[Option<f64>]) -> Vec<f64> {
                     continue;
                 }
                 let y = u as usize + l.nx * v as usize;
-                let len = ((dx as f64 * l.cell_m[0]).powi(2) + (dy as f64 * l.cell_m[1]).powi(2)).sqrt();
+                let len =
+                    ((dx as f64 * l.cell_m[0]).powi(2) + (dy as f64 * l.cell_m[1]).powi(2)).sqrt();
                 let nd = d + c.w * len + p;
                 if nd < dist[y] {
                     dist[y] = nd;

@@ -62,10 +62,20 @@ fn replay_session(rounds: usize) -> Vec<f64> {
         slice_alt_m: f64,
         moves: Vec<Step>,
     }
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/benches/replan_session_5000m.json");
-    let text = std::fs::read_to_string(std::env::var("REPLAN_SESSION").unwrap_or_else(|_| path.into())).expect("the session file");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/benches/replan_session_5000m.json"
+    );
+    let text =
+        std::fs::read_to_string(std::env::var("REPLAN_SESSION").unwrap_or_else(|_| path.into()))
+            .expect("the session file");
     let session: Session = serde_json::from_str(&text).expect("a session");
-    let s = generate(&GenSpec { area_m: 5000.0, tasks: 30, max_bs: 35, seed: 0 });
+    let s = generate(&GenSpec {
+        area_m: 5000.0,
+        tasks: 30,
+        max_bs: 35,
+        seed: 0,
+    });
     let d = deploy::builtin(DEFAULT_DEPLOYER).expect("default deployer");
     let p = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).expect("plan");
     let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();
@@ -86,18 +96,35 @@ fn replay_session(rounds: usize) -> Vec<f64> {
             std::hint::black_box(r.sinr_slice_db(session.slice_alt_m, 100));
             let ms = t.elapsed().as_secs_f64() * 1e3;
             // The fastest of the rounds: the machine's noise only ever adds.
-            worst[k] = if worst[k] == 0.0 { ms } else { worst[k].min(ms) };
+            worst[k] = if worst[k] == 0.0 {
+                ms
+            } else {
+                worst[k].min(ms)
+            };
         }
     }
     let mut order: Vec<usize> = (0..worst.len()).collect();
     order.sort_by(|&a, &b| worst[b].total_cmp(&worst[a]));
-    let slowest: Vec<String> = order.iter().take(5).map(|&k| format!("#{k} {} {:.1} ms {} legs", session.moves[k].kind, worst[k], legs[k])).collect();
+    let slowest: Vec<String> = order
+        .iter()
+        .take(5)
+        .map(|&k| {
+            format!(
+                "#{k} {} {:.1} ms {} legs",
+                session.moves[k].kind, worst[k], legs[k]
+            )
+        })
+        .collect();
     let max = quantile(&worst, 1.0);
     eprintln!(
         "the browser's 5000 m session ({} re-plans, fastest of {rounds} rounds each): median {:.1} ms, max {max:.1} ms ({} the target of {SESSION_TARGET_MS} ms); slowest {}",
         worst.len(),
         quantile(&worst, 0.5),
-        if max <= SESSION_TARGET_MS { "within" } else { "over" },
+        if max <= SESSION_TARGET_MS {
+            "within"
+        } else {
+            "over"
+        },
         slowest.join(", ")
     );
     worst
@@ -120,7 +147,12 @@ fn main() {
     let verify = std::env::var("REPLAN_VERIFY").is_ok_and(|v| v == "1");
     let mut floor_totals = [0usize; 2];
     for &seed in &seeds {
-        let s = generate(&GenSpec { area_m: 5000.0, tasks: 30, max_bs: 35, seed });
+        let s = generate(&GenSpec {
+            area_m: 5000.0,
+            tasks: 30,
+            max_bs: 35,
+            seed,
+        });
         let d = deploy::builtin(DEFAULT_DEPLOYER).expect("default deployer");
         let p = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).expect("plan");
         let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();
@@ -132,20 +164,33 @@ fn main() {
             scratch.push(t.elapsed().as_secs_f64() * 1e3);
         }
         let mut r = Replanner::new(&s, &bs, &routes).expect("replanner");
-        assert_eq!(r.result().uavs, p.uavs, "the re-planner does not reproduce the plan");
+        assert_eq!(
+            r.result().uavs,
+            p.uavs,
+            "the re-planner does not reproduce the plan"
+        );
         let (mut steps, mut ends, mut slices) = (Vec::new(), Vec::new(), Vec::new());
         let (mut legs, mut replanned, mut end_rebuilds) = (0usize, 0usize, 0usize);
         for (i, q) in bs.iter().enumerate().take(if full { bs.len() } else { 1 }) {
             for k in 1..=10 {
                 let to = [q[0] + 13.7 * k as f64, q[1] + 7.1 * k as f64, q[2]];
                 let t = Instant::now();
-                let out = if verify { r.move_station(i, to) } else { r.drag_station(i, to) }.expect("drag");
+                let out = if verify {
+                    r.move_station(i, to)
+                } else {
+                    r.drag_station(i, to)
+                }
+                .expect("drag");
                 steps.push(t.elapsed().as_secs_f64() * 1e3);
                 legs += out.stats.legs_total;
                 replanned += out.stats.legs_replanned;
                 if verify {
                     let fresh = Replanner::new(&s, r.stations(), &routes).expect("replanner");
-                    assert_eq!(r.result().uavs, fresh.result().uavs, "seed {seed}, station {i}, step {k}: the re-plan differs from planning from scratch");
+                    assert_eq!(
+                        r.result().uavs,
+                        fresh.result().uavs,
+                        "seed {seed}, station {i}, step {k}: the re-plan differs from planning from scratch"
+                    );
                 }
                 let t = Instant::now();
                 std::hint::black_box(r.sinr_slice_db(100.0, 100));
@@ -178,13 +223,24 @@ fn main() {
         cut[0][1] -= 450.0;
         let mut rejoined = cut.clone();
         let n = bs.len();
-        for (i, dx, dy) in [(3.min(n - 1), -750.0, -600.0), (7.min(n - 1), 675.0, 825.0), (12.min(n - 1), -600.0, 450.0)] {
+        for (i, dx, dy) in [
+            (3.min(n - 1), -750.0, -600.0),
+            (7.min(n - 1), 675.0, 825.0),
+            (12.min(n - 1), -600.0, 450.0),
+        ] {
             rejoined[i][0] += dx;
             rejoined[i][1] += dy;
         }
         rejoined[0] = bs[0];
-        let mut line = format!("seed {seed}: every leg from scratch (median of {}):", if full { 5 } else { 1 });
-        for (name, q) in [("as planned", &bs), ("backhaul cut at the depot", &cut), ("three stations moved, joined again", &rejoined)] {
+        let mut line = format!(
+            "seed {seed}: every leg from scratch (median of {}):",
+            if full { 5 } else { 1 }
+        );
+        for (name, q) in [
+            ("as planned", &bs),
+            ("backhaul cut at the depot", &cut),
+            ("three stations moved, joined again", &rejoined),
+        ] {
             let mut t = Vec::new();
             let mut outages = 0;
             for _ in 0..if full { 5 } else { 1 } {
@@ -193,7 +249,10 @@ fn main() {
                 t.push(t0.elapsed().as_secs_f64() * 1e3);
                 outages = r.result().metrics.outage_slots;
             }
-            line += &format!(" {name} {:.1} ms ({outages} outage slots);", quantile(&t, 0.5));
+            line += &format!(
+                " {name} {:.1} ms ({outages} outage slots);",
+                quantile(&t, 0.5)
+            );
         }
         eprintln!("{line}");
         // The penalty bound of long legs' feasible searches against none (the distance
@@ -208,11 +267,17 @@ fn main() {
                 set(&mut rp);
                 legs.clear();
                 for route in &routes {
-                    let tasks: Vec<&hdnf_core::scenario::Task> = route.iter().filter_map(|id| s.tasks.iter().find(|t| t.id == *id)).collect();
+                    let tasks: Vec<&hdnf_core::scenario::Task> = route
+                        .iter()
+                        .filter_map(|id| s.tasks.iter().find(|t| t.id == *id))
+                        .collect();
                     let payload: f64 = tasks.iter().map(|t| t.payload_kg).sum();
                     let w = s.weights.omega_e * s.fleet.energy_j_per_m_kg * payload;
                     let depot = [s.depot_m[0], s.depot_m[1]];
-                    let stops: Vec<[f64; 2]> = std::iter::once(depot).chain(tasks.iter().map(|t| t.pos_m)).chain(std::iter::once(depot)).collect();
+                    let stops: Vec<[f64; 2]> = std::iter::once(depot)
+                        .chain(tasks.iter().map(|t| t.pos_m))
+                        .chain(std::iter::once(depot))
+                        .collect();
                     for pair in stops.windows(2) {
                         legs.push(rp.plan_leg(pair[0], pair[1], w));
                     }
@@ -222,11 +287,20 @@ fn main() {
             }
             (quantile(&t, 0.5), expansions, legs)
         };
-        let toggles: [(&str, fn(&mut RoutePlanner, bool)); 2] =
-            [("penalty bound", |rp, on| rp.set_cost_bound(on)), ("outage floor", |rp, on| rp.set_outage_floor(on))];
+        let toggles: [(&str, fn(&mut RoutePlanner, bool)); 2] = [
+            ("penalty bound", |rp, on| rp.set_cost_bound(on)),
+            ("outage floor", |rp, on| rp.set_outage_floor(on)),
+        ];
         for (what, toggle) in toggles {
-            let mut line = format!("seed {seed}: every leg, A* only, {what} on / off (median of {}):", if full { 5 } else { 1 });
-            for (name, q) in [("as planned", &bs), ("backhaul cut", &cut), ("joined again", &rejoined)] {
+            let mut line = format!(
+                "seed {seed}: every leg, A* only, {what} on / off (median of {}):",
+                if full { 5 } else { 1 }
+            );
+            for (name, q) in [
+                ("as planned", &bs),
+                ("backhaul cut", &cut),
+                ("joined again", &rejoined),
+            ] {
                 let on = every_leg(q, &|rp| toggle(rp, true));
                 let off = every_leg(q, &|rp| toggle(rp, false));
                 assert!(on.2 == off.2, "{name}: the {what} changed a path");
@@ -234,10 +308,16 @@ fn main() {
                     floor_totals[0] += on.1;
                     floor_totals[1] += off.1;
                 }
-                line += &format!(" {name} {:.1} / {:.1} ms, {} / {} nodes expanded;", on.0, off.0, on.1, off.1);
+                line += &format!(
+                    " {name} {:.1} / {:.1} ms, {} / {} nodes expanded;",
+                    on.0, off.0, on.1, off.1
+                );
             }
             eprintln!("{line}");
         }
     }
-    eprintln!("seeds {seeds:?}: nodes expanded with the backhaul cut and joined again, all seeds: outage floor on {} / off {}", floor_totals[0], floor_totals[1]);
+    eprintln!(
+        "seeds {seeds:?}: nodes expanded with the backhaul cut and joined again, all seeds: outage floor on {} / off {}",
+        floor_totals[0], floor_totals[1]
+    );
 }

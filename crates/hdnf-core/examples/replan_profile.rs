@@ -27,19 +27,46 @@ fn hot(r: &mut Replanner, i: usize, to: [f64; 3], end: bool) -> Step {
 #[inline(never)]
 fn timed(r: &mut Replanner, i: usize, to: [f64; 3], end: bool) -> Step {
     let t = Instant::now();
-    let out = if end { r.end_drag().clone() } else { r.drag_station(i, to).expect("drag").clone() };
-    (t.elapsed().as_secs_f64() * 1e3, out.stats.legs_replanned, out.stats.reason)
+    let out = if end {
+        r.end_drag().clone()
+    } else {
+        r.drag_station(i, to).expect("drag").clone()
+    };
+    (
+        t.elapsed().as_secs_f64() * 1e3,
+        out.stats.legs_replanned,
+        out.stats.reason,
+    )
 }
 
 #[inline(never)]
-fn step(r: &mut Replanner, i: usize, to: [f64; 3], end: bool, k: usize, hot_at: Option<usize>) -> Step {
-    if hot_at == Some(k) { hot(r, i, to, end) } else { timed(r, i, to, end) }
+fn step(
+    r: &mut Replanner,
+    i: usize,
+    to: [f64; 3],
+    end: bool,
+    k: usize,
+    hot_at: Option<usize>,
+) -> Step {
+    if hot_at == Some(k) {
+        hot(r, i, to, end)
+    } else {
+        timed(r, i, to, end)
+    }
 }
 
 fn main() {
-    let seed: u64 = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(0);
+    let seed: u64 = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(0);
     let hot_at: Option<usize> = std::env::var("HOT").ok().and_then(|v| v.parse().ok());
-    let s = generate(&GenSpec { area_m: 5000.0, tasks: 30, max_bs: 35, seed });
+    let s = generate(&GenSpec {
+        area_m: 5000.0,
+        tasks: 30,
+        max_bs: 35,
+        seed,
+    });
     let d = deploy::builtin(DEFAULT_DEPLOYER).expect("the default deployer");
     let p = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).expect("a plan");
     let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();
@@ -47,11 +74,24 @@ fn main() {
     let mut r = Replanner::new(&s, &bs, &routes).expect("a re-planner");
     let n = bs.len();
     let mut log = Vec::new();
-    for (i, dx, dy) in [(0usize, 900.0, -450.0), (3.min(n - 1), -750.0, -600.0), (7.min(n - 1), 675.0, 825.0), (12.min(n - 1), -600.0, 450.0), (0, -900.0, 450.0)] {
+    for (i, dx, dy) in [
+        (0usize, 900.0, -450.0),
+        (3.min(n - 1), -750.0, -600.0),
+        (7.min(n - 1), 675.0, 825.0),
+        (12.min(n - 1), -600.0, 450.0),
+        (0, -900.0, 450.0),
+    ] {
         let q = r.stations()[i];
         for k in 1..=15 {
             let f = k as f64 / 15.0;
-            let x = step(&mut r, i, [q[0] + dx * f, q[1] + dy * f, q[2]], false, log.len(), hot_at);
+            let x = step(
+                &mut r,
+                i,
+                [q[0] + dx * f, q[1] + dy * f, q[2]],
+                false,
+                log.len(),
+                hot_at,
+            );
             log.push((i, format!("step {k}"), x));
         }
         let x = step(&mut r, i, [0.0; 3], true, log.len(), hot_at);

@@ -52,7 +52,12 @@ pub fn adjacency(ch: &Channel, nodes: &[[f64; 3]], gamma_bh_db: f64) -> Vec<Vec<
 }
 
 /// Adjacency among the nodes `subset` (indices into the pairwise power matrix `p`).
-pub fn adjacency_from_powers(ch: &Channel, p: &[Vec<f64>], subset: &[usize], gamma_bh_db: f64) -> Vec<Vec<bool>> {
+pub fn adjacency_from_powers(
+    ch: &Channel,
+    p: &[Vec<f64>],
+    subset: &[usize],
+    gamma_bh_db: f64,
+) -> Vec<Vec<bool>> {
     let n = subset.len();
     let gamma = db_to_lin(gamma_bh_db);
     // Under co-channel interference, I_k is the power at k from every node other than j and k,
@@ -62,7 +67,11 @@ pub fn adjacency_from_powers(ch: &Channel, p: &[Vec<f64>], subset: &[usize], gam
         match ch.interference {
             Interference::Orthogonal => p[gj][gk] / ch.noise_w,
             Interference::CoChannel => {
-                let interf: f64 = subset.iter().filter(|&&m| m != gj && m != gk).map(|&m| p[m][gk]).sum();
+                let interf: f64 = subset
+                    .iter()
+                    .filter(|&&m| m != gj && m != gk)
+                    .map(|&m| p[m][gk])
+                    .sum();
                 p[gj][gk] / (ch.noise_w + interf)
             }
         }
@@ -148,7 +157,11 @@ pub fn c2_sources_of(s: &Scenario, bs: &[[f64; 3]], bh: &Backhaul) -> Vec<[f64; 
     if !s.radio.c2_end_to_end {
         return all;
     }
-    all.into_iter().zip(&bh.reaches_depot).filter(|(_, r)| **r).map(|(q, _)| q).collect()
+    all.into_iter()
+        .zip(&bh.reaches_depot)
+        .filter(|(_, r)| **r)
+        .map(|(q, _)| q)
+        .collect()
 }
 
 #[cfg(test)]
@@ -180,13 +193,19 @@ mod tests {
             ];
             for (name, adj, expect) in cases {
                 let got = lambda2(&adj);
-                assert!((got - expect).abs() < 1e-9, "{name} graph, n = {n}: λ2 = {got}, closed form {expect}");
+                assert!(
+                    (got - expect).abs() < 1e-9,
+                    "{name} graph, n = {n}: λ2 = {got}, closed form {expect}"
+                );
             }
             if n >= 3 {
                 let cycle = graph(n, (0..n).map(|i| (i, (i + 1) % n)));
                 let expect = 2.0 * (1.0 - (2.0 * PI / nf).cos());
                 let got = lambda2(&cycle);
-                assert!((got - expect).abs() < 1e-9, "cycle graph, n = {n}: λ2 = {got}, closed form {expect}");
+                assert!(
+                    (got - expect).abs() < 1e-9,
+                    "cycle graph, n = {n}: λ2 = {got}, closed form {expect}"
+                );
             }
         }
         // Disconnected: λ2 = 0.

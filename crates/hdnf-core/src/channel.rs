@@ -20,7 +20,9 @@ pub const C0_MPS: f64 = 3e8;
 /// assert!((l - 100.05).abs() < 0.01);
 /// ```
 pub fn fspl_db(d_m: f64, f_hz: f64) -> f64 {
-    20.0 * libm::log10(d_m) + 20.0 * libm::log10(f_hz) + 20.0 * libm::log10(4.0 * std::f64::consts::PI / C0_MPS)
+    20.0 * libm::log10(d_m)
+        + 20.0 * libm::log10(f_hz)
+        + 20.0 * libm::log10(4.0 * std::f64::consts::PI / C0_MPS)
 }
 
 /// Converts dB to a linear ratio.
@@ -78,7 +80,8 @@ impl Channel {
             beta: r.env_beta,
             eta_los_db: r.eta_los_db,
             eta_nlos_db: r.eta_nlos_db,
-            fspl_const_db: 20.0 * libm::log10(f_hz) + 20.0 * libm::log10(4.0 * std::f64::consts::PI / C0_MPS),
+            fspl_const_db: 20.0 * libm::log10(f_hz)
+                + 20.0 * libm::log10(4.0 * std::f64::consts::PI / C0_MPS),
             tx_w: dbm_to_w(tx_power_dbm),
             noise_w: dbm_to_w(r.noise_dbm_per_hz) * r.bandwidth_mhz * 1e6,
             interference: r.interference,
@@ -92,7 +95,9 @@ impl Channel {
     fn folded(mut self) -> Channel {
         self.rx_1m_w = self.tx_w * db_to_lin(-self.fspl_const_db);
         let min_excess_db = self.eta_los_db.min(self.eta_nlos_db);
-        self.rx_bound_1m_w = self.rx_1m_w * libm::exp(-min_excess_db * (std::f64::consts::LN_10 / 10.0)) * (1.0 + 1e-9);
+        self.rx_bound_1m_w = self.rx_1m_w
+            * libm::exp(-min_excess_db * (std::f64::consts::LN_10 / 10.0))
+            * (1.0 + 1e-9);
         self
     }
 
@@ -114,7 +119,10 @@ impl Channel {
         let d = d_m.max(1.0);
         let theta_deg = libm::asin((dz_m.abs() / d).min(1.0)).to_degrees();
         let p = self.p_los(theta_deg);
-        20.0 * libm::log10(d) + self.fspl_const_db + p * self.eta_los_db + (1.0 - p) * self.eta_nlos_db
+        20.0 * libm::log10(d)
+            + self.fspl_const_db
+            + p * self.eta_los_db
+            + (1.0 - p) * self.eta_nlos_db
     }
 
     /// Mean path loss between two points, dB.
@@ -166,7 +174,10 @@ impl Channel {
         match self.interference {
             Interference::Orthogonal => {
                 let r2 = cover_r_m * cover_r_m;
-                let near = sources.iter().copied().filter(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r2);
+                let near = sources
+                    .iter()
+                    .copied()
+                    .filter(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r2);
                 self.best_rx_power_w(near, x) / self.noise_w
             }
             Interference::CoChannel => self.best_sinr(sources, x),
@@ -190,7 +201,14 @@ impl Channel {
         self.combine(best, best_i, total, sources, x)
     }
 
-    fn combine(&self, best: f64, best_i: usize, _total: f64, sources: &[[f64; 3]], x: [f64; 3]) -> f64 {
+    fn combine(
+        &self,
+        best: f64,
+        best_i: usize,
+        _total: f64,
+        sources: &[[f64; 3]],
+        x: [f64; 3],
+    ) -> f64 {
         match self.interference {
             Interference::Orthogonal => best / self.noise_w,
             Interference::CoChannel => {
@@ -219,7 +237,12 @@ impl Channel {
         match self.interference {
             Interference::Orthogonal => best / self.noise_w,
             Interference::CoChannel => {
-                let interf: f64 = powers.iter().enumerate().filter(|(i, _)| *i != best_i).map(|(_, p)| p).sum();
+                let interf: f64 = powers
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, _)| *i != best_i)
+                    .map(|(_, p)| p)
+                    .sum();
                 best / (self.noise_w + interf)
             }
         }
@@ -237,7 +260,11 @@ pub fn cover_radius_m(s: &Scenario, ch: &Channel) -> f64 {
         let (mut lo, mut hi) = (0.0f64, 1e6f64);
         for _ in 0..60 {
             let mid = 0.5 * (lo + hi);
-            if ch.path_loss_db_dist((mid * mid + dz * dz).sqrt(), dz) <= max_loss_db { lo = mid } else { hi = mid }
+            if ch.path_loss_db_dist((mid * mid + dz * dz).sqrt(), dz) <= max_loss_db {
+                lo = mid
+            } else {
+                hi = mid
+            }
         }
         best = best.max(lo);
         dz += 5.0;
@@ -262,7 +289,13 @@ mod tests {
             worst = worst.max(((ch.rx_power_w(a, b) - want) / want).abs());
         }
         let same = [10.0, 10.0, 50.0];
-        assert!(((ch.rx_power_w(same, same) / (ch.tx_w * 10f64.powf(-ch.path_loss_db(same, same) / 10.0))) - 1.0).abs() < 1e-12);
+        assert!(
+            ((ch.rx_power_w(same, same)
+                / (ch.tx_w * 10f64.powf(-ch.path_loss_db(same, same) / 10.0)))
+                - 1.0)
+                .abs()
+                < 1e-12
+        );
         assert!(worst < 1e-12, "relative difference {worst}");
     }
 
@@ -271,7 +304,13 @@ mod tests {
     /// environment. Their Table: 20.34° (suburban), 42.44° (urban), 54.62° (dense urban) and
     /// 75.52° (high-rise urban). We find θ_opt numerically from this module's path loss.
     fn optimal_angle_deg(alpha: f64, beta: f64, eta_los: f64, eta_nlos: f64) -> f64 {
-        let radio = Radio { env_alpha: alpha, env_beta: beta, eta_los_db: eta_los, eta_nlos_db: eta_nlos, ..Radio::default() };
+        let radio = Radio {
+            env_alpha: alpha,
+            env_beta: beta,
+            eta_los_db: eta_los,
+            eta_nlos_db: eta_nlos,
+            ..Radio::default()
+        };
         let ch = Channel::from_radio(&radio, 23.0);
         let max_loss_db = 110.0;
         // Radius at altitude h: largest r with PL(r, h) <= max_loss (PL grows with r at fixed h
@@ -284,7 +323,11 @@ mod tests {
             let (mut lo, mut hi) = (0.0f64, 1e6f64);
             for _ in 0..200 {
                 let mid = 0.5 * (lo + hi);
-                if pl(mid) <= max_loss_db { lo = mid } else { hi = mid }
+                if pl(mid) <= max_loss_db {
+                    lo = mid
+                } else {
+                    hi = mid
+                }
             }
             lo
         };
@@ -314,7 +357,10 @@ mod tests {
         for (env, alpha, beta, los, nlos, expect) in table {
             let got = optimal_angle_deg(alpha, beta, los, nlos);
             println!("{env}: θ_opt = {got:.3}° (published {expect}°)");
-            assert!((got - expect).abs() < 0.1, "{env}: θ_opt = {got:.3}°, published {expect}°");
+            assert!(
+                (got - expect).abs() < 0.1,
+                "{env}: θ_opt = {got:.3}°, published {expect}°"
+            );
         }
     }
 
@@ -341,7 +387,12 @@ mod tests {
         for x in [[10.0, 10.0, 0.0], [250.0, 0.0, 100.0], [900.0, 900.0, 30.0]] {
             assert!(co.best_sinr(&src, x) <= orth.best_sinr(&src, x));
         }
-        let powers: Vec<f64> = src.iter().map(|&q| co.rx_power_w(q, [1.0, 2.0, 3.0])).collect();
-        assert!((co.best_sinr_from_powers(&powers) - co.best_sinr(&src, [1.0, 2.0, 3.0])).abs() < 1e-12);
+        let powers: Vec<f64> = src
+            .iter()
+            .map(|&q| co.rx_power_w(q, [1.0, 2.0, 3.0]))
+            .collect();
+        assert!(
+            (co.best_sinr_from_powers(&powers) - co.best_sinr(&src, [1.0, 2.0, 3.0])).abs() < 1e-12
+        );
     }
 }

@@ -43,7 +43,8 @@ pub fn samples(s: &Scenario) -> Samples {
         }
         for i in 0..=it {
             let f = i as f64 / it as f64;
-            out.corridor.push([xc + f * (x - xc), yc + f * (y - yc), s.fleet.cruise_alt_m]);
+            out.corridor
+                .push([xc + f * (x - xc), yc + f * (y - yc), s.fleet.cruise_alt_m]);
         }
     }
     out
@@ -103,8 +104,14 @@ pub fn layer_stats(sinr_db: &[f64], ctrl_db: f64, c_max: f64) -> LayerStats {
     }
     let n = sinr_db.len() as f64;
     let covered = sinr_db.iter().filter(|&&x| x >= ctrl_db).count() as f64;
-    let cap: f64 = sinr_db.iter().map(|&db| capacity(libm::pow(10.0, db / 10.0), c_max)).sum();
-    LayerStats { coverage: covered / n, capacity: cap / n }
+    let cap: f64 = sinr_db
+        .iter()
+        .map(|&db| capacity(libm::pow(10.0, db / 10.0), c_max))
+        .sum();
+    LayerStats {
+        coverage: covered / n,
+        capacity: cap / n,
+    }
 }
 
 /// `C̃ = min(1, log2(1 + S)/C_max)` for a linear SINR.
@@ -114,7 +121,10 @@ pub fn capacity(sinr_lin: f64, c_max: f64) -> f64 {
 
 /// The SINR (dB) at each point, over the depot and every station.
 pub fn sinr_db_at(ch: &Channel, sources: &[[f64; 3]], points: &[[f64; 3]]) -> Vec<f64> {
-    points.iter().map(|&x| lin_to_db(ch.best_sinr(sources, x))).collect()
+    points
+        .iter()
+        .map(|&x| lin_to_db(ch.best_sinr(sources, x)))
+        .collect()
 }
 
 /// The link-level metrics of a deployment (every station counted, as in the paper).
@@ -154,7 +164,10 @@ pub fn c_syn(s: &Scenario, ch: &Channel, smp: &Samples, bs: &[[f64; 3]]) -> f64 
         if pts.is_empty() {
             return 0.0;
         }
-        pts.iter().map(|&x| capacity(ch.best_sinr(&sources, x), cm)).sum::<f64>() / pts.len() as f64
+        pts.iter()
+            .map(|&x| capacity(ch.best_sinr(&sources, x), cm))
+            .sum::<f64>()
+            / pts.len() as f64
     };
     let [wt, wv, wc] = s.weights.phase;
     wt * mean_cap(&smp.terminal) + wv * mean_cap(&smp.vertical) + wc * mean_cap(&smp.corridor)
@@ -176,9 +189,22 @@ pub struct PowerTable {
 impl PowerTable {
     /// Tabulates the powers of the depot and `bs` at every sample.
     pub fn new(s: &Scenario, ch: &Channel, smp: &Samples, bs: &[[f64; 3]]) -> PowerTable {
-        let pts: Vec<[f64; 3]> = smp.terminal.iter().chain(&smp.vertical).chain(&smp.corridor).copied().collect();
-        let pw = backhaul::nodes(s, bs).iter().map(|&q| pts.iter().map(|&x| ch.rx_power_w(q, x)).collect()).collect();
-        PowerTable { layer_len: [smp.terminal.len(), smp.vertical.len(), smp.corridor.len()], pts, pw }
+        let pts: Vec<[f64; 3]> = smp
+            .terminal
+            .iter()
+            .chain(&smp.vertical)
+            .chain(&smp.corridor)
+            .copied()
+            .collect();
+        let pw = backhaul::nodes(s, bs)
+            .iter()
+            .map(|&q| pts.iter().map(|&x| ch.rx_power_w(q, x)).collect())
+            .collect();
+        PowerTable {
+            layer_len: [smp.terminal.len(), smp.vertical.len(), smp.corridor.len()],
+            pts,
+            pw,
+        }
     }
 
     /// Tabulates station `i` (0-based, the depot not counted) again at `q`.
@@ -226,7 +252,13 @@ impl PowerTable {
             }
         }
         let [wt, wv, wc] = s.weights.phase;
-        let mean = |l: usize| if self.layer_len[l] == 0 { 0.0 } else { sums[l] / self.layer_len[l] as f64 };
+        let mean = |l: usize| {
+            if self.layer_len[l] == 0 {
+                0.0
+            } else {
+                sums[l] / self.layer_len[l] as f64
+            }
+        };
         wt * mean(0) + wv * mean(1) + wc * mean(2)
     }
 }

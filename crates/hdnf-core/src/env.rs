@@ -154,10 +154,20 @@ impl Env {
     /// planar baseline: its one altitude), all gates open.
     pub fn new(s: &Scenario, cfg: EnvConfig) -> Env {
         let n = s.ecsn.max_bs;
-        let h = if cfg.planar { planar_alt_m(s) } else { 0.5 * (s.ecsn.alt_m[0] + s.ecsn.alt_m[1]) };
+        let h = if cfg.planar {
+            planar_alt_m(s)
+        } else {
+            0.5 * (s.ecsn.alt_m[0] + s.ecsn.alt_m[1])
+        };
         let q = match cfg.start_pitch_m {
             None => crate::deploy::grid_positions(s.area_m, n, h),
-            Some(p) => crate::deploy::depot_lattice_positions(s.area_m, [s.depot_m[0], s.depot_m[1]], n, p, h),
+            Some(p) => crate::deploy::depot_lattice_positions(
+                s.area_m,
+                [s.depot_m[0], s.depot_m[1]],
+                n,
+                p,
+                h,
+            ),
         };
         let mut env = Env {
             ch: Channel::new(s),
@@ -181,7 +191,12 @@ impl Env {
 
     /// The stations whose gate is open.
     pub fn deployment(&self) -> Vec<[f64; 3]> {
-        self.q.iter().zip(&self.gate).filter(|(_, g)| **g > self.cfg.gate_threshold).map(|(q, _)| *q).collect()
+        self.q
+            .iter()
+            .zip(&self.gate)
+            .filter(|(_, g)| **g > self.cfg.gate_threshold)
+            .map(|(q, _)| *q)
+            .collect()
     }
 
     /// The downsampled outage grid, `3 × G × G` (terminal, corridor, vertical), row-major.
@@ -193,7 +208,11 @@ impl Env {
     /// planar).
     pub fn h_metric(&self) -> [f64; 4] {
         let m = self.metrics;
-        if self.cfg.planar { [m[0], 0.0, 0.0, m[3]] } else { m }
+        if self.cfg.planar {
+            [m[0], 0.0, 0.0, m[3]]
+        } else {
+            m
+        }
     }
 
     /// `[C_term, C_vert, C_corr, C_conn]` of the open stations, whatever the demand.
@@ -214,7 +233,12 @@ impl Env {
             return (bs, None);
         }
         let bh = backhaul::analyse(&self.s, &self.ch, &bs);
-        let src = bs.into_iter().zip(bh.reaches_depot.into_iter().skip(1)).filter(|(_, r)| *r).map(|(q, _)| q).collect();
+        let src = bs
+            .into_iter()
+            .zip(bh.reaches_depot.into_iter().skip(1))
+            .filter(|(_, r)| *r)
+            .map(|(q, _)| q)
+            .collect();
         (src, Some(bh.c_conn))
     }
 
@@ -247,20 +271,30 @@ impl Env {
                 let qi = self.q[i];
                 let mut o = vec![qi[0] / w, qi[1] / hgt, (qi[2] - lo) / span];
                 o.extend_from_slice(&self.h_metric());
-                let mut others: Vec<(f64, usize)> =
-                    (0..self.q.len()).filter(|&j| j != i).map(|j| (dist2(qi, self.q[j]), j)).collect();
+                let mut others: Vec<(f64, usize)> = (0..self.q.len())
+                    .filter(|&j| j != i)
+                    .map(|j| (dist2(qi, self.q[j]), j))
+                    .collect();
                 others.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
                 for slot in 0..self.cfg.k_neighbours {
                     match others.get(slot) {
                         Some(&(_, j)) => {
                             let qj = self.q[j];
-                            o.extend_from_slice(&[(qj[0] - qi[0]) / w, (qj[1] - qi[1]) / hgt, (qj[2] - qi[2]) / span]);
+                            o.extend_from_slice(&[
+                                (qj[0] - qi[0]) / w,
+                                (qj[1] - qi[1]) / hgt,
+                                (qj[2] - qi[2]) / span,
+                            ]);
                         }
                         None => o.extend_from_slice(&[0.0; 3]),
                     }
                 }
                 o.push(if qi[2] > mid { 1.0 } else { 0.0 });
-                let g = [(target[0] - qi[0]) / w, (target[1] - qi[1]) / hgt, (mid - qi[2]) / span];
+                let g = [
+                    (target[0] - qi[0]) / w,
+                    (target[1] - qi[1]) / hgt,
+                    (mid - qi[2]) / span,
+                ];
                 let norm = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
                 if norm > 1e-12 {
                     o.extend_from_slice(&[g[0] / norm, g[1] / norm, g[2] / norm]);
@@ -283,7 +317,12 @@ impl Env {
     fn guide_targets(&self) -> Vec<[f64; 2]> {
         let g = self.cfg.grid_side.max(1);
         let [w, h] = self.s.area_m;
-        let cell = |r: usize, col: usize| ((col as f64 + 0.5) * w / g as f64, (r as f64 + 0.5) * h / g as f64);
+        let cell = |r: usize, col: usize| {
+            (
+                (col as f64 + 0.5) * w / g as f64,
+                (r as f64 + 0.5) * h / g as f64,
+            )
+        };
         let n = self.q.len();
         if self.cfg.guide == Guide::Centroid {
             let (mut sx, mut sy, mut sw) = (0.0, 0.0, 0.0);
@@ -297,7 +336,11 @@ impl Env {
                     }
                 }
             }
-            let t = if sw > 0.0 { [sx / sw, sy / sw] } else { [0.5 * w, 0.5 * h] };
+            let t = if sw > 0.0 {
+                [sx / sw, sy / sw]
+            } else {
+                [0.5 * w, 0.5 * h]
+            };
             return vec![t; n];
         }
         // Per agent: Σ v·x, Σ v·y and Σ v over its cells (the nearest agent's; ties to the
@@ -322,7 +365,16 @@ impl Env {
                 acc[owner][2] += v;
             }
         }
-        acc.iter().zip(&self.q).map(|(a, q)| if a[2] > 0.0 { [a[0] / a[2], a[1] / a[2]] } else { [q[0], q[1]] }).collect()
+        acc.iter()
+            .zip(&self.q)
+            .map(|(a, q)| {
+                if a[2] > 0.0 {
+                    [a[0] / a[2], a[1] / a[2]]
+                } else {
+                    [q[0], q[1]]
+                }
+            })
+            .collect()
     }
 
     /// Applies `[v_cmd (3), gate]` per agent: eq. 30, `q ← Clip(q + v_max·v_cmd·Δt)`, with
@@ -330,16 +382,31 @@ impl Env {
     pub fn step(&mut self, actions: &[[f64; 4]]) -> Step {
         let v = self.s.fleet.speed_mps * self.cfg.dt_s;
         for (i, a) in actions.iter().enumerate().take(self.q.len()) {
-            let c = |x: f64| if x.is_finite() { x.clamp(-1.0, 1.0) } else { 0.0 };
+            let c = |x: f64| {
+                if x.is_finite() {
+                    x.clamp(-1.0, 1.0)
+                } else {
+                    0.0
+                }
+            };
             let q = self.q[i];
             let dz = if self.cfg.planar { 0.0 } else { v * c(a[2]) };
-            self.q[i] = crate::deploy::clamp(&self.s, [q[0] + v * c(a[0]), q[1] + v * c(a[1]), q[2] + dz]);
-            self.gate[i] = if a[3].is_finite() { a[3].clamp(0.0, 1.0) } else { 0.0 };
+            self.q[i] =
+                crate::deploy::clamp(&self.s, [q[0] + v * c(a[0]), q[1] + v * c(a[1]), q[2] + dz]);
+            self.gate[i] = if a[3].is_finite() {
+                a[3].clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
         }
         self.refresh();
         self.t += 1;
         let terms = self.reward_terms();
-        Step { reward: terms.vol + terms.net + terms.topo, terms, done: self.t >= self.cfg.t_steps }
+        Step {
+            reward: terms.vol + terms.net + terms.topo,
+            terms,
+            done: self.t >= self.cfg.t_steps,
+        }
     }
 
     /// The reward terms of the current state.
@@ -354,16 +421,30 @@ impl Env {
         // nothing, and which stations to keep is left to coverage, connectivity and pruning.
         let mut topo = 0.0;
         for (i, &qi) in self.q.iter().enumerate() {
-            let mut near: Vec<f64> = self.q.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, &qj)| dist2(qi, qj)).collect();
+            let mut near: Vec<f64> = self
+                .q
+                .iter()
+                .enumerate()
+                .filter(|(j, _)| *j != i)
+                .map(|(_, &qj)| dist2(qi, qj))
+                .collect();
             near.sort_by(f64::total_cmp);
-            let coll: f64 = near.iter().take(self.cfg.v_nearest).map(|d| self.cfg.eta_coll * libm::exp(-d / d2)).sum();
+            let coll: f64 = near
+                .iter()
+                .take(self.cfg.v_nearest)
+                .map(|d| self.cfg.eta_coll * libm::exp(-d / d2))
+                .sum();
             topo -= coll + self.cfg.w_h * qi[2] / h_max;
         }
         if self.cfg.topo_mean && !self.q.is_empty() {
             topo /= self.q.len() as f64;
         }
         Reward {
-            vol: if self.cfg.planar { (gt + gv + gc) * ct } else { gt * ct + gv * cv + gc * cc },
+            vol: if self.cfg.planar {
+                (gt + gv + gc) * ct
+            } else {
+                gt * ct + gv * cv + gc * cc
+            },
             net: self.cfg.lambda_conn * conn + self.cfg.lambda_cap * (c_syn - self.cfg.c_req),
             topo,
         }
@@ -383,13 +464,21 @@ fn dist2(a: [f64; 3], b: [f64; 3]) -> f64 {
 /// Eq. 27 on the K×K grid, average-pooled to `side × side`: per channel (terminal, corridor,
 /// vertical — the paper's order), `1 − κ` with κ the covered share of the cell's samples (a
 /// cell with no sample has κ = 1, so no outage).
-pub fn outage_grid(s: &Scenario, smp: &coverage::Samples, sinr_db: &coverage::SinrDb, side: usize) -> Vec<f64> {
+pub fn outage_grid(
+    s: &Scenario,
+    smp: &coverage::Samples,
+    sinr_db: &coverage::SinrDb,
+    side: usize,
+) -> Vec<f64> {
     let k = s.sampling.grid_k.max(1);
     let side = side.clamp(1, k);
     let gamma = s.radio.ctrl_sinr_db;
     let [w, h] = s.area_m;
-    let layers: [(&[[f64; 3]], &[f64]); 3] =
-        [(&smp.terminal, &sinr_db.terminal), (&smp.corridor, &sinr_db.corridor), (&smp.vertical, &sinr_db.vertical)];
+    let layers: [(&[[f64; 3]], &[f64]); 3] = [
+        (&smp.terminal, &sinr_db.terminal),
+        (&smp.corridor, &sinr_db.corridor),
+        (&smp.vertical, &sinr_db.vertical),
+    ];
     let mut out = vec![0.0; 3 * side * side];
     for (c, (pts, sinr)) in layers.iter().enumerate() {
         let mut count = vec![0u32; k * k];
@@ -405,7 +494,11 @@ pub fn outage_grid(s: &Scenario, smp: &coverage::Samples, sinr_db: &coverage::Si
         for iy in 0..k {
             for ix in 0..k {
                 let n = count[iy * k + ix];
-                let m = if n == 0 { 0.0 } else { 1.0 - covered[iy * k + ix] as f64 / n as f64 };
+                let m = if n == 0 {
+                    0.0
+                } else {
+                    1.0 - covered[iy * k + ix] as f64 / n as f64
+                };
                 let (gy, gx) = (iy * side / k, ix * side / k);
                 out[(c * side + gy) * side + gx] += m;
             }
@@ -428,7 +521,10 @@ pub fn outage_grid(s: &Scenario, smp: &coverage::Samples, sinr_db: &coverage::Si
 
 /// The best SINR at a point over the open stations and the depot, dB (for diagnostics).
 pub fn sinr_db_at(env: &Env, x: [f64; 3]) -> f64 {
-    lin_to_db(env.ch.best_sinr(&backhaul::nodes(&env.s, &env.deployment()), x))
+    lin_to_db(
+        env.ch
+            .best_sinr(&backhaul::nodes(&env.s, &env.deployment()), x),
+    )
 }
 
 #[cfg(test)]
@@ -437,7 +533,12 @@ mod tests {
     use crate::generator::{GenSpec, generate};
 
     fn env() -> Env {
-        let s = generate(&GenSpec { area_m: 3000.0, tasks: 12, max_bs: 6, seed: 2 });
+        let s = generate(&GenSpec {
+            area_m: 3000.0,
+            tasks: 12,
+            max_bs: 6,
+            seed: 2,
+        });
         Env::new(&s, EnvConfig::default())
     }
 
@@ -484,7 +585,10 @@ mod tests {
             assert!(o.iter().all(|x| x.is_finite()));
             let g = &o[o.len() - 3..];
             let norm = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
-            assert!(norm == 0.0 || (norm - 1.0).abs() < 1e-9, "v_guide is a unit vector");
+            assert!(
+                norm == 0.0 || (norm - 1.0).abs() < 1e-9,
+                "v_guide is a unit vector"
+            );
         }
         assert_eq!(e.grid().len(), 3 * 10 * 10);
         assert!(e.grid().iter().all(|v| (0.0..=1.0).contains(v)));
@@ -499,7 +603,11 @@ mod tests {
             e.cfg.guide = guide;
             let [lo, hi] = e.s.ecsn.alt_m;
             let mid = 0.5 * (lo + hi);
-            e.q = vec![[100.0, 100.0, mid], [2900.0, 2900.0, mid], [2900.0, 100.0, mid]];
+            e.q = vec![
+                [100.0, 100.0, mid],
+                [2900.0, 2900.0, mid],
+                [2900.0, 100.0, mid],
+            ];
             e.gate = vec![1.0; 3];
             e.grid = vec![0.0; 300];
             e.grid[0] = 1.0; // terminal channel, row 0, column 0: centre (150, 150)
@@ -507,7 +615,11 @@ mod tests {
             for (i, o) in e.observations().iter().enumerate() {
                 let g = &o[o.len() - 3..];
                 for k in 0..3 {
-                    assert!((g[k] - expect[i][k]).abs() < 1e-9, "{guide:?}, agent {i}: {g:?}, expected {:?}", expect[i]);
+                    assert!(
+                        (g[k] - expect[i][k]).abs() < 1e-9,
+                        "{guide:?}, agent {i}: {g:?}, expected {:?}",
+                        expect[i]
+                    );
                 }
             }
         };
@@ -519,53 +631,121 @@ mod tests {
             let n = (dx * dx + dy * dy).sqrt();
             [dx / n, dy / n, 0.0]
         };
-        check(Guide::Centroid, [to(100.0, 100.0), to(2900.0, 2900.0), to(2900.0, 100.0)]);
+        check(
+            Guide::Centroid,
+            [to(100.0, 100.0), to(2900.0, 2900.0), to(2900.0, 100.0)],
+        );
     }
 
     #[test]
     fn end_to_end_terms_count_only_the_stations_joined_to_the_depot() {
-        let s = generate(&GenSpec { area_m: 5000.0, tasks: 12, max_bs: 35, seed: 2 });
+        let s = generate(&GenSpec {
+            area_m: 5000.0,
+            tasks: 12,
+            max_bs: 35,
+            seed: 2,
+        });
         let link = Env::new(&s, EnvConfig::default());
-        let e2e = Env::new(&s, EnvConfig { end_to_end: true, ..EnvConfig::default() });
+        let e2e = Env::new(
+            &s,
+            EnvConfig {
+                end_to_end: true,
+                ..EnvConfig::default()
+            },
+        );
         // The starting lattice (833 m apart, beyond the ~600 m backhaul) joins one station to
         // the depot.
-        let joined = crate::backhaul::analyse(&s, &Channel::new(&s), &link.deployment()).reaches_depot;
-        assert_eq!(e2e.c2_stations().len(), joined.iter().skip(1).filter(|r| **r).count());
+        let joined =
+            crate::backhaul::analyse(&s, &Channel::new(&s), &link.deployment()).reaches_depot;
+        assert_eq!(
+            e2e.c2_stations().len(),
+            joined.iter().skip(1).filter(|r| **r).count()
+        );
         assert!(e2e.c2_stations().len() < link.c2_stations().len());
         assert_eq!(link.c2_stations(), link.deployment());
         let ev = coverage::evaluate(&s, &e2e.c2_stations());
         assert_eq!(e2e.metrics()[..3], [ev.c_term, ev.c_vert, ev.c_corr]);
-        assert_eq!(e2e.metrics()[3], link.metrics()[3], "C_conn is every open station's");
-        assert!(e2e.metrics()[2] < link.metrics()[2] && e2e.reward_terms().vol < link.reward_terms().vol);
+        assert_eq!(
+            e2e.metrics()[3],
+            link.metrics()[3],
+            "C_conn is every open station's"
+        );
+        assert!(
+            e2e.metrics()[2] < link.metrics()[2]
+                && e2e.reward_terms().vol < link.reward_terms().vol
+        );
         // Under the link-level radio both agree.
         let mut ll = s.clone();
         ll.radio.c2_end_to_end = false;
-        let e = Env::new(&ll, EnvConfig { end_to_end: true, ..EnvConfig::default() });
+        let e = Env::new(
+            &ll,
+            EnvConfig {
+                end_to_end: true,
+                ..EnvConfig::default()
+            },
+        );
         assert_eq!(e.metrics(), Env::new(&ll, EnvConfig::default()).metrics());
     }
 
     #[test]
     fn a_start_over_the_depot_is_one_connected_cluster() {
         for (area, max_bs) in [(3000.0, 15), (5000.0, 35)] {
-            let s = generate(&GenSpec { area_m: area, tasks: 12, max_bs, seed: 4 });
-            let e = Env::new(&s, EnvConfig { start_pitch_m: Some(500.0), end_to_end: true, ..EnvConfig::default() });
+            let s = generate(&GenSpec {
+                area_m: area,
+                tasks: 12,
+                max_bs,
+                seed: 4,
+            });
+            let e = Env::new(
+                &s,
+                EnvConfig {
+                    start_pitch_m: Some(500.0),
+                    end_to_end: true,
+                    ..EnvConfig::default()
+                },
+            );
             assert_eq!(e.q.len(), max_bs);
             assert_eq!(e.q[0][..2], s.depot_m[..2]);
-            assert!(e.q.iter().all(|q| q[2] == 0.5 * (s.ecsn.alt_m[0] + s.ecsn.alt_m[1])));
-            assert_eq!(e.c2_stations().len(), max_bs, "{area} m: every station joins the depot");
+            assert!(
+                e.q.iter()
+                    .all(|q| q[2] == 0.5 * (s.ecsn.alt_m[0] + s.ecsn.alt_m[1]))
+            );
+            assert_eq!(
+                e.c2_stations().len(),
+                max_bs,
+                "{area} m: every station joins the depot"
+            );
             assert!(e.metrics()[3] > 0.0);
             // The `depot_lattice` deployer is this start, unmoved.
             let ch = Channel::new(&s);
-            let ctx = crate::deploy::DeployContext { scenario: &s, channel: &ch, routes: &[] };
-            let q = crate::deploy::builtin("depot_lattice").expect("built in").deploy(&ctx, &mut |_| true).expect("deploys");
+            let ctx = crate::deploy::DeployContext {
+                scenario: &s,
+                channel: &ch,
+                routes: &[],
+            };
+            let q = crate::deploy::builtin("depot_lattice")
+                .expect("built in")
+                .deploy(&ctx, &mut |_| true)
+                .expect("deploys");
             assert_eq!(q, e.deployment(), "{area} m");
         }
     }
 
     #[test]
     fn the_planar_baseline_keeps_its_altitude_and_sees_the_ground_only() {
-        let s = generate(&GenSpec { area_m: 3000.0, tasks: 12, max_bs: 6, seed: 2 });
-        let mut e = Env::new(&s, EnvConfig { planar: true, ..EnvConfig::default() });
+        let s = generate(&GenSpec {
+            area_m: 3000.0,
+            tasks: 12,
+            max_bs: 6,
+            seed: 2,
+        });
+        let mut e = Env::new(
+            &s,
+            EnvConfig {
+                planar: true,
+                ..EnvConfig::default()
+            },
+        );
         let n = e.q.len();
         for _ in 0..3 {
             e.step(&vec![[0.3, 0.2, 1.0, 1.0]; n]);
@@ -580,7 +760,12 @@ mod tests {
 
     #[test]
     fn outage_grid_follows_eq_27() {
-        let s = generate(&GenSpec { area_m: 3000.0, tasks: 5, max_bs: 0, seed: 1 });
+        let s = generate(&GenSpec {
+            area_m: 3000.0,
+            tasks: 5,
+            max_bs: 0,
+            seed: 1,
+        });
         let smp = coverage::samples(&s);
         let ev = coverage::evaluate(&s, &[]);
         let g = outage_grid(&s, &smp, &ev.sinr_db, s.sampling.grid_k);
@@ -590,7 +775,11 @@ mod tests {
             let k = s.sampling.grid_k;
             let ix = ((p[0] / 3000.0 * k as f64).floor() as usize).min(k - 1);
             let iy = ((p[1] / 3000.0 * k as f64).floor() as usize).min(k - 1);
-            let expect = if ev.sinr_db.terminal[t] >= s.radio.ctrl_sinr_db { 0.0 } else { 1.0 };
+            let expect = if ev.sinr_db.terminal[t] >= s.radio.ctrl_sinr_db {
+                0.0
+            } else {
+                1.0
+            };
             assert_eq!(g[iy * k + ix], expect);
         }
         // Cells without samples carry no outage.

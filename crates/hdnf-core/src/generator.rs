@@ -28,7 +28,12 @@ impl GenSpec {
     /// The spec for an area of side `area_m` with the paper's defaults: 30 tasks, `max_bs`
     /// paired with the area ([`paired_max_bs`]), seed 0.
     pub fn paper(area_m: f64) -> GenSpec {
-        GenSpec { area_m, tasks: 30, max_bs: paired_max_bs(area_m), seed: 0 }
+        GenSpec {
+            area_m,
+            tasks: 30,
+            max_bs: paired_max_bs(area_m),
+            seed: 0,
+        }
     }
 
     /// Checks the limits of `scenario::limits`: every offending field, by its name (`area_m`,
@@ -44,20 +49,39 @@ impl GenSpec {
         use crate::scenario::{FieldError, limits};
         let mut errors = Vec::new();
         if !(self.area_m.is_finite() && (1.0..=limits::MAX_AREA_M).contains(&self.area_m)) {
-            errors.push(FieldError { path: "area_m".into(), message: format!("{} is outside [1, {}]", self.area_m, limits::MAX_AREA_M) });
+            errors.push(FieldError {
+                path: "area_m".into(),
+                message: format!("{} is outside [1, {}]", self.area_m, limits::MAX_AREA_M),
+            });
         }
         if !(1..=limits::MAX_TASKS).contains(&self.tasks) {
-            errors.push(FieldError { path: "tasks".into(), message: format!("{} is outside [1, {}]", self.tasks, limits::MAX_TASKS) });
+            errors.push(FieldError {
+                path: "tasks".into(),
+                message: format!("{} is outside [1, {}]", self.tasks, limits::MAX_TASKS),
+            });
         }
         if self.max_bs > limits::MAX_BS {
-            errors.push(FieldError { path: "max_bs".into(), message: format!("{} is outside [0, {}]", self.max_bs, limits::MAX_BS) });
+            errors.push(FieldError {
+                path: "max_bs".into(),
+                message: format!("{} is outside [0, {}]", self.max_bs, limits::MAX_BS),
+            });
         }
-        if errors.is_empty() { Ok(()) } else { Err(errors) }
+        if errors.is_empty() {
+            Ok(())
+        } else {
+            Err(errors)
+        }
     }
 }
 
 /// The paper's five configurations: (area side in m, `max_bs`).
-pub const PAPER_CONFIGS: [(f64, usize); 5] = [(3000.0, 15), (3500.0, 20), (4000.0, 25), (4500.0, 30), (5000.0, 35)];
+pub const PAPER_CONFIGS: [(f64, usize); 5] = [
+    (3000.0, 15),
+    (3500.0, 20),
+    (4000.0, 25),
+    (4500.0, 30),
+    (5000.0, 35),
+];
 
 /// The area sides of [`PAPER_CONFIGS`], m.
 pub const PAPER_CONFIGS_AREAS_M: [f64; 5] = {
@@ -89,7 +113,12 @@ pub fn generate(g: &GenSpec) -> Scenario {
             let payload_kg = rng.random_range(0.5..1.5);
             let a = rng.random_range(0.0..900.0);
             let b = a + rng.random_range(1800.0..2700.0);
-            Task { id: i as u64, pos_m: [x, y], payload_kg, window_s: [a, b] }
+            Task {
+                id: i as u64,
+                pos_m: [x, y],
+                payload_kg,
+                window_s: [a, b],
+            }
         })
         .collect();
     Scenario {
@@ -97,7 +126,10 @@ pub fn generate(g: &GenSpec) -> Scenario {
         depot_m: [200.0_f64.min(g.area_m), 100.0_f64.min(g.area_m), 0.0],
         tasks,
         fleet: Default::default(),
-        ecsn: Ecsn { max_bs: g.max_bs, ..Default::default() },
+        ecsn: Ecsn {
+            max_bs: g.max_bs,
+            ..Default::default()
+        },
         radio: Default::default(),
         sampling: Default::default(),
         weights: Default::default(),
@@ -111,18 +143,35 @@ mod tests {
 
     #[test]
     fn pairing() {
-        assert_eq!(PAPER_CONFIGS.map(|(a, _)| paired_max_bs(a)), PAPER_CONFIGS.map(|(_, m)| m));
+        assert_eq!(
+            PAPER_CONFIGS.map(|(a, _)| paired_max_bs(a)),
+            PAPER_CONFIGS.map(|(_, m)| m)
+        );
     }
 
     #[test]
     fn ranges() {
-        let s = generate(&GenSpec { area_m: 4000.0, tasks: 200, max_bs: 25, seed: 7 });
+        let s = generate(&GenSpec {
+            area_m: 4000.0,
+            tasks: 200,
+            max_bs: 25,
+            seed: 7,
+        });
         for t in &s.tasks {
             assert!((0.5..1.5).contains(&t.payload_kg));
             assert!((0.0..900.0).contains(&t.window_s[0]));
             let w = t.window_s[1] - t.window_s[0];
             assert!((1800.0..2700.0).contains(&w));
         }
-        assert_ne!(s.tasks, generate(&GenSpec { area_m: 4000.0, tasks: 200, max_bs: 25, seed: 8 }).tasks);
+        assert_ne!(
+            s.tasks,
+            generate(&GenSpec {
+                area_m: 4000.0,
+                tasks: 200,
+                max_bs: 25,
+                seed: 8
+            })
+            .tasks
+        );
     }
 }

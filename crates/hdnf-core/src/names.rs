@@ -30,11 +30,18 @@ pub struct UnknownName {
 /// assert_eq!(hdnf_core::names::parse("right", &[Side::Left, Side::Right], name), Ok(Side::Right));
 /// assert!(hdnf_core::names::parse("up", &[Side::Left, Side::Right], name).is_err());
 /// ```
-pub fn parse<T: Copy>(s: &str, all: &[T], name: impl Fn(T) -> &'static str) -> Result<T, UnknownName> {
-    all.iter().copied().find(|&v| name(v) == s).ok_or_else(|| UnknownName {
-        given: s.to_string(),
-        known: all.iter().map(|&v| name(v)).collect::<Vec<_>>().join(", "),
-    })
+pub fn parse<T: Copy>(
+    s: &str,
+    all: &[T],
+    name: impl Fn(T) -> &'static str,
+) -> Result<T, UnknownName> {
+    all.iter()
+        .copied()
+        .find(|&v| name(v) == s)
+        .ok_or_else(|| UnknownName {
+            given: s.to_string(),
+            known: all.iter().map(|&v| name(v)).collect::<Vec<_>>().join(", "),
+        })
 }
 
 /// Implements the names of a unit enum from a table `Variant => "name"`.

@@ -37,7 +37,12 @@ pub const DEFAULT_ENERGY_RESERVE: f64 = 0.1;
 
 impl Default for PlanOptions {
     fn default() -> Self {
-        PlanOptions { strict: false, local_search: true, energy_reserve: DEFAULT_ENERGY_RESERVE, max_replans: MAX_REPLANS }
+        PlanOptions {
+            strict: false,
+            local_search: true,
+            energy_reserve: DEFAULT_ENERGY_RESERVE,
+            max_replans: MAX_REPLANS,
+        }
     }
 }
 
@@ -61,13 +66,28 @@ impl PlanOptions {
     pub fn validate(&self) -> Result<(), Vec<crate::scenario::FieldError>> {
         use crate::scenario::FieldError;
         let mut errors = Vec::new();
-        if !(self.energy_reserve.is_finite() && (0.0..=MAX_ENERGY_RESERVE).contains(&self.energy_reserve)) {
-            errors.push(FieldError { path: "energy_reserve".into(), message: format!("{} is outside [0, {MAX_ENERGY_RESERVE}]", self.energy_reserve) });
+        if !(self.energy_reserve.is_finite()
+            && (0.0..=MAX_ENERGY_RESERVE).contains(&self.energy_reserve))
+        {
+            errors.push(FieldError {
+                path: "energy_reserve".into(),
+                message: format!(
+                    "{} is outside [0, {MAX_ENERGY_RESERVE}]",
+                    self.energy_reserve
+                ),
+            });
         }
         if self.max_replans > MAX_REPLANS_LIMIT {
-            errors.push(FieldError { path: "max_replans".into(), message: format!("{} is outside [0, {MAX_REPLANS_LIMIT}]", self.max_replans) });
+            errors.push(FieldError {
+                path: "max_replans".into(),
+                message: format!("{} is outside [0, {MAX_REPLANS_LIMIT}]", self.max_replans),
+            });
         }
-        if errors.is_empty() { Ok(()) } else { Err(errors) }
+        if errors.is_empty() {
+            Ok(())
+        } else {
+            Err(errors)
+        }
     }
 }
 
@@ -288,7 +308,12 @@ pub enum PlanEvent {
 
 /// The embedded default scenario: 3000 m, 30 tasks, 15 stations, seed 0 (SPEC §7).
 pub fn example_scenario() -> Scenario {
-    generate(&GenSpec { area_m: 3000.0, tasks: 30, max_bs: 15, seed: 0 })
+    generate(&GenSpec {
+        area_m: 3000.0,
+        tasks: 30,
+        max_bs: 15,
+        seed: 0,
+    })
 }
 
 struct Clock {
@@ -345,7 +370,10 @@ pub fn stage_one_instance(s: &Scenario, energy_reserve: f64) -> hdnf_vrp::Instan
                 EnergyModel::PaperLinear => hdnf_vrp::EnergyModel::PaperLinear,
             },
         }),
-        objective: hdnf_vrp::Objective::Hdnf { omega_e: s.weights.omega_e, omega_wait: s.weights.omega_wait },
+        objective: hdnf_vrp::Objective::Hdnf {
+            omega_e: s.weights.omega_e,
+            omega_wait: s.weights.omega_wait,
+        },
     }
 }
 
@@ -369,7 +397,11 @@ fn stage_one(s: &Scenario, opts: &PlanOptions, energy_reserve: f64) -> Result<St
         Ok(sol) => sol,
         Err(hdnf_vrp::SolveError::Infeasible { customer, reason }) => {
             return Err(PlanError::Infeasible {
-                task_id: s.tasks.get(customer).map(|t| t.id).unwrap_or(customer as u64),
+                task_id: s
+                    .tasks
+                    .get(customer)
+                    .map(|t| t.id)
+                    .unwrap_or(customer as u64),
                 reason: reason.as_str().to_string(),
             });
         }
@@ -378,9 +410,15 @@ fn stage_one(s: &Scenario, opts: &PlanOptions, energy_reserve: f64) -> Result<St
     let unassigned = sol
         .unassigned
         .iter()
-        .map(|u| UnassignedOut { id: s.tasks[u.customer].id, reason: u.reason.as_str().to_string() })
+        .map(|u| UnassignedOut {
+            id: s.tasks[u.customer].id,
+            reason: u.reason.as_str().to_string(),
+        })
         .collect();
-    Ok(StageOne { routes: sol.routes, unassigned })
+    Ok(StageOne {
+        routes: sol.routes,
+        unassigned,
+    })
 }
 
 /// Straight-line Stage One energy of a route, J (what Stage One checked against the battery).
@@ -395,7 +433,13 @@ struct Flown {
 }
 
 /// A* for every UAV on the deployment `bs`, then the mission simulation.
-fn route_and_fly(s: &Scenario, ch: &Channel, planner: &mut RoutePlanner, routes: &[Vec<usize>], clock: &Clock) -> Flown {
+fn route_and_fly(
+    s: &Scenario,
+    ch: &Channel,
+    planner: &mut RoutePlanner,
+    routes: &[Vec<usize>],
+    clock: &Clock,
+) -> Flown {
     let t0 = clock.ms();
     let mut planned = Vec::with_capacity(routes.len());
     let mut feasible = Vec::with_capacity(routes.len());
@@ -408,13 +452,24 @@ fn route_and_fly(s: &Scenario, ch: &Channel, planner: &mut RoutePlanner, routes:
             ok &= leg.feasible;
             legs.push(leg.points_m);
         }
-        planned.push(PlannedUav { tasks: r.clone(), legs });
+        planned.push(PlannedUav {
+            tasks: r.clone(),
+            legs,
+        });
         feasible.push(ok);
     }
     let astar_ms = clock.ms() - t0;
     let t0 = clock.ms();
-    let uavs = planned.iter().enumerate().map(|(u, p)| fly_uav(s, ch, planner.sources(), u, p, feasible[u])).collect();
-    Flown { uavs, astar_ms, simulate_ms: clock.ms() - t0 }
+    let uavs = planned
+        .iter()
+        .enumerate()
+        .map(|(u, p)| fly_uav(s, ch, planner.sources(), u, p, feasible[u]))
+        .collect();
+    Flown {
+        uavs,
+        astar_ms,
+        simulate_ms: clock.ms() - t0,
+    }
 }
 
 /// The waypoints of a route (depot, its tasks, depot; none for an empty route) and the A* move
@@ -433,10 +488,23 @@ pub(crate) fn route_stops(s: &Scenario, route: &[usize]) -> (Vec<[f64; 2]>, f64)
 }
 
 /// Simulates one UAV's planned legs and reports it.
-pub(crate) fn fly_uav(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], u: usize, p: &PlannedUav, c2_feasible: bool) -> UavOut {
+pub(crate) fn fly_uav(
+    s: &Scenario,
+    ch: &Channel,
+    sources: &[[f64; 3]],
+    u: usize,
+    p: &PlannedUav,
+    c2_feasible: bool,
+) -> UavOut {
     let ids = |r: &[usize]| r.iter().map(|&i| s.tasks[i].id).collect::<Vec<u64>>();
     let f = sim::fly(s, ch, sources, p);
-    let by = |pred: fn(&Outcome) -> bool| f.deliveries.iter().filter(|d| pred(&d.outcome)).map(|d| d.id).collect::<Vec<_>>();
+    let by = |pred: fn(&Outcome) -> bool| {
+        f.deliveries
+            .iter()
+            .filter(|d| pred(&d.outcome))
+            .map(|d| d.id)
+            .collect::<Vec<_>>()
+    };
     UavOut {
         id: u,
         tasks: ids(&p.tasks),
@@ -482,7 +550,8 @@ pub(crate) fn metrics(s: &Scenario, uavs: &[UavOut], bs_count: usize, ev: &Evalu
         bs_count,
         success_rate: completed as f64 / s.tasks.len().max(1) as f64,
         completed,
-        mean_delivery_s: (!arrivals.is_empty()).then(|| arrivals.iter().sum::<f64>() / arrivals.len() as f64),
+        mean_delivery_s: (!arrivals.is_empty())
+            .then(|| arrivals.iter().sum::<f64>() / arrivals.len() as f64),
         energy_per_success_kj: (completed > 0).then(|| energy_kj / completed as f64),
         energy_kj,
         c_term: ev.c_term,
@@ -534,17 +603,27 @@ pub fn plan(
     let mut reserve = opts.energy_reserve.clamp(0.0, 0.9);
     let one = stage_one(s, opts, reserve)?;
     timings.stage_one = clock.ms() - t0;
-    if !observer(PlanEvent::StageOne { routes: one.routes.iter().map(|r| ids(r)).collect(), unassigned: one.unassigned.clone() }) {
+    if !observer(PlanEvent::StageOne {
+        routes: one.routes.iter().map(|r| ids(r)).collect(),
+        unassigned: one.unassigned.clone(),
+    }) {
         return Err(PlanError::Cancelled);
     }
 
     // Deployment.
     let t0 = clock.ms();
-    let ctx = DeployContext { scenario: s, channel: &ch, routes: &one.routes };
+    let ctx = DeployContext {
+        scenario: s,
+        channel: &ch,
+        routes: &one.routes,
+    };
     let mut step = 0;
     let mut cancelled = false;
     let initial = deployer.deploy(&ctx, &mut |bs: &[[f64; 3]]| {
-        let go = observer(PlanEvent::DeploySnapshot { step, bs: bs.to_vec() });
+        let go = observer(PlanEvent::DeploySnapshot {
+            step,
+            bs: bs.to_vec(),
+        });
         step += 1;
         cancelled |= !go;
         go
@@ -558,7 +637,9 @@ pub fn plan(
         *q = deploy::clamp(s, *q);
     }
     timings.deploy = clock.ms() - t0;
-    if !observer(PlanEvent::Deployed { bs: initial.clone() }) {
+    if !observer(PlanEvent::Deployed {
+        bs: initial.clone(),
+    }) {
         return Err(PlanError::Cancelled);
     }
 
@@ -566,12 +647,18 @@ pub fn plan(
     let t0 = clock.ms();
     let smp = coverage::samples(s);
     let pruned = if deployer.uses_all_stations() {
-        deploy::Pruned { kept: initial.clone(), removed: Vec::new() }
+        deploy::Pruned {
+            kept: initial.clone(),
+            removed: Vec::new(),
+        }
     } else {
         deploy::prune(s, &ch, &smp, &initial)
     };
     timings.prune = clock.ms() - t0;
-    if !observer(PlanEvent::Pruned { bs: pruned.kept.clone(), removed: pruned.removed.clone() }) {
+    if !observer(PlanEvent::Pruned {
+        bs: pruned.kept.clone(),
+        removed: pruned.removed.clone(),
+    }) {
         return Err(PlanError::Cancelled);
     }
     let bs = pruned.kept.clone();
@@ -584,7 +671,11 @@ pub fn plan(
     timings.simulate += best.1.simulate_ms;
     for _ in 0..opts.max_replans.min(8) {
         let flown = &best.1;
-        let short = flown.uavs.iter().flat_map(|u| &u.deliveries).any(|d| matches!(d.outcome, Outcome::FailedEnergy | Outcome::FailedLate));
+        let short = flown
+            .uavs
+            .iter()
+            .flat_map(|u| &u.deliveries)
+            .any(|d| matches!(d.outcome, Outcome::FailedEnergy | Outcome::FailedLate));
         if !short {
             break;
         }
@@ -608,14 +699,21 @@ pub fn plan(
         let flown = route_and_fly(s, &ch, &mut planner, &again.routes, &clock);
         timings.astar += flown.astar_ms;
         timings.simulate += flown.simulate_ms;
-        let key = |f: &Flown| (completed(&f.uavs), usize::MAX - f.uavs.iter().map(|u| u.outage_slots).sum::<usize>());
+        let key = |f: &Flown| {
+            (
+                completed(&f.uavs),
+                usize::MAX - f.uavs.iter().map(|u| u.outage_slots).sum::<usize>(),
+            )
+        };
         if key(&flown) > key(&best.1) {
             best = (again, flown);
         }
     }
     let (one, flown) = best;
     for u in &flown.uavs {
-        if !observer(PlanEvent::Trajectory { uav: Box::new(u.clone()) }) {
+        if !observer(PlanEvent::Trajectory {
+            uav: Box::new(u.clone()),
+        }) {
             return Err(PlanError::Cancelled);
         }
     }
@@ -627,7 +725,9 @@ pub fn plan(
     let bh = crate::backhaul::analyse(s, &ch, &bs);
     timings.evaluate = clock.ms() - t0;
     let metrics = metrics(s, &uavs, bs.len(), &ev);
-    if !observer(PlanEvent::Metrics { metrics: Box::new(metrics.clone()) }) {
+    if !observer(PlanEvent::Metrics {
+        metrics: Box::new(metrics.clone()),
+    }) {
         return Err(PlanError::Cancelled);
     }
     let links = links(&bh.adjacency);
@@ -665,7 +765,14 @@ pub fn summary(s: &Scenario, r: &PlanResult) -> String {
     let _ = writeln!(
         o,
         "HDNF plan: {:.0} m × {:.0} m, {} tasks, {} UAVs, max {} UAV-BSs ({} interference, {} energy, deployer {})",
-        s.area_m[0], s.area_m[1], s.tasks.len(), s.fleet.uavs, s.ecsn.max_bs, r.models.interference, r.models.energy_model, r.models.deployer
+        s.area_m[0],
+        s.area_m[1],
+        s.tasks.len(),
+        s.fleet.uavs,
+        s.ecsn.max_bs,
+        r.models.interference,
+        r.models.energy_model,
+        r.models.deployer
     );
     let _ = writeln!(
         o,
@@ -676,7 +783,11 @@ pub fn summary(s: &Scenario, r: &PlanResult) -> String {
         m.lambda2,
         m.c_conn
     );
-    let _ = writeln!(o, "  coverage: C_term = {:.3}, C_vert = {:.3}, C_corr = {:.3}, c_syn = {:.3}", m.c_term, m.c_vert, m.c_corr, m.c_syn);
+    let _ = writeln!(
+        o,
+        "  coverage: C_term = {:.3}, C_vert = {:.3}, C_corr = {:.3}, c_syn = {:.3}",
+        m.c_term, m.c_vert, m.c_corr, m.c_syn
+    );
     let _ = writeln!(
         o,
         "  success: {}/{} tasks ({:.1} %), {} outage slots, mean delivery {} s, {} kJ per success",
@@ -684,8 +795,12 @@ pub fn summary(s: &Scenario, r: &PlanResult) -> String {
         s.tasks.len(),
         100.0 * m.success_rate,
         m.outage_slots,
-        m.mean_delivery_s.map(|x| format!("{x:.0}")).unwrap_or_else(|| "-".into()),
-        m.energy_per_success_kj.map(|x| format!("{x:.0}")).unwrap_or_else(|| "-".into()),
+        m.mean_delivery_s
+            .map(|x| format!("{x:.0}"))
+            .unwrap_or_else(|| "-".into()),
+        m.energy_per_success_kj
+            .map(|x| format!("{x:.0}"))
+            .unwrap_or_else(|| "-".into()),
     );
     for u in &r.uavs {
         let _ = writeln!(
@@ -698,11 +813,19 @@ pub fn summary(s: &Scenario, r: &PlanResult) -> String {
             u.outage_slots,
             u.completed.len(),
             u.failed.len(),
-            if u.c2_feasible { "" } else { " (no C2-feasible route)" }
+            if u.c2_feasible {
+                ""
+            } else {
+                " (no C2-feasible route)"
+            }
         );
     }
     if !r.unassigned.is_empty() {
-        let list: Vec<String> = r.unassigned.iter().map(|u| format!("{} ({})", u.id, u.reason)).collect();
+        let list: Vec<String> = r
+            .unassigned
+            .iter()
+            .map(|u| format!("{} ({})", u.id, u.reason))
+            .collect();
         let _ = writeln!(o, "  unassigned: {}", list.join(", "));
     }
     let t = &r.timings_ms;
@@ -719,7 +842,10 @@ mod tests {
     #[test]
     fn outage_intervals_group_consecutive_slots() {
         let db = [20.0, 10.0, 11.0, 20.0, 5.0, 20.0, 13.9, 13.9];
-        assert_eq!(super::outage_intervals_s(&db, 14.0), vec![[1.0, 2.0], [4.0, 4.0], [6.0, 7.0]]);
+        assert_eq!(
+            super::outage_intervals_s(&db, 14.0),
+            vec![[1.0, 2.0], [4.0, 4.0], [6.0, 7.0]]
+        );
         assert!(super::outage_intervals_s(&[15.0; 4], 14.0).is_empty());
     }
 }

@@ -193,19 +193,33 @@ impl Replanner {
     /// Plans every route (task ids per UAV, in visit order) on the stations `bs`. The scenario
     /// must be valid ([`Scenario::validate`]); stations are clamped into the area and
     /// `ecsn.alt_m` as a plan's are.
-    pub fn new(s: &Scenario, bs: &[[f64; 3]], routes: &[Vec<u64>]) -> Result<Replanner, ReplanError> {
+    pub fn new(
+        s: &Scenario,
+        bs: &[[f64; 3]],
+        routes: &[Vec<u64>],
+    ) -> Result<Replanner, ReplanError> {
         if routes.len() > s.fleet.uavs.max(1) {
-            return Err(ReplanError::TooManyRoutes { got: routes.len(), uavs: s.fleet.uavs });
+            return Err(ReplanError::TooManyRoutes {
+                got: routes.len(),
+                uavs: s.fleet.uavs,
+            });
         }
         if bs.len() > limits::MAX_BS {
-            return Err(ReplanError::TooManyStations { max: limits::MAX_BS, got: bs.len() });
+            return Err(ReplanError::TooManyStations {
+                max: limits::MAX_BS,
+                got: bs.len(),
+            });
         }
         let mut seen = vec![false; s.tasks.len()];
         let mut idx = Vec::with_capacity(routes.len());
         for (uav, r) in routes.iter().enumerate() {
             let mut out = Vec::with_capacity(r.len());
             for &id in r {
-                let i = s.tasks.iter().position(|t| t.id == id).ok_or(ReplanError::UnknownTask { uav, id })?;
+                let i = s
+                    .tasks
+                    .iter()
+                    .position(|t| t.id == id)
+                    .ok_or(ReplanError::UnknownTask { uav, id })?;
                 if std::mem::replace(&mut seen[i], true) {
                     return Err(ReplanError::DuplicateTask { uav, id });
                 }
@@ -222,7 +236,8 @@ impl Replanner {
         }
         let ch = Channel::new(s);
         let bh = backhaul::analyse(s, &ch, &clamped);
-        let planner = RoutePlanner::with_sources(s, ch.clone(), backhaul::c2_sources_of(s, &clamped, &bh));
+        let planner =
+            RoutePlanner::with_sources(s, ch.clone(), backhaul::c2_sources_of(s, &clamped, &bh));
         let powers = coverage::PowerTable::new(s, &ch, &coverage::samples(s), &clamped);
         let mut r = Replanner {
             s: s.clone(),
@@ -234,10 +249,19 @@ impl Replanner {
             planner,
             legs: Vec::new(),
             current: Replanned {
-                deployment: ReplanDeployment { bs: Vec::new(), reaches_depot: Vec::new(), links: Vec::new() },
+                deployment: ReplanDeployment {
+                    bs: Vec::new(),
+                    reaches_depot: Vec::new(),
+                    links: Vec::new(),
+                },
                 uavs: Vec::new(),
                 metrics: empty_metrics(),
-                stats: ReplanStats { legs_total: 0, legs_replanned: 0, full_rebuild: true, reason: "first" },
+                stats: ReplanStats {
+                    legs_total: 0,
+                    legs_replanned: 0,
+                    full_rebuild: true,
+                    reason: "first",
+                },
             },
             slice: SliceCache::default(),
         };
@@ -270,25 +294,41 @@ impl Replanner {
     /// grids of the sources that moved or joined at a new position.
     pub fn sinr_slice_db(&mut self, alt_m: f64, n: usize) -> Vec<f32> {
         let n = n.clamp(1, 512);
-        if self.ch.interference != crate::scenario::Interference::Orthogonal || n > SLICE_CACHE_MAX_N {
+        if self.ch.interference != crate::scenario::Interference::Orthogonal
+            || n > SLICE_CACHE_MAX_N
+        {
             return sinr_slice_db(&self.s, &self.ch, self.planner.sources(), alt_m, n);
         }
         let key = (alt_m.to_bits(), n);
         if self.slice.key != Some(key) {
-            self.slice = SliceCache { key: Some(key), grids: Vec::new() };
+            self.slice = SliceCache {
+                key: Some(key),
+                grids: Vec::new(),
+            };
         }
         // Keep the grids of every node a source can come from: the depot and the stations.
-        let keep: Vec<[u64; 3]> = backhaul::nodes(&self.s, &self.bs).iter().map(|q| q.map(f64::to_bits)).collect();
+        let keep: Vec<[u64; 3]> = backhaul::nodes(&self.s, &self.bs)
+            .iter()
+            .map(|q| q.map(f64::to_bits))
+            .collect();
         self.slice.grids.retain(|(k, _)| keep.contains(k));
         let (cw, chh) = (self.s.area_m[0] / n as f64, self.s.area_m[1] / n as f64);
-        let cell = |k: usize| [((k % n) as f64 + 0.5) * cw, ((k / n) as f64 + 0.5) * chh, alt_m];
+        let cell = |k: usize| {
+            [
+                ((k % n) as f64 + 0.5) * cw,
+                ((k / n) as f64 + 0.5) * chh,
+                alt_m,
+            ]
+        };
         let mut best = vec![0.0f64; n * n];
         for q in self.planner.sources() {
             let bits = q.map(f64::to_bits);
             let i = match self.slice.grids.iter().position(|(k, _)| *k == bits) {
                 Some(i) => i,
                 None => {
-                    let grid = (0..n * n).map(|k| self.ch.rx_power_w(*q, cell(k))).collect();
+                    let grid = (0..n * n)
+                        .map(|k| self.ch.rx_power_w(*q, cell(k)))
+                        .collect();
                     self.slice.grids.push((bits, grid));
                     self.slice.grids.len() - 1
                 }
@@ -299,7 +339,9 @@ impl Replanner {
                 }
             }
         }
-        best.iter().map(|&p| slice_value(p / self.ch.noise_w)).collect()
+        best.iter()
+            .map(|&p| slice_value(p / self.ch.noise_w))
+            .collect()
     }
 
     /// Moves station `index` to `to` (clamped into the area and `ecsn.alt_m`) and brings the
@@ -327,9 +369,17 @@ impl Replanner {
         &self.current
     }
 
-    fn update(&mut self, index: usize, to: [f64; 3], hold_s_max: bool) -> Result<&Replanned, ReplanError> {
+    fn update(
+        &mut self,
+        index: usize,
+        to: [f64; 3],
+        hold_s_max: bool,
+    ) -> Result<&Replanned, ReplanError> {
         if index >= self.bs.len() {
-            return Err(ReplanError::NoSuchStation { index, count: self.bs.len() });
+            return Err(ReplanError::NoSuchStation {
+                index,
+                count: self.bs.len(),
+            });
         }
         if !to.iter().all(|x| x.is_finite()) {
             return Err(ReplanError::NotFinite { index });
@@ -370,7 +420,15 @@ impl Replanner {
             self.legs.push(legs);
         }
         let total = self.legs.iter().map(Vec::len).sum();
-        self.finish(ReplanStats { legs_total: total, legs_replanned: total, full_rebuild: true, reason }, None);
+        self.finish(
+            ReplanStats {
+                legs_total: total,
+                legs_replanned: total,
+                full_rebuild: true,
+                reason,
+            },
+            None,
+        );
     }
 
     fn leg(&mut self, from: [f64; 2], to: [f64; 2], w: f64) -> LegState {
@@ -380,7 +438,9 @@ impl Replanner {
         let ends = (self.planner.ground_node(from), self.planner.ground_node(to));
         let provably_blocked = self.planner.provably_blocked(ends.0, ends.1);
         let mut attempts = Vec::new();
-        let leg = self.planner.plan_leg_traced(from, to, w, &mut |a| attempts.push(a));
+        let leg = self
+            .planner
+            .plan_leg_traced(from, to, w, &mut |a| attempts.push(a));
         let (touched, expanded) = self.planner.take_touched();
         let shadow = self.planner.take_shadow();
         let (bound_calls, bounds) = if leg.feasible {
@@ -390,7 +450,17 @@ impl Replanner {
             let bounds = self.planner.bound_digest(&calls, &touched);
             (calls, bounds)
         };
-        LegState { leg, touched, expanded, attempts, ends, provably_blocked, shadow, bound_calls, bounds }
+        LegState {
+            leg,
+            touched,
+            expanded,
+            attempts,
+            ends,
+            provably_blocked,
+            shadow,
+            bound_calls,
+            bounds,
+        }
     }
 
     /// Whether a leg can come out differently after `change`: one of its searches expanded a
@@ -428,7 +498,10 @@ impl Replanner {
         }
         let leg = &self.legs[u][l];
         leg.attempts.iter().any(|a| match a.edges_covered {
-            Some(before) => self.planner.edges_affected(&a.points_m, &change.moved) && self.planner.edges_covered(&a.points_m) != before,
+            Some(before) => {
+                self.planner.edges_affected(&a.points_m, &change.moved)
+                    && self.planner.edges_covered(&a.points_m) != before
+            }
             None => false,
         })
     }
@@ -448,7 +521,9 @@ impl Replanner {
             let (stops, w) = plan::route_stops(&self.s, &self.routes[u]);
             for (l, pair) in stops.windows(2).enumerate() {
                 total += 1;
-                let penalties = open.as_ref().is_some_and(|o| route::sets_intersect(&self.legs[u][l].touched, o));
+                let penalties = open
+                    .as_ref()
+                    .is_some_and(|o| route::sets_intersect(&self.legs[u][l].touched, o));
                 if penalties || change.is_some_and(|c| self.affected(u, l, c)) {
                     self.legs[u][l] = self.leg(pair[0], pair[1], w);
                     replanned += 1;
@@ -458,12 +533,24 @@ impl Replanner {
             // The simulation reads S at 1 s slots along the flown path: fly again when a leg
             // changed or the path comes within reach of a moved source.
             if let (Some(c), Some(flown)) = (change, self.current.uavs.get(u)) {
-                let points: Vec<[f64; 3]> = flown.trajectory.iter().map(|p| [p[0], p[1], p[2]]).collect();
+                let points: Vec<[f64; 3]> = flown
+                    .trajectory
+                    .iter()
+                    .map(|p| [p[0], p[1], p[2]])
+                    .collect();
                 *again |= self.planner.edges_affected(&points, &c.moved);
             }
         }
         let reason = if s_max_changed { "s_max" } else { "" };
-        self.finish(ReplanStats { legs_total: total, legs_replanned: replanned, full_rebuild: false, reason }, Some(&refly));
+        self.finish(
+            ReplanStats {
+                legs_total: total,
+                legs_replanned: replanned,
+                full_rebuild: false,
+                reason,
+            },
+            Some(&refly),
+        );
     }
 
     /// Simulates the UAVs (those `refly` marks, or all), evaluates coverage and sets the state.
@@ -477,8 +564,18 @@ impl Replanner {
             .map(|(u, (r, legs))| match (refly, self.current.uavs.get(u)) {
                 (Some(again), Some(flown)) if !again[u] => flown.clone(),
                 _ => {
-                    let p = PlannedUav { tasks: r.clone(), legs: legs.iter().map(|l| l.leg.points_m.clone()).collect() };
-                    plan::fly_uav(s, &self.ch, self.planner.sources(), u, &p, legs.iter().all(|l| l.leg.feasible))
+                    let p = PlannedUav {
+                        tasks: r.clone(),
+                        legs: legs.iter().map(|l| l.leg.points_m.clone()).collect(),
+                    };
+                    plan::fly_uav(
+                        s,
+                        &self.ch,
+                        self.planner.sources(),
+                        u,
+                        &p,
+                        legs.iter().all(|l| l.leg.feasible),
+                    )
                 }
             })
             .collect();
@@ -527,7 +624,13 @@ fn empty_metrics() -> Metrics {
 /// assert_eq!(z.len(), 100);
 /// assert!(z[5 * 10 + 5] > z[0]); // the cell under the station hears it best
 /// ```
-pub fn sinr_slice_db(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], alt_m: f64, n: usize) -> Vec<f32> {
+pub fn sinr_slice_db(
+    s: &Scenario,
+    ch: &Channel,
+    sources: &[[f64; 3]],
+    alt_m: f64,
+    n: usize,
+) -> Vec<f32> {
     let n = n.clamp(1, 512);
     let (cw, chh) = (s.area_m[0] / n as f64, s.area_m[1] / n as f64);
     let mut out = Vec::with_capacity(n * n);
@@ -543,7 +646,11 @@ pub fn sinr_slice_db(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], alt_m: f6
 /// A linear SINR as the slice holds it: dB, at least −200.
 fn slice_value(sinr_lin: f64) -> f32 {
     let db = crate::channel::lin_to_db(sinr_lin);
-    if db.is_finite() { db.max(-200.0) as f32 } else { -200.0 }
+    if db.is_finite() {
+        db.max(-200.0) as f32
+    } else {
+        -200.0
+    }
 }
 
 #[cfg(test)]
@@ -554,7 +661,12 @@ mod tests {
     use crate::scenario::Interference;
 
     fn small(seed: u64, interference: Interference) -> Scenario {
-        let mut s = generate(&GenSpec { area_m: 2000.0, tasks: 8, max_bs: 8, seed });
+        let mut s = generate(&GenSpec {
+            area_m: 2000.0,
+            tasks: 8,
+            max_bs: 8,
+            seed,
+        });
         s.sampling.grid_k = 40;
         s.radio.interference = interference;
         s
@@ -568,7 +680,15 @@ mod tests {
     fn stations(seed: u64) -> Vec<[f64; 3]> {
         use rand::{Rng, SeedableRng};
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-        (0..6).map(|_| [rng.random_range(100.0..1900.0), rng.random_range(100.0..1900.0), rng.random_range(30.0..200.0)]).collect()
+        (0..6)
+            .map(|_| {
+                [
+                    rng.random_range(100.0..1900.0),
+                    rng.random_range(100.0..1900.0),
+                    rng.random_range(30.0..200.0),
+                ]
+            })
+            .collect()
     }
 
     /// Drops the stats, which legitimately differ.
@@ -585,7 +705,12 @@ mod tests {
         use rand::{Rng, SeedableRng};
         let mut partial = 0;
         let mut moves = 0;
-        for (seed, mode) in [(1, Interference::Orthogonal), (2, Interference::Orthogonal), (8, Interference::Orthogonal), (3, Interference::CoChannel)] {
+        for (seed, mode) in [
+            (1, Interference::Orthogonal),
+            (2, Interference::Orthogonal),
+            (8, Interference::Orthogonal),
+            (3, Interference::CoChannel),
+        ] {
             let s = small(seed, mode);
             let routes = routes_of(&s);
             let mut r = Replanner::new(&s, &stations(seed), &routes).unwrap();
@@ -595,7 +720,11 @@ mod tests {
                 let q = r.stations()[i];
                 // Large jumps and drag-sized steps.
                 let reach = if k % 2 == 0 { 150.0 } else { 20.0 };
-                let to = [q[0] + rng.random_range(-reach..reach), q[1] + rng.random_range(-reach..reach), q[2] + rng.random_range(-20.0..20.0)];
+                let to = [
+                    q[0] + rng.random_range(-reach..reach),
+                    q[1] + rng.random_range(-reach..reach),
+                    q[2] + rng.random_range(-20.0..20.0),
+                ];
                 let got = r.move_station(i, to).unwrap().clone();
                 let fresh = Replanner::new(&s, r.stations(), &routes).unwrap();
                 same(&got, fresh.result());
@@ -609,7 +738,10 @@ mod tests {
                 }
             }
         }
-        assert!(partial >= 12, "only {partial} of {moves} moves were incremental");
+        assert!(
+            partial >= 12,
+            "only {partial} of {moves} moves were incremental"
+        );
     }
 
     /// Many drag-sized moves on partly covered deployments (300, over 12 of them), each
@@ -622,23 +754,46 @@ mod tests {
         use rand::{Rng, SeedableRng};
         let (mut partial, mut moves) = (0, 0);
         for seed in 10..22 {
-            let mut s = generate(&GenSpec { area_m: 3000.0, tasks: 8, max_bs: 8, seed });
+            let mut s = generate(&GenSpec {
+                area_m: 3000.0,
+                tasks: 8,
+                max_bs: 8,
+                seed,
+            });
             s.sampling.grid_k = 50;
             let routes = routes_of(&s);
             let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-            let bs: Vec<[f64; 3]> = (0..8).map(|_| [rng.random_range(100.0..2900.0), rng.random_range(100.0..2900.0), rng.random_range(30.0..200.0)]).collect();
+            let bs: Vec<[f64; 3]> = (0..8)
+                .map(|_| {
+                    [
+                        rng.random_range(100.0..2900.0),
+                        rng.random_range(100.0..2900.0),
+                        rng.random_range(30.0..200.0),
+                    ]
+                })
+                .collect();
             let mut r = Replanner::new(&s, &bs, &routes).unwrap();
             for _ in 0..25 {
                 let i = rng.random_range(0..r.stations().len());
                 let q = r.stations()[i];
-                let to = [q[0] + rng.random_range(-80.0..80.0), q[1] + rng.random_range(-80.0..80.0), q[2] + rng.random_range(-10.0..10.0)];
+                let to = [
+                    q[0] + rng.random_range(-80.0..80.0),
+                    q[1] + rng.random_range(-80.0..80.0),
+                    q[2] + rng.random_range(-10.0..10.0),
+                ];
                 let got = r.move_station(i, to).unwrap().clone();
-                same(&got, Replanner::new(&s, r.stations(), &routes).unwrap().result());
+                same(
+                    &got,
+                    Replanner::new(&s, r.stations(), &routes).unwrap().result(),
+                );
                 moves += 1;
                 partial += usize::from(got.stats.legs_replanned < got.stats.legs_total);
             }
         }
-        assert!(partial * 2 > moves, "only {partial} of {moves} moves were incremental");
+        assert!(
+            partial * 2 > moves,
+            "only {partial} of {moves} moves were incremental"
+        );
     }
 
     /// A drag (S_max held) ends, after `end_drag`, where planning from scratch does.
@@ -650,7 +805,15 @@ mod tests {
             let mut r = Replanner::new(&s, &stations(seed), &routes).unwrap();
             let q = r.stations()[0];
             for k in 1..=6 {
-                r.drag_station(0, [q[0] + 37.0 * k as f64, q[1] - 11.0 * k as f64, q[2] + 0.7 * k as f64]).unwrap();
+                r.drag_station(
+                    0,
+                    [
+                        q[0] + 37.0 * k as f64,
+                        q[1] - 11.0 * k as f64,
+                        q[2] + 0.7 * k as f64,
+                    ],
+                )
+                .unwrap();
             }
             let got = r.end_drag().clone();
             let fresh = Replanner::new(&s, r.stations(), &routes).unwrap();
@@ -664,21 +827,46 @@ mod tests {
     /// dragged back. After every step and every `end_drag`, the same as planning from scratch.
     #[test]
     fn cut_and_rejoin_is_exact() {
-        let mut s = generate(&GenSpec { area_m: 5000.0, tasks: 30, max_bs: 35, seed: 0 });
+        let mut s = generate(&GenSpec {
+            area_m: 5000.0,
+            tasks: 30,
+            max_bs: 35,
+            seed: 0,
+        });
         s.sampling.grid_k = 60;
         let d = crate::deploy::builtin(crate::deploy::DEFAULT_DEPLOYER).unwrap();
-        let p = crate::plan::plan(&s, d.as_ref(), &crate::plan::PlanOptions::default(), &mut |_| true).unwrap();
+        let p = crate::plan::plan(
+            &s,
+            d.as_ref(),
+            &crate::plan::PlanOptions::default(),
+            &mut |_| true,
+        )
+        .unwrap();
         let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();
         let mut r = Replanner::new(&s, &p.deployment.bs, &routes).unwrap();
         let n = r.stations().len();
         let (mut skipped, mut cut) = (0, false);
-        for (i, dx, dy) in [(0, 900.0, -450.0), (3.min(n - 1), -750.0, -600.0), (7.min(n - 1), 675.0, 825.0), (0, -900.0, 450.0)] {
+        for (i, dx, dy) in [
+            (0, 900.0, -450.0),
+            (3.min(n - 1), -750.0, -600.0),
+            (7.min(n - 1), 675.0, 825.0),
+            (0, -900.0, 450.0),
+        ] {
             let q = r.stations()[i];
             for k in 1..=5 {
                 let f = k as f64 / 5.0;
-                let got = r.drag_station(i, [q[0] + dx * f, q[1] + dy * f, q[2]]).unwrap().clone();
+                let got = r
+                    .drag_station(i, [q[0] + dx * f, q[1] + dy * f, q[2]])
+                    .unwrap()
+                    .clone();
                 cut |= got.deployment.reaches_depot.iter().all(|x| !x);
-                skipped = skipped.max(r.legs.iter().flatten().filter(|l| l.provably_blocked).count());
+                skipped = skipped.max(
+                    r.legs
+                        .iter()
+                        .flatten()
+                        .filter(|l| l.provably_blocked)
+                        .count(),
+                );
                 // A drag holds S_max: compare with a fresh re-planner after the same drag.
                 let mut fresh = Replanner::new(&s, &r.bs, &routes).unwrap();
                 fresh.planner = RoutePlanner::new(&s, &fresh.bs);
@@ -687,7 +875,10 @@ mod tests {
                 same(&got, fresh.result());
             }
             let got = r.end_drag().clone();
-            same(&got, Replanner::new(&s, r.stations(), &routes).unwrap().result());
+            same(
+                &got,
+                Replanner::new(&s, r.stations(), &routes).unwrap().result(),
+            );
         }
         assert!(cut, "station 0 never cut the backhaul");
         assert!(skipped >= 10, "only {skipped} legs skipped the first run");
@@ -700,10 +891,20 @@ mod tests {
         let s = small(9, Interference::Orthogonal);
         let mut r = Replanner::new(&s, &stations(9), &routes_of(&s)).unwrap();
         let ch = Channel::new(&s);
-        for (k, to) in [[300.0, 300.0, 80.0], [1900.0, 1900.0, 200.0], [310.0, 305.0, 90.0]].into_iter().enumerate() {
+        for (k, to) in [
+            [300.0, 300.0, 80.0],
+            [1900.0, 1900.0, 200.0],
+            [310.0, 305.0, 90.0],
+        ]
+        .into_iter()
+        .enumerate()
+        {
             r.move_station(k % r.stations().len(), to).unwrap();
             for (alt, n) in [(100.0, 40), (100.0, 40), (50.0, 17)] {
-                assert_eq!(r.sinr_slice_db(alt, n), sinr_slice_db(&s, &ch, r.sources(), alt, n));
+                assert_eq!(
+                    r.sinr_slice_db(alt, n),
+                    sinr_slice_db(&s, &ch, r.sources(), alt, n)
+                );
             }
         }
     }
@@ -714,7 +915,13 @@ mod tests {
     fn matches_plan() {
         let s = small(4, Interference::Orthogonal);
         let d = crate::deploy::builtin(crate::deploy::DEFAULT_DEPLOYER).unwrap();
-        let p = crate::plan::plan(&s, d.as_ref(), &crate::plan::PlanOptions::default(), &mut |_| true).unwrap();
+        let p = crate::plan::plan(
+            &s,
+            d.as_ref(),
+            &crate::plan::PlanOptions::default(),
+            &mut |_| true,
+        )
+        .unwrap();
         let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();
         let r = Replanner::new(&s, &p.deployment.bs, &routes).unwrap();
         assert_eq!(r.result().uavs, p.uavs);
@@ -726,11 +933,23 @@ mod tests {
     fn refuses_bad_routes() {
         let s = small(5, Interference::Orthogonal);
         let bs = stations(5);
-        assert!(matches!(Replanner::new(&s, &bs, &[vec![999]]), Err(ReplanError::UnknownTask { uav: 0, id: 999 })));
+        assert!(matches!(
+            Replanner::new(&s, &bs, &[vec![999]]),
+            Err(ReplanError::UnknownTask { uav: 0, id: 999 })
+        ));
         let id = s.tasks[0].id;
-        assert!(matches!(Replanner::new(&s, &bs, &[vec![id], vec![id]]), Err(ReplanError::DuplicateTask { uav: 1, .. })));
+        assert!(matches!(
+            Replanner::new(&s, &bs, &[vec![id], vec![id]]),
+            Err(ReplanError::DuplicateTask { uav: 1, .. })
+        ));
         let mut r = Replanner::new(&s, &bs, &routes_of(&s)).unwrap();
-        assert!(matches!(r.move_station(99, [0.0; 3]), Err(ReplanError::NoSuchStation { index: 99, .. })));
-        assert!(matches!(r.move_station(0, [f64::NAN, 0.0, 0.0]), Err(ReplanError::NotFinite { index: 0 })));
+        assert!(matches!(
+            r.move_station(99, [0.0; 3]),
+            Err(ReplanError::NoSuchStation { index: 99, .. })
+        ));
+        assert!(matches!(
+            r.move_station(0, [f64::NAN, 0.0, 0.0]),
+            Err(ReplanError::NotFinite { index: 0 })
+        ));
     }
 }

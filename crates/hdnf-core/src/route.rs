@@ -2,7 +2,9 @@
 //! and SINR computed only at the nodes the search considers, memoised across every leg and UAV
 //! of one deployment.
 
-use hdnf_astar::{ColumnCostToGo, FallbackHint, Lattice, Neighbourhood, NodeClass, OutagesToGo, Searcher};
+use hdnf_astar::{
+    ColumnCostToGo, FallbackHint, Lattice, Neighbourhood, NodeClass, OutagesToGo, Searcher,
+};
 
 use crate::backhaul;
 use crate::channel::{Channel, lin_to_db};
@@ -278,7 +280,11 @@ impl RoutePlanner {
         let mut queue = std::collections::VecDeque::new();
         for (c, d) in dist.iter_mut().enumerate() {
             let x = node_pos(&l, c);
-            if self.sources.iter().any(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r) {
+            if self
+                .sources
+                .iter()
+                .any(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r)
+            {
                 *d = 0;
                 queue.push_back(c);
             }
@@ -316,7 +322,9 @@ impl RoutePlanner {
     /// How many of the nodes of column `c` at layers `lo..hi` are below `Γ_ctrl`.
     fn blocked_in(&mut self, c: usize, lo: usize, hi: usize) -> u32 {
         let columns = self.lattice.nx * self.lattice.ny;
-        (lo..hi.min(self.lattice.nz)).filter(|&z| !self.open(c + columns * z)).count() as u32
+        (lo..hi.min(self.lattice.nz))
+            .filter(|&z| !self.open(c + columns * z))
+            .count() as u32
     }
 
     /// Fills `flight` where unknown, and its components.
@@ -331,7 +339,10 @@ impl RoutePlanner {
                 continue;
             }
             // Beyond the cover radius every node is blocked; else look from the top down.
-            let open = self.band[c] == 0 && (l.min_horizontal_layer..l.nz).rev().any(|z| self.open(c + columns * z));
+            let open = self.band[c] == 0
+                && (l.min_horizontal_layer..l.nz)
+                    .rev()
+                    .any(|z| self.open(c + columns * z));
             self.flight[c] = if open { COLUMN_OPEN } else { COLUMN_BLOCKED };
         }
         let mut comp = vec![u32::MAX; columns];
@@ -366,7 +377,10 @@ impl RoutePlanner {
     fn end_outages(&mut self, start: usize, goal: usize) -> (u32, u32) {
         let columns = self.lattice.nx * self.lattice.ny;
         let m = self.lattice.min_horizontal_layer;
-        (self.blocked_in(start % columns, start / columns + 1, m + 1), self.blocked_in(goal % columns, 0, m + 1))
+        (
+            self.blocked_in(start % columns, start / columns + 1, m + 1),
+            self.blocked_in(goal % columns, 0, m + 1),
+        )
     }
 
     /// True when every path between the ground nodes `start` and `goal` provably enters a node
@@ -405,12 +419,20 @@ impl RoutePlanner {
             return;
         }
         let threshold = self.gamma_db + margin_db;
-        let Some(hood) = self.hood.clone() else { return };
+        let Some(hood) = self.hood.clone() else {
+            return;
+        };
         let mut field = std::mem::take(&mut self.to_go);
-        field.run(&hood, goal, |v| {
-            self.open(v);
-            (self.memo_db[v] as f64) < threshold
-        }, OUTAGE_BFS_NODES, OUTAGE_BFS_LEVEL0_NODES);
+        field.run(
+            &hood,
+            goal,
+            |v| {
+                self.open(v);
+                (self.memo_db[v] as f64) < threshold
+            },
+            OUTAGE_BFS_NODES,
+            OUTAGE_BFS_LEVEL0_NODES,
+        );
         self.to_go = field;
         self.to_go_key = Some(key);
     }
@@ -449,7 +471,13 @@ impl RoutePlanner {
         for z in 1..=m {
             descent[z] = descent[z - 1] + u32::from(!self.open(gc + columns * (z - 1)));
         }
-        ColumnBound { start_column: sc, goal_column: gc, dist, climb, descent }
+        ColumnBound {
+            start_column: sc,
+            goal_column: gc,
+            dist,
+            climb,
+            descent,
+        }
     }
 
     /// The 0-1 BFS of [`Self::column_outage_bound`] from the goal's column `gc`.
@@ -536,7 +564,11 @@ impl RoutePlanner {
     /// ([`hdnf_astar::Searcher::search_runs`]). An edge check can change only at points within the cover
     /// radius of a moved source: beyond it a source cannot lift any point to `Γ_ctrl`
     /// ([`Self::edges_affected`]).
-    pub fn set_sources(&mut self, sources: Vec<[f64; 3]>, hold_s_max: bool) -> Option<SourceChange> {
+    pub fn set_sources(
+        &mut self,
+        sources: Vec<[f64; 3]>,
+        hold_s_max: bool,
+    ) -> Option<SourceChange> {
         self.near.as_ref()?;
         let l = self.lattice;
         let moved: Vec<[f64; 3]> = self
@@ -564,7 +596,10 @@ impl RoutePlanner {
         let mut columns_up = vec![0u64; columns.div_ceil(64)];
         for c in 0..columns {
             let x = node_pos(&l, c);
-            if !moved.iter().any(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r) {
+            if !moved
+                .iter()
+                .any(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r)
+            {
                 continue;
             }
             self.flight[c] = COLUMN_UNKNOWN;
@@ -601,12 +636,20 @@ impl RoutePlanner {
             }
         }
         let s_max_changed = !hold_s_max && self.refresh_s_max();
-        Some(SourceChange { nodes: changed, better, moved, s_max_changed, columns_up })
+        Some(SourceChange {
+            nodes: changed,
+            better,
+            moved,
+            s_max_changed,
+            columns_up,
+        })
     }
 
     /// [`Self::col_up`] at column `c`, computed when unknown (`INFINITY` with no bound).
     fn col_up_db(&mut self, c: usize) -> f64 {
-        let Some(&v) = self.col_up.get(c) else { return f64::INFINITY };
+        let Some(&v) = self.col_up.get(c) else {
+            return f64::INFINITY;
+        };
         if !v.is_nan() {
             return v;
         }
@@ -616,7 +659,11 @@ impl RoutePlanner {
         let r2 = self.cover_r_m * self.cover_r_m;
         let chosen: Vec<usize> = match self.near.as_deref() {
             Some(near) => near[c].iter().map(|&i| i as usize).collect(),
-            None => (0..self.sources.len()).filter(|&i| (self.sources[i][0] - x[0]).powi(2) + (self.sources[i][1] - x[1]).powi(2) <= r2).collect(),
+            None => (0..self.sources.len())
+                .filter(|&i| {
+                    (self.sources[i][0] - x[0]).powi(2) + (self.sources[i][1] - x[1]).powi(2) <= r2
+                })
+                .collect(),
         };
         let mut best = 0.0f64;
         for i in chosen {
@@ -645,7 +692,12 @@ impl RoutePlanner {
         let t: Vec<f64> = (0..bins)
             .map(|k| {
                 let d = k as f64 * UP_BIN_M;
-                (l.min_horizontal_layer..l.nz).map(|z| self.channel.rx_power_w([0.0, 0.0, alt_m], [d, 0.0, z as f64 * l.cell_m[2]])).fold(0.0, f64::max)
+                (l.min_horizontal_layer..l.nz)
+                    .map(|z| {
+                        self.channel
+                            .rx_power_w([0.0, 0.0, alt_m], [d, 0.0, z as f64 * l.cell_m[2]])
+                    })
+                    .fold(0.0, f64::max)
             })
             .collect();
         let t = std::sync::Arc::new(t);
@@ -670,8 +722,16 @@ impl RoutePlanner {
     /// `S` at node `n` from the sources near its column (orthogonal mode), dB, as memoised.
     fn near_sinr_db(&mut self, n: usize) -> f32 {
         self.evaluations += 1;
-        let near = self.near.as_deref().map(|near| near[n % (self.lattice.nx * self.lattice.ny)].as_slice());
-        memo_value(near_sinr(&self.channel, &self.sources, near, node_pos(&self.lattice, n)))
+        let near = self
+            .near
+            .as_deref()
+            .map(|near| near[n % (self.lattice.nx * self.lattice.ny)].as_slice());
+        memo_value(near_sinr(
+            &self.channel,
+            &self.sources,
+            near,
+            node_pos(&self.lattice, n),
+        ))
     }
 
     /// The memoised nodes with `S ≥ Γ_ctrl`, one bit each.
@@ -704,7 +764,11 @@ impl RoutePlanner {
         }
         let l = &self.lattice;
         let reach = self.cover_r_m + (l.cell_m[0].powi(2) + l.cell_m[1].powi(2)).sqrt();
-        points_m.iter().any(|p| moved.iter().any(|q| (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) <= reach * reach))
+        points_m.iter().any(|p| {
+            moved
+                .iter()
+                .any(|q| (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) <= reach * reach)
+        })
     }
 
     /// The lattice.
@@ -761,7 +825,13 @@ impl RoutePlanner {
                 for dy in -1i64..=1 {
                     for dx in -1i64..=1 {
                         let (x, y, z) = (ix as i64 + dx, iy as i64 + dy, iz as i64 + dz);
-                        if x < 0 || y < 0 || z < 0 || x >= l.nx as i64 || y >= l.ny as i64 || z >= l.nz as i64 {
+                        if x < 0
+                            || y < 0
+                            || z < 0
+                            || x >= l.nx as i64
+                            || y >= l.ny as i64
+                            || z >= l.nz as i64
+                        {
                             continue;
                         }
                         if let Some(n) = l.index(x as usize, y as usize, z as usize) {
@@ -800,7 +870,10 @@ impl RoutePlanner {
             return m as f64;
         }
         self.evaluations += 1;
-        self.memo_db[n] = memo_value(self.channel.best_sinr(&self.sources, node_pos(&self.lattice, n)));
+        self.memo_db[n] = memo_value(
+            self.channel
+                .best_sinr(&self.sources, node_pos(&self.lattice, n)),
+        );
         self.memo_db[n] as f64
     }
 
@@ -817,21 +890,36 @@ impl RoutePlanner {
     }
 
     /// [`Self::plan_leg`], reporting each search it ran, in order.
-    pub fn plan_leg_traced(&mut self, from: [f64; 2], to: [f64; 2], move_weight_per_m: f64, trace: &mut dyn FnMut(Attempt)) -> Leg {
+    pub fn plan_leg_traced(
+        &mut self,
+        from: [f64; 2],
+        to: [f64; 2],
+        move_weight_per_m: f64,
+        trace: &mut dyn FnMut(Attempt),
+    ) -> Leg {
         let leg = self.plan_leg_with_margin(from, to, move_weight_per_m, 0.0);
         if !leg.feasible {
-            trace(Attempt { points_m: leg.points_m.clone(), edges_covered: None });
+            trace(Attempt {
+                points_m: leg.points_m.clone(),
+                edges_covered: None,
+            });
             return leg;
         }
         let covered = self.edges_covered(&leg.points_m);
-        trace(Attempt { points_m: leg.points_m.clone(), edges_covered: Some(covered) });
+        trace(Attempt {
+            points_m: leg.points_m.clone(),
+            edges_covered: Some(covered),
+        });
         if covered {
             return leg;
         }
         for margin in EDGE_MARGINS_DB {
             let again = self.plan_leg_with_margin(from, to, move_weight_per_m, margin);
             let covered = again.feasible && self.edges_covered(&again.points_m);
-            trace(Attempt { points_m: again.points_m.clone(), edges_covered: again.feasible.then_some(covered) });
+            trace(Attempt {
+                points_m: again.points_m.clone(),
+                edges_covered: again.feasible.then_some(covered),
+            });
             if covered {
                 return again;
             }
@@ -844,14 +932,20 @@ impl RoutePlanner {
         let gamma = crate::channel::db_to_lin(self.gamma_db);
         // Only a source within the cover radius can lift a point to Γ_ctrl (orthogonal mode),
         // so the others are skipped before their received power is computed.
-        let covered = |x: [f64; 3]| self.channel.sinr_within(&self.sources, x, self.cover_r_m) >= gamma;
+        let covered =
+            |x: [f64; 3]| self.channel.sinr_within(&self.sources, x, self.cover_r_m) >= gamma;
         for w in points_m.windows(2) {
             let (a, b) = (w[0], w[1]);
-            let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt();
+            let len =
+                ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt();
             let n = (len / EDGE_CHECK_STEP_M).ceil() as usize;
             for i in 1..n {
                 let f = i as f64 / n as f64;
-                let x = [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])];
+                let x = [
+                    a[0] + f * (b[0] - a[0]),
+                    a[1] + f * (b[1] - a[1]),
+                    a[2] + f * (b[2] - a[2]),
+                ];
                 if !covered(x) {
                     return false;
                 }
@@ -860,7 +954,13 @@ impl RoutePlanner {
         true
     }
 
-    fn plan_leg_with_margin(&mut self, from: [f64; 2], to: [f64; 2], move_weight_per_m: f64, margin_db: f64) -> Leg {
+    fn plan_leg_with_margin(
+        &mut self,
+        from: [f64; 2],
+        to: [f64; 2],
+        move_weight_per_m: f64,
+        margin_db: f64,
+    ) -> Leg {
         let (start, goal) = (self.ground_node(from), self.ground_node(to));
         let lattice = self.lattice;
         match self.search_nodes(start, goal, move_weight_per_m, margin_db) {
@@ -876,7 +976,13 @@ impl RoutePlanner {
             Err(_) => {
                 let (a, b) = (node_pos(&lattice, start), node_pos(&lattice, goal));
                 let len = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
-                Leg { points_m: vec![a, b], feasible: false, outage_nodes: 1, cost: move_weight_per_m * len, length_m: len }
+                Leg {
+                    points_m: vec![a, b],
+                    feasible: false,
+                    outage_nodes: 1,
+                    cost: move_weight_per_m * len,
+                    length_m: len,
+                }
             }
         }
     }
@@ -902,20 +1008,43 @@ impl RoutePlanner {
         // the heuristic is exact, is crossed along one path. Path costs differ between the
         // directions only by the two end nodes' terms, the same for every path, so the optimum
         // is the same path set.
-        let reverse = blocked && self.flight[start % columns] != COLUMN_OPEN && self.flight[goal % columns] == COLUMN_OPEN;
+        let reverse = blocked
+            && self.flight[start % columns] != COLUMN_OPEN
+            && self.flight[goal % columns] == COLUMN_OPEN;
         if reverse {
-            let mut p = self.search_one_way(goal, start, move_weight_per_m, margin_db, true, 0, usize::MAX)?;
+            let mut p = self.search_one_way(
+                goal,
+                start,
+                move_weight_per_m,
+                margin_db,
+                true,
+                0,
+                usize::MAX,
+            )?;
             p.nodes.reverse();
-            let (outages, cost) = self.forward_terms(start, goal, p.outage_nodes, p.cost, margin_db);
+            let (outages, cost) =
+                self.forward_terms(start, goal, p.outage_nodes, p.cost, margin_db);
             p.outage_nodes = outages;
             p.cost = cost;
             p.feasible = p.outage_nodes == 0;
             return Ok(p);
         }
-        if self.floor_on && blocked && self.flight[start % columns] == COLUMN_OPEN && self.flight[goal % columns] != COLUMN_OPEN {
+        if self.floor_on
+            && blocked
+            && self.flight[start % columns] == COLUMN_OPEN
+            && self.flight[goal % columns] != COLUMN_OPEN
+        {
             return self.search_from_region(start, goal, move_weight_per_m, margin_db);
         }
-        self.search_one_way(start, goal, move_weight_per_m, margin_db, blocked, 0, usize::MAX)
+        self.search_one_way(
+            start,
+            goal,
+            move_weight_per_m,
+            margin_db,
+            blocked,
+            0,
+            usize::MAX,
+        )
     }
 
     /// The search of a provably blocked leg from a covered region (a column with an open node
@@ -927,22 +1056,61 @@ impl RoutePlanner {
     /// dead zone, where the bound is tight, so usually short) tells the optimum's outages, and
     /// the search starts again with them as a floor ([`FallbackHint`]). The result is the same
     /// optimum as without (the replan benchmark checks that the paths are the same, too).
-    fn search_from_region(&mut self, start: usize, goal: usize, move_weight_per_m: f64, margin_db: f64) -> Result<hdnf_astar::Path, hdnf_astar::SearchError> {
-        match self.search_one_way(start, goal, move_weight_per_m, margin_db, true, 0, FLOOR_TRY_EXPANSIONS) {
+    fn search_from_region(
+        &mut self,
+        start: usize,
+        goal: usize,
+        move_weight_per_m: f64,
+        margin_db: f64,
+    ) -> Result<hdnf_astar::Path, hdnf_astar::SearchError> {
+        match self.search_one_way(
+            start,
+            goal,
+            move_weight_per_m,
+            margin_db,
+            true,
+            0,
+            FLOOR_TRY_EXPANSIONS,
+        ) {
             Err(hdnf_astar::SearchError::BudgetExhausted) => {}
             out => return out,
         }
         let mut floor = 0;
-        if let Ok(p) = self.search_one_way(goal, start, move_weight_per_m, margin_db, true, 0, FLOOR_PROBE_EXPANSIONS) {
-            floor = self.forward_terms(start, goal, p.outage_nodes, p.cost, margin_db).0 as u32;
+        if let Ok(p) = self.search_one_way(
+            goal,
+            start,
+            move_weight_per_m,
+            margin_db,
+            true,
+            0,
+            FLOOR_PROBE_EXPANSIONS,
+        ) {
+            floor = self
+                .forward_terms(start, goal, p.outage_nodes, p.cost, margin_db)
+                .0 as u32;
         }
-        self.search_one_way(start, goal, move_weight_per_m, margin_db, true, floor, usize::MAX)
+        self.search_one_way(
+            start,
+            goal,
+            move_weight_per_m,
+            margin_db,
+            true,
+            floor,
+            usize::MAX,
+        )
     }
 
     /// The outages and cost from `start` to `goal` of a path searched from `goal` to `start`
     /// with these: forwards the leg enters `goal` and not `start`, backwards the other way
     /// round.
-    fn forward_terms(&mut self, start: usize, goal: usize, outages: usize, cost: f64, margin_db: f64) -> (usize, f64) {
+    fn forward_terms(
+        &mut self,
+        start: usize,
+        goal: usize,
+        outages: usize,
+        cost: f64,
+        margin_db: f64,
+    ) -> (usize, f64) {
         let (_, mut field) = self.split(margin_db);
         let term = |c: NodeClass| match c {
             NodeClass::Blocked => (1, 0.0),
@@ -950,7 +1118,10 @@ impl RoutePlanner {
         };
         let (o_in, pen_in) = term(field.class(goal));
         let (o_out, pen_out) = term(field.class(start));
-        ((outages + o_in).saturating_sub(o_out), cost + pen_in - pen_out)
+        (
+            (outages + o_in).saturating_sub(o_out),
+            cost + pen_in - pen_out,
+        )
     }
 
     /// [`Self::search_nodes`] in the given direction; `blocked`: the leg is provably blocked;
@@ -971,7 +1142,12 @@ impl RoutePlanner {
         let columns = lattice.nx * lattice.ny;
         let (gx, gy) = (goal % lattice.nx, (goal / lattice.nx) % lattice.ny);
         if let Some(calls) = self.bound_calls.as_mut() {
-            let call = BoundCall { start, goal, margin_db, blocked };
+            let call = BoundCall {
+                start,
+                goal,
+                margin_db,
+                blocked,
+            };
             // The outage floor's searches repeat the first one's bound.
             if !calls.contains(&call) {
                 calls.push(call);
@@ -983,12 +1159,23 @@ impl RoutePlanner {
         // The feasible run of a long leg gets the penalties still to come as a bound
         // ([`ColumnCostToGo`]).
         let (sx, sy) = (start % lattice.nx, (start / lattice.nx) % lattice.ny);
-        let with_cost = self.cost_bound_on && !blocked && !self.col_up.is_empty() && sx.abs_diff(gx).max(sy.abs_diff(gy)) >= COST_BOUND_MIN_COLUMNS;
+        let with_cost = self.cost_bound_on
+            && !blocked
+            && !self.col_up.is_empty()
+            && sx.abs_diff(gx).max(sy.abs_diff(gy)) >= COST_BOUND_MIN_COLUMNS;
         let mut to_go_cost = std::mem::take(&mut self.cost_to_go);
         if with_cost {
-            to_go_cost.run(&lattice, start, goal, move_weight_per_m, |c| self.column_penalty(c, margin_db));
+            to_go_cost.run(&lattice, start, goal, move_weight_per_m, |c| {
+                self.column_penalty(c, margin_db)
+            });
         }
-        let cost_bound = |n: usize| if with_cost { to_go_cost.bound(&lattice, n) } else { 0.0 };
+        let cost_bound = |n: usize| {
+            if with_cost {
+                to_go_cost.bound(&lattice, n)
+            } else {
+                0.0
+            }
+        };
         let mut expanded = self.expanded.take();
         let mut expansions = 0usize;
         let (searcher, mut field) = self.split(margin_db);
@@ -998,11 +1185,27 @@ impl RoutePlanner {
                 e[n / 64] |= 1 << (n % 64);
             }
         };
-        let hint = FallbackHint { outage_floor: if floor > bound(start) { floor } else { 0 }, max_expansions };
-        let out = searcher.search_runs(&lattice, start, goal, move_weight_per_m, |n| field.class(n), bound, cost_bound, on_expand, !blocked, hint);
+        let hint = FallbackHint {
+            outage_floor: if floor > bound(start) { floor } else { 0 },
+            max_expansions,
+        };
+        let out = searcher.search_runs(
+            &lattice,
+            start,
+            goal,
+            move_weight_per_m,
+            |n| field.class(n),
+            bound,
+            cost_bound,
+            on_expand,
+            !blocked,
+            hint,
+        );
         self.expanded = expanded;
         self.expansions += expansions;
-        if with_cost && let (Some(t), Some(sh)) = (self.touched.as_deref(), self.shadow.as_deref_mut()) {
+        if with_cost
+            && let (Some(t), Some(sh)) = (self.touched.as_deref(), self.shadow.as_deref_mut())
+        {
             // The columns asked for: every column the leg's searches asked for so far, a
             // superset of this search's (a retry with a margin asks again for nodes the first
             // search asked for, and `touched` keeps only one bit).
@@ -1022,10 +1225,20 @@ impl RoutePlanner {
 
     /// The fallback run's outage bound for a search from `start` to `goal` (it takes
     /// `self.to_go` when it uses it; [`OutageBound::to_go`] gives it back).
-    fn outage_bound(&mut self, start: usize, goal: usize, margin_db: f64, blocked: bool) -> OutageBound {
+    fn outage_bound(
+        &mut self,
+        start: usize,
+        goal: usize,
+        margin_db: f64,
+        blocked: bool,
+    ) -> OutageBound {
         let lattice = self.lattice;
         let columns = lattice.nx * lattice.ny;
-        let column_bound = if blocked { Some(self.column_outage_bound(start, goal)) } else { None };
+        let column_bound = if blocked {
+            Some(self.column_outage_bound(start, goal))
+        } else {
+            None
+        };
         // The backwards BFS pays off when the start lies in a covered region, which the
         // fallback would otherwise search through before it leaves (a start in a dead zone
         // gets a tight bound from the columns already).
@@ -1038,8 +1251,18 @@ impl RoutePlanner {
         let gz = goal / columns;
         let climb = min_layer.saturating_sub(gz) as u32;
         let d_goal = u32::from(self.band.get(goal % columns).copied().unwrap_or(0));
-        let exit = if d_goal == 0 { 0 } else { d_goal.saturating_add(climb) };
-        OutageBound { lattice, goal, exit, column_bound, to_go }
+        let exit = if d_goal == 0 {
+            0
+        } else {
+            d_goal.saturating_add(climb)
+        };
+        OutageBound {
+            lattice,
+            goal,
+            exit,
+            column_bound,
+            to_go,
+        }
     }
 
     /// Starts recording the searches' outage bounds (see [`Self::take_bound_calls`]).
@@ -1050,7 +1273,10 @@ impl RoutePlanner {
     /// The searches run since [`Self::track_bounds`] or the last call, for
     /// [`Self::bound_digest`]; recording goes on from empty.
     pub fn take_bound_calls(&mut self) -> Vec<BoundCall> {
-        self.bound_calls.as_mut().map(std::mem::take).unwrap_or_default()
+        self.bound_calls
+            .as_mut()
+            .map(std::mem::take)
+            .unwrap_or_default()
     }
 
     /// What the outage bounds of `calls` read, on the current sources: for each call, whether
@@ -1065,7 +1291,10 @@ impl RoutePlanner {
         }
         self.ensure_flight();
         for c in calls {
-            out.push(u32::from(self.flight[c.start % columns]) << 8 | u32::from(self.flight[c.goal % columns]));
+            out.push(
+                u32::from(self.flight[c.start % columns]) << 8
+                    | u32::from(self.flight[c.goal % columns]),
+            );
             let ob = self.outage_bound(c.start, c.goal, c.margin_db, c.blocked);
             out.extend(set_nodes(nodes).map(|n| ob.at(&self.band, n)));
             out.push(ob.at(&self.band, c.start));
@@ -1123,9 +1352,16 @@ impl Field<'_> {
         }
         let mut v = self.memo[n];
         if v.is_nan() {
-            let near = self.near.map(|near| near[n % (self.lattice.nx * self.lattice.ny)].as_slice());
+            let near = self
+                .near
+                .map(|near| near[n % (self.lattice.nx * self.lattice.ny)].as_slice());
             *self.evaluations += 1;
-            v = memo_value(near_sinr(self.channel, self.sources, near, node_pos(&self.lattice, n)));
+            v = memo_value(near_sinr(
+                self.channel,
+                self.sources,
+                near,
+                node_pos(&self.lattice, n),
+            ));
             self.memo[n] = v;
         }
         if (v as f64) < self.gamma_db + self.margin_db {
@@ -1133,7 +1369,9 @@ impl Field<'_> {
         }
         match psi(v as f64, self.s_max_db, self.gamma_db) {
             None => NodeClass::Blocked,
-            Some(p) => NodeClass::Open { penalty: self.lambda_out * p },
+            Some(p) => NodeClass::Open {
+                penalty: self.lambda_out * p,
+            },
         }
     }
 }
@@ -1142,7 +1380,9 @@ impl Field<'_> {
 /// every source (`None`: co-channel).
 fn near_sinr(channel: &Channel, sources: &[[f64; 3]], near: Option<&[u16]>, x: [f64; 3]) -> f64 {
     match near {
-        Some(list) => channel.best_rx_power_w(list.iter().map(|&i| sources[i as usize]), x) / channel.noise_w,
+        Some(list) => {
+            channel.best_rx_power_w(list.iter().map(|&i| sources[i as usize]), x) / channel.noise_w
+        }
         None => channel.best_sinr(sources, x),
     }
 }
@@ -1198,10 +1438,24 @@ impl OutageBound {
         let (x, y, z, c) = split(n as u32);
         let climb = |z: u32| min_layer.saturating_sub(z);
         let across_xy = x.abs_diff(gx).max(y.abs_diff(gy));
-        let moves = if across_xy == 0 { z.abs_diff(gz) } else { across_xy.max(z.abs_diff(gz)).max(climb(z) + across_xy + climb(gz)) };
+        let moves = if across_xy == 0 {
+            z.abs_diff(gz)
+        } else {
+            across_xy
+                .max(z.abs_diff(gz))
+                .max(climb(z) + across_xy + climb(gz))
+        };
         let d = u32::from(band.get(c as usize).copied().unwrap_or(0));
-        let via_reach = if d == 0 { 0 } else { (d - 1).saturating_add(climb(z)) }.saturating_add(self.exit);
-        let across = self.column_bound.as_ref().map_or(0, |b| b.at_column(c as usize, z as usize));
+        let via_reach = if d == 0 {
+            0
+        } else {
+            (d - 1).saturating_add(climb(z))
+        }
+        .saturating_add(self.exit);
+        let across = self
+            .column_bound
+            .as_ref()
+            .map_or(0, |b| b.at_column(c as usize, z as usize));
         let near_goal = self.to_go.as_ref().map_or(0, |t| t.at(n));
         via_reach.min(moves).max(across).max(near_goal)
     }
@@ -1223,8 +1477,14 @@ impl ColumnBound {
         if c == self.goal_column {
             return self.descent[z.min(m)];
         }
-        let climb = if c == self.start_column { self.climb.get(z).copied().unwrap_or(0) } else { 0 };
-        self.dist[c].saturating_add(self.descent[m]).saturating_add(climb)
+        let climb = if c == self.start_column {
+            self.climb.get(z).copied().unwrap_or(0)
+        } else {
+            0
+        };
+        self.dist[c]
+            .saturating_add(self.descent[m])
+            .saturating_add(climb)
     }
 }
 
@@ -1246,7 +1506,11 @@ pub fn node_pos(l: &Lattice, n: usize) -> [f64; 3] {
     let ix = n % l.nx;
     let iy = (n / l.nx) % l.ny;
     let iz = n / (l.nx * l.ny);
-    [(ix as f64 + 0.5) * l.cell_m[0], (iy as f64 + 0.5) * l.cell_m[1], iz as f64 * l.cell_m[2]]
+    [
+        (ix as f64 + 0.5) * l.cell_m[0],
+        (iy as f64 + 0.5) * l.cell_m[1],
+        iz as f64 * l.cell_m[2],
+    ]
 }
 
 #[cfg(test)]
@@ -1258,10 +1522,20 @@ mod tests {
     /// horizontal layer, for stations at any altitude, and it follows a moved station.
     #[test]
     fn column_bound_is_above_every_node() {
-        let mut s = generate(&GenSpec { area_m: 3000.0, tasks: 2, max_bs: 4, seed: 3 });
+        let mut s = generate(&GenSpec {
+            area_m: 3000.0,
+            tasks: 2,
+            max_bs: 4,
+            seed: 3,
+        });
         s.sampling.grid_k = 60;
         let ch = Channel::new(&s);
-        let mut sources = vec![[700.0, 900.0, 35.0], [1500.0, 1600.0, 120.0], [2300.0, 800.0, 195.0], [1400.0, 1500.0, 0.0]];
+        let mut sources = vec![
+            [700.0, 900.0, 35.0],
+            [1500.0, 1600.0, 120.0],
+            [2300.0, 800.0, 195.0],
+            [1400.0, 1500.0, 0.0],
+        ];
         let mut p = RoutePlanner::with_sources(&s, ch, sources.clone());
         assert!(!p.col_up.is_empty());
         let l = p.lattice;
@@ -1270,17 +1544,25 @@ mod tests {
             let (mut tight, mut open) = (0, 0);
             for c in 0..columns {
                 let up = p.col_up_db(c);
-                let best = (l.min_horizontal_layer..l.nz).map(|z| p.node_sinr_db(c + columns * z)).fold(f64::NEG_INFINITY, f64::max);
+                let best = (l.min_horizontal_layer..l.nz)
+                    .map(|z| p.node_sinr_db(c + columns * z))
+                    .fold(f64::NEG_INFINITY, f64::max);
                 // Below Γ_ctrl a node is blocked whatever its `S`; a source beyond the cover
                 // radius (which the bound leaves out) cannot lift it there.
                 if best >= p.gamma_db {
-                    assert!(up >= best, "round {round}, column {c}: bound {up} dB below S = {best} dB");
+                    assert!(
+                        up >= best,
+                        "round {round}, column {c}: bound {up} dB below S = {best} dB"
+                    );
                     open += 1;
                     tight += usize::from(up - best < 0.5);
                 }
             }
             // Within half a dB of the best node in most covered columns.
-            assert!(open > 100 && tight * 10 > open * 9, "{tight} of {open} covered columns within 0.5 dB");
+            assert!(
+                open > 100 && tight * 10 > open * 9,
+                "{tight} of {open} covered columns within 0.5 dB"
+            );
             sources[1] = [1650.0, 1500.0, 60.0];
             p.set_sources(sources.clone(), false);
         }
@@ -1291,14 +1573,22 @@ mod tests {
     /// removes the proof.
     #[test]
     fn provably_blocked_follows_the_geometry() {
-        let mut s = generate(&GenSpec { area_m: 4000.0, tasks: 2, max_bs: 3, seed: 1 });
+        let mut s = generate(&GenSpec {
+            area_m: 4000.0,
+            tasks: 2,
+            max_bs: 3,
+            seed: 1,
+        });
         s.sampling.grid_k = 40;
         let ch = Channel::new(&s);
         let r = crate::channel::cover_radius_m(&s, &ch);
         assert!(r < 1000.0, "cover radius {r} m");
         let (a, b) = ([600.0, 2000.0, 100.0], [3400.0, 2000.0, 100.0]);
         let mut p = RoutePlanner::with_sources(&s, ch.clone(), vec![a, b]);
-        let (start, goal) = (p.ground_node([600.0, 2000.0]), p.ground_node([3400.0, 2000.0]));
+        let (start, goal) = (
+            p.ground_node([600.0, 2000.0]),
+            p.ground_node([3400.0, 2000.0]),
+        );
         assert!(p.provably_blocked(start, goal));
         assert!(!p.provably_blocked(start, start));
         let leg = p.plan_leg([600.0, 2000.0], [3400.0, 2000.0], 1.0);
@@ -1306,11 +1596,18 @@ mod tests {
         // The same search with both runs (the first one finds nothing).
         let lattice = p.lattice;
         let (searcher, mut field) = p.split(0.0);
-        let plain = searcher.search(&lattice, start, goal, 1.0, |n| field.class(n)).unwrap();
-        assert_eq!((plain.outage_nodes, plain.feasible), (leg.outage_nodes, false));
+        let plain = searcher
+            .search(&lattice, start, goal, 1.0, |n| field.class(n))
+            .unwrap();
+        assert_eq!(
+            (plain.outage_nodes, plain.feasible),
+            (leg.outage_nodes, false)
+        );
         assert!((plain.cost - leg.cost).abs() <= 1e-9 * plain.cost);
         // A chain of stations closes the gap.
-        let chain: Vec<[f64; 3]> = (0..=7).map(|k| [600.0 + 400.0 * k as f64, 2000.0, 100.0]).collect();
+        let chain: Vec<[f64; 3]> = (0..=7)
+            .map(|k| [600.0 + 400.0 * k as f64, 2000.0, 100.0])
+            .collect();
         p.set_sources(chain, false);
         assert!(!p.provably_blocked(start, goal));
         assert!(p.plan_leg([600.0, 2000.0], [3400.0, 2000.0], 1.0).feasible);
@@ -1318,7 +1615,8 @@ mod tests {
 
     #[test]
     fn set_nodes_lists_every_bit() {
-        let check = |set: &[u64], expect: &[usize]| assert_eq!(set_nodes(set).collect::<Vec<_>>(), expect);
+        let check =
+            |set: &[u64], expect: &[usize]| assert_eq!(set_nodes(set).collect::<Vec<_>>(), expect);
         check(&[], &[]);
         check(&[0, 0], &[]);
         check(&[0b1011, 0], &[0, 1, 3]);
@@ -1330,20 +1628,34 @@ mod tests {
     #[test]
     fn provably_blocked_legs_have_no_feasible_path() {
         use rand::{Rng, SeedableRng};
-        let mut s = generate(&GenSpec { area_m: 3000.0, tasks: 2, max_bs: 3, seed: 4 });
+        let mut s = generate(&GenSpec {
+            area_m: 3000.0,
+            tasks: 2,
+            max_bs: 3,
+            seed: 4,
+        });
         s.sampling.grid_k = 30;
         let ch = Channel::new(&s);
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
         let (mut proven, mut at_layer_m) = (0, 0);
         for _ in 0..40 {
             let sources: Vec<[f64; 3]> = (0..rng.random_range(2..7))
-                .map(|_| [rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0), rng.random_range(30.0..200.0)])
+                .map(|_| {
+                    [
+                        rng.random_range(0.0..3000.0),
+                        rng.random_range(0.0..3000.0),
+                        rng.random_range(30.0..200.0),
+                    ]
+                })
                 .collect();
             let mut p = RoutePlanner::with_sources(&s, ch.clone(), sources);
             let m = p.lattice.min_horizontal_layer;
             let columns = p.lattice.nx * p.lattice.ny;
             for _ in 0..15 {
-                let (a, b) = ([rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)], [rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)]);
+                let (a, b) = (
+                    [rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)],
+                    [rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)],
+                );
                 let (start, goal) = (p.ground_node(a), p.ground_node(b));
                 if !p.provably_blocked(start, goal) {
                     continue;
@@ -1355,10 +1667,15 @@ mod tests {
                 }
                 let lattice = p.lattice;
                 let (searcher, mut field) = p.split(0.0);
-                let plain = searcher.search(&lattice, start, goal, 1.0, |n| field.class(n)).expect("search");
+                let plain = searcher
+                    .search(&lattice, start, goal, 1.0, |n| field.class(n))
+                    .expect("search");
                 assert!(!plain.feasible && plain.outage_nodes > 0, "{a:?} -> {b:?}");
             }
         }
-        assert!(proven > 20 && at_layer_m > 0, "{proven} proven, {at_layer_m} by the goal's layer m alone");
+        assert!(
+            proven > 20 && at_layer_m > 0,
+            "{proven} proven, {at_layer_m} by the goal's layer m alone"
+        );
     }
 }

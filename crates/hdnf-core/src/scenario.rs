@@ -178,7 +178,11 @@ pub struct Ecsn {
 
 impl Default for Ecsn {
     fn default() -> Self {
-        Ecsn { max_bs: 15, alt_m: [30.0, 200.0], tx_power_dbm: 23.0 }
+        Ecsn {
+            max_bs: 15,
+            alt_m: [30.0, 200.0],
+            tx_power_dbm: 23.0,
+        }
     }
 }
 
@@ -249,7 +253,12 @@ pub struct Sampling {
 
 impl Default for Sampling {
     fn default() -> Self {
-        Sampling { dh_m: 10.0, mv: 15, corridor_density: 20, grid_k: 100 }
+        Sampling {
+            dh_m: 10.0,
+            mv: 15,
+            corridor_density: 20,
+            grid_k: 100,
+        }
     }
 }
 
@@ -312,7 +321,10 @@ pub struct FieldError {
 
 impl FieldError {
     fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
-        FieldError { path: path.into(), message: message.into() }
+        FieldError {
+            path: path.into(),
+            message: message.into(),
+        }
     }
 
     /// The path as an RFC 6901 JSON pointer (`/tasks/3/window_s`).
@@ -366,12 +378,19 @@ pub struct InputError {
 }
 
 fn more(n: usize) -> String {
-    if n > 1 { format!(" (and {} more)", n - 1) } else { String::new() }
+    if n > 1 {
+        format!(" (and {} more)", n - 1)
+    } else {
+        String::new()
+    }
 }
 
 impl InputError {
     fn one(syntax: bool, e: FieldError) -> Self {
-        InputError { syntax, errors: vec![e] }
+        InputError {
+            syntax,
+            errors: vec![e],
+        }
     }
 }
 
@@ -380,7 +399,10 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Input
     if text.len() > limits::MAX_JSON_BYTES {
         return Err(InputError::one(
             false,
-            FieldError::new("", format!("document is larger than {} bytes", limits::MAX_JSON_BYTES)),
+            FieldError::new(
+                "",
+                format!("document is larger than {} bytes", limits::MAX_JSON_BYTES),
+            ),
         ));
     }
     // Well-formedness first, so that malformed JSON is reported as such even where a typed
@@ -395,7 +417,10 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Input
             let path = e.path().to_string();
             let path = if path == "." { String::new() } else { path };
             let inner = e.into_inner();
-            let syntax = matches!(inner.classify(), serde_json::error::Category::Syntax | serde_json::error::Category::Eof);
+            let syntax = matches!(
+                inner.classify(),
+                serde_json::error::Category::Syntax | serde_json::error::Category::Eof
+            );
             let msg = strip_position(&inner.to_string());
             Err(InputError::one(syntax, FieldError::new(path, msg)))
         }
@@ -425,7 +450,10 @@ impl Scenario {
         v.range("depot_m", &self.depot_m, 0.0, f64::MAX);
         if v.ok_since_start() {
             if self.depot_m[0] > w || self.depot_m[1] > h {
-                v.err("depot_m", format!("depot lies outside the area [0, {w}] × [0, {h}]"));
+                v.err(
+                    "depot_m",
+                    format!("depot lies outside the area [0, {w}] × [0, {h}]"),
+                );
             }
             if self.depot_m[2] > self.ecsn.alt_m[1].max(0.0) {
                 v.err("depot_m", "depot altitude is above ecsn.alt_m[1]");
@@ -435,7 +463,14 @@ impl Scenario {
             v.err("tasks", "at least one task is required");
         }
         if self.tasks.len() > limits::MAX_TASKS {
-            v.err("tasks", format!("at most {} tasks are accepted, got {}", limits::MAX_TASKS, self.tasks.len()));
+            v.err(
+                "tasks",
+                format!(
+                    "at most {} tasks are accepted, got {}",
+                    limits::MAX_TASKS,
+                    self.tasks.len()
+                ),
+            );
         }
         let mut seen = std::collections::HashMap::new();
         for (i, t) in self.tasks.iter().enumerate().take(limits::MAX_TASKS) {
@@ -444,26 +479,53 @@ impl Scenario {
                 v.err(p("id"), format!("id {} is used by tasks[{j}] too", t.id));
             }
             if v.range(&p("pos_m"), &t.pos_m, 0.0, f64::MAX) && (t.pos_m[0] > w || t.pos_m[1] > h) {
-                v.err(p("pos_m"), format!("task lies outside the area [0, {w}] × [0, {h}]"));
+                v.err(
+                    p("pos_m"),
+                    format!("task lies outside the area [0, {w}] × [0, {h}]"),
+                );
             }
             if v.scalar(&p("payload_kg"), t.payload_kg, f64::MIN_POSITIVE, f64::MAX)
                 && t.payload_kg > self.fleet.max_payload_kg
             {
-                v.err(p("payload_kg"), format!("payload exceeds fleet.max_payload_kg = {}", self.fleet.max_payload_kg));
+                v.err(
+                    p("payload_kg"),
+                    format!(
+                        "payload exceeds fleet.max_payload_kg = {}",
+                        self.fleet.max_payload_kg
+                    ),
+                );
             }
-            if v.range(&p("window_s"), &t.window_s, 0.0, limits::MAX_TIME_S) && t.window_s[0] > t.window_s[1] {
-                v.err(p("window_s"), format!("window [{}, {}] has a > b", t.window_s[0], t.window_s[1]));
+            if v.range(&p("window_s"), &t.window_s, 0.0, limits::MAX_TIME_S)
+                && t.window_s[0] > t.window_s[1]
+            {
+                v.err(
+                    p("window_s"),
+                    format!("window [{}, {}] has a > b", t.window_s[0], t.window_s[1]),
+                );
             }
         }
         let f = &self.fleet;
         v.count("fleet.uavs", f.uavs, 1, limits::MAX_UAVS);
         v.scalar("fleet.speed_mps", f.speed_mps, 0.1, 1000.0);
         v.scalar("fleet.cruise_alt_m", f.cruise_alt_m, 0.0, limits::MAX_ALT_M);
-        v.scalar("fleet.min_flight_alt_m", f.min_flight_alt_m, 0.0, limits::MAX_ALT_M);
+        v.scalar(
+            "fleet.min_flight_alt_m",
+            f.min_flight_alt_m,
+            0.0,
+            limits::MAX_ALT_M,
+        );
         if f.min_flight_alt_m > self.ecsn.alt_m[1] {
-            v.err("fleet.min_flight_alt_m", "must not exceed ecsn.alt_m[1], the top of the lattice");
+            v.err(
+                "fleet.min_flight_alt_m",
+                "must not exceed ecsn.alt_m[1], the top of the lattice",
+            );
         }
-        v.scalar("fleet.max_payload_kg", f.max_payload_kg, f64::MIN_POSITIVE, 1e6);
+        v.scalar(
+            "fleet.max_payload_kg",
+            f.max_payload_kg,
+            f64::MIN_POSITIVE,
+            1e6,
+        );
         v.scalar("fleet.battery_kj", f.battery_kj, f64::MIN_POSITIVE, 1e9);
         v.scalar("fleet.energy_j_per_m_kg", f.energy_j_per_m_kg, 0.0, 1e9);
         v.scalar("fleet.service_s", f.service_s, 0.0, limits::MAX_TIME_S);
@@ -488,11 +550,28 @@ impl Scenario {
         if v.scalar("sampling.dh_m", s.dh_m, 0.1, 1000.0) {
             let layers = (e.alt_m[1] / s.dh_m).floor() + 1.0;
             if layers > limits::MAX_LAYERS as f64 {
-                v.err("sampling.dh_m", format!("ecsn.alt_m[1] / dh_m gives {layers} layers; at most {} are accepted", limits::MAX_LAYERS));
-            } else if v.count("sampling.grid_k", s.grid_k, limits::MIN_GRID_K, limits::MAX_GRID_K) {
+                v.err(
+                    "sampling.dh_m",
+                    format!(
+                        "ecsn.alt_m[1] / dh_m gives {layers} layers; at most {} are accepted",
+                        limits::MAX_LAYERS
+                    ),
+                );
+            } else if v.count(
+                "sampling.grid_k",
+                s.grid_k,
+                limits::MIN_GRID_K,
+                limits::MAX_GRID_K,
+            ) {
                 let nodes = s.grid_k * s.grid_k * layers as usize;
                 if nodes > limits::MAX_LATTICE_NODES {
-                    v.err("sampling.grid_k", format!("the lattice would have {nodes} nodes; at most {} are accepted", limits::MAX_LATTICE_NODES));
+                    v.err(
+                        "sampling.grid_k",
+                        format!(
+                            "the lattice would have {nodes} nodes; at most {} are accepted",
+                            limits::MAX_LATTICE_NODES
+                        ),
+                    );
                 }
             }
         }
@@ -500,13 +579,23 @@ impl Scenario {
             let top = (e.alt_m[1] / s.dh_m + 1e-9).floor();
             let fly = (f.min_flight_alt_m / s.dh_m - 1e-9).ceil();
             if fly > top && f.min_flight_alt_m <= e.alt_m[1] {
-                v.err("sampling.dh_m", "no lattice layer lies between fleet.min_flight_alt_m and ecsn.alt_m[1]");
+                v.err(
+                    "sampling.dh_m",
+                    "no lattice layer lies between fleet.min_flight_alt_m and ecsn.alt_m[1]",
+                );
             }
         }
         v.count("sampling.mv", s.mv, 0, limits::MAX_MV);
-        v.count("sampling.corridor_density", s.corridor_density, 1, limits::MAX_CORRIDOR_DENSITY);
+        v.count(
+            "sampling.corridor_density",
+            s.corridor_density,
+            1,
+            limits::MAX_CORRIDOR_DENSITY,
+        );
         let wt = &self.weights;
-        if v.range("weights.phase", &wt.phase, 0.0, 1.0) && ((wt.phase.iter().sum::<f64>()) - 1.0).abs() > 1e-6 {
+        if v.range("weights.phase", &wt.phase, 0.0, 1.0)
+            && ((wt.phase.iter().sum::<f64>()) - 1.0).abs() > 1e-6
+        {
             v.err("weights.phase", "ω_t + ω_v + ω_c must equal 1");
         }
         v.range("weights.coverage_reward", &wt.coverage_reward, 0.0, 1e6);
@@ -538,14 +627,24 @@ impl Deployment {
     pub fn validate(&self, s: &Scenario) -> Result<(), InputError> {
         let mut v = Validator::default();
         if self.bs.len() > limits::MAX_BS {
-            v.err("bs", format!("at most {} stations are accepted, got {}", limits::MAX_BS, self.bs.len()));
+            v.err(
+                "bs",
+                format!(
+                    "at most {} stations are accepted, got {}",
+                    limits::MAX_BS,
+                    self.bs.len()
+                ),
+            );
         }
         for (i, q) in self.bs.iter().enumerate().take(limits::MAX_BS) {
             let p = format!("bs[{i}]");
             if v.range(&p, q, 0.0, f64::MAX)
                 && (q[0] > s.area_m[0] || q[1] > s.area_m[1] || q[2] > limits::MAX_ALT_M)
             {
-                v.err(p, "station lies outside the area or above the altitude limit");
+                v.err(
+                    p,
+                    "station lies outside the area or above the altitude limit",
+                );
             }
         }
         v.finish()
@@ -590,8 +689,15 @@ impl Validator {
             }
         }
         if !ok {
-            let hi_s = if hi == f64::MAX { "∞".to_string() } else { hi.to_string() };
-            self.err(path, format!("components must lie in [{lo}, {hi_s}], got {xs:?}"));
+            let hi_s = if hi == f64::MAX {
+                "∞".to_string()
+            } else {
+                hi.to_string()
+            };
+            self.err(
+                path,
+                format!("components must lie in [{lo}, {hi_s}], got {xs:?}"),
+            );
         }
         ok
     }
@@ -604,7 +710,14 @@ impl Validator {
         }
     }
     fn finish(self) -> Result<(), InputError> {
-        if self.errors.is_empty() { Ok(()) } else { Err(InputError { syntax: false, errors: self.errors }) }
+        if self.errors.is_empty() {
+            Ok(())
+        } else {
+            Err(InputError {
+                syntax: false,
+                errors: self.errors,
+            })
+        }
     }
 }
 
@@ -620,7 +733,12 @@ mod tests {
         let doc = format!("{BASE}{extra}}}");
         let got = match Scenario::from_json(&doc) {
             Ok(_) => "ok".to_string(),
-            Err(e) => e.errors.iter().map(|e| e.to_string()).collect::<Vec<_>>().join(" | "),
+            Err(e) => e
+                .errors
+                .iter()
+                .map(|e| e.to_string())
+                .collect::<Vec<_>>()
+                .join(" | "),
         };
         assert_eq!(got, expect, "for extra = {extra}");
     }
@@ -629,16 +747,46 @@ mod tests {
     fn validation_names_the_field() {
         check("", "ok");
         check(r#", "seed": 4"#, "ok");
-        check(r#", "fleet": {"uavs": 0}"#, "fleet.uavs: 0 is outside [1, 50]");
-        check(r#", "fleet": {"wings": 2}"#, "fleet.wings: unknown field `wings`, expected one of `uavs`, `speed_mps`, `cruise_alt_m`, `min_flight_alt_m`, `max_payload_kg`, `battery_kj`, `energy_j_per_m_kg`, `energy_model`, `service_s`");
-        check(r#", "ecsn": {"alt_m": [200, 30]}"#, "ecsn.alt_m: h_min must not exceed h_max");
-        check(r#", "ecsn": {"alt_m": [10, 20]}"#, "fleet.min_flight_alt_m: must not exceed ecsn.alt_m[1], the top of the lattice");
-        check(r#", "ecsn": {"max_bs": 1000}"#, "ecsn.max_bs: 1000 is outside [0, 64]");
-        check(r#", "sampling": {"grid_k": 100000}"#, "sampling.grid_k: 100000 is outside [4, 200]");
-        check(r#", "sampling": {"mv": 5000, "corridor_density": 0}"#, "sampling.mv: 5000 is outside [0, 100] | sampling.corridor_density: 0 is outside [1, 200]");
-        check(r#", "radio": {"interference": "loud"}"#, "radio.interference: unknown variant `loud`, expected `orthogonal` or `co_channel`");
-        check(r#", "weights": {"phase": [0.5, 0.5, 0.5]}"#, "weights.phase: ω_t + ω_v + ω_c must equal 1");
-        check(r#", "fleet": {"speed_mps": -3}"#, "fleet.speed_mps: -3 is outside [0.1, 1000]");
+        check(
+            r#", "fleet": {"uavs": 0}"#,
+            "fleet.uavs: 0 is outside [1, 50]",
+        );
+        check(
+            r#", "fleet": {"wings": 2}"#,
+            "fleet.wings: unknown field `wings`, expected one of `uavs`, `speed_mps`, `cruise_alt_m`, `min_flight_alt_m`, `max_payload_kg`, `battery_kj`, `energy_j_per_m_kg`, `energy_model`, `service_s`",
+        );
+        check(
+            r#", "ecsn": {"alt_m": [200, 30]}"#,
+            "ecsn.alt_m: h_min must not exceed h_max",
+        );
+        check(
+            r#", "ecsn": {"alt_m": [10, 20]}"#,
+            "fleet.min_flight_alt_m: must not exceed ecsn.alt_m[1], the top of the lattice",
+        );
+        check(
+            r#", "ecsn": {"max_bs": 1000}"#,
+            "ecsn.max_bs: 1000 is outside [0, 64]",
+        );
+        check(
+            r#", "sampling": {"grid_k": 100000}"#,
+            "sampling.grid_k: 100000 is outside [4, 200]",
+        );
+        check(
+            r#", "sampling": {"mv": 5000, "corridor_density": 0}"#,
+            "sampling.mv: 5000 is outside [0, 100] | sampling.corridor_density: 0 is outside [1, 200]",
+        );
+        check(
+            r#", "radio": {"interference": "loud"}"#,
+            "radio.interference: unknown variant `loud`, expected `orthogonal` or `co_channel`",
+        );
+        check(
+            r#", "weights": {"phase": [0.5, 0.5, 0.5]}"#,
+            "weights.phase: ω_t + ω_v + ω_c must equal 1",
+        );
+        check(
+            r#", "fleet": {"speed_mps": -3}"#,
+            "fleet.speed_mps: -3 is outside [0.1, 1000]",
+        );
     }
 
     #[test]
@@ -648,7 +796,15 @@ mod tests {
             {"id": 0, "pos_m": [3100, 1], "payload_kg": 0, "window_s": [10, 0]}]}"#;
         let e = Scenario::from_json(doc).unwrap_err();
         let paths: Vec<_> = e.errors.iter().map(|e| e.path.as_str()).collect();
-        assert_eq!(paths, ["tasks[1].id", "tasks[1].pos_m", "tasks[1].payload_kg", "tasks[1].window_s"]);
+        assert_eq!(
+            paths,
+            [
+                "tasks[1].id",
+                "tasks[1].pos_m",
+                "tasks[1].payload_kg",
+                "tasks[1].window_s"
+            ]
+        );
         assert_eq!(e.errors[3].pointer(), "/tasks/1/window_s");
         let e = Scenario::from_json(r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "tasks": [{"id": 0, "pos_m": [1, "x"]}]}"#).unwrap_err();
         assert_eq!(e.errors[0].path, "tasks[0].pos_m[1]");

@@ -71,7 +71,12 @@ pub fn fly(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], uav: &PlannedUav) -
     let f = &s.fleet;
     let speed = f.speed_mps;
     let eta = f.energy_j_per_m_kg;
-    let total_payload: f64 = uav.tasks.iter().filter_map(|&i| s.tasks.get(i)).map(|t| t.payload_kg).sum();
+    let total_payload: f64 = uav
+        .tasks
+        .iter()
+        .filter_map(|&i| s.tasks.get(i))
+        .map(|t| t.payload_kg)
+        .sum();
     let mut load = total_payload;
     let mut traj: Vec<[f64; 4]> = Vec::new();
     let mut t = 0.0f64;
@@ -82,7 +87,10 @@ pub fn fly(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], uav: &PlannedUav) -
     for (li, leg) in uav.legs.iter().enumerate() {
         for (pi, &p) in leg.iter().enumerate() {
             if let Some(last) = traj.last().copied() {
-                let d = ((p[0] - last[0]).powi(2) + (p[1] - last[1]).powi(2) + (p[2] - last[2]).powi(2)).sqrt();
+                let d = ((p[0] - last[0]).powi(2)
+                    + (p[1] - last[1]).powi(2)
+                    + (p[2] - last[2]).powi(2))
+                .sqrt();
                 if d == 0.0 && pi == 0 {
                     continue; // legs share their end and start nodes
                 }
@@ -118,7 +126,11 @@ pub fn fly(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], uav: &PlannedUav) -
     // Slots: t = 0, 1, ..., floor(T_end).
     let gamma = s.radio.ctrl_sinr_db;
     let t_end = traj.last().map(|p| p[3]).unwrap_or(0.0);
-    let n_slots = if traj.len() > 1 { t_end.floor() as usize + 1 } else { 0 };
+    let n_slots = if traj.len() > 1 {
+        t_end.floor() as usize + 1
+    } else {
+        0
+    };
     let mut slot_sinr_db = Vec::with_capacity(n_slots);
     let cover_r_m = crate::channel::cover_radius_m(s, ch);
     let mut outage_slots = 0;
@@ -132,8 +144,16 @@ pub fn fly(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], uav: &PlannedUav) -
         }
         let (a, b) = (traj[seg], traj[(seg + 1).min(traj.len() - 1)]);
         let span = b[3] - a[3];
-        let u = if span > 0.0 { ((ts - a[3]) / span).clamp(0.0, 1.0) } else { 1.0 };
-        let pos = [a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]), a[2] + u * (b[2] - a[2])];
+        let u = if span > 0.0 {
+            ((ts - a[3]) / span).clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
+        let pos = [
+            a[0] + u * (b[0] - a[0]),
+            a[1] + u * (b[1] - a[1]),
+            a[2] + u * (b[2] - a[2]),
+        ];
         let db = match last_pos {
             Some((p, v)) if p == pos => v,
             _ => lin_to_db(ch.sinr_within(sources, pos, cover_r_m)),
@@ -161,8 +181,21 @@ pub fn fly(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], uav: &PlannedUav) -
             } else {
                 Outcome::Completed
             };
-            Delivery { id: task.id, arrival_s, drop_s, outcome }
+            Delivery {
+                id: task.id,
+                arrival_s,
+                drop_s,
+                outcome,
+            }
         })
         .collect();
-    Flight { trajectory: traj, deliveries, energy_j: energy, length_m: length, outage_slots, slot_sinr_db, first_outage_s }
+    Flight {
+        trajectory: traj,
+        deliveries,
+        energy_j: energy,
+        length_m: length,
+        outage_slots,
+        slot_sinr_db,
+        first_outage_s,
+    }
 }

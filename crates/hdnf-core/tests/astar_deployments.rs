@@ -26,7 +26,11 @@ impl Ord for Item {
 }
 
 fn coords(l: &Lattice, n: usize) -> (i64, i64, i64) {
-    ((n % l.nx) as i64, ((n / l.nx) % l.ny) as i64, (n / (l.nx * l.ny)) as i64)
+    (
+        (n % l.nx) as i64,
+        ((n / l.nx) % l.ny) as i64,
+        (n / (l.nx * l.ny)) as i64,
+    )
 }
 
 /// Moves of the SPEC §10 graph, written independently of hdnf-astar.
@@ -40,7 +44,13 @@ fn moves(l: &Lattice, n: usize) -> Vec<(usize, f64)> {
                     continue;
                 }
                 let (a, b, c) = (x + dx, y + dy, z + dz);
-                if a < 0 || b < 0 || c < 0 || a >= l.nx as i64 || b >= l.ny as i64 || c >= l.nz as i64 {
+                if a < 0
+                    || b < 0
+                    || c < 0
+                    || a >= l.nx as i64
+                    || b >= l.ny as i64
+                    || c >= l.nz as i64
+                {
                     continue;
                 }
                 let horizontal = dx != 0 || dy != 0;
@@ -48,7 +58,10 @@ fn moves(l: &Lattice, n: usize) -> Vec<(usize, f64)> {
                 if horizontal && (z < min || c < min) {
                     continue;
                 }
-                let len = ((dx as f64 * l.cell_m[0]).powi(2) + (dy as f64 * l.cell_m[1]).powi(2) + (dz as f64 * l.cell_m[2]).powi(2)).sqrt();
+                let len = ((dx as f64 * l.cell_m[0]).powi(2)
+                    + (dy as f64 * l.cell_m[1]).powi(2)
+                    + (dz as f64 * l.cell_m[2]).powi(2))
+                .sqrt();
                 out.push(((c as usize * l.ny + b as usize) * l.nx + a as usize, len));
             }
         }
@@ -89,12 +102,21 @@ fn dijkstra(l: &Lattice, class: &[NodeClass], w: f64, start: usize, goal: usize)
 }
 
 /// Lexicographic Dijkstra on (blocked nodes entered, cost): the fallback's optimum.
-fn lexicographic(l: &Lattice, class: &[NodeClass], w: f64, start: usize, goal: usize) -> Option<(usize, f64)> {
+fn lexicographic(
+    l: &Lattice,
+    class: &[NodeClass],
+    w: f64,
+    start: usize,
+    goal: usize,
+) -> Option<(usize, f64)> {
     let mut dist = vec![(usize::MAX, f64::INFINITY); l.len()];
     let mut heap = BinaryHeap::new();
     dist[start] = (0, 0.0);
     // `Item` orders in reverse (for a min-heap), so `Reverse(Item)` orders by cost.
-    heap.push(std::cmp::Reverse((0usize, std::cmp::Reverse(Item(0.0, start)))));
+    heap.push(std::cmp::Reverse((
+        0usize,
+        std::cmp::Reverse(Item(0.0, start)),
+    )));
     while let Some(std::cmp::Reverse((o, std::cmp::Reverse(Item(d, n))))) = heap.pop() {
         if n == goal {
             return Some((o, d));

@@ -24,7 +24,11 @@ fn conformance_vectors() {
         .filter_map(|e| e.ok().map(|e| e.path()))
         .collect();
     cases.sort();
-    assert!(cases.len() >= 6, "expected the shared vectors in {}", dir.display());
+    assert!(
+        cases.len() >= 6,
+        "expected the shared vectors in {}",
+        dir.display()
+    );
     for case in cases {
         let read = |f: &str| std::fs::read_to_string(case.join(f)).unwrap();
         let s = Scenario::from_json(&read("scenario.json")).unwrap();
@@ -34,14 +38,23 @@ fn conformance_vectors() {
         let got = serde_json::to_value(&got).unwrap();
         let name = case.file_name().unwrap().to_string_lossy().to_string();
         for layer in ["terminal", "vertical", "corridor"] {
-            let (g, e) = (got["sinr_db"][layer].as_array().unwrap(), exp["sinr_db"][layer].as_array().unwrap());
+            let (g, e) = (
+                got["sinr_db"][layer].as_array().unwrap(),
+                exp["sinr_db"][layer].as_array().unwrap(),
+            );
             assert_eq!(g.len(), e.len(), "{name}: sinr_db.{layer} length");
             for (i, (g, e)) in g.iter().zip(e).enumerate() {
                 let (g, e) = (g.as_f64().unwrap(), e.as_f64().unwrap());
-                assert!(close(g, e, 1e-3), "{name}: sinr_db.{layer}[{i}] = {g}, expected {e}");
+                assert!(
+                    close(g, e, 1e-3),
+                    "{name}: sinr_db.{layer}[{i}] = {g}, expected {e}"
+                );
             }
         }
-        for k in ["c_term", "c_vert", "c_corr", "cap_term", "cap_vert", "cap_corr", "c_syn", "lambda2", "c_conn"] {
+        for k in [
+            "c_term", "c_vert", "c_corr", "cap_term", "cap_vert", "cap_corr", "c_syn", "lambda2",
+            "c_conn",
+        ] {
             let (g, e) = (got[k].as_f64().unwrap(), exp[k].as_f64().unwrap());
             assert!(close(g, e, 1e-6), "{name}: {k} = {g}, expected {e}");
         }

@@ -26,7 +26,9 @@ use tower_http::trace::TraceLayer;
 use utoipa::OpenApi;
 
 use crate::jobs::{Jobs, deployer};
-use crate::model::{DeployerInfo, EvaluateRequest, ExampleQuery, Health, JobEvent, JobView, PlanRequest};
+use crate::model::{
+    DeployerInfo, EvaluateRequest, ExampleQuery, Health, JobEvent, JobView, PlanRequest,
+};
 use crate::problem::{ApiError, ApiJson, FieldProblem, Problem};
 
 /// Everything the handlers share.
@@ -93,9 +95,14 @@ fn blocking_err(e: tokio::task::JoinError) -> ApiError {
         (status = 429, description = "Queue full; see Retry-After", body = Problem, content_type = "application/problem+json"),
         (status = 503, description = "Shutting down", body = Problem, content_type = "application/problem+json"),
     ))]
-pub(crate) async fn submit(State(st): State<AppState>, ApiJson(req): ApiJson<PlanRequest>) -> Result<Response, ApiError> {
+pub(crate) async fn submit(
+    State(st): State<AppState>,
+    ApiJson(req): ApiJson<PlanRequest>,
+) -> Result<Response, ApiError> {
     let jobs = st.jobs.clone();
-    let view = tokio::task::spawn_blocking(move || jobs.submit(req)).await.map_err(blocking_err)??;
+    let view = tokio::task::spawn_blocking(move || jobs.submit(req))
+        .await
+        .map_err(blocking_err)??;
     let mut resp = (StatusCode::ACCEPTED, axum::Json(&view)).into_response();
     if let Ok(v) = HeaderValue::from_str(&view.links.self_) {
         resp.headers_mut().insert(header::LOCATION, v);
@@ -106,9 +113,16 @@ pub(crate) async fn submit(State(st): State<AppState>, ApiJson(req): ApiJson<Pla
 /// A job's status.
 #[utoipa::path(get, path = "/api/v1/jobs/{id}", tag = "jobs", params(("id" = String, Path, description = "Job id")),
     responses((status = 200, body = JobView), (status = 404, body = Problem, content_type = "application/problem+json")))]
-pub(crate) async fn job(State(st): State<AppState>, Path(id): Path<String>) -> Result<axum::Json<JobView>, ApiError> {
+pub(crate) async fn job(
+    State(st): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<axum::Json<JobView>, ApiError> {
     let jobs = st.jobs.clone();
-    Ok(axum::Json(tokio::task::spawn_blocking(move || jobs.view(&id)).await.map_err(blocking_err)??))
+    Ok(axum::Json(
+        tokio::task::spawn_blocking(move || jobs.view(&id))
+            .await
+            .map_err(blocking_err)??,
+    ))
 }
 
 /// A finished job's result: the schema of `hdnf plan` (docs/PLAN_SCHEMA.md).
@@ -118,9 +132,14 @@ pub(crate) async fn job(State(st): State<AppState>, Path(id): Path<String>) -> R
         (status = 404, body = Problem, content_type = "application/problem+json"),
         (status = 409, description = "Not done (yet)", body = Problem, content_type = "application/problem+json"),
     ))]
-pub(crate) async fn result(State(st): State<AppState>, Path(id): Path<String>) -> Result<Response, ApiError> {
+pub(crate) async fn result(
+    State(st): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Response, ApiError> {
     let jobs = st.jobs.clone();
-    let (_, bytes) = tokio::task::spawn_blocking(move || jobs.result(&id)).await.map_err(blocking_err)??;
+    let (_, bytes) = tokio::task::spawn_blocking(move || jobs.result(&id))
+        .await
+        .map_err(blocking_err)??;
     Ok(([(header::CONTENT_TYPE, "application/json")], bytes).into_response())
 }
 
@@ -131,9 +150,14 @@ pub(crate) async fn result(State(st): State<AppState>, Path(id): Path<String>) -
         (status = 404, body = Problem, content_type = "application/problem+json"),
         (status = 409, description = "Already over", body = Problem, content_type = "application/problem+json"),
     ))]
-pub(crate) async fn cancel(State(st): State<AppState>, Path(id): Path<String>) -> Result<Response, ApiError> {
+pub(crate) async fn cancel(
+    State(st): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Response, ApiError> {
     let jobs = st.jobs.clone();
-    let v = tokio::task::spawn_blocking(move || jobs.cancel(&id)).await.map_err(blocking_err)??;
+    let v = tokio::task::spawn_blocking(move || jobs.cancel(&id))
+        .await
+        .map_err(blocking_err)??;
     Ok((StatusCode::ACCEPTED, axum::Json(v)).into_response())
 }
 
@@ -144,13 +168,21 @@ pub(crate) async fn cancel(State(st): State<AppState>, Path(id): Path<String>) -
         (status = 404, body = Problem, content_type = "application/problem+json"),
         (status = 409, description = "Not done (yet)", body = Problem, content_type = "application/problem+json"),
     ))]
-pub(crate) async fn recording(State(st): State<AppState>, Path(id): Path<String>) -> Result<Response, ApiError> {
+pub(crate) async fn recording(
+    State(st): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Response, ApiError> {
     let jobs = st.jobs.clone();
     let bytes = tokio::task::spawn_blocking(move || -> Result<Vec<u8>, ApiError> {
         let (req, bytes) = jobs.result(&id)?;
-        let result: PlanResult = serde_json::from_slice(&bytes).map_err(|e| ApiError::Internal(e.to_string()))?;
-        let snapshots = jobs.subscribe(&id).map(|s| deploy_snapshots(&s.past)).unwrap_or_default();
-        crate::recording::record(&req.scenario, &result, &snapshots).map_err(|e| ApiError::Internal(format!("recording: {e}")))
+        let result: PlanResult =
+            serde_json::from_slice(&bytes).map_err(|e| ApiError::Internal(e.to_string()))?;
+        let snapshots = jobs
+            .subscribe(&id)
+            .map(|s| deploy_snapshots(&s.past))
+            .unwrap_or_default();
+        crate::recording::record(&req.scenario, &result, &snapshots)
+            .map_err(|e| ApiError::Internal(format!("recording: {e}")))
     })
     .await
     .map_err(blocking_err)??;
@@ -172,7 +204,12 @@ fn is_terminal(e: &JobEvent) -> bool {
 
 /// Forwards a job's events (the past ones, then the live ones) into a channel until the job is
 /// over, the client goes away, or the service shuts down.
-fn forward(st: &AppState, id: String, past: Vec<Arc<JobEvent>>, rx: Option<broadcast::Receiver<Arc<JobEvent>>>) -> mpsc::Receiver<Arc<JobEvent>> {
+fn forward(
+    st: &AppState,
+    id: String,
+    past: Vec<Arc<JobEvent>>,
+    rx: Option<broadcast::Receiver<Arc<JobEvent>>>,
+) -> mpsc::Receiver<Arc<JobEvent>> {
     let (tx, out) = mpsc::channel::<Arc<JobEvent>>(256);
     let jobs = st.jobs.clone();
     let mut shutdown = st.shutdown.clone();
@@ -219,14 +256,22 @@ fn forward(st: &AppState, id: String, past: Vec<Arc<JobEvent>>, rx: Option<broad
         (status = 200, description = "An SSE stream; each `data` is a JobEvent", content_type = "text/event-stream", body = JobEvent),
         (status = 404, body = Problem, content_type = "application/problem+json"),
     ))]
-pub(crate) async fn events(State(st): State<AppState>, Path(id): Path<String>) -> Result<Sse<impl Stream<Item = Result<Event, Infallible>>>, ApiError> {
+pub(crate) async fn events(
+    State(st): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Sse<impl Stream<Item = Result<Event, Infallible>>>, ApiError> {
     let jobs = st.jobs.clone();
     let id2 = id.clone();
-    let sub = tokio::task::spawn_blocking(move || jobs.subscribe(&id2)).await.map_err(blocking_err)??;
+    let sub = tokio::task::spawn_blocking(move || jobs.subscribe(&id2))
+        .await
+        .map_err(blocking_err)??;
     let rx = forward(&st, id, sub.past, sub.rx);
     let stream = futures_util::StreamExt::map(ReceiverStream::new(rx), |e| {
         let data = serde_json::to_string(&*e).unwrap_or_default();
-        Ok(Event::default().event(e.event.clone()).id(e.seq.to_string()).data(data))
+        Ok(Event::default()
+            .event(e.event.clone())
+            .id(e.seq.to_string())
+            .data(data))
     });
     Ok(Sse::new(stream).keep_alive(KeepAlive::new().interval(Duration::from_secs(10))))
 }
@@ -243,7 +288,10 @@ pub(crate) async fn events(State(st): State<AppState>, Path(id): Path<String>) -
         (status = 429, body = Problem, content_type = "application/problem+json"),
         (status = 503, body = Problem, content_type = "application/problem+json"),
     ))]
-pub(crate) async fn plan_stream(State(st): State<AppState>, ApiJson(req): ApiJson<PlanRequest>) -> Result<Response, ApiError> {
+pub(crate) async fn plan_stream(
+    State(st): State<AppState>,
+    ApiJson(req): ApiJson<PlanRequest>,
+) -> Result<Response, ApiError> {
     let jobs = st.jobs.clone();
     let (view, sub) = tokio::task::spawn_blocking(move || -> Result<_, ApiError> {
         let v = jobs.submit(req)?;
@@ -259,7 +307,10 @@ pub(crate) async fn plan_stream(State(st): State<AppState>, ApiJson(req): ApiJso
         Ok::<_, Infallible>(axum::body::Bytes::from(line))
     });
     let mut resp = Response::new(Body::from_stream(lines));
-    resp.headers_mut().insert(header::CONTENT_TYPE, HeaderValue::from_static("application/x-ndjson"));
+    resp.headers_mut().insert(
+        header::CONTENT_TYPE,
+        HeaderValue::from_static("application/x-ndjson"),
+    );
     if let Ok(v) = HeaderValue::from_str(&view.links.self_) {
         resp.headers_mut().insert(header::LOCATION, v);
     }
@@ -275,49 +326,72 @@ pub(crate) async fn plan_stream(State(st): State<AppState>, ApiJson(req): ApiJso
         (status = 415, body = Problem, content_type = "application/problem+json"),
         (status = 422, body = Problem, content_type = "application/problem+json"),
     ))]
-pub(crate) async fn evaluate(ApiJson(req): ApiJson<EvaluateRequest>) -> Result<axum::Json<Evaluation>, ApiError> {
+pub(crate) async fn evaluate(
+    ApiJson(req): ApiJson<EvaluateRequest>,
+) -> Result<axum::Json<Evaluation>, ApiError> {
     let mut errors = Vec::new();
-    if let Err(e) = req.scenario.validate() {
-        if let ApiError::Invalid(f) = ApiError::from_input(e, "scenario") {
+    if let Err(e) = req.scenario.validate()
+        && let ApiError::Invalid(f) = ApiError::from_input(e, "scenario") {
             errors.extend(f);
         }
-    }
-    if errors.is_empty() {
-        if let Err(e) = req.deployment.validate(&req.scenario) {
-            if let ApiError::Invalid(f) = ApiError::from_input(e, "deployment") {
+    if errors.is_empty()
+        && let Err(e) = req.deployment.validate(&req.scenario)
+            && let ApiError::Invalid(f) = ApiError::from_input(e, "deployment") {
                 errors.extend(f);
             }
-        }
-    }
     if !errors.is_empty() {
         return Err(ApiError::Invalid(errors));
     }
-    let ev = tokio::task::spawn_blocking(move || coverage::evaluate(&req.scenario, &req.deployment.bs)).await.map_err(blocking_err)?;
+    let ev =
+        tokio::task::spawn_blocking(move || coverage::evaluate(&req.scenario, &req.deployment.bs))
+            .await
+            .map_err(blocking_err)?;
     Ok(axum::Json(ev))
 }
 
 /// A generated example scenario (SPEC §7).
 #[utoipa::path(get, path = "/api/v1/scenarios/example", tag = "model", params(ExampleQuery),
     responses((status = 200, body = Scenario), (status = 400, body = Problem, content_type = "application/problem+json"), (status = 422, body = Problem, content_type = "application/problem+json")))]
-pub(crate) async fn example(q: Result<Query<ExampleQuery>, axum::extract::rejection::QueryRejection>) -> Result<axum::Json<Scenario>, ApiError> {
-    let Query(q) = q.map_err(|e| ApiError::Malformed(vec![FieldProblem { pointer: String::new(), detail: e.body_text() }]))?;
+pub(crate) async fn example(
+    q: Result<Query<ExampleQuery>, axum::extract::rejection::QueryRejection>,
+) -> Result<axum::Json<Scenario>, ApiError> {
+    let Query(q) = q.map_err(|e| {
+        ApiError::Malformed(vec![FieldProblem {
+            pointer: String::new(),
+            detail: e.body_text(),
+        }])
+    })?;
     let area_m = q.area_m.unwrap_or(3000.0);
     let mut errors = Vec::new();
     if !(area_m.is_finite() && (1.0..=limits::MAX_AREA_M).contains(&area_m)) {
-        errors.push(FieldProblem { pointer: "/area_m".into(), detail: format!("{area_m} is outside [1, {}]", limits::MAX_AREA_M) });
+        errors.push(FieldProblem {
+            pointer: "/area_m".into(),
+            detail: format!("{area_m} is outside [1, {}]", limits::MAX_AREA_M),
+        });
     }
     let tasks = q.tasks.unwrap_or(30);
     if !(1..=limits::MAX_TASKS).contains(&tasks) {
-        errors.push(FieldProblem { pointer: "/tasks".into(), detail: format!("{tasks} is outside [1, {}]", limits::MAX_TASKS) });
+        errors.push(FieldProblem {
+            pointer: "/tasks".into(),
+            detail: format!("{tasks} is outside [1, {}]", limits::MAX_TASKS),
+        });
     }
     let max_bs = q.max_bs.unwrap_or_else(|| generator::paired_max_bs(area_m));
     if max_bs > limits::MAX_BS {
-        errors.push(FieldProblem { pointer: "/max_bs".into(), detail: format!("{max_bs} is outside [0, {}]", limits::MAX_BS) });
+        errors.push(FieldProblem {
+            pointer: "/max_bs".into(),
+            detail: format!("{max_bs} is outside [0, {}]", limits::MAX_BS),
+        });
     }
     if !errors.is_empty() {
         return Err(ApiError::Invalid(errors));
     }
-    Ok(axum::Json(generator::generate(&GenSpec { area_m, tasks, max_bs, seed: q.seed.unwrap_or(0) })))
+    Ok(axum::Json(generator::generate(&GenSpec {
+        area_m,
+        tasks,
+        max_bs,
+        seed: q.seed.unwrap_or(0),
+    })))
 }
 
 /// The deployers, with the policies loaded.
@@ -338,7 +412,12 @@ pub(crate) async fn deployers() -> axum::Json<Vec<DeployerInfo>> {
 
 fn health(st: &AppState) -> Health {
     let (queued, running) = st.jobs.counts();
-    Health { status: "ok".into(), queued, running, workers: st.jobs.config().workers }
+    Health {
+        status: "ok".into(),
+        queued,
+        running,
+        workers: st.jobs.config().workers,
+    }
 }
 
 /// Liveness: the process answers.
@@ -362,5 +441,11 @@ pub(crate) async fn readyz(State(st): State<AppState>) -> Response {
 /// The OpenAPI 3.1 document.
 #[utoipa::path(get, path = "/api/v1/openapi.json", tag = "health", responses((status = 200, description = "This document", content_type = "application/json")))]
 pub(crate) async fn openapi() -> Response {
-    ([(header::CONTENT_TYPE, "application/json")], crate::openapi::ApiDoc::openapi().to_json().unwrap_or_default()).into_response()
+    (
+        [(header::CONTENT_TYPE, "application/json")],
+        crate::openapi::ApiDoc::openapi()
+            .to_json()
+            .unwrap_or_default(),
+    )
+        .into_response()
 }

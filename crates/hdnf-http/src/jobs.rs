@@ -29,7 +29,9 @@ pub struct Config {
 impl Default for Config {
     fn default() -> Self {
         Config {
-            workers: std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
+            workers: std::thread::available_parallelism()
+                .map(|n| n.get())
+                .unwrap_or(1),
             max_queue: 64,
             job_timeout: Duration::from_secs(120),
         }
@@ -74,7 +76,10 @@ pub struct Jobs {
 }
 
 fn now_s() -> f64 {
-    SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_secs_f64()).unwrap_or(0.0)
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map(|d| d.as_secs_f64())
+        .unwrap_or(0.0)
 }
 
 fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
@@ -93,7 +98,9 @@ impl Jobs {
     /// Opens the job system on a store: every job the store holds unfinished (queued, or running
     /// when the last process died) is queued again, in submission order; then the workers start.
     pub fn start(store: Store, cfg: Config) -> Result<Jobs, ApiError> {
-        let (unfinished, max_seq) = store.unfinished().map_err(|e| ApiError::Internal(e.to_string()))?;
+        let (unfinished, max_seq) = store
+            .unfinished()
+            .map_err(|e| ApiError::Internal(e.to_string()))?;
         let inner = Arc::new(Inner {
             store,
             q: Mutex::new(Queue {
@@ -115,7 +122,10 @@ impl Jobs {
         for mut rec in unfinished {
             rec.status = JobStatus::Queued;
             rec.started_at = None;
-            jobs.inner.store.put_job(&rec).map_err(|e| ApiError::Internal(e.to_string()))?;
+            jobs.inner
+                .store
+                .put_job(&rec)
+                .map_err(|e| ApiError::Internal(e.to_string()))?;
             let id = rec.id.clone();
             let live = jobs.new_live(rec);
             jobs.push_event(&live, "accepted", serde_json::json!({"requeued": true}));
@@ -141,14 +151,24 @@ impl Jobs {
     fn new_live(&self, rec: JobRecord) -> Arc<Live> {
         let (tx, _) = broadcast::channel(1024);
         let id = rec.id.clone();
-        let live = Arc::new(Live { events: Mutex::new(Vec::new()), tx, cancel: AtomicBool::new(false), rec: Mutex::new(rec) });
+        let live = Arc::new(Live {
+            events: Mutex::new(Vec::new()),
+            tx,
+            cancel: AtomicBool::new(false),
+            rec: Mutex::new(rec),
+        });
         lock(&self.inner.live).insert(id, live.clone());
         live
     }
 
     fn push_event(&self, live: &Live, event: &str, data: serde_json::Value) {
         let mut events = lock(&live.events);
-        let ev = Arc::new(JobEvent { seq: events.len(), job_id: lock(&live.rec).id.clone(), event: event.to_string(), data });
+        let ev = Arc::new(JobEvent {
+            seq: events.len(),
+            job_id: lock(&live.rec).id.clone(),
+            event: event.to_string(),
+            data,
+        });
         events.push(ev.clone());
         let _ = live.tx.send(ev);
     }
@@ -163,7 +183,9 @@ impl Jobs {
         if q.waiting.len() >= self.inner.cfg.max_queue {
             let workers = self.inner.cfg.workers.max(1) as f64;
             let wait = (q.waiting.len() as f64 + q.running as f64) * q.mean_job_s / workers;
-            return Err(ApiError::QueueFull { retry_after_s: wait.ceil().clamp(1.0, 3600.0) as u64 });
+            return Err(ApiError::QueueFull {
+                retry_after_s: wait.ceil().clamp(1.0, 3600.0) as u64,
+            });
         }
         let rec = JobRecord {
             id: uuid::Uuid::new_v4().to_string(),
@@ -175,11 +197,18 @@ impl Jobs {
             request: req,
             error: None,
         };
-        self.inner.store.put_job(&rec).map_err(|e| ApiError::Internal(e.to_string()))?;
+        self.inner
+            .store
+            .put_job(&rec)
+            .map_err(|e| ApiError::Internal(e.to_string()))?;
         q.next_seq += 1;
         let id = rec.id.clone();
         let live = self.new_live(rec);
-        self.push_event(&live, "accepted", serde_json::json!({"links": JobLinks::of(&id)}));
+        self.push_event(
+            &live,
+            "accepted",
+            serde_json::json!({"links": JobLinks::of(&id)}),
+        );
         q.waiting.push_back(id.clone());
         drop(q);
         self.inner.cv.notify_one();
@@ -192,12 +221,25 @@ impl Jobs {
         if let Some(live) = live {
             let rec = lock(&live.rec).clone();
             let events = lock(&live.events);
-            return Ok(view_of(&rec, events.len(), events.last().map(|e| e.event.clone())));
+            return Ok(view_of(
+                &rec,
+                events.len(),
+                events.last().map(|e| e.event.clone()),
+            ));
         }
-        match self.inner.store.get_job(id).map_err(|e| ApiError::Internal(e.to_string()))? {
+        match self
+            .inner
+            .store
+            .get_job(id)
+            .map_err(|e| ApiError::Internal(e.to_string()))?
+        {
             Some(rec) => {
                 let events = self.stored_events(id);
-                Ok(view_of(&rec, events.len(), events.last().map(|e| e.event.clone())))
+                Ok(view_of(
+                    &rec,
+                    events.len(),
+                    events.last().map(|e| e.event.clone()),
+                ))
             }
             None => Err(ApiError::NotFound(format!("no job {id}"))),
         }
@@ -211,19 +253,29 @@ impl Jobs {
             JobStatus::Failed | JobStatus::Cancelled => {
                 return Err(ApiError::Conflict(format!(
                     "job {id} is {}: {}",
-                    serde_json::to_value(v.status).ok().and_then(|s| s.as_str().map(String::from)).unwrap_or_default(),
+                    serde_json::to_value(v.status)
+                        .ok()
+                        .and_then(|s| s.as_str().map(String::from))
+                        .unwrap_or_default(),
                     v.error.unwrap_or_default()
                 )));
             }
             _ => return Err(ApiError::Conflict(format!("job {id} is not done yet"))),
         }
-        let rec = self.inner.store.get_job(id).map_err(|e| ApiError::Internal(e.to_string()))?.ok_or_else(|| ApiError::NotFound(id.into()))?;
+        let rec = self
+            .inner
+            .store
+            .get_job(id)
+            .map_err(|e| ApiError::Internal(e.to_string()))?
+            .ok_or_else(|| ApiError::NotFound(id.into()))?;
         let bytes = self
             .inner
             .store
             .get_result(id)
             .map_err(|e| ApiError::Internal(e.to_string()))?
-            .ok_or_else(|| ApiError::Internal(format!("job {id} is done but has no stored result")))?;
+            .ok_or_else(|| {
+                ApiError::Internal(format!("job {id} is done but has no stored result"))
+            })?;
         Ok((rec.request, bytes))
     }
 
@@ -233,27 +285,51 @@ impl Jobs {
         if let Some(live) = live {
             let events = lock(&live.events);
             let over = lock(&live.rec).status.is_terminal();
-            let rx = if over { None } else { Some(live.tx.subscribe()) };
-            return Ok(Subscription { past: events.clone(), rx });
+            let rx = if over {
+                None
+            } else {
+                Some(live.tx.subscribe())
+            };
+            return Ok(Subscription {
+                past: events.clone(),
+                rx,
+            });
         }
-        let rec = self.inner.store.get_job(id).map_err(|e| ApiError::Internal(e.to_string()))?;
+        let rec = self
+            .inner
+            .store
+            .get_job(id)
+            .map_err(|e| ApiError::Internal(e.to_string()))?;
         if rec.is_none() {
             return Err(ApiError::NotFound(format!("no job {id}")));
         }
         let events = self.stored_events(id);
-        Ok(Subscription { past: events.into_iter().map(Arc::new).collect(), rx: None })
+        Ok(Subscription {
+            past: events.into_iter().map(Arc::new).collect(),
+            rx: None,
+        })
     }
 
     /// The event log of a finished job, from the store (empty when there is none).
     fn stored_events(&self, id: &str) -> Vec<JobEvent> {
-        self.inner.store.get_events(id).ok().flatten().and_then(|b| serde_json::from_slice(&b).ok()).unwrap_or_default()
+        self.inner
+            .store
+            .get_events(id)
+            .ok()
+            .flatten()
+            .and_then(|b| serde_json::from_slice(&b).ok())
+            .unwrap_or_default()
     }
 
     /// Events after `seq` that a lagging subscriber missed.
     pub fn events_after(&self, id: &str, seq: Option<usize>) -> Vec<Arc<JobEvent>> {
         let live = lock(&self.inner.live).get(id).cloned();
         match live {
-            Some(l) => lock(&l.events).iter().filter(|e| seq.is_none_or(|s| e.seq > s)).cloned().collect(),
+            Some(l) => lock(&l.events)
+                .iter()
+                .filter(|e| seq.is_none_or(|s| e.seq > s))
+                .cloned()
+                .collect(),
             None => Vec::new(),
         }
     }
@@ -263,7 +339,10 @@ impl Jobs {
         let live = lock(&self.inner.live).get(id).cloned();
         let Some(live) = live else {
             let v = self.view(id)?;
-            return Err(ApiError::Conflict(format!("job {id} is already over ({:?})", v.status)));
+            return Err(ApiError::Conflict(format!(
+                "job {id} is already over ({:?})",
+                v.status
+            )));
         };
         let status = lock(&live.rec).status;
         if status.is_terminal() {
@@ -277,7 +356,12 @@ impl Jobs {
             before != q.waiting.len()
         };
         if removed {
-            self.finish(&live, JobStatus::Cancelled, None, Some("cancelled by the client".into()));
+            self.finish(
+                &live,
+                JobStatus::Cancelled,
+                None,
+                Some("cancelled by the client".into()),
+            );
         }
         self.view(id)
     }
@@ -338,9 +422,16 @@ impl Jobs {
     }
 
     fn run(&self, id: &str) {
-        let Some(live) = lock(&self.inner.live).get(id).cloned() else { return };
+        let Some(live) = lock(&self.inner.live).get(id).cloned() else {
+            return;
+        };
         if live.cancel.load(Ordering::SeqCst) {
-            self.finish(&live, JobStatus::Cancelled, None, Some("cancelled by the client".into()));
+            self.finish(
+                &live,
+                JobStatus::Cancelled,
+                None,
+                Some("cancelled by the client".into()),
+            );
             return;
         }
         let req = {
@@ -354,32 +445,59 @@ impl Jobs {
         };
         tracing::info!(job = id, "plan started");
         let Some(dep) = deployer(&req.options.deployer) else {
-            self.finish(&live, JobStatus::Failed, None, Some(format!("unknown deployer {}", req.options.deployer)));
+            self.finish(
+                &live,
+                JobStatus::Failed,
+                None,
+                Some(format!("unknown deployer {}", req.options.deployer)),
+            );
             return;
         };
         let deadline = Instant::now() + self.inner.cfg.job_timeout;
         let mut timed_out = false;
         let mut observer = |ev: PlanEvent| -> bool {
             let data = serde_json::to_value(&ev).unwrap_or(serde_json::Value::Null);
-            let name = data.get("stage").and_then(|s| s.as_str()).unwrap_or("stage").to_string();
+            let name = data
+                .get("stage")
+                .and_then(|s| s.as_str())
+                .unwrap_or("stage")
+                .to_string();
             self.push_event(&live, &name, data);
             if Instant::now() > deadline {
                 timed_out = true;
             }
-            !(timed_out || live.cancel.load(Ordering::SeqCst) || self.inner.abort.load(Ordering::SeqCst))
+            !(timed_out
+                || live.cancel.load(Ordering::SeqCst)
+                || self.inner.abort.load(Ordering::SeqCst))
         };
         let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            plan::plan(&req.scenario, dep.as_ref(), &req.options.plan_options(), &mut observer)
+            plan::plan(
+                &req.scenario,
+                dep.as_ref(),
+                &req.options.plan_options(),
+                &mut observer,
+            )
         }));
         match outcome {
             Ok(Ok(result)) => match serde_json::to_vec(&result) {
                 Ok(bytes) => {
-                    tracing::info!(job = id, ms = result.timings_ms.total, success = result.metrics.success_rate, "plan done");
+                    tracing::info!(
+                        job = id,
+                        ms = result.timings_ms.total,
+                        success = result.metrics.success_rate,
+                        "plan done"
+                    );
                     self.finish(&live, JobStatus::Done, Some(bytes), None)
                 }
-                Err(e) => self.finish(&live, JobStatus::Failed, None, Some(format!("cannot serialise the result: {e}"))),
+                Err(e) => self.finish(
+                    &live,
+                    JobStatus::Failed,
+                    None,
+                    Some(format!("cannot serialise the result: {e}")),
+                ),
             },
-            Ok(Err(PlanError::Cancelled)) | Ok(Err(PlanError::Deploy(hdnf_core::deploy::DeployError::Cancelled))) => {
+            Ok(Err(PlanError::Cancelled))
+            | Ok(Err(PlanError::Deploy(hdnf_core::deploy::DeployError::Cancelled))) => {
                 if self.inner.abort.load(Ordering::SeqCst) && !live.cancel.load(Ordering::SeqCst) {
                     // Shutting down: leave it queued for the next start.
                     let mut rec = lock(&live.rec);
@@ -389,20 +507,41 @@ impl Jobs {
                     tracing::warn!(job = id, "plan interrupted by shutdown; it stays queued");
                 } else if timed_out {
                     let secs = self.inner.cfg.job_timeout.as_secs_f64();
-                    self.finish(&live, JobStatus::Cancelled, None, Some(format!("stopped by the time limit of {secs} s")));
+                    self.finish(
+                        &live,
+                        JobStatus::Cancelled,
+                        None,
+                        Some(format!("stopped by the time limit of {secs} s")),
+                    );
                 } else {
-                    self.finish(&live, JobStatus::Cancelled, None, Some("cancelled by the client".into()));
+                    self.finish(
+                        &live,
+                        JobStatus::Cancelled,
+                        None,
+                        Some("cancelled by the client".into()),
+                    );
                 }
             }
             Ok(Err(e)) => self.finish(&live, JobStatus::Failed, None, Some(e.to_string())),
             Err(_) => {
                 tracing::error!(job = id, "plan panicked");
-                self.finish(&live, JobStatus::Failed, None, Some("internal error while planning".into()))
+                self.finish(
+                    &live,
+                    JobStatus::Failed,
+                    None,
+                    Some("internal error while planning".into()),
+                )
             }
         }
     }
 
-    fn finish(&self, live: &Live, status: JobStatus, result: Option<Vec<u8>>, error: Option<String>) {
+    fn finish(
+        &self,
+        live: &Live,
+        status: JobStatus,
+        result: Option<Vec<u8>>,
+        error: Option<String>,
+    ) {
         let id = lock(&live.rec).id.clone();
         let (event, data) = match status {
             JobStatus::Done => ("done", serde_json::json!({"links": JobLinks::of(&id)})),
@@ -418,12 +557,21 @@ impl Jobs {
         rec.error = error;
         let events = {
             let evs = lock(&live.events);
-            let terminal = JobEvent { seq: evs.len(), job_id: id.clone(), event: event.to_string(), data: data.clone() };
+            let terminal = JobEvent {
+                seq: evs.len(),
+                job_id: id.clone(),
+                event: event.to_string(),
+                data: data.clone(),
+            };
             let mut refs: Vec<&JobEvent> = evs.iter().map(|e| e.as_ref()).collect();
             refs.push(&terminal);
             serde_json::to_vec(&refs).unwrap_or_else(|_| b"[]".to_vec())
         };
-        if let Err(e) = self.inner.store.put_finished(&rec, result.as_deref(), &events) {
+        if let Err(e) = self
+            .inner
+            .store
+            .put_finished(&rec, result.as_deref(), &events)
+        {
             tracing::error!(job = %id, error = %e, "cannot store the finished job");
         }
         self.push_event(live, event, data);
@@ -460,23 +608,36 @@ pub fn deployer(name: &str) -> Option<Box<dyn Deployer>> {
 /// Checks what the scenario's own validation does not: the options, with pointers.
 pub fn check_request(req: &PlanRequest) -> Result<(), ApiError> {
     let mut errors = Vec::new();
-    if let Err(e) = req.scenario.validate() {
-        if let ApiError::Invalid(f) = ApiError::from_input(e, "scenario") {
+    if let Err(e) = req.scenario.validate()
+        && let ApiError::Invalid(f) = ApiError::from_input(e, "scenario") {
             errors.extend(f);
         }
-    }
     let o = &req.options;
     if deployer(&o.deployer).is_none() {
         errors.push(FieldProblem {
             pointer: "/options/deployer".into(),
-            detail: format!("unknown deployer `{}`; known: {}", o.deployer, hdnf_policy::registry::known()),
+            detail: format!(
+                "unknown deployer `{}`; known: {}",
+                o.deployer,
+                hdnf_policy::registry::known()
+            ),
         });
     }
     if !(o.energy_reserve.is_finite() && (0.0..=0.9).contains(&o.energy_reserve)) {
-        errors.push(FieldProblem { pointer: "/options/energy_reserve".into(), detail: format!("{} is outside [0, 0.9]", o.energy_reserve) });
+        errors.push(FieldProblem {
+            pointer: "/options/energy_reserve".into(),
+            detail: format!("{} is outside [0, 0.9]", o.energy_reserve),
+        });
     }
     if o.max_replans > 8 {
-        errors.push(FieldProblem { pointer: "/options/max_replans".into(), detail: format!("{} is outside [0, 8]", o.max_replans) });
+        errors.push(FieldProblem {
+            pointer: "/options/max_replans".into(),
+            detail: format!("{} is outside [0, 8]", o.max_replans),
+        });
     }
-    if errors.is_empty() { Ok(()) } else { Err(ApiError::Invalid(errors)) }
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(ApiError::Invalid(errors))
+    }
 }

@@ -5,7 +5,14 @@ use utoipa::OpenApi;
 /// The API's document.
 #[derive(OpenApi)]
 #[openapi(
-    info(title = "HDNF planner API", version = "1", description = "Plans as jobs over the HDNF pipeline: submit a scenario, follow its progress (SSE or NDJSON), fetch the result (docs/PLAN_SCHEMA.md) and the mission recording. Errors are application/problem+json (RFC 9457) with a JSON pointer to each offending field."),
+    info(
+        title = "HDNF planner API",
+        version = "1",
+        description = "Plans as jobs over the HDNF pipeline: submit a scenario, follow its \
+                       progress (SSE or NDJSON), fetch the result (docs/PLAN_SCHEMA.md) and the \
+                       mission recording. Errors are application/problem+json (RFC 9457) with a \
+                       JSON pointer to each offending field."
+    ),
     paths(
         crate::api::submit, crate::api::job, crate::api::result, crate::api::events, crate::api::cancel,
         crate::api::recording, crate::api::plan_stream, crate::api::evaluate, crate::api::example,

@@ -74,12 +74,21 @@ impl ApiError {
     /// The errors of an [`InputError`], their paths prefixed (`scenario.` for a nested body).
     pub fn from_input(e: InputError, prefix: &str) -> ApiError {
         let fields = e.errors.iter().map(|f| field_problem(f, prefix)).collect();
-        if e.syntax { ApiError::Malformed(fields) } else { ApiError::Invalid(fields) }
+        if e.syntax {
+            ApiError::Malformed(fields)
+        } else {
+            ApiError::Invalid(fields)
+        }
     }
 
     fn parts(&self) -> (StatusCode, &'static str, &'static str, String) {
         match self {
-            ApiError::Malformed(f) => (StatusCode::BAD_REQUEST, "malformed-json", "Malformed JSON", summary(f, "the body is not well-formed JSON")),
+            ApiError::Malformed(f) => (
+                StatusCode::BAD_REQUEST,
+                "malformed-json",
+                "Malformed JSON",
+                summary(f, "the body is not well-formed JSON"),
+            ),
             ApiError::UnsupportedMediaType => (
                 StatusCode::UNSUPPORTED_MEDIA_TYPE,
                 "unsupported-media-type",
@@ -90,19 +99,42 @@ impl ApiError {
                 StatusCode::PAYLOAD_TOO_LARGE,
                 "body-too-large",
                 "Body too large",
-                format!("the body exceeds {} bytes", hdnf_core::scenario::limits::MAX_JSON_BYTES),
+                format!(
+                    "the body exceeds {} bytes",
+                    hdnf_core::scenario::limits::MAX_JSON_BYTES
+                ),
             ),
-            ApiError::Invalid(f) => (StatusCode::UNPROCESSABLE_ENTITY, "invalid-request", "Invalid request", summary(f, "invalid values")),
+            ApiError::Invalid(f) => (
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "invalid-request",
+                "Invalid request",
+                summary(f, "invalid values"),
+            ),
             ApiError::NotFound(w) => (StatusCode::NOT_FOUND, "not-found", "Not found", w.clone()),
-            ApiError::Conflict(w) => (StatusCode::CONFLICT, "conflict", "Not available in this state", w.clone()),
+            ApiError::Conflict(w) => (
+                StatusCode::CONFLICT,
+                "conflict",
+                "Not available in this state",
+                w.clone(),
+            ),
             ApiError::QueueFull { retry_after_s } => (
                 StatusCode::TOO_MANY_REQUESTS,
                 "queue-full",
                 "Queue full",
                 format!("the plan queue is full; try again in {retry_after_s} s"),
             ),
-            ApiError::Unavailable => (StatusCode::SERVICE_UNAVAILABLE, "shutting-down", "Shutting down", "the service is shutting down".into()),
-            ApiError::Internal(w) => (StatusCode::INTERNAL_SERVER_ERROR, "internal", "Internal error", w.clone()),
+            ApiError::Unavailable => (
+                StatusCode::SERVICE_UNAVAILABLE,
+                "shutting-down",
+                "Shutting down",
+                "the service is shutting down".into(),
+            ),
+            ApiError::Internal(w) => (
+                StatusCode::INTERNAL_SERVER_ERROR,
+                "internal",
+                "Internal error",
+                w.clone(),
+            ),
         }
     }
 
@@ -113,14 +145,29 @@ impl ApiError {
             ApiError::Malformed(f) | ApiError::Invalid(f) => f.clone(),
             _ => Vec::new(),
         };
-        Problem { type_: format!("/api/v1/problems/{kind}"), title: title.into(), status: status.as_u16(), detail, errors }
+        Problem {
+            type_: format!("/api/v1/problems/{kind}"),
+            title: title.into(),
+            status: status.as_u16(),
+            detail,
+            errors,
+        }
     }
 }
 
 fn summary(f: &[FieldProblem], fallback: &str) -> String {
     match f.first() {
         Some(p) if p.pointer.is_empty() => p.detail.clone(),
-        Some(p) => format!("{}: {}{}", p.pointer, p.detail, if f.len() > 1 { format!(" (and {} more)", f.len() - 1) } else { String::new() }),
+        Some(p) => format!(
+            "{}: {}{}",
+            p.pointer,
+            p.detail,
+            if f.len() > 1 {
+                format!(" (and {} more)", f.len() - 1)
+            } else {
+                String::new()
+            }
+        ),
         None => fallback.into(),
     }
 }
@@ -131,7 +178,10 @@ fn field_problem(f: &FieldError, prefix: &str) -> FieldProblem {
         (false, true) => prefix.to_string(),
         (false, false) => format!("{prefix}.{}", f.path),
     };
-    FieldProblem { pointer: path_to_pointer(&path), detail: f.message.clone() }
+    FieldProblem {
+        pointer: path_to_pointer(&path),
+        detail: f.message.clone(),
+    }
 }
 
 impl IntoResponse for ApiError {
@@ -145,12 +195,14 @@ impl IntoResponse for ApiError {
         }
         let body = serde_json::to_vec(&p).unwrap_or_default();
         let mut resp = (status, body).into_response();
-        resp.headers_mut().insert(header::CONTENT_TYPE, HeaderValue::from_static("application/problem+json"));
-        if let ApiError::QueueFull { retry_after_s } = self {
-            if let Ok(v) = HeaderValue::from_str(&retry_after_s.to_string()) {
+        resp.headers_mut().insert(
+            header::CONTENT_TYPE,
+            HeaderValue::from_static("application/problem+json"),
+        );
+        if let ApiError::QueueFull { retry_after_s } = self
+            && let Ok(v) = HeaderValue::from_str(&retry_after_s.to_string()) {
                 resp.headers_mut().insert(header::RETRY_AFTER, v);
             }
-        }
         resp
     }
 }
@@ -177,13 +229,23 @@ impl<S: Send + Sync, T: serde::de::DeserializeOwned> FromRequest<S> for ApiJson<
             return Err(ApiError::UnsupportedMediaType);
         }
         let bytes = Bytes::from_request(req, state).await.map_err(|e| {
-            if e.status() == StatusCode::PAYLOAD_TOO_LARGE { ApiError::TooLarge } else { ApiError::Malformed(vec![]) }
+            if e.status() == StatusCode::PAYLOAD_TOO_LARGE {
+                ApiError::TooLarge
+            } else {
+                ApiError::Malformed(vec![])
+            }
         })?;
         if bytes.len() > hdnf_core::scenario::limits::MAX_JSON_BYTES {
             return Err(ApiError::TooLarge);
         }
-        let text = std::str::from_utf8(&bytes)
-            .map_err(|_| ApiError::Malformed(vec![FieldProblem { pointer: String::new(), detail: "the body is not UTF-8".into() }]))?;
-        hdnf_core::scenario::parse_json::<T>(text).map(ApiJson).map_err(|e| ApiError::from_input(e, ""))
+        let text = std::str::from_utf8(&bytes).map_err(|_| {
+            ApiError::Malformed(vec![FieldProblem {
+                pointer: String::new(),
+                detail: "the body is not UTF-8".into(),
+            }])
+        })?;
+        hdnf_core::scenario::parse_json::<T>(text)
+            .map(ApiJson)
+            .map_err(|e| ApiError::from_input(e, ""))
     }
 }

@@ -4,6 +4,10 @@ use hdnf_core::plan::PlanResult;
 use hdnf_core::scenario::Scenario;
 
 /// Records a planned mission; `snapshots` are the deployer's intermediate deployments.
-pub fn record(s: &Scenario, r: &PlanResult, snapshots: &[Vec<[f64; 3]>]) -> Result<Vec<u8>, hdnf_rrd::RrdError> {
+pub fn record(
+    s: &Scenario,
+    r: &PlanResult,
+    snapshots: &[Vec<[f64; 3]>],
+) -> Result<Vec<u8>, hdnf_rrd::RrdError> {
     hdnf_rrd::record(s, r, snapshots)
 }

@@ -38,7 +38,10 @@ pub enum JobStatus {
 impl JobStatus {
     /// True once nothing more will happen to the job.
     pub fn is_terminal(self) -> bool {
-        matches!(self, JobStatus::Done | JobStatus::Failed | JobStatus::Cancelled)
+        matches!(
+            self,
+            JobStatus::Done | JobStatus::Failed | JobStatus::Cancelled
+        )
     }
 }
 
@@ -104,7 +107,12 @@ impl Store {
     }
 
     /// Writes a finished job: its record, its result and its events, in one transaction.
-    pub fn put_finished(&self, rec: &JobRecord, result: Option<&[u8]>, events: &[u8]) -> Result<(), StoreError> {
+    pub fn put_finished(
+        &self,
+        rec: &JobRecord,
+        result: Option<&[u8]>,
+        events: &[u8],
+    ) -> Result<(), StoreError> {
         let bytes = serde_json::to_vec(rec).map_err(err)?;
         let w = self.db.begin_write().map_err(err)?;
         {
@@ -130,7 +138,11 @@ impl Store {
         }
     }
 
-    fn get_bytes(&self, table: TableDefinition<&str, &[u8]>, id: &str) -> Result<Option<Vec<u8>>, StoreError> {
+    fn get_bytes(
+        &self,
+        table: TableDefinition<&str, &[u8]>,
+        id: &str,
+    ) -> Result<Option<Vec<u8>>, StoreError> {
         let r = self.db.begin_read().map_err(err)?;
         let t = r.open_table(table).map_err(err)?;
         Ok(t.get(id).map_err(err)?.map(|v| v.value().to_vec()))

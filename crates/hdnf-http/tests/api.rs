@@ -26,15 +26,36 @@ fn data_dir() -> PathBuf {
 fn uuid_like() -> String {
     use std::sync::atomic::{AtomicU64, Ordering};
     static N: AtomicU64 = AtomicU64::new(0);
-    format!("{}-{}-{}", std::process::id(), N.fetch_add(1, Ordering::SeqCst), Instant::now().elapsed().as_nanos())
+    format!(
+        "{}-{}-{}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::SeqCst),
+        Instant::now().elapsed().as_nanos()
+    )
 }
 
 fn fixture(workers: usize, max_queue: usize) -> Fixture {
     let store = Store::open(&data_dir()).expect("store");
-    let jobs = Jobs::start(store, Config { workers, max_queue, job_timeout: Duration::from_secs(60) }).expect("jobs");
+    let jobs = Jobs::start(
+        store,
+        Config {
+            workers,
+            max_queue,
+            job_timeout: Duration::from_secs(60),
+        },
+    )
+    .expect("jobs");
     let (tx, rx) = tokio::sync::watch::channel(false);
     let static_dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../static");
-    Fixture { app: app(AppState { jobs: jobs.clone(), static_dir, shutdown: rx }), jobs, _tx: tx }
+    Fixture {
+        app: app(AppState {
+            jobs: jobs.clone(),
+            static_dir,
+            shutdown: rx,
+        }),
+        jobs,
+        _tx: tx,
+    }
 }
 
 /// A small, fast scenario.
@@ -46,12 +67,22 @@ fn scenario() -> Value {
            "ecsn": {"max_bs": 6}, "sampling": {"grid_k": 30}})
 }
 
-async fn call(app: &Router, method: &str, uri: &str, ctype: Option<&str>, body: Vec<u8>) -> (StatusCode, axum::http::HeaderMap, Vec<u8>) {
+async fn call(
+    app: &Router,
+    method: &str,
+    uri: &str,
+    ctype: Option<&str>,
+    body: Vec<u8>,
+) -> (StatusCode, axum::http::HeaderMap, Vec<u8>) {
     let mut b = Request::builder().method(method).uri(uri);
     if let Some(c) = ctype {
         b = b.header(header::CONTENT_TYPE, c);
     }
-    let resp = app.clone().oneshot(b.body(Body::from(body)).unwrap()).await.unwrap();
+    let resp = app
+        .clone()
+        .oneshot(b.body(Body::from(body)).unwrap())
+        .await
+        .unwrap();
     let (parts, body) = resp.into_parts();
     let bytes = to_bytes(body, 64 << 20).await.unwrap().to_vec();
     (parts.status, parts.headers, bytes)
@@ -61,22 +92,46 @@ async fn get(app: &Router, uri: &str) -> (StatusCode, axum::http::HeaderMap, Vec
     call(app, "GET", uri, None, Vec::new()).await
 }
 
-async fn post_json(app: &Router, uri: &str, v: &Value) -> (StatusCode, axum::http::HeaderMap, Vec<u8>) {
-    call(app, "POST", uri, Some("application/json"), serde_json::to_vec(v).unwrap()).await
+async fn post_json(
+    app: &Router,
+    uri: &str,
+    v: &Value,
+) -> (StatusCode, axum::http::HeaderMap, Vec<u8>) {
+    call(
+        app,
+        "POST",
+        uri,
+        Some("application/json"),
+        serde_json::to_vec(v).unwrap(),
+    )
+    .await
 }
 
 fn json_of(b: &[u8]) -> Value {
-    serde_json::from_slice(b).unwrap_or_else(|e| panic!("not JSON ({e}): {}", String::from_utf8_lossy(b)))
+    serde_json::from_slice(b)
+        .unwrap_or_else(|e| panic!("not JSON ({e}): {}", String::from_utf8_lossy(b)))
 }
 
 /// A problem+json answer with the given status, naming the given pointers.
-fn check_problem(status: StatusCode, headers: &axum::http::HeaderMap, body: &[u8], expect: StatusCode, pointers: &[&str]) {
+fn check_problem(
+    status: StatusCode,
+    headers: &axum::http::HeaderMap,
+    body: &[u8],
+    expect: StatusCode,
+    pointers: &[&str],
+) {
     assert_eq!(status, expect, "{}", String::from_utf8_lossy(body));
-    assert_eq!(headers.get(header::CONTENT_TYPE).unwrap(), "application/problem+json");
+    assert_eq!(
+        headers.get(header::CONTENT_TYPE).unwrap(),
+        "application/problem+json"
+    );
     let p = json_of(body);
     assert_eq!(p["status"], expect.as_u16());
     assert!(p["type"].is_string() && p["title"].is_string() && p["detail"].is_string());
-    let got: Vec<&str> = p["errors"].as_array().map(|a| a.iter().filter_map(|e| e["pointer"].as_str()).collect()).unwrap_or_default();
+    let got: Vec<&str> = p["errors"]
+        .as_array()
+        .map(|a| a.iter().filter_map(|e| e["pointer"].as_str()).collect())
+        .unwrap_or_default();
     for ptr in pointers {
         assert!(got.contains(ptr), "expected pointer {ptr} in {got:?}");
     }
@@ -91,7 +146,10 @@ async fn wait_done(app: &Router, id: &str) -> Value {
         if ["done", "failed", "cancelled"].contains(&v["status"].as_str().unwrap_or("")) {
             return v;
         }
-        assert!(t0.elapsed() < Duration::from_secs(60), "job {id} did not finish");
+        assert!(
+            t0.elapsed() < Duration::from_secs(60),
+            "job {id} did not finish"
+        );
         tokio::time::sleep(Duration::from_millis(20)).await;
     }
 }
@@ -107,19 +165,51 @@ async fn health_model_and_docs_routes() {
     let (s, _, b) = get(&f.app, "/api/v1/deployers").await;
     assert_eq!(s, StatusCode::OK);
     let d = json_of(&b);
-    assert!(d.as_array().unwrap().iter().any(|x| x["name"] == "greedy3d" && x["default"] == true));
-    assert!(d.as_array().unwrap().iter().any(|x| x["name"] == "grid" && x["uses_all_stations"] == true));
-    for name in ["hdnf", "hdnf_no_per", "hdnf_no_backbone", "maddpg", "matd3_2d"] {
-        assert!(d.as_array().unwrap().iter().any(|x| x["name"] == name && x["kind"] == "policy"), "{name} listed as a policy: {d}");
+    assert!(
+        d.as_array()
+            .unwrap()
+            .iter()
+            .any(|x| x["name"] == "greedy3d" && x["default"] == true)
+    );
+    assert!(
+        d.as_array()
+            .unwrap()
+            .iter()
+            .any(|x| x["name"] == "grid" && x["uses_all_stations"] == true)
+    );
+    for name in [
+        "hdnf",
+        "hdnf_no_per",
+        "hdnf_no_backbone",
+        "maddpg",
+        "matd3_2d",
+    ] {
+        assert!(
+            d.as_array()
+                .unwrap()
+                .iter()
+                .any(|x| x["name"] == name && x["kind"] == "policy"),
+            "{name} listed as a policy: {d}"
+        );
     }
 
-    let (s, _, b) = get(&f.app, "/api/v1/scenarios/example?area_m=4000&tasks=12&seed=3").await;
+    let (s, _, b) = get(
+        &f.app,
+        "/api/v1/scenarios/example?area_m=4000&tasks=12&seed=3",
+    )
+    .await;
     assert_eq!(s, StatusCode::OK);
     let sc = json_of(&b);
     assert_eq!(sc["tasks"].as_array().unwrap().len(), 12);
     assert_eq!(sc["ecsn"]["max_bs"], 25);
     let (s, h, b) = get(&f.app, "/api/v1/scenarios/example?tasks=0&max_bs=1000").await;
-    check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/tasks", "/max_bs"]);
+    check_problem(
+        s,
+        &h,
+        &b,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        &["/tasks", "/max_bs"],
+    );
     let (s, h, b) = get(&f.app, "/api/v1/scenarios/example?area_m=wide").await;
     check_problem(s, &h, &b, StatusCode::BAD_REQUEST, &[]);
 
@@ -127,14 +217,32 @@ async fn health_model_and_docs_routes() {
     assert_eq!(s, StatusCode::OK);
     let doc = json_of(&b);
     assert_eq!(doc["openapi"], "3.1.0");
-    for p in ["/api/v1/jobs", "/api/v1/jobs/{id}", "/api/v1/jobs/{id}/result", "/api/v1/jobs/{id}/events", "/api/v1/jobs/{id}/cancel",
-              "/api/v1/jobs/{id}/recording.rrd", "/api/v1/plan/stream", "/api/v1/evaluate", "/api/v1/scenarios/example",
-              "/api/v1/deployers", "/healthz", "/readyz", "/api/v1/openapi.json"] {
+    for p in [
+        "/api/v1/jobs",
+        "/api/v1/jobs/{id}",
+        "/api/v1/jobs/{id}/result",
+        "/api/v1/jobs/{id}/events",
+        "/api/v1/jobs/{id}/cancel",
+        "/api/v1/jobs/{id}/recording.rrd",
+        "/api/v1/plan/stream",
+        "/api/v1/evaluate",
+        "/api/v1/scenarios/example",
+        "/api/v1/deployers",
+        "/healthz",
+        "/readyz",
+        "/api/v1/openapi.json",
+    ] {
         assert!(doc["paths"].get(p).is_some(), "OpenAPI document lacks {p}");
     }
     let (s, h, b) = get(&f.app, "/api/v1/docs").await;
     assert_eq!(s, StatusCode::OK);
-    assert!(h.get(header::CONTENT_TYPE).unwrap().to_str().unwrap().starts_with("text/html"));
+    assert!(
+        h.get(header::CONTENT_TYPE)
+            .unwrap()
+            .to_str()
+            .unwrap()
+            .starts_with("text/html")
+    );
     assert!(String::from_utf8_lossy(&b).contains("/vendor/swagger-ui/swagger-ui-bundle.js"));
     let (s, _, b) = get(&f.app, "/vendor/swagger-ui/swagger-ui-bundle.js").await;
     assert_eq!(s, StatusCode::OK);
@@ -160,59 +268,147 @@ async fn evaluate_and_its_errors() {
 
     let bad = json!({"scenario": scenario(), "deployment": {"bs": [[600, 500, -3]]}});
     let (s, h, b) = post_json(&f.app, "/api/v1/evaluate", &bad).await;
-    check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/deployment/bs/0"]);
+    check_problem(
+        s,
+        &h,
+        &b,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        &["/deployment/bs/0"],
+    );
     let mut sc_bad = scenario();
     sc_bad["tasks"][1]["window_s"] = json!([500, 100]);
-    let (s, h, b) = post_json(&f.app, "/api/v1/evaluate", &json!({"scenario": sc_bad, "deployment": {"bs": []}})).await;
-    check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/scenario/tasks/1/window_s"]);
-    let (s, h, b) = post_json(&f.app, "/api/v1/evaluate", &json!({"scenario": scenario(), "deployment": {"bs": []}, "extra": 1})).await;
+    let (s, h, b) = post_json(
+        &f.app,
+        "/api/v1/evaluate",
+        &json!({"scenario": sc_bad, "deployment": {"bs": []}}),
+    )
+    .await;
+    check_problem(
+        s,
+        &h,
+        &b,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        &["/scenario/tasks/1/window_s"],
+    );
+    let (s, h, b) = post_json(
+        &f.app,
+        "/api/v1/evaluate",
+        &json!({"scenario": scenario(), "deployment": {"bs": []}, "extra": 1}),
+    )
+    .await;
     check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/extra"]);
-    let (s, h, b) = call(&f.app, "POST", "/api/v1/evaluate", Some("text/plain"), b"{}".to_vec()).await;
+    let (s, h, b) = call(
+        &f.app,
+        "POST",
+        "/api/v1/evaluate",
+        Some("text/plain"),
+        b"{}".to_vec(),
+    )
+    .await;
     check_problem(s, &h, &b, StatusCode::UNSUPPORTED_MEDIA_TYPE, &[]);
     let (s, h, b) = call(&f.app, "POST", "/api/v1/evaluate", None, b"{}".to_vec()).await;
     check_problem(s, &h, &b, StatusCode::UNSUPPORTED_MEDIA_TYPE, &[]);
-    let (s, h, b) = call(&f.app, "POST", "/api/v1/evaluate", Some("application/json"), b"{\"scenario\": [1, ".to_vec()).await;
+    let (s, h, b) = call(
+        &f.app,
+        "POST",
+        "/api/v1/evaluate",
+        Some("application/json"),
+        b"{\"scenario\": [1, ".to_vec(),
+    )
+    .await;
     check_problem(s, &h, &b, StatusCode::BAD_REQUEST, &[]);
     let huge = vec![b' '; hdnf_core::scenario::limits::MAX_JSON_BYTES + 10];
-    let (s, h, b) = call(&f.app, "POST", "/api/v1/evaluate", Some("application/json"), huge).await;
+    let (s, h, b) = call(
+        &f.app,
+        "POST",
+        "/api/v1/evaluate",
+        Some("application/json"),
+        huge,
+    )
+    .await;
     check_problem(s, &h, &b, StatusCode::PAYLOAD_TOO_LARGE, &[]);
 }
 
 #[tokio::test]
 async fn jobs_lifecycle_events_result_and_errors() {
     let f = fixture(1, 8);
-    let (s, h, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": scenario(), "options": {"deployer": "greedy3d"}})).await;
+    let (s, h, b) = post_json(
+        &f.app,
+        "/api/v1/jobs",
+        &json!({"scenario": scenario(), "options": {"deployer": "greedy3d"}}),
+    )
+    .await;
     assert_eq!(s, StatusCode::ACCEPTED, "{}", String::from_utf8_lossy(&b));
     let v = json_of(&b);
     let id = v["id"].as_str().unwrap().to_string();
-    assert_eq!(h.get(header::LOCATION).unwrap().to_str().unwrap(), format!("/api/v1/jobs/{id}"));
+    assert_eq!(
+        h.get(header::LOCATION).unwrap().to_str().unwrap(),
+        format!("/api/v1/jobs/{id}")
+    );
     assert_eq!(v["links"]["result"], format!("/api/v1/jobs/{id}/result"));
     let done = wait_done(&f.app, &id).await;
     assert_eq!(done["status"], "done", "{done}");
     let (s, _, b) = get(&f.app, &format!("/api/v1/jobs/{id}/result")).await;
     assert_eq!(s, StatusCode::OK);
     let r = json_of(&b);
-    for k in ["deployment", "uavs", "unassigned", "metrics", "models", "timings_ms"] {
+    for k in [
+        "deployment",
+        "uavs",
+        "unassigned",
+        "metrics",
+        "models",
+        "timings_ms",
+    ] {
         assert!(r.get(k).is_some(), "result.{k}");
     }
     assert_eq!(r["metrics"]["success_rate"], 1.0);
     // The SSE stream of a finished job replays every event and ends.
     let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{id}/events")).await;
     assert_eq!(s, StatusCode::OK);
-    assert!(h.get(header::CONTENT_TYPE).unwrap().to_str().unwrap().starts_with("text/event-stream"));
+    assert!(
+        h.get(header::CONTENT_TYPE)
+            .unwrap()
+            .to_str()
+            .unwrap()
+            .starts_with("text/event-stream")
+    );
     let text = String::from_utf8_lossy(&b);
-    for e in ["accepted", "stage_one", "deploy_snapshot", "deployed", "pruned", "trajectory", "metrics", "done"] {
+    for e in [
+        "accepted",
+        "stage_one",
+        "deploy_snapshot",
+        "deployed",
+        "pruned",
+        "trajectory",
+        "metrics",
+        "done",
+    ] {
         assert!(text.contains(&format!("event: {e}\n")), "SSE lacks {e}");
     }
-    let (s, h, b) = call(&f.app, "POST", &format!("/api/v1/jobs/{id}/cancel"), None, Vec::new()).await;
+    let (s, h, b) = call(
+        &f.app,
+        "POST",
+        &format!("/api/v1/jobs/{id}/cancel"),
+        None,
+        Vec::new(),
+    )
+    .await;
     check_problem(s, &h, &b, StatusCode::CONFLICT, &[]);
     let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{id}/recording.rrd")).await;
     assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
-    assert_eq!(h.get(header::CONTENT_TYPE).unwrap(), "application/octet-stream");
+    assert_eq!(
+        h.get(header::CONTENT_TYPE).unwrap(),
+        "application/octet-stream"
+    );
     assert!(b.starts_with(&hdnf_rrd::RRD_MAGIC), "an .rrd file");
 
     // Unknown jobs.
-    for uri in ["/api/v1/jobs/nope", "/api/v1/jobs/nope/result", "/api/v1/jobs/nope/events", "/api/v1/jobs/nope/recording.rrd"] {
+    for uri in [
+        "/api/v1/jobs/nope",
+        "/api/v1/jobs/nope/result",
+        "/api/v1/jobs/nope/events",
+        "/api/v1/jobs/nope/recording.rrd",
+    ] {
         let (s, h, b) = get(&f.app, uri).await;
         check_problem(s, &h, &b, StatusCode::NOT_FOUND, &[]);
     }
@@ -223,34 +419,105 @@ async fn jobs_lifecycle_events_result_and_errors() {
     let mut bad = scenario();
     bad["tasks"][2]["pos_m"] = json!([9000, 1]);
     bad["fleet"] = json!({"uavs": 0});
-    let (s, h, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": bad, "options": {"deployer": "nope", "energy_reserve": 3}})).await;
-    check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/scenario/tasks/2/pos_m", "/scenario/fleet/uavs", "/options/deployer", "/options/energy_reserve"]);
-    let (s, h, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": {"area_m": [10, "x"]}})).await;
-    check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/scenario/area_m/1"]);
-    let (s, h, b) = post_json(&f.app, "/api/v1/plan/stream", &json!({"scenario": scenario(), "colour": "red"})).await;
+    let (s, h, b) = post_json(
+        &f.app,
+        "/api/v1/jobs",
+        &json!({"scenario": bad, "options": {"deployer": "nope", "energy_reserve": 3}}),
+    )
+    .await;
+    check_problem(
+        s,
+        &h,
+        &b,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        &[
+            "/scenario/tasks/2/pos_m",
+            "/scenario/fleet/uavs",
+            "/options/deployer",
+            "/options/energy_reserve",
+        ],
+    );
+    let (s, h, b) = post_json(
+        &f.app,
+        "/api/v1/jobs",
+        &json!({"scenario": {"area_m": [10, "x"]}}),
+    )
+    .await;
+    check_problem(
+        s,
+        &h,
+        &b,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        &["/scenario/area_m/1"],
+    );
+    let (s, h, b) = post_json(
+        &f.app,
+        "/api/v1/plan/stream",
+        &json!({"scenario": scenario(), "colour": "red"}),
+    )
+    .await;
     check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/colour"]);
-    let (s, h, b) = call(&f.app, "POST", "/api/v1/jobs", Some("application/json"), b"{,}".to_vec()).await;
+    let (s, h, b) = call(
+        &f.app,
+        "POST",
+        "/api/v1/jobs",
+        Some("application/json"),
+        b"{,}".to_vec(),
+    )
+    .await;
     check_problem(s, &h, &b, StatusCode::BAD_REQUEST, &[]);
-    let (s, h, b) = call(&f.app, "POST", "/api/v1/plan/stream", Some("text/csv"), b"a,b".to_vec()).await;
+    let (s, h, b) = call(
+        &f.app,
+        "POST",
+        "/api/v1/plan/stream",
+        Some("text/csv"),
+        b"a,b".to_vec(),
+    )
+    .await;
     check_problem(s, &h, &b, StatusCode::UNSUPPORTED_MEDIA_TYPE, &[]);
-    let huge = format!("{{\"scenario\": {{\"pad\": \"{}\"}}}}", "x".repeat(hdnf_core::scenario::limits::MAX_JSON_BYTES));
-    let (s, h, b) = call(&f.app, "POST", "/api/v1/jobs", Some("application/json"), huge.into_bytes()).await;
+    let huge = format!(
+        "{{\"scenario\": {{\"pad\": \"{}\"}}}}",
+        "x".repeat(hdnf_core::scenario::limits::MAX_JSON_BYTES)
+    );
+    let (s, h, b) = call(
+        &f.app,
+        "POST",
+        "/api/v1/jobs",
+        Some("application/json"),
+        huge.into_bytes(),
+    )
+    .await;
     check_problem(s, &h, &b, StatusCode::PAYLOAD_TOO_LARGE, &[]);
 }
 
 #[tokio::test]
 async fn ndjson_stream_runs_to_done() {
     let f = fixture(1, 8);
-    let (s, h, b) = post_json(&f.app, "/api/v1/plan/stream", &json!({"scenario": scenario()})).await;
+    let (s, h, b) = post_json(
+        &f.app,
+        "/api/v1/plan/stream",
+        &json!({"scenario": scenario()}),
+    )
+    .await;
     assert_eq!(s, StatusCode::OK);
     assert_eq!(h.get(header::CONTENT_TYPE).unwrap(), "application/x-ndjson");
-    let lines: Vec<Value> = String::from_utf8_lossy(&b).lines().map(|l| json_of(l.as_bytes())).collect();
+    let lines: Vec<Value> = String::from_utf8_lossy(&b)
+        .lines()
+        .map(|l| json_of(l.as_bytes()))
+        .collect();
     assert_eq!(lines.first().unwrap()["event"], "accepted");
     assert_eq!(lines.last().unwrap()["event"], "done");
     let seqs: Vec<u64> = lines.iter().map(|l| l["seq"].as_u64().unwrap()).collect();
-    assert_eq!(seqs, (0..lines.len() as u64).collect::<Vec<_>>(), "every event once, in order");
+    assert_eq!(
+        seqs,
+        (0..lines.len() as u64).collect::<Vec<_>>(),
+        "every event once, in order"
+    );
     assert!(lines.iter().any(|l| l["event"] == "deploy_snapshot"));
-    assert_eq!(lines.iter().filter(|l| l["event"] == "trajectory").count(), 7);
+    assert_eq!(
+        lines.iter().filter(|l| l["event"] == "trajectory").count(),
+        7
+    );
 }
 
 /// A 5000 m scenario that keeps a worker busy for a while.
@@ -270,10 +537,17 @@ async fn a_full_queue_refuses_and_a_queued_job_cancels_at_once() {
     let mut ids = Vec::new();
     let mut refused = 0;
     for _ in 0..6 {
-        let (s, h, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": big_scenario()})).await;
+        let (s, h, b) =
+            post_json(&f.app, "/api/v1/jobs", &json!({"scenario": big_scenario()})).await;
         if s == StatusCode::TOO_MANY_REQUESTS {
             check_problem(s, &h, &b, StatusCode::TOO_MANY_REQUESTS, &[]);
-            let ra: u64 = h.get(header::RETRY_AFTER).unwrap().to_str().unwrap().parse().unwrap();
+            let ra: u64 = h
+                .get(header::RETRY_AFTER)
+                .unwrap()
+                .to_str()
+                .unwrap()
+                .parse()
+                .unwrap();
             assert!(ra >= 1);
             refused += 1;
         } else {
@@ -281,16 +555,31 @@ async fn a_full_queue_refuses_and_a_queued_job_cancels_at_once() {
             ids.push(json_of(&b)["id"].as_str().unwrap().to_string());
         }
     }
-    assert_eq!((ids.len(), refused), (2, 4), "a queue of 2 takes 2 of 6 and refuses 4");
+    assert_eq!(
+        (ids.len(), refused),
+        (2, 4),
+        "a queue of 2 takes 2 of 6 and refuses 4"
+    );
     // Cancel a queued job: at once, and it frees its place.
     let last = ids.last().unwrap().clone();
-    let (s, _, b) = call(&f.app, "POST", &format!("/api/v1/jobs/{last}/cancel"), None, Vec::new()).await;
+    let (s, _, b) = call(
+        &f.app,
+        "POST",
+        &format!("/api/v1/jobs/{last}/cancel"),
+        None,
+        Vec::new(),
+    )
+    .await;
     assert_eq!(s, StatusCode::ACCEPTED);
     assert_eq!(json_of(&b)["status"], "cancelled");
     let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{last}/result")).await;
     check_problem(s, &h, &b, StatusCode::CONFLICT, &[]);
     let (s, _, _) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": scenario()})).await;
-    assert_eq!(s, StatusCode::ACCEPTED, "the cancelled job's place is free again");
+    assert_eq!(
+        s,
+        StatusCode::ACCEPTED,
+        "the cancelled job's place is free again"
+    );
     // A job that has not run: its result is not there yet.
     let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{}/result", ids[0])).await;
     check_problem(s, &h, &b, StatusCode::CONFLICT, &[]);
@@ -310,16 +599,31 @@ async fn a_running_job_cancels_and_shutdown_refuses() {
         if json_of(&b)["status"] != "queued" {
             break;
         }
-        assert!(t0.elapsed() < Duration::from_secs(60), "the worker never took job {id}");
+        assert!(
+            t0.elapsed() < Duration::from_secs(60),
+            "the worker never took job {id}"
+        );
         tokio::time::sleep(Duration::from_millis(5)).await;
     }
-    let (s, _, _) = call(&f.app, "POST", &format!("/api/v1/jobs/{id}/cancel"), None, Vec::new()).await;
-    assert!(s == StatusCode::ACCEPTED || s == StatusCode::CONFLICT, "{s}");
+    let (s, _, _) = call(
+        &f.app,
+        "POST",
+        &format!("/api/v1/jobs/{id}/cancel"),
+        None,
+        Vec::new(),
+    )
+    .await;
+    assert!(
+        s == StatusCode::ACCEPTED || s == StatusCode::CONFLICT,
+        "{s}"
+    );
     let v = wait_done(&f.app, &id).await;
     assert!(v["status"] == "cancelled" || v["status"] == "done", "{v}");
     // Shutdown: not ready, and submissions get 503.
     let jobs = f.jobs.clone();
-    tokio::task::spawn_blocking(move || jobs.shutdown(Duration::from_millis(10))).await.unwrap();
+    tokio::task::spawn_blocking(move || jobs.shutdown(Duration::from_millis(10)))
+        .await
+        .unwrap();
     let (s, _, _) = get(&f.app, "/readyz").await;
     assert_eq!(s, StatusCode::SERVICE_UNAVAILABLE);
     let (s, h, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": scenario()})).await;
@@ -329,17 +633,25 @@ async fn a_running_job_cancels_and_shutdown_refuses() {
 #[tokio::test]
 async fn jobs_survive_a_restart() {
     let dir = data_dir();
-    let cfg = |workers| Config { workers, max_queue: 8, job_timeout: Duration::from_secs(60) };
+    let cfg = |workers| Config {
+        workers,
+        max_queue: 8,
+        job_timeout: Duration::from_secs(60),
+    };
     let id = {
         // No worker: the job stays queued, as when the process dies before running it.
         let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(0)).unwrap();
-        let req: hdnf_http::model::PlanRequest = serde_json::from_value(json!({"scenario": scenario()})).unwrap();
+        let req: hdnf_http::model::PlanRequest =
+            serde_json::from_value(json!({"scenario": scenario()})).unwrap();
         jobs.submit(req).unwrap().id
     };
     let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(1)).unwrap();
     let t0 = Instant::now();
     while jobs.view(&id).unwrap().status != hdnf_http::store::JobStatus::Done {
-        assert!(t0.elapsed() < Duration::from_secs(60), "the re-queued job did not finish");
+        assert!(
+            t0.elapsed() < Duration::from_secs(60),
+            "the re-queued job did not finish"
+        );
         std::thread::sleep(Duration::from_millis(20));
     }
     assert!(jobs.result(&id).is_ok());
@@ -360,31 +672,68 @@ async fn real_socket_streams_to_done() {
         let mut s = tokio::net::TcpStream::connect(addr).await.unwrap();
         s.write_all(req.as_bytes()).await.unwrap();
         let mut out = Vec::new();
-        tokio::time::timeout(Duration::from_secs(60), s.read_to_end(&mut out)).await.expect("stream ended in time").unwrap();
+        tokio::time::timeout(Duration::from_secs(60), s.read_to_end(&mut out))
+            .await
+            .expect("stream ended in time")
+            .unwrap();
         String::from_utf8_lossy(&out).into_owned()
     }
     let body = serde_json::to_string(&json!({"scenario": scenario()})).unwrap();
-    let post = |path: &str| format!("POST {path} HTTP/1.1\r\nhost: x\r\ncontent-type: application/json\r\ncontent-length: {}\r\nconnection: close\r\n\r\n{body}", body.len());
+    let post = |path: &str| {
+        format!(
+            "POST {path} HTTP/1.1\r\nhost: x\r\ncontent-type: application/json\r\ncontent-length: {}\r\nconnection: close\r\n\r\n{body}",
+            body.len()
+        )
+    };
     let resp = http(addr, post("/api/v1/jobs")).await;
     assert!(resp.starts_with("HTTP/1.1 202"), "{resp}");
-    let id = resp.split("\"id\":\"").nth(1).unwrap().split('"').next().unwrap().to_string();
+    let id = resp
+        .split("\"id\":\"")
+        .nth(1)
+        .unwrap()
+        .split('"')
+        .next()
+        .unwrap()
+        .to_string();
     let sse = http(addr, format!("GET /api/v1/jobs/{id}/events HTTP/1.1\r\nhost: x\r\naccept: text/event-stream\r\nconnection: close\r\n\r\n")).await;
     assert!(sse.starts_with("HTTP/1.1 200"), "{sse}");
-    for e in ["event: accepted", "event: stage_one", "event: deploy_snapshot", "event: trajectory", "event: metrics", "event: done"] {
+    for e in [
+        "event: accepted",
+        "event: stage_one",
+        "event: deploy_snapshot",
+        "event: trajectory",
+        "event: metrics",
+        "event: done",
+    ] {
         assert!(sse.contains(e), "SSE over a socket lacks `{e}`");
     }
     let nd = http(addr, post("/api/v1/plan/stream")).await;
     assert!(nd.starts_with("HTTP/1.1 200"), "{nd}");
-    assert!(nd.contains("\"event\":\"accepted\"") && nd.contains("\"event\":\"done\""), "NDJSON over a socket runs to done");
+    assert!(
+        nd.contains("\"event\":\"accepted\"") && nd.contains("\"event\":\"done\""),
+        "NDJSON over a socket runs to done"
+    );
 }
 
 #[tokio::test]
 async fn the_time_limit_stops_a_plan() {
     let store = Store::open(&data_dir()).expect("store");
-    let jobs = Jobs::start(store, Config { workers: 1, max_queue: 8, job_timeout: Duration::from_millis(1) }).expect("jobs");
+    let jobs = Jobs::start(
+        store,
+        Config {
+            workers: 1,
+            max_queue: 8,
+            job_timeout: Duration::from_millis(1),
+        },
+    )
+    .expect("jobs");
     let (_tx, rx) = tokio::sync::watch::channel(false);
     let static_dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../static");
-    let app = app(AppState { jobs: jobs.clone(), static_dir, shutdown: rx });
+    let app = app(AppState {
+        jobs: jobs.clone(),
+        static_dir,
+        shutdown: rx,
+    });
     let (s, _, b) = post_json(&app, "/api/v1/jobs", &json!({"scenario": scenario()})).await;
     assert_eq!(s, StatusCode::ACCEPTED);
     let id = json_of(&b)["id"].as_str().unwrap().to_string();

@@ -22,18 +22,37 @@ const CONNECTIONS: usize = 20;
 async fn two_hundred_jobs_over_twenty_connections() {
     let dir = std::env::temp_dir().join(format!("hdnf-load-test-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    let workers = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(2);
-    let jobs = Jobs::start(Store::open(&dir).unwrap(), Config { workers, max_queue: 64, job_timeout: Duration::from_secs(60) }).unwrap();
+    let workers = std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(2);
+    let jobs = Jobs::start(
+        Store::open(&dir).unwrap(),
+        Config {
+            workers,
+            max_queue: 64,
+            job_timeout: Duration::from_secs(60),
+        },
+    )
+    .unwrap();
     let (_tx, rx) = tokio::sync::watch::channel(false);
     let static_dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../static");
-    let router = app(AppState { jobs: jobs.clone(), static_dir, shutdown: rx });
+    let router = app(AppState {
+        jobs: jobs.clone(),
+        static_dir,
+        shutdown: rx,
+    });
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
     let addr = listener.local_addr().unwrap();
     tokio::spawn(async move { axum::serve(listener, router).await.unwrap() });
 
     // A small plan (1500 m, 6 tasks, K = 40), different per job.
     let body = |i: usize| {
-        let mut s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec { area_m: 1500.0, tasks: 6, max_bs: 6, seed: i as u64 });
+        let mut s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec {
+            area_m: 1500.0,
+            tasks: 6,
+            max_bs: 6,
+            seed: i as u64,
+        });
         s.sampling.grid_k = 40;
         json!({"scenario": s}).to_string()
     };
@@ -55,12 +74,20 @@ async fn two_hundred_jobs_over_twenty_connections() {
                     *n - 1
                 };
                 let start = Instant::now();
-                let (status, head, b) = http(addr, "POST", "/api/v1/jobs", Some(&body(i))).await.unwrap();
+                let (status, head, b) = http(addr, "POST", "/api/v1/jobs", Some(&body(i)))
+                    .await
+                    .unwrap();
                 match status {
                     202 => {
-                        let id = serde_json::from_str::<Value>(&b).unwrap()["id"].as_str().unwrap().to_string();
+                        let id = serde_json::from_str::<Value>(&b).unwrap()["id"]
+                            .as_str()
+                            .unwrap()
+                            .to_string();
                         loop {
-                            let (s, _, b) = http(addr, "GET", &format!("/api/v1/jobs/{id}/result"), None).await.unwrap();
+                            let (s, _, b) =
+                                http(addr, "GET", &format!("/api/v1/jobs/{id}/result"), None)
+                                    .await
+                                    .unwrap();
                             if s == 200 {
                                 break;
                             }
@@ -70,7 +97,10 @@ async fn two_hundred_jobs_over_twenty_connections() {
                         latencies.lock().await.push(start.elapsed().as_secs_f64());
                     }
                     429 => {
-                        assert!(common::header(&head, "retry-after").is_some(), "429 carries Retry-After");
+                        assert!(
+                            common::header(&head, "retry-after").is_some(),
+                            "429 carries Retry-After"
+                        );
                         *refused.lock().await += 1;
                     }
                     other => panic!("submission {i}: status {other}: {b}"),
@@ -85,7 +115,11 @@ async fn two_hundred_jobs_over_twenty_connections() {
     let mut lat = latencies.lock().await.clone();
     let refused = *refused.lock().await;
     lat.sort_by(f64::total_cmp);
-    assert_eq!(lat.len() + refused, JOBS, "every submission is accepted or refused with 429");
+    assert_eq!(
+        lat.len() + refused,
+        JOBS,
+        "every submission is accepted or refused with 429"
+    );
     assert!(!lat.is_empty());
     let q = |p: f64| lat[((lat.len() as f64 - 1.0) * p).round() as usize];
     eprintln!(

@@ -50,7 +50,12 @@ pub type Resolve<'a> = &'a (dyn Fn(&str) -> Result<Box<dyn Deployer>, String> + 
 
 /// A deployer of the registry by name (built-in or shipped policy).
 pub fn by_name(name: &str) -> Result<Box<dyn Deployer>, String> {
-    hdnf_policy::registry::deployer(name).ok_or_else(|| format!("unknown deployer `{name}`; known: {}", hdnf_policy::registry::known()))
+    hdnf_policy::registry::deployer(name).ok_or_else(|| {
+        format!(
+            "unknown deployer `{name}`; known: {}",
+            hdnf_policy::registry::known()
+        )
+    })
 }
 
 /// Runs every combination on `g.threads` threads, with the deployers `resolve` names, calling
@@ -67,34 +72,53 @@ pub fn run(g: &Grid, resolve: Resolve<'_>, done: &(dyn Fn() + Sync)) -> Result<V
             }
         }
     }
-    let out = crate::parallel::map(&jobs, g.threads, done, |(area_m, max_bs, seed, mode, name)| -> Result<Row, String> {
-        let (area_m, max_bs, seed, mode) = (*area_m, *max_bs, *seed, *mode);
-        let mut s = generate(&GenSpec { area_m, tasks: g.tasks, max_bs, seed });
-        s.radio.interference = mode;
-        s.radio.c2_end_to_end = g.c2_end_to_end;
-        s.fleet.energy_model = g.energy_model;
-        let dep = resolve(name)?;
-        let r = plan::plan(&s, dep.as_ref(), &g.options, &mut |_| true).map_err(|e| format!("{area_m} m seed {seed} {name}: {e}"))?;
-        let m = &r.metrics;
-        Ok(Row {
-            area_m,
-            max_bs,
-            seed,
-            deployer: name.clone(),
-            interference: mode,
-            success_rate: m.success_rate,
-            outage_slots: m.outage_slots,
-            bs_count: m.bs_count,
-            c_syn: m.c_syn,
-            c_conn: m.c_conn,
-            mean_delivery_s: m.mean_delivery_s,
-            energy_per_success_kj: m.energy_per_success_kj,
-            total_ms: r.timings_ms.total,
-        })
-    });
-    let mut rows = out.into_iter().collect::<Result<Vec<Row>, String>>().map_err(LabError::Plan)?;
+    let out = crate::parallel::map(
+        &jobs,
+        g.threads,
+        done,
+        |(area_m, max_bs, seed, mode, name)| -> Result<Row, String> {
+            let (area_m, max_bs, seed, mode) = (*area_m, *max_bs, *seed, *mode);
+            let mut s = generate(&GenSpec {
+                area_m,
+                tasks: g.tasks,
+                max_bs,
+                seed,
+            });
+            s.radio.interference = mode;
+            s.radio.c2_end_to_end = g.c2_end_to_end;
+            s.fleet.energy_model = g.energy_model;
+            let dep = resolve(name)?;
+            let r = plan::plan(&s, dep.as_ref(), &g.options, &mut |_| true)
+                .map_err(|e| format!("{area_m} m seed {seed} {name}: {e}"))?;
+            let m = &r.metrics;
+            Ok(Row {
+                area_m,
+                max_bs,
+                seed,
+                deployer: name.clone(),
+                interference: mode,
+                success_rate: m.success_rate,
+                outage_slots: m.outage_slots,
+                bs_count: m.bs_count,
+                c_syn: m.c_syn,
+                c_conn: m.c_conn,
+                mean_delivery_s: m.mean_delivery_s,
+                energy_per_success_kj: m.energy_per_success_kj,
+                total_ms: r.timings_ms.total,
+            })
+        },
+    );
+    let mut rows = out
+        .into_iter()
+        .collect::<Result<Vec<Row>, String>>()
+        .map_err(LabError::Plan)?;
     rows.sort_by(|a, b| {
-        (a.interference as u8, a.area_m as u64, &a.deployer, a.seed).cmp(&(b.interference as u8, b.area_m as u64, &b.deployer, b.seed))
+        (a.interference as u8, a.area_m as u64, &a.deployer, a.seed).cmp(&(
+            b.interference as u8,
+            b.area_m as u64,
+            &b.deployer,
+            b.seed,
+        ))
     });
     Ok(rows)
 }
@@ -103,17 +127,33 @@ pub fn run(g: &Grid, resolve: Resolve<'_>, done: &(dyn Fn() + Sync)) -> Result<V
 pub fn markdown(rows: &[Row]) -> String {
     use std::fmt::Write;
     let mut out = String::new();
-    let mut keys: Vec<(u8, u64, usize, String)> =
-        rows.iter().map(|r| (r.interference as u8, r.area_m as u64, r.max_bs, r.deployer.clone())).collect();
+    let mut keys: Vec<(u8, u64, usize, String)> = rows
+        .iter()
+        .map(|r| {
+            (
+                r.interference as u8,
+                r.area_m as u64,
+                r.max_bs,
+                r.deployer.clone(),
+            )
+        })
+        .collect();
     keys.sort();
     keys.dedup();
     let mut mode = u8::MAX;
     for (m, area, max_bs, dep) in keys {
         if m != mode {
             mode = m;
-            let name = if m == Interference::Orthogonal as u8 { Interference::Orthogonal } else { Interference::CoChannel };
+            let name = if m == Interference::Orthogonal as u8 {
+                Interference::Orthogonal
+            } else {
+                Interference::CoChannel
+            };
             let _ = writeln!(out, "\n**Interference: `{name}`**\n");
-            let _ = writeln!(out, "| area (m) | max_bs | deployer | runs | success rate | outage slots | BS count | c_syn | C_conn |");
+            let _ = writeln!(
+                out,
+                "| area (m) | max_bs | deployer | runs | success rate | outage slots | BS count | c_syn | C_conn |"
+            );
             let _ = writeln!(out, "|---:|---:|---|---:|---:|---:|---:|---:|---:|");
         }
         let sel: Vec<&Row> = rows
@@ -138,7 +178,9 @@ pub fn markdown(rows: &[Row]) -> String {
 
 /// Every run, as CSV.
 pub fn csv(rows: &[Row]) -> String {
-    let mut out = String::from("area_m,max_bs,seed,deployer,interference,success_rate,outage_slots,bs_count,c_syn,c_conn,plan_ms\n");
+    let mut out = String::from(
+        "area_m,max_bs,seed,deployer,interference,success_rate,outage_slots,bs_count,c_syn,c_conn,plan_ms\n",
+    );
     for r in rows {
         out.push_str(&format!(
             "{},{},{},{},{},{:.6},{},{},{:.6},{:.6},{:.1}\n",

@@ -26,5 +26,8 @@ pub enum LabError {
 
 /// Writes `text` to `path`, naming the file on failure.
 pub(crate) fn write(path: &std::path::Path, text: &str) -> Result<(), LabError> {
-    std::fs::write(path, text).map_err(|source| LabError::Write { path: path.to_path_buf(), source })
+    std::fs::write(path, text).map_err(|source| LabError::Write {
+        path: path.to_path_buf(),
+        source,
+    })
 }

@@ -78,7 +78,15 @@ impl Name {
 }
 
 /// The schemes every comparison runs, in the paper's order, then the non-learned optimiser.
-pub const SCHEMES: [&str; 7] = ["hdnf", "matd3_2d", "maddpg", "grid", "hdnf_no_per", "hdnf_no_backbone", "greedy3d"];
+pub const SCHEMES: [&str; 7] = [
+    "hdnf",
+    "matd3_2d",
+    "maddpg",
+    "grid",
+    "hdnf_no_per",
+    "hdnf_no_backbone",
+    "greedy3d",
+];
 
 /// The area sides of the paper's five configurations (`generator::PAPER_CONFIGS`).
 const AREAS_M: [f64; 5] = hdnf_core::generator::PAPER_CONFIGS_AREAS_M;
@@ -93,14 +101,26 @@ pub struct Models {
 
 impl Models {
     /// SPEC's defaults: orthogonal channels, carried payload.
-    pub const DEFAULT: Models = Models { interference: Interference::Orthogonal, energy: EnergyModel::CarriedPayload };
+    pub const DEFAULT: Models = Models {
+        interference: Interference::Orthogonal,
+        energy: EnergyModel::CarriedPayload,
+    };
 
     /// The four combinations, the default first.
     pub const ALL: [Models; 4] = [
         Models::DEFAULT,
-        Models { interference: Interference::Orthogonal, energy: EnergyModel::PaperLinear },
-        Models { interference: Interference::CoChannel, energy: EnergyModel::CarriedPayload },
-        Models { interference: Interference::CoChannel, energy: EnergyModel::PaperLinear },
+        Models {
+            interference: Interference::Orthogonal,
+            energy: EnergyModel::PaperLinear,
+        },
+        Models {
+            interference: Interference::CoChannel,
+            energy: EnergyModel::CarriedPayload,
+        },
+        Models {
+            interference: Interference::CoChannel,
+            energy: EnergyModel::PaperLinear,
+        },
     ];
 
     /// `INTERFERENCE-ENERGY`, the directory of `models`' results.
@@ -115,7 +135,11 @@ impl Models {
 
     /// For the summaries: "`orthogonal` interference, `carried_payload` energy".
     fn text(self) -> String {
-        format!("`{}` interference, `{}` energy", self.interference.as_str(), self.energy.as_str())
+        format!(
+            "`{}` interference, `{}` energy",
+            self.interference.as_str(),
+            self.energy.as_str()
+        )
     }
 }
 
@@ -146,21 +170,49 @@ struct Ctx<'a> {
 }
 
 /// The experiments of `all`, in order.
-const EVERY: [Name; 9] = [Name::Scaling, Name::Distributions, Name::SinrPhases, Name::Heatmaps, Name::Trajectories, Name::Weights, Name::Topologies, Name::Training, Name::Models];
+const EVERY: [Name; 9] = [
+    Name::Scaling,
+    Name::Distributions,
+    Name::SinrPhases,
+    Name::Heatmaps,
+    Name::Trajectories,
+    Name::Weights,
+    Name::Topologies,
+    Name::Training,
+    Name::Models,
+];
 
 /// Runs the requested experiment(s); `report` gets one line per experiment written.
 pub fn run(req: &Request, report: &(dyn Fn(&str) + Sync)) -> Result<(), LabError> {
-    let names: Vec<Name> = if req.name == Name::All { EVERY.to_vec() } else { vec![req.name] };
+    let names: Vec<Name> = if req.name == Name::All {
+        EVERY.to_vec()
+    } else {
+        vec![req.name]
+    };
     let cache = Cache::default();
     for name in names {
-        let dir = if req.name == Name::All { req.out.join(name.dir()) } else { req.out.clone() };
-        run_one(&Ctx { req, models: req.models, cache: &cache, report }, name, &dir)?;
+        let dir = if req.name == Name::All {
+            req.out.join(name.dir())
+        } else {
+            req.out.clone()
+        };
+        run_one(
+            &Ctx {
+                req,
+                models: req.models,
+                cache: &cache,
+                report,
+            },
+            name,
+            &dir,
+        )?;
     }
     Ok(())
 }
 
 fn run_one(ctx: &Ctx<'_>, name: Name, dir: &Path) -> Result<(), LabError> {
-    std::fs::create_dir_all(dir).map_err(|e| LabError::Input(format!("--out: cannot create {}: {e}", dir.display())))?;
+    std::fs::create_dir_all(dir)
+        .map_err(|e| LabError::Input(format!("--out: cannot create {}: {e}", dir.display())))?;
     let t0 = std::time::Instant::now();
     match name {
         Name::Scaling => scaling(ctx, dir)?,
@@ -175,8 +227,16 @@ fn run_one(ctx: &Ctx<'_>, name: Name, dir: &Path) -> Result<(), LabError> {
         Name::All => {}
     }
     let sidecar = dir.join("machine.json");
-    crate::machine::write(&sidecar).map_err(|source| LabError::Write { path: sidecar.clone(), source })?;
-    (ctx.report)(&format!("{}: {:.1} s, wrote {}", name.dir(), t0.elapsed().as_secs_f64(), dir.display()));
+    crate::machine::write(&sidecar).map_err(|source| LabError::Write {
+        path: sidecar.clone(),
+        source,
+    })?;
+    (ctx.report)(&format!(
+        "{}: {:.1} s, wrote {}",
+        name.dir(),
+        t0.elapsed().as_secs_f64(),
+        dir.display()
+    ));
     Ok(())
 }
 
@@ -186,7 +246,13 @@ const C2_MODELS: [(&str, bool); 2] = [("end_to_end", true), ("link_level", false
 /// The runs of `scaling` under `ctx.models`: every scheme, area and seed, under both C2
 /// models (from the cache when an earlier experiment planned them).
 fn scaling_rows(ctx: &Ctx<'_>) -> Result<Arc<Vec<(&'static str, Row)>>, LabError> {
-    if let Some(rows) = ctx.cache.scaling.lock().ok().and_then(|c| c.iter().find(|e| e.0 == ctx.models).map(|e| e.1.clone())) {
+    if let Some(rows) = ctx
+        .cache
+        .scaling
+        .lock()
+        .ok()
+        .and_then(|c| c.iter().find(|e| e.0 == ctx.models).map(|e| e.1.clone()))
+    {
         return Ok(rows);
     }
     let req = ctx.req;
@@ -224,7 +290,9 @@ fn opt(x: Option<f64>) -> String {
 fn scaling(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     let req = ctx.req;
     let all = scaling_rows(ctx)?;
-    let mut csv = String::from("c2_model,area_m,max_bs,seed,scheme,success_rate,outage_slots,bs_count,c_syn,c_conn,mean_delivery_s,energy_per_success_kj\n");
+    let mut csv = String::from(
+        "c2_model,area_m,max_bs,seed,scheme,success_rate,outage_slots,bs_count,c_syn,c_conn,mean_delivery_s,energy_per_success_kj\n",
+    );
     for (model, r) in all.iter() {
         let _ = writeln!(
             csv,
@@ -244,13 +312,25 @@ fn scaling(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     }
     write(&dir.join("scaling.csv"), &csv)?;
     let mean = |model: &str, scheme: &str, area: f64, f: &dyn Fn(&Row) -> f64| -> f64 {
-        let xs: Vec<f64> = all.iter().filter(|(m, r)| *m == model && r.deployer == scheme && r.area_m == area).map(|(_, r)| f(r)).collect();
-        if xs.is_empty() { f64::NAN } else { xs.iter().sum::<f64>() / xs.len() as f64 }
+        let xs: Vec<f64> = all
+            .iter()
+            .filter(|(m, r)| *m == model && r.deployer == scheme && r.area_m == area)
+            .map(|(_, r)| f(r))
+            .collect();
+        if xs.is_empty() {
+            f64::NAN
+        } else {
+            xs.iter().sum::<f64>() / xs.len() as f64
+        }
     };
     let metrics: [(&str, &str, &dyn Fn(&Row) -> f64); 3] = [
-        ("outage_slots", "total outage slots (1 s)", &|r: &Row| r.outage_slots as f64),
+        ("outage_slots", "total outage slots (1 s)", &|r: &Row| {
+            r.outage_slots as f64
+        }),
         ("bs_count", "deployed UAV-BSs", &|r: &Row| r.bs_count as f64),
-        ("success_rate", "task success rate", &|r: &Row| r.success_rate),
+        ("success_rate", "task success rate", &|r: &Row| {
+            r.success_rate
+        }),
     ];
     let mut md = format!(
         "# scaling\n\n`hdnf experiment scaling --seeds {}{}`: 30 tasks, {}, the paper's five \
@@ -266,15 +346,45 @@ fn scaling(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
         for (key, label, f) in &metrics {
             let series: Vec<Series> = SCHEMES
                 .iter()
-                .map(|s| Series { name: s.to_string(), points: AREAS_M.iter().map(|&a| (a, mean(model, s, a, *f))).filter(|p| p.1.is_finite()).collect(), raw: vec![] })
+                .map(|s| Series {
+                    name: s.to_string(),
+                    points: AREAS_M
+                        .iter()
+                        .map(|&a| (a, mean(model, s, a, *f)))
+                        .filter(|p| p.1.is_finite())
+                        .collect(),
+                    raw: vec![],
+                })
                 .collect();
-            let title = format!("{label} against the area ({model} C2){}", models_suffix(ctx.models));
-            hdnf_plot::line_chart(&dir.join(format!("{key}_{model}")), &series, &Labels { title: &title, x: "area side (m)", y: label })?;
+            let title = format!(
+                "{label} against the area ({model} C2){}",
+                models_suffix(ctx.models)
+            );
+            hdnf_plot::line_chart(
+                &dir.join(format!("{key}_{model}")),
+                &series,
+                &Labels {
+                    title: &title,
+                    x: "area side (m)",
+                    y: label,
+                },
+            )?;
             let _ = writeln!(md, "![{label}]({key}_{model}.png)\n");
-            let _ = writeln!(md, "| {label} | {} |", AREAS_M.iter().map(|a| format!("{a} m")).collect::<Vec<_>>().join(" | "));
+            let _ = writeln!(
+                md,
+                "| {label} | {} |",
+                AREAS_M
+                    .iter()
+                    .map(|a| format!("{a} m"))
+                    .collect::<Vec<_>>()
+                    .join(" | ")
+            );
             let _ = writeln!(md, "|---|{}", "---:|".repeat(AREAS_M.len()));
             for s in SCHEMES {
-                let cells: Vec<String> = AREAS_M.iter().map(|&a| fmt_metric(key, mean(model, s, a, *f))).collect();
+                let cells: Vec<String> = AREAS_M
+                    .iter()
+                    .map(|&a| fmt_metric(key, mean(model, s, a, *f)))
+                    .collect();
                 let _ = writeln!(md, "| {s} | {} |", cells.join(" | "));
             }
             md.push('\n');
@@ -287,10 +397,27 @@ fn scaling(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
 /// The metrics of `distributions`: CSV column, caption, y axis, and the value of a run (none
 /// where it is undefined: no task completed).
 const DIST_METRICS: [(&str, &str, &str, fn(&Row) -> Option<f64>); 4] = [
-    ("success_rate", "task success rate", "success rate", |r| Some(r.success_rate)),
-    ("outage_slots", "total outage slots", "outage slots (1 s each)", |r| Some(r.outage_slots as f64)),
-    ("mean_delivery_s", "mean delivery time of the successful tasks", "time (s)", |r| r.mean_delivery_s),
-    ("energy_per_success_kj", "energy per successful task", "energy (kJ)", |r| r.energy_per_success_kj),
+    ("success_rate", "task success rate", "success rate", |r| {
+        Some(r.success_rate)
+    }),
+    (
+        "outage_slots",
+        "total outage slots",
+        "outage slots (1 s each)",
+        |r| Some(r.outage_slots as f64),
+    ),
+    (
+        "mean_delivery_s",
+        "mean delivery time of the successful tasks",
+        "time (s)",
+        |r| r.mean_delivery_s,
+    ),
+    (
+        "energy_per_success_kj",
+        "energy per successful task",
+        "energy (kJ)",
+        |r| r.energy_per_success_kj,
+    ),
 ];
 
 fn distributions(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
@@ -309,11 +436,18 @@ fn distributions(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
         csv.push('\n');
     }
     write(&dir.join("distributions.csv"), &csv)?;
-    let values = |model: &str, scheme: &str, area: Option<f64>, f: fn(&Row) -> Option<f64>| -> Vec<f64> {
-        let mut xs: Vec<f64> = all.iter().filter(|(m, r)| *m == model && r.deployer == scheme && area.is_none_or(|a| r.area_m == a)).filter_map(|(_, r)| f(r)).collect();
-        xs.sort_by(f64::total_cmp);
-        xs
-    };
+    let values =
+        |model: &str, scheme: &str, area: Option<f64>, f: fn(&Row) -> Option<f64>| -> Vec<f64> {
+            let mut xs: Vec<f64> = all
+                .iter()
+                .filter(|(m, r)| {
+                    *m == model && r.deployer == scheme && area.is_none_or(|a| r.area_m == a)
+                })
+                .filter_map(|(_, r)| f(r))
+                .collect();
+            xs.sort_by(f64::total_cmp);
+            xs
+        };
     let mut md = format!(
         "# distributions\n\n`hdnf experiment distributions --seeds {}{}`: the runs of `scaling` (30 tasks, {}, \
          the five configurations, {} seeds), as boxplots per scheme: the box spans the quartiles, the thick line is \
@@ -330,22 +464,63 @@ fn distributions(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
         for (scope, area) in [("all areas", None), ("5000 m", Some(5000.0))] {
             let panels: Vec<BoxPanel> = DIST_METRICS
                 .iter()
-                .map(|&(_, caption, y, f)| BoxPanel { title: caption.to_string(), y_label: y.to_string(), groups: SCHEMES.iter().map(|sch| (sch.to_string(), values(model, sch, area, f))).collect() })
+                .map(|&(_, caption, y, f)| BoxPanel {
+                    title: caption.to_string(),
+                    y_label: y.to_string(),
+                    groups: SCHEMES
+                        .iter()
+                        .map(|sch| (sch.to_string(), values(model, sch, area, f)))
+                        .collect(),
+                })
                 .collect();
-            let file = format!("boxplots_{model}_{}", if area.is_some() { "5000m" } else { "all" });
-            let runs = if area.is_some() { req.seeds.len() } else { req.seeds.len() * AREAS_M.len() };
-            let title = format!("{model} C2, {scope}: {runs} runs per scheme ({})", ctx.models.text().replace('`', ""));
+            let file = format!(
+                "boxplots_{model}_{}",
+                if area.is_some() { "5000m" } else { "all" }
+            );
+            let runs = if area.is_some() {
+                req.seeds.len()
+            } else {
+                req.seeds.len() * AREAS_M.len()
+            };
+            let title = format!(
+                "{model} C2, {scope}: {runs} runs per scheme ({})",
+                ctx.models.text().replace('`', "")
+            );
             hdnf_plot::box_panels(&dir.join(&file), &title, &panels, 2)?;
             let _ = writeln!(md, "### {scope}\n\n![{model}, {scope}]({file}.png)\n");
-            let _ = writeln!(md, "| scheme | {} |", DIST_METRICS.iter().map(|m| format!("{}: median [IQR] (runs)", m.0)).collect::<Vec<_>>().join(" | "));
+            let _ = writeln!(
+                md,
+                "| scheme | {} |",
+                DIST_METRICS
+                    .iter()
+                    .map(|m| format!("{}: median [IQR] (runs)", m.0))
+                    .collect::<Vec<_>>()
+                    .join(" | ")
+            );
             let _ = writeln!(md, "|---|{}", "---:|".repeat(DIST_METRICS.len()));
             for sch in SCHEMES {
                 let cells: Vec<String> = DIST_METRICS
                     .iter()
                     .map(|&(key, .., f)| {
                         let xs = values(model, sch, area, f);
-                        let fmtv = |v: f64| if key == "success_rate" { format!("{:.1} %", 100.0 * v) } else { format!("{v:.1}") };
-                        if xs.is_empty() { "– (0)".to_string() } else { format!("{} [{}, {}] ({})", fmtv(quantile(&xs, 0.5)), fmtv(quantile(&xs, 0.25)), fmtv(quantile(&xs, 0.75)), xs.len()) }
+                        let fmtv = |v: f64| {
+                            if key == "success_rate" {
+                                format!("{:.1} %", 100.0 * v)
+                            } else {
+                                format!("{v:.1}")
+                            }
+                        };
+                        if xs.is_empty() {
+                            "– (0)".to_string()
+                        } else {
+                            format!(
+                                "{} [{}, {}] ({})",
+                                fmtv(quantile(&xs, 0.5)),
+                                fmtv(quantile(&xs, 0.25)),
+                                fmtv(quantile(&xs, 0.75)),
+                                xs.len()
+                            )
+                        }
                     })
                     .collect();
                 let _ = writeln!(md, "| {sch} | {} |", cells.join(" | "));
@@ -363,10 +538,22 @@ fn distributions(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
 fn models(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     let req = ctx.req;
     for m in Models::ALL.into_iter().filter(|&m| m != Models::DEFAULT) {
-        let sub = Ctx { req, models: m, cache: ctx.cache, report: ctx.report };
+        let sub = Ctx {
+            req,
+            models: m,
+            cache: ctx.cache,
+            report: ctx.report,
+        };
         // The energy model changes which tasks Stage One can assign, and so the corridors a
         // deployer covers: every experiment runs under every combination.
-        let names = [Name::Scaling, Name::Distributions, Name::SinrPhases, Name::Heatmaps, Name::Trajectories, Name::Weights];
+        let names = [
+            Name::Scaling,
+            Name::Distributions,
+            Name::SinrPhases,
+            Name::Heatmaps,
+            Name::Trajectories,
+            Name::Weights,
+        ];
         for n in names {
             run_one(&sub, n, &dir.join(m.dir()).join(n.dir()))?;
         }
@@ -374,27 +561,64 @@ fn models(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     // The summary: means over the areas and seeds per combination, C2 model and scheme.
     let mut rows: Vec<(Models, &'static str, &'static str, [f64; 5])> = Vec::new();
     for m in Models::ALL {
-        let all = scaling_rows(&Ctx { req, models: m, cache: ctx.cache, report: ctx.report })?;
+        let all = scaling_rows(&Ctx {
+            req,
+            models: m,
+            cache: ctx.cache,
+            report: ctx.report,
+        })?;
         for (c2, _) in C2_MODELS {
             for sch in SCHEMES {
-                let sel: Vec<&Row> = all.iter().filter(|(c, r)| *c == c2 && r.deployer == sch).map(|(_, r)| r).collect();
+                let sel: Vec<&Row> = all
+                    .iter()
+                    .filter(|(c, r)| *c == c2 && r.deployer == sch)
+                    .map(|(_, r)| r)
+                    .collect();
                 let mean = |f: &dyn Fn(&Row) -> Option<f64>| {
                     let xs: Vec<f64> = sel.iter().filter_map(|r| f(r)).collect();
-                    if xs.is_empty() { f64::NAN } else { xs.iter().sum::<f64>() / xs.len() as f64 }
+                    if xs.is_empty() {
+                        f64::NAN
+                    } else {
+                        xs.iter().sum::<f64>() / xs.len() as f64
+                    }
                 };
                 rows.push((
                     m,
                     c2,
                     sch,
-                    [mean(&|r| Some(r.success_rate)), mean(&|r| Some(r.outage_slots as f64)), mean(&|r| Some(r.bs_count as f64)), mean(&|r| Some(r.c_syn)), mean(&|r| r.energy_per_success_kj)],
+                    [
+                        mean(&|r| Some(r.success_rate)),
+                        mean(&|r| Some(r.outage_slots as f64)),
+                        mean(&|r| Some(r.bs_count as f64)),
+                        mean(&|r| Some(r.c_syn)),
+                        mean(&|r| r.energy_per_success_kj),
+                    ],
                 ));
             }
         }
     }
-    let cols = ["success_rate", "outage_slots", "bs_count", "c_syn", "energy_per_success_kj"];
-    let mut csv = format!("interference,energy_model,c2_model,scheme,{}\n", cols.join(","));
+    let cols = [
+        "success_rate",
+        "outage_slots",
+        "bs_count",
+        "c_syn",
+        "energy_per_success_kj",
+    ];
+    let mut csv = format!(
+        "interference,energy_model,c2_model,scheme,{}\n",
+        cols.join(",")
+    );
     for (m, c2, sch, v) in &rows {
-        let _ = writeln!(csv, "{},{},{c2},{sch},{}", m.interference.as_str(), m.energy.as_str(), v.iter().map(|x| format!("{x:.6}")).collect::<Vec<_>>().join(","));
+        let _ = writeln!(
+            csv,
+            "{},{},{c2},{sch},{}",
+            m.interference.as_str(),
+            m.energy.as_str(),
+            v.iter()
+                .map(|x| format!("{x:.6}"))
+                .collect::<Vec<_>>()
+                .join(",")
+        );
     }
     write(&dir.join("models.csv"), &csv)?;
     let mut md = format!(
@@ -421,13 +645,31 @@ fn models(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     for (c2, _) in C2_MODELS {
         let _ = writeln!(md, "\n## C2 model `{c2}`\n");
         for (k, col) in cols.iter().enumerate() {
-            let _ = writeln!(md, "| {col} | {} |", Models::ALL.iter().map(|m| format!("{} / {}", m.interference.as_str(), m.energy.as_str())).collect::<Vec<_>>().join(" | "));
+            let _ = writeln!(
+                md,
+                "| {col} | {} |",
+                Models::ALL
+                    .iter()
+                    .map(|m| format!("{} / {}", m.interference.as_str(), m.energy.as_str()))
+                    .collect::<Vec<_>>()
+                    .join(" | ")
+            );
             let _ = writeln!(md, "|---|{}", "---:|".repeat(Models::ALL.len()));
             for sch in SCHEMES {
                 let cells: Vec<String> = Models::ALL
                     .iter()
-                    .map(|&m| rows.iter().find(|r| r.0 == m && r.1 == c2 && r.2 == sch).map_or(f64::NAN, |r| r.3[k]))
-                    .map(|v| if *col == "success_rate" { format!("{:.1} %", 100.0 * v) } else { format!("{v:.2}") })
+                    .map(|&m| {
+                        rows.iter()
+                            .find(|r| r.0 == m && r.1 == c2 && r.2 == sch)
+                            .map_or(f64::NAN, |r| r.3[k])
+                    })
+                    .map(|v| {
+                        if *col == "success_rate" {
+                            format!("{:.1} %", 100.0 * v)
+                        } else {
+                            format!("{v:.2}")
+                        }
+                    })
                     .collect();
                 let _ = writeln!(md, "| {sch} | {} |", cells.join(" | "));
             }
@@ -440,28 +682,45 @@ fn models(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
 
 /// A progress bar over `total` plans (hidden with `--quiet`).
 fn progress(req: &Request, label: &str, total: usize) -> indicatif::ProgressBar {
-    let bar = if req.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(total as u64) };
+    let bar = if req.quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        indicatif::ProgressBar::new(total as u64)
+    };
     bar.set_style(
-        indicatif::ProgressStyle::with_template(&format!("{label} [{{bar:30}}] {{pos}}/{{len}} plans, {{elapsed}} (eta {{eta}})"))
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
-            .progress_chars("=> "),
+        indicatif::ProgressStyle::with_template(&format!(
+            "{label} [{{bar:30}}] {{pos}}/{{len}} plans, {{elapsed}} (eta {{eta}})"
+        ))
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+        .progress_chars("=> "),
     );
     bar
 }
 
 /// Runs `f` on every job on `req.threads` threads, with a progress bar; the results come back
 /// in the jobs' order, or the first error.
-fn parallel<J: Sync, R: Send>(req: &Request, label: &str, jobs: &[J], f: impl Fn(&J) -> Result<R, String> + Sync) -> Result<Vec<R>, LabError> {
+fn parallel<J: Sync, R: Send>(
+    req: &Request,
+    label: &str,
+    jobs: &[J],
+    f: impl Fn(&J) -> Result<R, String> + Sync,
+) -> Result<Vec<R>, LabError> {
     let bar = progress(req, label, jobs.len());
     let out = crate::parallel::map(jobs, req.threads, &|| bar.inc(1), f);
     bar.finish_and_clear();
-    out.into_iter().collect::<Result<Vec<R>, String>>().map_err(LabError::Plan)
+    out.into_iter()
+        .collect::<Result<Vec<R>, String>>()
+        .map_err(LabError::Plan)
 }
 
 /// Plans `s` with the deployer `name`.
-fn plan_with(s: &hdnf_core::scenario::Scenario, name: &str) -> Result<hdnf_core::plan::PlanResult, String> {
+fn plan_with(
+    s: &hdnf_core::scenario::Scenario,
+    name: &str,
+) -> Result<hdnf_core::plan::PlanResult, String> {
     let d = compare::by_name(name)?;
-    hdnf_core::plan::plan(s, d.as_ref(), &PlanOptions::default(), &mut |_| true).map_err(|e| format!("{name}: {e}"))
+    hdnf_core::plan::plan(s, d.as_ref(), &PlanOptions::default(), &mut |_| true)
+        .map_err(|e| format!("{name}: {e}"))
 }
 
 fn fmt_metric(key: &str, v: f64) -> String {
@@ -473,18 +732,40 @@ fn fmt_metric(key: &str, v: f64) -> String {
 
 /// For a figure's title: ", co_channel, paper_linear" (nothing for the defaults).
 fn models_suffix(models: Models) -> String {
-    if models == Models::DEFAULT { String::new() } else { format!(", {}, {}", models.interference.as_str(), models.energy.as_str()) }
+    if models == Models::DEFAULT {
+        String::new()
+    } else {
+        format!(
+            ", {}, {}",
+            models.interference.as_str(),
+            models.energy.as_str()
+        )
+    }
 }
 
 /// The CLI flags that select `models` (none for the defaults).
 fn models_flags(models: Models) -> String {
-    if models == Models::DEFAULT { String::new() } else { format!(" --interference {} --energy-model {}", models.interference.as_str(), models.energy.as_str()) }
+    if models == Models::DEFAULT {
+        String::new()
+    } else {
+        format!(
+            " --interference {} --energy-model {}",
+            models.interference.as_str(),
+            models.energy.as_str()
+        )
+    }
 }
 
 fn seeds_text(seeds: &[u64]) -> String {
     match (seeds.first(), seeds.last()) {
-        (Some(a), Some(b)) if seeds.len() > 1 && seeds.windows(2).all(|w| w[1] == w[0] + 1) => format!("{a}..{b}"),
-        _ => seeds.iter().map(|s| s.to_string()).collect::<Vec<_>>().join(","),
+        (Some(a), Some(b)) if seeds.len() > 1 && seeds.windows(2).all(|w| w[1] == w[0] + 1) => {
+            format!("{a}..{b}")
+        }
+        _ => seeds
+            .iter()
+            .map(|s| s.to_string())
+            .collect::<Vec<_>>()
+            .join(","),
     }
 }
 
@@ -509,19 +790,39 @@ fn sinr_phases(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     // Per phase, the fraction of samples at or above each threshold.
     type Probs = [[f64; THRESHOLDS_DB.len()]; 3];
     let probs: Vec<Probs> = parallel(req, "sinr-phases", &jobs, |&(area, seed, scheme)| {
-        let mut s = generate(&GenSpec { area_m: area, tasks: 30, max_bs: paired_max_bs(area), seed });
+        let mut s = generate(&GenSpec {
+            area_m: area,
+            tasks: 30,
+            max_bs: paired_max_bs(area),
+            seed,
+        });
         ctx.models.apply(&mut s);
         let r = plan_with(&s, scheme).map_err(|e| format!("{area} m seed {seed}: {e}"))?;
         let ev = hdnf_core::coverage::evaluate(&s, &r.deployment.bs);
         let mut p = [[0.0; THRESHOLDS_DB.len()]; 3];
-        for (k, xs) in [&ev.sinr_db.terminal, &ev.sinr_db.vertical, &ev.sinr_db.corridor].into_iter().enumerate() {
+        for (k, xs) in [
+            &ev.sinr_db.terminal,
+            &ev.sinr_db.vertical,
+            &ev.sinr_db.corridor,
+        ]
+        .into_iter()
+        .enumerate()
+        {
             for (t, &g) in THRESHOLDS_DB.iter().enumerate() {
-                p[k][t] = if xs.is_empty() { f64::NAN } else { xs.iter().filter(|&&x| x >= g).count() as f64 / xs.len() as f64 };
+                p[k][t] = if xs.is_empty() {
+                    f64::NAN
+                } else {
+                    xs.iter().filter(|&&x| x >= g).count() as f64 / xs.len() as f64
+                };
             }
         }
         Ok(p)
     })?;
-    let results: Vec<(f64, u64, &str, Probs)> = jobs.iter().zip(probs).map(|(&(a, seed, scheme), p)| (a, seed, scheme, p)).collect();
+    let results: Vec<(f64, u64, &str, Probs)> = jobs
+        .iter()
+        .zip(probs)
+        .map(|(&(a, seed, scheme), p)| (a, seed, scheme, p))
+        .collect();
 
     let mut csv = String::from("area_m,seed,scheme,phase,threshold_db,probability\n");
     for (area, seed, scheme, p) in &results {
@@ -533,8 +834,17 @@ fn sinr_phases(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     }
     write(&dir.join("sinr_phases.csv"), &csv)?;
     let mean = |scheme: &str, area: Option<f64>, k: usize, t: usize| -> f64 {
-        let xs: Vec<f64> = results.iter().filter(|r| r.2 == scheme && area.is_none_or(|a| r.0 == a)).map(|r| r.3[k][t]).filter(|x| x.is_finite()).collect();
-        if xs.is_empty() { f64::NAN } else { xs.iter().sum::<f64>() / xs.len() as f64 }
+        let xs: Vec<f64> = results
+            .iter()
+            .filter(|r| r.2 == scheme && area.is_none_or(|a| r.0 == a))
+            .map(|r| r.3[k][t])
+            .filter(|x| x.is_finite())
+            .collect();
+        if xs.is_empty() {
+            f64::NAN
+        } else {
+            xs.iter().sum::<f64>() / xs.len() as f64
+        }
     };
     let mut md = format!(
         "# sinr-phases\n\n`hdnf experiment sinr-phases --seeds {}{}`: for each scheme's planned deployment (30 tasks, \
@@ -552,20 +862,49 @@ fn sinr_phases(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
             for area in [3000.0, 5000.0] {
                 series.push(Series {
                     name: format!("{scheme}, {area} m"),
-                    points: THRESHOLDS_DB.iter().enumerate().map(|(t, &g)| (g, mean(scheme, Some(area), k, t))).filter(|p| p.1.is_finite()).collect(),
+                    points: THRESHOLDS_DB
+                        .iter()
+                        .enumerate()
+                        .map(|(t, &g)| (g, mean(scheme, Some(area), k, t)))
+                        .filter(|p| p.1.is_finite())
+                        .collect(),
                     raw: vec![],
                 });
             }
         }
-        let title = format!("{phase} phase: P(SINR ≥ threshold){}", models_suffix(ctx.models));
-        hdnf_plot::line_chart(&dir.join(format!("sinr_{phase}")), &series, &Labels { title: &title, x: "threshold (dB)", y: "C2 satisfaction probability" })?;
+        let title = format!(
+            "{phase} phase: P(SINR ≥ threshold){}",
+            models_suffix(ctx.models)
+        );
+        hdnf_plot::line_chart(
+            &dir.join(format!("sinr_{phase}")),
+            &series,
+            &Labels {
+                title: &title,
+                x: "threshold (dB)",
+                y: "C2 satisfaction probability",
+            },
+        )?;
         let _ = writeln!(md, "\n## {phase}\n\n![{phase}](sinr_{phase}.png)\n");
-        let _ = writeln!(md, "| scheme, area | {} |", THRESHOLDS_DB.iter().map(|g| format!("{g} dB")).collect::<Vec<_>>().join(" | "));
+        let _ = writeln!(
+            md,
+            "| scheme, area | {} |",
+            THRESHOLDS_DB
+                .iter()
+                .map(|g| format!("{g} dB"))
+                .collect::<Vec<_>>()
+                .join(" | ")
+        );
         let _ = writeln!(md, "|---|{}", "---:|".repeat(THRESHOLDS_DB.len()));
         for scheme in schemes {
             for area in AREAS_M.iter().map(|&a| Some(a)).chain([None]) {
-                let cells: Vec<String> = (0..THRESHOLDS_DB.len()).map(|t| format!("{:.3}", mean(scheme, area, k, t))).collect();
-                let name = area.map_or_else(|| format!("**{scheme}, all**"), |a| format!("{scheme}, {a} m"));
+                let cells: Vec<String> = (0..THRESHOLDS_DB.len())
+                    .map(|t| format!("{:.3}", mean(scheme, area, k, t)))
+                    .collect();
+                let name = area.map_or_else(
+                    || format!("**{scheme}, all**"),
+                    |a| format!("{scheme}, {a} m"),
+                );
                 let _ = writeln!(md, "| {name} | {} |", cells.join(" | "));
             }
         }
@@ -591,29 +930,88 @@ fn weights(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     let req = ctx.req;
     const AREA_M: f64 = 3000.0;
     let grid = weight_grid();
-    let jobs: Vec<([f64; 3], u64)> = grid.iter().flat_map(|&w| req.seeds.iter().map(move |&seed| (w, seed))).collect();
+    let jobs: Vec<([f64; 3], u64)> = grid
+        .iter()
+        .flat_map(|&w| req.seeds.iter().map(move |&seed| (w, seed)))
+        .collect();
     let deployer = hdnf_core::deploy::DEFAULT_DEPLOYER;
     let metrics = parallel(req, "weights", &jobs, |&(w, seed)| {
-        let mut s = generate(&GenSpec { area_m: AREA_M, tasks: 30, max_bs: paired_max_bs(AREA_M), seed });
+        let mut s = generate(&GenSpec {
+            area_m: AREA_M,
+            tasks: 30,
+            max_bs: paired_max_bs(AREA_M),
+            seed,
+        });
         s.weights.phase = w;
         ctx.models.apply(&mut s);
         let r = plan_with(&s, deployer).map_err(|e| format!("weights {w:?} seed {seed}: {e}"))?;
         Ok((r.metrics.c_syn, r.metrics.success_rate, r.metrics.bs_count))
     })?;
-    let results: Vec<([f64; 3], u64, f64, f64, usize)> = jobs.iter().zip(metrics).map(|(&(w, seed), (c, sr, n))| (w, seed, c, sr, n)).collect();
+    let results: Vec<([f64; 3], u64, f64, f64, usize)> = jobs
+        .iter()
+        .zip(metrics)
+        .map(|(&(w, seed), (c, sr, n))| (w, seed, c, sr, n))
+        .collect();
     let mut csv = String::from("omega_t,omega_v,omega_c,seed,c_syn,success_rate,bs_count\n");
     for (w, seed, c, sr, n) in &results {
-        let _ = writeln!(csv, "{:.1},{:.1},{:.1},{seed},{c:.6},{sr:.6},{n}", w[0], w[1], w[2]);
+        let _ = writeln!(
+            csv,
+            "{:.1},{:.1},{:.1},{seed},{c:.6},{sr:.6},{n}",
+            w[0], w[1], w[2]
+        );
     }
     write(&dir.join("weights.csv"), &csv)?;
     let mean_at = |w: &[f64; 3], f: &dyn Fn(&([f64; 3], u64, f64, f64, usize)) -> f64| -> f64 {
-        let xs: Vec<f64> = results.iter().filter(|r| r.0.iter().zip(w).all(|(a, b)| (a - b).abs() < 1e-9)).map(f).collect();
-        if xs.is_empty() { f64::NAN } else { xs.iter().sum::<f64>() / xs.len() as f64 }
+        let xs: Vec<f64> = results
+            .iter()
+            .filter(|r| r.0.iter().zip(w).all(|(a, b)| (a - b).abs() < 1e-9))
+            .map(f)
+            .collect();
+        if xs.is_empty() {
+            f64::NAN
+        } else {
+            xs.iter().sum::<f64>() / xs.len() as f64
+        }
     };
-    let points: Vec<(f64, f64, f64, f64)> = grid.iter().map(|w| (w[0], w[1], w[2], mean_at(w, &|r| r.2))).filter(|p| p.3.is_finite()).collect();
-    hdnf_plot::ternary(&dir.join("weights"), &format!("c_syn of the planned deployment ({deployer}, {AREA_M} m){}", models_suffix(ctx.models)), ["ω_t = 1 (terminal)", "ω_v = 1 (vertical)", "ω_c = 1 (corridor)"], "c_syn", &points)?;
-    let best = points.iter().copied().fold(None::<(f64, f64, f64, f64)>, |b, p| if b.is_none_or(|b| p.3 > b.3) { Some(p) } else { b });
-    let worst = points.iter().copied().fold(None::<(f64, f64, f64, f64)>, |b, p| if b.is_none_or(|b| p.3 < b.3) { Some(p) } else { b });
+    let points: Vec<(f64, f64, f64, f64)> = grid
+        .iter()
+        .map(|w| (w[0], w[1], w[2], mean_at(w, &|r| r.2)))
+        .filter(|p| p.3.is_finite())
+        .collect();
+    hdnf_plot::ternary(
+        &dir.join("weights"),
+        &format!(
+            "c_syn of the planned deployment ({deployer}, {AREA_M} m){}",
+            models_suffix(ctx.models)
+        ),
+        [
+            "ω_t = 1 (terminal)",
+            "ω_v = 1 (vertical)",
+            "ω_c = 1 (corridor)",
+        ],
+        "c_syn",
+        &points,
+    )?;
+    let best = points
+        .iter()
+        .copied()
+        .fold(None::<(f64, f64, f64, f64)>, |b, p| {
+            if b.is_none_or(|b| p.3 > b.3) {
+                Some(p)
+            } else {
+                b
+            }
+        });
+    let worst = points
+        .iter()
+        .copied()
+        .fold(None::<(f64, f64, f64, f64)>, |b, p| {
+            if b.is_none_or(|b| p.3 < b.3) {
+                Some(p)
+            } else {
+                b
+            }
+        });
     let default = hdnf_core::scenario::Weights::default().phase;
     let mut md = format!(
         "# weights\n\n`hdnf experiment weights --seeds {}{}`: the default deployer (`{deployer}`) plans the {AREA_M} m \
@@ -628,7 +1026,11 @@ fn weights(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     );
     for (name, p) in [("highest", best), ("lowest", worst)] {
         if let Some(p) = p {
-            let _ = writeln!(md, "- {name} c_syn: {:.3} at (ω_t, ω_v, ω_c) = ({:.1}, {:.1}, {:.1})", p.3, p.0, p.1, p.2);
+            let _ = writeln!(
+                md,
+                "- {name} c_syn: {:.3} at (ω_t, ω_v, ω_c) = ({:.1}, {:.1}, {:.1})",
+                p.3, p.0, p.1, p.2
+            );
         }
     }
     let _ = writeln!(
@@ -649,7 +1051,15 @@ fn weights(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
 fn topology_graphs() -> Vec<(&'static str, Vec<(f64, f64)>, Vec<(usize, usize)>)> {
     // Seven nodes: the depot and six stations.
     let chain: Vec<(f64, f64)> = (0..7).map(|i| (i as f64, 0.0)).collect();
-    let tree = vec![(0.0, 0.0), (-2.0, -1.0), (0.0, -1.0), (2.0, -1.0), (-3.0, -2.0), (-1.0, -2.0), (2.0, -2.0)];
+    let tree = vec![
+        (0.0, 0.0),
+        (-2.0, -1.0),
+        (0.0, -1.0),
+        (2.0, -1.0),
+        (-3.0, -2.0),
+        (-1.0, -2.0),
+        (2.0, -2.0),
+    ];
     // A ring of six stations with its three diameters, the depot below linked to the three
     // nearest.
     let mesh: Vec<(f64, f64)> = (0..7)
@@ -667,7 +1077,11 @@ fn topology_graphs() -> Vec<(&'static str, Vec<(f64, f64)>, Vec<(usize, usize)>)
     mesh_edges.extend([(1, 4), (2, 5), (3, 6)]);
     vec![
         ("chain", chain, (0..6).map(|i| (i, i + 1)).collect()),
-        ("tree", tree, vec![(0, 1), (0, 2), (0, 3), (1, 4), (1, 5), (3, 6)]),
+        (
+            "tree",
+            tree,
+            vec![(0, 1), (0, 2), (0, 3), (1, 4), (1, 5), (3, 6)],
+        ),
         ("mesh", mesh, mesh_edges),
     ]
 }
@@ -691,11 +1105,23 @@ fn topologies(dir: &Path) -> Result<(), LabError> {
         let l2 = hdnf_core::backhaul::lambda2(&adj);
         let c_conn = (l2.max(0.0) / lambda_req).min(1.0);
         let _ = writeln!(csv, "{name},{n},{},{l2:.6},{c_conn:.6}", edges.len());
-        let _ = writeln!(md, "| {name} | {n} | {} | {l2:.3} | {c_conn:.3} |", edges.len());
-        panels.push(GraphPanel { title: format!("{name}: λ2 = {l2:.3}"), nodes, edges });
+        let _ = writeln!(
+            md,
+            "| {name} | {n} | {} | {l2:.3} | {c_conn:.3} |",
+            edges.len()
+        );
+        panels.push(GraphPanel {
+            title: format!("{name}: λ2 = {l2:.3}"),
+            nodes,
+            edges,
+        });
     }
     md.push_str("\n![topologies](topologies.png)\n");
-    hdnf_plot::graph_panels(&dir.join("topologies"), "backhaul topologies (square: the depot)", &panels)?;
+    hdnf_plot::graph_panels(
+        &dir.join("topologies"),
+        "backhaul topologies (square: the depot)",
+        &panels,
+    )?;
     write(&dir.join("topologies.csv"), &csv)?;
     write(&dir.join("topologies.md"), &md)?;
     Ok(())

@@ -26,7 +26,12 @@ pub struct Machine {
 fn cpu_model() -> String {
     std::fs::read_to_string("/proc/cpuinfo")
         .ok()
-        .and_then(|t| t.lines().find(|l| l.starts_with("model name")).and_then(|l| l.split_once(':')).map(|(_, v)| v.trim().to_string()))
+        .and_then(|t| {
+            t.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split_once(':'))
+                .map(|(_, v)| v.trim().to_string())
+        })
         .unwrap_or_else(|| "unknown".into())
 }
 
@@ -46,14 +51,25 @@ fn simd() -> Vec<&'static str> {
         ("avx512vl", has!("avx512vl")),
         ("avx512vnni", has!("avx512vnni")),
     ];
-    all.into_iter().filter(|(_, on)| *on).map(|(n, _)| n).collect()
+    all.into_iter()
+        .filter(|(_, on)| *on)
+        .map(|(n, _)| n)
+        .collect()
 }
 
 #[cfg(target_arch = "aarch64")]
 fn simd() -> Vec<&'static str> {
     use std::arch::is_aarch64_feature_detected as has;
-    let all: [(&'static str, bool); 4] = [("neon", has!("neon")), ("fp16", has!("fp16")), ("dotprod", has!("dotprod")), ("sve2", has!("sve2"))];
-    all.into_iter().filter(|(_, on)| *on).map(|(n, _)| n).collect()
+    let all: [(&'static str, bool); 4] = [
+        ("neon", has!("neon")),
+        ("fp16", has!("fp16")),
+        ("dotprod", has!("dotprod")),
+        ("sve2", has!("sve2")),
+    ];
+    all.into_iter()
+        .filter(|(_, on)| *on)
+        .map(|(n, _)| n)
+        .collect()
 }
 
 #[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64")))]
@@ -66,7 +82,9 @@ pub fn this() -> Machine {
     Machine {
         cpu_model: cpu_model(),
         arch: std::env::consts::ARCH,
-        cores: std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
+        cores: std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1),
         simd: simd(),
         policy_kernels: hdnf_policy::kernels::describe(),
         hdnf_version: env!("CARGO_PKG_VERSION"),

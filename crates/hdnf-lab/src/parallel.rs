@@ -10,7 +10,12 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 /// let squares = hdnf_lab::parallel::map(&[1, 2, 3, 4], 2, &|| {}, |x| x * x);
 /// assert_eq!(squares, [1, 4, 9, 16]);
 /// ```
-pub fn map<J: Sync, R: Send>(jobs: &[J], threads: usize, done: &(dyn Fn() + Sync), f: impl Fn(&J) -> R + Sync) -> Vec<R> {
+pub fn map<J: Sync, R: Send>(
+    jobs: &[J],
+    threads: usize,
+    done: &(dyn Fn() + Sync),
+    f: impl Fn(&J) -> R + Sync,
+) -> Vec<R> {
     let slots: Vec<Mutex<Option<R>>> = jobs.iter().map(|_| Mutex::new(None)).collect();
     let next = AtomicUsize::new(0);
     std::thread::scope(|scope| {
@@ -27,5 +32,8 @@ pub fn map<J: Sync, R: Send>(jobs: &[J], threads: usize, done: &(dyn Fn() + Sync
         }
     });
     // Every slot was filled: a worker that panicked would have panicked the scope.
-    slots.into_iter().filter_map(|m| m.into_inner().unwrap_or_else(|p| p.into_inner())).collect()
+    slots
+        .into_iter()
+        .filter_map(|m| m.into_inner().unwrap_or_else(|p| p.into_inner()))
+        .collect()
 }

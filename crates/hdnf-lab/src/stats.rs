@@ -17,6 +17,8 @@ pub fn quantile(xs: &[f64], p: f64) -> f64 {
 
 /// The mean of `xs`; NaN for none.
 pub fn mean(xs: impl IntoIterator<Item = f64>) -> f64 {
-    let (n, sum) = xs.into_iter().fold((0usize, 0.0), |(n, s), x| (n + 1, s + x));
+    let (n, sum) = xs
+        .into_iter()
+        .fold((0usize, 0.0), |(n, s), x| (n + 1, s + x));
     if n == 0 { f64::NAN } else { sum / n as f64 }
 }

@@ -17,13 +17,25 @@ struct Log {
 
 impl Log {
     fn read(path: &Path) -> Result<Log, LabError> {
-        let text = std::fs::read_to_string(path).map_err(|e| LabError::Input(format!("--logs: cannot read {}: {e}", path.display())))?;
-        let episodes = EpisodeLog::read_log(&text).map_err(|e| LabError::Input(format!("--logs: {}: {e}", path.display())))?;
-        Ok(Log { name: path.file_stem().and_then(|s| s.to_str()).unwrap_or("?").to_string(), episodes })
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| LabError::Input(format!("--logs: cannot read {}: {e}", path.display())))?;
+        let episodes = EpisodeLog::read_log(&text)
+            .map_err(|e| LabError::Input(format!("--logs: {}: {e}", path.display())))?;
+        Ok(Log {
+            name: path
+                .file_stem()
+                .and_then(|s| s.to_str())
+                .unwrap_or("?")
+                .to_string(),
+            episodes,
+        })
     }
 
     fn series(&self, f: impl Fn(&EpisodeLog) -> Option<f64>) -> Vec<(f64, f64)> {
-        self.episodes.iter().filter_map(|e| f(e).map(|v| (e.episode as f64, v))).collect()
+        self.episodes
+            .iter()
+            .filter_map(|e| f(e).map(|v| (e.episode as f64, v)))
+            .collect()
     }
 
     fn wall_s(&self) -> f64 {
@@ -42,7 +54,10 @@ pub fn figures(logs: &Path, out: &Path) -> Result<(), LabError> {
         }
     }
     if all.is_empty() {
-        return Err(LabError::Input(format!("--logs: no training log (NAME.csv) in {}", logs.display())));
+        return Err(LabError::Input(format!(
+            "--logs: no training log (NAME.csv) in {}",
+            logs.display()
+        )));
     }
     let reward_title = "Total reward per episode (line: mean of the last 20)";
     let reward_y = "total reward (sum over the episode's steps)";
@@ -51,38 +66,97 @@ pub fn figures(logs: &Path, out: &Path) -> Result<(), LabError> {
         .map(|l| {
             let raw = l.series(|e| Some(e.reward));
             let ma = hdnf_plot::moving_average(&raw.iter().map(|p| p.1).collect::<Vec<_>>(), 20);
-            Series { name: l.name.clone(), points: raw.iter().map(|p| p.0).zip(ma).collect(), raw }
+            Series {
+                name: l.name.clone(),
+                points: raw.iter().map(|p| p.0).zip(ma).collect(),
+                raw,
+            }
         })
         .collect();
-    hdnf_plot::line_chart(&out.join("reward_convergence"), &series, &Labels { title: reward_title, x: "episode", y: reward_y })?;
+    hdnf_plot::line_chart(
+        &out.join("reward_convergence"),
+        &series,
+        &Labels {
+            title: reward_title,
+            x: "episode",
+            y: reward_y,
+        },
+    )?;
     // `hdnf` alone, on its own scale (the others' collapses set the scale of the first).
     if let Some(h) = series.iter().find(|s| s.name == "hdnf") {
-        let title = format!("hdnf: {}{}", reward_title[..1].to_lowercase(), &reward_title[1..]);
-        hdnf_plot::line_chart(&out.join("reward_convergence_hdnf"), std::slice::from_ref(h), &Labels { title: &title, x: "episode", y: reward_y })?;
+        let title = format!(
+            "hdnf: {}{}",
+            reward_title[..1].to_lowercase(),
+            &reward_title[1..]
+        );
+        hdnf_plot::line_chart(
+            &out.join("reward_convergence_hdnf"),
+            std::slice::from_ref(h),
+            &Labels {
+                title: &title,
+                x: "episode",
+                y: reward_y,
+            },
+        )?;
     }
     let lines = |f: &dyn Fn(&EpisodeLog) -> Option<f64>| -> Vec<Series> {
-        all.iter().map(|l| Series { name: l.name.clone(), points: l.series(f), raw: vec![] }).filter(|s| !s.points.is_empty()).collect()
+        all.iter()
+            .map(|l| Series {
+                name: l.name.clone(),
+                points: l.series(f),
+                raw: vec![],
+            })
+            .filter(|s| !s.points.is_empty())
+            .collect()
     };
     let val = lines(&|e| e.val_reward);
     if !val.is_empty() {
-        let labels = Labels { title: "Validation return (no exploration noise, fixed scenarios)", x: "episode", y: "mean total reward per scenario" };
+        let labels = Labels {
+            title: "Validation return (no exploration noise, fixed scenarios)",
+            x: "episode",
+            y: "mean total reward per scenario",
+        };
         hdnf_plot::line_chart(&out.join("validation_return"), &val, &labels)?;
     }
     let success = lines(&|e| e.val_success.map(|v| 100.0 * v));
     if !success.is_empty() {
-        let labels = Labels { title: "Validation task success of the whole plan (what ranks the actors)", x: "episode", y: "tasks completed (%)" };
+        let labels = Labels {
+            title: "Validation task success of the whole plan (what ranks the actors)",
+            x: "episode",
+            y: "tasks completed (%)",
+        };
         hdnf_plot::line_chart(&out.join("validation_success"), &success, &labels)?;
     }
     let same = all.iter().map(|l| l.episodes.len()).min().unwrap_or(0);
     let bars: Vec<(String, f64)> = all.iter().map(|l| (l.name.clone(), l.wall_s())).collect();
-    let title = format!("Training wall time to {same} episodes (2-core AMD EPYC; core sharing: docs/LEARNED.md)");
-    hdnf_plot::bar_chart(&out.join("training_time"), &bars, &Labels { title: &title, x: "deployer", y: "wall time (s)" })?;
+    let title = format!(
+        "Training wall time to {same} episodes (2-core AMD EPYC; core sharing: docs/LEARNED.md)"
+    );
+    hdnf_plot::bar_chart(
+        &out.join("training_time"),
+        &bars,
+        &Labels {
+            title: &title,
+            x: "deployer",
+            y: "wall time (s)",
+        },
+    )?;
     let mut csv = String::from("deployer,episodes,wall_s,final_reward_mean_last_tenth\n");
     for l in &all {
         let rewards: Vec<f64> = l.episodes.iter().map(|e| e.reward).collect();
         let tail = (rewards.len() / 10).clamp(1, rewards.len().max(1));
-        let m = crate::stats::mean(rewards[rewards.len().saturating_sub(tail)..].iter().copied());
-        csv.push_str(&format!("{},{},{:.1},{:.3}\n", l.name, rewards.len(), l.wall_s(), m));
+        let m = crate::stats::mean(
+            rewards[rewards.len().saturating_sub(tail)..]
+                .iter()
+                .copied(),
+        );
+        csv.push_str(&format!(
+            "{},{},{:.1},{:.3}\n",
+            l.name,
+            rewards.len(),
+            l.wall_s(),
+            m
+        ));
     }
     write(&out.join("training.csv"), &csv)
 }

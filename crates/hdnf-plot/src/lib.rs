@@ -10,7 +10,9 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 mod panels;
-pub use panels::{BoxPanel, HeatPanel, HeatScale, IsoPanel, box_panels, heatmap_panels, isometric_panels};
+pub use panels::{
+    BoxPanel, HeatPanel, HeatScale, IsoPanel, box_panels, heatmap_panels, isometric_panels,
+};
 
 /// Why a figure could not be drawn.
 #[derive(Debug, thiserror::Error)]
@@ -71,7 +73,10 @@ pub struct Labels<'a> {
 }
 
 fn draw_err(path: &Path, e: impl std::fmt::Display) -> PlotError {
-    PlotError::Draw { path: path.display().to_string(), message: e.to_string() }
+    PlotError::Draw {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    }
 }
 
 /// Writes `base.svg` and `base.png` (1000 × 600 px), drawn by `svg_f` and `png_f` (the same
@@ -132,15 +137,33 @@ pub(crate) fn range(vals: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
 /// ```
 pub fn line_chart(base: &Path, series: &[Series], labels: &Labels<'_>) -> Result<(), PlotError> {
     // The y range follows the lines, not the raw traces (whose spikes are clipped).
-    let xs = range(series.iter().flat_map(|s| s.points.iter().chain(&s.raw).map(|p| p.0)));
+    let xs = range(
+        series
+            .iter()
+            .flat_map(|s| s.points.iter().chain(&s.raw).map(|p| p.0)),
+    );
     let ys = range(series.iter().flat_map(|s| s.points.iter().map(|p| p.1)));
-    let (Some(xr), Some(yr)) = (xs, ys) else { return Err(PlotError::Empty(base.display().to_string())) };
-    fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, series: &[Series], labels: &Labels<'_>, xr: (f64, f64), yr: (f64, f64)) -> Result<(), String> {
+    let (Some(xr), Some(yr)) = (xs, ys) else {
+        return Err(PlotError::Empty(base.display().to_string()));
+    };
+    fn draw<DB: DrawingBackend>(
+        root: &DrawingArea<DB, Shift>,
+        series: &[Series],
+        labels: &Labels<'_>,
+        xr: (f64, f64),
+        yr: (f64, f64),
+    ) -> Result<(), String> {
         root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let root = root.titled(labels.title, ("sans-serif", 26)).map_err(|e| e.to_string())?;
+        let root = root
+            .titled(labels.title, ("sans-serif", 26))
+            .map_err(|e| e.to_string())?;
         // The legend sits right of the plot, so that it covers no point: as wide as the
         // longest name (about 9 px a character at 16 px).
-        let longest = series.iter().map(|s| s.name.chars().count()).max().unwrap_or(0) as u32;
+        let longest = series
+            .iter()
+            .map(|s| s.name.chars().count())
+            .max()
+            .unwrap_or(0) as u32;
         let legend_w = (longest * 9 + 60).min(root.dim_in_pixel().0 / 3);
         let (plot, legend) = root.split_horizontally(root.dim_in_pixel().0 - legend_w);
         let mut chart = ChartBuilder::on(&plot)
@@ -155,7 +178,13 @@ pub fn line_chart(base: &Path, series: &[Series], labels: &Labels<'_>) -> Result
             .configure_mesh()
             .x_desc(labels.x)
             .y_desc(labels.y)
-            .x_label_formatter(&|x| if whole { format!("{x:.0}") } else { format!("{x}") })
+            .x_label_formatter(&|x| {
+                if whole {
+                    format!("{x:.0}")
+                } else {
+                    format!("{x}")
+                }
+            })
             .label_style(("sans-serif", 16))
             .axis_desc_style(("sans-serif", 18))
             .light_line_style(RGBColor(245, 245, 245))
@@ -165,10 +194,17 @@ pub fn line_chart(base: &Path, series: &[Series], labels: &Labels<'_>) -> Result
             let c = PALETTE[k % PALETTE.len()];
             // A few points each (one per configuration, say): mark them.
             if s.points.len() <= 30 {
-                chart.draw_series(s.points.iter().map(|&p| Circle::new(p, 4, c.filled()))).map_err(|e| e.to_string())?;
+                chart
+                    .draw_series(s.points.iter().map(|&p| Circle::new(p, 4, c.filled())))
+                    .map_err(|e| e.to_string())?;
             }
             if !s.raw.is_empty() {
-                chart.draw_series(LineSeries::new(s.raw.iter().copied(), c.mix(0.18).stroke_width(1))).map_err(|e| e.to_string())?;
+                chart
+                    .draw_series(LineSeries::new(
+                        s.raw.iter().copied(),
+                        c.mix(0.18).stroke_width(1),
+                    ))
+                    .map_err(|e| e.to_string())?;
             }
         }
         for (k, s) in series.iter().enumerate() {
@@ -180,22 +216,39 @@ pub fn line_chart(base: &Path, series: &[Series], labels: &Labels<'_>) -> Result
         for (k, s) in series.iter().enumerate() {
             let c = PALETTE[k % PALETTE.len()];
             let y = 40 + 26 * k as i32;
-            legend.draw(&PathElement::new(vec![(4, y), (30, y)], c.stroke_width(3))).map_err(|e| e.to_string())?;
-            legend.draw(&Text::new(s.name.clone(), (36, y - 9), ("sans-serif", 16))).map_err(|e| e.to_string())?;
+            legend
+                .draw(&PathElement::new(vec![(4, y), (30, y)], c.stroke_width(3)))
+                .map_err(|e| e.to_string())?;
+            legend
+                .draw(&Text::new(s.name.clone(), (36, y - 9), ("sans-serif", 16)))
+                .map_err(|e| e.to_string())?;
         }
         Ok(())
     }
-    both(base, |r| draw(r, series, labels, xr, yr), |r| draw(r, series, labels, xr, yr))
+    both(
+        base,
+        |r| draw(r, series, labels, xr, yr),
+        |r| draw(r, series, labels, xr, yr),
+    )
 }
 
 /// Vertical bars, one per `(name, value)`, with the value printed above each. Writes
 /// `base.png` and `base.svg`.
-pub fn bar_chart(base: &Path, bars: &[(String, f64)], labels: &Labels<'_>) -> Result<(), PlotError> {
+pub fn bar_chart(
+    base: &Path,
+    bars: &[(String, f64)],
+    labels: &Labels<'_>,
+) -> Result<(), PlotError> {
     if bars.is_empty() {
         return Err(PlotError::Empty(base.display().to_string()));
     }
     let top = bars.iter().map(|b| b.1).fold(0.0f64, f64::max).max(1e-9) * 1.15;
-    fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, bars: &[(String, f64)], labels: &Labels<'_>, top: f64) -> Result<(), String> {
+    fn draw<DB: DrawingBackend>(
+        root: &DrawingArea<DB, Shift>,
+        bars: &[(String, f64)],
+        labels: &Labels<'_>,
+        top: f64,
+    ) -> Result<(), String> {
         root.fill(&WHITE).map_err(|e| e.to_string())?;
         let n = bars.len();
         let names: Vec<String> = bars.iter().map(|b| b.0.clone()).collect();
@@ -212,7 +265,11 @@ pub fn bar_chart(base: &Path, bars: &[(String, f64)], labels: &Labels<'_>) -> Re
             .x_labels(n)
             .x_label_formatter(&|x| {
                 let i = x.round();
-                if (x - i).abs() < 1e-6 && i >= 0.0 { names.get(i as usize).cloned().unwrap_or_default() } else { String::new() }
+                if (x - i).abs() < 1e-6 && i >= 0.0 {
+                    names.get(i as usize).cloned().unwrap_or_default()
+                } else {
+                    String::new()
+                }
             })
             .x_desc(labels.x)
             .y_desc(labels.y)
@@ -223,14 +280,27 @@ pub fn bar_chart(base: &Path, bars: &[(String, f64)], labels: &Labels<'_>) -> Re
         for (k, (_, v)) in bars.iter().enumerate() {
             let c = PALETTE[k % PALETTE.len()];
             let x = k as f64;
-            chart.draw_series(std::iter::once(Rectangle::new([(x - 0.35, 0.0), (x + 0.35, *v)], c.filled()))).map_err(|e| e.to_string())?;
             chart
-                .draw_series(std::iter::once(Text::new(format!("{v:.0}"), (x - 0.12, *v + top * 0.02), ("sans-serif", 16))))
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(x - 0.35, 0.0), (x + 0.35, *v)],
+                    c.filled(),
+                )))
+                .map_err(|e| e.to_string())?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    format!("{v:.0}"),
+                    (x - 0.12, *v + top * 0.02),
+                    ("sans-serif", 16),
+                )))
                 .map_err(|e| e.to_string())?;
         }
         Ok(())
     }
-    both(base, |r| draw(r, bars, labels, top), |r| draw(r, bars, labels, top))
+    both(
+        base,
+        |r| draw(r, bars, labels, top),
+        |r| draw(r, bars, labels, top),
+    )
 }
 
 /// The trailing moving average of `ys` over `window` points.
@@ -275,9 +345,15 @@ pub fn graph_panels(base: &Path, title: &str, panels: &[GraphPanel]) -> Result<(
     if panels.is_empty() || panels.iter().any(|p| p.nodes.is_empty()) {
         return Err(PlotError::Empty(base.display().to_string()));
     }
-    fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, title: &str, panels: &[GraphPanel]) -> Result<(), String> {
+    fn draw<DB: DrawingBackend>(
+        root: &DrawingArea<DB, Shift>,
+        title: &str,
+        panels: &[GraphPanel],
+    ) -> Result<(), String> {
         root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let root = root.titled(title, ("sans-serif", 26)).map_err(|e| e.to_string())?;
+        let root = root
+            .titled(title, ("sans-serif", 26))
+            .map_err(|e| e.to_string())?;
         for (area, p) in root.split_evenly((1, panels.len())).iter().zip(panels) {
             let xr = range(p.nodes.iter().map(|n| n.0)).unwrap_or((0.0, 1.0));
             let yr = range(p.nodes.iter().map(|n| n.1)).unwrap_or((0.0, 1.0));
@@ -292,14 +368,26 @@ pub fn graph_panels(base: &Path, title: &str, panels: &[GraphPanel]) -> Result<(
                 .map_err(|e| e.to_string())?;
             for &(i, j) in &p.edges {
                 if let (Some(a), Some(b)) = (p.nodes.get(i), p.nodes.get(j)) {
-                    chart.draw_series(std::iter::once(PathElement::new(vec![*a, *b], RGBColor(60, 60, 60).stroke_width(2)))).map_err(|e| e.to_string())?;
+                    chart
+                        .draw_series(std::iter::once(PathElement::new(
+                            vec![*a, *b],
+                            RGBColor(60, 60, 60).stroke_width(2),
+                        )))
+                        .map_err(|e| e.to_string())?;
                 }
             }
             for (k, n) in p.nodes.iter().enumerate() {
                 if k == 0 {
-                    chart.draw_series(std::iter::once(EmptyElement::at(*n) + Rectangle::new([(-9, -9), (9, 9)], BLACK.filled()))).map_err(|e| e.to_string())?;
+                    chart
+                        .draw_series(std::iter::once(
+                            EmptyElement::at(*n)
+                                + Rectangle::new([(-9, -9), (9, 9)], BLACK.filled()),
+                        ))
+                        .map_err(|e| e.to_string())?;
                 } else {
-                    chart.draw_series(std::iter::once(Circle::new(*n, 9, PALETTE[0].filled()))).map_err(|e| e.to_string())?;
+                    chart
+                        .draw_series(std::iter::once(Circle::new(*n, 9, PALETTE[0].filled())))
+                        .map_err(|e| e.to_string())?;
                 }
             }
         }
@@ -311,8 +399,18 @@ pub fn graph_panels(base: &Path, title: &str, panels: &[GraphPanel]) -> Result<(
 /// A perceptually ordered colour for `t` in [0, 1] (dark blue → green → yellow, close to
 /// viridis, by linear interpolation between five of its stops).
 pub fn viridis(t: f64) -> RGBColor {
-    const STOPS: [(f64, f64, f64); 5] = [(68.0, 1.0, 84.0), (59.0, 82.0, 139.0), (33.0, 145.0, 140.0), (94.0, 201.0, 98.0), (253.0, 231.0, 37.0)];
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 } * (STOPS.len() - 1) as f64;
+    const STOPS: [(f64, f64, f64); 5] = [
+        (68.0, 1.0, 84.0),
+        (59.0, 82.0, 139.0),
+        (33.0, 145.0, 140.0),
+        (94.0, 201.0, 98.0),
+        (253.0, 231.0, 37.0),
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    } * (STOPS.len() - 1) as f64;
     let i = (t.floor() as usize).min(STOPS.len() - 2);
     let f = t - i as f64;
     let (a, b) = (STOPS[i], STOPS[i + 1]);
@@ -327,27 +425,73 @@ pub fn viridis(t: f64) -> RGBColor {
 /// ```no_run
 /// hdnf_plot::ternary(std::path::Path::new("/tmp/t"), "t", ["a", "b", "c"], "v", &[(1.0, 0.0, 0.0, 0.5)]).unwrap();
 /// ```
-pub fn ternary(base: &Path, title: &str, corners: [&str; 3], value: &str, points: &[(f64, f64, f64, f64)]) -> Result<(), PlotError> {
-    let Some((lo, hi)) = range(points.iter().map(|p| p.3)) else { return Err(PlotError::Empty(base.display().to_string())) };
+pub fn ternary(
+    base: &Path,
+    title: &str,
+    corners: [&str; 3],
+    value: &str,
+    points: &[(f64, f64, f64, f64)],
+) -> Result<(), PlotError> {
+    let Some((lo, hi)) = range(points.iter().map(|p| p.3)) else {
+        return Err(PlotError::Empty(base.display().to_string()));
+    };
     // Corner a at the lower left, b at the lower right, c at the top: a point sits at
     // (b + c/2, c·√3/2).
-    fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, title: &str, corners: [&str; 3], value: &str, points: &[(f64, f64, f64, f64)], lo: f64, hi: f64) -> Result<(), String> {
+    fn draw<DB: DrawingBackend>(
+        root: &DrawingArea<DB, Shift>,
+        title: &str,
+        corners: [&str; 3],
+        value: &str,
+        points: &[(f64, f64, f64, f64)],
+        lo: f64,
+        hi: f64,
+    ) -> Result<(), String> {
         let h = 3f64.sqrt() / 2.0;
         let xy = |b: f64, c: f64| (b + c / 2.0, c * h);
         root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let root = root.titled(title, ("sans-serif", 26)).map_err(|e| e.to_string())?;
+        let root = root
+            .titled(title, ("sans-serif", 26))
+            .map_err(|e| e.to_string())?;
         let (left, right) = root.split_horizontally(820);
-        let mut chart = ChartBuilder::on(&left).margin(40).build_cartesian_2d(-0.15f64..1.15, -0.12f64..1.0).map_err(|e| e.to_string())?;
+        let mut chart = ChartBuilder::on(&left)
+            .margin(40)
+            .build_cartesian_2d(-0.15f64..1.15, -0.12f64..1.0)
+            .map_err(|e| e.to_string())?;
         let tri = vec![xy(0.0, 0.0), xy(1.0, 0.0), xy(0.0, 1.0), xy(0.0, 0.0)];
-        chart.draw_series(std::iter::once(PathElement::new(tri, BLACK.stroke_width(2)))).map_err(|e| e.to_string())?;
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                tri,
+                BLACK.stroke_width(2),
+            )))
+            .map_err(|e| e.to_string())?;
         let span = (hi - lo).max(1e-12);
         chart
-            .draw_series(points.iter().map(|&(_, b, c, v)| Circle::new(xy(b, c), 11, viridis((v - lo) / span).filled())))
+            .draw_series(
+                points.iter().map(|&(_, b, c, v)| {
+                    Circle::new(xy(b, c), 11, viridis((v - lo) / span).filled())
+                }),
+            )
             .map_err(|e| e.to_string())?;
         let font = ("sans-serif", 18);
-        for (pos, name) in [(xy(0.0, 0.0), corners[0]), (xy(1.0, 0.0), corners[1]), (xy(0.0, 1.0), corners[2])] {
-            let (dx, dy) = if pos.1 > 0.5 { (-0.05, 0.06) } else if pos.0 < 0.5 { (-0.13, -0.05) } else { (0.0, -0.05) };
-            chart.draw_series(std::iter::once(Text::new(name.to_string(), (pos.0 + dx, pos.1 + dy), font))).map_err(|e| e.to_string())?;
+        for (pos, name) in [
+            (xy(0.0, 0.0), corners[0]),
+            (xy(1.0, 0.0), corners[1]),
+            (xy(0.0, 1.0), corners[2]),
+        ] {
+            let (dx, dy) = if pos.1 > 0.5 {
+                (-0.05, 0.06)
+            } else if pos.0 < 0.5 {
+                (-0.13, -0.05)
+            } else {
+                (0.0, -0.05)
+            };
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    name.to_string(),
+                    (pos.0 + dx, pos.1 + dy),
+                    font,
+                )))
+                .map_err(|e| e.to_string())?;
         }
         // The colour bar.
         let mut bar = ChartBuilder::on(&right)
@@ -356,14 +500,31 @@ pub fn ternary(base: &Path, title: &str, corners: [&str; 3], value: &str, points
             .y_label_area_size(70)
             .build_cartesian_2d(0.0f64..1.0, lo..hi)
             .map_err(|e| e.to_string())?;
-        bar.configure_mesh().disable_mesh().disable_x_axis().y_desc(value).label_style(("sans-serif", 15)).axis_desc_style(("sans-serif", 17)).draw().map_err(|e| e.to_string())?;
+        bar.configure_mesh()
+            .disable_mesh()
+            .disable_x_axis()
+            .y_desc(value)
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 17))
+            .draw()
+            .map_err(|e| e.to_string())?;
         let n = 60;
         bar.draw_series((0..n).map(|k| {
-            let (y0, y1) = (lo + span * k as f64 / n as f64, lo + span * (k + 1) as f64 / n as f64);
-            Rectangle::new([(0.0, y0), (1.0, y1)], viridis((k as f64 + 0.5) / n as f64).filled())
+            let (y0, y1) = (
+                lo + span * k as f64 / n as f64,
+                lo + span * (k + 1) as f64 / n as f64,
+            );
+            Rectangle::new(
+                [(0.0, y0), (1.0, y1)],
+                viridis((k as f64 + 0.5) / n as f64).filled(),
+            )
         }))
         .map_err(|e| e.to_string())?;
         Ok(())
     }
-    both(base, |r| draw(r, title, corners, value, points, lo, hi), |r| draw(r, title, corners, value, points, lo, hi))
+    both(
+        base,
+        |r| draw(r, title, corners, value, points, lo, hi),
+        |r| draw(r, title, corners, value, points, lo, hi),
+    )
 }

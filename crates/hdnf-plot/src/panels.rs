@@ -11,10 +11,17 @@ use plotters::prelude::*;
 use crate::{PALETTE, PlotError, both_sized, range, viridis};
 
 /// Splits `root` into `rows × cols` cells, row-major, and returns the first `n`.
-fn cells<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, n: usize, cols: usize) -> Vec<DrawingArea<DB, Shift>> {
+fn cells<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    n: usize,
+    cols: usize,
+) -> Vec<DrawingArea<DB, Shift>> {
     let cols = cols.clamp(1, n.max(1));
     let rows = n.div_ceil(cols).max(1);
-    root.split_evenly((rows, cols)).into_iter().take(n).collect()
+    root.split_evenly((rows, cols))
+        .into_iter()
+        .take(n)
+        .collect()
 }
 
 fn e(x: impl std::fmt::Display) -> String {
@@ -41,8 +48,16 @@ fn tukey(xs: &[f64]) -> Option<[f64; 5]> {
     }
     let q = plotters::data::Quartiles::new(&xs);
     let [lo_fence, q1, med, q3, hi_fence] = q.values().map(f64::from);
-    let lo = xs.iter().copied().filter(|&x| x >= lo_fence - 1e-9).fold(f64::INFINITY, f64::min);
-    let hi = xs.iter().copied().filter(|&x| x <= hi_fence + 1e-9).fold(f64::NEG_INFINITY, f64::max);
+    let lo = xs
+        .iter()
+        .copied()
+        .filter(|&x| x >= lo_fence - 1e-9)
+        .fold(f64::INFINITY, f64::min);
+    let hi = xs
+        .iter()
+        .copied()
+        .filter(|&x| x <= hi_fence + 1e-9)
+        .fold(f64::NEG_INFINITY, f64::max);
     Some([lo.min(q1), q1, med, q3, hi.max(q3)])
 }
 
@@ -55,11 +70,21 @@ fn tukey(xs: &[f64]) -> Option<[f64; 5]> {
 /// let p = BoxPanel { title: "success".into(), y_label: "rate".into(), groups: vec![("a".into(), vec![0.9, 1.0, 0.95])] };
 /// box_panels(std::path::Path::new("/tmp/boxes"), "distributions", &[p], 2).unwrap();
 /// ```
-pub fn box_panels(base: &Path, title: &str, panels: &[BoxPanel], cols: usize) -> Result<(), PlotError> {
+pub fn box_panels(
+    base: &Path,
+    title: &str,
+    panels: &[BoxPanel],
+    cols: usize,
+) -> Result<(), PlotError> {
     if panels.is_empty() || panels.iter().any(|p| p.groups.is_empty()) {
         return Err(PlotError::Empty(base.display().to_string()));
     }
-    fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, title: &str, panels: &[BoxPanel], cols: usize) -> Result<(), String> {
+    fn draw<DB: DrawingBackend>(
+        root: &DrawingArea<DB, Shift>,
+        title: &str,
+        panels: &[BoxPanel],
+        cols: usize,
+    ) -> Result<(), String> {
         root.fill(&WHITE).map_err(e)?;
         let root = root.titled(title, ("sans-serif", 26)).map_err(e)?;
         for (area, p) in cells(&root, panels.len(), cols).iter().zip(panels) {
@@ -93,11 +118,18 @@ pub fn box_panels(base: &Path, title: &str, panels: &[BoxPanel], cols: usize) ->
                 .map_err(e)?;
             if p.groups.iter().all(|g| g.1.iter().all(|x| !x.is_finite())) {
                 let (w, h) = area.dim_in_pixel();
-                area.draw(&Text::new("no values", (w as i32 / 2 - 30, h as i32 / 2), ("sans-serif", 18))).map_err(e)?;
+                area.draw(&Text::new(
+                    "no values",
+                    (w as i32 / 2 - 30, h as i32 / 2),
+                    ("sans-serif", 18),
+                ))
+                .map_err(e)?;
             }
             for (i, (_, xs)) in p.groups.iter().enumerate() {
                 let c = PALETTE[i % PALETTE.len()];
-                let Some([w_lo, q1, med, q3, w_hi]) = tukey(xs) else { continue };
+                let Some([w_lo, q1, med, q3, w_hi]) = tukey(xs) else {
+                    continue;
+                };
                 let (l, r) = (|| SegmentValue::Exact(i), || SegmentValue::Exact(i + 1));
                 let mut body = Rectangle::new([(l(), q3), (r(), q1)], c.mix(0.25).filled());
                 body.set_margin(0, 0, 14, 14);
@@ -108,7 +140,9 @@ pub fn box_panels(base: &Path, title: &str, panels: &[BoxPanel], cols: usize) ->
                 chart.draw_series([body, edge, median]).map_err(e)?;
                 let mid = || SegmentValue::CenterOf(i);
                 chart
-                    .draw_series([(w_lo, q1), (q3, w_hi)].map(|(a, b)| PathElement::new(vec![(mid(), a), (mid(), b)], c.stroke_width(2))))
+                    .draw_series([(w_lo, q1), (q3, w_hi)].map(|(a, b)| {
+                        PathElement::new(vec![(mid(), a), (mid(), b)], c.stroke_width(2))
+                    }))
                     .map_err(e)?;
                 for w in [w_lo, w_hi] {
                     let mut cap = Rectangle::new([(l(), w), (r(), w)], c.stroke_width(2));
@@ -118,18 +152,31 @@ pub fn box_panels(base: &Path, title: &str, panels: &[BoxPanel], cols: usize) ->
                 // The dots, spread over ±10 px by their rank (a deterministic jitter).
                 let n = xs.len().max(2) as f64;
                 chart
-                    .draw_series(xs.iter().enumerate().filter(|(_, x)| x.is_finite()).map(|(j, &x)| {
-                        let dx = ((j as f64 * 0.618_034).fract() * 2.0 - 1.0) * 10.0 * (1.0 - 1.0 / n);
-                        EmptyElement::at((mid(), x)) + Circle::new((dx.round() as i32, 0), 3, BLACK.mix(0.55).filled())
-                    }))
+                    .draw_series(xs.iter().enumerate().filter(|(_, x)| x.is_finite()).map(
+                        |(j, &x)| {
+                            let dx = ((j as f64 * 0.618_034).fract() * 2.0 - 1.0)
+                                * 10.0
+                                * (1.0 - 1.0 / n);
+                            EmptyElement::at((mid(), x))
+                                + Circle::new((dx.round() as i32, 0), 3, BLACK.mix(0.55).filled())
+                        },
+                    ))
                     .map_err(e)?;
             }
         }
         Ok(())
     }
     let cols = cols.clamp(1, panels.len());
-    let size = ((cols as u32) * 900, (panels.len().div_ceil(cols) as u32) * 440 + 50);
-    both_sized(base, size, |r| draw(r, title, panels, cols), |r| draw(r, title, panels, cols))
+    let size = (
+        (cols as u32) * 900,
+        (panels.len().div_ceil(cols) as u32) * 440 + 50,
+    );
+    both_sized(
+        base,
+        size,
+        |r| draw(r, title, panels, cols),
+        |r| draw(r, title, panels, cols),
+    )
 }
 
 /// One panel of [`heatmap_panels`]: a SINR slice over the area, with what flies in it.
@@ -175,16 +222,32 @@ pub struct HeatScale {
 /// The iso-lines of `values` (an `n × n` slice over `extent`) at `threshold`, as polylines
 /// in metres. The marching squares come from the `contour` crate, whose rings close along the
 /// edge of the grid; those closing stretches are no boundary and are dropped.
-pub fn iso_lines(values: &[f32], n: usize, extent_m: [f64; 2], threshold: f64) -> Vec<Vec<(f64, f64)>> {
+pub fn iso_lines(
+    values: &[f32],
+    n: usize,
+    extent_m: [f64; 2],
+    threshold: f64,
+) -> Vec<Vec<(f64, f64)>> {
     if n < 2 || values.len() != n * n {
         return vec![];
     }
-    let vals: Vec<f64> = values.iter().map(|&v| if v.is_finite() { f64::from(v) } else { -1e9 }).collect();
+    let vals: Vec<f64> = values
+        .iter()
+        .map(|&v| if v.is_finite() { f64::from(v) } else { -1e9 })
+        .collect();
     let (sx, sy) = (extent_m[0] / n as f64, extent_m[1] / n as f64);
-    let Ok(lines) = contour::ContourBuilder::new(n, n, true).x_step(sx).y_step(sy).lines(&vals, &[threshold]) else { return vec![] };
+    let Ok(lines) = contour::ContourBuilder::new(n, n, true)
+        .x_step(sx)
+        .y_step(sy)
+        .lines(&vals, &[threshold])
+    else {
+        return vec![];
+    };
     // The rings close through points on the area's border (the grid's outer edge), where no
     // genuine crossing lies: those lie between cell centres, half a cell inside at least.
-    let outside = |x: f64, y: f64| x <= 1e-6 || y <= 1e-6 || x >= extent_m[0] - 1e-6 || y >= extent_m[1] - 1e-6;
+    let outside = |x: f64, y: f64| {
+        x <= 1e-6 || y <= 1e-6 || x >= extent_m[0] - 1e-6 || y >= extent_m[1] - 1e-6
+    };
     let mut out = Vec::new();
     for line in &lines {
         for ls in &line.geometry().0 {
@@ -225,19 +288,40 @@ pub fn iso_lines(values: &[f32], n: usize, extent_m: [f64; 2], threshold: f64) -
 ///     boundary_name: "14 dB".into(), dashed_name: "12 dB".into() };
 /// heatmap_panels(std::path::Path::new("/tmp/heat"), "coverage", &[p], &s, 4).unwrap();
 /// ```
-pub fn heatmap_panels(base: &Path, title: &str, panels: &[HeatPanel], scale: &HeatScale, cols: usize) -> Result<(), PlotError> {
-    if panels.is_empty() || panels.iter().any(|p| p.n == 0 || p.values_db.len() != p.n * p.n) {
+pub fn heatmap_panels(
+    base: &Path,
+    title: &str,
+    panels: &[HeatPanel],
+    scale: &HeatScale,
+    cols: usize,
+) -> Result<(), PlotError> {
+    if panels.is_empty()
+        || panels
+            .iter()
+            .any(|p| p.n == 0 || p.values_db.len() != p.n * p.n)
+    {
         return Err(PlotError::Empty(base.display().to_string()));
     }
     const LEVELS: f64 = 20.0;
     // `step`: the raster's cells are blocks of step × step slice cells (their mean).
-    fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, title: &str, panels: &[HeatPanel], sc: &HeatScale, cols: usize, step: usize) -> Result<(), String> {
+    fn draw<DB: DrawingBackend>(
+        root: &DrawingArea<DB, Shift>,
+        title: &str,
+        panels: &[HeatPanel],
+        sc: &HeatScale,
+        cols: usize,
+        step: usize,
+    ) -> Result<(), String> {
         root.fill(&WHITE).map_err(e)?;
         let root = root.titled(title, ("sans-serif", 26)).map_err(e)?;
         let (w, _) = root.dim_in_pixel();
         let (maps, side) = root.split_horizontally(w.saturating_sub(260));
         let span = (sc.hi_db - sc.lo_db).max(1e-9);
-        let level = |v: f32| ((f64::from(v) - sc.lo_db) / span * LEVELS).round().clamp(0.0, LEVELS);
+        let level = |v: f32| {
+            ((f64::from(v) - sc.lo_db) / span * LEVELS)
+                .round()
+                .clamp(0.0, LEVELS)
+        };
         for (area, p) in cells(&maps, panels.len(), cols).iter().zip(panels) {
             let [wm, hm] = p.extent_m;
             let mut chart = ChartBuilder::on(area)
@@ -281,32 +365,70 @@ pub fn heatmap_panels(base: &Path, title: &str, panels: &[HeatPanel], scale: &He
                         bx += 1;
                     }
                     let (x1, y1) = ((bx as f64 * cw).min(wm), ((by + 1) as f64 * ch).min(hm));
-                    rects.push(Rectangle::new([(start as f64 * cw, by as f64 * ch), (x1, y1)], viridis(lv / LEVELS).filled()));
+                    rects.push(Rectangle::new(
+                        [(start as f64 * cw, by as f64 * ch), (x1, y1)],
+                        viridis(lv / LEVELS).filled(),
+                    ));
                 }
             }
             chart.draw_series(rects).map_err(e)?;
             for (k, r) in p.routes_m.iter().enumerate() {
                 let c = PALETTE[k % PALETTE.len()];
-                chart.draw_series([PathElement::new(r.iter().map(|q| (q[0], q[1])).collect::<Vec<_>>(), WHITE.mix(0.8).stroke_width(3))]).map_err(e)?;
-                chart.draw_series([PathElement::new(r.iter().map(|q| (q[0], q[1])).collect::<Vec<_>>(), c.stroke_width(1))]).map_err(e)?;
+                chart
+                    .draw_series([PathElement::new(
+                        r.iter().map(|q| (q[0], q[1])).collect::<Vec<_>>(),
+                        WHITE.mix(0.8).stroke_width(3),
+                    )])
+                    .map_err(e)?;
+                chart
+                    .draw_series([PathElement::new(
+                        r.iter().map(|q| (q[0], q[1])).collect::<Vec<_>>(),
+                        c.stroke_width(1),
+                    )])
+                    .map_err(e)?;
             }
             for l in iso_lines(&p.values_db, n, p.extent_m, sc.dashed_db) {
-                chart.draw_series([DashedPathElement::new(l, 6, 4, RGBColor(30, 90, 255).stroke_width(2))]).map_err(e)?;
+                chart
+                    .draw_series([DashedPathElement::new(
+                        l,
+                        6,
+                        4,
+                        RGBColor(30, 90, 255).stroke_width(2),
+                    )])
+                    .map_err(e)?;
             }
             for l in iso_lines(&p.values_db, n, p.extent_m, sc.boundary_db) {
-                chart.draw_series([PathElement::new(l, RED.stroke_width(2))]).map_err(e)?;
+                chart
+                    .draw_series([PathElement::new(l, RED.stroke_width(2))])
+                    .map_err(e)?;
             }
             for o in &p.outage_paths_m {
                 let pts: Vec<(f64, f64)> = o.iter().map(|q| (q[0], q[1])).collect();
-                chart.draw_series([PathElement::new(pts.clone(), RED.stroke_width(4))]).map_err(e)?;
-                chart.draw_series(pts.first().map(|&q| Circle::new(q, 3, RED.filled()))).map_err(e)?;
+                chart
+                    .draw_series([PathElement::new(pts.clone(), RED.stroke_width(4))])
+                    .map_err(e)?;
+                chart
+                    .draw_series(pts.first().map(|&q| Circle::new(q, 3, RED.filled())))
+                    .map_err(e)?;
             }
-            chart.draw_series(p.tasks_m.iter().map(|q| Cross::new((q[0], q[1]), 4, WHITE.stroke_width(2)))).map_err(e)?;
             chart
-                .draw_series(p.stations_m.iter().map(|q| TriangleMarker::new((q[0], q[1]), 6, BLACK.filled())))
+                .draw_series(
+                    p.tasks_m
+                        .iter()
+                        .map(|q| Cross::new((q[0], q[1]), 4, WHITE.stroke_width(2))),
+                )
                 .map_err(e)?;
             chart
-                .draw_series([EmptyElement::at((p.depot_m[0], p.depot_m[1])) + Rectangle::new([(-6, -6), (6, 6)], WHITE.filled()) + Rectangle::new([(-6, -6), (6, 6)], BLACK.stroke_width(2))])
+                .draw_series(
+                    p.stations_m
+                        .iter()
+                        .map(|q| TriangleMarker::new((q[0], q[1]), 6, BLACK.filled())),
+                )
+                .map_err(e)?;
+            chart
+                .draw_series([EmptyElement::at((p.depot_m[0], p.depot_m[1]))
+                    + Rectangle::new([(-6, -6), (6, 6)], WHITE.filled())
+                    + Rectangle::new([(-6, -6), (6, 6)], BLACK.stroke_width(2))])
                 .map_err(e)?;
         }
         // The colour bar, then the key.
@@ -318,34 +440,89 @@ pub fn heatmap_panels(base: &Path, title: &str, panels: &[HeatPanel], scale: &He
             .y_label_area_size(50)
             .build_cartesian_2d(0.0f64..1.0, sc.lo_db..sc.hi_db)
             .map_err(e)?;
-        bar.configure_mesh().disable_mesh().disable_x_axis().y_desc(&sc.label).label_style(("sans-serif", 13)).axis_desc_style(("sans-serif", 15)).draw().map_err(e)?;
+        bar.configure_mesh()
+            .disable_mesh()
+            .disable_x_axis()
+            .y_desc(&sc.label)
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 15))
+            .draw()
+            .map_err(e)?;
         let nb = 64;
         bar.draw_series((0..nb).map(|k| {
-            let (y0, y1) = (sc.lo_db + span * k as f64 / nb as f64, sc.lo_db + span * (k + 1) as f64 / nb as f64);
-            Rectangle::new([(0.0, y0), (1.0, y1)], viridis((k as f64 + 0.5) / nb as f64).filled())
+            let (y0, y1) = (
+                sc.lo_db + span * k as f64 / nb as f64,
+                sc.lo_db + span * (k + 1) as f64 / nb as f64,
+            );
+            Rectangle::new(
+                [(0.0, y0), (1.0, y1)],
+                viridis((k as f64 + 0.5) / nb as f64).filled(),
+            )
         }))
         .map_err(e)?;
         let font = ("sans-serif", 14).into_font();
-        let items: [(&str, u8); 6] = [(&sc.boundary_name, 0), (&sc.dashed_name, 1), ("flown in outage", 2), ("UAV-BS", 3), ("depot", 4), ("task", 5)];
+        let items: [(&str, u8); 6] = [
+            (&sc.boundary_name, 0),
+            (&sc.dashed_name, 1),
+            ("flown in outage", 2),
+            ("UAV-BS", 3),
+            ("depot", 4),
+            ("task", 5),
+        ];
         for (row, (name, kind)) in items.iter().enumerate() {
             let y = 20 + 30 * row as i32;
             let (x0, x1) = (10, 44);
             match kind {
-                0 => key.draw(&PathElement::new(vec![(x0, y), (x1, y)], RED.stroke_width(2))).map_err(e)?,
-                1 => key.draw(&DashedPathElement::new(vec![(x0, y), (x1, y)], 6, 4, RGBColor(30, 90, 255).stroke_width(2))).map_err(e)?,
-                2 => key.draw(&PathElement::new(vec![(x0, y), (x1, y)], RED.stroke_width(4))).map_err(e)?,
-                3 => key.draw(&TriangleMarker::new((27, y), 6, BLACK.filled())).map_err(e)?,
-                4 => key.draw(&Rectangle::new([(21, y - 6), (33, y + 6)], BLACK.stroke_width(2))).map_err(e)?,
-                _ => key.draw(&Cross::new((27, y), 4, BLACK.stroke_width(2))).map_err(e)?,
+                0 => key
+                    .draw(&PathElement::new(
+                        vec![(x0, y), (x1, y)],
+                        RED.stroke_width(2),
+                    ))
+                    .map_err(e)?,
+                1 => key
+                    .draw(&DashedPathElement::new(
+                        vec![(x0, y), (x1, y)],
+                        6,
+                        4,
+                        RGBColor(30, 90, 255).stroke_width(2),
+                    ))
+                    .map_err(e)?,
+                2 => key
+                    .draw(&PathElement::new(
+                        vec![(x0, y), (x1, y)],
+                        RED.stroke_width(4),
+                    ))
+                    .map_err(e)?,
+                3 => key
+                    .draw(&TriangleMarker::new((27, y), 6, BLACK.filled()))
+                    .map_err(e)?,
+                4 => key
+                    .draw(&Rectangle::new(
+                        [(21, y - 6), (33, y + 6)],
+                        BLACK.stroke_width(2),
+                    ))
+                    .map_err(e)?,
+                _ => key
+                    .draw(&Cross::new((27, y), 4, BLACK.stroke_width(2)))
+                    .map_err(e)?,
             }
-            key.draw(&Text::new(name.to_string(), (52, y - 8), font.clone())).map_err(e)?;
+            key.draw(&Text::new(name.to_string(), (52, y - 8), font.clone()))
+                .map_err(e)?;
         }
         Ok(())
     }
     let cols = cols.clamp(1, panels.len());
-    let size = ((cols as u32) * 440 + 260, (panels.len().div_ceil(cols) as u32) * 450 + 50);
+    let size = (
+        (cols as u32) * 440 + 260,
+        (panels.len().div_ceil(cols) as u32) * 450 + 50,
+    );
     // The SVG's raster is half the resolution of the PNG's, which keeps it near a megabyte.
-    both_sized(base, size, |r| draw(r, title, panels, scale, cols, 2), |r| draw(r, title, panels, scale, cols, 1))
+    both_sized(
+        base,
+        size,
+        |r| draw(r, title, panels, scale, cols, 2),
+        |r| draw(r, title, panels, scale, cols, 1),
+    )
 }
 
 /// One panel of [`isometric_panels`].
@@ -377,18 +554,32 @@ pub struct IsoPanel {
 ///     tasks_m: vec![], paths_m: vec![vec![[0.0, 0.0, 0.0], [0.0, 0.0, 30.0], [90.0, 90.0, 30.0]]], outage_paths_m: vec![] };
 /// isometric_panels(std::path::Path::new("/tmp/iso"), "trajectories", &[p], 4).unwrap();
 /// ```
-pub fn isometric_panels(base: &Path, title: &str, panels: &[IsoPanel], cols: usize) -> Result<(), PlotError> {
+pub fn isometric_panels(
+    base: &Path,
+    title: &str,
+    panels: &[IsoPanel],
+    cols: usize,
+) -> Result<(), PlotError> {
     if panels.is_empty() {
         return Err(PlotError::Empty(base.display().to_string()));
     }
-    fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, title: &str, panels: &[IsoPanel], cols: usize) -> Result<(), String> {
+    fn draw<DB: DrawingBackend>(
+        root: &DrawingArea<DB, Shift>,
+        title: &str,
+        panels: &[IsoPanel],
+        cols: usize,
+    ) -> Result<(), String> {
         root.fill(&WHITE).map_err(e)?;
         let root = root.titled(title, ("sans-serif", 26)).map_err(e)?;
         for (area, p) in cells(&root, panels.len(), cols).iter().zip(panels) {
             let [wm, hm, zm] = p.extent_m;
             // plotters' 3D frame: x to the right, y up, z into the page; ours (x, y, z) goes
             // to (x, z, y).
-            let mut chart = ChartBuilder::on(area).caption(&p.title, ("sans-serif", 18)).margin(8).build_cartesian_3d(0.0..wm, 0.0..zm, 0.0..hm).map_err(e)?;
+            let mut chart = ChartBuilder::on(area)
+                .caption(&p.title, ("sans-serif", 18))
+                .margin(8)
+                .build_cartesian_3d(0.0..wm, 0.0..zm, 0.0..hm)
+                .map_err(e)?;
             chart.with_projection(|mut pb| {
                 pb.yaw = -std::f64::consts::FRAC_PI_4;
                 pb.pitch = (1.0f64 / 2f64.sqrt()).atan();
@@ -410,26 +601,62 @@ pub fn isometric_panels(base: &Path, title: &str, panels: &[IsoPanel], cols: usi
                 .map_err(e)?;
             let to3 = |q: &[f64; 3]| (q[0], q[2], q[1]);
             for q in &p.stations_m {
-                chart.draw_series([PathElement::new(vec![(q[0], 0.0, q[1]), to3(q)], RGBColor(150, 150, 150).stroke_width(1))]).map_err(e)?;
+                chart
+                    .draw_series([PathElement::new(
+                        vec![(q[0], 0.0, q[1]), to3(q)],
+                        RGBColor(150, 150, 150).stroke_width(1),
+                    )])
+                    .map_err(e)?;
             }
             for (k, path) in p.paths_m.iter().enumerate() {
                 let c = PALETTE[k % PALETTE.len()];
-                chart.draw_series([PathElement::new(path.iter().map(to3).collect::<Vec<_>>(), c.stroke_width(2))]).map_err(e)?;
+                chart
+                    .draw_series([PathElement::new(
+                        path.iter().map(to3).collect::<Vec<_>>(),
+                        c.stroke_width(2),
+                    )])
+                    .map_err(e)?;
             }
             for o in &p.outage_paths_m {
-                chart.draw_series([PathElement::new(o.iter().map(to3).collect::<Vec<_>>(), RED.stroke_width(4))]).map_err(e)?;
+                chart
+                    .draw_series([PathElement::new(
+                        o.iter().map(to3).collect::<Vec<_>>(),
+                        RED.stroke_width(4),
+                    )])
+                    .map_err(e)?;
             }
-            chart.draw_series(p.tasks_m.iter().map(|q| Cross::new(to3(q), 3, BLACK.stroke_width(1)))).map_err(e)?;
-            chart.draw_series(p.stations_m.iter().map(|q| Circle::new(to3(q), 4, BLACK.filled()))).map_err(e)?;
             chart
-                .draw_series([EmptyElement::at(to3(&p.depot_m)) + Rectangle::new([(-5, -5), (5, 5)], BLACK.filled())])
+                .draw_series(
+                    p.tasks_m
+                        .iter()
+                        .map(|q| Cross::new(to3(q), 3, BLACK.stroke_width(1))),
+                )
+                .map_err(e)?;
+            chart
+                .draw_series(
+                    p.stations_m
+                        .iter()
+                        .map(|q| Circle::new(to3(q), 4, BLACK.filled())),
+                )
+                .map_err(e)?;
+            chart
+                .draw_series([EmptyElement::at(to3(&p.depot_m))
+                    + Rectangle::new([(-5, -5), (5, 5)], BLACK.filled())])
                 .map_err(e)?;
         }
         Ok(())
     }
     let cols = cols.clamp(1, panels.len());
-    let size = ((cols as u32) * 460, (panels.len().div_ceil(cols) as u32) * 430 + 50);
-    both_sized(base, size, |r| draw(r, title, panels, cols), |r| draw(r, title, panels, cols))
+    let size = (
+        (cols as u32) * 460,
+        (panels.len().div_ceil(cols) as u32) * 430 + 50,
+    );
+    both_sized(
+        base,
+        size,
+        |r| draw(r, title, panels, cols),
+        |r| draw(r, title, panels, cols),
+    )
 }
 
 #[cfg(test)]

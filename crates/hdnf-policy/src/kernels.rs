@@ -138,9 +138,16 @@ mod tests {
     fn portable_is_the_baseline_and_fixed_once() {
         assert_eq!(select(Kernels::Portable), Ok(Kernels::Portable));
         assert_eq!(isa::native().level(), 0, "{:?}", isa::native());
-        assert_eq!(select(Kernels::Native), Err(KernelError::AlreadySelected("portable", "native")));
+        assert_eq!(
+            select(Kernels::Native),
+            Err(KernelError::AlreadySelected("portable", "native"))
+        );
         assert_eq!(in_force(), Kernels::Portable);
-        assert!(describe().starts_with("portable (tract ISA "), "{}", describe());
+        assert!(
+            describe().starts_with("portable (tract ISA "),
+            "{}",
+            describe()
+        );
     }
 
     #[test]

@@ -87,7 +87,10 @@ pub struct Policy {
 
 impl std::fmt::Debug for Policy {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Policy").field("name", &self.name).field("meta", &self.meta).finish()
+        f.debug_struct("Policy")
+            .field("name", &self.name)
+            .field("meta", &self.meta)
+            .finish()
     }
 }
 
@@ -95,24 +98,47 @@ impl Policy {
     /// Reads, types, optimises and makes runnable an ONNX model (once), with the kernels of
     /// [`kernels::in_force`] ([`kernels::Kernels::Portable`] unless another was selected).
     pub fn from_bytes(name: &str, bytes: &[u8]) -> Result<Policy, PolicyError> {
-        let load = |e: TractError| PolicyError::Load { name: name.to_string(), message: format!("{e:#}") };
+        let load = |e: TractError| PolicyError::Load {
+            name: name.to_string(),
+            message: format!("{e:#}"),
+        };
         kernels::in_force();
-        kernels::check().map_err(|e| PolicyError::Load { name: name.to_string(), message: e.to_string() })?;
-        let contract = |m: String| PolicyError::Contract { name: name.to_string(), message: m };
-        let model = tract_onnx::onnx().model_for_read(&mut &bytes[..]).map_err(load)?;
+        kernels::check().map_err(|e| PolicyError::Load {
+            name: name.to_string(),
+            message: e.to_string(),
+        })?;
+        let contract = |m: String| PolicyError::Contract {
+            name: name.to_string(),
+            message: m,
+        };
+        let model = tract_onnx::onnx()
+            .model_for_read(&mut &bytes[..])
+            .map_err(load)?;
         let mut raw = Vec::new();
         for (k, v) in &model.properties {
             if let Some(key) = k.strip_prefix("onnx.metadata_props.hdnf.") {
-                let value = v.to_plain_array_view::<String>().ok().and_then(|a| a.iter().next().cloned()).unwrap_or_default();
+                let value = v
+                    .to_plain_array_view::<String>()
+                    .ok()
+                    .and_then(|a| a.iter().next().cloned())
+                    .unwrap_or_default();
                 raw.push((key.to_string(), value));
             }
         }
         raw.sort();
-        let get = |k: &str| raw.iter().find(|(key, _)| key == k).map(|(_, v)| v.as_str());
+        let get = |k: &str| {
+            raw.iter()
+                .find(|(key, _)| key == k)
+                .map(|(_, v)| v.as_str())
+        };
         let num = |k: &str, default: f64| -> Result<f64, PolicyError> {
             match get(k) {
                 None => Ok(default),
-                Some(v) => v.parse::<f64>().ok().filter(|x| x.is_finite() && *x >= 0.0).ok_or_else(|| contract(format!("metadata hdnf.{k} = {v:?} is not a number"))),
+                Some(v) => v
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|x| x.is_finite() && *x >= 0.0)
+                    .ok_or_else(|| contract(format!("metadata hdnf.{k} = {v:?} is not a number"))),
             }
         };
         let d = EnvConfig::default();
@@ -129,12 +155,16 @@ impl Policy {
             },
             guide: match get("guide") {
                 None => Guide::Centroid,
-                Some(v) => v.parse::<Guide>().map_err(|e| contract(format!("metadata hdnf.guide: {e}")))?,
+                Some(v) => v
+                    .parse::<Guide>()
+                    .map_err(|e| contract(format!("metadata hdnf.guide: {e}")))?,
             },
             ..d
         };
         if env.grid_side == 0 || env.t_steps == 0 || env.t_steps > 1000 || env.grid_side > 200 {
-            return Err(contract("grid_side and t_steps must be in 1..=200 and 1..=1000".into()));
+            return Err(contract(
+                "grid_side and t_steps must be in 1..=200 and 1..=1000".into(),
+            ));
         }
         let slots = match get("slots") {
             None => None,
@@ -148,9 +178,18 @@ impl Policy {
             .and_then(|m| m.with_input_fact(0, f32::fact(&[n.to_dim(), obs_dim.to_dim()]).into()))
             .and_then(|m| m.with_input_fact(1, f32::fact([1, 3, g, g]).into()))
             .and_then(|m| m.into_optimized())
-            .map_err(|e| contract(format!("inputs must be obs [N, {obs_dim}] and grid [1, 3, {g}, {g}]: {e:#}")))?;
+            .map_err(|e| {
+                contract(format!(
+                    "inputs must be obs [N, {obs_dim}] and grid [1, 3, {g}, {g}]: {e:#}"
+                ))
+            })?;
         let plan = typed.into_runnable().map_err(load)?;
-        let policy = Policy { name: name.to_string(), meta: PolicyMeta { env, slots, raw }, obs_dim, plan };
+        let policy = Policy {
+            name: name.to_string(),
+            meta: PolicyMeta { env, slots, raw },
+            obs_dim,
+            plan,
+        };
         // The output contract, checked once on a neutral input.
         let probe = policy.actions(&[vec![0.0; obs_dim]], &vec![0.0; 3 * g * g])?;
         if probe.len() != 1 {
@@ -172,25 +211,63 @@ impl Policy {
     /// The actions `[N][4]` for `N` observations and the grid; `v_cmd` clipped to `[−1, 1]`
     /// and the gate to `[0, 1]`.
     pub fn actions(&self, obs: &[Vec<f64>], grid: &[f64]) -> Result<Vec<[f64; 4]>, PolicyError> {
-        let run = |m: String| PolicyError::Run { name: self.name.clone(), message: m };
+        let run = |m: String| PolicyError::Run {
+            name: self.name.clone(),
+            message: m,
+        };
         let n = obs.len();
         if n == 0 {
             return Ok(Vec::new());
         }
         let g = self.meta.env.grid_side;
         if grid.len() != 3 * g * g || obs.iter().any(|o| o.len() != self.obs_dim) {
-            return Err(run(format!("expected obs [N, {}] and a grid of {}", self.obs_dim, 3 * g * g)));
+            return Err(run(format!(
+                "expected obs [N, {}] and a grid of {}",
+                self.obs_dim,
+                3 * g * g
+            )));
         }
-        let flat: Vec<f32> = obs.iter().flat_map(|o| o.iter().map(|&x| x as f32)).collect();
-        let o = tract_ndarray::Array2::from_shape_vec((n, self.obs_dim), flat).map_err(|e| run(e.to_string()))?;
-        let gr = tract_ndarray::Array4::from_shape_vec((1, 3, g, g), grid.iter().map(|&x| x as f32).collect()).map_err(|e| run(e.to_string()))?;
-        let out = self.plan.run(tvec!(Tensor::from(o).into(), Tensor::from(gr).into())).map_err(|e| run(format!("{e:#}")))?;
-        let a = out[0].to_plain_array_view::<f32>().map_err(|e| run(format!("{e:#}")))?;
+        let flat: Vec<f32> = obs
+            .iter()
+            .flat_map(|o| o.iter().map(|&x| x as f32))
+            .collect();
+        let o = tract_ndarray::Array2::from_shape_vec((n, self.obs_dim), flat)
+            .map_err(|e| run(e.to_string()))?;
+        let gr = tract_ndarray::Array4::from_shape_vec(
+            (1, 3, g, g),
+            grid.iter().map(|&x| x as f32).collect(),
+        )
+        .map_err(|e| run(e.to_string()))?;
+        let out = self
+            .plan
+            .run(tvec!(Tensor::from(o).into(), Tensor::from(gr).into()))
+            .map_err(|e| run(format!("{e:#}")))?;
+        let a = out[0]
+            .to_plain_array_view::<f32>()
+            .map_err(|e| run(format!("{e:#}")))?;
         if a.shape() != [n, 4] {
-            return Err(run(format!("action has shape {:?}, not [{n}, 4]", a.shape())));
+            return Err(run(format!(
+                "action has shape {:?}, not [{n}, 4]",
+                a.shape()
+            )));
         }
-        let c = |x: f32, lo: f64| if x.is_finite() { (x as f64).clamp(lo, 1.0) } else { 0.0 };
-        Ok((0..n).map(|i| [c(a[[i, 0]], -1.0), c(a[[i, 1]], -1.0), c(a[[i, 2]], -1.0), c(a[[i, 3]], 0.0)]).collect())
+        let c = |x: f32, lo: f64| {
+            if x.is_finite() {
+                (x as f64).clamp(lo, 1.0)
+            } else {
+                0.0
+            }
+        };
+        Ok((0..n)
+            .map(|i| {
+                [
+                    c(a[[i, 0]], -1.0),
+                    c(a[[i, 1]], -1.0),
+                    c(a[[i, 2]], -1.0),
+                    c(a[[i, 3]], 0.0),
+                ]
+            })
+            .collect())
     }
 }
 
@@ -214,9 +291,16 @@ impl LearnedDeployer {
 
 /// The positions of the stations whose gate is open after the episode, with every step's
 /// deployment passed to `snapshot`.
-pub fn run_episode(policy: &Policy, ctx: &DeployContext<'_>, snapshot: &mut SnapshotFn<'_>) -> Result<Vec<[f64; 3]>, DeployError> {
+pub fn run_episode(
+    policy: &Policy,
+    ctx: &DeployContext<'_>,
+    snapshot: &mut SnapshotFn<'_>,
+) -> Result<Vec<[f64; 3]>, DeployError> {
     let s = ctx.scenario;
-    let fail = |e: PolicyError| DeployError::Failed { deployer: policy.name.clone(), message: e.to_string() };
+    let fail = |e: PolicyError| DeployError::Failed {
+        deployer: policy.name.clone(),
+        message: e.to_string(),
+    };
     let mut s = s.clone();
     if let Some(slots) = policy.meta.slots {
         s.ecsn.max_bs = s.ecsn.max_bs.min(slots);
@@ -226,7 +310,9 @@ pub fn run_episode(policy: &Policy, ctx: &DeployContext<'_>, snapshot: &mut Snap
     }
     let mut env = Env::new(&s, policy.meta.env.clone());
     for _ in 0..policy.meta.env.t_steps {
-        let a = policy.actions(&env.observations(), env.grid()).map_err(fail)?;
+        let a = policy
+            .actions(&env.observations(), env.grid())
+            .map_err(fail)?;
         let step = env.step(&a);
         if !snapshot(&env.deployment()) {
             return Err(DeployError::Cancelled);
@@ -243,7 +329,11 @@ impl Deployer for LearnedDeployer {
         &self.policy.name
     }
 
-    fn deploy(&self, ctx: &DeployContext<'_>, snapshot: &mut SnapshotFn<'_>) -> Result<Vec<[f64; 3]>, DeployError> {
+    fn deploy(
+        &self,
+        ctx: &DeployContext<'_>,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<Vec<[f64; 3]>, DeployError> {
         run_episode(&self.policy, ctx, snapshot)
     }
 }
@@ -251,13 +341,22 @@ impl Deployer for LearnedDeployer {
 /// The policies the repository ships (`models/NAME.onnx`), by name, as bytes.
 pub const SHIPPED: &[(&str, &[u8])] = &[
     ("hdnf", include_bytes!("../../../models/hdnf.onnx")),
-    ("hdnf_no_per", include_bytes!("../../../models/hdnf_no_per.onnx")),
-    ("hdnf_no_backbone", include_bytes!("../../../models/hdnf_no_backbone.onnx")),
+    (
+        "hdnf_no_per",
+        include_bytes!("../../../models/hdnf_no_per.onnx"),
+    ),
+    (
+        "hdnf_no_backbone",
+        include_bytes!("../../../models/hdnf_no_backbone.onnx"),
+    ),
     ("maddpg", include_bytes!("../../../models/maddpg.onnx")),
     ("matd3_2d", include_bytes!("../../../models/matd3_2d.onnx")),
 ];
 
 /// Every shipped policy, loaded (each made runnable once). Call it once, at start-up.
 pub fn shipped() -> Result<Vec<Arc<Policy>>, PolicyError> {
-    SHIPPED.iter().map(|(name, bytes)| Policy::from_bytes(name, bytes).map(Arc::new)).collect()
+    SHIPPED
+        .iter()
+        .map(|(name, bytes)| Policy::from_bytes(name, bytes).map(Arc::new))
+        .collect()
 }

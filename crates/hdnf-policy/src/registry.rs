@@ -5,8 +5,8 @@
 
 use std::sync::{Arc, OnceLock};
 
-use hdnf_core::deploy::{self, Deployer};
 use crate::{LearnedDeployer, Policy};
+use hdnf_core::deploy::{self, Deployer};
 
 static POLICIES: OnceLock<Result<Vec<Arc<Policy>>, String>> = OnceLock::new();
 
@@ -29,7 +29,10 @@ pub fn deployer(name: &str) -> Option<Box<dyn Deployer>> {
 
 /// Every deployer name, built-in first, with its kind (`builtin` or `policy`).
 pub fn names() -> Vec<(String, &'static str)> {
-    let mut v: Vec<(String, &'static str)> = deploy::BUILTIN.iter().map(|n| (n.to_string(), "builtin")).collect();
+    let mut v: Vec<(String, &'static str)> = deploy::BUILTIN
+        .iter()
+        .map(|n| (n.to_string(), "builtin"))
+        .collect();
     if let Ok(ps) = policies() {
         v.extend(ps.iter().map(|p| (p.name().to_string(), "policy")));
     }
@@ -38,5 +41,9 @@ pub fn names() -> Vec<(String, &'static str)> {
 
 /// The names, comma-separated (for error messages).
 pub fn known() -> String {
-    names().into_iter().map(|(n, _)| n).collect::<Vec<_>>().join(", ")
+    names()
+        .into_iter()
+        .map(|(n, _)| n)
+        .collect::<Vec<_>>()
+        .join(", ")
 }

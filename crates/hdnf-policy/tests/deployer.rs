@@ -15,9 +15,18 @@ fn every_shipped_policy_deploys_within_max_bs_and_deterministically() {
     for p in policies {
         let d = LearnedDeployer::new(p.clone());
         for (area_m, max_bs) in [(3000.0, 15), (5000.0, 35), (3000.0, 3)] {
-            let s = generate(&GenSpec { area_m, tasks: 30, max_bs, seed: 104 });
+            let s = generate(&GenSpec {
+                area_m,
+                tasks: 30,
+                max_bs,
+                seed: 104,
+            });
             let ch = Channel::new(&s);
-            let ctx = DeployContext { scenario: &s, channel: &ch, routes: &[] };
+            let ctx = DeployContext {
+                scenario: &s,
+                channel: &ch,
+                routes: &[],
+            };
             let mut steps = 0;
             let a = d.deploy(&ctx, &mut |_| {
                 steps += 1;
@@ -25,12 +34,22 @@ fn every_shipped_policy_deploys_within_max_bs_and_deterministically() {
             });
             let a = a.unwrap();
             assert!(a.len() <= max_bs, "{}: {} > {max_bs}", p.name(), a.len());
-            assert_eq!(steps, p.meta().env.t_steps, "{}: one snapshot per step", p.name());
+            assert_eq!(
+                steps,
+                p.meta().env.t_steps,
+                "{}: one snapshot per step",
+                p.name()
+            );
             for q in &a {
                 assert!((0.0..=area_m).contains(&q[0]) && (0.0..=area_m).contains(&q[1]));
                 assert!((s.ecsn.alt_m[0]..=s.ecsn.alt_m[1]).contains(&q[2]));
                 if p.meta().env.planar {
-                    assert_eq!(q[2], hdnf_core::env::planar_alt_m(&s), "{}: one altitude", p.name());
+                    assert_eq!(
+                        q[2],
+                        hdnf_core::env::planar_alt_m(&s),
+                        "{}: one altitude",
+                        p.name()
+                    );
                 }
             }
             let b = d.deploy(&ctx, &mut |_| true).unwrap();
@@ -42,9 +61,18 @@ fn every_shipped_policy_deploys_within_max_bs_and_deterministically() {
 #[test]
 fn a_deployment_can_be_cancelled() {
     let p = hdnf_policy::shipped().unwrap().remove(0);
-    let s = generate(&GenSpec { area_m: 3000.0, tasks: 10, max_bs: 15, seed: 1 });
+    let s = generate(&GenSpec {
+        area_m: 3000.0,
+        tasks: 10,
+        max_bs: 15,
+        seed: 1,
+    });
     let ch = Channel::new(&s);
-    let ctx = DeployContext { scenario: &s, channel: &ch, routes: &[] };
+    let ctx = DeployContext {
+        scenario: &s,
+        channel: &ch,
+        routes: &[],
+    };
     let mut n = 0;
     let r = LearnedDeployer::new(Arc::clone(&p)).deploy(&ctx, &mut |_| {
         n += 1;

@@ -21,7 +21,9 @@ fn scenario(arg: &str) -> Result<Scenario, String> {
         let parts: Vec<&str> = spec.split(':').collect();
         let num = |i: usize, default: Option<u64>| -> Result<u64, String> {
             match parts.get(i) {
-                Some(p) => p.parse().map_err(|e| format!("gen: part {} ({p:?}): {e}", i + 1)),
+                Some(p) => p
+                    .parse()
+                    .map_err(|e| format!("gen: part {} ({p:?}): {e}", i + 1)),
                 None => default.ok_or_else(|| "gen: expected gen:AREA_M:TASKS[:SEED]".to_string()),
             }
         };
@@ -32,7 +34,8 @@ fn scenario(arg: &str) -> Result<Scenario, String> {
             max_bs: paired_max_bs(area_m),
             seed: num(2, Some(0))?,
         });
-        s.validate().map_err(|e| format!("generated scenario: {e}"))?;
+        s.validate()
+            .map_err(|e| format!("generated scenario: {e}"))?;
         return Ok(s);
     }
     let text = std::fs::read_to_string(arg).map_err(|e| format!("reading {arg}: {e}"))?;

@@ -85,8 +85,8 @@ use hdnf_core::scenario::{InputError, Scenario, Task, limits};
 use hdnf_core::sim::Outcome;
 use rerun::components::MeshFaceRendering;
 use rerun::{
-    Color, LineStrips3D, Mesh3D, Points3D, Radius, RecordingStream, Scalars, SeriesLines, TextDocument, TextLog,
-    TextLogLevel, ViewCoordinates,
+    Color, LineStrips3D, Mesh3D, Points3D, Radius, RecordingStream, Scalars, SeriesLines,
+    TextDocument, TextLog, TextLogLevel, ViewCoordinates,
 };
 
 mod style;
@@ -210,7 +210,11 @@ pub enum RrdError {
 /// in s; see the crate docs for the entities and timelines. Fails when the scenario does not
 /// validate, when a position or time is not finite, a time is negative, decreasing or past
 /// [`MAX_SIM_TIME_S`], a backhaul link names a missing node, or two UAVs share an id.
-pub fn record(s: &Scenario, r: &PlanResult, deploy_snapshots: &[Vec<[f64; 3]>]) -> Result<Vec<u8>, RrdError> {
+pub fn record(
+    s: &Scenario,
+    r: &PlanResult,
+    deploy_snapshots: &[Vec<[f64; 3]>],
+) -> Result<Vec<u8>, RrdError> {
     check(s, r, deploy_snapshots)?;
     let (rec, storage) = rerun::RecordingStreamBuilder::new(APPLICATION_ID)
         .recording_name(format!(
@@ -236,9 +240,17 @@ pub fn record(s: &Scenario, r: &PlanResult, deploy_snapshots: &[Vec<[f64; 3]>]) 
 }
 
 /// [`record`]s the mission and writes the `.rrd` to `path` (replacing any file there).
-pub fn save(path: &Path, s: &Scenario, r: &PlanResult, deploy_snapshots: &[Vec<[f64; 3]>]) -> Result<(), RrdError> {
+pub fn save(
+    path: &Path,
+    s: &Scenario,
+    r: &PlanResult,
+    deploy_snapshots: &[Vec<[f64; 3]>],
+) -> Result<(), RrdError> {
     let bytes = record(s, r, deploy_snapshots)?;
-    std::fs::write(path, bytes).map_err(|source| RrdError::Io { path: path.to_path_buf(), source })
+    std::fs::write(path, bytes).map_err(|source| RrdError::Io {
+        path: path.to_path_buf(),
+        source,
+    })
 }
 
 /// The default viewer layout: the 3D world on the left; the SINR series, the event log and the
@@ -246,16 +258,23 @@ pub fn save(path: &Path, s: &Scenario, r: &PlanResult, deploy_snapshots: &[Vec<[
 /// `deploy_step` at 2 steps per second).
 fn layout() -> rerun::blueprint::Blueprint {
     use rerun::blueprint::{
-        Blueprint, Horizontal, Spatial3DView, Tabs, TextDocumentView, TextLogView, TimePanel, TimeSeriesView, Vertical,
+        Blueprint, Horizontal, Spatial3DView, Tabs, TextDocumentView, TextLogView, TimePanel,
+        TimeSeriesView, Vertical,
     };
     Blueprint::new(
         Horizontal::new([
-            Spatial3DView::new("mission (m, z up)").with_origin(paths::WORLD).into(),
+            Spatial3DView::new("mission (m, z up)")
+                .with_origin(paths::WORLD)
+                .into(),
             Vertical::new([
-                TimeSeriesView::new("C2 SINR (dB)").with_origin("/sinr").into(),
+                TimeSeriesView::new("C2 SINR (dB)")
+                    .with_origin("/sinr")
+                    .into(),
                 Tabs::new([
                     TextLogView::new("events").with_origin("/events").into(),
-                    TextDocumentView::new("summary").with_origin(paths::SUMMARY).into(),
+                    TextDocumentView::new("summary")
+                        .with_origin(paths::SUMMARY)
+                        .into(),
                 ])
                 .into(),
             ])
@@ -264,7 +283,12 @@ fn layout() -> rerun::blueprint::Blueprint {
         ])
         .with_column_shares([0.62, 0.38]),
     )
-    .with_time_panel(TimePanel::new().with_timeline(SIM_TIME).with_playback_speed(PLAYBACK_SPEED).with_fps(2.0))
+    .with_time_panel(
+        TimePanel::new()
+            .with_timeline(SIM_TIME)
+            .with_playback_speed(PLAYBACK_SPEED)
+            .with_fps(2.0),
+    )
 }
 
 fn finite<const N: usize>(p: &[f64; N]) -> bool {
@@ -275,7 +299,10 @@ fn check(s: &Scenario, r: &PlanResult, snaps: &[Vec<[f64; 3]>]) -> Result<(), Rr
     s.validate()?;
     let bad = |what: String| Err(RrdError::InvalidResult(what));
     let d = &r.deployment;
-    for (name, list) in [("deployment.bs", &d.bs), ("deployment.pruned_bs", &d.pruned_bs)] {
+    for (name, list) in [
+        ("deployment.bs", &d.bs),
+        ("deployment.pruned_bs", &d.pruned_bs),
+    ] {
         if let Some(k) = list.iter().position(|q| !finite(q)) {
             return bad(format!("{name}[{k}] is not finite"));
         }
@@ -287,7 +314,9 @@ fn check(s: &Scenario, r: &PlanResult, snaps: &[Vec<[f64; 3]>]) -> Result<(), Rr
     }
     let nodes = d.bs.len() + 1;
     if let Some(k) = d.links.iter().position(|l| l[0] >= nodes || l[1] >= nodes) {
-        return bad(format!("deployment.links[{k}] names a node past the {nodes} of depot and stations"));
+        return bad(format!(
+            "deployment.links[{k}] names a node past the {nodes} of depot and stations"
+        ));
     }
     let mut ids = std::collections::HashSet::new();
     for (u, uav) in r.uavs.iter().enumerate() {
@@ -312,7 +341,9 @@ fn check(s: &Scenario, r: &PlanResult, snaps: &[Vec<[f64; 3]>]) -> Result<(), Rr
                 || dl.arrival_s < 0.0
                 || dl.arrival_s > MAX_SIM_TIME_S
             {
-                return bad(format!("uavs[{u}].deliveries[{k}] has an arrival time out of [0, {MAX_SIM_TIME_S}] s"));
+                return bad(format!(
+                    "uavs[{u}].deliveries[{k}] has an arrival time out of [0, {MAX_SIM_TIME_S}] s"
+                ));
             }
         }
     }
@@ -334,7 +365,14 @@ impl<'a> Ctx<'a> {
     fn new(s: &'a Scenario, r: &'a PlanResult) -> Ctx<'a> {
         let ch = Channel::new(s);
         let sources = backhaul::c2_sources(s, &ch, &r.deployment.bs);
-        Ctx { s, r, ch, sources, gamma_db: s.radio.ctrl_sinr_db, tasks: s.tasks.iter().map(|t| (t.id, t)).collect() }
+        Ctx {
+            s,
+            r,
+            ch,
+            sources,
+            gamma_db: s.radio.ctrl_sinr_db,
+            tasks: s.tasks.iter().map(|t| (t.id, t)).collect(),
+        }
     }
 
     /// `S` at `x` over the final C2 sources, dB.
@@ -362,9 +400,15 @@ fn log_world(rec: &RecordingStream, c: &Ctx) -> Result<(), RrdError> {
     rec.log_static(paths::WORLD, &ViewCoordinates::RIGHT_HAND_Z_UP())?;
     rec.log_static(
         paths::AREA,
-        &LineStrips3D::new([[[0.0, 0.0, 0.0], [w, 0.0, 0.0], [w, h, 0.0], [0.0, h, 0.0], [0.0, 0.0, 0.0]]])
-            .with_colors([color(style::AREA)])
-            .with_radii([ui(style::R_LINE)]),
+        &LineStrips3D::new([[
+            [0.0, 0.0, 0.0],
+            [w, 0.0, 0.0],
+            [w, h, 0.0],
+            [0.0, h, 0.0],
+            [0.0, 0.0, 0.0],
+        ]])
+        .with_colors([color(style::AREA)])
+        .with_radii([ui(style::R_LINE)]),
     )?;
     rec.log_static(
         paths::DEPOT,
@@ -382,10 +426,16 @@ fn log_world(rec: &RecordingStream, c: &Ctx) -> Result<(), RrdError> {
             .with_labels(s.tasks.iter().map(|t| format!("task {}", t.id)))
             .with_show_labels(true),
     )?;
-    rec.log_static(paths::SUMMARY, &TextDocument::new(hdnf_core::plan::summary(s, c.r)))?;
+    rec.log_static(
+        paths::SUMMARY,
+        &TextDocument::new(hdnf_core::plan::summary(s, c.r)),
+    )?;
     for u in &c.r.uavs {
         let col = color(style::uav(u.id));
-        let path: Vec<[f64; 3]> = track::corners(&u.trajectory).iter().map(|p| [p[0], p[1], p[2]]).collect();
+        let path: Vec<[f64; 3]> = track::corners(&u.trajectory)
+            .iter()
+            .map(|p| [p[0], p[1], p[2]])
+            .collect();
         rec.log_static(
             paths::uav_path(u.id),
             &LineStrips3D::new([path])
@@ -402,11 +452,16 @@ fn log_world(rec: &RecordingStream, c: &Ctx) -> Result<(), RrdError> {
         )?;
         rec.log_static(
             paths::uav_trail(u.id),
-            &LineStrips3D::update_fields().with_colors([col]).with_radii([ui(style::R_TRAIL)]),
+            &LineStrips3D::update_fields()
+                .with_colors([col])
+                .with_radii([ui(style::R_TRAIL)]),
         )?;
         rec.log_static(
             paths::uav_sinr(u.id),
-            &SeriesLines::new().with_names([format!("UAV {} S (dB)", u.id)]).with_colors([col]).with_widths([1.5]),
+            &SeriesLines::new()
+                .with_names([format!("UAV {} S (dB)", u.id)])
+                .with_colors([col])
+                .with_widths([1.5]),
         )?;
     }
     rec.log_static(
@@ -441,21 +496,36 @@ fn log_stations(
     links: &[[usize; 2]],
     reaches: &[bool],
 ) -> Result<(), RrdError> {
-    let node = |i: usize| if i == 0 { Some(c.s.depot_m) } else { bs.get(i - 1).copied() };
+    let node = |i: usize| {
+        if i == 0 {
+            Some(c.s.depot_m)
+        } else {
+            bs.get(i - 1).copied()
+        }
+    };
     rec.log(
         paths::STATIONS,
         &Points3D::new(bs.iter().copied())
             .with_colors((0..bs.len()).map(|k| {
-                color(if reaches.get(k).copied().unwrap_or(true) { style::STATION } else { style::STATION_CUT })
+                color(if reaches.get(k).copied().unwrap_or(true) {
+                    style::STATION
+                } else {
+                    style::STATION_CUT
+                })
             }))
             .with_radii([ui(style::R_STATION)])
             .with_labels((0..bs.len()).map(|k| format!("BS {k}")))
             .with_show_labels(true),
     )?;
-    let segments: Vec<[[f64; 3]; 2]> = links.iter().filter_map(|l| Some([node(l[0])?, node(l[1])?])).collect();
+    let segments: Vec<[[f64; 3]; 2]> = links
+        .iter()
+        .filter_map(|l| Some([node(l[0])?, node(l[1])?]))
+        .collect();
     rec.log(
         paths::BACKHAUL,
-        &LineStrips3D::new(segments).with_colors([color(style::BACKHAUL)]).with_radii([ui(style::R_LINE)]),
+        &LineStrips3D::new(segments)
+            .with_colors([color(style::BACKHAUL)])
+            .with_radii([ui(style::R_LINE)]),
     )?;
     Ok(())
 }
@@ -478,7 +548,12 @@ fn coverage_mesh(c: &Ctx) -> (Mesh3D, usize) {
             }
             let col = color(style::coverage(db, c.gamma_db));
             let v = positions.len() as u32;
-            positions.extend([[x0, y0, 0.0], [x0 + dx, y0, 0.0], [x0 + dx, y0 + dy, 0.0], [x0, y0 + dy, 0.0]]);
+            positions.extend([
+                [x0, y0, 0.0],
+                [x0 + dx, y0, 0.0],
+                [x0 + dx, y0 + dy, 0.0],
+                [x0, y0 + dy, 0.0],
+            ]);
             colors.extend([col; 4]);
             triangles.extend([[v, v + 1, v + 2], [v, v + 2, v + 3]]);
         }
@@ -544,17 +619,33 @@ fn log_deployment(rec: &RecordingStream, c: &Ctx, snaps: &[Vec<[f64; 3]>]) -> Re
 }
 
 fn outcome_text(o: Outcome, task: Option<&Task>) -> (&'static str, String) {
-    let window = task.map(|t| format!(" (window [{:.0}, {:.0}] s)", t.window_s[0], t.window_s[1])).unwrap_or_default();
+    let window = task
+        .map(|t| format!(" (window [{:.0}, {:.0}] s)", t.window_s[0], t.window_s[1]))
+        .unwrap_or_default();
     match o {
         Outcome::Completed => (TextLogLevel::INFO, format!("delivered{window}")),
-        Outcome::FailedOutage => (TextLogLevel::ERROR, format!("FAILED: C2 was lost before the drop{window}")),
-        Outcome::FailedLate => (TextLogLevel::ERROR, format!("FAILED: arrived after the window closed{window}")),
-        Outcome::FailedEnergy => (TextLogLevel::ERROR, format!("FAILED: battery spent on arrival{window}")),
+        Outcome::FailedOutage => (
+            TextLogLevel::ERROR,
+            format!("FAILED: C2 was lost before the drop{window}"),
+        ),
+        Outcome::FailedLate => (
+            TextLogLevel::ERROR,
+            format!("FAILED: arrived after the window closed{window}"),
+        ),
+        Outcome::FailedEnergy => (
+            TextLogLevel::ERROR,
+            format!("FAILED: battery spent on arrival{window}"),
+        ),
     }
 }
 
 /// One UAV's flight on `sim_time`; returns its last time, s.
-fn log_uav(rec: &RecordingStream, c: &Ctx, u: &UavOut, trail_budget: usize) -> Result<f64, RrdError> {
+fn log_uav(
+    rec: &RecordingStream,
+    c: &Ctx,
+    u: &UavOut,
+    trail_budget: usize,
+) -> Result<f64, RrdError> {
     let pos = track::slot_positions(&u.trajectory);
     let mut sinr = Vec::with_capacity(pos.len());
     let mut last: Option<([f64; 3], f64)> = None;
@@ -567,10 +658,16 @@ fn log_uav(rec: &RecordingStream, c: &Ctx, u: &UavOut, trail_budget: usize) -> R
         sinr.push(db);
     }
     let corners = track::corners(&u.trajectory);
-    let logged: Vec<usize> = (0..pos.len()).filter(|&k| !track::interior_of_stay(&pos, k)).collect();
+    let logged: Vec<usize> = (0..pos.len())
+        .filter(|&k| !track::interior_of_stay(&pos, k))
+        .collect();
     // The trail: corners passed so far, then the current position; thinned to the budget.
     let trail_len = |k: usize| corners.partition_point(|q| q[3] <= k as f64) + 1;
-    let moving: Vec<usize> = logged.iter().copied().filter(|&k| k == 0 || pos[k] != pos[k - 1]).collect();
+    let moving: Vec<usize> = logged
+        .iter()
+        .copied()
+        .filter(|&k| k == 0 || pos[k] != pos[k - 1])
+        .collect();
     let cost: usize = moving.iter().map(|&k| trail_len(k)).sum();
     let stride = cost.div_ceil(trail_budget.max(1)).max(1);
     let mut trail_at = vec![false; pos.len()];
@@ -585,10 +682,14 @@ fn log_uav(rec: &RecordingStream, c: &Ctx, u: &UavOut, trail_budget: usize) -> R
     for &k in &logged {
         rec.set_duration_secs(SIM_TIME, k as f64);
         rec.log(paths::uav_position(u.id), &Points3D::new([pos[k]]))?;
-        rec.log(paths::uav_sinr(u.id), &Scalars::single(sinr[k].max(SINR_FLOOR_DB)))?;
+        rec.log(
+            paths::uav_sinr(u.id),
+            &Scalars::single(sinr[k].max(SINR_FLOOR_DB)),
+        )?;
         if trail_at[k] {
             let n = trail_len(k) - 1;
-            let mut strip: Vec<[f64; 3]> = corners[..n].iter().map(|q| [q[0], q[1], q[2]]).collect();
+            let mut strip: Vec<[f64; 3]> =
+                corners[..n].iter().map(|q| [q[0], q[1], q[2]]).collect();
             if strip.last() != Some(&pos[k]) {
                 strip.push(pos[k]);
             }
@@ -596,7 +697,11 @@ fn log_uav(rec: &RecordingStream, c: &Ctx, u: &UavOut, trail_budget: usize) -> R
         }
     }
     let events = paths::uav_events(u.id);
-    let start = u.trajectory.first().map(|p| [p[0], p[1], p[2]]).unwrap_or(c.s.depot_m);
+    let start = u
+        .trajectory
+        .first()
+        .map(|p| [p[0], p[1], p[2]])
+        .unwrap_or(c.s.depot_m);
     rec.set_duration_secs(SIM_TIME, 0.0);
     if pos.is_empty() {
         rec.log(paths::uav_position(u.id), &Points3D::new([start]))?;
@@ -606,7 +711,10 @@ fn log_uav(rec: &RecordingStream, c: &Ctx, u: &UavOut, trail_budget: usize) -> R
         &info(if u.tasks.is_empty() {
             format!("UAV {}: no task, stays at the depot", u.id)
         } else {
-            format!("UAV {}: departs with tasks {:?}, {:.2} kg", u.id, u.tasks, u.payload_kg)
+            format!(
+                "UAV {}: departs with tasks {:?}, {:.2} kg",
+                u.id, u.tasks, u.payload_kg
+            )
         }),
     )?;
     let mut outage = 0;
@@ -671,14 +779,21 @@ fn log_mission(rec: &RecordingStream, c: &Ctx) -> Result<(), RrdError> {
     }
     // Deliveries so far, cumulative; unassigned tasks from t = 0.
     let at = |id: u64| c.tasks.get(&id).map(|t| [t.pos_m[0], t.pos_m[1], 0.0]);
-    let mut events: Vec<(f64, [f64; 3], Rgb)> =
-        r.unassigned.iter().filter_map(|x| Some((0.0, at(x.id)?, style::UNASSIGNED))).collect();
+    let mut events: Vec<(f64, [f64; 3], Rgb)> = r
+        .unassigned
+        .iter()
+        .filter_map(|x| Some((0.0, at(x.id)?, style::UNASSIGNED)))
+        .collect();
     for d in r.uavs.iter().flat_map(|u| &u.deliveries) {
         if let Some(p) = at(d.id) {
             events.push((
                 d.arrival_s,
                 p,
-                if d.outcome == Outcome::Completed { style::DELIVERED } else { style::FAILED },
+                if d.outcome == Outcome::Completed {
+                    style::DELIVERED
+                } else {
+                    style::FAILED
+                },
             ));
         }
     }
@@ -702,8 +817,11 @@ fn log_mission(rec: &RecordingStream, c: &Ctx) -> Result<(), RrdError> {
     for x in &r.unassigned {
         rec.log(
             paths::PLAN_LOG,
-            &TextLog::new(format!("task {} unassigned by Stage One ({})", x.id, x.reason))
-                .with_level(TextLogLevel::WARN),
+            &TextLog::new(format!(
+                "task {} unassigned by Stage One ({})",
+                x.id, x.reason
+            ))
+            .with_level(TextLogLevel::WARN),
         )?;
     }
     Ok(())
@@ -715,7 +833,12 @@ mod tests {
     use hdnf_core::generator::{GenSpec, generate};
 
     fn small(ctrl_sinr_db: f64) -> (Scenario, PlanResult, Vec<Vec<[f64; 3]>>) {
-        let mut s = generate(&GenSpec { area_m: 1500.0, tasks: 4, max_bs: 4, seed: 2 });
+        let mut s = generate(&GenSpec {
+            area_m: 1500.0,
+            tasks: 4,
+            max_bs: 4,
+            seed: 2,
+        });
         s.sampling.grid_k = 30;
         s.radio.ctrl_sinr_db = ctrl_sinr_db;
         let d = hdnf_core::deploy::builtin("greedy3d").expect("greedy3d is built in");
@@ -738,8 +861,14 @@ mod tests {
             let c = Ctx::new(&s, &r);
             let mut total = 0;
             for u in &r.uavs {
-                let sinr: Vec<f64> = track::slot_positions(&u.trajectory).into_iter().map(|p| c.sinr_db(p)).collect();
-                let n: usize = track::outage_runs(&sinr, c.gamma_db).iter().map(|x| x.slots).sum();
+                let sinr: Vec<f64> = track::slot_positions(&u.trajectory)
+                    .into_iter()
+                    .map(|p| c.sinr_db(p))
+                    .collect();
+                let n: usize = track::outage_runs(&sinr, c.gamma_db)
+                    .iter()
+                    .map(|x| x.slots)
+                    .sum();
                 assert_eq!(n, u.outage_slots, "UAV {} at Γ = {gamma} dB", u.id);
                 total += n;
             }
@@ -754,16 +883,28 @@ mod tests {
         let (s, mut r, snaps) = small(14.0);
         let mut bad = r.clone();
         bad.deployment.links.push([0, r.deployment.bs.len() + 1]);
-        assert!(matches!(record(&s, &bad, &snaps), Err(RrdError::InvalidResult(_))));
+        assert!(matches!(
+            record(&s, &bad, &snaps),
+            Err(RrdError::InvalidResult(_))
+        ));
         let mut bad_snaps = snaps.clone();
         bad_snaps.push(vec![[f64::NAN, 0.0, 100.0]]);
-        assert!(matches!(record(&s, &r, &bad_snaps), Err(RrdError::InvalidResult(_))));
+        assert!(matches!(
+            record(&s, &r, &bad_snaps),
+            Err(RrdError::InvalidResult(_))
+        ));
         if let Some(u) = r.uavs.iter_mut().find(|u| u.trajectory.len() > 2) {
             u.trajectory[1][3] = -1.0;
-            assert!(matches!(record(&s, &r, &snaps), Err(RrdError::InvalidResult(_))));
+            assert!(matches!(
+                record(&s, &r, &snaps),
+                Err(RrdError::InvalidResult(_))
+            ));
         }
         let mut s2 = s.clone();
         s2.area_m = [-1.0, 10.0];
-        assert!(matches!(record(&s2, &bad, &snaps), Err(RrdError::Scenario(_))));
+        assert!(matches!(
+            record(&s2, &bad, &snaps),
+            Err(RrdError::Scenario(_))
+        ));
     }
 }

@@ -60,11 +60,21 @@ pub(crate) fn coverage(db: f64, gamma_db: f64) -> Rgb {
     if db.is_nan() || db < gamma_db {
         return OUTAGE;
     }
-    const STOPS: [Rgb; 5] = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]];
+    const STOPS: [Rgb; 5] = [
+        [68, 1, 84],
+        [59, 82, 139],
+        [33, 145, 140],
+        [94, 201, 98],
+        [253, 231, 37],
+    ];
     let f = ((db - gamma_db) / COVERAGE_SPAN_DB).clamp(0.0, 1.0) * (STOPS.len() - 1) as f64;
     let i = (f.floor() as usize).min(STOPS.len() - 2);
     let u = f - i as f64;
-    let mix = |a: u8, b: u8| (a as f64 + u * (b as f64 - a as f64)).round().clamp(0.0, 255.0) as u8;
+    let mix = |a: u8, b: u8| {
+        (a as f64 + u * (b as f64 - a as f64))
+            .round()
+            .clamp(0.0, 255.0) as u8
+    };
     let (a, b) = (STOPS[i], STOPS[i + 1]);
     [mix(a[0], b[0]), mix(a[1], b[1]), mix(a[2], b[2])]
 }

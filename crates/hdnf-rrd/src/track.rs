@@ -21,8 +21,16 @@ pub(crate) fn slot_positions(traj: &[[f64; 4]]) -> Vec<[f64; 3]> {
         let seg = inner.partition_point(|p| p[3] < ts);
         let (a, b) = (traj[seg], traj[seg + 1]);
         let span = b[3] - a[3];
-        let u = if span > 0.0 { ((ts - a[3]) / span).clamp(0.0, 1.0) } else { 1.0 };
-        out.push([a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]), a[2] + u * (b[2] - a[2])]);
+        let u = if span > 0.0 {
+            ((ts - a[3]) / span).clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
+        out.push([
+            a[0] + u * (b[0] - a[0]),
+            a[1] + u * (b[1] - a[1]),
+            a[2] + u * (b[2] - a[2]),
+        ]);
     }
     out
 }
@@ -55,7 +63,11 @@ pub(crate) fn corners(traj: &[[f64; 4]]) -> Vec<[f64; 4]> {
 fn collinear_forward(a: [f64; 4], b: [f64; 4], c: [f64; 4]) -> bool {
     let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
     let v = [c[0] - b[0], c[1] - b[1], c[2] - b[2]];
-    let cross = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+    let cross = [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ];
     let dot = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
     let norm = |w: [f64; 3]| (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
     dot > 0.0 && norm(cross) <= 1e-9 * norm(u) * norm(v)
@@ -83,7 +95,11 @@ pub(crate) fn outage_runs(sinr_db: &[f64], gamma_db: f64) -> Vec<OutageRun> {
                 r.slots += 1;
                 r.min_db = r.min_db.min(db);
             }
-            (true, _, _) => runs.push(OutageRun { start_s: k, slots: 1, min_db: db }),
+            (true, _, _) => runs.push(OutageRun {
+                start_s: k,
+                slots: 1,
+                min_db: db,
+            }),
             (false, _, _) => {}
         }
         open = out;
@@ -103,7 +119,12 @@ mod tests {
 
     #[test]
     fn slots_interpolate_and_hold_during_waits() {
-        let traj = [[0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 10.0, 0.5], [20.0, 0.0, 10.0, 1.5], [20.0, 0.0, 10.0, 3.2]];
+        let traj = [
+            [0.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 10.0, 0.5],
+            [20.0, 0.0, 10.0, 1.5],
+            [20.0, 0.0, 10.0, 3.2],
+        ];
         let p = slot_positions(&traj);
         assert_eq!(p.len(), 4);
         assert_eq!(p[0], [0.0, 0.0, 0.0]);
@@ -141,7 +162,10 @@ mod tests {
 
     #[test]
     fn runs_of_outage() {
-        let r = outage_runs(&[20.0, 10.0, 9.0, 15.0, f64::NEG_INFINITY, 16.0, 13.0], 14.0);
+        let r = outage_runs(
+            &[20.0, 10.0, 9.0, 15.0, f64::NEG_INFINITY, 16.0, 13.0],
+            14.0,
+        );
         assert_eq!(r.len(), 3);
         assert_eq!((r[0].start_s, r[0].slots, r[0].min_db), (1, 2, 9.0));
         assert_eq!((r[1].start_s, r[1].slots), (4, 1));

@@ -20,9 +20,18 @@ pub struct Params {
 
 impl Params {
     /// A tensor of `shape` drawn from `U(−bound, bound)`.
-    pub fn uniform(&mut self, name: &str, shape: &[usize], bound: f64, rng: &mut impl Rng, dev: &Device) -> Result<Tensor> {
+    pub fn uniform(
+        &mut self,
+        name: &str,
+        shape: &[usize],
+        bound: f64,
+        rng: &mut impl Rng,
+        dev: &Device,
+    ) -> Result<Tensor> {
         let n: usize = shape.iter().product();
-        let data: Vec<f32> = (0..n).map(|_| ((rng.random::<f64>() * 2.0 - 1.0) * bound) as f32).collect();
+        let data: Vec<f32> = (0..n)
+            .map(|_| ((rng.random::<f64>() * 2.0 - 1.0) * bound) as f32)
+            .collect();
         let v = Var::from_vec(data, shape, dev)?;
         let t = v.as_tensor().clone();
         self.vars.push((name.to_string(), v));
@@ -31,12 +40,19 @@ impl Params {
 
     /// The tensor called `name`.
     pub fn get(&self, name: &str) -> Option<&Tensor> {
-        self.vars.iter().find(|(n, _)| n == name).map(|(_, v)| v.as_tensor())
+        self.vars
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| v.as_tensor())
     }
 
     /// A deep copy with fresh variables (a target network).
     pub fn deep_clone(&self) -> Result<Params> {
-        let vars = self.vars.iter().map(|(n, v)| Ok((n.clone(), Var::from_tensor(&v.as_tensor().copy()?)?))).collect::<Result<_>>()?;
+        let vars = self
+            .vars
+            .iter()
+            .map(|(n, v)| Ok((n.clone(), Var::from_tensor(&v.as_tensor().copy()?)?)))
+            .collect::<Result<_>>()?;
         Ok(Params { vars })
     }
 
@@ -47,8 +63,15 @@ impl Params {
 
     /// The layer `name` (its `name.w` and `name.b`).
     pub fn linear(&self, name: &str) -> Result<Linear> {
-        let t = |n: String| self.get(&n).cloned().ok_or_else(|| candle_core::Error::Msg(format!("missing parameter {n}")));
-        Ok(Linear { w: t(format!("{name}.w"))?, b: t(format!("{name}.b"))? })
+        let t = |n: String| {
+            self.get(&n)
+                .cloned()
+                .ok_or_else(|| candle_core::Error::Msg(format!("missing parameter {n}")))
+        };
+        Ok(Linear {
+            w: t(format!("{name}.w"))?,
+            b: t(format!("{name}.b"))?,
+        })
     }
 }
 
@@ -63,7 +86,16 @@ pub struct Linear {
 
 impl Linear {
     /// PyTorch's default initialisation, `U(±1/√in)`, or `U(±last)` for an output layer.
-    pub fn new(p: &mut Params, name: &str, slots: Option<usize>, inp: usize, out: usize, last: Option<f64>, rng: &mut impl Rng, dev: &Device) -> Result<Linear> {
+    pub fn new(
+        p: &mut Params,
+        name: &str,
+        slots: Option<usize>,
+        inp: usize,
+        out: usize,
+        last: Option<f64>,
+        rng: &mut impl Rng,
+        dev: &Device,
+    ) -> Result<Linear> {
         let bound = last.unwrap_or(1.0 / (inp as f64).sqrt());
         let (ws, bs): (Vec<usize>, Vec<usize>) = match slots {
             None => (vec![inp, out], vec![out]),
@@ -115,25 +147,96 @@ pub struct Actor {
 }
 
 /// Parameter names of the actor, in the order the ONNX export reads them.
-pub const ACTOR_LAYERS: [&str; 8] = ["grid_enc", "grid_proj", "obs_in", "hidden", "head0.0", "head0.1", "head1.0", "head1.1"];
+pub const ACTOR_LAYERS: [&str; 8] = [
+    "grid_enc",
+    "grid_proj",
+    "obs_in",
+    "hidden",
+    "head0.0",
+    "head0.1",
+    "head1.0",
+    "head1.1",
+];
 
 impl Actor {
     /// A freshly initialised actor.
     pub fn new(spec: ActorSpec, rng: &mut impl Rng, dev: &Device) -> Result<Actor> {
         let mut p = Params::default();
         let a = spec.per_agent;
-        let grid_enc = Linear::new(&mut p, "grid_enc", a, spec.grid_len, spec.grid_hidden, None, rng, dev)?;
-        let grid_proj = Linear::new(&mut p, "grid_proj", a, spec.grid_hidden, spec.hidden, None, rng, dev)?;
-        let obs_in = Linear::new(&mut p, "obs_in", a, spec.obs_dim, spec.hidden, None, rng, dev)?;
-        let hidden = Linear::new(&mut p, "hidden", a, spec.hidden, spec.hidden, None, rng, dev)?;
+        let grid_enc = Linear::new(
+            &mut p,
+            "grid_enc",
+            a,
+            spec.grid_len,
+            spec.grid_hidden,
+            None,
+            rng,
+            dev,
+        )?;
+        let grid_proj = Linear::new(
+            &mut p,
+            "grid_proj",
+            a,
+            spec.grid_hidden,
+            spec.hidden,
+            None,
+            rng,
+            dev,
+        )?;
+        let obs_in = Linear::new(
+            &mut p,
+            "obs_in",
+            a,
+            spec.obs_dim,
+            spec.hidden,
+            None,
+            rng,
+            dev,
+        )?;
+        let hidden = Linear::new(
+            &mut p,
+            "hidden",
+            a,
+            spec.hidden,
+            spec.hidden,
+            None,
+            rng,
+            dev,
+        )?;
         let mut head = |p: &mut Params, r: usize| -> Result<[Linear; 2]> {
             Ok([
-                Linear::new(p, &format!("head{r}.0"), None, spec.hidden, spec.head_hidden, None, rng, dev)?,
-                Linear::new(p, &format!("head{r}.1"), None, spec.head_hidden, 4, Some(3e-3), rng, dev)?,
+                Linear::new(
+                    p,
+                    &format!("head{r}.0"),
+                    None,
+                    spec.hidden,
+                    spec.head_hidden,
+                    None,
+                    rng,
+                    dev,
+                )?,
+                Linear::new(
+                    p,
+                    &format!("head{r}.1"),
+                    None,
+                    spec.head_hidden,
+                    4,
+                    Some(3e-3),
+                    rng,
+                    dev,
+                )?,
             ])
         };
         let heads = [head(&mut p, 0)?, head(&mut p, 1)?];
-        Ok(Actor { spec, params: p, grid_enc, grid_proj, obs_in, hidden, heads })
+        Ok(Actor {
+            spec,
+            params: p,
+            grid_enc,
+            grid_proj,
+            obs_in,
+            hidden,
+            heads,
+        })
     }
 
     /// The same architecture over other parameters (a target network, a loaded checkpoint).
@@ -150,7 +253,10 @@ impl Actor {
             grid_proj: l("grid_proj")?,
             obs_in: l("obs_in")?,
             hidden: l("hidden")?,
-            heads: [[l("head0.0")?, l("head0.1")?], [l("head1.0")?, l("head1.1")?]],
+            heads: [
+                [l("head0.0")?, l("head0.1")?],
+                [l("head1.0")?, l("head1.1")?],
+            ],
             params,
         })
     }
@@ -161,7 +267,10 @@ impl Actor {
             None => {
                 let g = self.grid_enc.forward(grid)?.relu()?;
                 let gp = self.grid_proj.forward(&g)?.unsqueeze(1)?;
-                let h1 = matmul(obs, &self.obs_in.w)?.broadcast_add(&gp)?.broadcast_add(&self.obs_in.b)?.relu()?;
+                let h1 = matmul(obs, &self.obs_in.w)?
+                    .broadcast_add(&gp)?
+                    .broadcast_add(&self.obs_in.b)?
+                    .relu()?;
                 self.hidden.forward(&h1)?.relu()
             }
             Some(slots) => {
@@ -169,10 +278,23 @@ impl Actor {
                 let a = obs.dim(1)?;
                 let sel = |t: &Tensor| t.narrow(0, 0, a.min(slots));
                 let obs_t = obs.transpose(0, 1)?.contiguous()?; // [A, B, D]
-                let g = grid.unsqueeze(0)?.broadcast_matmul(&sel(&self.grid_enc.w)?)?.broadcast_add(&sel(&self.grid_enc.b)?)?.relu()?;
-                let gp = g.matmul(&sel(&self.grid_proj.w)?)?.broadcast_add(&sel(&self.grid_proj.b)?)?;
-                let h1 = obs_t.matmul(&sel(&self.obs_in.w)?)?.add(&gp)?.broadcast_add(&sel(&self.obs_in.b)?)?.relu()?;
-                let h = h1.matmul(&sel(&self.hidden.w)?)?.broadcast_add(&sel(&self.hidden.b)?)?.relu()?;
+                let g = grid
+                    .unsqueeze(0)?
+                    .broadcast_matmul(&sel(&self.grid_enc.w)?)?
+                    .broadcast_add(&sel(&self.grid_enc.b)?)?
+                    .relu()?;
+                let gp = g
+                    .matmul(&sel(&self.grid_proj.w)?)?
+                    .broadcast_add(&sel(&self.grid_proj.b)?)?;
+                let h1 = obs_t
+                    .matmul(&sel(&self.obs_in.w)?)?
+                    .add(&gp)?
+                    .broadcast_add(&sel(&self.obs_in.b)?)?
+                    .relu()?;
+                let h = h1
+                    .matmul(&sel(&self.hidden.w)?)?
+                    .broadcast_add(&sel(&self.hidden.b)?)?
+                    .relu()?;
                 h.transpose(0, 1)?.contiguous()
             }
         }
@@ -254,27 +376,79 @@ impl Critic {
     /// A freshly initialised critic; `prefix` names its parameters.
     pub fn new(spec: CriticSpec, rng: &mut impl Rng, dev: &Device) -> Result<Critic> {
         let mut p = Params::default();
-        let l1 = Linear::new(&mut p, "l1", None, spec.obs_dim + 4, spec.hidden, None, rng, dev)?;
+        let l1 = Linear::new(
+            &mut p,
+            "l1",
+            None,
+            spec.obs_dim + 4,
+            spec.hidden,
+            None,
+            rng,
+            dev,
+        )?;
         let l2 = Linear::new(&mut p, "l2", None, spec.hidden, spec.hidden, None, rng, dev)?;
-        let grid_enc = Linear::new(&mut p, "grid_enc", None, spec.grid_len, spec.grid_hidden, None, rng, dev)?;
-        let l3 = Linear::new(&mut p, "l3", None, spec.hidden + spec.grid_hidden + 1, spec.hidden, None, rng, dev)?;
+        let grid_enc = Linear::new(
+            &mut p,
+            "grid_enc",
+            None,
+            spec.grid_len,
+            spec.grid_hidden,
+            None,
+            rng,
+            dev,
+        )?;
+        let l3 = Linear::new(
+            &mut p,
+            "l3",
+            None,
+            spec.hidden + spec.grid_hidden + 1,
+            spec.hidden,
+            None,
+            rng,
+            dev,
+        )?;
         let l4 = Linear::new(&mut p, "l4", None, spec.hidden, 1, Some(3e-3), rng, dev)?;
-        Ok(Critic { spec, params: p, l1, l2, grid_enc, l3, l4 })
+        Ok(Critic {
+            spec,
+            params: p,
+            l1,
+            l2,
+            grid_enc,
+            l3,
+            l4,
+        })
     }
 
     /// The same architecture over other parameters.
     pub fn with_params(&self, params: Params) -> Result<Critic> {
         let l = |n: &str| params.linear(n);
-        Ok(Critic { spec: self.spec, l1: l("l1")?, l2: l("l2")?, grid_enc: l("grid_enc")?, l3: l("l3")?, l4: l("l4")?, params })
+        Ok(Critic {
+            spec: self.spec,
+            l1: l("l1")?,
+            l2: l("l2")?,
+            grid_enc: l("grid_enc")?,
+            l3: l("l3")?,
+            l4: l("l4")?,
+            params,
+        })
     }
 
     /// `obs [B, A, D]`, `act [B, A, 4]`, `mask [B, A, 1]` (1 for a present agent), `grid [B, 3G²]`
     /// → `Q [B, 1]`.
-    pub fn forward(&self, obs: &Tensor, act: &Tensor, mask: &Tensor, grid: &Tensor) -> Result<Tensor> {
+    pub fn forward(
+        &self,
+        obs: &Tensor,
+        act: &Tensor,
+        mask: &Tensor,
+        grid: &Tensor,
+    ) -> Result<Tensor> {
         let x = Tensor::cat(&[obs, act], 2)?;
         let e = self.l2.forward(&self.l1.forward(&x)?.relu()?)?.relu()?;
         let count = mask.sum(1)?; // [B, 1]
-        let pooled = e.broadcast_mul(mask)?.sum(1)?.broadcast_div(&count.clamp(1.0, f64::MAX)?)?;
+        let pooled = e
+            .broadcast_mul(mask)?
+            .sum(1)?
+            .broadcast_div(&count.clamp(1.0, f64::MAX)?)?;
         let g = self.grid_enc.forward(grid)?.relu()?;
         let n = count.affine(1.0 / self.spec.slots as f64, 0.0)?;
         let z = Tensor::cat(&[pooled, g, n], D::Minus1)?;
@@ -299,7 +473,12 @@ impl Adam {
     /// Zero moments for `p`.
     pub fn new(p: &Params, lr: f64) -> Result<Adam> {
         let z = |v: &Var| v.as_tensor().zeros_like();
-        Ok(Adam { lr, m: p.vars.iter().map(|(_, v)| z(v)).collect::<Result<_>>()?, v: p.vars.iter().map(|(_, v)| z(v)).collect::<Result<_>>()?, t: 0 })
+        Ok(Adam {
+            lr,
+            m: p.vars.iter().map(|(_, v)| z(v)).collect::<Result<_>>()?,
+            v: p.vars.iter().map(|(_, v)| z(v)).collect::<Result<_>>()?,
+            t: 0,
+        })
     }
 
     /// One step on the gradients of `loss` with respect to `p` (β1 0.9, β2 0.999, ε 1e-8).
@@ -315,11 +494,17 @@ impl Adam {
         let c1 = 1.0 - b1.powi(self.t as i32);
         let c2 = 1.0 - b2.powi(self.t as i32);
         for (k, (_, var)) in p.vars.iter().enumerate() {
-            let Some(g) = grads.get(var.as_tensor()) else { continue };
+            let Some(g) = grads.get(var.as_tensor()) else {
+                continue;
+            };
             let g = g.detach();
             let m = self.m[k].affine(b1, 0.0)?.add(&g.affine(1.0 - b1, 0.0)?)?;
-            let v = self.v[k].affine(b2, 0.0)?.add(&g.sqr()?.affine(1.0 - b2, 0.0)?)?;
-            let step = m.affine(1.0 / c1, 0.0)?.div(&v.affine(1.0 / c2, 0.0)?.sqrt()?.affine(1.0, eps)?)?;
+            let v = self.v[k]
+                .affine(b2, 0.0)?
+                .add(&g.sqr()?.affine(1.0 - b2, 0.0)?)?;
+            let step = m
+                .affine(1.0 / c1, 0.0)?
+                .div(&v.affine(1.0 / c2, 0.0)?.sqrt()?.affine(1.0, eps)?)?;
             var.set(&var.as_tensor().sub(&step.affine(self.lr, 0.0)?)?)?;
             // Detached: the moments must not carry the autograd history of every step.
             self.m[k] = m.detach();
@@ -346,14 +531,21 @@ pub fn tensor3(data: &[f32], b: usize, a: usize, n: usize, dev: &Device) -> Resu
     Tensor::from_slice(data, (b, a, n), dev)
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use rand::SeedableRng;
 
     fn spec(per_agent: Option<usize>) -> ActorSpec {
-        ActorSpec { obs_dim: 22, grid_len: 300, flag_index: 19, hidden: 32, grid_hidden: 16, head_hidden: 16, per_agent }
+        ActorSpec {
+            obs_dim: 22,
+            grid_len: 300,
+            flag_index: 19,
+            hidden: 32,
+            grid_hidden: 16,
+            head_hidden: 16,
+            per_agent,
+        }
     }
 
     #[test]
@@ -362,7 +554,9 @@ mod tests {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
         for per_agent in [None, Some(6)] {
             let actor = Actor::new(spec(per_agent), &mut rng, &dev).unwrap();
-            let mut obs: Vec<f32> = (0..2 * 5 * 22).map(|i| ((i * 37 % 11) as f32 / 5.0) - 1.0).collect();
+            let mut obs: Vec<f32> = (0..2 * 5 * 22)
+                .map(|i| ((i * 37 % 11) as f32 / 5.0) - 1.0)
+                .collect();
             for b in 0..2 {
                 for a in 0..5 {
                     obs[(b * 5 + a) * 22 + 19] = (a % 2) as f32;
@@ -385,17 +579,30 @@ mod tests {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
         let online = Actor::new(spec(None), &mut rng, &dev).unwrap();
         let target = Actor::new(spec(None), &mut rng, &dev).unwrap();
-        let before: Vec<Vec<f32>> = target.params.vars.iter().map(|(_, v)| v.flatten_all().unwrap().to_vec1().unwrap()).collect();
+        let before: Vec<Vec<f32>> = target
+            .params
+            .vars
+            .iter()
+            .map(|(_, v)| v.flatten_all().unwrap().to_vec1().unwrap())
+            .collect();
         soft_update(&target.params, &online.params, 0.005).unwrap();
         for (k, (_, v)) in target.params.vars.iter().enumerate() {
             let after: Vec<f32> = v.flatten_all().unwrap().to_vec1().unwrap();
-            let on: Vec<f32> = online.params.vars[k].1.flatten_all().unwrap().to_vec1().unwrap();
+            let on: Vec<f32> = online.params.vars[k]
+                .1
+                .flatten_all()
+                .unwrap()
+                .to_vec1()
+                .unwrap();
             for ((a, b), o) in after.iter().zip(&before[k]).zip(&on) {
                 let expect = b + 0.005 * (o - b);
                 assert_eq!(*a, expect, "θ' + τ(θ − θ')");
                 // The move is τ of the gap, to f32 rounding of the result.
                 let (a, b, o) = (*a as f64, *b as f64, *o as f64);
-                assert!(((a - b) - 0.005 * (o - b)).abs() <= 2.0 * f32::EPSILON as f64 * b.abs().max(o.abs()));
+                assert!(
+                    ((a - b) - 0.005 * (o - b)).abs()
+                        <= 2.0 * f32::EPSILON as f64 * b.abs().max(o.abs())
+                );
             }
         }
     }
@@ -404,7 +611,18 @@ mod tests {
     fn the_critic_ignores_padding_and_agent_order() {
         let dev = Device::Cpu;
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
-        let c = Critic::new(CriticSpec { obs_dim: 22, grid_len: 300, hidden: 32, grid_hidden: 16, slots: 4 }, &mut rng, &dev).unwrap();
+        let c = Critic::new(
+            CriticSpec {
+                obs_dim: 22,
+                grid_len: 300,
+                hidden: 32,
+                grid_hidden: 16,
+                slots: 4,
+            },
+            &mut rng,
+            &dev,
+        )
+        .unwrap();
         let obs: Vec<f32> = (0..4 * 22).map(|i| (i as f32 * 0.37).sin()).collect();
         let act: Vec<f32> = (0..4 * 4).map(|i| (i as f32 * 0.11).cos()).collect();
         let grid: Vec<f32> = (0..300).map(|i| (i % 5) as f32 / 5.0).collect();
@@ -413,7 +631,12 @@ mod tests {
             let a = tensor3(act, 1, 4, 4, &dev).unwrap();
             let m = tensor3(mask, 1, 4, 1, &dev).unwrap();
             let g = Tensor::from_slice(&grid, (1, 300), &dev).unwrap();
-            c.forward(&o, &a, &m, &g).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap()[0]
+            c.forward(&o, &a, &m, &g)
+                .unwrap()
+                .flatten_all()
+                .unwrap()
+                .to_vec1::<f32>()
+                .unwrap()[0]
         };
         let base = q(&obs, &act, &[1.0, 1.0, 1.0, 0.0]);
         // Changing the padded slot changes nothing.

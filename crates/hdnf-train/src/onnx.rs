@@ -19,7 +19,10 @@ use crate::net::Actor;
 pub const OPSET: i64 = 13;
 
 /// Builds the `ModelProto` of `actor`, with `meta` as `hdnf.<key>` metadata.
-pub fn export(actor: &Actor, meta: &BTreeMap<String, String>) -> Result<pb::ModelProto, candle_core::Error> {
+pub fn export(
+    actor: &Actor,
+    meta: &BTreeMap<String, String>,
+) -> Result<pb::ModelProto, candle_core::Error> {
     let spec = actor.spec;
     let mut g = Graph::default();
     // Initializers: every parameter, by name.
@@ -57,7 +60,12 @@ pub fn export(actor: &Actor, meta: &BTreeMap<String, String>) -> Result<pb::Mode
             g.node("Slice", &["obs_shape", "c0", "c1", "c0"], "n", vec![]);
             for layer in ["grid_enc", "grid_proj", "obs_in", "hidden"] {
                 for p in ["w", "b"] {
-                    g.node("Slice", &[&format!("{layer}.{p}"), "c0", "n", "c0"], &format!("{layer}.{p}.sel"), vec![]);
+                    g.node(
+                        "Slice",
+                        &[&format!("{layer}.{p}"), "c0", "n", "c0"],
+                        &format!("{layer}.{p}.sel"),
+                        vec![],
+                    );
                 }
             }
             g.node("Unsqueeze", &["obs", "c1"], "obs3", vec![]);
@@ -90,24 +98,49 @@ pub fn export(actor: &Actor, meta: &BTreeMap<String, String>) -> Result<pb::Mode
     g.node("Slice", &["z", "c3", "c4", "c1"], "zg", vec![]);
     g.node("Tanh", &["zv"], "v", vec![]);
     g.node("Sigmoid", &["zg"], "gate", vec![]);
-    g.node("Concat", &["v", "gate"], "action", vec![attr_int("axis", 1)]);
+    g.node(
+        "Concat",
+        &["v", "gate"],
+        "action",
+        vec![attr_int("axis", 1)],
+    );
 
     let side = ((spec.grid_len / 3) as f64).sqrt().round() as i64;
     let graph = pb::GraphProto {
         name: "hdnf_policy".into(),
         node: g.nodes,
         initializer: g.inits,
-        input: vec![value_info("obs", &[Dim::Sym("N"), Dim::Fixed(spec.obs_dim as i64)]), value_info("grid", &[Dim::Fixed(1), Dim::Fixed(3), Dim::Fixed(side), Dim::Fixed(side)])],
+        input: vec![
+            value_info("obs", &[Dim::Sym("N"), Dim::Fixed(spec.obs_dim as i64)]),
+            value_info(
+                "grid",
+                &[
+                    Dim::Fixed(1),
+                    Dim::Fixed(3),
+                    Dim::Fixed(side),
+                    Dim::Fixed(side),
+                ],
+            ),
+        ],
         output: vec![value_info("action", &[Dim::Sym("N"), Dim::Fixed(4)])],
         ..Default::default()
     };
     Ok(pb::ModelProto {
         ir_version: 7,
-        opset_import: vec![pb::OperatorSetIdProto { domain: String::new(), version: OPSET }],
+        opset_import: vec![pb::OperatorSetIdProto {
+            domain: String::new(),
+            version: OPSET,
+        }],
         producer_name: "hdnf-train".into(),
         producer_version: env!("CARGO_PKG_VERSION").into(),
         graph: Some(graph),
-        metadata_props: meta.iter().map(|(k, v)| pb::StringStringEntryProto { key: format!("hdnf.{k}"), value: v.clone() }).collect(),
+        metadata_props: meta
+            .iter()
+            .map(|(k, v)| pb::StringStringEntryProto {
+                key: format!("hdnf.{k}"),
+                value: v.clone(),
+            })
+            .collect(),
         ..Default::default()
     })
 }
@@ -125,14 +158,32 @@ struct Graph {
 
 impl Graph {
     fn init_f32(&mut self, name: &str, dims: &[i64], data: Vec<f32>) {
-        self.inits.push(pb::TensorProto { name: name.into(), dims: dims.to_vec(), data_type: pb::tensor_proto::DataType::Float as i32, float_data: data, ..Default::default() });
+        self.inits.push(pb::TensorProto {
+            name: name.into(),
+            dims: dims.to_vec(),
+            data_type: pb::tensor_proto::DataType::Float as i32,
+            float_data: data,
+            ..Default::default()
+        });
     }
 
     fn init_i64(&mut self, name: &str, dims: &[i64], data: Vec<i64>) {
-        self.inits.push(pb::TensorProto { name: name.into(), dims: dims.to_vec(), data_type: pb::tensor_proto::DataType::Int64 as i32, int64_data: data, ..Default::default() });
+        self.inits.push(pb::TensorProto {
+            name: name.into(),
+            dims: dims.to_vec(),
+            data_type: pb::tensor_proto::DataType::Int64 as i32,
+            int64_data: data,
+            ..Default::default()
+        });
     }
 
-    fn node(&mut self, op: &str, inputs: &[&str], output: &str, attribute: Vec<pb::AttributeProto>) {
+    fn node(
+        &mut self,
+        op: &str,
+        inputs: &[&str],
+        output: &str,
+        attribute: Vec<pb::AttributeProto>,
+    ) {
         self.nodes.push(pb::NodeProto {
             name: format!("{op}_{}", self.nodes.len()),
             op_type: op.into(),
@@ -152,7 +203,12 @@ impl Graph {
 }
 
 fn attr_int(name: &str, i: i64) -> pb::AttributeProto {
-    pb::AttributeProto { name: name.into(), r#type: pb::attribute_proto::AttributeType::Int as i32, i, ..Default::default() }
+    pb::AttributeProto {
+        name: name.into(),
+        r#type: pb::attribute_proto::AttributeType::Int as i32,
+        i,
+        ..Default::default()
+    }
 }
 
 enum Dim {
@@ -187,7 +243,10 @@ fn value_info(name: &str, dims: &[Dim]) -> pb::ValueInfoProto {
 
 /// The actor stored in an ONNX file written by [`export`], rebuilt on candle from the model's
 /// initializers (for the parity check of a shipped policy against tract).
-pub fn actor_from_onnx(bytes: &[u8], dev: &candle_core::Device) -> Result<Actor, candle_core::Error> {
+pub fn actor_from_onnx(
+    bytes: &[u8],
+    dev: &candle_core::Device,
+) -> Result<Actor, candle_core::Error> {
     use crate::net::{ActorSpec, Params};
     let bad = |m: &str| candle_core::Error::Msg(format!("not an hdnf-train export: {m}"));
     let model = pb::ModelProto::decode(bytes).map_err(|e| bad(&e.to_string()))?;
@@ -196,13 +255,22 @@ pub fn actor_from_onnx(bytes: &[u8], dev: &candle_core::Device) -> Result<Actor,
     for layer in crate::net::ACTOR_LAYERS {
         for p in ["w", "b"] {
             let name = format!("{layer}.{p}");
-            let t = graph.initializer.iter().find(|t| t.name == name).ok_or_else(|| bad(&format!("no {name}")))?;
+            let t = graph
+                .initializer
+                .iter()
+                .find(|t| t.name == name)
+                .ok_or_else(|| bad(&format!("no {name}")))?;
             let dims: Vec<usize> = t.dims.iter().map(|&d| d as usize).collect();
             let v = candle_core::Var::from_vec(t.float_data.clone(), dims, dev)?;
             params.vars.push((name, v));
         }
     }
-    let dims = |n: &str| params.get(n).map(|t| t.dims().to_vec()).ok_or_else(|| bad(n));
+    let dims = |n: &str| {
+        params
+            .get(n)
+            .map(|t| t.dims().to_vec())
+            .ok_or_else(|| bad(n))
+    };
     let ge = dims("grid_enc.w")?;
     let oi = dims("obs_in.w")?;
     let h0 = dims("head0.0.w")?;

@@ -32,7 +32,11 @@ impl SumTree {
     /// A tree of `capacity` leaves (rounded up to a power of two), all 0.
     pub fn new(capacity: usize) -> SumTree {
         let capacity = capacity.max(1).next_power_of_two();
-        SumTree { capacity, tree: vec![0.0; 2 * capacity], min_tree: vec![f64::INFINITY; 2 * capacity] }
+        SumTree {
+            capacity,
+            tree: vec![0.0; 2 * capacity],
+            min_tree: vec![f64::INFINITY; 2 * capacity],
+        }
     }
 
     /// Sets leaf `i` to `p` (≥ 0).
@@ -101,7 +105,14 @@ pub struct PerConfig {
 impl Default for PerConfig {
     /// α = 0.6 and β₀ = 0.4, the values of Schaul et al. (the paper gives none).
     fn default() -> Self {
-        PerConfig { capacity: 1_000_000, alpha: 0.6, beta0: 0.4, beta_steps: 100_000, eps: 1e-6, priority_cap: f64::INFINITY }
+        PerConfig {
+            capacity: 1_000_000,
+            alpha: 0.6,
+            beta0: 0.4,
+            beta_steps: 100_000,
+            eps: 1e-6,
+            priority_cap: f64::INFINITY,
+        }
     }
 }
 
@@ -129,7 +140,16 @@ impl<T> PrioritizedReplay<T> {
     /// An empty buffer.
     pub fn new(cfg: PerConfig) -> PrioritizedReplay<T> {
         let cap = cfg.capacity.max(1);
-        PrioritizedReplay { cfg: PerConfig { capacity: cap, ..cfg }, tree: SumTree::new(cap), items: Vec::new(), next: 0, max_priority: 1.0 }
+        PrioritizedReplay {
+            cfg: PerConfig {
+                capacity: cap,
+                ..cfg
+            },
+            tree: SumTree::new(cap),
+            items: Vec::new(),
+            next: 0,
+            max_priority: 1.0,
+        }
     }
 
     /// Transitions stored.
@@ -149,7 +169,11 @@ impl<T> PrioritizedReplay<T> {
 
     /// β at training step `step`.
     pub fn beta(&self, step: u64) -> f64 {
-        let f = if self.cfg.beta_steps == 0 { 1.0 } else { (step as f64 / self.cfg.beta_steps as f64).min(1.0) };
+        let f = if self.cfg.beta_steps == 0 {
+            1.0
+        } else {
+            (step as f64 / self.cfg.beta_steps as f64).min(1.0)
+        };
         self.cfg.beta0 + (1.0 - self.cfg.beta0) * f
     }
 
@@ -188,7 +212,10 @@ impl<T> PrioritizedReplay<T> {
                 let mass = seg * (k as f64 + rng.random::<f64>());
                 let index = self.tree.find(mass).min(n - 1);
                 let p = self.tree.get(index) / total;
-                Sampled { index, weight: (n as f64 * p).powf(-beta) / max_w }
+                Sampled {
+                    index,
+                    weight: (n as f64 * p).powf(-beta) / max_w,
+                }
             })
             .collect()
     }
@@ -201,7 +228,13 @@ impl<T> PrioritizedReplay<T> {
     }
 
     /// A buffer restored from [`PrioritizedReplay::parts`].
-    pub fn from_parts(cfg: PerConfig, items: Vec<T>, leaves: &[f64], next: usize, max_priority: f64) -> PrioritizedReplay<T> {
+    pub fn from_parts(
+        cfg: PerConfig,
+        items: Vec<T>,
+        leaves: &[f64],
+        next: usize,
+        max_priority: f64,
+    ) -> PrioritizedReplay<T> {
         let mut r = PrioritizedReplay::new(cfg);
         for (i, &l) in leaves.iter().enumerate().take(items.len()) {
             r.tree.set(i, l);
@@ -231,7 +264,14 @@ mod tests {
     use rand::SeedableRng;
 
     fn filled(alpha: f64, priorities: &[f64]) -> PrioritizedReplay<usize> {
-        let mut b = PrioritizedReplay::new(PerConfig { capacity: priorities.len(), alpha, beta0: 0.4, beta_steps: 1000, eps: 0.0, priority_cap: f64::INFINITY });
+        let mut b = PrioritizedReplay::new(PerConfig {
+            capacity: priorities.len(),
+            alpha,
+            beta0: 0.4,
+            beta_steps: 1000,
+            eps: 0.0,
+            priority_cap: f64::INFINITY,
+        });
         for i in 0..priorities.len() {
             b.push(i);
         }
@@ -244,7 +284,14 @@ mod tests {
     /// (the largest priority so far).
     #[test]
     fn priorities_are_capped() {
-        let mut b = PrioritizedReplay::new(PerConfig { capacity: 4, alpha: 1.0, beta0: 0.4, beta_steps: 10, eps: 0.0, priority_cap: 1.0 });
+        let mut b = PrioritizedReplay::new(PerConfig {
+            capacity: 4,
+            alpha: 1.0,
+            beta0: 0.4,
+            beta_steps: 10,
+            eps: 0.0,
+            priority_cap: 1.0,
+        });
         for i in 0..3 {
             b.push(i);
         }
@@ -280,7 +327,10 @@ mod tests {
                 .sum();
             // χ²(7 degrees of freedom) exceeds 24.32 with probability 0.001. Stratified
             // sampling only lowers the statistic.
-            assert!(chi2 < 24.32, "α = {alpha}: χ² = {chi2:.2}, counts {counts:?}");
+            assert!(
+                chi2 < 24.32,
+                "α = {alpha}: χ² = {chi2:.2}, counts {counts:?}"
+            );
         }
     }
 
@@ -299,7 +349,12 @@ mod tests {
             for s in b.sample(64, step, &mut rng) {
                 let p = priorities[s.index].powf(0.6) / z;
                 let want = (n * p).powf(-beta) / max_w;
-                assert!((s.weight - want).abs() < 1e-12, "step {step}, slot {}: {} vs {want}", s.index, s.weight);
+                assert!(
+                    (s.weight - want).abs() < 1e-12,
+                    "step {step}, slot {}: {} vs {want}",
+                    s.index,
+                    s.weight
+                );
                 assert!(s.weight <= 1.0 + 1e-12);
             }
         }

@@ -35,19 +35,32 @@ pub struct Td3Config {
 
 impl Default for Td3Config {
     fn default() -> Self {
-        Td3Config { gamma: 0.99, tau: 0.005, policy_delay: 2, target_noise: 0.2, noise_clip: 0.5, action_limit: 1.0 }
+        Td3Config {
+            gamma: 0.99,
+            tau: 0.005,
+            policy_delay: 2,
+            target_noise: 0.2,
+            noise_clip: 0.5,
+            action_limit: 1.0,
+        }
     }
 }
 
 /// One component of the smoothed target action `clip(μ'(s') + clip(ε, −c, c), −a, a)`, with
 /// `ε` already drawn from `N(0, target_noise²)`.
 pub fn smoothed_action(mu_next: f64, eps: f64, cfg: &Td3Config) -> f64 {
-    (mu_next + eps.clamp(-cfg.noise_clip, cfg.noise_clip)).clamp(-cfg.action_limit, cfg.action_limit)
+    (mu_next + eps.clamp(-cfg.noise_clip, cfg.noise_clip))
+        .clamp(-cfg.action_limit, cfg.action_limit)
 }
 
 /// The TD3 target `y = r + γ·(1 − done)·min(Q1'(s', ã'), Q2'(s', ã'))`.
 pub fn td3_target(reward: f64, done: bool, gamma: f64, q1_next: f64, q2_next: f64) -> f64 {
-    reward + if done { 0.0 } else { gamma * q1_next.min(q2_next) }
+    reward
+        + if done {
+            0.0
+        } else {
+            gamma * q1_next.min(q2_next)
+        }
 }
 
 /// The MADDPG (DDPG) target with its single critic and no smoothing:
@@ -67,7 +80,8 @@ pub fn policy_update_due(step: u64, policy_delay: u64) -> bool {
 pub fn weighted_critic_loss(targets: &[f64], q: &[f64], weights: &[f64]) -> (f64, Vec<f64>) {
     let td: Vec<f64> = targets.iter().zip(q).map(|(y, q)| y - q).collect();
     let wsum: f64 = weights.iter().sum();
-    let loss = td.iter().zip(weights).map(|(d, w)| w * d * d).sum::<f64>() / wsum.max(f64::MIN_POSITIVE);
+    let loss =
+        td.iter().zip(weights).map(|(d, w)| w * d * d).sum::<f64>() / wsum.max(f64::MIN_POSITIVE);
     (loss, td)
 }
 
@@ -135,7 +149,8 @@ mod tests {
 
     #[test]
     fn weighted_loss_and_td_errors() {
-        let (loss, td) = weighted_critic_loss(&[1.0, 2.0, 3.0], &[0.0, 2.0, 5.0], &[1.0, 0.5, 0.25]);
+        let (loss, td) =
+            weighted_critic_loss(&[1.0, 2.0, 3.0], &[0.0, 2.0, 5.0], &[1.0, 0.5, 0.25]);
         assert_eq!(td, vec![1.0, 0.0, -2.0]);
         assert!((loss - (1.0 + 0.0 + 0.25 * 4.0) / 1.75).abs() < 1e-12);
     }

@@ -38,7 +38,13 @@ pub enum TrainError {
 }
 
 /// The learned deployers.
-pub const LEARNED: &[&str] = &["hdnf", "hdnf_no_per", "hdnf_no_backbone", "maddpg", "matd3_2d"];
+pub const LEARNED: &[&str] = &[
+    "hdnf",
+    "hdnf_no_per",
+    "hdnf_no_backbone",
+    "maddpg",
+    "matd3_2d",
+];
 
 /// The update rule.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -75,13 +81,35 @@ impl std::str::FromStr for Variant {
 impl Variant {
     /// The variant called `name`.
     pub fn by_name(name: &str) -> Result<Variant, TrainError> {
-        let base = Variant { name: "hdnf", rule: Rule::Matd3, per: true, shared_backbone: true, planar: false };
+        let base = Variant {
+            name: "hdnf",
+            rule: Rule::Matd3,
+            per: true,
+            shared_backbone: true,
+            planar: false,
+        };
         Ok(match name {
             "hdnf" => base,
-            "hdnf_no_per" => Variant { name: "hdnf_no_per", per: false, ..base },
-            "hdnf_no_backbone" => Variant { name: "hdnf_no_backbone", shared_backbone: false, ..base },
-            "maddpg" => Variant { name: "maddpg", rule: Rule::Maddpg, ..base },
-            "matd3_2d" => Variant { name: "matd3_2d", planar: true, ..base },
+            "hdnf_no_per" => Variant {
+                name: "hdnf_no_per",
+                per: false,
+                ..base
+            },
+            "hdnf_no_backbone" => Variant {
+                name: "hdnf_no_backbone",
+                shared_backbone: false,
+                ..base
+            },
+            "maddpg" => Variant {
+                name: "maddpg",
+                rule: Rule::Maddpg,
+                ..base
+            },
+            "matd3_2d" => Variant {
+                name: "matd3_2d",
+                planar: true,
+                ..base
+            },
             other => return Err(TrainError::UnknownDeployer(other.to_string())),
         })
     }
@@ -237,7 +265,13 @@ impl TrainConfig {
                 guide: hdnf_core::env::Guide::Voronoi,
                 ..EnvConfig::default()
             },
-            configs: vec![(3000.0, 15), (3500.0, 20), (4000.0, 25), (4500.0, 30), (5000.0, 35)],
+            configs: vec![
+                (3000.0, 15),
+                (3500.0, 20),
+                (4000.0, 25),
+                (4500.0, 30),
+                (5000.0, 35),
+            ],
             tasks: 30,
             slots: 35,
             actor_lr: 1e-4,
@@ -247,7 +281,14 @@ impl TrainConfig {
             sigma: 0.2,
             sigma_final: 0.2,
             sigma_decay_episodes: 300,
-            td3: if variant.rule == Rule::Maddpg { Td3Config { policy_delay: 1, ..Td3Config::default() } } else { Td3Config::default() },
+            td3: if variant.rule == Rule::Maddpg {
+                Td3Config {
+                    policy_delay: 1,
+                    ..Td3Config::default()
+                }
+            } else {
+                Td3Config::default()
+            },
             reward_scale: 0.1,
             warmup: 256,
             validate_every: 10,
@@ -276,13 +317,23 @@ impl TrainConfig {
             hidden: self.hidden,
             grid_hidden: 32,
             head_hidden: 32,
-            per_agent: if self.variant.shared_backbone { None } else { Some(self.slots) },
+            per_agent: if self.variant.shared_backbone {
+                None
+            } else {
+                Some(self.slots)
+            },
         }
     }
 
     fn critic_spec(&self) -> CriticSpec {
         let g = self.env.grid_side;
-        CriticSpec { obs_dim: obs_dim(&self.env), grid_len: 3 * g * g, hidden: self.critic_hidden, grid_hidden: 32, slots: self.slots }
+        CriticSpec {
+            obs_dim: obs_dim(&self.env),
+            grid_len: 3 * g * g,
+            hidden: self.critic_hidden,
+            grid_hidden: 32,
+            slots: self.slots,
+        }
     }
 }
 
@@ -393,9 +444,15 @@ impl EpisodeLog {
             self.deployed,
             self.updates,
             self.wall_s,
-            self.val_reward.map(|v| format!("{v:.6}")).unwrap_or_default(),
-            self.val_success.map(|v| format!("{v:.6}")).unwrap_or_default(),
-            self.val_outage_slots.map(|v| format!("{v:.1}")).unwrap_or_default()
+            self.val_reward
+                .map(|v| format!("{v:.6}"))
+                .unwrap_or_default(),
+            self.val_success
+                .map(|v| format!("{v:.6}"))
+                .unwrap_or_default(),
+            self.val_outage_slots
+                .map(|v| format!("{v:.1}"))
+                .unwrap_or_default()
         )
     }
 
@@ -408,14 +465,21 @@ impl EpisodeLog {
         let want: Vec<&str> = CSV_HEADER.split(',').collect();
         // Every column the writer writes, in its order; the optional ones may be missing at the end.
         let optional = ["val_success", "val_outage_slots"];
-        if header.len() > want.len() || header != want[..header.len()] || want[header.len()..].iter().any(|c| !optional.contains(c)) {
+        if header.len() > want.len()
+            || header != want[..header.len()]
+            || want[header.len()..].iter().any(|c| !optional.contains(c))
+        {
             return Err("not an hdnf training log (its header is not the writer's)".into());
         }
         let mut out = Vec::new();
         for (i, line) in lines.enumerate() {
             let f: Vec<&str> = line.split(',').collect();
             let bad = |col: &str| format!("line {}: bad {col}", i + 2);
-            let at = |col: &str| f.get(want.iter().position(|c| *c == col).unwrap_or(usize::MAX)).copied().unwrap_or("");
+            let at = |col: &str| {
+                f.get(want.iter().position(|c| *c == col).unwrap_or(usize::MAX))
+                    .copied()
+                    .unwrap_or("")
+            };
             let num = |col: &str| at(col).parse::<f64>().map_err(|_| bad(col));
             let int = |col: &str| at(col).parse::<u64>().map_err(|_| bad(col));
             let opt = |col: &str| match at(col) {
@@ -484,7 +548,11 @@ impl Trainer {
         let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
         let actor = Actor::new(cfg.actor_spec(), &mut rng, &dev)?;
         let actor_t = actor.with_params(actor.params.deep_clone()?)?;
-        let n_critics = if cfg.variant.rule == Rule::Matd3 { 2 } else { 1 };
+        let n_critics = if cfg.variant.rule == Rule::Matd3 {
+            2
+        } else {
+            1
+        };
         let mut critics = Vec::new();
         for _ in 0..n_critics {
             let c = Critic::new(cfg.critic_spec(), &mut rng, &dev)?;
@@ -495,11 +563,30 @@ impl Trainer {
         let actor_opt = Adam::new(&actor.params, cfg.actor_lr)?;
         let replay = PrioritizedReplay::new(per_config(&cfg));
         let best = actor.with_params(actor.params.deep_clone()?)?;
-        Ok(Trainer { actor, actor_t, critics, actor_opt, replay, rng, episode: 0, updates: 0, wall_before_s: 0.0, best, best_val: f64::NEG_INFINITY, best_episode: 0, dev, cfg })
+        Ok(Trainer {
+            actor,
+            actor_t,
+            critics,
+            actor_opt,
+            replay,
+            rng,
+            episode: 0,
+            updates: 0,
+            wall_before_s: 0.0,
+            best,
+            best_val: f64::NEG_INFINITY,
+            best_episode: 0,
+            dev,
+            cfg,
+        })
     }
 
     fn layout(&self) -> Layout {
-        Layout::new(self.cfg.slots, obs_dim(&self.cfg.env), 3 * self.cfg.env.grid_side * self.cfg.env.grid_side)
+        Layout::new(
+            self.cfg.slots,
+            obs_dim(&self.cfg.env),
+            3 * self.cfg.env.grid_side * self.cfg.env.grid_side,
+        )
     }
 
     /// The actor's actions for one environment state (no noise), `[N][4]`.
@@ -515,7 +602,12 @@ impl Trainer {
         for j in 0..self.cfg.validation_scenarios.max(1) {
             for (k, &(area_m, max_bs)) in self.cfg.configs.iter().enumerate() {
                 let seed = 50_000 + k as u64 + 100 * j as u64;
-                let s = generate(&GenSpec { area_m, tasks: self.cfg.tasks, max_bs: max_bs.min(self.cfg.slots), seed });
+                let s = generate(&GenSpec {
+                    area_m,
+                    tasks: self.cfg.tasks,
+                    max_bs: max_bs.min(self.cfg.slots),
+                    seed,
+                });
                 let mut env = Env::new(&s, self.cfg.env.clone());
                 loop {
                     let a = self.act(&env.observations(), env.grid())?;
@@ -528,8 +620,13 @@ impl Trainer {
                 runs += 1;
                 if self.cfg.select == Select::PlanSuccess {
                     let fixed = Fixed(env.deployment());
-                    let r = hdnf_core::plan::plan(&s, &fixed, &hdnf_core::plan::PlanOptions::default(), &mut |_| true)
-                        .map_err(|e| TrainError::Validation(format!("seed {seed}: {e}")))?;
+                    let r = hdnf_core::plan::plan(
+                        &s,
+                        &fixed,
+                        &hdnf_core::plan::PlanOptions::default(),
+                        &mut |_| true,
+                    )
+                    .map_err(|e| TrainError::Validation(format!("seed {seed}: {e}")))?;
                     success += r.metrics.success_rate;
                     outage += r.metrics.outage_slots as f64;
                 }
@@ -557,7 +654,12 @@ impl Trainer {
         let ep = self.episode;
         let (area_m, max_bs) = self.cfg.configs[self.rng.random_range(0..self.cfg.configs.len())];
         let max_bs = max_bs.min(self.cfg.slots);
-        let s = generate(&GenSpec { area_m, tasks: self.cfg.tasks, max_bs, seed: 10_000 + self.cfg.seed * 100_000 + ep as u64 });
+        let s = generate(&GenSpec {
+            area_m,
+            tasks: self.cfg.tasks,
+            max_bs,
+            seed: 10_000 + self.cfg.seed * 100_000 + ep as u64,
+        });
         let mut env = Env::new(&s, self.cfg.env.clone());
         let lay = self.layout();
         let (mut r_sum, mut vol, mut net, mut topo) = (0.0, 0.0, 0.0, 0.0);
@@ -570,7 +672,11 @@ impl Trainer {
             for a in act.iter_mut() {
                 for (k, x) in a.iter_mut().enumerate() {
                     let noisy = *x + sigma * gaussian(&mut self.rng);
-                    *x = if k < 3 { noisy.clamp(-1.0, 1.0) } else { noisy.clamp(0.0, 1.0) };
+                    *x = if k < 3 {
+                        noisy.clamp(-1.0, 1.0)
+                    } else {
+                        noisy.clamp(0.0, 1.0)
+                    };
                 }
             }
             let step = env.step(&act);
@@ -581,7 +687,15 @@ impl Trainer {
             net += step.terms.net;
             topo += step.terms.topo;
             let terminal = step.done && !self.cfg.bootstrap_time_limit;
-            self.replay.push(lay.pack(&obs, &act, &grid, step.reward * self.cfg.reward_scale, terminal, &obs2, &grid2));
+            self.replay.push(lay.pack(
+                &obs,
+                &act,
+                &grid,
+                step.reward * self.cfg.reward_scale,
+                terminal,
+                &obs2,
+                &grid2,
+            ));
             if self.replay.len() >= self.cfg.warmup.max(self.cfg.batch) {
                 self.update()?;
             }
@@ -620,9 +734,16 @@ impl Trainer {
         let lay = self.layout();
         let b = self.cfg.batch;
         let picks = self.replay.sample(b, self.updates, &mut self.rng);
-        let items: Vec<&[f32]> = picks.iter().filter_map(|p| self.replay.get(p.index).map(|t| &t[..])).collect();
+        let items: Vec<&[f32]> = picks
+            .iter()
+            .filter_map(|p| self.replay.get(p.index).map(|t| &t[..]))
+            .collect();
         let batch = lay.unpack(&items, &self.dev)?;
-        let w = Tensor::from_vec(picks.iter().map(|p| p.weight as f32).collect::<Vec<_>>(), (b, 1), &self.dev)?;
+        let w = Tensor::from_vec(
+            picks.iter().map(|p| p.weight as f32).collect::<Vec<_>>(),
+            (b, 1),
+            &self.dev,
+        )?;
 
         // Targets, off the graph.
         let mu_next = self.actor_t.forward(&batch.obs2, &batch.grid2)?.detach();
@@ -633,7 +754,8 @@ impl Trainer {
                 *x = if k % 4 < 3 {
                     td3::smoothed_action(*x as f64, eps, &self.cfg.td3) as f32
                 } else {
-                    (*x as f64 + eps.clamp(-self.cfg.td3.noise_clip, self.cfg.td3.noise_clip)).clamp(0.0, 1.0) as f32
+                    (*x as f64 + eps.clamp(-self.cfg.td3.noise_clip, self.cfg.td3.noise_clip))
+                        .clamp(0.0, 1.0) as f32
                 };
             }
             Tensor::from_vec(v, mu_next.shape(), &self.dev)?
@@ -643,13 +765,22 @@ impl Trainer {
         let q_next: Vec<Vec<f32>> = self
             .critics
             .iter()
-            .map(|(_, ct, _)| ct.forward(&batch.obs2, &next_act, &batch.mask, &batch.grid2).and_then(|q| q.flatten_all()?.to_vec1::<f32>()))
+            .map(|(_, ct, _)| {
+                ct.forward(&batch.obs2, &next_act, &batch.mask, &batch.grid2)
+                    .and_then(|q| q.flatten_all()?.to_vec1::<f32>())
+            })
             .collect::<Result<_, _>>()?;
         let y: Vec<f32> = (0..b)
             .map(|i| {
                 let (r, done) = (batch.r[i] as f64, batch.done[i]);
                 let yi = if q_next.len() == 2 {
-                    td3::td3_target(r, done, self.cfg.td3.gamma, q_next[0][i] as f64, q_next[1][i] as f64)
+                    td3::td3_target(
+                        r,
+                        done,
+                        self.cfg.td3.gamma,
+                        q_next[0][i] as f64,
+                        q_next[1][i] as f64,
+                    )
                 } else {
                     td3::ddpg_target(r, done, self.cfg.td3.gamma, q_next[0][i] as f64)
                 };
@@ -665,7 +796,12 @@ impl Trainer {
             let q = c.forward(&batch.obs, &batch.act, &batch.mask, &batch.grid)?;
             let err = q.sub(&y)?;
             if k == 0 {
-                td = err.flatten_all()?.to_vec1::<f32>()?.into_iter().map(f64::from).collect();
+                td = err
+                    .flatten_all()?
+                    .to_vec1::<f32>()?
+                    .into_iter()
+                    .map(f64::from)
+                    .collect();
             }
             let per = if self.cfg.huber {
                 // 0.5·q² + (|e| − q), q = min(|e|, 1)
@@ -693,10 +829,16 @@ impl Trainer {
 
         if td3::policy_update_due(self.updates, self.cfg.td3.policy_delay) {
             let a = self.actor.forward(&batch.obs, &batch.grid)?;
-            let q = self.critics[0].0.forward(&batch.obs, &a, &batch.mask, &batch.grid)?;
+            let q = self.critics[0]
+                .0
+                .forward(&batch.obs, &a, &batch.mask, &batch.grid)?;
             let mut loss = q.mean_all()?.neg()?;
             if self.cfg.action_reg > 0.0 {
-                let v2 = a.narrow(2, 0, 3)?.sqr()?.broadcast_mul(&batch.mask)?.sum_all()?;
+                let v2 = a
+                    .narrow(2, 0, 3)?
+                    .sqr()?
+                    .broadcast_mul(&batch.mask)?
+                    .sum_all()?;
                 let n = batch.mask.sum_all()?.to_vec0::<f32>()?.max(1.0) as f64 * 3.0;
                 loss = loss.add(&v2.affine(self.cfg.action_reg / n, 0.0)?)?;
             }
@@ -741,7 +883,8 @@ impl Trainer {
         candle_core::safetensors::save(&map, dir.join("weights.safetensors"))?;
 
         let (items, leaves, next, max_priority) = self.replay.parts();
-        let mut bytes = Vec::with_capacity(items.iter().map(|t| t.len() * 4).sum::<usize>() + leaves.len() * 8);
+        let mut bytes =
+            Vec::with_capacity(items.iter().map(|t| t.len() * 4).sum::<usize>() + leaves.len() * 8);
         for t in items {
             for x in t.iter() {
                 bytes.extend_from_slice(&x.to_le_bytes());
@@ -768,7 +911,10 @@ impl Trainer {
             "replay_max_priority": max_priority,
             "adam_t": std::iter::once(self.actor_opt.t).chain(self.critics.iter().map(|c| c.2.t)).collect::<Vec<_>>(),
         });
-        std::fs::write(dir.join("state.json"), serde_json::to_vec_pretty(&state).unwrap_or_default())?;
+        std::fs::write(
+            dir.join("state.json"),
+            serde_json::to_vec_pretty(&state).unwrap_or_default(),
+        )?;
         Ok(())
     }
 
@@ -776,13 +922,19 @@ impl Trainer {
     /// seed.
     pub fn load_checkpoint(&mut self, dir: &Path) -> Result<(), TrainError> {
         let bad = |m: String| TrainError::Checkpoint(m);
-        let state: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.join("state.json"))?).map_err(|e| bad(e.to_string()))?;
+        let state: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(dir.join("state.json"))?)
+                .map_err(|e| bad(e.to_string()))?;
         if state["variant"] != self.cfg.variant.name || state["seed"] != self.cfg.seed {
-            return Err(bad(format!("it is for {} with seed {}, not {} with seed {}", state["variant"], state["seed"], self.cfg.variant.name, self.cfg.seed)));
+            return Err(bad(format!(
+                "it is for {} with seed {}, not {} with seed {}",
+                state["variant"], state["seed"], self.cfg.variant.name, self.cfg.seed
+            )));
         }
         // Its best score compares only with scores of the same ranking (checkpoints from before
         // the ranking was recorded ranked by the return on one scenario per configuration).
-        let select: Select = serde_json::from_value(state["select"].clone()).unwrap_or(Select::Return);
+        let select: Select =
+            serde_json::from_value(state["select"].clone()).unwrap_or(Select::Return);
         let scenarios = state["validation_scenarios"].as_u64().unwrap_or(1) as usize;
         if (select, scenarios.max(1)) != (self.cfg.select, self.cfg.validation_scenarios.max(1)) {
             return Err(bad(format!(
@@ -793,7 +945,9 @@ impl Trainer {
         let map = candle_core::safetensors::load(dir.join("weights.safetensors"), &self.dev)?;
         let restore = |prefix: &str, p: &Params| -> Result<(), TrainError> {
             for (n, v) in &p.vars {
-                let t = map.get(&format!("{prefix}.{n}")).ok_or_else(|| bad(format!("missing {prefix}.{n}")))?;
+                let t = map
+                    .get(&format!("{prefix}.{n}"))
+                    .ok_or_else(|| bad(format!("missing {prefix}.{n}")))?;
                 v.set(t)?;
             }
             Ok(())
@@ -805,18 +959,33 @@ impl Trainer {
             restore(&format!("critic{k}"), &c.params)?;
             restore(&format!("critic{k}_t"), &ct.params)?;
         }
-        let adam_t: Vec<u64> = serde_json::from_value(state["adam_t"].clone()).map_err(|e| bad(e.to_string()))?;
+        let adam_t: Vec<u64> =
+            serde_json::from_value(state["adam_t"].clone()).map_err(|e| bad(e.to_string()))?;
         let restore_opt = |prefix: &str, o: &mut Adam, t: u64| -> Result<(), TrainError> {
             for k in 0..o.m.len() {
-                o.m[k] = map.get(&format!("{prefix}.m.{k}")).cloned().ok_or_else(|| bad(format!("missing {prefix}.m.{k}")))?;
-                o.v[k] = map.get(&format!("{prefix}.v.{k}")).cloned().ok_or_else(|| bad(format!("missing {prefix}.v.{k}")))?;
+                o.m[k] = map
+                    .get(&format!("{prefix}.m.{k}"))
+                    .cloned()
+                    .ok_or_else(|| bad(format!("missing {prefix}.m.{k}")))?;
+                o.v[k] = map
+                    .get(&format!("{prefix}.v.{k}"))
+                    .cloned()
+                    .ok_or_else(|| bad(format!("missing {prefix}.v.{k}")))?;
             }
             o.t = t;
             Ok(())
         };
-        restore_opt("adam_actor", &mut self.actor_opt, adam_t.first().copied().unwrap_or(0))?;
+        restore_opt(
+            "adam_actor",
+            &mut self.actor_opt,
+            adam_t.first().copied().unwrap_or(0),
+        )?;
         for (k, (_, _, o)) in self.critics.iter_mut().enumerate() {
-            restore_opt(&format!("adam_critic{k}"), o, adam_t.get(k + 1).copied().unwrap_or(0))?;
+            restore_opt(
+                &format!("adam_critic{k}"),
+                o,
+                adam_t.get(k + 1).copied().unwrap_or(0),
+            )?;
         }
         let len = state["replay_len"].as_u64().unwrap_or(0) as usize;
         let tl = self.layout().len();
@@ -828,13 +997,26 @@ impl Trainer {
             return Err(bad("replay.bin has the wrong size".into()));
         }
         let (fb, lb) = bytes.split_at(len * tl * 4);
-        let floats: Vec<f32> = fb.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
-        let items: Vec<Transition> = floats.chunks_exact(tl).map(|c| c.to_vec().into_boxed_slice()).collect();
-        let leaves: Vec<f64> = lb.chunks_exact(8).map(|c| f64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]])).collect();
+        let floats: Vec<f32> = fb
+            .chunks_exact(4)
+            .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+            .collect();
+        let items: Vec<Transition> = floats
+            .chunks_exact(tl)
+            .map(|c| c.to_vec().into_boxed_slice())
+            .collect();
+        let leaves: Vec<f64> = lb
+            .chunks_exact(8)
+            .map(|c| f64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]))
+            .collect();
         let next = state["replay_next"].as_u64().unwrap_or(0) as usize;
         let maxp = state["replay_max_priority"].as_f64().unwrap_or(1.0);
-        self.replay = PrioritizedReplay::from_parts(per_config(&self.cfg), items, &leaves, next, maxp);
-        let pos: u128 = state["rng_word_pos"].as_str().and_then(|s| s.parse().ok()).ok_or_else(|| bad("rng_word_pos".into()))?;
+        self.replay =
+            PrioritizedReplay::from_parts(per_config(&self.cfg), items, &leaves, next, maxp);
+        let pos: u128 = state["rng_word_pos"]
+            .as_str()
+            .and_then(|s| s.parse().ok())
+            .ok_or_else(|| bad("rng_word_pos".into()))?;
         self.rng.set_word_pos(pos);
         self.episode = state["episode"].as_u64().unwrap_or(0) as usize;
         self.updates = state["updates"].as_u64().unwrap_or(0);
@@ -898,23 +1080,41 @@ impl hdnf_core::deploy::Deployer for Fixed {
     fn name(&self) -> &str {
         "validation"
     }
-    fn deploy(&self, _: &hdnf_core::deploy::DeployContext<'_>, _: &mut hdnf_core::deploy::SnapshotFn<'_>) -> Result<Vec<[f64; 3]>, hdnf_core::deploy::DeployError> {
+    fn deploy(
+        &self,
+        _: &hdnf_core::deploy::DeployContext<'_>,
+        _: &mut hdnf_core::deploy::SnapshotFn<'_>,
+    ) -> Result<Vec<[f64; 3]>, hdnf_core::deploy::DeployError> {
         Ok(self.0.clone())
     }
 }
 
 /// The actor's actions for one state: observations `[N][D]` and the grid, `[N][4]`.
-pub fn policy_actions(actor: &Actor, obs: &[Vec<f64>], grid: &[f64], dev: &Device) -> Result<Vec<[f64; 4]>, TrainError> {
+pub fn policy_actions(
+    actor: &Actor,
+    obs: &[Vec<f64>],
+    grid: &[f64],
+    dev: &Device,
+) -> Result<Vec<[f64; 4]>, TrainError> {
     let n = obs.len();
     if n == 0 {
         return Ok(Vec::new());
     }
     let d = actor.spec.obs_dim;
-    let flat: Vec<f32> = obs.iter().flat_map(|o| o.iter().map(|&x| x as f32)).collect();
+    let flat: Vec<f32> = obs
+        .iter()
+        .flat_map(|o| o.iter().map(|&x| x as f32))
+        .collect();
     let o = tensor3(&flat, 1, n, d, dev)?;
-    let g = Tensor::from_vec(grid.iter().map(|&x| x as f32).collect::<Vec<_>>(), (1, grid.len()), dev)?;
+    let g = Tensor::from_vec(
+        grid.iter().map(|&x| x as f32).collect::<Vec<_>>(),
+        (1, grid.len()),
+        dev,
+    )?;
     let a = actor.forward(&o, &g)?.flatten_all()?.to_vec1::<f32>()?;
-    Ok(a.chunks_exact(4).map(|c| [c[0] as f64, c[1] as f64, c[2] as f64, c[3] as f64]).collect())
+    Ok(a.chunks_exact(4)
+        .map(|c| [c[0] as f64, c[1] as f64, c[2] as f64, c[3] as f64])
+        .collect())
 }
 
 /// A standard normal draw (Box–Muller).
@@ -953,7 +1153,16 @@ impl Layout {
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn pack(&self, obs: &[Vec<f64>], act: &[[f64; 4]], grid: &[f64], r: f64, done: bool, obs2: &[Vec<f64>], grid2: &[f64]) -> Transition {
+    fn pack(
+        &self,
+        obs: &[Vec<f64>],
+        act: &[[f64; 4]],
+        grid: &[f64],
+        r: f64,
+        done: bool,
+        obs2: &[Vec<f64>],
+        grid2: &[f64],
+    ) -> Transition {
         let mut t = vec![0f32; self.len()];
         let mut off = 0;
         let put_obs = |t: &mut [f32], off: usize, obs: &[Vec<f64>]| {
@@ -1044,7 +1253,11 @@ pub struct RunPaths {
 impl RunPaths {
     /// `models/NAME.onnx` → `models/NAME.csv` and `models/NAME.ckpt/`.
     pub fn beside(onnx: &Path) -> RunPaths {
-        RunPaths { onnx: onnx.to_path_buf(), log: onnx.with_extension("csv"), checkpoint: onnx.with_extension("ckpt") }
+        RunPaths {
+            onnx: onnx.to_path_buf(),
+            log: onnx.with_extension("csv"),
+            checkpoint: onnx.with_extension("ckpt"),
+        }
     }
 }
 
@@ -1068,7 +1281,13 @@ pub struct Summary {
 /// Trains (or, with `resume` and a checkpoint present, continues), logging each episode to
 /// `paths.log` and `on_episode`, checkpointing every `checkpoint_every` episodes and at the end,
 /// then exports the actor to `paths.onnx`.
-pub fn run(cfg: TrainConfig, paths: &RunPaths, resume: bool, checkpoint_every: usize, on_episode: &mut dyn FnMut(&EpisodeLog)) -> Result<Summary, TrainError> {
+pub fn run(
+    cfg: TrainConfig,
+    paths: &RunPaths,
+    resume: bool,
+    checkpoint_every: usize,
+    on_episode: &mut dyn FnMut(&EpisodeLog),
+) -> Result<Summary, TrainError> {
     use std::io::Write;
     let mut t = Trainer::new(cfg)?;
     let mut lines: Vec<String> = Vec::new();
@@ -1089,7 +1308,12 @@ pub fn run(cfg: TrainConfig, paths: &RunPaths, resume: bool, checkpoint_every: u
                 .collect();
         }
         if lines.len() != t.episode {
-            return Err(TrainError::Checkpoint(format!("{} holds {} episodes, the checkpoint {}", paths.log.display(), lines.len(), t.episode)));
+            return Err(TrainError::Checkpoint(format!(
+                "{} holds {} episodes, the checkpoint {}",
+                paths.log.display(),
+                lines.len(),
+                t.episode
+            )));
         }
     }
     if let Some(dir) = paths.log.parent().filter(|d| !d.as_os_str().is_empty()) {
@@ -1100,7 +1324,8 @@ pub fn run(cfg: TrainConfig, paths: &RunPaths, resume: bool, checkpoint_every: u
     for l in &lines {
         writeln!(log, "{l}")?;
     }
-    let kept = EpisodeLog::read_log(&format!("{CSV_HEADER}\n{}", lines.join("\n"))).map_err(|e| TrainError::Checkpoint(format!("{}: {e}", paths.log.display())))?;
+    let kept = EpisodeLog::read_log(&format!("{CSV_HEADER}\n{}", lines.join("\n")))
+        .map_err(|e| TrainError::Checkpoint(format!("{}: {e}", paths.log.display())))?;
     let mut rewards: Vec<f64> = kept.iter().map(|e| e.reward).collect();
     let started = std::time::Instant::now();
     let mut wall_s = t.wall_before_s;
@@ -1126,15 +1351,27 @@ pub fn run(cfg: TrainConfig, paths: &RunPaths, resume: bool, checkpoint_every: u
     }
     t.save_checkpoint(&paths.checkpoint, wall_s)?;
     // The best validated actor, or the last one if no validation ran.
-    let chosen = if t.best_val.is_finite() { &t.best } else { &t.actor };
+    let chosen = if t.best_val.is_finite() {
+        &t.best
+    } else {
+        &t.actor
+    };
     let model = crate::onnx::export(chosen, &metadata(&t, wall_s))?;
     if let Some(dir) = paths.onnx.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)?;
     }
     std::fs::write(&paths.onnx, crate::onnx::to_bytes(&model))?;
     let tail = (rewards.len() / 10).max(1);
-    let final_reward = rewards.iter().rev().take(tail).sum::<f64>() / tail.min(rewards.len()).max(1) as f64;
-    Ok(Summary { episodes: t.episode, updates: t.updates, wall_s, final_reward, best_val: t.best_val, best_episode: t.best_episode })
+    let final_reward =
+        rewards.iter().rev().take(tail).sum::<f64>() / tail.min(rewards.len()).max(1) as f64;
+    Ok(Summary {
+        episodes: t.episode,
+        updates: t.updates,
+        wall_s,
+        final_reward,
+        best_val: t.best_val,
+        best_episode: t.best_episode,
+    })
 }
 
 /// The `hdnf.*` metadata of an exported policy.
@@ -1147,8 +1384,15 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
         ("seed", c.seed.to_string()),
         ("train_wall_s", format!("{wall_s:.1}")),
         ("selected_by", {
-            let by = if c.select == Select::Return { "return" } else { "task success" };
-            format!("validation {by}, {} scenarios", c.validation_scenarios.max(1) * c.configs.len())
+            let by = if c.select == Select::Return {
+                "return"
+            } else {
+                "task success"
+            };
+            format!(
+                "validation {by}, {} scenarios",
+                c.validation_scenarios.max(1) * c.configs.len()
+            )
         }),
         ("best_validation_score", format!("{:.4}", t.best_val)),
         ("best_validation_episode", t.best_episode.to_string()),
@@ -1159,12 +1403,38 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
         ("planar", c.env.planar.to_string()),
         ("guide", c.env.guide.to_string()),
         ("end_to_end", c.env.end_to_end.to_string()),
-        ("start_pitch_m", c.env.start_pitch_m.map(|p| p.to_string()).unwrap_or_default()),
+        (
+            "start_pitch_m",
+            c.env
+                .start_pitch_m
+                .map(|p| p.to_string())
+                .unwrap_or_default(),
+        ),
         ("slots", c.slots.to_string()),
         ("priority_cap", c.priority_cap.to_string()),
         ("bootstrap_time_limit", c.bootstrap_time_limit.to_string()),
-        ("actor_lr", if c.actor_lr_final == c.actor_lr { c.actor_lr.to_string() } else { format!("{} -> {} over {} episodes", c.actor_lr, c.actor_lr_final, c.actor_lr_decay_episodes) }),
-        ("sigma", if c.sigma_final == c.sigma { c.sigma.to_string() } else { format!("{} -> {} over {} episodes", c.sigma, c.sigma_final, c.sigma_decay_episodes) }),
+        (
+            "actor_lr",
+            if c.actor_lr_final == c.actor_lr {
+                c.actor_lr.to_string()
+            } else {
+                format!(
+                    "{} -> {} over {} episodes",
+                    c.actor_lr, c.actor_lr_final, c.actor_lr_decay_episodes
+                )
+            },
+        ),
+        (
+            "sigma",
+            if c.sigma_final == c.sigma {
+                c.sigma.to_string()
+            } else {
+                format!(
+                    "{} -> {} over {} episodes",
+                    c.sigma, c.sigma_final, c.sigma_decay_episodes
+                )
+            },
+        ),
     ]
     .into_iter()
     .map(|(k, v)| (k.to_string(), v))

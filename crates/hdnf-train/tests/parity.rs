@@ -33,8 +33,19 @@ fn max_diff(actor: &Actor, policy: &Policy, seed: u64) -> f64 {
         let grid: Vec<f64> = (0..gl).map(|_| rng.random::<f64>()).collect();
         let flat: Vec<f32> = obs.iter().flatten().map(|&x| x as f32).collect();
         let o = Tensor::from_vec(flat, (1, n, d), &dev).unwrap();
-        let g = Tensor::from_vec(grid.iter().map(|&x| x as f32).collect::<Vec<_>>(), (1, gl), &dev).unwrap();
-        let c: Vec<f32> = actor.forward(&o, &g).unwrap().flatten_all().unwrap().to_vec1().unwrap();
+        let g = Tensor::from_vec(
+            grid.iter().map(|&x| x as f32).collect::<Vec<_>>(),
+            (1, gl),
+            &dev,
+        )
+        .unwrap();
+        let c: Vec<f32> = actor
+            .forward(&o, &g)
+            .unwrap()
+            .flatten_all()
+            .unwrap()
+            .to_vec1()
+            .unwrap();
         let t = policy.actions(&obs, &grid).unwrap();
         assert_eq!(t.len(), n);
         for (i, row) in t.iter().enumerate() {
@@ -67,7 +78,8 @@ fn fresh_exports_of_each_architecture_agree() {
         let mut params = actor.params.deep_clone().unwrap();
         for (n, v) in params.vars.iter_mut() {
             if n.ends_with(".1.w") {
-                *v = candle_core::Var::from_tensor(&v.as_tensor().affine(300.0, 0.0).unwrap()).unwrap();
+                *v = candle_core::Var::from_tensor(&v.as_tensor().affine(300.0, 0.0).unwrap())
+                    .unwrap();
             }
         }
         actor = actor.with_params(params).unwrap();
@@ -77,15 +89,24 @@ fn fresh_exports_of_each_architecture_agree() {
         let meta: BTreeMap<String, String> = [
             ("planar".to_string(), cfg.env.planar.to_string()),
             ("end_to_end".to_string(), e2e.to_string()),
-            ("guide".to_string(), if e2e { "voronoi" } else { "centroid" }.to_string()),
-            ("start_pitch_m".to_string(), if e2e { "500" } else { "" }.to_string()),
+            (
+                "guide".to_string(),
+                if e2e { "voronoi" } else { "centroid" }.to_string(),
+            ),
+            (
+                "start_pitch_m".to_string(),
+                if e2e { "500" } else { "" }.to_string(),
+            ),
         ]
         .into();
         let bytes = onnx::to_bytes(&onnx::export(&actor, &meta).unwrap());
         let policy = Policy::from_bytes(name, &bytes).unwrap();
         assert_eq!(policy.meta().env.planar, cfg.env.planar);
         assert_eq!(policy.meta().env.end_to_end, e2e);
-        assert_eq!(policy.meta().env.guide == hdnf_core::env::Guide::Voronoi, e2e);
+        assert_eq!(
+            policy.meta().env.guide == hdnf_core::env::Guide::Voronoi,
+            e2e
+        );
         assert_eq!(policy.meta().env.start_pitch_m, e2e.then_some(500.0));
         // The candle actor rebuilt from the file is the same network.
         let rebuilt = onnx::actor_from_onnx(&bytes, &Device::Cpu).unwrap();

@@ -23,14 +23,25 @@ fn log(paths: &RunPaths) -> Vec<String> {
     assert_eq!(lines.next(), Some(CSV_HEADER));
     // Every column but the wall time (the 14th).
     lines
-        .map(|l| l.split(',').enumerate().filter(|(i, _)| *i != 13).map(|(_, v)| v).collect::<Vec<_>>().join(","))
+        .map(|l| {
+            l.split(',')
+                .enumerate()
+                .filter(|(i, _)| *i != 13)
+                .map(|(_, v)| v)
+                .collect::<Vec<_>>()
+                .join(",")
+        })
         .collect()
 }
 
 fn weights(paths: &RunPaths) -> Vec<f32> {
     let bytes = std::fs::read(&paths.onnx).unwrap();
     let a = hdnf_train::onnx::actor_from_onnx(&bytes, &candle_core::Device::Cpu).unwrap();
-    a.params.vars.iter().flat_map(|(_, v)| v.flatten_all().unwrap().to_vec1::<f32>().unwrap()).collect()
+    a.params
+        .vars
+        .iter()
+        .flat_map(|(_, v)| v.flatten_all().unwrap().to_vec1::<f32>().unwrap())
+        .collect()
 }
 
 #[test]
@@ -45,7 +56,11 @@ fn same_seed_same_run_and_resume_is_exact() {
         assert_eq!(s.episodes, 8);
         assert!(s.updates > 0, "{name}: the learner never updated");
         train::run(small(name, 8), &b, false, 0, &mut |_| {}).unwrap();
-        assert_eq!(log(&a), log(&b), "{name}: the same seed gives the same episodes");
+        assert_eq!(
+            log(&a),
+            log(&b),
+            "{name}: the same seed gives the same episodes"
+        );
         assert_eq!(weights(&a), weights(&b), "{name}: and the same policy");
         // A run of 6 episodes (the learner updates from the 5th; a checkpoint at the end),
         // resumed to 8: every schedule (σ, the actor's learning rate, PER's β) depends on the
@@ -53,9 +68,17 @@ fn same_seed_same_run_and_resume_is_exact() {
         train::run(small(name, 6), &c, false, 0, &mut |_| {}).unwrap();
         let mut seen = Vec::new();
         let s = train::run(small(name, 8), &c, true, 0, &mut |e| seen.push(e.episode)).unwrap();
-        assert_eq!(seen, vec![7, 8], "{name}: resume starts after the checkpoint");
+        assert_eq!(
+            seen,
+            vec![7, 8],
+            "{name}: resume starts after the checkpoint"
+        );
         assert_eq!(s.episodes, 8);
-        assert_eq!(log(&a), log(&c), "{name}: resuming gives the uninterrupted run");
+        assert_eq!(
+            log(&a),
+            log(&c),
+            "{name}: resuming gives the uninterrupted run"
+        );
         assert_eq!(weights(&a), weights(&c), "{name}: and its policy");
         // A different seed gives a different run.
         let d = RunPaths::beside(&dir.join(format!("d/{name}.onnx")));
@@ -73,12 +96,14 @@ fn a_checkpoint_of_another_run_is_refused() {
     let _ = std::fs::remove_dir_all(&dir);
     let p = RunPaths::beside(&dir.join("x.onnx"));
     train::run(small("hdnf", 2), &p, false, 0, &mut |_| {}).unwrap();
-    let err = train::run(small("maddpg", 3), &p, true, 0, &mut |_| {}).err().expect("a checkpoint of hdnf cannot resume maddpg");
+    let err = train::run(small("maddpg", 3), &p, true, 0, &mut |_| {})
+        .expect_err("a checkpoint of hdnf cannot resume maddpg");
     assert!(err.to_string().contains("checkpoint"), "{err}");
     // Nor one whose actors were ranked otherwise: its best score would not compare.
     let mut by_return = small("hdnf", 3);
     by_return.select = hdnf_train::train::Select::Return;
-    let err = train::run(by_return, &p, true, 0, &mut |_| {}).err().expect("a checkpoint ranked by task success cannot resume a run ranked by return");
+    let err = train::run(by_return, &p, true, 0, &mut |_| {})
+        .expect_err("a checkpoint ranked by task success cannot resume a run ranked by return");
     assert!(err.to_string().contains("--select"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -90,8 +115,21 @@ fn the_log_and_the_policy_follow_their_contracts() {
     let p = RunPaths::beside(&dir.join("matd3_2d.onnx"));
     train::run(small("matd3_2d", 3), &p, false, 0, &mut |_| {}).unwrap();
     let text = std::fs::read_to_string(&p.log).unwrap();
-    let rows: Vec<Vec<f64>> =
-        text.lines().skip(1).map(|l| l.split(',').map(|v| if v.is_empty() { f64::NAN } else { v.parse().unwrap() }).collect()).collect();
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .map(|v| {
+                    if v.is_empty() {
+                        f64::NAN
+                    } else {
+                        v.parse().unwrap()
+                    }
+                })
+                .collect()
+        })
+        .collect();
     assert_eq!(rows.len(), 3);
     for (i, r) in rows.iter().enumerate() {
         assert_eq!(r.len(), CSV_HEADER.split(',').count());
@@ -104,13 +142,32 @@ fn the_log_and_the_policy_follow_their_contracts() {
     // The last episode carries the validation return, and the task success and outage slots
     // of the validation plans (the actors are ranked by those by default).
     assert!(rows[2][14].is_finite() && rows[0][14].is_nan());
-    assert!((0.0..=1.0).contains(&rows[2][15]) && rows[0][15].is_nan(), "{:?}", rows[2]);
+    assert!(
+        (0.0..=1.0).contains(&rows[2][15]) && rows[0][15].is_nan(),
+        "{:?}",
+        rows[2]
+    );
     assert!(rows[2][16] >= 0.0 && rows[0][16].is_nan(), "{:?}", rows[2]);
-    let model = <tract_onnx::pb::ModelProto as prost::Message>::decode(&std::fs::read(&p.onnx).unwrap()[..]).unwrap();
-    let meta: std::collections::BTreeMap<String, String> = model.metadata_props.iter().map(|e| (e.key.clone(), e.value.clone())).collect();
-    assert_eq!(meta.get("hdnf.best_validation_episode").map(String::as_str), Some("3"));
-    assert!(meta.get("hdnf.selected_by").is_some_and(|s| s.starts_with("validation task success")), "{meta:?}");
-    let policy = hdnf_policy::Policy::from_bytes("matd3_2d", &std::fs::read(&p.onnx).unwrap()).unwrap();
+    let model = <tract_onnx::pb::ModelProto as prost::Message>::decode(
+        &std::fs::read(&p.onnx).unwrap()[..],
+    )
+    .unwrap();
+    let meta: std::collections::BTreeMap<String, String> = model
+        .metadata_props
+        .iter()
+        .map(|e| (e.key.clone(), e.value.clone()))
+        .collect();
+    assert_eq!(
+        meta.get("hdnf.best_validation_episode").map(String::as_str),
+        Some("3")
+    );
+    assert!(
+        meta.get("hdnf.selected_by")
+            .is_some_and(|s| s.starts_with("validation task success")),
+        "{meta:?}"
+    );
+    let policy =
+        hdnf_policy::Policy::from_bytes("matd3_2d", &std::fs::read(&p.onnx).unwrap()).unwrap();
     assert!(policy.meta().env.planar);
     assert_eq!(policy.meta().env.t_steps, 10);
     assert_eq!(policy.meta().slots, Some(8));

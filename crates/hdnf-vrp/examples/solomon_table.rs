@@ -2,7 +2,7 @@
 //! against the best known solutions.
 //!
 //! ```text
-//! cargo run --release -p hdnf-vrp --example solomon_table -- /work/shared/data/solomon [--no-local-search] [--iterations N] [--seed S]
+//! cargo run --release -p hdnf-vrp --example solomon_table -- ../shared/data/solomon [--no-local-search] [--iterations N] [--seed S]
 //! ```
 
 use std::time::Instant;
@@ -26,7 +26,9 @@ fn bks(json: &str, name: &str) -> Option<f64> {
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
-    let dir = args.next().ok_or("usage: solomon_table DIR [--no-local-search] [--iterations N] [--seed S]")?;
+    let dir = args
+        .next()
+        .ok_or("usage: solomon_table DIR [--no-local-search] [--iterations N] [--seed S]")?;
     let mut opts = Options::default();
     while let Some(a) = args.next() {
         match a.as_str() {

@@ -1,7 +1,7 @@
 //! Algorithm 1 of the paper: sequential cheapest insertion in order of urgency.
 
-use crate::problem::{Check, DEPOT, Problem, Route, leq};
 use crate::Reason;
+use crate::problem::{Check, DEPOT, Problem, Route, leq};
 
 /// Customer nodes sorted by urgency: the earliest due time first, ties by index.
 pub(crate) fn urgency_order(pb: &Problem) -> Vec<usize> {

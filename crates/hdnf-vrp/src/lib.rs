@@ -213,7 +213,10 @@ fn validate(inst: &Instance) -> Result<(), SolveError> {
     let bad = |what: String| Err(SolveError::InvalidInstance(what));
     let finite_pos = |p: [f64; 2]| p[0].is_finite() && p[1].is_finite();
     if !finite_pos(inst.depot_pos) {
-        return bad(format!("depot_pos must be finite, got {:?}", inst.depot_pos));
+        return bad(format!(
+            "depot_pos must be finite, got {:?}",
+            inst.depot_pos
+        ));
     }
     if let Some(d) = inst.depot_due_s
         && (d.is_nan() || d < 0.0)
@@ -246,7 +249,10 @@ fn validate(inst: &Instance) -> Result<(), SolveError> {
             ));
         }
         if e.battery_j.is_nan() || e.battery_j < 0.0 {
-            return bad(format!("energy.battery_j must be >= 0, got {}", e.battery_j));
+            return bad(format!(
+                "energy.battery_j must be >= 0, got {}",
+                e.battery_j
+            ));
         }
     }
     if let Objective::Hdnf {
@@ -262,11 +268,18 @@ fn validate(inst: &Instance) -> Result<(), SolveError> {
     }
     for (i, c) in inst.customers.iter().enumerate() {
         if !finite_pos(c.pos) {
-            return bad(format!("customers[{i}].pos must be finite, got {:?}", c.pos));
+            return bad(format!(
+                "customers[{i}].pos must be finite, got {:?}",
+                c.pos
+            ));
         }
         let checks = [
             ("demand", c.demand, c.demand.is_finite() && c.demand >= 0.0),
-            ("ready_s", c.ready_s, c.ready_s.is_finite() && c.ready_s >= 0.0),
+            (
+                "ready_s",
+                c.ready_s,
+                c.ready_s.is_finite() && c.ready_s >= 0.0,
+            ),
             ("due_s", c.due_s, !c.due_s.is_nan() && c.due_s >= c.ready_s),
             (
                 "service_s",
@@ -365,7 +378,12 @@ pub fn solve(inst: &Instance, opts: &Options) -> Result<Solution, SolveError> {
     unassigned.sort_by_key(|u| u.customer);
     let mut out: Vec<Vec<usize>> = routes
         .iter()
-        .map(|r| r.nodes.iter().map(|&node| pb.customer_of[node - 1]).collect())
+        .map(|r| {
+            r.nodes
+                .iter()
+                .map(|&node| pb.customer_of[node - 1])
+                .collect()
+        })
         .collect();
     out.resize(inst.vehicles, Vec::new());
     Ok(Solution {

@@ -75,9 +75,7 @@ pub fn parse_named(text: &str) -> Result<(String, Instance), ParseError> {
         .filter(|(_, l)| !l.is_empty());
     let last_line = text.lines().count() + 1;
 
-    let (_, name) = lines
-        .next()
-        .ok_or_else(|| err(1, "name", "empty file"))?;
+    let (_, name) = lines.next().ok_or_else(|| err(1, "name", "empty file"))?;
     let name = name.to_string();
 
     // The fleet: the line after the `NUMBER CAPACITY` header.
@@ -134,8 +132,7 @@ pub fn parse_named(text: &str) -> Result<(String, Instance), ParseError> {
             });
         }
     }
-    let (depot_pos, depot_due) =
-        depot.ok_or_else(|| err(last_line, "CUST NO.", "no depot row"))?;
+    let (depot_pos, depot_due) = depot.ok_or_else(|| err(last_line, "CUST NO.", "no depot row"))?;
     Ok((
         name,
         Instance {
@@ -183,10 +180,19 @@ CUST NO.  XCOORD.   YCOORD.    DEMAND   READY TIME  DUE DATE   SERVICE   TIME\r\
     #[test]
     fn errors_name_line_and_field() {
         check("", "line 1: name: empty file");
-        check("X\nVEHICLE\n", "line 3: VEHICLE NUMBER: no `NUMBER CAPACITY` header");
-        check("X\nNUMBER CAPACITY\n two 5\n", "line 3: VEHICLE NUMBER: not a non-negative integer: \"two\"");
+        check(
+            "X\nVEHICLE\n",
+            "line 3: VEHICLE NUMBER: no `NUMBER CAPACITY` header",
+        );
+        check(
+            "X\nNUMBER CAPACITY\n two 5\n",
+            "line 3: VEHICLE NUMBER: not a non-negative integer: \"two\"",
+        );
         check("X\nNUMBER CAPACITY\n 2\n", "line 3: CAPACITY: missing");
-        check("X\nNUMBER CAPACITY\n 2 5\nCUSTOMER\nCUST NO.\n", "line 6: CUST NO.: no depot row");
+        check(
+            "X\nNUMBER CAPACITY\n 2 5\nCUSTOMER\nCUST NO.\n",
+            "line 6: CUST NO.: no depot row",
+        );
         check(
             "X\nNUMBER CAPACITY\n 2 5\nCUST NO.\n0 0 0 0 0 10 0\n1 1 1 1 0 abc 0\n",
             "line 6: DUE DATE: not a number: \"abc\"",

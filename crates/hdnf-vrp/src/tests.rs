@@ -111,8 +111,16 @@ fn opts(strict: bool, local_search: bool) -> Options {
 fn check_solve(input: &str, strict: bool, expect: &str) {
     let inst = tiny(input);
     let (plain, ls) = expect.split_once(" | ").unwrap_or((expect, expect));
-    assert_eq!(render_solution(solve(&inst, &opts(strict, false))), plain, "insertion only:\n{input}");
-    assert_eq!(render_solution(solve(&inst, &opts(strict, true))), ls, "local search:\n{input}");
+    assert_eq!(
+        render_solution(solve(&inst, &opts(strict, false))),
+        plain,
+        "insertion only:\n{input}"
+    );
+    assert_eq!(
+        render_solution(solve(&inst, &opts(strict, true))),
+        ls,
+        "local search:\n{input}"
+    );
 }
 
 fn check_schedule(input: &str, route: &[usize], expect: &str) {
@@ -185,9 +193,14 @@ fn energy_of_both_models() {
 #[test]
 fn insertion_energy_delta_matches_recomputation() {
     for model in ["carried", "linear"] {
-        let inst = tiny(&format!("{TWO_STOPS}\nc 6 2 0.5 0 100 0\nenergy {model} 10 1e9\nobjective hdnf 1 0"));
+        let inst = tiny(&format!(
+            "{TWO_STOPS}\nc 6 2 0.5 0 100 0\nenergy {model} 10 1e9\nobjective hdnf 1 0"
+        ));
         let pb = Problem::new(&inst, &[0, 1, 2], true);
-        let mut base = Route { nodes: vec![1, 2], ..Route::default() };
+        let mut base = Route {
+            nodes: vec![1, 2],
+            ..Route::default()
+        };
         base.update(&pb);
         for p in 0..=2 {
             let delta = base.insertion_cost(&pb, p, 3, true);
@@ -232,9 +245,8 @@ fn reasons() {
     );
     // Most frequent first failure: customer 0 (more urgent) fills vehicle 0, so customer 1 fails
     // payload at its 2 positions there and time window at the 1 position of each empty vehicle.
-    let mixed = |vehicles: usize| {
-        format!("fleet {vehicles} cap 3\nc 1 0 3 0 10 0\nc 100 0 1 0 50 0")
-    };
+    let mixed =
+        |vehicles: usize| format!("fleet {vehicles} cap 3\nc 1 0 3 0 10 0\nc 100 0 1 0 50 0");
     // 2 payload vs 1 time window.
     check_solve(
         &mixed(2),
@@ -320,20 +332,56 @@ fn wait_penalty() {
 #[test]
 fn invalid_instances_are_errors() {
     let cases = [
-        ("fleet 1 cap 3\nc 1 0 NaN 0 10 0", "invalid instance: customers[0].demand must be finite and >= 0, got NaN"),
-        ("fleet 1 cap 3\nc 1 0 -1 0 10 0", "invalid instance: customers[0].demand must be finite and >= 0, got -1"),
-        ("fleet 1 cap 3\nc 1 0 1 20 10 0", "invalid instance: customers[0].due_s must be >= ready_s, got 10"),
-        ("fleet 1 cap 3\nc inf 0 1 0 10 0", "invalid instance: customers[0].pos must be finite, got [inf, 0.0]"),
-        ("fleet 0 cap 3", "invalid instance: vehicles must be between 1 and 100000, got 0"),
-        ("fleet 100001 cap 3", "invalid instance: vehicles must be between 1 and 100000, got 100001"),
-        ("fleet 1 cap -3", "invalid instance: capacity must be >= 0, got -3"),
-        ("fleet 1 cap 3 speed 0", "invalid instance: speed must be finite and > 0, got 0"),
-        ("fleet 1 cap 3\nenergy carried NaN 5", "invalid instance: energy.eta_j_per_m_kg must be finite and >= 0, got NaN"),
-        ("fleet 1 cap 3\nobjective hdnf 1 -1", "invalid instance: objective.omega_wait must be finite and >= 0, got -1"),
-        ("fleet 1 cap 3\nc 1e308 0 1 0 10 0\nc -1e308 0 1 0 10 0", "invalid instance: coordinates too large: distances or travel times overflow"),
+        (
+            "fleet 1 cap 3\nc 1 0 NaN 0 10 0",
+            "invalid instance: customers[0].demand must be finite and >= 0, got NaN",
+        ),
+        (
+            "fleet 1 cap 3\nc 1 0 -1 0 10 0",
+            "invalid instance: customers[0].demand must be finite and >= 0, got -1",
+        ),
+        (
+            "fleet 1 cap 3\nc 1 0 1 20 10 0",
+            "invalid instance: customers[0].due_s must be >= ready_s, got 10",
+        ),
+        (
+            "fleet 1 cap 3\nc inf 0 1 0 10 0",
+            "invalid instance: customers[0].pos must be finite, got [inf, 0.0]",
+        ),
+        (
+            "fleet 0 cap 3",
+            "invalid instance: vehicles must be between 1 and 100000, got 0",
+        ),
+        (
+            "fleet 100001 cap 3",
+            "invalid instance: vehicles must be between 1 and 100000, got 100001",
+        ),
+        (
+            "fleet 1 cap -3",
+            "invalid instance: capacity must be >= 0, got -3",
+        ),
+        (
+            "fleet 1 cap 3 speed 0",
+            "invalid instance: speed must be finite and > 0, got 0",
+        ),
+        (
+            "fleet 1 cap 3\nenergy carried NaN 5",
+            "invalid instance: energy.eta_j_per_m_kg must be finite and >= 0, got NaN",
+        ),
+        (
+            "fleet 1 cap 3\nobjective hdnf 1 -1",
+            "invalid instance: objective.omega_wait must be finite and >= 0, got -1",
+        ),
+        (
+            "fleet 1 cap 3\nc 1e308 0 1 0 10 0\nc -1e308 0 1 0 10 0",
+            "invalid instance: coordinates too large: distances or travel times overflow",
+        ),
     ];
     for (input, expect) in cases {
-        assert_eq!(render_solution(solve(&tiny(input), &Options::default())), format!("error: {expect}"));
+        assert_eq!(
+            render_solution(solve(&tiny(input), &Options::default())),
+            format!("error: {expect}")
+        );
     }
 }
 
@@ -356,7 +404,11 @@ fn deterministic_for_a_seed() {
 
 #[test]
 fn empty_instance() {
-    check_solve("fleet 2 cap 3", false, "routes=[[], []] unassigned=[] distance=0 objective=0");
+    check_solve(
+        "fleet 2 cap 3",
+        false,
+        "routes=[[], []] unassigned=[] distance=0 objective=0",
+    );
 }
 
 mod o1_checks {
@@ -367,7 +419,14 @@ mod o1_checks {
     use proptest::prelude::*;
 
     fn instance() -> impl Strategy<Value = Instance> {
-        let customer = (0.0..100.0f64, 0.0..100.0f64, 0.0..3.0f64, 0.0..150.0f64, 0.0..250.0f64, 0.0..10.0f64)
+        let customer = (
+            0.0..100.0f64,
+            0.0..100.0f64,
+            0.0..3.0f64,
+            0.0..150.0f64,
+            0.0..250.0f64,
+            0.0..10.0f64,
+        )
             .prop_map(|(x, y, demand, ready_s, w, service_s)| Customer {
                 id: 0,
                 pos: [x, y],
@@ -384,20 +443,29 @@ mod o1_checks {
             prop::option::of((0.1..2.0f64, 100.0..3000.0f64, any::<bool>())),
             0.0..2.0f64,
         )
-            .prop_map(|(customers, vehicles, capacity, depot_due_s, energy, omega_wait)| Instance {
-                depot_pos: [50.0, 50.0],
-                depot_due_s,
-                customers,
-                vehicles,
-                capacity,
-                speed: 1.0,
-                energy: energy.map(|(eta, battery_j, carried)| EnergyLimit {
-                    eta_j_per_m_kg: eta,
-                    battery_j,
-                    model: if carried { EnergyModel::CarriedPayload } else { EnergyModel::PaperLinear },
-                }),
-                objective: Objective::Hdnf { omega_e: 1.0, omega_wait },
-            })
+            .prop_map(
+                |(customers, vehicles, capacity, depot_due_s, energy, omega_wait)| Instance {
+                    depot_pos: [50.0, 50.0],
+                    depot_due_s,
+                    customers,
+                    vehicles,
+                    capacity,
+                    speed: 1.0,
+                    energy: energy.map(|(eta, battery_j, carried)| EnergyLimit {
+                        eta_j_per_m_kg: eta,
+                        battery_j,
+                        model: if carried {
+                            EnergyModel::CarriedPayload
+                        } else {
+                            EnergyModel::PaperLinear
+                        },
+                    }),
+                    objective: Objective::Hdnf {
+                        omega_e: 1.0,
+                        omega_wait,
+                    },
+                },
+            )
     }
 
     proptest! {

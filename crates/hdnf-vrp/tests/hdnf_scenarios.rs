@@ -54,13 +54,20 @@ fn table_one_scenarios() {
             let mut served = [0usize; 2];
             for seed in 0..5 {
                 let inst = scenario(seed, 30, side_m, model);
-                let plain = solve(&inst, &Options { local_search: false, ..Options::default() }).unwrap();
+                let plain = solve(
+                    &inst,
+                    &Options {
+                        local_search: false,
+                        ..Options::default()
+                    },
+                )
+                .unwrap();
                 let t = Instant::now();
                 let ls = solve(&inst, &Options::default()).unwrap();
                 let ms = t.elapsed().as_secs_f64() * 1e3;
                 for sol in [&plain, &ls] {
                     assert_eq!(sol.routes.len(), 7);
-                    let mut count = vec![0; 30];
+                    let mut count = [0; 30];
                     for r in &sol.routes {
                         assert!(route_schedule(&inst, r).feasible);
                         r.iter().for_each(|&k| count[k] += 1);
@@ -85,7 +92,10 @@ fn table_one_scenarios() {
                     ls.objective
                 );
             }
-            report += &format!("  served of 150: insertion {}, local search {}\n", served[0], served[1]);
+            report += &format!(
+                "  served of 150: insertion {}, local search {}\n",
+                served[0], served[1]
+            );
         }
     }
     println!("{report}");

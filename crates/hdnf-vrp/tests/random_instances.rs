@@ -37,35 +37,37 @@ fn instance() -> impl Strategy<Value = Instance> {
         prop::option::of((0.0..2.0f64, 50.0..2000.0f64, any::<bool>())),
         prop::option::of((0.0..2.0f64, 0.0..2.0f64)),
     )
-        .prop_map(|(mut customers, vehicles, capacity, depot_due_s, speed, energy, weights)| {
-            for (i, c) in customers.iter_mut().enumerate() {
-                c.id = i as u32;
-            }
-            Instance {
-                depot_pos: [50.0, 50.0],
-                depot_due_s,
-                customers,
-                vehicles,
-                capacity,
-                speed,
-                energy: energy.map(|(eta, battery_j, carried)| EnergyLimit {
-                    eta_j_per_m_kg: eta,
-                    battery_j,
-                    model: if carried {
-                        EnergyModel::CarriedPayload
-                    } else {
-                        EnergyModel::PaperLinear
+        .prop_map(
+            |(mut customers, vehicles, capacity, depot_due_s, speed, energy, weights)| {
+                for (i, c) in customers.iter_mut().enumerate() {
+                    c.id = i as u32;
+                }
+                Instance {
+                    depot_pos: [50.0, 50.0],
+                    depot_due_s,
+                    customers,
+                    vehicles,
+                    capacity,
+                    speed,
+                    energy: energy.map(|(eta, battery_j, carried)| EnergyLimit {
+                        eta_j_per_m_kg: eta,
+                        battery_j,
+                        model: if carried {
+                            EnergyModel::CarriedPayload
+                        } else {
+                            EnergyModel::PaperLinear
+                        },
+                    }),
+                    objective: match weights {
+                        None => Objective::Distance,
+                        Some((omega_e, omega_wait)) => Objective::Hdnf {
+                            omega_e,
+                            omega_wait,
+                        },
                     },
-                }),
-                objective: match weights {
-                    None => Objective::Distance,
-                    Some((omega_e, omega_wait)) => Objective::Hdnf {
-                        omega_e,
-                        omega_wait,
-                    },
-                },
-            }
-        })
+                }
+            },
+        )
 }
 
 /// Independent feasibility check of one route (customer indices).

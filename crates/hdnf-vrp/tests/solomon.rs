@@ -20,7 +20,9 @@ fn shared_dir() -> PathBuf {
 }
 
 fn solomon_file(name: &str) -> String {
-    let path = shared_dir().join("data/solomon").join(format!("{name}.txt"));
+    let path = shared_dir()
+        .join("data/solomon")
+        .join(format!("{name}.txt"));
     std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
@@ -46,7 +48,11 @@ fn read_raw(text: &str) -> Raw {
         .split_whitespace()
         .map(|t| t.parse().unwrap())
         .collect();
-    let table_at = lines.iter().position(|l| l.starts_with("CUST NO.")).unwrap() + 1;
+    let table_at = lines
+        .iter()
+        .position(|l| l.starts_with("CUST NO."))
+        .unwrap()
+        + 1;
     let rows = lines[table_at..]
         .iter()
         .filter(|l| !l.is_empty())
@@ -69,10 +75,22 @@ fn independent_check(name: &str, raw: &Raw, sol: &Solution) -> f64 {
     let n = raw.rows.len() - 1;
     let depot = raw.rows[0];
     let dist = |a: &[f64; 7], b: &[f64; 7]| ((a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
-    assert!(sol.unassigned.is_empty(), "{name}: unassigned {:?}", sol.unassigned);
-    assert_eq!(sol.routes.len(), raw.vehicles, "{name}: one route per vehicle");
+    assert!(
+        sol.unassigned.is_empty(),
+        "{name}: unassigned {:?}",
+        sol.unassigned
+    );
+    assert_eq!(
+        sol.routes.len(),
+        raw.vehicles,
+        "{name}: one route per vehicle"
+    );
     let used = sol.routes.iter().filter(|r| !r.is_empty()).count();
-    assert!(used <= raw.vehicles, "{name}: {used} routes > fleet {}", raw.vehicles);
+    assert!(
+        used <= raw.vehicles,
+        "{name}: {used} routes > fleet {}",
+        raw.vehicles
+    );
     let mut seen = vec![0usize; n];
     let mut total = 0.0;
     for (v, route) in sol.routes.iter().enumerate() {
@@ -100,11 +118,24 @@ fn independent_check(name: &str, raw: &Raw, sol: &Solution) -> f64 {
         let back = dist(&prev, &depot);
         total += back;
         t += back;
-        assert!(t <= depot[5] + EPS, "{name}: vehicle {v} returns at {t} after {}", depot[5]);
-        assert!(load <= raw.capacity + EPS, "{name}: vehicle {v} load {load} > {}", raw.capacity);
+        assert!(
+            t <= depot[5] + EPS,
+            "{name}: vehicle {v} returns at {t} after {}",
+            depot[5]
+        );
+        assert!(
+            load <= raw.capacity + EPS,
+            "{name}: vehicle {v} load {load} > {}",
+            raw.capacity
+        );
     }
     for (k, &count) in seen.iter().enumerate() {
-        assert_eq!(count, 1, "{name}: customer {} visited {count} times", raw.rows[k + 1][0]);
+        assert_eq!(
+            count,
+            1,
+            "{name}: customer {} visited {count} times",
+            raw.rows[k + 1][0]
+        );
     }
     assert!(
         (total - sol.distance).abs() <= 1e-6 * total.max(1.0),

@@ -46,7 +46,11 @@ impl DemandSet {
         let [gt, gv, gc] = s.weights.coverage_reward;
         let mut d = DemandSet::default();
         let (mv, it) = (s.sampling.mv + 1, s.sampling.corridor_density + 1);
-        let push = |d: &mut DemandSet, pts: &[[f64; 3]], w: f64, k: Demand, task_of: &dyn Fn(usize) -> Option<usize>| {
+        let push = |d: &mut DemandSet,
+                    pts: &[[f64; 3]],
+                    w: f64,
+                    k: Demand,
+                    task_of: &dyn Fn(usize) -> Option<usize>| {
             if pts.is_empty() {
                 return;
             }
@@ -59,8 +63,12 @@ impl DemandSet {
             }
         };
         push(&mut d, &smp.terminal, gt, Demand::Terminal, &|i| Some(i));
-        push(&mut d, &smp.vertical, gv, Demand::Vertical, &|i| Some(i / mv));
-        push(&mut d, &smp.corridor, gc, Demand::Corridor, &|i| Some(i / it));
+        push(&mut d, &smp.vertical, gv, Demand::Vertical, &|i| {
+            Some(i / mv)
+        });
+        push(&mut d, &smp.corridor, gc, Demand::Corridor, &|i| {
+            Some(i / it)
+        });
         let z = flight_layer_m(s);
         let mut route_pts = Vec::new();
         let depot = [s.depot_m[0], s.depot_m[1]];

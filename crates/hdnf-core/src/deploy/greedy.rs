@@ -39,7 +39,13 @@ pub struct Greedy3d {
 
 impl Default for Greedy3d {
     fn default() -> Self {
-        Greedy3d { side: 24, altitudes: 5, attraction: 1.0, attraction_m: 1000.0, refine_passes: 3 }
+        Greedy3d {
+            side: 24,
+            altitudes: 5,
+            attraction: 1.0,
+            attraction_m: 1000.0,
+            refine_passes: 3,
+        }
     }
 }
 
@@ -105,17 +111,24 @@ impl Greedy3d {
         let alts: Vec<f64> = if self.altitudes <= 1 || hi <= lo {
             vec![0.5 * (lo + hi)]
         } else {
-            (0..self.altitudes).map(|i| lo + (hi - lo) * i as f64 / (self.altitudes - 1) as f64).collect()
+            (0..self.altitudes)
+                .map(|i| lo + (hi - lo) * i as f64 / (self.altitudes - 1) as f64)
+                .collect()
         };
         let side = self.side.max(1);
         let mut xy = Vec::new();
         for iy in 0..side {
             for ix in 0..side {
-                xy.push([(ix as f64 + 0.5) * w / side as f64, (iy as f64 + 0.5) * h / side as f64]);
+                xy.push([
+                    (ix as f64 + 0.5) * w / side as f64,
+                    (iy as f64 + 0.5) * h / side as f64,
+                ]);
             }
         }
         xy.extend(s.tasks.iter().map(|t| t.pos_m));
-        xy.iter().flat_map(|p| alts.iter().map(move |&z| [p[0], p[1], z])).collect()
+        xy.iter()
+            .flat_map(|p| alts.iter().map(move |&z| [p[0], p[1], z]))
+            .collect()
     }
 }
 
@@ -124,16 +137,29 @@ impl Deployer for Greedy3d {
         "greedy3d"
     }
 
-    fn deploy(&self, ctx: &DeployContext<'_>, snapshot: &mut SnapshotFn<'_>) -> Result<Vec<[f64; 3]>, DeployError> {
+    fn deploy(
+        &self,
+        ctx: &DeployContext<'_>,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<Vec<[f64; 3]>, DeployError> {
         let (s, ch) = (ctx.scenario, ctx.channel);
         let demand = DemandSet::build(s, ctx.routes);
         let cull_r = match ch.interference {
             Interference::Orthogonal => crate::channel::cover_radius_m(s, ch),
             Interference::CoChannel => f64::INFINITY,
         };
-        let c = Ctx { s, ch, d: &demand, gamma_ctrl: db_to_lin(s.radio.ctrl_sinr_db), cull_r2: cull_r * cull_r };
+        let c = Ctx {
+            s,
+            ch,
+            d: &demand,
+            gamma_ctrl: db_to_lin(s.radio.ctrl_sinr_db),
+            cull_r2: cull_r * cull_r,
+        };
         let gamma_bh = db_to_lin(s.radio.backhaul_sinr_db);
-        let mut served = Served { pmax: vec![0.0; demand.len()], ptot: vec![0.0; demand.len()] };
+        let mut served = Served {
+            pmax: vec![0.0; demand.len()],
+            ptot: vec![0.0; demand.len()],
+        };
         for (i, p) in demand.points.iter().enumerate() {
             let w = ch.rx_power_w(s.depot_m, *p);
             served.pmax[i] = w;
@@ -146,7 +172,9 @@ impl Deployer for Greedy3d {
         let mut used = vec![false; cands.len()];
         let mut chosen: Vec<[f64; 3]> = Vec::new();
         let mut chosen_lists: Vec<Vec<(u32, f64)>> = Vec::new();
-        let task_points: Vec<usize> = (0..demand.len()).filter(|&i| demand.task[i].is_some()).collect();
+        let task_points: Vec<usize> = (0..demand.len())
+            .filter(|&i| demand.task[i].is_some())
+            .collect();
         while chosen.len() < s.ecsn.max_bs {
             // Uncovered task demand, summed per task, for the attraction term.
             let mut pull = vec![0.0f64; s.tasks.len()];
@@ -157,8 +185,12 @@ impl Deployer for Greedy3d {
                     pull[t] += demand.weights[i];
                 }
             }
-            let uncovered: Vec<([f64; 2], f64)> =
-                pull.iter().enumerate().filter(|(_, w)| **w > 0.0).map(|(t, &w)| (s.tasks[t].pos_m, w)).collect();
+            let uncovered: Vec<([f64; 2], f64)> = pull
+                .iter()
+                .enumerate()
+                .filter(|(_, w)| **w > 0.0)
+                .map(|(t, &w)| (s.tasks[t].pos_m, w))
+                .collect();
             let mut scored: Vec<(f64, usize)> = Vec::new();
             for k in 0..cands.len() {
                 if !linkable[k] || used[k] {
@@ -181,7 +213,11 @@ impl Deployer for Greedy3d {
             scored.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
             // Under co-channel interference a new station can break links that exist: take the
             // best candidate that keeps every node joined to the depot (a few tries at most).
-            let tries = if ch.interference == Interference::CoChannel { CO_CHANNEL_TRIES } else { 1 };
+            let tries = if ch.interference == Interference::CoChannel {
+                CO_CHANNEL_TRIES
+            } else {
+                1
+            };
             let mut pick = None;
             for &(_, k) in scored.iter().take(tries) {
                 if ch.interference == Interference::CoChannel {
@@ -230,13 +266,22 @@ fn all_reach_depot(s: &Scenario, ch: &Channel, bs: &[[f64; 3]]) -> bool {
 }
 
 impl Greedy3d {
-    fn refine(&self, c: &Ctx<'_>, q: &mut [[f64; 3]], snapshot: &mut SnapshotFn<'_>) -> Result<(), DeployError> {
+    fn refine(
+        &self,
+        c: &Ctx<'_>,
+        q: &mut [[f64; 3]],
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<(), DeployError> {
         let s = c.s;
         let n_pts = c.d.len();
         if q.is_empty() || self.refine_passes == 0 {
             return Ok(());
         }
-        let depot: Vec<f64> = c.d.points.iter().map(|p| c.ch.rx_power_w(s.depot_m, *p)).collect();
+        let depot: Vec<f64> =
+            c.d.points
+                .iter()
+                .map(|p| c.ch.rx_power_w(s.depot_m, *p))
+                .collect();
         let mut pw: Vec<Vec<f64>> = q.iter().map(|&b| dense(&c.powers(b), n_pts)).collect();
         let total = |pw: &[Vec<f64>]| -> f64 {
             let mut f = 0.0;
@@ -301,7 +346,11 @@ impl Greedy3d {
     fn trim(&self, c: &Ctx<'_>, q: Vec<[f64; 3]>) -> Vec<[f64; 3]> {
         let s = c.s;
         let n_pts = c.d.len();
-        let depot: Vec<f64> = c.d.points.iter().map(|p| c.ch.rx_power_w(s.depot_m, *p)).collect();
+        let depot: Vec<f64> =
+            c.d.points
+                .iter()
+                .map(|p| c.ch.rx_power_w(s.depot_m, *p))
+                .collect();
         let pw: Vec<Vec<f64>> = q.iter().map(|&b| dense(&c.powers(b), n_pts)).collect();
         let covered = |alive: &[bool]| -> f64 {
             let mut f = 0.0;
@@ -333,12 +382,21 @@ impl Greedy3d {
         order.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.1.cmp(&a.1)));
         for (_, j) in order {
             alive[j] = false;
-            let rest: Vec<[f64; 3]> = q.iter().zip(&alive).filter(|(_, a)| **a).map(|(p, _)| *p).collect();
+            let rest: Vec<[f64; 3]> = q
+                .iter()
+                .zip(&alive)
+                .filter(|(_, a)| **a)
+                .map(|(p, _)| *p)
+                .collect();
             if covered(&alive) < full - 1e-12 || !all_reach_depot(s, c.ch, &rest) {
                 alive[j] = true;
             }
         }
-        q.into_iter().zip(alive).filter(|(_, a)| *a).map(|(p, _)| p).collect()
+        q.into_iter()
+            .zip(alive)
+            .filter(|(_, a)| *a)
+            .map(|(p, _)| p)
+            .collect()
     }
 }
 

@@ -17,9 +17,17 @@ impl Deployer for Grid {
         true
     }
 
-    fn deploy(&self, ctx: &DeployContext<'_>, snapshot: &mut SnapshotFn<'_>) -> Result<Vec<[f64; 3]>, DeployError> {
+    fn deploy(
+        &self,
+        ctx: &DeployContext<'_>,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<Vec<[f64; 3]>, DeployError> {
         let s = ctx.scenario;
-        let q = grid_positions(s.area_m, s.ecsn.max_bs, s.fleet.cruise_alt_m.clamp(s.ecsn.alt_m[0], s.ecsn.alt_m[1]));
+        let q = grid_positions(
+            s.area_m,
+            s.ecsn.max_bs,
+            s.fleet.cruise_alt_m.clamp(s.ecsn.alt_m[0], s.ecsn.alt_m[1]),
+        );
         snapshot(&q);
         Ok(q)
     }
@@ -41,10 +49,20 @@ impl Deployer for DepotLattice {
         "depot_lattice"
     }
 
-    fn deploy(&self, ctx: &DeployContext<'_>, snapshot: &mut SnapshotFn<'_>) -> Result<Vec<[f64; 3]>, DeployError> {
+    fn deploy(
+        &self,
+        ctx: &DeployContext<'_>,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<Vec<[f64; 3]>, DeployError> {
         let s = ctx.scenario;
         let h_m = 0.5 * (s.ecsn.alt_m[0] + s.ecsn.alt_m[1]);
-        let q = depot_lattice_positions(s.area_m, [s.depot_m[0], s.depot_m[1]], s.ecsn.max_bs, DEPOT_LATTICE_PITCH_M, h_m);
+        let q = depot_lattice_positions(
+            s.area_m,
+            [s.depot_m[0], s.depot_m[1]],
+            s.ecsn.max_bs,
+            DEPOT_LATTICE_PITCH_M,
+            h_m,
+        );
         snapshot(&q);
         Ok(q)
     }
@@ -87,7 +105,13 @@ pub fn grid_positions(area_m: [f64; 2], n: usize, h_m: f64) -> Vec<[f64; 3]> {
 /// let q = hdnf_core::deploy::depot_lattice_positions([3000.0, 3000.0], [200.0, 100.0], 4, 500.0, 100.0);
 /// assert_eq!(q, vec![[200.0, 100.0, 100.0], [700.0, 100.0, 100.0], [200.0, 600.0, 100.0], [700.0, 600.0, 100.0]]);
 /// ```
-pub fn depot_lattice_positions(area_m: [f64; 2], depot_xy_m: [f64; 2], n: usize, pitch_m: f64, h_m: f64) -> Vec<[f64; 3]> {
+pub fn depot_lattice_positions(
+    area_m: [f64; 2],
+    depot_xy_m: [f64; 2],
+    n: usize,
+    pitch_m: f64,
+    h_m: f64,
+) -> Vec<[f64; 3]> {
     if n == 0 || !(pitch_m.is_finite() && pitch_m > 0.0) {
         return Vec::new();
     }

@@ -9,7 +9,9 @@ mod grid;
 
 pub use demand::{Demand, DemandSet};
 pub use greedy::Greedy3d;
-pub use grid::{DEPOT_LATTICE_PITCH_M, DepotLattice, Grid, depot_lattice_positions, grid_positions};
+pub use grid::{
+    DEPOT_LATTICE_PITCH_M, DepotLattice, Grid, depot_lattice_positions, grid_positions,
+};
 
 use crate::backhaul;
 use crate::channel::Channel;
@@ -61,7 +63,11 @@ pub trait Deployer: Send + Sync {
         false
     }
     /// Returns at most `scenario.ecsn.max_bs` positions `[x, y, h]`.
-    fn deploy(&self, ctx: &DeployContext<'_>, snapshot: &mut SnapshotFn<'_>) -> Result<Vec<[f64; 3]>, DeployError>;
+    fn deploy(
+        &self,
+        ctx: &DeployContext<'_>,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<Vec<[f64; 3]>, DeployError>;
 }
 
 /// A built-in deployer by name.
@@ -105,7 +111,9 @@ pub fn prune(s: &Scenario, ch: &Channel, smp: &Samples, q_init: &[[f64; 3]]) -> 
     let mut removed = Vec::new();
     for (_, i) in order {
         alive[i] = false;
-        let subset: Vec<usize> = std::iter::once(0).chain((0..n).filter(|&j| alive[j]).map(|j| j + 1)).collect();
+        let subset: Vec<usize> = std::iter::once(0)
+            .chain((0..n).filter(|&j| alive[j]).map(|j| j + 1))
+            .collect();
         let adj = backhaul::adjacency_from_powers(ch, &pairs, &subset, s.radio.backhaul_sinr_db);
         let conn = backhaul::from_adjacency(s, adj).c_conn;
         if conn >= 1.0 && table.c_syn(s, ch, &alive) >= base - eps {
@@ -114,7 +122,15 @@ pub fn prune(s: &Scenario, ch: &Channel, smp: &Samples, q_init: &[[f64; 3]]) -> 
             alive[i] = true;
         }
     }
-    Pruned { kept: q_init.iter().zip(&alive).filter(|(_, a)| **a).map(|(q, _)| *q).collect(), removed }
+    Pruned {
+        kept: q_init
+            .iter()
+            .zip(&alive)
+            .filter(|(_, a)| **a)
+            .map(|(q, _)| *q)
+            .collect(),
+        removed,
+    }
 }
 
 /// Clamps a position into the area and the altitude range.
@@ -133,11 +149,18 @@ mod tests {
 
     #[test]
     fn pruning_keeps_c_conn_and_c_syn() {
-        let s = generate(&GenSpec { area_m: 3000.0, tasks: 10, max_bs: 15, seed: 3 });
+        let s = generate(&GenSpec {
+            area_m: 3000.0,
+            tasks: 10,
+            max_bs: 15,
+            seed: 3,
+        });
         let ch = Channel::new(&s);
         let smp = coverage::samples(&s);
         // A dense cluster around the depot: a complete backhaul graph, many redundant stations.
-        let q: Vec<[f64; 3]> = (0..8).map(|i| [200.0 + 60.0 * i as f64, 150.0, 60.0 + 10.0 * i as f64]).collect();
+        let q: Vec<[f64; 3]> = (0..8)
+            .map(|i| [200.0 + 60.0 * i as f64, 150.0, 60.0 + 10.0 * i as f64])
+            .collect();
         let p = prune(&s, &ch, &smp, &q);
         assert_eq!(p.kept.len() + p.removed.len(), q.len());
         assert!(!p.removed.is_empty(), "redundant stations must be pruned");
@@ -149,7 +172,10 @@ mod tests {
     #[test]
     fn builtin_names() {
         for n in BUILTIN {
-            assert_eq!(builtin(n).map(|d| d.name().to_string()).as_deref(), Some(*n));
+            assert_eq!(
+                builtin(n).map(|d| d.name().to_string()).as_deref(),
+                Some(*n)
+            );
         }
         assert!(builtin("nope").is_none());
     }

@@ -7,7 +7,7 @@ use std::collections::{BinaryHeap, VecDeque};
 
 use hdnf_astar::{
     ColumnCostToGo, FallbackHint, Lattice, Neighbourhood, NodeClass, OutagesToGo, Path,
-    SearchError, Searcher, astar,
+    SearchError, SearchSpec, Searcher, astar,
 };
 use proptest::prelude::*;
 
@@ -383,7 +383,7 @@ proptest! {
         let floor = min_outages(&c).map_or(0, |m| (floor_frac * m as f64).floor() as u32);
         let hint = FallbackHint { outage_floor: floor, max_expansions: budget };
         let expansions = RefCell::new(0usize);
-        let hinted = Searcher::new(&c.lattice).search_runs(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], bound, |_| 0.0, |_| *expansions.borrow_mut() += 1, floor == 0, hint);
+        let hinted = Searcher::new(&c.lattice).search_spec(&c.lattice, SearchSpec { feasible_run: floor == 0, hint, ..SearchSpec::new(c.start, c.goal, c.w) }.with_outage_bound(bound), |v| c.classes[v], |_| *expansions.borrow_mut() += 1);
         match (plain, hinted) {
             (Ok(a), Ok(b)) => {
                 prop_assert_eq!(a.feasible, b.feasible);
@@ -434,7 +434,7 @@ proptest! {
         prop_assert_eq!(field.at(c.goal), 0);
         let plain = astar(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v]);
         let bounded = Searcher::new(&c.lattice).search_with_outage_bound(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], |v| field.at(v));
-        let skipped = Searcher::new(&c.lattice).search_runs(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], |v| field.at(v), |_| 0.0, |_| {}, false, FallbackHint::default());
+        let skipped = Searcher::new(&c.lattice).search_spec(&c.lattice, SearchSpec::new(c.start, c.goal, c.w).skip_feasible_run().with_outage_bound(|v| field.at(v)), |v| c.classes[v], |_| {});
         for other in [bounded, skipped] {
             match (&plain, other) {
                 (Ok(a), Ok(b)) => {
@@ -586,7 +586,7 @@ proptest! {
         }
         prop_assert_eq!(to_go.bound(&c.lattice, c.goal), 0.0);
         let plain = astar(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v]);
-        let bounded = Searcher::new(&c.lattice).search_runs(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v], |_| 0, |v| to_go.bound(&c.lattice, v), |_| {}, true, FallbackHint::default());
+        let bounded = Searcher::new(&c.lattice).search_spec(&c.lattice, SearchSpec::new(c.start, c.goal, c.w).with_cost_bound(|v| to_go.bound(&c.lattice, v)), |v| c.classes[v], |_| {});
         match (plain, bounded) {
             (Ok(a), Ok(b)) => {
                 prop_assert_eq!(a.feasible, b.feasible);

@@ -16,7 +16,7 @@
 //! C2-feasible path and the outage bounds its searches read at the nodes they asked for
 //! changed, or the way they branched (the bounds read nodes it never asked for:
 //! [`RoutePlanner::bound_digest`] computes them again). Otherwise its searches would return the same paths
-//! ([`hdnf_astar::Searcher::search_runs`] says why). Co-channel interference re-plans every
+//! ([`hdnf_astar::Searcher::search_spec`] says why). Co-channel interference re-plans every
 //! leg (a station's interference reaches everywhere). A move that changes `S_max` of eq. 33
 //! changes the penalty of every open node, and re-plans every leg whose searches asked for
 //! one; a leg that crossed only blocked nodes (a region cut off from the depot) keeps its path.

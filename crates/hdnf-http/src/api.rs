@@ -331,14 +331,16 @@ pub(crate) async fn evaluate(
 ) -> Result<axum::Json<Evaluation>, ApiError> {
     let mut errors = Vec::new();
     if let Err(e) = req.scenario.validate()
-        && let ApiError::Invalid(f) = ApiError::from_input(e, "scenario") {
-            errors.extend(f);
-        }
+        && let ApiError::Invalid(f) = ApiError::from_input(e, "scenario")
+    {
+        errors.extend(f);
+    }
     if errors.is_empty()
         && let Err(e) = req.deployment.validate(&req.scenario)
-            && let ApiError::Invalid(f) = ApiError::from_input(e, "deployment") {
-                errors.extend(f);
-            }
+        && let ApiError::Invalid(f) = ApiError::from_input(e, "deployment")
+    {
+        errors.extend(f);
+    }
     if !errors.is_empty() {
         return Err(ApiError::Invalid(errors));
     }

@@ -609,9 +609,10 @@ pub fn deployer(name: &str) -> Option<Box<dyn Deployer>> {
 pub fn check_request(req: &PlanRequest) -> Result<(), ApiError> {
     let mut errors = Vec::new();
     if let Err(e) = req.scenario.validate()
-        && let ApiError::Invalid(f) = ApiError::from_input(e, "scenario") {
-            errors.extend(f);
-        }
+        && let ApiError::Invalid(f) = ApiError::from_input(e, "scenario")
+    {
+        errors.extend(f);
+    }
     let o = &req.options;
     if deployer(&o.deployer).is_none() {
         errors.push(FieldProblem {

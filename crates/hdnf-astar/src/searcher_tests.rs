@@ -1,0 +1,108 @@
+use super::*;
+use crate::*;
+
+fn open(_: usize) -> NodeClass {
+    NodeClass::Open { penalty: 0.0 }
+}
+
+#[test]
+fn generation_wrap_around_resets_state() {
+    let lattice = Lattice::new(6, 6, 2, [1.0; 3], 0).unwrap();
+    let mut searcher = Searcher::new(&lattice);
+    let goal = lattice.index(5, 5, 1).unwrap();
+    let first = searcher.search(&lattice, 0, goal, 1.0, open).unwrap();
+    let blocked_goal = |v: usize| {
+        if v == goal {
+            NodeClass::Blocked
+        } else {
+            open(v)
+        }
+    };
+    let fallback = searcher
+        .search(&lattice, 0, goal, 1.0, blocked_goal)
+        .unwrap();
+    assert!(!fallback.feasible);
+    searcher.set_base(u32::MAX - 3 * STAMPS_PER_CALL);
+    for _ in 0..4 {
+        assert_eq!(
+            searcher.search(&lattice, 0, goal, 1.0, open).unwrap(),
+            first
+        );
+        assert_eq!(
+            searcher
+                .search(&lattice, 0, goal, 1.0, blocked_goal)
+                .unwrap(),
+            fallback
+        );
+    }
+    assert!(searcher.base < 100 * STAMPS_PER_CALL);
+}
+
+#[test]
+fn searcher_resizes_for_another_lattice() {
+    let small = Lattice::new(2, 2, 1, [1.0; 3], 0).unwrap();
+    let big = Lattice::new(10, 10, 3, [1.0; 3], 1).unwrap();
+    let mut searcher = Searcher::new(&small);
+    let p = searcher.search(&big, 0, big.len() - 1, 1.0, open).unwrap();
+    assert_eq!(p.nodes.first(), Some(&0));
+    assert_eq!(p.nodes.last(), Some(&(big.len() - 1)));
+    let q = searcher.search(&small, 0, 3, 1.0, open).unwrap();
+    assert_eq!(q.nodes, vec![0, 3]);
+}
+
+#[test]
+fn errors_instead_of_panics() {
+    let lattice = Lattice::new(3, 3, 1, [1.0; 3], 0).unwrap();
+    let e = astar(&lattice, 9, 0, 1.0, open).unwrap_err();
+    assert_eq!(e, SearchError::StartOutOfRange { start: 9, len: 9 });
+    let e = astar(&lattice, 0, 100, 1.0, open).unwrap_err();
+    assert_eq!(e, SearchError::GoalOutOfRange { goal: 100, len: 9 });
+    let e = astar(&lattice, 0, 8, f64::NAN, open).unwrap_err();
+    assert!(matches!(e, SearchError::BadMoveWeight { .. }));
+    let e = astar(&lattice, 0, 8, 1.0, |_| NodeClass::Open { penalty: -1.0 }).unwrap_err();
+    assert!(matches!(e, SearchError::BadPenalty { penalty: -1.0, .. }));
+    let bad = Lattice {
+        nx: 0,
+        ny: 1,
+        nz: 1,
+        cell_m: [1.0; 3],
+        min_horizontal_layer: 0,
+    };
+    let e = astar(&bad, 0, 0, 1.0, open).unwrap_err();
+    assert!(matches!(
+        e,
+        SearchError::Lattice(LatticeError::EmptyDimension { .. })
+    ));
+    let bad = Lattice {
+        cell_m: [1.0, f64::NAN, 1.0],
+        ..lattice
+    };
+    assert!(matches!(
+        astar(&bad, 0, 1, 1.0, open),
+        Err(SearchError::Lattice(LatticeError::BadCellSize {
+            axis: 1,
+            ..
+        }))
+    ));
+    let huge = Lattice {
+        nx: usize::MAX,
+        ny: 2,
+        ..lattice
+    };
+    assert!(matches!(
+        huge.validate(),
+        Err(LatticeError::TooManyNodes { .. })
+    ));
+    // No horizontal move anywhere: another column is unreachable.
+    let flat = Lattice::new(2, 1, 2, [1.0; 3], 2).unwrap();
+    let e = astar(&flat, 0, 1, 1.0, open).unwrap_err();
+    assert_eq!(e, SearchError::Unreachable { start: 0, goal: 1 });
+}
+
+#[test]
+fn negative_zero_weight_and_penalty_are_fine() {
+    let lattice = Lattice::new(4, 1, 1, [1.0; 3], 0).unwrap();
+    let p = astar(&lattice, 0, 3, -0.0, |_| NodeClass::Open { penalty: -0.0 }).unwrap();
+    assert_eq!(p.cost.to_bits(), 0.0f64.to_bits());
+    assert_eq!(p.nodes, vec![0, 1, 2, 3]);
+}

@@ -1,0 +1,163 @@
+use super::*;
+use crate::generator::{GenSpec, generate};
+
+/// The column bound on `S` is at least `S` at every covered node of the column at a
+/// horizontal layer, for stations at any altitude, and it follows a moved station.
+#[test]
+fn column_bound_is_above_every_node() {
+    let mut s = generate(&GenSpec {
+        area_m: 3000.0,
+        tasks: 2,
+        max_bs: 4,
+        seed: 3,
+    });
+    s.sampling.grid_k = 60;
+    let ch = Channel::new(&s);
+    let mut sources = vec![
+        [700.0, 900.0, 35.0],
+        [1500.0, 1600.0, 120.0],
+        [2300.0, 800.0, 195.0],
+        [1400.0, 1500.0, 0.0],
+    ];
+    let mut p = RoutePlanner::with_sources(&s, ch, sources.clone());
+    assert!(!p.bounds.col_up.is_empty());
+    let l = p.lattice;
+    let columns = l.nx * l.ny;
+    for round in 0..2 {
+        let (mut tight, mut open) = (0, 0);
+        for c in 0..columns {
+            let up = p.col_up_db(c);
+            let best = (l.min_horizontal_layer..l.nz)
+                .map(|z| p.node_sinr_db(c + columns * z))
+                .fold(f64::NEG_INFINITY, f64::max);
+            // Below Γ_ctrl a node is blocked whatever its `S`; a source beyond the cover
+            // radius (which the bound leaves out) cannot lift it there.
+            if best >= p.sinr.gamma_db {
+                assert!(
+                    up >= best,
+                    "round {round}, column {c}: bound {up} dB below S = {best} dB"
+                );
+                open += 1;
+                tight += usize::from(up - best < 0.5);
+            }
+        }
+        // Within half a dB of the best node in most covered columns.
+        assert!(
+            open > 100 && tight * 10 > open * 9,
+            "{tight} of {open} covered columns within 0.5 dB"
+        );
+        sources[1] = [1650.0, 1500.0, 60.0];
+        p.set_sources(sources.clone(), false);
+    }
+}
+
+/// Two stations far apart: a leg between them provably crosses an outage, and its search
+/// (first run skipped) gives what the plain search gives. A third station between them
+/// removes the proof.
+#[test]
+fn provably_blocked_follows_the_geometry() {
+    let mut s = generate(&GenSpec {
+        area_m: 4000.0,
+        tasks: 2,
+        max_bs: 3,
+        seed: 1,
+    });
+    s.sampling.grid_k = 40;
+    let ch = Channel::new(&s);
+    let r = crate::channel::cover_radius_m(&s, &ch);
+    assert!(r < 1000.0, "cover radius {r} m");
+    let (a, b) = ([600.0, 2000.0, 100.0], [3400.0, 2000.0, 100.0]);
+    let mut p = RoutePlanner::with_sources(&s, ch.clone(), vec![a, b]);
+    let (start, goal) = (
+        p.ground_node([600.0, 2000.0]),
+        p.ground_node([3400.0, 2000.0]),
+    );
+    assert!(p.provably_blocked(start, goal));
+    assert!(!p.provably_blocked(start, start));
+    let leg = p.plan_leg([600.0, 2000.0], [3400.0, 2000.0], 1.0);
+    assert!(!leg.feasible && leg.outage_nodes > 0);
+    // The same search with both runs (the first one finds nothing).
+    let lattice = p.lattice;
+    let (searcher, mut field) = p.split(0.0);
+    let plain = searcher
+        .search(&lattice, start, goal, 1.0, |n| field.class(n))
+        .unwrap();
+    assert_eq!(
+        (plain.outage_nodes, plain.feasible),
+        (leg.outage_nodes, false)
+    );
+    assert!((plain.cost - leg.cost).abs() <= 1e-9 * plain.cost);
+    // A chain of stations closes the gap.
+    let chain: Vec<[f64; 3]> = (0..=7)
+        .map(|k| [600.0 + 400.0 * k as f64, 2000.0, 100.0])
+        .collect();
+    p.set_sources(chain, false);
+    assert!(!p.provably_blocked(start, goal));
+    assert!(p.plan_leg([600.0, 2000.0], [3400.0, 2000.0], 1.0).feasible);
+}
+
+#[test]
+fn set_nodes_lists_every_bit() {
+    let check =
+        |set: &[u64], expect: &[usize]| assert_eq!(set_nodes(set).collect::<Vec<_>>(), expect);
+    check(&[], &[]);
+    check(&[0, 0], &[]);
+    check(&[0b1011, 0], &[0, 1, 3]);
+    check(&[1 << 63, 1, 0, u64::MAX >> 62], &[63, 64, 192, 193]);
+}
+
+/// The proof is sound: on random deployments, every leg it calls blocked has no C2-feasible
+/// path (both runs of the plain A*), and the goal's column at the horizontal layer counts.
+#[test]
+fn provably_blocked_legs_have_no_feasible_path() {
+    use rand::{Rng, SeedableRng};
+    let mut s = generate(&GenSpec {
+        area_m: 3000.0,
+        tasks: 2,
+        max_bs: 3,
+        seed: 4,
+    });
+    s.sampling.grid_k = 30;
+    let ch = Channel::new(&s);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+    let (mut proven, mut at_layer_m) = (0, 0);
+    for _ in 0..40 {
+        let sources: Vec<[f64; 3]> = (0..rng.random_range(2..7))
+            .map(|_| {
+                [
+                    rng.random_range(0.0..3000.0),
+                    rng.random_range(0.0..3000.0),
+                    rng.random_range(30.0..200.0),
+                ]
+            })
+            .collect();
+        let mut p = RoutePlanner::with_sources(&s, ch.clone(), sources);
+        let m = p.lattice.min_horizontal_layer;
+        let columns = p.lattice.nx * p.lattice.ny;
+        for _ in 0..15 {
+            let (a, b) = (
+                [rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)],
+                [rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)],
+            );
+            let (start, goal) = (p.ground_node(a), p.ground_node(b));
+            if !p.provably_blocked(start, goal) {
+                continue;
+            }
+            proven += 1;
+            let gc = goal % columns;
+            if p.blocked_in(gc, 0, m) == 0 && p.blocked_in(gc, m, m + 1) == 1 {
+                at_layer_m += 1;
+            }
+            let lattice = p.lattice;
+            let (searcher, mut field) = p.split(0.0);
+            let plain = searcher
+                .search(&lattice, start, goal, 1.0, |n| field.class(n))
+                .expect("search");
+            assert!(!plain.feasible && plain.outage_nodes > 0, "{a:?} -> {b:?}");
+        }
+    }
+    assert!(
+        proven > 20 && at_layer_m > 0,
+        "{proven} proven, {at_layer_m} by the goal's layer m alone"
+    );
+}

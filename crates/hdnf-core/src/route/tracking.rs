@@ -1,0 +1,214 @@
+//! What the re-planner needs to know which legs a move can change: the nodes the searches
+//! asked for and expanded, the bounds they read, and the change of the sources themselves.
+
+use super::*;
+
+/// What [`RoutePlanner::set_sources`] changed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SourceChange {
+    /// The memoised nodes whose `S` changed.
+    pub nodes: NodeSet,
+    /// Those whose `S` rose (a lower penalty, or open where they were blocked).
+    pub better: NodeSet,
+    /// The sources removed, added or moved (old and new positions).
+    pub moved: Vec<[f64; 3]>,
+    /// Whether `S_max` changed (then every penalty changed).
+    pub s_max_changed: bool,
+    /// One bit per column: the columns whose bound on `S` may have risen (every column within
+    /// the cover radius of a moved source whose bound rose, or was not known).
+    pub columns_up: Vec<u64>,
+}
+
+/// One search of [`RoutePlanner::search_nodes`], as [`RoutePlanner::bound_digest`] needs it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoundCall {
+    pub(super) start: usize,
+    pub(super) goal: usize,
+    pub(super) margin_db: f64,
+    pub(super) blocked: bool,
+}
+
+impl RoutePlanner {
+    /// Starts (or restarts) recording which lattice nodes the searches ask for and expand.
+    pub fn track_nodes(&mut self) {
+        self.tracking.shadow = Some(vec![0; (self.lattice.nx * self.lattice.ny).div_ceil(64)]);
+        self.tracking.touched = Some(vec![0; self.lattice.len().div_ceil(64)]);
+        self.tracking.expanded = Some(vec![0; self.lattice.len().div_ceil(64)]);
+    }
+
+    /// The nodes asked for, and the nodes expanded, since [`Self::track_nodes`] or the last
+    /// call; recording goes on from empty.
+    pub fn take_touched(&mut self) -> (NodeSet, NodeSet) {
+        let words = self.lattice.len().div_ceil(64);
+        let take = |s: &mut Option<NodeSet>| match s {
+            Some(t) => std::mem::replace(t, vec![0; words]),
+            None => vec![0; words],
+        };
+        (
+            take(&mut self.tracking.touched),
+            take(&mut self.tracking.expanded),
+        )
+    }
+
+    /// The columns where a higher `S` could lower a penalty bound that the searches used, since
+    /// [`Self::track_nodes`] or the last call (one bit per column); recording goes on from empty.
+    pub fn take_shadow(&mut self) -> Vec<u64> {
+        let words = (self.lattice.nx * self.lattice.ny).div_ceil(64);
+        match &mut self.tracking.shadow {
+            Some(t) => std::mem::replace(t, vec![0; words]),
+            None => vec![0; words],
+        }
+    }
+
+    /// Replaces the C2 sources (orthogonal interference only: `None` otherwise, and nothing
+    /// changes). Every memoised node within the cover radius of a source that was removed,
+    /// added or moved gets its `S` computed again; the ones whose value changed are returned.
+    /// `S_max` is computed again unless `hold_s_max`.
+    ///
+    /// A search that expanded none of the changed nodes, and asked for none that got better,
+    /// returns the same path on the new sources if `S_max` is unchanged
+    /// ([`hdnf_astar::Searcher::search_spec`]). An edge check can change only at points within the cover
+    /// radius of a moved source: beyond it a source cannot lift any point to `Γ_ctrl`
+    /// ([`Self::edges_affected`]).
+    pub fn set_sources(
+        &mut self,
+        sources: Vec<[f64; 3]>,
+        hold_s_max: bool,
+    ) -> Option<SourceChange> {
+        self.sinr.near.as_ref()?;
+        let l = self.lattice;
+        let moved: Vec<[f64; 3]> = self
+            .sinr
+            .sources
+            .iter()
+            .filter(|q| !sources.contains(q))
+            .chain(sources.iter().filter(|q| !self.sinr.sources.contains(q)))
+            .copied()
+            .collect();
+        self.sinr.sources = sources;
+        let r = self.sinr.cover_r_m;
+        let columns = l.nx * l.ny;
+        let mut changed = vec![0u64; l.len().div_ceil(64)];
+        let mut better = vec![0u64; l.len().div_ceil(64)];
+        let mut near = Vec::with_capacity(columns);
+        // Source indices shift when sources come and go, so every list is rebuilt.
+        for c in 0..columns {
+            near.push(self.near_list(c));
+        }
+        self.sinr.near = Some(near);
+        self.bounds.band = self.compute_band();
+        self.bounds.flight_comp.clear();
+        self.bounds.to_go_key = None;
+        self.bounds.col_dist.clear();
+        let mut columns_up = vec![0u64; columns.div_ceil(64)];
+        for c in 0..columns {
+            let x = node_pos(&l, c);
+            if !moved
+                .iter()
+                .any(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r)
+            {
+                continue;
+            }
+            self.bounds.flight[c] = COLUMN_UNKNOWN;
+            if let Some(&old) = self.bounds.col_up.get(c) {
+                self.bounds.col_up[c] = f64::NAN;
+                if old.is_nan() || self.col_up_db(c) > old {
+                    columns_up[c / 64] |= 1 << (c % 64);
+                }
+            }
+            for iz in 0..l.nz {
+                let n = c + columns * iz;
+                let old = self.sinr.memo_db[n];
+                if old.is_nan() {
+                    continue;
+                }
+                if moved.len() > MANY_MOVED_SOURCES {
+                    // A large change (the backhaul cut or joined again): recomputing every node
+                    // to find which ones changed costs more than the searches that follow. Drop
+                    // the memo entry and count the node as changed and better, which can only
+                    // re-plan more legs, never fewer.
+                    self.sinr.memo_db[n] = f32::NAN;
+                    changed[n / 64] |= 1 << (n % 64);
+                    better[n / 64] |= 1 << (n % 64);
+                    continue;
+                }
+                let new = self.near_sinr_db(n);
+                if new.to_bits() != old.to_bits() {
+                    self.sinr.memo_db[n] = new;
+                    changed[n / 64] |= 1 << (n % 64);
+                    if new > old {
+                        better[n / 64] |= 1 << (n % 64);
+                    }
+                }
+            }
+        }
+        let s_max_changed = !hold_s_max && self.refresh_s_max();
+        Some(SourceChange {
+            nodes: changed,
+            better,
+            moved,
+            s_max_changed,
+            columns_up,
+        })
+    }
+
+    /// Whether anything measured along a polyline of lattice nodes (its edge check, or the
+    /// simulation's slots between its points) can differ after the sources `moved`: some node
+    /// of it lies within the cover radius plus one horizontal cell diagonal of one of them. A
+    /// point between two consecutive nodes lies within that diagonal of one of them, and a
+    /// source beyond the cover radius cannot lift a point to `Γ_ctrl` or be its best source
+    /// where another reaches it.
+    pub fn edges_affected(&self, points_m: &[[f64; 3]], moved: &[[f64; 3]]) -> bool {
+        if self.sinr.near.is_none() {
+            return true;
+        }
+        let l = &self.lattice;
+        let reach = self.sinr.cover_r_m + (l.cell_m[0].powi(2) + l.cell_m[1].powi(2)).sqrt();
+        points_m.iter().any(|p| {
+            moved
+                .iter()
+                .any(|q| (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) <= reach * reach)
+        })
+    }
+
+    /// Starts recording the searches' outage bounds (see [`Self::take_bound_calls`]).
+    pub fn track_bounds(&mut self) {
+        self.tracking.bound_calls = Some(Vec::new());
+    }
+
+    /// The searches run since [`Self::track_bounds`] or the last call, for
+    /// [`Self::bound_digest`]; recording goes on from empty.
+    pub fn take_bound_calls(&mut self) -> Vec<BoundCall> {
+        self.tracking
+            .bound_calls
+            .as_mut()
+            .map(std::mem::take)
+            .unwrap_or_default()
+    }
+
+    /// What the outage bounds of `calls` read, on the current sources: for each call, whether
+    /// the columns of its ends have an open node at a horizontal layer, then its bound at every
+    /// node of `nodes`. A search whose classes did not change and whose digest did not change
+    /// runs the same way: these are all it reads of nodes it never asked for.
+    pub fn bound_digest(&mut self, calls: &[BoundCall], nodes: &[u64]) -> Vec<u32> {
+        let columns = self.lattice.nx * self.lattice.ny;
+        let mut out = Vec::new();
+        if calls.is_empty() {
+            return out;
+        }
+        self.ensure_flight();
+        for c in calls {
+            out.push(
+                u32::from(self.bounds.flight[c.start % columns]) << 8
+                    | u32::from(self.bounds.flight[c.goal % columns]),
+            );
+            let ob = self.outage_bound(c.start, c.goal, c.margin_db, c.blocked);
+            out.extend(set_nodes(nodes).map(|n| ob.at(&self.bounds.band, n)));
+            out.push(ob.at(&self.bounds.band, c.start));
+            if let Some(t) = ob.to_go {
+                self.bounds.to_go = t;
+            }
+        }
+        out
+    }
+}

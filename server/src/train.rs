@@ -274,6 +274,7 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
 /// Training allocates and frees batch-sized tensors thousands of times; glibc's default is to
 /// hand such blocks back to the kernel and fault them in again, which cost a quarter of the
 /// training time here. Keep them in the heap instead.
+#[allow(unsafe_code)]
 fn keep_heap() {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     // SAFETY: mallopt only changes allocator tunables; it is called before the training

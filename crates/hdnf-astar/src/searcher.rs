@@ -278,6 +278,14 @@ impl RunCtx {
     }
 }
 
+/// The bounds one run reads: the fallback run's outage bound and floor, the feasible run's
+/// cost bound (see [`SearchSpec`]).
+struct RunBounds<'a, B, K> {
+    outage: &'a B,
+    cost: &'a K,
+    floor: u32,
+}
+
 /// Outcome of one run.
 enum RunOutcome {
     Found,
@@ -467,29 +475,35 @@ impl Searcher {
         // The goal must be entered by every path: if it is blocked, skip the feasible run.
         let goal_blocked = self.class_of(goal, &mut class)? == f64::INFINITY;
         let mut budget = hint.max_expansions;
+        let feasible = RunBounds {
+            outage: &|_| 0,
+            cost: &cost_bound,
+            floor: 0,
+        };
         if feasible_run
             && !goal_blocked
-            && let RunOutcome::Found = self.run::<false>(
+            && let RunOutcome::Found = self.run::<false, _, _>(
                 &ctx,
+                &feasible,
                 start,
                 &mut class,
-                &|_| 0,
-                &cost_bound,
                 &mut on_expand,
-                0,
                 &mut budget,
             )?
         {
             return Ok(self.reconstruct(lattice, start, goal, true));
         }
-        match self.run::<true>(
+        let fallback = RunBounds {
+            outage: &outage_bound,
+            cost: &|_| 0.0,
+            floor: hint.outage_floor,
+        };
+        match self.run::<true, _, _>(
             &ctx,
+            &fallback,
             start,
             &mut class,
-            &outage_bound,
-            &|_| 0.0,
             &mut on_expand,
-            hint.outage_floor,
             &mut budget,
         )? {
             RunOutcome::Found => {
@@ -522,17 +536,20 @@ impl Searcher {
     /// `g + h`. `FALLBACK = true` (run 2): blocked nodes cost one outage and their motion term,
     /// and the key is `(outages + outage_bound, g + h)` ordered lexicographically (the bound
     /// is an admissible, consistent outage heuristic; 0 is one).
-    fn run<const FALLBACK: bool>(
+    fn run<const FALLBACK: bool, B: Fn(usize) -> u32, K: Fn(usize) -> f64>(
         &mut self,
         ctx: &RunCtx,
+        bounds: &RunBounds<'_, B, K>,
         start: usize,
         class: &mut impl FnMut(usize) -> NodeClass,
-        outage_bound: &impl Fn(usize) -> u32,
-        cost_bound: &impl Fn(usize) -> f64,
         on_expand: &mut impl FnMut(usize),
-        outage_floor: u32,
         budget: &mut usize,
     ) -> Result<RunOutcome, SearchError> {
+        let RunBounds {
+            outage: outage_bound,
+            cost: cost_bound,
+            floor: outage_floor,
+        } = *bounds;
         let base = self.base;
         // With a floor the keys are admissible but not consistent, so a closed node may still
         // get a better label, and is then opened again.

@@ -130,6 +130,9 @@ fn replay_session(rounds: usize) -> Vec<f64> {
     worst
 }
 
+/// A speed-up of the route planner that the bench turns on and off.
+type Toggle = (&'static str, fn(&mut RoutePlanner, bool));
+
 fn main() {
     let full = std::env::args().any(|a| a == "--bench");
     replay_session(if full { 5 } else { 1 });
@@ -287,7 +290,7 @@ fn main() {
             }
             (quantile(&t, 0.5), expansions, legs)
         };
-        let toggles: [(&str, fn(&mut RoutePlanner, bool)); 2] = [
+        let toggles: [Toggle; 2] = [
             ("penalty bound", |rp, on| rp.set_cost_bound(on)),
             ("outage floor", |rp, on| rp.set_outage_floor(on)),
         ];

@@ -13,11 +13,11 @@ use serde::{Deserialize, Serialize};
 use crate::model::PlanRequest;
 
 /// Job id → [`JobRecord`] as JSON.
-const JOBS: TableDefinition<&str, &[u8]> = TableDefinition::new("jobs");
+const JOBS: TableDefinition<'_, &str, &[u8]> = TableDefinition::new("jobs");
 /// Job id → the plan result as JSON.
-const RESULTS: TableDefinition<&str, &[u8]> = TableDefinition::new("results");
+const RESULTS: TableDefinition<'_, &str, &[u8]> = TableDefinition::new("results");
 /// Job id → the job's event log as a JSON array.
-const EVENTS: TableDefinition<&str, &[u8]> = TableDefinition::new("events");
+const EVENTS: TableDefinition<'_, &str, &[u8]> = TableDefinition::new("events");
 
 /// A job's lifecycle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
@@ -140,7 +140,7 @@ impl Store {
 
     fn get_bytes(
         &self,
-        table: TableDefinition<&str, &[u8]>,
+        table: TableDefinition<'_, &str, &[u8]>,
         id: &str,
     ) -> Result<Option<Vec<u8>>, StoreError> {
         let r = self.db.begin_read().map_err(err)?;

@@ -83,8 +83,8 @@ fn draw_err(path: &Path, e: impl std::fmt::Display) -> PlotError {
 /// drawing, once per backend).
 pub fn both(
     base: &Path,
-    svg_f: impl Fn(&DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
-    png_f: impl Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<(), String>,
+    svg_f: impl Fn(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), String>,
+    png_f: impl Fn(&DrawingArea<BitMapBackend<'_>, Shift>) -> Result<(), String>,
 ) -> Result<(), PlotError> {
     both_sized(base, (1000, 600), svg_f, png_f)
 }
@@ -93,8 +93,8 @@ pub fn both(
 pub fn both_sized(
     base: &Path,
     size_px: (u32, u32),
-    svg_f: impl Fn(&DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
-    png_f: impl Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<(), String>,
+    svg_f: impl Fn(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), String>,
+    png_f: impl Fn(&DrawingArea<BitMapBackend<'_>, Shift>) -> Result<(), String>,
 ) -> Result<(), PlotError> {
     register_font();
     if let Some(dir) = base.parent().filter(|d| !d.as_os_str().is_empty()) {

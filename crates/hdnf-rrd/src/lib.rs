@@ -394,7 +394,7 @@ fn info(text: String) -> TextLog {
 }
 
 /// The static part: frame, area, depot, tasks, summary, every UAV's path and series styles.
-fn log_world(rec: &RecordingStream, c: &Ctx) -> Result<(), RrdError> {
+fn log_world(rec: &RecordingStream, c: &Ctx<'_>) -> Result<(), RrdError> {
     let s = c.s;
     let [w, h] = s.area_m;
     rec.log_static(paths::WORLD, &ViewCoordinates::RIGHT_HAND_Z_UP())?;
@@ -475,7 +475,7 @@ fn log_world(rec: &RecordingStream, c: &Ctx) -> Result<(), RrdError> {
 }
 
 /// Links `[i, j]` (0 = depot, k + 1 = station k) and per-station depot reachability.
-fn backhaul_of(c: &Ctx, bs: &[[f64; 3]]) -> (Vec<[usize; 2]>, Vec<bool>) {
+fn backhaul_of(c: &Ctx<'_>, bs: &[[f64; 3]]) -> (Vec<[usize; 2]>, Vec<bool>) {
     let bh = backhaul::analyse(c.s, &c.ch, bs);
     let mut links = Vec::new();
     for i in 0..bh.adjacency.len() {
@@ -491,7 +491,7 @@ fn backhaul_of(c: &Ctx, bs: &[[f64; 3]]) -> (Vec<[usize; 2]>, Vec<bool>) {
 /// Logs one deployment (stations and links) at the current time.
 fn log_stations(
     rec: &RecordingStream,
-    c: &Ctx,
+    c: &Ctx<'_>,
     bs: &[[f64; 3]],
     links: &[[usize; 2]],
     reaches: &[bool],
@@ -531,7 +531,7 @@ fn log_stations(
 }
 
 /// The ground coverage of the final deployment: K×K flat cells at z = 0 coloured by `S`.
-fn coverage_mesh(c: &Ctx) -> (Mesh3D, usize) {
+fn coverage_mesh(c: &Ctx<'_>) -> (Mesh3D, usize) {
     let [w, h] = c.s.area_m;
     let k = c.s.sampling.grid_k.clamp(1, COVERAGE_MAX_K);
     let (dx, dy) = (w / k as f64, h / k as f64);
@@ -568,7 +568,11 @@ fn coverage_mesh(c: &Ctx) -> (Mesh3D, usize) {
 }
 
 /// The `deploy_step` timeline, and the final deployment on `sim_time` 0.
-fn log_deployment(rec: &RecordingStream, c: &Ctx, snaps: &[Vec<[f64; 3]>]) -> Result<(), RrdError> {
+fn log_deployment(
+    rec: &RecordingStream,
+    c: &Ctx<'_>,
+    snaps: &[Vec<[f64; 3]>],
+) -> Result<(), RrdError> {
     for (i, bs) in snaps.iter().enumerate() {
         rec.set_time_sequence(DEPLOY_STEP, i as i64);
         let (links, reaches) = backhaul_of(c, bs);
@@ -642,7 +646,7 @@ fn outcome_text(o: Outcome, task: Option<&Task>) -> (&'static str, String) {
 /// One UAV's flight on `sim_time`; returns its last time, s.
 fn log_uav(
     rec: &RecordingStream,
-    c: &Ctx,
+    c: &Ctx<'_>,
     u: &UavOut,
     trail_budget: usize,
 ) -> Result<f64, RrdError> {
@@ -765,7 +769,7 @@ fn log_uav(
 }
 
 /// The `sim_time` timeline: every UAV, the threshold, the deliveries, the unassigned tasks.
-fn log_mission(rec: &RecordingStream, c: &Ctx) -> Result<(), RrdError> {
+fn log_mission(rec: &RecordingStream, c: &Ctx<'_>) -> Result<(), RrdError> {
     let r = c.r;
     let uavs = r.uavs.len().max(1);
     let trail_budget = (TRAIL_POINT_BUDGET / uavs).max(10_000);

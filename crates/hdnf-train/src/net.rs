@@ -84,18 +84,34 @@ pub struct Linear {
     pub b: Tensor,
 }
 
+/// The shape of a [`Linear`] layer.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shape {
+    /// One copy of the layer per agent slot (`[A, in, out]`), or one shared (`[in, out]`).
+    pub slots: Option<usize>,
+    /// Inputs.
+    pub inp: usize,
+    /// Outputs.
+    pub out: usize,
+    /// The initialisation's bound for an output layer (`U(±last)`), instead of `U(±1/√in)`.
+    pub last: Option<f64>,
+}
+
 impl Linear {
     /// PyTorch's default initialisation, `U(±1/√in)`, or `U(±last)` for an output layer.
     pub fn new(
         p: &mut Params,
         name: &str,
-        slots: Option<usize>,
-        inp: usize,
-        out: usize,
-        last: Option<f64>,
+        shape: Shape,
         rng: &mut impl Rng,
         dev: &Device,
     ) -> Result<Linear> {
+        let Shape {
+            slots,
+            inp,
+            out,
+            last,
+        } = shape;
         let bound = last.unwrap_or(1.0 / (inp as f64).sqrt());
         let (ws, bs): (Vec<usize>, Vec<usize>) = match slots {
             None => (vec![inp, out], vec![out]),
@@ -166,40 +182,48 @@ impl Actor {
         let grid_enc = Linear::new(
             &mut p,
             "grid_enc",
-            a,
-            spec.grid_len,
-            spec.grid_hidden,
-            None,
+            Shape {
+                slots: a,
+                inp: spec.grid_len,
+                out: spec.grid_hidden,
+                last: None,
+            },
             rng,
             dev,
         )?;
         let grid_proj = Linear::new(
             &mut p,
             "grid_proj",
-            a,
-            spec.grid_hidden,
-            spec.hidden,
-            None,
+            Shape {
+                slots: a,
+                inp: spec.grid_hidden,
+                out: spec.hidden,
+                last: None,
+            },
             rng,
             dev,
         )?;
         let obs_in = Linear::new(
             &mut p,
             "obs_in",
-            a,
-            spec.obs_dim,
-            spec.hidden,
-            None,
+            Shape {
+                slots: a,
+                inp: spec.obs_dim,
+                out: spec.hidden,
+                last: None,
+            },
             rng,
             dev,
         )?;
         let hidden = Linear::new(
             &mut p,
             "hidden",
-            a,
-            spec.hidden,
-            spec.hidden,
-            None,
+            Shape {
+                slots: a,
+                inp: spec.hidden,
+                out: spec.hidden,
+                last: None,
+            },
             rng,
             dev,
         )?;
@@ -208,20 +232,24 @@ impl Actor {
                 Linear::new(
                     p,
                     &format!("head{r}.0"),
-                    None,
-                    spec.hidden,
-                    spec.head_hidden,
-                    None,
+                    Shape {
+                        slots: None,
+                        inp: spec.hidden,
+                        out: spec.head_hidden,
+                        last: None,
+                    },
                     rng,
                     dev,
                 )?,
                 Linear::new(
                     p,
                     &format!("head{r}.1"),
-                    None,
-                    spec.head_hidden,
-                    4,
-                    Some(3e-3),
+                    Shape {
+                        slots: None,
+                        inp: spec.head_hidden,
+                        out: 4,
+                        last: Some(3e-3),
+                    },
                     rng,
                     dev,
                 )?,
@@ -379,35 +407,63 @@ impl Critic {
         let l1 = Linear::new(
             &mut p,
             "l1",
-            None,
-            spec.obs_dim + 4,
-            spec.hidden,
-            None,
+            Shape {
+                slots: None,
+                inp: spec.obs_dim + 4,
+                out: spec.hidden,
+                last: None,
+            },
             rng,
             dev,
         )?;
-        let l2 = Linear::new(&mut p, "l2", None, spec.hidden, spec.hidden, None, rng, dev)?;
+        let l2 = Linear::new(
+            &mut p,
+            "l2",
+            Shape {
+                slots: None,
+                inp: spec.hidden,
+                out: spec.hidden,
+                last: None,
+            },
+            rng,
+            dev,
+        )?;
         let grid_enc = Linear::new(
             &mut p,
             "grid_enc",
-            None,
-            spec.grid_len,
-            spec.grid_hidden,
-            None,
+            Shape {
+                slots: None,
+                inp: spec.grid_len,
+                out: spec.grid_hidden,
+                last: None,
+            },
             rng,
             dev,
         )?;
         let l3 = Linear::new(
             &mut p,
             "l3",
-            None,
-            spec.hidden + spec.grid_hidden + 1,
-            spec.hidden,
-            None,
+            Shape {
+                slots: None,
+                inp: spec.hidden + spec.grid_hidden + 1,
+                out: spec.hidden,
+                last: None,
+            },
             rng,
             dev,
         )?;
-        let l4 = Linear::new(&mut p, "l4", None, spec.hidden, 1, Some(3e-3), rng, dev)?;
+        let l4 = Linear::new(
+            &mut p,
+            "l4",
+            Shape {
+                slots: None,
+                inp: spec.hidden,
+                out: 1,
+                last: Some(3e-3),
+            },
+            rng,
+            dev,
+        )?;
         Ok(Critic {
             spec,
             params: p,

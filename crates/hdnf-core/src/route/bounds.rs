@@ -218,9 +218,11 @@ impl RoutePlanner {
             let (x, y) = (c % nx, c / nx);
             for v in y.saturating_sub(1)..=(y + 1).min(ny - 1) {
                 let row = v * nx;
-                for n in row + x.saturating_sub(1)..=row + (x + 1).min(nx - 1) {
-                    if d < dist[n] {
-                        dist[n] = d;
+                let lo = row + x.saturating_sub(1);
+                for (k, dn) in dist[lo..=row + (x + 1).min(nx - 1)].iter_mut().enumerate() {
+                    let n = lo + k;
+                    if d < *dn {
+                        *dn = d;
                         if w == 0 {
                             deque.push_front(n as u32);
                         } else {

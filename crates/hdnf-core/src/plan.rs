@@ -2,8 +2,6 @@
 //! communication-aware A* for every UAV, mission simulation and metrics. The result schema is
 //! documented in `docs/PLAN_SCHEMA.md`.
 
-use serde::{Deserialize, Serialize};
-
 use crate::channel::Channel;
 use crate::coverage::{self, Evaluation};
 use crate::deploy::{self, DeployContext, DeployError, Deployer};
@@ -11,6 +9,14 @@ use crate::generator::{GenSpec, generate};
 use crate::route::RoutePlanner;
 use crate::scenario::{EnergyModel, Scenario};
 use crate::sim::{self, Outcome, PlannedUav};
+
+mod result;
+mod summary;
+#[cfg(test)]
+mod tests;
+
+pub use result::*;
+pub use summary::summary;
 
 /// Version of the result schema.
 pub const SCHEMA_VERSION: u32 = 1;
@@ -111,199 +117,6 @@ pub enum PlanError {
     /// Cancelled by the observer.
     #[error("cancelled")]
     Cancelled,
-}
-
-/// The deployment part of a result.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct DeploymentOut {
-    /// Final stations `[x, y, h]`, m.
-    pub bs: Vec<[f64; 3]>,
-    /// The deployer's output before pruning.
-    pub initial_bs: Vec<[f64; 3]>,
-    /// Stations removed by pruning, in removal order.
-    pub pruned_bs: Vec<[f64; 3]>,
-    /// For each final station, whether the backhaul joins it to the depot.
-    pub reaches_depot: Vec<bool>,
-    /// Backhaul links `[i, j]` between final stations (0 is the depot, station k is k + 1).
-    pub links: Vec<[usize; 2]>,
-}
-
-/// One delivery UAV of a result.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct UavOut {
-    /// Index of the UAV.
-    pub id: usize,
-    /// Task ids in visit order.
-    pub tasks: Vec<u64>,
-    /// `[x, y, z, t]` (m, s), from the depot back to the depot.
-    pub trajectory: Vec<[f64; 4]>,
-    /// Energy spent, kJ.
-    pub energy_kj: f64,
-    /// 3D length flown, m.
-    pub distance_m: f64,
-    /// Slots in outage.
-    pub outage_slots: usize,
-    /// The outage slots as closed time intervals `[first, last]`, s: slot `k` (at `t = k`) is
-    /// in outage when `S < Γ_ctrl` at the UAV's position then. Empty without outage.
-    #[serde(default)]
-    pub outage_intervals_s: Vec<[f64; 2]>,
-    /// Task ids delivered.
-    pub completed: Vec<u64>,
-    /// Task ids failed.
-    pub failed: Vec<u64>,
-    /// Per task: arrival, drop and outcome.
-    pub deliveries: Vec<sim::Delivery>,
-    /// Every leg of the route found a path with no outage node.
-    pub c2_feasible: bool,
-    /// The UAV's total payload, kg.
-    pub payload_kg: f64,
-}
-
-/// A task Stage One could not assign.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct UnassignedOut {
-    /// Task id.
-    pub id: u64,
-    /// `payload`, `time_window` or `energy`.
-    pub reason: String,
-}
-
-/// The metrics of SPEC §11.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct Metrics {
-    /// Outage slots over every slot of every planned path.
-    pub outage_slots: usize,
-    /// Deployed stations.
-    pub bs_count: usize,
-    /// Completed tasks / all tasks (unassigned ones count as failed).
-    pub success_rate: f64,
-    /// Completed tasks.
-    pub completed: usize,
-    /// Mean arrival time of the completed tasks, s (null when none).
-    pub mean_delivery_s: Option<f64>,
-    /// Energy spent by all UAVs / completed tasks, kJ (null when none).
-    pub energy_per_success_kj: Option<f64>,
-    /// Total energy, kJ.
-    pub energy_kj: f64,
-    /// Terminal coverage.
-    pub c_term: f64,
-    /// Vertical coverage.
-    pub c_vert: f64,
-    /// Corridor coverage.
-    pub c_corr: f64,
-    /// Coordinated C2 metric.
-    pub c_syn: f64,
-    /// Algebraic connectivity.
-    pub lambda2: f64,
-    /// `min(1, λ2/λ_req)`.
-    pub c_conn: f64,
-}
-
-/// Which models a result used.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct Models {
-    /// `orthogonal` or `co_channel`.
-    pub interference: String,
-    /// `carried_payload` or `paper_linear`.
-    pub energy_model: String,
-    /// The deployer's name.
-    pub deployer: String,
-    /// Whether only depot-connected stations served C2 in A* and the simulation.
-    pub c2_end_to_end: bool,
-    /// Strict Stage One.
-    pub strict: bool,
-    /// Local search in Stage One.
-    pub local_search: bool,
-    /// Battery share Stage One kept in reserve.
-    pub energy_reserve: f64,
-}
-
-/// Wall time of each stage, ms.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct Timings {
-    /// Stage One.
-    pub stage_one: f64,
-    /// Deployment.
-    pub deploy: f64,
-    /// Pruning.
-    pub prune: f64,
-    /// A* for every UAV.
-    pub astar: f64,
-    /// Mission simulation.
-    pub simulate: f64,
-    /// Link-level metrics.
-    pub evaluate: f64,
-    /// Everything.
-    pub total: f64,
-}
-
-/// The result of `hdnf plan`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct PlanResult {
-    /// [`SCHEMA_VERSION`].
-    pub schema_version: u32,
-    /// The deployment.
-    pub deployment: DeploymentOut,
-    /// One per delivery UAV.
-    pub uavs: Vec<UavOut>,
-    /// Tasks Stage One could not assign.
-    pub unassigned: Vec<UnassignedOut>,
-    /// Metrics.
-    pub metrics: Metrics,
-    /// Models used.
-    pub models: Models,
-    /// Stage wall times, ms.
-    pub timings_ms: Timings,
-}
-
-/// What the pipeline reports as it goes; the observer returns `false` to cancel.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-#[serde(tag = "stage", rename_all = "snake_case")]
-pub enum PlanEvent {
-    /// Stage One is done: task ids per UAV, and the unassigned tasks.
-    StageOne {
-        /// Task ids per UAV in visit order.
-        routes: Vec<Vec<u64>>,
-        /// Unassigned tasks.
-        unassigned: Vec<UnassignedOut>,
-    },
-    /// An intermediate deployment while the deployer iterates.
-    DeploySnapshot {
-        /// 0, 1, 2, ...
-        step: usize,
-        /// Stations so far.
-        bs: Vec<[f64; 3]>,
-    },
-    /// The deployer is done.
-    Deployed {
-        /// Its stations.
-        bs: Vec<[f64; 3]>,
-    },
-    /// Pruning is done.
-    Pruned {
-        /// Kept stations.
-        bs: Vec<[f64; 3]>,
-        /// Removed stations.
-        removed: Vec<[f64; 3]>,
-    },
-    /// One UAV's trajectory is planned and simulated.
-    Trajectory {
-        /// The UAV.
-        uav: Box<UavOut>,
-    },
-    /// The metrics.
-    Metrics {
-        /// Metrics.
-        metrics: Box<Metrics>,
-    },
 }
 
 /// The embedded default scenario: 3000 m, 30 tasks, 15 stations, seed 0 (SPEC §7).
@@ -755,97 +568,4 @@ pub fn plan(
         },
         timings_ms: timings,
     })
-}
-
-/// A readable summary of a result.
-pub fn summary(s: &Scenario, r: &PlanResult) -> String {
-    use std::fmt::Write;
-    let m = &r.metrics;
-    let mut o = String::new();
-    let _ = writeln!(
-        o,
-        "HDNF plan: {:.0} m × {:.0} m, {} tasks, {} UAVs, max {} UAV-BSs ({} interference, {} energy, deployer {})",
-        s.area_m[0],
-        s.area_m[1],
-        s.tasks.len(),
-        s.fleet.uavs,
-        s.ecsn.max_bs,
-        r.models.interference,
-        r.models.energy_model,
-        r.models.deployer
-    );
-    let _ = writeln!(
-        o,
-        "  stations: {} deployed ({} placed, {} pruned), λ2 = {:.3}, C_conn = {:.2}",
-        m.bs_count,
-        r.deployment.initial_bs.len(),
-        r.deployment.pruned_bs.len(),
-        m.lambda2,
-        m.c_conn
-    );
-    let _ = writeln!(
-        o,
-        "  coverage: C_term = {:.3}, C_vert = {:.3}, C_corr = {:.3}, c_syn = {:.3}",
-        m.c_term, m.c_vert, m.c_corr, m.c_syn
-    );
-    let _ = writeln!(
-        o,
-        "  success: {}/{} tasks ({:.1} %), {} outage slots, mean delivery {} s, {} kJ per success",
-        m.completed,
-        s.tasks.len(),
-        100.0 * m.success_rate,
-        m.outage_slots,
-        m.mean_delivery_s
-            .map(|x| format!("{x:.0}"))
-            .unwrap_or_else(|| "-".into()),
-        m.energy_per_success_kj
-            .map(|x| format!("{x:.0}"))
-            .unwrap_or_else(|| "-".into()),
-    );
-    for u in &r.uavs {
-        let _ = writeln!(
-            o,
-            "  UAV {}: tasks {:?}, {:.1} km, {:.0} kJ, {} outage slots, {} done, {} failed{}",
-            u.id,
-            u.tasks,
-            u.distance_m / 1000.0,
-            u.energy_kj,
-            u.outage_slots,
-            u.completed.len(),
-            u.failed.len(),
-            if u.c2_feasible {
-                ""
-            } else {
-                " (no C2-feasible route)"
-            }
-        );
-    }
-    if !r.unassigned.is_empty() {
-        let list: Vec<String> = r
-            .unassigned
-            .iter()
-            .map(|u| format!("{} ({})", u.id, u.reason))
-            .collect();
-        let _ = writeln!(o, "  unassigned: {}", list.join(", "));
-    }
-    let t = &r.timings_ms;
-    let _ = writeln!(
-        o,
-        "  time: {:.0} ms (stage one {:.0}, deploy {:.0}, prune {:.0}, A* {:.0}, simulate {:.0}, evaluate {:.0})",
-        t.total, t.stage_one, t.deploy, t.prune, t.astar, t.simulate, t.evaluate
-    );
-    o
-}
-
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn outage_intervals_group_consecutive_slots() {
-        let db = [20.0, 10.0, 11.0, 20.0, 5.0, 20.0, 13.9, 13.9];
-        assert_eq!(
-            super::outage_intervals_s(&db, 14.0),
-            vec![[1.0, 2.0], [4.0, 4.0], [6.0, 7.0]]
-        );
-        assert!(super::outage_intervals_s(&[15.0; 4], 14.0).is_empty());
-    }
 }

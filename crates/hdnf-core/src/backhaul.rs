@@ -131,11 +131,22 @@ pub fn analyse(s: &Scenario, ch: &Channel, bs: &[[f64; 3]]) -> Backhaul {
     from_adjacency(s, adjacency(ch, &nodes(s, bs), s.radio.backhaul_sinr_db))
 }
 
+/// `C_conn = min(1, max(λ2, 0)/λ_req)` (SPEC §4).
+///
+/// ```
+/// assert_eq!(hdnf_core::backhaul::c_conn(0.25, 0.5), 0.5);
+/// assert_eq!(hdnf_core::backhaul::c_conn(2.0, 0.5), 1.0);
+/// assert_eq!(hdnf_core::backhaul::c_conn(-1e-12, 0.5), 0.0);
+/// ```
+pub fn c_conn(lambda2: f64, lambda_req: f64) -> f64 {
+    (lambda2.max(0.0) / lambda_req).min(1.0)
+}
+
 /// λ2, C_conn and reachability of an adjacency matrix.
 pub fn from_adjacency(s: &Scenario, adjacency: Vec<Vec<bool>>) -> Backhaul {
     let l2 = lambda2(&adjacency);
     Backhaul {
-        c_conn: (l2.max(0.0) / s.weights.lambda_req).min(1.0),
+        c_conn: c_conn(l2, s.weights.lambda_req),
         lambda2: l2,
         reaches_depot: reaches_node0(&adjacency),
         adjacency,

@@ -97,19 +97,36 @@ pub struct LayerStats {
     pub capacity: f64,
 }
 
+/// The share of `values` at or above `threshold` (the coverage ratio of SPEC §5 for SINRs in
+/// dB against `Γ_ctrl`); NaN for none.
+///
+/// ```
+/// assert_eq!(hdnf_core::coverage::share_at_least([10.0, 14.0, 20.0, 13.9], 14.0), 0.5);
+/// assert!(hdnf_core::coverage::share_at_least([], 14.0).is_nan());
+/// ```
+pub fn share_at_least(values: impl IntoIterator<Item = f64>, threshold: f64) -> f64 {
+    let (n, at_least) = values.into_iter().fold((0usize, 0usize), |(n, k), x| {
+        (n + 1, k + usize::from(x >= threshold))
+    });
+    if n == 0 {
+        f64::NAN
+    } else {
+        at_least as f64 / n as f64
+    }
+}
+
 /// Coverage ratio and mean capacity of a list of SINR values (dB).
 pub fn layer_stats(sinr_db: &[f64], ctrl_db: f64, c_max: f64) -> LayerStats {
     if sinr_db.is_empty() {
         return LayerStats::default();
     }
     let n = sinr_db.len() as f64;
-    let covered = sinr_db.iter().filter(|&&x| x >= ctrl_db).count() as f64;
     let cap: f64 = sinr_db
         .iter()
         .map(|&db| capacity(libm::pow(10.0, db / 10.0), c_max))
         .sum();
     LayerStats {
-        coverage: covered / n,
+        coverage: share_at_least(sinr_db.iter().copied(), ctrl_db),
         capacity: cap / n,
     }
 }

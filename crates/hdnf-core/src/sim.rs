@@ -66,6 +66,54 @@ pub struct Flight {
     pub first_outage_s: Option<f64>,
 }
 
+/// The position at time `t_s` on a flown trajectory `[x, y, z, t]` (m, s): linear on the first
+/// segment that ends at or after `t_s` (the last one when none does), held at its ends; `None`
+/// for an empty trajectory. The simulation samples it at every slot ([`slot_positions`]), and
+/// the recording and the figures read positions from it.
+///
+/// ```
+/// use hdnf_core::sim::position_at;
+/// let traj = [[0.0, 0.0, 0.0, 0.0], [10.0, 0.0, 0.0, 1.0], [10.0, 0.0, 0.0, 3.0], [10.0, 20.0, 0.0, 5.0]];
+/// assert_eq!(position_at(&traj, 0.5), Some([5.0, 0.0, 0.0]));
+/// assert_eq!(position_at(&traj, 2.0), Some([10.0, 0.0, 0.0])); // waiting
+/// assert_eq!(position_at(&traj, 4.0), Some([10.0, 10.0, 0.0]));
+/// assert_eq!(position_at(&traj, 9.0), Some([10.0, 20.0, 0.0])); // after the end
+/// assert_eq!(position_at(&[], 1.0), None);
+/// ```
+pub fn position_at(traj: &[[f64; 4]], t_s: f64) -> Option<[f64; 3]> {
+    match traj {
+        [] => None,
+        [p] => Some([p[0], p[1], p[2]]),
+        _ => {
+            let seg = traj[1..traj.len() - 1].partition_point(|p| p[3] < t_s);
+            let (a, b) = (traj[seg], traj[seg + 1]);
+            let span = b[3] - a[3];
+            let u = if span > 0.0 {
+                ((t_s - a[3]) / span).clamp(0.0, 1.0)
+            } else {
+                1.0
+            };
+            Some([
+                a[0] + u * (b[0] - a[0]),
+                a[1] + u * (b[1] - a[1]),
+                a[2] + u * (b[2] - a[2]),
+            ])
+        }
+    }
+}
+
+/// The position at every 1 s slot `t = 0, 1, …, floor(t_end)` ([`position_at`]); a trajectory
+/// of fewer than two points has no slot.
+pub fn slot_positions(traj: &[[f64; 4]]) -> Vec<[f64; 3]> {
+    if traj.len() < 2 {
+        return Vec::new();
+    }
+    let n_slots = traj[traj.len() - 1][3].floor() as usize + 1;
+    (0..n_slots)
+        .filter_map(|k| position_at(traj, k as f64))
+        .collect()
+}
+
 /// Simulates one UAV over the C2 `sources`.
 pub fn fly(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], uav: &PlannedUav) -> Flight {
     let f = &s.fleet;
@@ -125,35 +173,14 @@ pub fn fly(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], uav: &PlannedUav) -
     }
     // Slots: t = 0, 1, ..., floor(T_end).
     let gamma = s.radio.ctrl_sinr_db;
-    let t_end = traj.last().map(|p| p[3]).unwrap_or(0.0);
-    let n_slots = if traj.len() > 1 {
-        t_end.floor() as usize + 1
-    } else {
-        0
-    };
-    let mut slot_sinr_db = Vec::with_capacity(n_slots);
+    let slots = slot_positions(&traj);
+    let mut slot_sinr_db = Vec::with_capacity(slots.len());
     let cover_r_m = crate::channel::cover_radius_m(s, ch);
     let mut outage_slots = 0;
     let mut first_outage_s = None;
-    let mut seg = 0usize;
     let mut last_pos: Option<([f64; 3], f64)> = None;
-    for k in 0..n_slots {
+    for (k, pos) in slots.into_iter().enumerate() {
         let ts = k as f64;
-        while seg + 1 < traj.len() - 1 && traj[seg + 1][3] < ts {
-            seg += 1;
-        }
-        let (a, b) = (traj[seg], traj[(seg + 1).min(traj.len() - 1)]);
-        let span = b[3] - a[3];
-        let u = if span > 0.0 {
-            ((ts - a[3]) / span).clamp(0.0, 1.0)
-        } else {
-            1.0
-        };
-        let pos = [
-            a[0] + u * (b[0] - a[0]),
-            a[1] + u * (b[1] - a[1]),
-            a[2] + u * (b[2] - a[2]),
-        ];
         let db = match last_pos {
             Some((p, v)) if p == pos => v,
             _ => lin_to_db(ch.sinr_within(sources, pos, cover_r_m)),

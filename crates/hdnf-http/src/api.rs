@@ -364,36 +364,20 @@ pub(crate) async fn example(
         }])
     })?;
     let area_m = q.area_m.unwrap_or(3000.0);
-    let mut errors = Vec::new();
-    if !(area_m.is_finite() && (1.0..=limits::MAX_AREA_M).contains(&area_m)) {
-        errors.push(FieldProblem {
-            pointer: "/area_m".into(),
-            detail: format!("{area_m} is outside [1, {}]", limits::MAX_AREA_M),
-        });
-    }
-    let tasks = q.tasks.unwrap_or(30);
-    if !(1..=limits::MAX_TASKS).contains(&tasks) {
-        errors.push(FieldProblem {
-            pointer: "/tasks".into(),
-            detail: format!("{tasks} is outside [1, {}]", limits::MAX_TASKS),
-        });
-    }
-    let max_bs = q.max_bs.unwrap_or_else(|| generator::paired_max_bs(area_m));
-    if max_bs > limits::MAX_BS {
-        errors.push(FieldProblem {
-            pointer: "/max_bs".into(),
-            detail: format!("{max_bs} is outside [0, {}]", limits::MAX_BS),
-        });
-    }
-    if !errors.is_empty() {
-        return Err(ApiError::Invalid(errors));
-    }
-    Ok(axum::Json(generator::generate(&GenSpec {
+    let spec = GenSpec {
         area_m,
-        tasks,
-        max_bs,
+        tasks: q.tasks.unwrap_or(30),
+        max_bs: q.max_bs.unwrap_or_else(|| generator::paired_max_bs(area_m)),
         seed: q.seed.unwrap_or(0),
-    })))
+    };
+    spec.validate().map_err(|e| {
+        ApiError::Invalid(
+            e.iter()
+                .map(|f| crate::problem::field_problem(f, ""))
+                .collect(),
+        )
+    })?;
+    Ok(axum::Json(generator::generate(&spec)))
 }
 
 /// The deployers, with the policies loaded.

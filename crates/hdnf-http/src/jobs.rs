@@ -624,17 +624,11 @@ pub fn check_request(req: &PlanRequest) -> Result<(), ApiError> {
             ),
         });
     }
-    if !(o.energy_reserve.is_finite() && (0.0..=0.9).contains(&o.energy_reserve)) {
-        errors.push(FieldProblem {
-            pointer: "/options/energy_reserve".into(),
-            detail: format!("{} is outside [0, 0.9]", o.energy_reserve),
-        });
-    }
-    if o.max_replans > 8 {
-        errors.push(FieldProblem {
-            pointer: "/options/max_replans".into(),
-            detail: format!("{} is outside [0, 8]", o.max_replans),
-        });
+    if let Err(e) = o.plan_options().validate() {
+        errors.extend(
+            e.iter()
+                .map(|f| crate::problem::field_problem(f, "options")),
+        );
     }
     if errors.is_empty() {
         Ok(())

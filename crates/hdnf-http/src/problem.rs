@@ -172,7 +172,8 @@ fn summary(f: &[FieldProblem], fallback: &str) -> String {
     }
 }
 
-fn field_problem(f: &FieldError, prefix: &str) -> FieldProblem {
+/// A domain check's field error as a problem, its path prefixed (`options.max_replans`).
+pub fn field_problem(f: &FieldError, prefix: &str) -> FieldProblem {
     let path = match (prefix.is_empty(), f.path.is_empty()) {
         (true, _) => f.path.clone(),
         (false, true) => prefix.to_string(),

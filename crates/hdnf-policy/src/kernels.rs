@@ -36,6 +36,9 @@ pub enum Kernels {
 }
 
 impl Kernels {
+    /// Both, the default first.
+    pub const ALL: &'static [Kernels] = &[Kernels::Portable, Kernels::Native];
+
     /// The name `HDNF_POLICY_KERNELS` and the reports use.
     pub fn name(self) -> &'static str {
         match self {
@@ -46,14 +49,10 @@ impl Kernels {
 }
 
 impl std::str::FromStr for Kernels {
-    type Err = String;
+    type Err = hdnf_core::names::UnknownName;
 
-    fn from_str(s: &str) -> Result<Kernels, String> {
-        match s {
-            "portable" => Ok(Kernels::Portable),
-            "native" => Ok(Kernels::Native),
-            other => Err(format!("{other:?} is neither \"portable\" nor \"native\"")),
-        }
+    fn from_str(s: &str) -> Result<Kernels, Self::Err> {
+        hdnf_core::names::parse(s, Kernels::ALL, Kernels::name)
     }
 }
 

@@ -1,39 +1,9 @@
-//! Pure helpers over a flown trajectory `[x, y, z, t]` (m, s): the 1 s slot positions (the same
-//! interpolation as `hdnf_core::sim::fly`), the path with its collinear and repeated points
-//! removed, and the runs of outage slots.
+//! Pure helpers over a flown trajectory `[x, y, z, t]` (m, s): the 1 s slot positions (the
+//! simulation's own, `hdnf_core::sim::slot_positions`), the path with its collinear and repeated
+//! points removed, and the runs of outage slots.
 
-/// The position at every 1 s slot `t = 0, 1, …, floor(t_end)`, m.
-///
-/// Bit for bit the interpolation of `hdnf_core::sim::fly`, so the SINR recomputed here at these
-/// positions counts the same outage slots as the plan. A trajectory with fewer than two points
-/// has no slot (as in the simulation).
-pub(crate) fn slot_positions(traj: &[[f64; 4]]) -> Vec<[f64; 3]> {
-    if traj.len() < 2 {
-        return Vec::new();
-    }
-    let t_end = traj[traj.len() - 1][3];
-    let n_slots = t_end.floor() as usize + 1;
-    let inner = &traj[1..traj.len() - 1];
-    let mut out = Vec::with_capacity(n_slots);
-    for k in 0..n_slots {
-        let ts = k as f64;
-        // The first segment whose end is at or after `ts` (the last one when none is).
-        let seg = inner.partition_point(|p| p[3] < ts);
-        let (a, b) = (traj[seg], traj[seg + 1]);
-        let span = b[3] - a[3];
-        let u = if span > 0.0 {
-            ((ts - a[3]) / span).clamp(0.0, 1.0)
-        } else {
-            1.0
-        };
-        out.push([
-            a[0] + u * (b[0] - a[0]),
-            a[1] + u * (b[1] - a[1]),
-            a[2] + u * (b[2] - a[2]),
-        ]);
-    }
-    out
-}
+/// The position at every 1 s slot, as the simulation samples it.
+pub(crate) use hdnf_core::sim::slot_positions;
 
 /// The trajectory's corners: repeated points (waits, service) and interior points of straight
 /// runs removed, each kept point with the time it is first reached, s. The flown polyline is the

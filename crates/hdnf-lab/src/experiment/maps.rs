@@ -92,23 +92,7 @@ fn figures(runs: &[MapRun]) -> Vec<(f64, &'static str, Vec<&MapRun>)> {
     out
 }
 
-/// The UAV's position at time `t_s` on its trajectory `[x, y, z, t]` (linear between points).
-fn position_at(traj: &[[f64; 4]], t_s: f64) -> Option<[f64; 3]> {
-    let i = traj.partition_point(|p| p[3] <= t_s);
-    match (i.checked_sub(1).and_then(|k| traj.get(k)), traj.get(i)) {
-        (Some(a), Some(b)) if b[3] > a[3] => {
-            let f = (t_s - a[3]) / (b[3] - a[3]);
-            Some([
-                a[0] + (b[0] - a[0]) * f,
-                a[1] + (b[1] - a[1]) * f,
-                a[2] + (b[2] - a[2]) * f,
-            ])
-        }
-        (Some(a), _) => Some([a[0], a[1], a[2]]),
-        (None, Some(b)) => Some([b[0], b[1], b[2]]),
-        (None, None) => None,
-    }
-}
+use hdnf_core::sim::position_at;
 
 /// The positions of every outage slot of `u`, one polyline per run of slots.
 fn outage_paths(u: &UavOut) -> Vec<Vec<[f64; 3]>> {
@@ -145,11 +129,7 @@ fn tasks_uncovered(r: &MapRun, gamma_db: f64) -> usize {
 
 /// Share of the slice's cells at or above `gamma_db`.
 fn covered_share(slice: &[f32], gamma_db: f64) -> f64 {
-    if slice.is_empty() {
-        f64::NAN
-    } else {
-        slice.iter().filter(|&&v| f64::from(v) >= gamma_db).count() as f64 / slice.len() as f64
-    }
+    hdnf_core::coverage::share_at_least(slice.iter().map(|&v| f64::from(v)), gamma_db)
 }
 
 fn panel_caption(r: &MapRun) -> String {
@@ -396,25 +376,4 @@ pub(super) fn trajectories(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     write(&dir.join("trajectories.csv"), &csv)?;
     write(&dir.join("trajectories.md"), &md)?;
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::position_at;
-
-    #[test]
-    fn position_at_interpolates_and_clamps() {
-        let traj = [
-            [0.0, 0.0, 0.0, 0.0],
-            [10.0, 0.0, 0.0, 10.0],
-            [10.0, 0.0, 0.0, 20.0],
-            [10.0, 10.0, 0.0, 30.0],
-        ];
-        assert_eq!(position_at(&traj, 5.0), Some([5.0, 0.0, 0.0]));
-        assert_eq!(position_at(&traj, 15.0), Some([10.0, 0.0, 0.0]));
-        assert_eq!(position_at(&traj, 25.0), Some([10.0, 5.0, 0.0]));
-        assert_eq!(position_at(&traj, 99.0), Some([10.0, 10.0, 0.0]));
-        assert_eq!(position_at(&traj, -1.0), Some([0.0, 0.0, 0.0]));
-        assert_eq!(position_at(&[], 1.0), None);
-    }
 }

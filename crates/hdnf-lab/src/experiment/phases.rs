@@ -46,11 +46,7 @@ pub(super) fn sinr_phases(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
         .enumerate()
         {
             for (t, &g) in THRESHOLDS_DB.iter().enumerate() {
-                p[k][t] = if xs.is_empty() {
-                    f64::NAN
-                } else {
-                    xs.iter().filter(|&&x| x >= g).count() as f64 / xs.len() as f64
-                };
+                p[k][t] = hdnf_core::coverage::share_at_least(xs.iter().copied(), g);
             }
         }
         Ok(p)

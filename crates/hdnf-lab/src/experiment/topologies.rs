@@ -61,7 +61,7 @@ pub(super) fn topologies(dir: &Path) -> Result<(), LabError> {
             adj[j][i] = true;
         }
         let l2 = hdnf_core::backhaul::lambda2(&adj);
-        let c_conn = (l2.max(0.0) / lambda_req).min(1.0);
+        let c_conn = hdnf_core::backhaul::c_conn(l2, lambda_req);
         let _ = writeln!(csv, "{name},{n},{},{l2:.6},{c_conn:.6}", edges.len());
         let _ = writeln!(
             md,

@@ -231,13 +231,7 @@ impl TrainConfig {
                 guide: hdnf_core::env::Guide::Voronoi,
                 ..EnvConfig::default()
             },
-            configs: vec![
-                (3000.0, 15),
-                (3500.0, 20),
-                (4000.0, 25),
-                (4500.0, 30),
-                (5000.0, 35),
-            ],
+            configs: hdnf_core::generator::PAPER_CONFIGS.to_vec(),
             tasks: 30,
             slots: 35,
             actor_lr: 1e-4,

@@ -146,10 +146,7 @@ pub fn sinr_db_at(ch: &Channel, sources: &[[f64; 3]], points: &[[f64; 3]]) -> Ve
 
 /// The link-level metrics of a deployment (every station counted, as in the paper).
 pub fn evaluate(s: &Scenario, bs: &[[f64; 3]]) -> Evaluation {
-    let ch = Channel::new(s);
-    let table = PowerTable::new(s, &ch, &samples(s), bs);
-    let bh = backhaul::analyse(s, &ch, bs);
-    from_sinr(s, table.sinr_db(&ch), bh.lambda2, bh.c_conn)
+    crate::c2::C2Field::new(s, bs).evaluation(s)
 }
 
 /// Assembles an [`Evaluation`] from per-sample SINR and the backhaul numbers.

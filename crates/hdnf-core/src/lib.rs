@@ -9,6 +9,7 @@
 //! start; units are in the field names.
 
 pub mod backhaul;
+pub mod c2;
 pub mod channel;
 pub mod coverage;
 pub mod deploy;

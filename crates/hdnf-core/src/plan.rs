@@ -476,10 +476,16 @@ pub fn plan(
     }
     let bs = pruned.kept.clone();
 
+    // The final deployment's C2 field, once: the A*, the simulation and the metrics read it.
+    let field = crate::c2::C2Field::new(s, &bs);
     // A* and the simulation, with bounded re-plans of Stage One.
-    let mut planner = RoutePlanner::new(s, &bs);
-    let mut best = (one, route_and_fly(s, &ch, &mut planner, &[], &clock));
-    best.1 = route_and_fly(s, &ch, &mut planner, &best.0.routes, &clock);
+    let mut planner =
+        RoutePlanner::with_sources(s, field.channel().clone(), field.sources().to_vec());
+    let mut best = (
+        one,
+        route_and_fly(s, field.channel(), &mut planner, &[], &clock),
+    );
+    best.1 = route_and_fly(s, field.channel(), &mut planner, &best.0.routes, &clock);
     timings.astar += best.1.astar_ms;
     timings.simulate += best.1.simulate_ms;
     for _ in 0..opts.max_replans.min(8) {
@@ -509,7 +515,7 @@ pub fn plan(
         let t0 = clock.ms();
         let again = stage_one(s, opts, reserve)?;
         timings.stage_one += clock.ms() - t0;
-        let flown = route_and_fly(s, &ch, &mut planner, &again.routes, &clock);
+        let flown = route_and_fly(s, field.channel(), &mut planner, &again.routes, &clock);
         timings.astar += flown.astar_ms;
         timings.simulate += flown.simulate_ms;
         let key = |f: &Flown| {
@@ -534,8 +540,8 @@ pub fn plan(
     let unassigned = one.unassigned;
 
     let t0 = clock.ms();
-    let ev: Evaluation = coverage::evaluate(s, &bs);
-    let bh = crate::backhaul::analyse(s, &ch, &bs);
+    let ev: Evaluation = field.evaluation(s);
+    let bh = field.backhaul();
     timings.evaluate = clock.ms() - t0;
     let metrics = metrics(s, &uavs, bs.len(), &ev);
     if !observer(PlanEvent::Metrics {

@@ -40,8 +40,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::backhaul;
+use crate::c2::C2Field;
 use crate::channel::Channel;
-use crate::coverage;
 use crate::deploy;
 use crate::plan::{self, Metrics, UavOut};
 use crate::route::{self, Attempt, BoundCall, Leg, NodeSet, RoutePlanner, SourceChange};
@@ -164,11 +164,9 @@ pub struct Replanner {
     s: Scenario,
     ch: Channel,
     bs: Vec<[f64; 3]>,
-    /// The backhaul of `bs` (analysed once per update, for the C2 sources and the result).
-    bh: backhaul::Backhaul,
-    /// The coverage samples' received powers from the depot and every station, a column per
-    /// station, kept up to date as the stations move.
-    powers: coverage::PowerTable,
+    /// The C2 field of `bs` (its backhaul, C2 sources and the samples' powers), kept up to
+    /// date as the stations move.
+    field: C2Field,
     routes: Vec<Vec<usize>>,
     planner: RoutePlanner,
     legs: Vec<Vec<LegState>>,
@@ -234,16 +232,13 @@ impl Replanner {
             }
             clamped.push(deploy::clamp(s, *q));
         }
-        let ch = Channel::new(s);
-        let bh = backhaul::analyse(s, &ch, &clamped);
-        let planner =
-            RoutePlanner::with_sources(s, ch.clone(), backhaul::c2_sources_of(s, &clamped, &bh));
-        let powers = coverage::PowerTable::new(s, &ch, &coverage::samples(s), &clamped);
+        let field = C2Field::new(s, &clamped);
+        let ch = field.channel().clone();
+        let planner = RoutePlanner::with_sources(s, ch.clone(), field.sources().to_vec());
         let mut r = Replanner {
             s: s.clone(),
             ch,
-            bh,
-            powers,
+            field,
             bs: clamped,
             routes: idx,
             planner,
@@ -387,9 +382,8 @@ impl Replanner {
         let to = deploy::clamp(&self.s, to);
         let mut bs = self.bs.clone();
         bs[index] = to;
-        self.bh = backhaul::analyse(&self.s, &self.ch, &bs);
-        let sources = backhaul::c2_sources_of(&self.s, &bs, &self.bh);
-        self.powers.set_station(&self.ch, index, to);
+        self.field.move_station(&self.s, index, to);
+        let sources = self.field.sources().to_vec();
         self.bs = bs;
         if sources.as_slice() == self.planner.sources() {
             // The station relays no C2, before or after: no leg can change.
@@ -398,7 +392,7 @@ impl Replanner {
         }
         match self.planner.set_sources(sources, hold_s_max) {
             None => {
-                let sources = backhaul::c2_sources_of(&self.s, &self.bs, &self.bh);
+                let sources = self.field.sources().to_vec();
                 self.planner = RoutePlanner::with_sources(&self.s, self.ch.clone(), sources);
                 self.plan_all("co_channel");
             }
@@ -579,8 +573,8 @@ impl Replanner {
                 }
             })
             .collect();
-        let bh = &self.bh;
-        let ev = coverage::from_sinr(s, self.powers.sinr_db(&self.ch), bh.lambda2, bh.c_conn);
+        let bh = self.field.backhaul();
+        let ev = self.field.evaluation(s);
         self.current = Replanned {
             deployment: ReplanDeployment {
                 bs: self.bs.clone(),

@@ -7,3 +7,16 @@ fn outage_intervals_group_consecutive_slots() {
     );
     assert!(super::outage_intervals_s(&[15.0; 4], 14.0).is_empty());
 }
+
+#[test]
+fn a_plan_builds_one_c2_field_for_its_final_deployment() {
+    // The A*, the simulation and the metrics read the same field: one per plan, not one per
+    // reader (the deployer may evaluate candidates; the grid deployer does not).
+    let s = super::example_scenario();
+    let opts = super::PlanOptions::default();
+    let before = crate::c2::built_on_this_thread();
+    let result = super::plan(&s, &crate::deploy::Grid, &opts, &mut |_| true).expect("plans");
+    let built = crate::c2::built_on_this_thread() - before;
+    assert_eq!(built, 1, "a plan built {built} C2 fields");
+    assert!(!result.uavs.is_empty());
+}

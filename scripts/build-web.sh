@@ -20,7 +20,8 @@ rm -rf web/src/wasm
 "$wasm_bin/wasm-bindgen" --target web --out-dir web/src/wasm --out-name hdnf_wasm \
   "$target_dir/wasm32-unknown-unknown/release/hdnf_wasm.wasm"
 
-echo "== web (vite build into static/)" >&2
+echo "== web (tsc --noEmit, then vite build into static/)" >&2
+(cd web && npm run --silent typecheck)
 rm -rf static/assets static/index.html
 (cd web && npm run --silent build)
 

@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
 # The main job: build and start the service (API + UI) on http://127.0.0.1:8080/, with its job
-# store in ./data. Extra arguments go to `hdnf serve` (e.g. --addr 0.0.0.0:8080).
+# store in ./data (redb, embedded) and the shipped policies. It builds the serve-only binary
+# (`--no-default-features`: no trainer, no plotting, no experiments), which is what serving
+# needs and the quickest build on a fresh machine. Extra arguments go to `hdnf serve`, for
+# example `--addr 127.0.0.1:9000`. The service has no authentication: keep it on a loopback
+# address, or behind a proxy that authenticates, before you bind it to 0.0.0.0.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-exec cargo run --release --locked --quiet --bin hdnf -- serve "$@"
+exec cargo run --release --locked --quiet --bin hdnf --no-default-features -- serve "$@"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The project's test command (README, .ci/run): every Rust test in release mode, the
-# architecture invariants, the shared conformance vectors through the CLI, API fuzzing, the WASM
+# The project's test command (README, .ci/run): the architecture invariants, rustfmt and
+# clippy, every Rust test in release mode, the shared conformance vectors through the CLI, API fuzzing, the WASM
 # bindings on node, a check that static/ is what web/ and wasm-core/ build, and the browser
 # tests in headless Chromium against the real server.
 set -euo pipefail
@@ -22,6 +22,10 @@ command -v curl >/dev/null || { echo "test.sh: curl is required" >&2; exit 1; }
 
 echo "== architecture invariants"
 scripts/check-invariants.sh
+
+echo "== format and lints (rustfmt, clippy -D warnings)"
+cargo fmt --all --check
+cargo clippy --release --workspace --all-targets --locked -- -D warnings
 
 echo "== cargo test (release)"
 cargo test --release --workspace --locked

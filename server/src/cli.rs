@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use clap::{Parser, Subcommand};
+use hdnf_core::deploy::PruneRule;
 use hdnf_core::generator::{self, GenSpec};
 use hdnf_core::plan::{self, PlanOptions};
 use hdnf_core::scenario::{Deployment, FieldError, InputError, Scenario};
@@ -37,6 +38,9 @@ pub struct PlanArgs {
     /// Most Stage One re-plans when the flown path fails tasks on energy or time (0 to 8).
     #[arg(long, default_value_t = plan::MAX_REPLANS)]
     max_replans: usize,
+    /// The pruning rule after deployment (SPEC §9).
+    #[arg(long, value_enum, default_value_t = PruneRule::default())]
+    prune: PruneRule,
 }
 
 impl PlanArgs {
@@ -47,6 +51,7 @@ impl PlanArgs {
             local_search: !self.no_local_search,
             energy_reserve: self.energy_reserve,
             max_replans: self.max_replans,
+            prune: self.prune,
         };
         o.validate().map_err(|e| flag_error(&e))?;
         Ok(o)

@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use anyhow::Context;
+use hdnf_core::deploy::PruneRule;
 use hdnf_core::generator::GenSpec;
 use hdnf_core::plan;
 use hdnf_core::scenario::{EnergyModel, Interference};
@@ -87,11 +88,15 @@ pub struct CompareArgs {
     /// (`radio.c2_end_to_end = false`: the paper's link-level model, SPEC §11).
     #[arg(long)]
     link_level_c2: bool,
+    /// The pruning rule after deployment (SPEC §9).
+    #[arg(long, value_enum, default_value_t = PruneRule::default())]
+    prune: PruneRule,
 }
 
 pub fn compare(a: CompareArgs) -> Result<(), CliError> {
     let options = plan::PlanOptions {
         max_replans: a.max_replans,
+        prune: a.prune,
         ..Default::default()
     };
     options.validate().map_err(|e| flag_error(&e))?;

@@ -116,6 +116,7 @@ fn bad_input_exits_2_and_names_the_field() {
         &["plan", "--scenario", good, "--energy-reserve", "2"],
         "--energy-reserve",
     );
+    check_bad(&["plan", "--scenario", good, "--prune", "nope"], "--prune");
     check_bad(&["scenario", "--area=-5"], "--area");
     check_bad(&["scenario", "--area", "wide"], "--area");
     check_bad(&["scenario", "--tasks", "100000"], "--tasks");
@@ -174,9 +175,10 @@ fn plan_has_the_documented_keys() {
     ] {
         assert!(r["metrics"].get(k).is_some(), "metrics.{k}");
     }
-    for k in ["interference", "energy_model", "deployer"] {
+    for k in ["interference", "energy_model", "deployer", "prune"] {
         assert!(r["models"][k].is_string(), "models.{k}");
     }
+    assert_eq!(r["models"]["prune"], "end_to_end", "SPEC §9's default rule");
     for k in ["stage_one", "deploy", "prune", "astar", "simulate", "total"] {
         assert!(r["timings_ms"][k].is_number(), "timings_ms.{k}");
     }

@@ -1,6 +1,7 @@
 // The HTTP API of `hdnf serve` (docs/SERVICE.md): JSON requests, problem+json errors, and the
 // Server-Sent Events of a job.
 
+import { JOB_EVENTS, type JobEventName, type PruneRule } from './generated/contract';
 import type { FieldProblem, PlanResult, Scenario } from './model';
 
 export interface Deployer {
@@ -29,7 +30,7 @@ export interface JobView {
 export interface JobEvent {
   seq: number;
   job_id: string;
-  event: string;
+  event: JobEventName;
   data: Record<string, unknown>;
 }
 
@@ -37,6 +38,7 @@ export interface PlanOptions {
   deployer?: string;
   strict?: boolean;
   local_search?: boolean;
+  prune?: PruneRule;
 }
 
 /** An error answer of the API (RFC 9457), with its per-field errors. */
@@ -105,8 +107,8 @@ export async function cancelJob(job: JobView): Promise<boolean> {
   return true;
 }
 
-export const TERMINAL = new Set(['done', 'failed', 'cancelled']);
-const EVENT_NAMES = ['accepted', 'stage_one', 'deploy_snapshot', 'deployed', 'pruned', 'trajectory', 'metrics', 'done', 'failed', 'cancelled'];
+/** The events after which a job's stream ends. */
+export const TERMINAL: ReadonlySet<JobEventName> = new Set<JobEventName>(['done', 'failed', 'cancelled']);
 
 /**
  * Follows a job's events. Each event is delivered once, in order (a reconnection replays the
@@ -136,7 +138,7 @@ export function followJob(job: JobView, onEvent: (e: JobEvent) => void, onLost: 
     if (TERMINAL.has(ev.event)) close();
     onEvent(ev);
   };
-  for (const name of EVENT_NAMES) es.addEventListener(name, handle as EventListener);
+  for (const name of JOB_EVENTS) es.addEventListener(name, handle as EventListener);
   es.onmessage = handle;
   es.onerror = () => {
     if (closed) return;

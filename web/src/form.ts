@@ -2,6 +2,7 @@
 // registered with its JSON pointer so that errors attach to it.
 
 import { FieldErrors } from './errors';
+import { ENERGY_MODELS, INTERFERENCE, LIMITS, type EnergyModel, type Interference } from './generated/contract';
 import { getAt, type Scenario } from './model';
 
 type Path = (string | number)[];
@@ -151,34 +152,42 @@ export class Form {
   }
 }
 
+/** The label of each value of the contract's enums (a new value fails the type check here). */
+const ENERGY_MODEL_LABELS: Record<EnergyModel, string> = { carried_payload: 'carried payload', paper_linear: 'paper (linear)' };
+const INTERFERENCE_LABELS: Record<Interference, string> = { orthogonal: 'orthogonal', co_channel: 'co-channel' };
+
+function options<T extends string>(values: readonly T[], labels: Record<T, string>): [string, string][] {
+  return values.map((v) => [v, labels[v]]);
+}
+
 export const SCENARIO_FIELDS: FieldSpec[] = [
-  { kind: 'num', path: ['area_m', 0], label: 'area width W', unit: 'm', step: 100, min: 1, testid: 'area-input', title: 'East–west extent of the area' },
-  { kind: 'num', path: ['area_m', 1], label: 'area height H', unit: 'm', step: 100, min: 1, testid: 'area-h-input', title: 'North–south extent of the area' },
+  { kind: 'num', path: ['area_m', 0], label: 'area width W', unit: 'm', step: 100, min: 1, max: LIMITS.max_area_m, testid: 'area-input', title: 'East–west extent of the area' },
+  { kind: 'num', path: ['area_m', 1], label: 'area height H', unit: 'm', step: 100, min: 1, max: LIMITS.max_area_m, testid: 'area-h-input', title: 'North–south extent of the area' },
   { kind: 'vec', path: ['depot_m'], n: 2, label: 'depot x, y', unit: 'm', testid: 'depot', title: 'The command centre; drag it on the map' },
   { kind: 'num', path: ['seed'], label: 'seed', int: true, min: 0 },
 ];
 
 export const FLEET_FIELDS: FieldSpec[] = [
-  { kind: 'num', path: ['fleet', 'uavs'], label: 'delivery UAVs', int: true, min: 1, testid: 'fleet-uavs' },
+  { kind: 'num', path: ['fleet', 'uavs'], label: 'delivery UAVs', int: true, min: 1, max: LIMITS.max_uavs, testid: 'fleet-uavs' },
   { kind: 'num', path: ['fleet', 'speed_mps'], label: 'speed', unit: 'm/s', step: 1 },
   { kind: 'num', path: ['fleet', 'cruise_alt_m'], label: 'cruise altitude', unit: 'm', step: 10 },
   { kind: 'num', path: ['fleet', 'min_flight_alt_m'], label: 'min flight altitude', unit: 'm', step: 10 },
   { kind: 'num', path: ['fleet', 'max_payload_kg'], label: 'max payload', unit: 'kg', step: 1 },
   { kind: 'num', path: ['fleet', 'battery_kj'], label: 'battery', unit: 'kJ', step: 100 },
   { kind: 'num', path: ['fleet', 'energy_j_per_m_kg'], label: 'energy η', unit: 'J/(m·kg)', step: 10 },
-  { kind: 'select', path: ['fleet', 'energy_model'], label: 'energy model', options: [['carried_payload', 'carried payload'], ['paper_linear', 'paper (linear)']] },
+  { kind: 'select', path: ['fleet', 'energy_model'], label: 'energy model', options: options(ENERGY_MODELS, ENERGY_MODEL_LABELS) },
   { kind: 'num', path: ['fleet', 'service_s'], label: 'service time', unit: 's', step: 1 },
 ];
 
 export const RADIO_FIELDS: FieldSpec[] = [
-  { kind: 'select', path: ['radio', 'interference'], label: 'interference', options: [['orthogonal', 'orthogonal'], ['co_channel', 'co-channel']], testid: 'interference' },
+  { kind: 'select', path: ['radio', 'interference'], label: 'interference', options: options(INTERFERENCE, INTERFERENCE_LABELS), testid: 'interference' },
   { kind: 'num', path: ['radio', 'ctrl_sinr_db'], label: 'Γ_ctrl (C2 threshold)', unit: 'dB', step: 1, testid: 'ctrl-sinr' },
   { kind: 'num', path: ['radio', 'backhaul_sinr_db'], label: 'Γ_bh (backhaul)', unit: 'dB', step: 1, testid: 'backhaul-sinr' },
   { kind: 'bool', path: ['radio', 'c2_end_to_end'], label: 'end-to-end C2 (only depot-connected stations relay)' },
 ];
 
 export const ECSN_FIELDS: FieldSpec[] = [
-  { kind: 'num', path: ['ecsn', 'max_bs'], label: 'max UAV-BSs', int: true, min: 0, testid: 'max-bs' },
+  { kind: 'num', path: ['ecsn', 'max_bs'], label: 'max UAV-BSs', int: true, min: 0, max: LIMITS.max_bs, testid: 'max-bs' },
   { kind: 'vec', path: ['ecsn', 'alt_m'], n: 2, label: 'altitude min, max', unit: 'm', step: 10 },
   { kind: 'num', path: ['ecsn', 'tx_power_dbm'], label: 'transmit power', unit: 'dBm', step: 1 },
 ];
@@ -194,10 +203,10 @@ export const MORE_FIELDS: FieldSpec[] = [
   { kind: 'num', path: ['radio', 'env_alpha'], label: 'environment α', step: 0.01 },
   { kind: 'num', path: ['radio', 'env_beta'], label: 'environment β', step: 0.01 },
   { kind: 'head', label: 'Sampling' },
-  { kind: 'num', path: ['sampling', 'grid_k'], label: 'A* grid K', int: true, min: 2, testid: 'grid-k' },
+  { kind: 'num', path: ['sampling', 'grid_k'], label: 'A* grid K', int: true, min: LIMITS.min_grid_k, max: LIMITS.max_grid_k, testid: 'grid-k' },
   { kind: 'num', path: ['sampling', 'dh_m'], label: 'layer step Δh', unit: 'm', step: 1 },
-  { kind: 'num', path: ['sampling', 'mv'], label: 'vertical samples M_v', int: true },
-  { kind: 'num', path: ['sampling', 'corridor_density'], label: 'corridor samples I_t', int: true },
+  { kind: 'num', path: ['sampling', 'mv'], label: 'vertical samples M_v', int: true, min: 0, max: LIMITS.max_mv },
+  { kind: 'num', path: ['sampling', 'corridor_density'], label: 'corridor samples I_t', int: true, min: 1, max: LIMITS.max_corridor_density },
   { kind: 'head', label: 'Weights' },
   { kind: 'vec', path: ['weights', 'phase'], n: 3, label: 'phase ω_t, ω_v, ω_c', step: 0.1 },
   { kind: 'vec', path: ['weights', 'coverage_reward'], n: 3, label: 'coverage reward', step: 0.5 },

@@ -1,5 +1,7 @@
-// The scenario (SPEC §2) and plan result (docs/PLAN_SCHEMA.md) types, the Table I defaults, and
-// small helpers to read and write a scenario by JSON pointer.
+// The scenario (SPEC §2) and plan result (docs/PLAN_SCHEMA.md) types, the Table I defaults (from
+// the server's generated contract), and small helpers to read and write a scenario by JSON pointer.
+
+import { DEFAULTS, type EnergyModel, type Interference } from './generated/contract';
 
 export type Vec2 = [number, number];
 export type Vec3 = [number, number, number];
@@ -20,7 +22,7 @@ export interface Fleet {
   max_payload_kg: number;
   battery_kj: number;
   energy_j_per_m_kg: number;
-  energy_model: 'carried_payload' | 'paper_linear';
+  energy_model: EnergyModel;
   service_s: number;
 }
 
@@ -41,7 +43,7 @@ export interface Radio {
   eta_nlos_db: number;
   env_alpha: number;
   env_beta: number;
-  interference: 'orthogonal' | 'co_channel';
+  interference: Interference;
   c2_end_to_end: boolean;
 }
 
@@ -64,16 +66,10 @@ export interface Weights {
 }
 
 /** A scenario with every section present (the editor fills in the defaults). */
-export interface Scenario {
+export interface Scenario extends TableI {
   area_m: Vec2;
   depot_m: Vec3;
   tasks: Task[];
-  fleet: Fleet;
-  ecsn: Ecsn;
-  radio: Radio;
-  sampling: Sampling;
-  weights: Weights;
-  seed: number;
   [extra: string]: unknown;
 }
 
@@ -141,31 +137,64 @@ export interface ReplanResult {
   stats: { legs_total: number; legs_replanned: number; full_rebuild: boolean; reason?: string };
 }
 
+/** The output of `hdnf evaluate` (SPEC §12), also the WASM module's `evaluate`. */
+export interface Evaluation {
+  c_term: number;
+  c_vert: number;
+  c_corr: number;
+  cap_term: number;
+  cap_vert: number;
+  cap_corr: number;
+  c_syn: number;
+  lambda2: number;
+  c_conn: number;
+  /** SINR per sample, dB, in sample order. */
+  sinr_db: { terminal: number[]; vertical: number[]; corridor: number[] };
+}
+
+/** A station moved to (x, y, h), m, for a re-plan. */
+export interface StationMove {
+  i: number;
+  x: number;
+  y: number;
+  h: number;
+}
+
+/** The deployment and routes on screen: a server result, the streamed part of one, or a re-plan. */
+export interface PlanState {
+  deployment: Deployment;
+  uavs: UavOut[];
+  metrics: Metrics | null;
+}
+
+/** Task id → the colour and index of the UAV that serves it. */
+export type Assignment = Map<number, { colour: string; uav: number }>;
+
 /** One error of a problem+json body or of `validate_scenario`. */
 export interface FieldProblem {
   pointer: string;
   detail: string;
 }
 
-/** The Table I defaults of SPEC §2. */
-export const DEFAULTS = {
-  fleet: {
-    uavs: 7, speed_mps: 20, cruise_alt_m: 100, min_flight_alt_m: 30, max_payload_kg: 15,
-    battery_kj: 10000, energy_j_per_m_kg: 500, energy_model: 'carried_payload', service_s: 0,
-  } as Fleet,
-  ecsn: { max_bs: 15, alt_m: [30, 200], tx_power_dbm: 23 } as Ecsn,
-  radio: {
-    carrier_ghz: 2.4, noise_dbm_per_hz: -174, bandwidth_mhz: 10, ctrl_sinr_db: 14,
-    backhaul_sinr_db: 12, c_max_bps_per_hz: 8, eta_los_db: 1, eta_nlos_db: 20, env_alpha: 9.61,
-    env_beta: 0.16, interference: 'orthogonal', c2_end_to_end: true,
-  } as Radio,
-  sampling: { dh_m: 10, mv: 15, corridor_density: 20, grid_k: 100 } as Sampling,
-  weights: {
-    phase: [0.3, 0.3, 0.4], coverage_reward: [2, 2, 4], lambda_req: 0.5, omega_e: 1.0,
-    omega_wait: 0.5, omega_d: 0.5, lambda_out: 1000, prune_epsilon: 0.01,
-  } as Weights,
-  seed: 0,
-};
+/** The sections of a scenario that Table I gives defaults for. */
+export interface TableI {
+  fleet: Fleet;
+  ecsn: Ecsn;
+  radio: Radio;
+  sampling: Sampling;
+  weights: Weights;
+  seed: number;
+}
+
+type Mutable<T> = { -readonly [K in keyof T]: Mutable<T[K]> };
+
+/**
+ * A fresh, mutable copy of the server's Table I defaults (SPEC §2). The assignment also checks
+ * that the generated contract still has every field of the interfaces above.
+ */
+export function tableI(): TableI {
+  return structuredClone(DEFAULTS) as Mutable<typeof DEFAULTS>;
+}
 
 const SECTIONS = ['fleet', 'ecsn', 'radio', 'sampling', 'weights'] as const;
 
@@ -180,11 +209,12 @@ function isObject(v: unknown): v is Record<string, unknown> {
 export function withDefaults(input: unknown): Scenario {
   const src = isObject(input) ? structuredClone(input) : {};
   const out: Record<string, unknown> = { ...src };
+  const defaults = tableI();
   for (const sec of SECTIONS) {
     const given = src[sec];
-    out[sec] = isObject(given) ? { ...structuredClone(DEFAULTS[sec]), ...given } : structuredClone(DEFAULTS[sec]);
+    out[sec] = isObject(given) ? { ...defaults[sec], ...given } : defaults[sec];
   }
-  if (!('seed' in out)) out.seed = DEFAULTS.seed;
+  if (!('seed' in out)) out.seed = defaults.seed;
   if (!Array.isArray(out.tasks)) out.tasks = [];
   if (!Array.isArray(out.area_m)) out.area_m = [3000, 3000];
   if (!Array.isArray(out.depot_m)) out.depot_m = [200, 100, 0];
@@ -228,9 +258,4 @@ export function nextTaskId(s: Scenario): number {
 
 export function clamp(v: number, lo: number, hi: number): number {
   return Math.min(hi, Math.max(lo, v));
-}
-
-/** The scenario as the server and the WASM module want it: plain JSON. */
-export function scenarioJson(s: Scenario): string {
-  return JSON.stringify(s);
 }

@@ -246,6 +246,24 @@ impl PowerTable {
         }
     }
 
+    /// The SINR (linear) at every sample, in sample order, over the depot and the stations
+    /// `sources[i]` only: what a delivery UAV has there when only those sources serve it.
+    pub fn sinr_lin_from(&self, ch: &Channel, sources: &[bool]) -> Vec<f64> {
+        let mut powers = Vec::with_capacity(self.pw.len());
+        (0..self.pts.len())
+            .map(|k| {
+                powers.clear();
+                powers.push(self.pw[0][k]);
+                for (i, a) in sources.iter().enumerate() {
+                    if *a {
+                        powers.push(self.pw[i + 1][k]);
+                    }
+                }
+                ch.best_sinr_from_powers(&powers)
+            })
+            .collect()
+    }
+
     /// `c_syn` with only the stations `alive[i]` (the depot always serves).
     pub fn c_syn(&self, s: &Scenario, ch: &Channel, alive: &[bool]) -> f64 {
         let cm = s.radio.c_max_bps_per_hz;

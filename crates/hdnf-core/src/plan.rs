@@ -3,6 +3,7 @@
 //! documented in `docs/PLAN_SCHEMA.md`.
 
 use crate::channel::Channel;
+use crate::clock::Clock;
 use crate::coverage::{self, Evaluation};
 use crate::deploy::{self, DeployContext, DeployError, Deployer};
 use crate::generator::{GenSpec, generate};
@@ -36,6 +37,8 @@ pub struct PlanOptions {
     pub energy_reserve: f64,
     /// Most Stage One re-plans when the flown path fails tasks on energy or time.
     pub max_replans: usize,
+    /// The pruning rule after deployment (SPEC §9).
+    pub prune: deploy::PruneRule,
 }
 
 /// The default [`PlanOptions::energy_reserve`].
@@ -48,6 +51,7 @@ impl Default for PlanOptions {
             local_search: true,
             energy_reserve: DEFAULT_ENERGY_RESERVE,
             max_replans: MAX_REPLANS,
+            prune: deploy::PruneRule::default(),
         }
     }
 }
@@ -127,30 +131,6 @@ pub fn example_scenario() -> Scenario {
         max_bs: 15,
         seed: 0,
     })
-}
-
-struct Clock {
-    #[cfg(not(target_arch = "wasm32"))]
-    start: std::time::Instant,
-}
-
-impl Clock {
-    fn new() -> Clock {
-        Clock {
-            #[cfg(not(target_arch = "wasm32"))]
-            start: std::time::Instant::now(),
-        }
-    }
-    fn ms(&self) -> f64 {
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            self.start.elapsed().as_secs_f64() * 1e3
-        }
-        #[cfg(target_arch = "wasm32")]
-        {
-            0.0
-        }
-    }
 }
 
 /// The Stage One instance of a scenario.
@@ -456,16 +436,17 @@ pub fn plan(
         return Err(PlanError::Cancelled);
     }
 
-    // Pruning (Algorithm 3).
+    // Pruning (SPEC §9: the rule `opts.prune`, on Stage One's legs).
     let t0 = clock.ms();
     let smp = coverage::samples(s);
+    let legs = deploy::leg_samples(s, &one.routes);
     let pruned = if deployer.uses_all_stations() {
         deploy::Pruned {
             kept: initial.clone(),
             removed: Vec::new(),
         }
     } else {
-        deploy::prune(s, &ch, &smp, &initial)
+        deploy::prune(s, &ch, &smp, &initial, opts.prune, &legs)
     };
     timings.prune = clock.ms() - t0;
     if !observer(PlanEvent::Pruned {
@@ -488,7 +469,7 @@ pub fn plan(
     best.1 = route_and_fly(s, field.channel(), &mut planner, &best.0.routes, &clock);
     timings.astar += best.1.astar_ms;
     timings.simulate += best.1.simulate_ms;
-    for _ in 0..opts.max_replans.min(8) {
+    for _ in 0..opts.max_replans.min(MAX_REPLANS_LIMIT) {
         let flown = &best.1;
         let short = flown
             .uavs
@@ -571,6 +552,7 @@ pub fn plan(
             strict: opts.strict,
             local_search: opts.local_search,
             energy_reserve: reserve,
+            prune: opts.prune.as_str().to_string(),
         },
         timings_ms: timings,
     })

@@ -199,7 +199,7 @@ pub fn deploy_snapshots(events: &[Arc<JobEvent>]) -> Vec<Vec<[f64; 3]>> {
 }
 
 fn is_terminal(e: &JobEvent) -> bool {
-    matches!(e.event.as_str(), "done" | "failed" | "cancelled")
+    crate::jobs::is_terminal(&e.event)
 }
 
 /// Forwards a job's events (the past ones, then the live ones) into a channel until the job is

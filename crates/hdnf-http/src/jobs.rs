@@ -13,6 +13,32 @@ use tokio::sync::broadcast;
 
 use crate::model::{JobEvent, JobLinks, JobView, PlanRequest};
 use crate::problem::{ApiError, FieldProblem};
+
+/// What the job system refuses, and why; the HTTP layer maps it (`From<JobError> for ApiError`).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum JobError {
+    /// The request is well-formed but its values are not (each with its JSON pointer).
+    #[error("invalid request")]
+    Invalid(Vec<FieldProblem>),
+    /// No such job.
+    #[error("no job {0}")]
+    NotFound(String),
+    /// The job is not in a state for this (its result while it runs, a cancel once over).
+    #[error("{0}")]
+    Conflict(String),
+    /// The queue is at its bound.
+    #[error("queue full")]
+    QueueFull {
+        /// Seconds after which to try again.
+        retry_after_s: u64,
+    },
+    /// The job system is draining for shutdown.
+    #[error("shutting down")]
+    ShuttingDown,
+    /// The store failed.
+    #[error("job store: {0}")]
+    Store(String),
+}
 use crate::store::{JobRecord, JobStatus, Store};
 
 /// Settings of the job system.
@@ -40,6 +66,26 @@ impl Default for Config {
 
 /// Events kept per finished job in memory before the oldest are evicted (they stay in the store).
 const LIVE_FINISHED: usize = 256;
+
+/// The event a job's stream opens with.
+pub const ACCEPTED: &str = "accepted";
+/// The events that end a job's stream: its terminal states.
+pub const TERMINAL_EVENTS: [&str; 3] = ["done", "failed", "cancelled"];
+
+/// Every event name of a job's SSE and NDJSON streams, in the order a job emits them: `accepted`,
+/// the plan's events ([`PlanEvent::NAMES`]), then one terminal event. The page's event types
+/// are generated from this list (`web/src/generated/contract.ts`).
+pub fn event_names() -> Vec<&'static str> {
+    let mut names = vec![ACCEPTED];
+    names.extend_from_slice(PlanEvent::NAMES);
+    names.extend_from_slice(&TERMINAL_EVENTS);
+    names
+}
+
+/// Whether `event` ends a job's stream.
+pub fn is_terminal(event: &str) -> bool {
+    TERMINAL_EVENTS.contains(&event)
+}
 
 /// The in-memory state of one job.
 struct Live {
@@ -97,10 +143,10 @@ pub struct Subscription {
 impl Jobs {
     /// Opens the job system on a store: every job the store holds unfinished (queued, or running
     /// when the last process died) is queued again, in submission order; then the workers start.
-    pub fn start(store: Store, cfg: Config) -> Result<Jobs, ApiError> {
+    pub fn start(store: Store, cfg: Config) -> Result<Jobs, JobError> {
         let (unfinished, max_seq) = store
             .unfinished()
-            .map_err(|e| ApiError::Internal(e.to_string()))?;
+            .map_err(|e| JobError::Store(e.to_string()))?;
         let inner = Arc::new(Inner {
             store,
             q: Mutex::new(Queue {
@@ -125,10 +171,10 @@ impl Jobs {
             jobs.inner
                 .store
                 .put_job(&rec)
-                .map_err(|e| ApiError::Internal(e.to_string()))?;
+                .map_err(|e| JobError::Store(e.to_string()))?;
             let id = rec.id.clone();
             let live = jobs.new_live(rec);
-            jobs.push_event(&live, "accepted", serde_json::json!({"requeued": true}));
+            jobs.push_event(&live, ACCEPTED, serde_json::json!({"requeued": true}));
             lock(&jobs.inner.q).waiting.push_back(id);
         }
         // Zero workers is allowed (a queue that only fills, for tests and tools).
@@ -137,7 +183,7 @@ impl Jobs {
             let h = std::thread::Builder::new()
                 .name(format!("plan-worker-{i}"))
                 .spawn(move || j.worker())
-                .map_err(|e| ApiError::Internal(e.to_string()))?;
+                .map_err(|e| JobError::Store(e.to_string()))?;
             lock(&jobs.inner.workers).push(h);
         }
         Ok(jobs)
@@ -174,16 +220,16 @@ impl Jobs {
     }
 
     /// Validates and enqueues a plan; the record is durable before this returns.
-    pub fn submit(&self, req: PlanRequest) -> Result<JobView, ApiError> {
+    pub fn submit(&self, req: PlanRequest) -> Result<JobView, JobError> {
         check_request(&req)?;
         let mut q = lock(&self.inner.q);
         if !q.accepting {
-            return Err(ApiError::Unavailable);
+            return Err(JobError::ShuttingDown);
         }
         if q.waiting.len() >= self.inner.cfg.max_queue {
             let workers = self.inner.cfg.workers.max(1) as f64;
             let wait = (q.waiting.len() as f64 + q.running as f64) * q.mean_job_s / workers;
-            return Err(ApiError::QueueFull {
+            return Err(JobError::QueueFull {
                 retry_after_s: wait.ceil().clamp(1.0, 3600.0) as u64,
             });
         }
@@ -200,13 +246,13 @@ impl Jobs {
         self.inner
             .store
             .put_job(&rec)
-            .map_err(|e| ApiError::Internal(e.to_string()))?;
+            .map_err(|e| JobError::Store(e.to_string()))?;
         q.next_seq += 1;
         let id = rec.id.clone();
         let live = self.new_live(rec);
         self.push_event(
             &live,
-            "accepted",
+            ACCEPTED,
             serde_json::json!({"links": JobLinks::of(&id)}),
         );
         q.waiting.push_back(id.clone());
@@ -216,7 +262,7 @@ impl Jobs {
     }
 
     /// A job's view.
-    pub fn view(&self, id: &str) -> Result<JobView, ApiError> {
+    pub fn view(&self, id: &str) -> Result<JobView, JobError> {
         let live = lock(&self.inner.live).get(id).cloned();
         if let Some(live) = live {
             let rec = lock(&live.rec).clone();
@@ -231,7 +277,7 @@ impl Jobs {
             .inner
             .store
             .get_job(id)
-            .map_err(|e| ApiError::Internal(e.to_string()))?
+            .map_err(|e| JobError::Store(e.to_string()))?
         {
             Some(rec) => {
                 let events = self.stored_events(id);
@@ -241,17 +287,17 @@ impl Jobs {
                     events.last().map(|e| e.event.clone()),
                 ))
             }
-            None => Err(ApiError::NotFound(format!("no job {id}"))),
+            None => Err(JobError::NotFound(format!("no job {id}"))),
         }
     }
 
     /// A finished job's request and result (JSON bytes).
-    pub fn result(&self, id: &str) -> Result<(PlanRequest, Vec<u8>), ApiError> {
+    pub fn result(&self, id: &str) -> Result<(PlanRequest, Vec<u8>), JobError> {
         let v = self.view(id)?;
         match v.status {
             JobStatus::Done => {}
             JobStatus::Failed | JobStatus::Cancelled => {
-                return Err(ApiError::Conflict(format!(
+                return Err(JobError::Conflict(format!(
                     "job {id} is {}: {}",
                     serde_json::to_value(v.status)
                         .ok()
@@ -260,27 +306,25 @@ impl Jobs {
                     v.error.unwrap_or_default()
                 )));
             }
-            _ => return Err(ApiError::Conflict(format!("job {id} is not done yet"))),
+            _ => return Err(JobError::Conflict(format!("job {id} is not done yet"))),
         }
         let rec = self
             .inner
             .store
             .get_job(id)
-            .map_err(|e| ApiError::Internal(e.to_string()))?
-            .ok_or_else(|| ApiError::NotFound(id.into()))?;
+            .map_err(|e| JobError::Store(e.to_string()))?
+            .ok_or_else(|| JobError::NotFound(id.into()))?;
         let bytes = self
             .inner
             .store
             .get_result(id)
-            .map_err(|e| ApiError::Internal(e.to_string()))?
-            .ok_or_else(|| {
-                ApiError::Internal(format!("job {id} is done but has no stored result"))
-            })?;
+            .map_err(|e| JobError::Store(e.to_string()))?
+            .ok_or_else(|| JobError::Store(format!("job {id} is done but has no stored result")))?;
         Ok((rec.request, bytes))
     }
 
     /// The events so far and a receiver for the rest.
-    pub fn subscribe(&self, id: &str) -> Result<Subscription, ApiError> {
+    pub fn subscribe(&self, id: &str) -> Result<Subscription, JobError> {
         let live = lock(&self.inner.live).get(id).cloned();
         if let Some(live) = live {
             let events = lock(&live.events);
@@ -299,9 +343,9 @@ impl Jobs {
             .inner
             .store
             .get_job(id)
-            .map_err(|e| ApiError::Internal(e.to_string()))?;
+            .map_err(|e| JobError::Store(e.to_string()))?;
         if rec.is_none() {
-            return Err(ApiError::NotFound(format!("no job {id}")));
+            return Err(JobError::NotFound(format!("no job {id}")));
         }
         let events = self.stored_events(id);
         Ok(Subscription {
@@ -335,18 +379,18 @@ impl Jobs {
     }
 
     /// Cancels a job: a queued one at once, a running one at its next stage boundary.
-    pub fn cancel(&self, id: &str) -> Result<JobView, ApiError> {
+    pub fn cancel(&self, id: &str) -> Result<JobView, JobError> {
         let live = lock(&self.inner.live).get(id).cloned();
         let Some(live) = live else {
             let v = self.view(id)?;
-            return Err(ApiError::Conflict(format!(
+            return Err(JobError::Conflict(format!(
                 "job {id} is already over ({:?})",
                 v.status
             )));
         };
         let status = lock(&live.rec).status;
         if status.is_terminal() {
-            return Err(ApiError::Conflict(format!("job {id} is already over")));
+            return Err(JobError::Conflict(format!("job {id} is already over")));
         }
         live.cancel.store(true, Ordering::SeqCst);
         let removed = {
@@ -457,12 +501,7 @@ impl Jobs {
         let mut timed_out = false;
         let mut observer = |ev: PlanEvent| -> bool {
             let data = serde_json::to_value(&ev).unwrap_or(serde_json::Value::Null);
-            let name = data
-                .get("stage")
-                .and_then(|s| s.as_str())
-                .unwrap_or("stage")
-                .to_string();
-            self.push_event(&live, &name, data);
+            self.push_event(&live, ev.name(), data);
             if Instant::now() > deadline {
                 timed_out = true;
             }
@@ -544,9 +583,12 @@ impl Jobs {
     ) {
         let id = lock(&live.rec).id.clone();
         let (event, data) = match status {
-            JobStatus::Done => ("done", serde_json::json!({"links": JobLinks::of(&id)})),
-            JobStatus::Failed => ("failed", serde_json::json!({"error": error})),
-            _ => ("cancelled", serde_json::json!({"error": error})),
+            JobStatus::Done => (
+                TERMINAL_EVENTS[0],
+                serde_json::json!({"links": JobLinks::of(&id)}),
+            ),
+            JobStatus::Failed => (TERMINAL_EVENTS[1], serde_json::json!({"error": error})),
+            _ => (TERMINAL_EVENTS[2], serde_json::json!({"error": error})),
         };
         // Durable first: the stored record, result and event log (with the terminal event)
         // are written before the event is published and the status flips, so that a client
@@ -606,7 +648,7 @@ pub fn deployer(name: &str) -> Option<Box<dyn Deployer>> {
 }
 
 /// Checks what the scenario's own validation does not: the options, with pointers.
-pub fn check_request(req: &PlanRequest) -> Result<(), ApiError> {
+pub fn check_request(req: &PlanRequest) -> Result<(), JobError> {
     let mut errors = Vec::new();
     if let Err(e) = req.scenario.validate()
         && let ApiError::Invalid(f) = ApiError::from_input(e, "scenario")
@@ -633,6 +675,6 @@ pub fn check_request(req: &PlanRequest) -> Result<(), ApiError> {
     if errors.is_empty() {
         Ok(())
     } else {
-        Err(ApiError::Invalid(errors))
+        Err(JobError::Invalid(errors))
     }
 }

@@ -1,5 +1,6 @@
 //! The request and response bodies of the HTTP API (besides the domain types of `hdnf-core`).
 
+use hdnf_core::deploy::PruneRule;
 use hdnf_core::plan::PlanOptions;
 use hdnf_core::scenario::{Deployment, Scenario};
 use serde::{Deserialize, Serialize};
@@ -32,6 +33,8 @@ pub struct PlanRequestOptions {
     pub energy_reserve: f64,
     /// Most Stage One re-plans, in [0, 8].
     pub max_replans: usize,
+    /// The pruning rule after deployment (SPEC §9): `end_to_end` (default) or `paper`.
+    pub prune: PruneRule,
 }
 
 impl Default for PlanRequestOptions {
@@ -43,6 +46,7 @@ impl Default for PlanRequestOptions {
             local_search: d.local_search,
             energy_reserve: d.energy_reserve,
             max_replans: d.max_replans,
+            prune: d.prune,
         }
     }
 }
@@ -55,6 +59,7 @@ impl PlanRequestOptions {
             local_search: self.local_search,
             energy_reserve: self.energy_reserve,
             max_replans: self.max_replans,
+            prune: self.prune,
         }
     }
 }

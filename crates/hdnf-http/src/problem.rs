@@ -70,6 +70,20 @@ pub enum ApiError {
     Internal(String),
 }
 
+impl From<crate::jobs::JobError> for ApiError {
+    fn from(e: crate::jobs::JobError) -> ApiError {
+        use crate::jobs::JobError as J;
+        match e {
+            J::Invalid(f) => ApiError::Invalid(f),
+            J::NotFound(what) => ApiError::NotFound(what),
+            J::Conflict(why) => ApiError::Conflict(why),
+            J::QueueFull { retry_after_s } => ApiError::QueueFull { retry_after_s },
+            J::ShuttingDown => ApiError::Unavailable,
+            J::Store(why) => ApiError::Internal(why),
+        }
+    }
+}
+
 impl ApiError {
     /// The errors of an [`InputError`], their paths prefixed (`scenario.` for a nested body).
     pub fn from_input(e: InputError, prefix: &str) -> ApiError {

@@ -373,16 +373,11 @@ async fn jobs_lifecycle_events_result_and_errors() {
             .starts_with("text/event-stream")
     );
     let text = String::from_utf8_lossy(&b);
-    for e in [
-        "accepted",
-        "stage_one",
-        "deploy_snapshot",
-        "deployed",
-        "pruned",
-        "trajectory",
-        "metrics",
-        "done",
-    ] {
+    // Every event a job that succeeds sends: all of them but the other terminal states.
+    let sent = hdnf_http::jobs::event_names()
+        .into_iter()
+        .filter(|e| !matches!(*e, "failed" | "cancelled"));
+    for e in sent {
         assert!(text.contains(&format!("event: {e}\n")), "SSE lacks {e}");
     }
     let (s, h, b) = call(
@@ -457,6 +452,19 @@ async fn jobs_lifecycle_events_result_and_errors() {
     )
     .await;
     check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/colour"]);
+    let (s, h, b) = post_json(
+        &f.app,
+        "/api/v1/jobs",
+        &json!({"scenario": scenario(), "options": {"prune": "sometimes"}}),
+    )
+    .await;
+    check_problem(
+        s,
+        &h,
+        &b,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        &["/options/prune"],
+    );
     let (s, h, b) = call(
         &f.app,
         "POST",

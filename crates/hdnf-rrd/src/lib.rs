@@ -83,6 +83,16 @@ use hdnf_core::channel::{Channel, lin_to_db};
 use hdnf_core::plan::{PlanResult, UavOut};
 use hdnf_core::scenario::{InputError, Scenario, Task, limits};
 use hdnf_core::sim::Outcome;
+/// The Rerun SDK (=0.36.3) under the paths of the `rerun` umbrella crate: `re_sdk`, with the
+/// archetypes and components of `re_sdk_types` (see the workspace Cargo.toml for why not the
+/// umbrella itself).
+mod rerun {
+    pub use re_sdk::*;
+    pub use re_sdk_types::archetypes::*;
+    pub use re_sdk_types::components;
+    pub use re_sdk_types::components::{Color, Radius, TextLogLevel};
+}
+
 use rerun::components::MeshFaceRendering;
 use rerun::{
     Color, LineStrips3D, Mesh3D, Points3D, Radius, RecordingStream, Scalars, SeriesLines,

@@ -113,6 +113,8 @@ pub struct Models {
     pub local_search: bool,
     /// Battery share Stage One kept in reserve.
     pub energy_reserve: f64,
+    /// The pruning rule: `end_to_end` or `paper` (SPEC §9).
+    pub prune: String,
 }
 
 /// Wall time of each stage, ms.
@@ -196,4 +198,37 @@ pub enum PlanEvent {
         /// Metrics.
         metrics: Box<Metrics>,
     },
+}
+
+impl PlanEvent {
+    /// Every event's name (its `stage` tag), in the order a plan emits them.
+    pub const NAMES: &'static [&'static str] = &[
+        "stage_one",
+        "deploy_snapshot",
+        "deployed",
+        "pruned",
+        "trajectory",
+        "metrics",
+    ];
+
+    /// Its name: the `stage` tag of its JSON, and the SSE event name of the job streams.
+    ///
+    /// ```
+    /// use hdnf_core::plan::PlanEvent;
+    /// let e = PlanEvent::Deployed { bs: vec![] };
+    /// assert_eq!(e.name(), "deployed");
+    /// assert_eq!(serde_json::to_value(&e).unwrap()["stage"], "deployed");
+    /// assert!(PlanEvent::NAMES.contains(&e.name()));
+    /// ```
+    pub fn name(&self) -> &'static str {
+        let i = match self {
+            PlanEvent::StageOne { .. } => 0,
+            PlanEvent::DeploySnapshot { .. } => 1,
+            PlanEvent::Deployed { .. } => 2,
+            PlanEvent::Pruned { .. } => 3,
+            PlanEvent::Trajectory { .. } => 4,
+            PlanEvent::Metrics { .. } => 5,
+        };
+        Self::NAMES[i]
+    }
 }

@@ -20,3 +20,25 @@ fn a_plan_builds_one_c2_field_for_its_final_deployment() {
     assert_eq!(built, 1, "a plan built {built} C2 fields");
     assert!(!result.uavs.is_empty());
 }
+
+#[test]
+fn every_event_a_plan_emits_is_named_by_its_stage_tag() {
+    let s = super::example_scenario();
+    let mut seen = Vec::new();
+    super::plan(
+        &s,
+        &crate::deploy::Greedy3d::default(),
+        &super::PlanOptions::default(),
+        &mut |e| {
+            let json = serde_json::to_value(&e).expect("serialises");
+            assert_eq!(json["stage"], e.name());
+            if !seen.contains(&e.name()) {
+                seen.push(e.name());
+            }
+            true
+        },
+    )
+    .expect("plans");
+    // Every name, first seen in NAMES' order.
+    assert_eq!(seen, super::PlanEvent::NAMES);
+}

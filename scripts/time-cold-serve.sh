@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# How long a newcomer waits: `scripts/run.sh` on a fresh machine, measured here with an empty
+# cargo home (no registry, no downloaded crates) and an empty target dir, until the page answers.
+# The toolchain itself (rustup) is kept. Prints the seconds; the README quotes the result.
+#   scripts/time-cold-serve.sh [PORT]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+port=${1:-18099}
+scratch=$(mktemp -d)
+cleanup() {
+  [ -n "${pid:-}" ] && kill "$pid" 2>/dev/null || true
+  pkill -f "$scratch/target/release/hdnf" 2>/dev/null || true
+  rm -rf "$scratch"
+}
+trap cleanup EXIT
+mkdir -p "$scratch/cargo-home"
+# The cargo and rustc proxies of the toolchain; nothing else of the warm cargo home.
+ln -s "${CARGO_HOME:-$HOME/.cargo}/bin" "$scratch/cargo-home/bin"
+export CARGO_HOME="$scratch/cargo-home" CARGO_TARGET_DIR="$scratch/target"
+t0=$(date +%s)
+scripts/run.sh --addr "127.0.0.1:$port" --data "$scratch/data" > "$scratch/serve.log" 2>&1 &
+pid=$!
+until curl -sf "http://127.0.0.1:$port/" > /dev/null; do
+  if ! kill -0 "$pid" 2>/dev/null; then
+    tail -20 "$scratch/serve.log" >&2
+    echo "time-cold-serve.sh: scripts/run.sh exited before the page answered" >&2
+    exit 1
+  fi
+  sleep 2
+done
+t1=$(date +%s)
+echo "scripts/run.sh on empty caches: the page answered after $((t1 - t0)) s ($(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'))"

@@ -1,0 +1,43 @@
+// `window.hdnfTest`: the hooks tests/browser/run.mjs drives the page with (screen positions, the
+// scenario, the re-plan timings and session log, the outage marks).
+
+import type { Editor } from './editor';
+import type { MapView } from './map2d';
+import type { PlanView } from './planView';
+import { benchDrag, type ReplanSession } from './replanSession';
+
+export function testHooks(map: MapView, editor: Editor, view: PlanView, replan: ReplanSession) {
+  return {
+    stationScreenPos: (i: number) => map.stationClientPos(i),
+    /** Client coordinates of the map point (x, y) in metres. */
+    mapClientPos: (x: number, y: number) => {
+      const r = map.canvas.getBoundingClientRect();
+      const [sx, sy] = map.toScreen(x, y);
+      return { x: r.left + sx, y: r.top + sy };
+    },
+    replanTimes: () => replan.replanTimes(),
+    /** Each re-plan: its kind (drag step, move, end of drag), time and the module's stats. */
+    replanLog: () => replan.replanLog(),
+    /** The altitude of the heatmap slice, m. */
+    sliceAlt: () => view.sliceAlt,
+    scenario: () => structuredClone(editor.scenario),
+    setScenario: (obj: unknown) => editor.setScenario(obj),
+    /** Outage slots in the result, and the segments marked for them. */
+    outageCheck: () => view.outageCheck(),
+    outageSegments: () => view.outageSegments(),
+    stationCount: () => view.stationCount(),
+    /**
+     * Times a drag of station `i` out by `steps` steps of (dx, dy) m and back, on a fresh
+     * re-planner of the current plan, with nothing drawn in between: the WASM cost alone, for
+     * comparison with the times measured while the page redraws.
+     */
+    benchDrag: (i: number, steps: number, dx: number, dy: number) =>
+      view.planned && view.result ? benchDrag(view.planned, view.result, i, steps, dx, dy) : [],
+  };
+}
+
+export type TestHooks = ReturnType<typeof testHooks>;
+
+export function installTestHooks(hooks: TestHooks): void {
+  (window as unknown as { hdnfTest: TestHooks }).hdnfTest = hooks;
+}

@@ -1,0 +1,96 @@
+// The typed façade over the WASM module (wasm-core, built by scripts/build-web.sh into
+// src/wasm/). The module takes and returns JSON text; every encoding and decoding of it is here,
+// and no other module imports the package.
+
+import init, { Replanner as WasmReplanner, evaluate as wasmEvaluate, sinr_slice, validate_scenario } from './wasm/hdnf_wasm.js';
+import type { Evaluation, FieldProblem, ReplanResult, Scenario, StationMove, Vec3 } from './model';
+
+/** Loads and instantiates the module; call once before anything else here. */
+export async function initWasm(): Promise<void> {
+  await init();
+}
+
+/**
+ * Validates a scenario as the server does: the errors, with RFC 6901 pointers relative to the
+ * scenario (none when it is valid).
+ */
+export function validateScenario(s: Scenario): FieldProblem[] {
+  return JSON.parse(validate_scenario(JSON.stringify(s))) as FieldProblem[];
+}
+
+/**
+ * The best C2 SINR (dB) on an `n × n` grid at `altM` over the depot and the stations `bs` the
+ * backhaul joins to it: `value[iy·n + ix]` at the cell centres. Throws on an invalid scenario.
+ */
+export function sinrSlice(s: Scenario, bs: readonly Vec3[], altM: number, n: number): Float32Array {
+  return sinr_slice(JSON.stringify(s), JSON.stringify(bs), altM, n);
+}
+
+/** SPEC §12's coverage evaluation of the stations `bs` on a scenario (`hdnf evaluate`). */
+export function evaluate(s: Scenario, bs: readonly Vec3[]): Evaluation {
+  return JSON.parse(wasmEvaluate(JSON.stringify(s), JSON.stringify({ bs }))) as Evaluation;
+}
+
+/** One step of a re-plan: a station move, a drag step (`S_max` held), or the end of a drag. */
+export type ReplanOp = { kind: 'move' | 'drag'; move: StationMove } | { kind: 'end' };
+
+export interface ReplanStep {
+  result: ReplanResult;
+  /** `sinrSlice` for the stations after the step. */
+  slice: Float32Array;
+  /** The time of the WASM calls (the step, then the slice), ms; decoding the result is not counted. */
+  ms: number;
+}
+
+/** Fixed Stage One routes (task ids per UAV) on stations that move (`hdnf_core::replan`). */
+export class Replanner {
+  private inner: WasmReplanner;
+
+  /** Plans every route on the stations `bs`; `routes` are task ids per UAV (`result.uavs[i].tasks`). */
+  constructor(s: Scenario, bs: readonly Vec3[], routes: readonly (readonly number[])[]) {
+    this.inner = new WasmReplanner(JSON.stringify(s), JSON.stringify(bs), JSON.stringify(routes));
+  }
+
+  /** The current state. */
+  result(): ReplanResult {
+    return JSON.parse(this.inner.result()) as ReplanResult;
+  }
+
+  /** Moves a station (clamped into the area and `ecsn.alt_m`) and re-plans. */
+  moveStation(m: StationMove): ReplanResult {
+    return JSON.parse(this.inner.move_station(m.i, m.x, m.y, m.h)) as ReplanResult;
+  }
+
+  /** One step of a drag: as `moveStation`, with eq. 33's `S_max` held from before the drag. */
+  dragStation(m: StationMove): ReplanResult {
+    return JSON.parse(this.inner.drag_station(m.i, m.x, m.y, m.h)) as ReplanResult;
+  }
+
+  /** Ends a drag: `S_max` again, and the legs that it changes re-planned (the result is exact). */
+  endDrag(): ReplanResult {
+    return JSON.parse(this.inner.end_drag()) as ReplanResult;
+  }
+
+  /** `sinrSlice` for the current stations (each source's grid is kept between calls). */
+  sinrSlice(altM: number, n: number): Float32Array {
+    return this.inner.sinr_slice(altM, n);
+  }
+
+  /** One timed step and the slice after it at `altM` (n × n). */
+  step(op: ReplanOp, altM: number, n: number): ReplanStep {
+    const t0 = performance.now();
+    const json =
+      op.kind === 'end'
+        ? this.inner.end_drag()
+        : op.kind === 'drag'
+          ? this.inner.drag_station(op.move.i, op.move.x, op.move.y, op.move.h)
+          : this.inner.move_station(op.move.i, op.move.x, op.move.y, op.move.h);
+    const slice = this.inner.sinr_slice(altM, n);
+    const ms = performance.now() - t0;
+    return { result: JSON.parse(json) as ReplanResult, slice, ms };
+  }
+
+  free(): void {
+    this.inner.free();
+  }
+}

@@ -138,6 +138,12 @@ pub fn prune(
     };
 
     let gamma = db_to_lin(s.radio.ctrl_sinr_db);
+    // Only the end-to-end rule reads the legs' powers.
+    let legs: &[[f64; 3]] = if rule == PruneRule::EndToEnd {
+        legs
+    } else {
+        &[]
+    };
     let legs_table = PowerTable::new(
         s,
         ch,

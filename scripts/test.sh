@@ -14,10 +14,11 @@ fi
 command -v python3 >/dev/null || { echo "test.sh: python3 is required for the conformance check" >&2; exit 1; }
 command -v node >/dev/null && command -v npm >/dev/null || { echo "test.sh: node and npm are required for the WASM and browser tests" >&2; exit 1; }
 
-echo "== test tools (schemathesis, rerun CLI)"
+echo "== test tools (schemathesis, rerun CLI, prometheus-client)"
 tools_bin=$(scripts/setup-tools.sh)
 export PATH="$tools_bin:$PATH"
 export HDNF_REQUIRE_RERUN_CLI=1   # the .rrd checks must run, not skip
+export HDNF_REQUIRE_PY_TOOLS=1    # and the Prometheus parser check
 command -v curl >/dev/null || { echo "test.sh: curl is required" >&2; exit 1; }
 
 echo "== architecture invariants"

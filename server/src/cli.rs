@@ -428,6 +428,9 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 };
                 println!("{name}\t{kind}{marker}");
             }
+            for name in registry::untrained_names() {
+                println!("{name}\tuntrained policy (the initial weights of its training run)");
+            }
             Ok(())
         }
     }

@@ -48,8 +48,12 @@ pub fn serve(
         let (tx, rx) = tokio::sync::watch::channel(false);
         let state = AppState { jobs: jobs.clone(), static_dir: static_dir.clone(), shutdown: rx };
         tracing::info!(%addr, data = %data.display(), static_dir = %static_dir.display(), workers = cfg.workers, max_queue = cfg.max_queue, requeued = queued, "hdnf serve: listening on http://{addr}/");
+        let draining = jobs.clone();
         let shutdown = async move {
             wait_for_signal().await;
+            // Not ready from the first moment: a load balancer stops sending before the
+            // listener closes.
+            draining.begin_drain();
             tracing::info!("shutting down: refusing new jobs, ending open streams");
             let _ = tx.send(true);
         };

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use hdnf_core::env::Guide;
+use hdnf_core::env::{Guide, RewardKind, Start};
 use hdnf_train::train::{self as tr, RunPaths, Select, TrainConfig, Variant};
 
 use crate::cli::CliError;
@@ -56,6 +56,12 @@ pub struct TrainKnobs {
     /// threshold; `inf` for none).
     #[arg(long)]
     pub priority_cap: Option<f64>,
+    /// The weight of the actor's penalty on the mean squared v_cmd (default 0.5).
+    #[arg(long)]
+    pub action_reg: Option<f64>,
+    /// Critic updates before the actor's first update (default 0).
+    #[arg(long)]
+    pub actor_warmup_updates: Option<u64>,
     /// Let the actor's learning rate fall linearly from Table I's 1e-4 to this by episode
     /// --actor-lr-decay-episodes (default 1e-5; 1e-4 keeps Table I's constant rate).
     #[arg(long)]
@@ -84,6 +90,20 @@ pub struct TrainKnobs {
     /// Start each episode on a lattice over the whole area instead (ignores --start-pitch-m).
     #[arg(long)]
     pub start_area_lattice: bool,
+    /// What an episode starts from: `lattice` (the lattice of --start-pitch-m, the default) or
+    /// `greedy3d` (its deployment, which the policy then improves on).
+    #[arg(long)]
+    pub start: Option<Start>,
+    /// What the reward pays for: `paper` (eq. 26, the default) or `plan` (task columns and
+    /// Stage One's legs with end-to-end C2, less a cost per open station).
+    #[arg(long)]
+    pub reward: Option<RewardKind>,
+    /// Δt of one decision step, s (default 4: 80 m per axis and step at 20 m/s).
+    #[arg(long)]
+    pub dt_s: Option<f64>,
+    /// δ_th: a station is deployed when its gate exceeds this (default 0.5).
+    #[arg(long)]
+    pub gate_threshold: Option<f64>,
     /// δ_safe of R_topo's collision term, m (default 100; Table I: 250).
     #[arg(long)]
     pub delta_safe_m: Option<f64>,
@@ -114,6 +134,8 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
         sigma_final,
         sigma_decay_episodes,
         priority_cap,
+        action_reg,
+        actor_warmup_updates,
         actor_lr_final,
         actor_lr_decay_episodes,
         guide,
@@ -121,6 +143,10 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
         link_level_reward,
         start_pitch_m,
         start_area_lattice,
+        start,
+        reward,
+        dt_s,
+        gate_threshold,
         delta_safe_m,
         select,
         validation_scenarios,
@@ -197,6 +223,39 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
     }
     if start_pitch_m.is_some() {
         cfg.env.start_pitch_m = start_pitch_m;
+    }
+    if let Some(a) = action_reg {
+        if !(a.is_finite() && a >= 0.0) {
+            return Err(CliError::Input(format!(
+                "--action-reg must be ≥ 0, not {a}"
+            )));
+        }
+        cfg.action_reg = a;
+    }
+    if let Some(u) = actor_warmup_updates {
+        cfg.actor_warmup_updates = u;
+    }
+    if let Some(d) = dt_s {
+        if !(d > 0.0 && d <= 60.0) {
+            return Err(CliError::Input(format!(
+                "--dt-s must be in (0, 60], not {d}"
+            )));
+        }
+        cfg.env.dt_s = d;
+    }
+    if let Some(g) = gate_threshold {
+        if !(0.0..1.0).contains(&g) {
+            return Err(CliError::Input(format!(
+                "--gate-threshold must be in [0, 1), not {g}"
+            )));
+        }
+        cfg.env.gate_threshold = g;
+    }
+    if let Some(r) = reward {
+        cfg.env.reward = r;
+    }
+    if let Some(st) = start {
+        cfg.env.start = st;
     }
     if start_area_lattice {
         cfg.env.start_pitch_m = None;

@@ -69,7 +69,50 @@ pub struct EnvConfig {
     /// ([`crate::deploy::depot_lattice_positions`]), one connected cluster when the pitch is
     /// below the backhaul's reach.
     pub start_pitch_m: Option<f64>,
+    /// What an episode starts from: the lattice above, or the output of the plan's default
+    /// deployer ([`Start::Greedy3d`]), which the policy then improves on.
+    pub start: Start,
+    /// What the reward pays for.
+    pub reward: RewardKind,
 }
+
+/// What the reward pays for ([`EnvConfig::reward`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RewardKind {
+    /// Eq. 26: `R_vol + R_net + R_topo` with Table I's weights.
+    Paper,
+    /// What a plan needs, per step: [`PLAN_W_TASK`] × the share of tasks whose whole column
+    /// (the ground and every vertical sample) has end-to-end C2, plus [`PLAN_W_LEG`] × the share
+    /// of Stage One's leg samples ([`crate::deploy::leg_samples`]) with it, less [`PLAN_W_BS`] ×
+    /// the open stations over `max_bs`, less eq. 26's collision term (no altitude term). In a
+    /// [`Reward`], `vol` holds the coverage, `net` the station cost and `topo` the collisions.
+    /// Without routes (an episode made by [`Env::new`]) the legs count as covered. The planar
+    /// baseline's demand is the ground's: a task counts when its ground sample is covered, and
+    /// the legs always count.
+    Plan,
+}
+
+crate::names::named_enum!(RewardKind { Paper => "paper", Plan => "plan" });
+
+/// [`RewardKind::Plan`]'s weight of the share of task columns covered.
+pub const PLAN_W_TASK: f64 = 10.0;
+/// [`RewardKind::Plan`]'s weight of the share of leg samples covered.
+pub const PLAN_W_LEG: f64 = 10.0;
+/// [`RewardKind::Plan`]'s cost of opening all `max_bs` stations.
+pub const PLAN_W_BS: f64 = 2.0;
+
+/// What an episode starts from ([`EnvConfig::start`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Start {
+    /// A lattice ([`EnvConfig::start_pitch_m`]), every gate open.
+    Lattice,
+    /// `greedy3d`'s deployment for the scenario and Stage One's routes, gates open; the agents
+    /// it leaves unused start closed on the lattice over the depot. In the planar baseline every
+    /// station starts at its one altitude.
+    Greedy3d,
+}
+
+crate::names::named_enum!(Start { Lattice => "lattice", Greedy3d => "greedy3d" });
 
 /// Where an agent's `v_guide` points, horizontally (its vertical part points to the middle
 /// altitude).
@@ -105,6 +148,8 @@ impl Default for EnvConfig {
             guide: Guide::Centroid,
             end_to_end: false,
             start_pitch_m: None,
+            start: Start::Lattice,
+            reward: RewardKind::Paper,
         }
     }
 }
@@ -147,38 +192,89 @@ pub struct Env {
     t: usize,
     metrics: [f64; 4],
     grid: Vec<f64>,
+    /// Stage One's leg samples (empty for an episode without routes).
+    legs: Vec<[f64; 3]>,
+    /// [`RewardKind::Plan`]'s shares `[tasks, legs]` of the current state.
+    plan_cover: [f64; 2],
 }
 
 impl Env {
     /// An episode's start: agents on a lattice ([`EnvConfig::start_pitch_m`]) at mid altitude (the
     /// planar baseline: its one altitude), all gates open.
+    /// The configuration's [`EnvConfig::start`] is not read: see [`Env::start`].
     pub fn new(s: &Scenario, cfg: EnvConfig) -> Env {
+        let q = lattice_start(s, &cfg);
+        let gate = vec![1.0; q.len()];
+        Env::with_start(s, cfg, q, gate)
+    }
+
+    /// An episode's start as [`EnvConfig::start`] says: for [`Start::Greedy3d`], `greedy3d`
+    /// deploys for `ctx` (its scenario and Stage One's routes) first.
+    ///
+    /// ```
+    /// use hdnf_core::env::{Env, EnvConfig, Start};
+    /// let s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec { area_m: 3000.0, tasks: 10, max_bs: 8, seed: 0 });
+    /// let ch = hdnf_core::channel::Channel::new(&s);
+    /// let routes = hdnf_core::plan::stage_one_routes(&s, &Default::default()).unwrap();
+    /// let ctx = hdnf_core::deploy::DeployContext { scenario: &s, channel: &ch, routes: &routes };
+    /// let env = Env::start(&ctx, EnvConfig { start: Start::Greedy3d, ..EnvConfig::default() }).unwrap();
+    /// assert_eq!(env.q.len(), 8);
+    /// assert!(!env.deployment().is_empty());
+    /// ```
+    pub fn start(
+        ctx: &crate::deploy::DeployContext<'_>,
+        cfg: EnvConfig,
+    ) -> Result<Env, crate::deploy::DeployError> {
+        use crate::deploy::Deployer;
+        let s = ctx.scenario;
+        if cfg.start == Start::Lattice {
+            let mut env = Env::new(s, cfg);
+            env.set_routes(ctx.routes);
+            return Ok(env);
+        }
         let n = s.ecsn.max_bs;
-        let h = if cfg.planar {
-            planar_alt_m(s)
-        } else {
-            0.5 * (s.ecsn.alt_m[0] + s.ecsn.alt_m[1])
-        };
-        let q = match cfg.start_pitch_m {
-            None => crate::deploy::grid_positions(s.area_m, n, h),
-            Some(p) => crate::deploy::depot_lattice_positions(
-                s.area_m,
-                [s.depot_m[0], s.depot_m[1]],
-                n,
-                p,
-                h,
-            ),
-        };
+        let mut q = crate::deploy::Greedy3d::default().deploy(ctx, &mut |_| true)?;
+        q.truncate(n);
+        if cfg.planar {
+            let h = planar_alt_m(s);
+            q.iter_mut().for_each(|p| p[2] = h);
+        }
+        let mut gate = vec![1.0; q.len()];
+        let spare = lattice_start(
+            s,
+            &EnvConfig {
+                start_pitch_m: Some(crate::deploy::DEPOT_LATTICE_PITCH_M),
+                ..cfg.clone()
+            },
+        );
+        let pad = n - q.len();
+        q.extend(spare.into_iter().take(pad));
+        gate.resize(n, 0.0);
+        let mut env = Env::with_start(s, cfg, q, gate);
+        env.set_routes(ctx.routes);
+        Ok(env)
+    }
+
+    /// Stage One's routes, whose legs [`RewardKind::Plan`] pays for.
+    pub fn set_routes(&mut self, routes: &[Vec<usize>]) {
+        self.legs = crate::deploy::leg_samples(&self.s, routes);
+        self.refresh();
+    }
+
+    /// An episode from given positions and gates (one per agent, `max_bs` of each).
+    pub fn with_start(s: &Scenario, cfg: EnvConfig, q: Vec<[f64; 3]>, gate: Vec<f64>) -> Env {
         let mut env = Env {
             ch: Channel::new(s),
             smp: coverage::samples(s),
             s: s.clone(),
-            gate: vec![1.0; n],
+            gate,
             q,
             cfg,
             t: 0,
             metrics: [0.0; 4],
             grid: Vec::new(),
+            legs: Vec::new(),
+            plan_cover: [0.0; 2],
         };
         env.refresh();
         env
@@ -248,11 +344,43 @@ impl Env {
         // C_conn is every open station's: with end-to-end terms `src` may be fewer.
         let c_conn = c_conn.unwrap_or(ev.c_conn);
         self.metrics = [ev.c_term, ev.c_vert, ev.c_corr, c_conn];
+        if self.cfg.reward == RewardKind::Plan {
+            self.plan_cover = self.plan_cover_of(&src, &ev.sinr_db);
+        }
         self.grid = outage_grid(&self.s, &self.smp, &ev.sinr_db, self.cfg.grid_side);
         if self.cfg.planar {
             let g = self.cfg.grid_side.clamp(1, self.s.sampling.grid_k.max(1));
             self.grid[g * g..].iter_mut().for_each(|v| *v = 0.0);
         }
+    }
+
+    /// `[tasks, legs]`: the share of task columns (the ground sample and the vertical ones) and
+    /// of leg samples at or above Γ_ctrl from the depot and `src`.
+    fn plan_cover_of(&self, src: &[[f64; 3]], sinr: &coverage::SinrDb) -> [f64; 2] {
+        let g = self.s.radio.ctrl_sinr_db;
+        let n_tasks = sinr.terminal.len();
+        let per = sinr.vertical.len().checked_div(n_tasks).unwrap_or(0);
+        let ok = (0..n_tasks)
+            .filter(|&i| {
+                sinr.terminal[i] >= g
+                    && (self.cfg.planar
+                        || sinr.vertical[i * per..(i + 1) * per]
+                            .iter()
+                            .all(|&v| v >= g))
+            })
+            .count();
+        let tasks = if n_tasks == 0 {
+            1.0
+        } else {
+            ok as f64 / n_tasks as f64
+        };
+        let legs = if self.legs.is_empty() || self.cfg.planar {
+            1.0
+        } else {
+            let nodes = backhaul::nodes(&self.s, src);
+            coverage::share_at_least(coverage::sinr_db_at(&self.ch, &nodes, &self.legs), g)
+        };
+        [tasks, legs]
     }
 
     /// Every agent's observation, in a fixed layout: `q_i` (3, normalised), `h_metric` (4),
@@ -411,30 +539,25 @@ impl Env {
 
     /// The reward terms of the current state.
     pub fn reward_terms(&self) -> Reward {
+        if self.cfg.reward == RewardKind::Plan {
+            let open = self.deployment().len() as f64 / self.q.len().max(1) as f64;
+            let [tasks, legs] = self.plan_cover;
+            return Reward {
+                vol: PLAN_W_TASK * tasks + PLAN_W_LEG * legs,
+                net: -PLAN_W_BS * open,
+                topo: -self.collisions(),
+            };
+        }
         let [gt, gv, gc] = self.s.weights.coverage_reward;
         let [ct, cv, cc, conn] = self.metrics;
         let bs = self.c2_stations();
         let c_syn = coverage::c_syn(&self.s, &self.ch, &self.smp, &bs);
         let h_max = self.s.ecsn.alt_m[1].max(1.0);
-        let d2 = self.cfg.delta_safe_m * self.cfg.delta_safe_m;
         // Eq. 26's sum runs over all N_BS agents, deployed or not: the gate then costs
         // nothing, and which stations to keep is left to coverage, connectivity and pruning.
         let mut topo = 0.0;
         for (i, &qi) in self.q.iter().enumerate() {
-            let mut near: Vec<f64> = self
-                .q
-                .iter()
-                .enumerate()
-                .filter(|(j, _)| *j != i)
-                .map(|(_, &qj)| dist2(qi, qj))
-                .collect();
-            near.sort_by(f64::total_cmp);
-            let coll: f64 = near
-                .iter()
-                .take(self.cfg.v_nearest)
-                .map(|d| self.cfg.eta_coll * libm::exp(-d / d2))
-                .sum();
-            topo -= coll + self.cfg.w_h * qi[2] / h_max;
+            topo -= self.collision_of(i) + self.cfg.w_h * qi[2] / h_max;
         }
         if self.cfg.topo_mean && !self.q.is_empty() {
             topo /= self.q.len() as f64;
@@ -447,6 +570,49 @@ impl Env {
             },
             net: self.cfg.lambda_conn * conn + self.cfg.lambda_cap * (c_syn - self.cfg.c_req),
             topo,
+        }
+    }
+}
+
+impl Env {
+    /// Agent `i`'s collision term: `Σ_{j∈N_i} η_coll exp(−‖q_i−q_j‖²/δ_safe²)` over its 𝔳
+    /// nearest agents.
+    fn collision_of(&self, i: usize) -> f64 {
+        let qi = self.q[i];
+        let d2 = self.cfg.delta_safe_m * self.cfg.delta_safe_m;
+        let mut near: Vec<f64> = self
+            .q
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| *j != i)
+            .map(|(_, &qj)| dist2(qi, qj))
+            .collect();
+        near.sort_by(f64::total_cmp);
+        near.iter()
+            .take(self.cfg.v_nearest)
+            .map(|d| self.cfg.eta_coll * libm::exp(-d / d2))
+            .sum()
+    }
+
+    /// Eq. 26's collision term over all agents.
+    fn collisions(&self) -> f64 {
+        (0..self.q.len()).map(|i| self.collision_of(i)).sum()
+    }
+}
+
+/// The lattice start: [`EnvConfig::start_pitch_m`]'s lattice at the middle altitude (the planar
+/// baseline: its one altitude).
+fn lattice_start(s: &Scenario, cfg: &EnvConfig) -> Vec<[f64; 3]> {
+    let n = s.ecsn.max_bs;
+    let h = if cfg.planar {
+        planar_alt_m(s)
+    } else {
+        0.5 * (s.ecsn.alt_m[0] + s.ecsn.alt_m[1])
+    };
+    match cfg.start_pitch_m {
+        None => crate::deploy::grid_positions(s.area_m, n, h),
+        Some(p) => {
+            crate::deploy::depot_lattice_positions(s.area_m, [s.depot_m[0], s.depot_m[1]], n, p, h)
         }
     }
 }

@@ -373,6 +373,12 @@ fn completed(uavs: &[UavOut]) -> usize {
     uavs.iter().map(|u| u.completed.len()).sum()
 }
 
+/// Stage One's routes as [`plan`] first computes them (task indices in visit order, one per
+/// UAV), for a deployer run outside the pipeline (the learned deployers' training).
+pub fn stage_one_routes(s: &Scenario, opts: &PlanOptions) -> Result<Vec<Vec<usize>>, PlanError> {
+    Ok(stage_one(s, opts, opts.energy_reserve.clamp(0.0, 0.9))?.routes)
+}
+
 /// Runs the whole pipeline on a validated scenario.
 ///
 /// Stage One checks energy on straight legs, against the battery less

@@ -59,11 +59,14 @@ pub fn app(state: AppState) -> Router {
         .route("/scenarios/example", get(example))
         .route("/deployers", get(deployers))
         .route("/openapi.json", get(openapi))
-        .fallback(api_not_found);
+        .fallback(api_not_found)
+        .method_not_allowed_fallback(method_not_allowed);
     Router::new()
         .nest("/api/v1", api)
         .route("/healthz", get(healthz))
         .route("/readyz", get(readyz))
+        .route("/metrics", get(metrics))
+        .method_not_allowed_fallback(method_not_allowed)
         .route_service("/api/v1/docs", ServeFile::new(state.static_dir.join("vendor/api-docs.html")))
         .fallback_service(static_files)
         .layer(DefaultBodyLimit::max(limits::MAX_JSON_BYTES))
@@ -78,6 +81,10 @@ pub fn app(state: AppState) -> Router {
 
 async fn api_not_found() -> ApiError {
     ApiError::NotFound("no such API route".into())
+}
+
+async fn method_not_allowed() -> ApiError {
+    ApiError::MethodNotAllowed
 }
 
 fn blocking_err(e: tokio::task::JoinError) -> ApiError {
@@ -422,6 +429,18 @@ pub(crate) async fn readyz(State(st): State<AppState>) -> Response {
         h.status = "shutting down".into();
         (StatusCode::SERVICE_UNAVAILABLE, axum::Json(h)).into_response()
     }
+}
+
+/// The job system's counters, in the Prometheus text format (0.0.4): jobs submitted, refused
+/// by reason, finished by outcome, requeued at start and started; the queue and the running
+/// plans; the job-latency and run-time histograms.
+#[utoipa::path(get, path = "/metrics", tag = "health", responses((status = 200, description = "Prometheus text format", content_type = "text/plain")))]
+pub(crate) async fn metrics(State(st): State<AppState>) -> Response {
+    (
+        [(header::CONTENT_TYPE, crate::metrics::CONTENT_TYPE)],
+        st.jobs.metrics_text(),
+    )
+        .into_response()
 }
 
 /// The OpenAPI 3.1 document.

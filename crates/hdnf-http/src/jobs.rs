@@ -107,6 +107,7 @@ struct Queue {
 
 struct Inner {
     store: Store,
+    metrics: crate::metrics::Metrics,
     cfg: Config,
     q: Mutex<Queue>,
     cv: Condvar,
@@ -147,8 +148,11 @@ impl Jobs {
         let (unfinished, max_seq) = store
             .unfinished()
             .map_err(|e| JobError::Store(e.to_string()))?;
+        let metrics = crate::metrics::Metrics::new();
+        metrics.requeued.inc_by(unfinished.len() as u64);
         let inner = Arc::new(Inner {
             store,
+            metrics,
             q: Mutex::new(Queue {
                 waiting: VecDeque::new(),
                 running: 0,
@@ -221,12 +225,24 @@ impl Jobs {
 
     /// Validates and enqueues a plan; the record is durable before this returns.
     pub fn submit(&self, req: PlanRequest) -> Result<JobView, JobError> {
-        check_request(&req)?;
+        let refused = |reason: &str| {
+            self.inner
+                .metrics
+                .refused
+                .with_label_values(&[reason])
+                .inc()
+        };
+        if let Err(e) = check_request(&req) {
+            refused("invalid");
+            return Err(e);
+        }
         let mut q = lock(&self.inner.q);
         if !q.accepting {
+            refused("shutting_down");
             return Err(JobError::ShuttingDown);
         }
         if q.waiting.len() >= self.inner.cfg.max_queue {
+            refused("queue_full");
             let workers = self.inner.cfg.workers.max(1) as f64;
             let wait = (q.waiting.len() as f64 + q.running as f64) * q.mean_job_s / workers;
             return Err(JobError::QueueFull {
@@ -248,6 +264,7 @@ impl Jobs {
             .put_job(&rec)
             .map_err(|e| JobError::Store(e.to_string()))?;
         q.next_seq += 1;
+        self.inner.metrics.submitted.inc();
         let id = rec.id.clone();
         let live = self.new_live(rec);
         self.push_event(
@@ -410,6 +427,12 @@ impl Jobs {
         self.view(id)
     }
 
+    /// `GET /metrics`: the counters in the Prometheus text format ([`crate::metrics`]).
+    pub fn metrics_text(&self) -> String {
+        let (queued, running) = self.counts();
+        self.inner.metrics.encode(queued, running)
+    }
+
     /// Counts for health checks: (queued, running).
     pub fn counts(&self) -> (usize, usize) {
         let q = lock(&self.inner.q);
@@ -419,6 +442,12 @@ impl Jobs {
     /// True while submissions are accepted.
     pub fn accepting(&self) -> bool {
         lock(&self.inner.q).accepting
+    }
+
+    /// The first moment of a drain: from now on submissions are refused and `/readyz` answers
+    /// 503, while the workers go on ([`Jobs::shutdown`] stops them).
+    pub fn begin_drain(&self) {
+        lock(&self.inner.q).accepting = false;
     }
 
     /// Graceful shutdown: refuse new jobs, let running plans finish for up to `grace`, then
@@ -488,9 +517,16 @@ impl Jobs {
             rec.request.clone()
         };
         tracing::info!(job = id, "plan started");
+        self.inner.metrics.started.inc();
+        let run_t0 = Instant::now();
+        self.plan_job(id, &live, req);
+        self.inner.metrics.ran(run_t0.elapsed().as_secs_f64());
+    }
+
+    fn plan_job(&self, id: &str, live: &Live, req: PlanRequest) {
         let Some(dep) = deployer(&req.options.deployer) else {
             self.finish(
-                &live,
+                live,
                 JobStatus::Failed,
                 None,
                 Some(format!("unknown deployer {}", req.options.deployer)),
@@ -501,7 +537,7 @@ impl Jobs {
         let mut timed_out = false;
         let mut observer = |ev: PlanEvent| -> bool {
             let data = serde_json::to_value(&ev).unwrap_or(serde_json::Value::Null);
-            self.push_event(&live, ev.name(), data);
+            self.push_event(live, ev.name(), data);
             if Instant::now() > deadline {
                 timed_out = true;
             }
@@ -526,10 +562,10 @@ impl Jobs {
                         success = result.metrics.success_rate,
                         "plan done"
                     );
-                    self.finish(&live, JobStatus::Done, Some(bytes), None)
+                    self.finish(live, JobStatus::Done, Some(bytes), None)
                 }
                 Err(e) => self.finish(
-                    &live,
+                    live,
                     JobStatus::Failed,
                     None,
                     Some(format!("cannot serialise the result: {e}")),
@@ -547,25 +583,25 @@ impl Jobs {
                 } else if timed_out {
                     let secs = self.inner.cfg.job_timeout.as_secs_f64();
                     self.finish(
-                        &live,
+                        live,
                         JobStatus::Cancelled,
                         None,
                         Some(format!("stopped by the time limit of {secs} s")),
                     );
                 } else {
                     self.finish(
-                        &live,
+                        live,
                         JobStatus::Cancelled,
                         None,
                         Some("cancelled by the client".into()),
                     );
                 }
             }
-            Ok(Err(e)) => self.finish(&live, JobStatus::Failed, None, Some(e.to_string())),
+            Ok(Err(e)) => self.finish(live, JobStatus::Failed, None, Some(e.to_string())),
             Err(_) => {
                 tracing::error!(job = id, "plan panicked");
                 self.finish(
-                    &live,
+                    live,
                     JobStatus::Failed,
                     None,
                     Some("internal error while planning".into()),
@@ -615,7 +651,19 @@ impl Jobs {
             .put_finished(&rec, result.as_deref(), &events)
         {
             tracing::error!(job = %id, error = %e, "cannot store the finished job");
+            if status == JobStatus::Done {
+                // A result that is not stored is not announced: the job fails instead.
+                return self.finish(
+                    live,
+                    JobStatus::Failed,
+                    None,
+                    Some(format!("the result could not be stored: {e}")),
+                );
+            }
         }
+        self.inner
+            .metrics
+            .finished(status, rec.finished_at.map(|f| f - rec.submitted_at));
         self.push_event(live, event, data);
         *lock(&live.rec) = rec;
         let mut q = lock(&self.inner.q);

@@ -4,6 +4,7 @@
 
 pub mod api;
 pub mod jobs;
+pub mod metrics;
 pub mod model;
 pub mod openapi;
 pub mod problem;

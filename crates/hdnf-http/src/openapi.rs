@@ -16,7 +16,7 @@ use utoipa::OpenApi;
     paths(
         crate::api::submit, crate::api::job, crate::api::result, crate::api::events, crate::api::cancel,
         crate::api::recording, crate::api::plan_stream, crate::api::evaluate, crate::api::example,
-        crate::api::deployers, crate::api::healthz, crate::api::readyz, crate::api::openapi,
+        crate::api::deployers, crate::api::healthz, crate::api::readyz, crate::api::metrics, crate::api::openapi,
     ),
     tags(
         (name = "jobs", description = "Plan jobs"),

@@ -53,6 +53,9 @@ pub enum ApiError {
     /// No such resource.
     #[error("not found: {0}")]
     NotFound(String),
+    /// The route exists, but not for this method.
+    #[error("method not allowed")]
+    MethodNotAllowed,
     /// The resource is not in a state for this (a result of a job still running, say).
     #[error("conflict: {0}")]
     Conflict(String),
@@ -125,6 +128,13 @@ impl ApiError {
                 summary(f, "invalid values"),
             ),
             ApiError::NotFound(w) => (StatusCode::NOT_FOUND, "not-found", "Not found", w.clone()),
+            ApiError::MethodNotAllowed => (
+                StatusCode::METHOD_NOT_ALLOWED,
+                "method-not-allowed",
+                "Method not allowed",
+                "this route does not answer this method (the OpenAPI document lists each route's)"
+                    .into(),
+            ),
             ApiError::Conflict(w) => (
                 StatusCode::CONFLICT,
                 "conflict",

@@ -751,3 +751,133 @@ async fn the_time_limit_stops_a_plan() {
     let (s, h, b) = get(&app, &format!("/api/v1/jobs/{id}/result")).await;
     check_problem(s, &h, &b, StatusCode::CONFLICT, &[]);
 }
+
+#[tokio::test]
+async fn a_wrong_method_is_a_problem_document() {
+    let f = fixture(1, 4);
+    for (method, uri) in [
+        ("GET", "/api/v1/jobs"),
+        ("PUT", "/api/v1/evaluate"),
+        ("DELETE", "/api/v1/deployers"),
+        ("GET", "/api/v1/jobs/abc/cancel"),
+        ("POST", "/healthz"),
+        ("DELETE", "/readyz"),
+    ] {
+        let (s, h, b) = call(&f.app, method, uri, None, Vec::new()).await;
+        check_problem(s, &h, &b, StatusCode::METHOD_NOT_ALLOWED, &[]);
+        assert_eq!(
+            json_of(&b)["type"],
+            "/api/v1/problems/method-not-allowed",
+            "{method} {uri}"
+        );
+    }
+    // An unknown API route stays a 404 problem.
+    let (s, h, b) = call(&f.app, "GET", "/api/v1/nothing", None, Vec::new()).await;
+    check_problem(s, &h, &b, StatusCode::NOT_FOUND, &[]);
+}
+
+#[tokio::test]
+async fn a_drain_is_not_ready_at_once_and_lets_running_jobs_finish() {
+    let f = fixture(1, 4);
+    let (s, _, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": scenario()})).await;
+    assert_eq!(s, StatusCode::ACCEPTED);
+    let id = json_of(&b)["id"].as_str().unwrap().to_string();
+    f.jobs.begin_drain();
+    let (s, _, b) = get(&f.app, "/readyz").await;
+    assert_eq!(s, StatusCode::SERVICE_UNAVAILABLE);
+    assert_eq!(json_of(&b)["status"], "shutting down");
+    let (s, h, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": scenario()})).await;
+    check_problem(s, &h, &b, StatusCode::SERVICE_UNAVAILABLE, &[]);
+    // The job accepted before the drain still runs to its end.
+    let v = wait_done(&f.app, &id).await;
+    assert_eq!(v["status"], "done", "{v}");
+    let (s, _, _) = get(&f.app, "/healthz").await;
+    assert_eq!(s, StatusCode::OK, "alive while draining");
+}
+
+/// The value of the sample `name` (with its labels, `name{k="v"}`) in Prometheus text.
+fn sample(text: &str, name: &str) -> Option<f64> {
+    text.lines()
+        .filter(|l| !l.starts_with('#'))
+        .find_map(|l| l.strip_prefix(name)?.strip_prefix(' ')?.trim().parse().ok())
+}
+
+#[tokio::test]
+async fn metrics_count_the_jobs_and_parse_as_prometheus_text() {
+    let f = fixture(1, 4);
+    let mut ids = Vec::new();
+    for _ in 0..2 {
+        let (s, _, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": scenario()})).await;
+        assert_eq!(s, StatusCode::ACCEPTED);
+        ids.push(json_of(&b)["id"].as_str().unwrap().to_string());
+    }
+    let mut bad = scenario();
+    bad["area_m"] = json!([-1, 1500]);
+    let (s, _, _) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": bad})).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
+    for id in &ids {
+        assert_eq!(wait_done(&f.app, id).await["status"], "done");
+    }
+    let (s, h, b) = get(&f.app, "/metrics").await;
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(
+        h.get(header::CONTENT_TYPE).unwrap(),
+        hdnf_http::metrics::CONTENT_TYPE
+    );
+    let text = String::from_utf8(b).unwrap();
+    for (name, want) in [
+        ("hdnf_jobs_submitted_total", 2.0),
+        ("hdnf_jobs_started_total", 2.0),
+        ("hdnf_jobs_finished_total{outcome=\"done\"}", 2.0),
+        ("hdnf_jobs_finished_total{outcome=\"failed\"}", 0.0),
+        ("hdnf_jobs_refused_total{reason=\"invalid\"}", 1.0),
+        ("hdnf_job_latency_seconds_count", 2.0),
+        ("hdnf_job_run_seconds_count", 2.0),
+        ("hdnf_jobs_queued", 0.0),
+        ("hdnf_jobs_running", 0.0),
+    ] {
+        assert_eq!(sample(&text, name), Some(want), "{name} in\n{text}");
+    }
+    // The reference parser: prometheus-client's (PyPI), from scripts/setup-tools.sh.
+    let parse = r#"
+import json, sys
+from prometheus_client.parser import text_string_to_metric_families
+out = {}
+for fam in text_string_to_metric_families(sys.stdin.read()):
+    for s in fam.samples:
+        key = s.name + "".join(f"{{{k}={v}}}" for k, v in sorted(s.labels.items()) if k != "le")
+        if "le" not in s.labels:
+            out[key] = s.value
+print(json.dumps(out))
+"#;
+    use std::io::Write;
+    let child = std::process::Command::new("python3")
+        .args(["-c", parse])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn();
+    let out = child.and_then(|mut c| {
+        c.stdin.take().expect("stdin").write_all(text.as_bytes())?;
+        c.wait_with_output()
+    });
+    match out {
+        Ok(o) if o.status.success() => {
+            let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+            assert_eq!(v["hdnf_jobs_submitted_total"], 2.0, "{v}");
+            assert_eq!(v["hdnf_jobs_finished_total{outcome=done}"], 2.0, "{v}");
+            assert_eq!(v["hdnf_jobs_refused_total{reason=invalid}"], 1.0, "{v}");
+            assert_eq!(v["hdnf_job_latency_seconds_count"], 2.0, "{v}");
+        }
+        other => {
+            let why = match other {
+                Ok(o) => String::from_utf8_lossy(&o.stderr).into_owned(),
+                Err(e) => e.to_string(),
+            };
+            if std::env::var_os("HDNF_REQUIRE_PY_TOOLS").is_some() {
+                panic!("prometheus-client's parser is required (HDNF_REQUIRE_PY_TOOLS): {why}");
+            }
+            eprintln!("skipping prometheus-client's parser: {why}");
+        }
+    }
+}

@@ -13,6 +13,27 @@ use crate::error::write;
 struct Log {
     name: String,
     episodes: Vec<EpisodeLog>,
+    /// User + system CPU seconds of the run, from `NAME.time` beside the log.
+    cpu_s: Option<f64>,
+}
+
+/// The CPU seconds (user + system) of a `/usr/bin/time -f "NAME cpu %U user %S sys %e wall"`
+/// line, as `scripts/train-all.sh` writes `models/NAME.time`.
+///
+/// ```
+/// assert_eq!(hdnf_lab::training::cpu_seconds("hdnf cpu 585.84 user 0.76 sys 619.86 wall"), Some(586.6));
+/// assert_eq!(hdnf_lab::training::cpu_seconds("garbage"), None);
+/// ```
+pub fn cpu_seconds(line: &str) -> Option<f64> {
+    let w: Vec<&str> = line.split_whitespace().collect();
+    let at = |unit: &str| {
+        w.iter()
+            .position(|x| *x == unit)
+            .filter(|&i| i > 0)
+            .and_then(|i| w[i - 1].parse::<f64>().ok())
+    };
+    let total = at("user")? + at("sys")?;
+    Some((total * 100.0).round() / 100.0)
 }
 
 impl Log {
@@ -21,6 +42,9 @@ impl Log {
             .map_err(|e| LabError::Input(format!("--logs: cannot read {}: {e}", path.display())))?;
         let episodes = EpisodeLog::read_log(&text)
             .map_err(|e| LabError::Input(format!("--logs: {}: {e}", path.display())))?;
+        let cpu_s = std::fs::read_to_string(path.with_extension("time"))
+            .ok()
+            .and_then(|t| cpu_seconds(t.lines().next().unwrap_or("")));
         Ok(Log {
             name: path
                 .file_stem()
@@ -28,6 +52,7 @@ impl Log {
                 .unwrap_or("?")
                 .to_string(),
             episodes,
+            cpu_s,
         })
     }
 
@@ -128,20 +153,39 @@ pub fn figures(logs: &Path, out: &Path) -> Result<(), LabError> {
         hdnf_plot::line_chart(&out.join("validation_success"), &success, &labels)?;
     }
     let same = all.iter().map(|l| l.episodes.len()).min().unwrap_or(0);
-    let bars: Vec<(String, f64)> = all.iter().map(|l| (l.name.clone(), l.wall_s())).collect();
-    let title = format!(
-        "Training wall time to {same} episodes (2-core AMD EPYC; core sharing: docs/LEARNED.md)"
-    );
+    // CPU seconds where every run has them: runs that shared the cores have wall times that do
+    // not compare.
+    let cpu = all.iter().all(|l| l.cpu_s.is_some());
+    let bars: Vec<(String, f64)> = all
+        .iter()
+        .map(|l| {
+            let v = if cpu { l.cpu_s } else { None };
+            (l.name.clone(), v.unwrap_or_else(|| l.wall_s()))
+        })
+        .collect();
+    let (title, y) = if cpu {
+        (
+            format!("Training CPU time (user + system) to {same} episodes (2-core AMD EPYC)"),
+            "CPU time (s)",
+        )
+    } else {
+        (
+            format!(
+                "Training wall time to {same} episodes (2-core AMD EPYC; core sharing: docs/LEARNED.md)"
+            ),
+            "wall time (s)",
+        )
+    };
     hdnf_plot::bar_chart(
         &out.join("training_time"),
         &bars,
         &Labels {
             title: &title,
             x: "deployer",
-            y: "wall time (s)",
+            y,
         },
     )?;
-    let mut csv = String::from("deployer,episodes,wall_s,final_reward_mean_last_tenth\n");
+    let mut csv = String::from("deployer,episodes,wall_s,cpu_s,final_reward_mean_last_tenth\n");
     for l in &all {
         let rewards: Vec<f64> = l.episodes.iter().map(|e| e.reward).collect();
         let tail = (rewards.len() / 10).clamp(1, rewards.len().max(1));
@@ -150,8 +194,9 @@ pub fn figures(logs: &Path, out: &Path) -> Result<(), LabError> {
                 .iter()
                 .copied(),
         );
+        let cpu_s = l.cpu_s.map(|c| format!("{c:.1}")).unwrap_or_default();
         csv.push_str(&format!(
-            "{},{},{:.1},{:.3}\n",
+            "{},{},{:.1},{cpu_s},{:.3}\n",
             l.name,
             rewards.len(),
             l.wall_s(),

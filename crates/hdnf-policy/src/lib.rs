@@ -9,7 +9,7 @@
 //!
 //! Any framework can produce a policy that loads here, if the model has:
 //! - input `obs`: float32 `[N, D]`, one row per agent (a symbolic `N`), in the layout of
-//!   `hdnf_core::env::Env::observations` (`D = 3 + 4 + 3k + 1 + 3`, 22 for `k = 4`);
+//!   `hdnf_core::env::Env::observations` (`D = 3 + 4 + 3k + 1 + 3`, 23 for `k = 4`);
 //! - input `grid`: float32 `[1, 3, G, G]`, `hdnf_core::env::Env::grid` (terminal, corridor,
 //!   vertical outage density, average-pooled to `G × G`);
 //! - output `action` (the first output): float32 `[N, 4]`, `v_cmd ∈ [−1, 1]³` then the gate in
@@ -23,7 +23,12 @@
 //!   (`hdnf_core::env::Guide`); `hdnf.end_to_end` (default false: the observation's coverage
 //!   counts every open station; true: only those the backhaul joins to the depot); and
 //!   `hdnf.start_pitch_m` (default empty: the episode starts on a lattice over the area; a
-//!   pitch in m: on a lattice of that pitch over the depot).
+//!   pitch in m: on a lattice of that pitch over the depot); `hdnf.start`, `lattice` (the
+//!   default: that lattice) or `greedy3d` (the episode starts from `greedy3d`'s deployment,
+//!   `hdnf_core::env::Start`).
+//!
+//! A policy file's untrained twin, the actor with its initial weights, is `NAME.init.onnx`
+//! beside it; the shipped ones are the deployers `NAME@init` (see [`registry`]).
 //!
 //! The models the repository ships (`models/*.onnx`) are embedded in the binary: see
 //! [`shipped`].
@@ -147,11 +152,18 @@ impl Policy {
             k_neighbours: num("k_neighbours", d.k_neighbours as f64)? as usize,
             t_steps: num("t_steps", d.t_steps as f64)? as usize,
             dt_s: num("dt_s", d.dt_s)?,
+            gate_threshold: num("gate_threshold", d.gate_threshold)?.min(1.0),
             planar: matches!(get("planar"), Some("true") | Some("1")),
             end_to_end: matches!(get("end_to_end"), Some("true") | Some("1")),
             start_pitch_m: match get("start_pitch_m") {
                 None | Some("") => None,
                 Some(_) => Some(num("start_pitch_m", 0.0)?).filter(|p| *p > 0.0),
+            },
+            start: match get("start") {
+                None | Some("") => hdnf_core::env::Start::Lattice,
+                Some(v) => v
+                    .parse::<hdnf_core::env::Start>()
+                    .map_err(|e| contract(format!("metadata hdnf.start: {e}")))?,
             },
             guide: match get("guide") {
                 None => Guide::Centroid,
@@ -308,7 +320,12 @@ pub fn run_episode(
     if s.ecsn.max_bs == 0 {
         return Ok(Vec::new());
     }
-    let mut env = Env::new(&s, policy.meta.env.clone());
+    let ctx = DeployContext {
+        scenario: &s,
+        channel: ctx.channel,
+        routes: ctx.routes,
+    };
+    let mut env = Env::start(&ctx, policy.meta.env.clone())?;
     for _ in 0..policy.meta.env.t_steps {
         let a = policy
             .actions(&env.observations(), env.grid())
@@ -352,6 +369,28 @@ pub const SHIPPED: &[(&str, &[u8])] = &[
     ("maddpg", include_bytes!("../../../models/maddpg.onnx")),
     ("matd3_2d", include_bytes!("../../../models/matd3_2d.onnx")),
 ];
+
+/// The shipped policies' untrained twins (`models/NAME.init.onnx`): each actor with the initial
+/// weights its training run started from, the deployer `NAME@init`.
+pub const SHIPPED_UNTRAINED: &[(&str, &[u8])] = &[
+    ("hdnf", include_bytes!("../../../models/hdnf.init.onnx")),
+    (
+        "hdnf_no_per",
+        include_bytes!("../../../models/hdnf_no_per.init.onnx"),
+    ),
+    (
+        "hdnf_no_backbone",
+        include_bytes!("../../../models/hdnf_no_backbone.init.onnx"),
+    ),
+    ("maddpg", include_bytes!("../../../models/maddpg.init.onnx")),
+    (
+        "matd3_2d",
+        include_bytes!("../../../models/matd3_2d.init.onnx"),
+    ),
+];
+
+/// The suffix that names a shipped policy's untrained twin (`hdnf@init`).
+pub const UNTRAINED_SUFFIX: &str = "@init";
 
 /// Every shipped policy, loaded (each made runnable once). Call it once, at start-up.
 pub fn shipped() -> Result<Vec<Arc<Policy>>, PolicyError> {

@@ -92,3 +92,33 @@ fn broken_models_are_refused_with_a_reason() {
     let e = Policy::from_bytes("cut", &bytes[..bytes.len() / 2]).unwrap_err();
     assert!(e.to_string().contains("cut"), "{e}");
 }
+
+#[test]
+fn every_shipped_policy_has_an_untrained_twin_by_name() {
+    use hdnf_policy::registry;
+    let listed: Vec<String> = registry::names().into_iter().map(|(n, _)| n).collect();
+    assert!(listed.iter().all(|n| !n.ends_with("@init")), "{listed:?}");
+    let s = generate(&GenSpec {
+        area_m: 3000.0,
+        tasks: 10,
+        max_bs: 15,
+        seed: 104,
+    });
+    let ch = Channel::new(&s);
+    let ctx = DeployContext {
+        scenario: &s,
+        channel: &ch,
+        routes: &[],
+    };
+    for (name, _) in hdnf_policy::SHIPPED {
+        let twin = format!("{name}@init");
+        let d = registry::deployer(&twin).unwrap_or_else(|| panic!("{twin} is a deployer"));
+        assert_eq!(d.name(), twin);
+        let trained = registry::deployer(name).expect("shipped");
+        // Same environment, other weights: the trained actor moves the stations elsewhere.
+        let a = d.deploy(&ctx, &mut |_| true).expect("deploys");
+        let b = trained.deploy(&ctx, &mut |_| true).expect("deploys");
+        assert_ne!(a, b, "{twin} deploys as {name}");
+    }
+    assert!(registry::deployer("nothing@init").is_none());
+}

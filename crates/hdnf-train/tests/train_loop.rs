@@ -1,7 +1,7 @@
 //! The training loop: deterministic for a seed, exact across a checkpoint and resume, and it
 //! writes the documented CSV log and an ONNX policy that loads.
 
-use hdnf_train::train::{self, CSV_HEADER, RunPaths, TrainConfig, Variant};
+use hdnf_train::train::{self, CSV_HEADER, RunPaths, TrainConfig, Trainer, Variant};
 
 /// A small run: one 3000 m configuration with 6 stations, small batches, so that updates start
 /// after a few episodes.
@@ -171,5 +171,76 @@ fn the_log_and_the_policy_follow_their_contracts() {
     assert!(policy.meta().env.planar);
     assert_eq!(policy.meta().env.t_steps, 10);
     assert_eq!(policy.meta().slots, Some(8));
+    // The untrained twin: the same environment, the initial weights.
+    let twin =
+        hdnf_policy::Policy::from_bytes("matd3_2d@init", &std::fs::read(p.untrained()).unwrap())
+            .unwrap();
+    assert_eq!(twin.meta().env, policy.meta().env);
+    let raw = |p: &hdnf_policy::Policy, k: &str| {
+        p.meta()
+            .raw
+            .iter()
+            .find(|(key, _)| key == k)
+            .map(|(_, v)| v.clone())
+    };
+    assert_eq!(raw(&twin, "untrained").as_deref(), Some("true"));
+    assert_eq!(raw(&twin, "episodes").as_deref(), Some("0"));
+    let fresh = Trainer::new(small("matd3_2d", 3)).unwrap();
+    let obs = vec![vec![0.1f64; 23]; 3];
+    let grid = vec![0.2f64; 300];
+    let want = fresh.act(&obs, &grid).unwrap();
+    let got = twin.actions(&obs, &grid).unwrap();
+    for (a, b) in want.iter().zip(&got) {
+        for k in 0..4 {
+            assert!((a[k] - b[k]).abs() < 1e-5, "{want:?} against {got:?}");
+        }
+    }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The noise-free return of `t`'s actor on one fixed scenario of the tiny configuration.
+fn held_out_return(t: &Trainer) -> f64 {
+    let s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec {
+        area_m: 3000.0,
+        tasks: 8,
+        max_bs: 6,
+        seed: 777,
+    });
+    let mut env = hdnf_core::env::Env::new(&s, t.cfg.env.clone());
+    let mut total = 0.0;
+    loop {
+        let a = t.act(&env.observations(), env.grid()).unwrap();
+        let step = env.step(&a);
+        total += step.reward;
+        if step.done {
+            return total;
+        }
+    }
+}
+
+#[test]
+fn a_few_episodes_beat_the_untrained_actor_and_a_frozen_actor_does_not() {
+    let train = |frozen: bool| {
+        let mut cfg = small("hdnf", 40);
+        cfg.validate_every = 0;
+        if frozen {
+            cfg.actor_warmup_updates = u64::MAX;
+        }
+        let untrained = held_out_return(&Trainer::new(cfg.clone()).unwrap());
+        let mut t = Trainer::new(cfg).unwrap();
+        let started = std::time::Instant::now();
+        while t.episode < t.cfg.episodes {
+            t.run_episode(started).unwrap();
+        }
+        (untrained, held_out_return(&t))
+    };
+    let (untrained, trained) = train(false);
+    eprintln!("40 episodes: return {trained:.2}, untrained {untrained:.2}");
+    assert!(
+        trained > untrained + 0.1 * untrained.abs().max(1.0),
+        "40 episodes: return {trained:.2} against the untrained {untrained:.2}"
+    );
+    // The control: with the actor's update switched off the same comparison fails.
+    let (untrained, frozen) = train(true);
+    assert_eq!(frozen, untrained, "a frozen actor is the untrained one");
 }

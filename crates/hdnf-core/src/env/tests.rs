@@ -271,3 +271,87 @@ fn reward_terms_follow_table_i() {
     let floor: f64 = e.q.iter().map(|q| 0.5 * q[2] / h_max).sum();
     assert!(closed.terms.topo <= -floor + 1e-12);
 }
+
+/// Runs `f` on a scenario, its channel and Stage One's routes.
+fn with_stage_one(f: impl FnOnce(&crate::deploy::DeployContext<'_>)) {
+    let s = generate(&GenSpec {
+        area_m: 3000.0,
+        tasks: 12,
+        max_bs: 15,
+        seed: 5,
+    });
+    let routes = crate::plan::stage_one_routes(&s, &Default::default()).expect("stage one");
+    let ch = Channel::new(&s);
+    f(&crate::deploy::DeployContext {
+        scenario: &s,
+        channel: &ch,
+        routes: &routes,
+    });
+}
+
+#[test]
+fn a_greedy3d_start_is_its_deployment_with_the_spare_agents_closed() {
+    with_stage_one(|ctx| {
+        let s = ctx.scenario;
+        let q = crate::deploy::builtin("greedy3d")
+            .expect("built in")
+            .deploy(ctx, &mut |_| true)
+            .expect("deploys");
+        let cfg = EnvConfig {
+            start: Start::Greedy3d,
+            end_to_end: true,
+            ..EnvConfig::default()
+        };
+        let e = Env::start(ctx, cfg.clone()).expect("starts");
+        assert_eq!(e.q.len(), 15);
+        assert_eq!(e.deployment(), q);
+        assert_eq!(e.gate.iter().filter(|g| **g == 0.0).count(), 15 - q.len());
+        // The planar baseline starts at its one altitude.
+        let p = Env::start(
+            ctx,
+            EnvConfig {
+                planar: true,
+                ..cfg
+            },
+        )
+        .expect("starts");
+        assert!(p.q.iter().all(|x| x[2] == planar_alt_m(s)));
+    });
+}
+
+#[test]
+fn the_plan_reward_pays_for_covered_columns_and_legs_and_charges_stations() {
+    with_stage_one(|ctx| {
+        let s = ctx.scenario;
+        let cfg = EnvConfig {
+            start: Start::Greedy3d,
+            reward: RewardKind::Plan,
+            end_to_end: true,
+            delta_safe_m: 100.0,
+            ..EnvConfig::default()
+        };
+        let mut e = Env::start(ctx, cfg).expect("starts");
+        let n = e.q.len();
+        let open = e.deployment().len();
+        // Standing still with the start's gates.
+        let hold: Vec<[f64; 4]> = e.gate.iter().map(|&g| [0.0, 0.0, 0.0, g]).collect();
+        let r = e.step(&hold).terms;
+        assert!(
+            (r.net + PLAN_W_BS * open as f64 / n as f64).abs() < 1e-12,
+            "{r:?}"
+        );
+        assert!(r.topo <= 0.0);
+        assert!(
+            r.vol > 0.9 * (PLAN_W_TASK + PLAN_W_LEG),
+            "greedy3d covers most of its plan's demand: {r:?}"
+        );
+        // Every gate closed: no station cost, and only the depot's coverage.
+        let mut closed = Env::start(ctx, e.config().clone()).expect("starts");
+        let c = closed.step(&vec![[0.0, 0.0, 0.0, 0.0]; n]).terms;
+        assert_eq!(c.net, 0.0);
+        assert!(c.vol < 0.5 * r.vol, "{c:?} against {r:?}");
+        // Without routes the legs count as covered.
+        let bare = Env::new(s, e.config().clone());
+        assert_eq!(bare.plan_cover[1], 1.0);
+    });
+}

@@ -160,6 +160,10 @@ pub struct TrainConfig {
     /// Weight of the mean squared `v_cmd` in the actor's loss (keeps the actor out of `tanh`'s
     /// saturation where the critic extrapolates; 0 turns it off).
     pub action_reg: f64,
+    /// Critic updates before the actor's first update (0: from the first, as Algorithm 2).
+    /// Starting from a good deployment, an actor that follows an unfitted critic moves the
+    /// stations away from it.
+    pub actor_warmup_updates: u64,
 }
 
 impl TrainConfig {
@@ -263,6 +267,7 @@ impl TrainConfig {
             actor_lr_decay_episodes: 400,
             per_beta_episodes: 400,
             action_reg: 0.5,
+            actor_warmup_updates: 0,
         }
     }
 

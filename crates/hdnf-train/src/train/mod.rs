@@ -47,6 +47,14 @@ pub enum TrainError {
     /// A validation plan failed.
     #[error("validation: {0}")]
     Validation(String),
+    /// An episode's start could not be computed (Stage One or `greedy3d` failed).
+    #[error("episode start (seed {seed}): {message}")]
+    Start {
+        /// The scenario's seed.
+        seed: u64,
+        /// What failed.
+        message: String,
+    },
     /// The deployer name is not a learned one.
     #[error("unknown learned deployer {0:?} (one of: {list})", list = LEARNED.join(", "))]
     UnknownDeployer(String),

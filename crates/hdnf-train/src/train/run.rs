@@ -22,6 +22,11 @@ impl RunPaths {
             checkpoint: onnx.with_extension("ckpt"),
         }
     }
+
+    /// `models/NAME.onnx` → `models/NAME.init.onnx`: the actor before any update.
+    pub fn untrained(&self) -> std::path::PathBuf {
+        self.onnx.with_extension("init.onnx")
+    }
 }
 
 /// What a finished run reports.
@@ -54,7 +59,18 @@ pub fn run(
     use std::io::Write;
     let mut t = Trainer::new(cfg)?;
     let mut lines: Vec<String> = Vec::new();
-    if resume && paths.checkpoint.join("state.json").exists() {
+    let resuming = resume && paths.checkpoint.join("state.json").exists();
+    if !resuming {
+        // The untrained twin (the initial weights), for the comparison that shows learning.
+        let mut meta = metadata(&t, 0.0);
+        meta.insert("untrained".into(), "true".into());
+        let model = crate::onnx::export(&t.actor, &meta)?;
+        if let Some(dir) = paths.onnx.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir)?;
+        }
+        std::fs::write(paths.untrained(), crate::onnx::to_bytes(&model))?;
+    }
+    if resuming {
         t.load_checkpoint(&paths.checkpoint)?;
         // Keep the log lines up to the checkpoint.
         if let Ok(text) = std::fs::read_to_string(&paths.log) {
@@ -163,8 +179,11 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
         ("k_neighbours", c.env.k_neighbours.to_string()),
         ("t_steps", c.env.t_steps.to_string()),
         ("dt_s", c.env.dt_s.to_string()),
+        ("gate_threshold", c.env.gate_threshold.to_string()),
         ("planar", c.env.planar.to_string()),
         ("guide", c.env.guide.to_string()),
+        ("start", c.env.start.to_string()),
+        ("reward", c.env.reward.to_string()),
         ("end_to_end", c.env.end_to_end.to_string()),
         (
             "start_pitch_m",
@@ -176,6 +195,8 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
         ("slots", c.slots.to_string()),
         ("priority_cap", c.priority_cap.to_string()),
         ("bootstrap_time_limit", c.bootstrap_time_limit.to_string()),
+        ("action_reg", c.action_reg.to_string()),
+        ("actor_warmup_updates", c.actor_warmup_updates.to_string()),
         (
             "actor_lr",
             if c.actor_lr_final == c.actor_lr {

@@ -31,6 +31,8 @@ pub struct Trainer {
     pub best_val: f64,
     /// The episode after which it was validated (0 before the first validation).
     pub best_episode: usize,
+    /// The validation scenarios' starts, computed at the first validation (they are fixed).
+    val_starts: Vec<(Vec<[f64; 3]>, Vec<f64>)>,
     dev: Device,
 }
 
@@ -69,6 +71,7 @@ impl Trainer {
             best,
             best_val: f64::NEG_INFINITY,
             best_episode: 0,
+            val_starts: Vec::new(),
             dev,
             cfg,
         })
@@ -80,6 +83,27 @@ impl Trainer {
             obs_dim(&self.cfg.env),
             3 * self.cfg.env.grid_side * self.cfg.env.grid_side,
         )
+    }
+
+    /// An episode of `s` at the configuration's start ([`hdnf_core::env::EnvConfig::start`]):
+    /// from `greedy3d`, Stage One runs first, as `hdnf plan` runs it.
+    pub fn start_env(&self, s: &hdnf_core::scenario::Scenario) -> Result<Env, TrainError> {
+        if self.cfg.env.start == hdnf_core::env::Start::Lattice {
+            return Ok(Env::new(s, self.cfg.env.clone()));
+        }
+        let fail = |message: String| TrainError::Start {
+            seed: s.seed,
+            message,
+        };
+        let routes = hdnf_core::plan::stage_one_routes(s, &Default::default())
+            .map_err(|e| fail(e.to_string()))?;
+        let ch = hdnf_core::channel::Channel::new(s);
+        let ctx = hdnf_core::deploy::DeployContext {
+            scenario: s,
+            channel: &ch,
+            routes: &routes,
+        };
+        Env::start(&ctx, self.cfg.env.clone()).map_err(|e| fail(e.to_string()))
     }
 
     /// The actor's actions for one environment state (no noise), `[N][4]`.
@@ -101,7 +125,12 @@ impl Trainer {
                     max_bs: max_bs.min(self.cfg.slots),
                     seed,
                 });
-                let mut env = Env::new(&s, self.cfg.env.clone());
+                if self.val_starts.len() <= runs {
+                    let env = self.start_env(&s)?;
+                    self.val_starts.push((env.q.clone(), env.gate.clone()));
+                }
+                let (q, gate) = self.val_starts[runs].clone();
+                let mut env = Env::with_start(&s, self.cfg.env.clone(), q, gate);
                 loop {
                     let a = self.act(&env.observations(), env.grid())?;
                     let step = env.step(&a);
@@ -153,7 +182,7 @@ impl Trainer {
             max_bs,
             seed: 10_000 + self.cfg.seed * 100_000 + ep as u64,
         });
-        let mut env = Env::new(&s, self.cfg.env.clone());
+        let mut env = self.start_env(&s)?;
         let lay = self.layout();
         let (mut r_sum, mut vol, mut net, mut topo) = (0.0, 0.0, 0.0, 0.0);
         let mut obs = env.observations();
@@ -320,7 +349,9 @@ impl Trainer {
         self.replay.update_priorities(&indices, &td);
         self.updates += 1;
 
-        if td3::policy_update_due(self.updates, self.cfg.td3.policy_delay) {
+        if self.updates > self.cfg.actor_warmup_updates
+            && td3::policy_update_due(self.updates, self.cfg.td3.policy_delay)
+        {
             let a = self.actor.forward(&batch.obs, &batch.grid)?;
             let q = self.critics[0]
                 .0

@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
-# Fuzzes the running API from its own OpenAPI document: no 5xx, and every response conforms to
-# its documented status, content type and schema. Starts `hdnf serve` on a free loopback port
-# with a fresh store, and stops it afterwards. The SSE route is excluded (an endless stream).
+# Fuzzes the running API from its own OpenAPI document with schemathesis's default checks (no
+# 5xx; every response conforms to its documented status, content type and schema; requests
+# that violate the schema are refused), the stateful phase following the document's links,
+# except `positive_data_acceptance`: the schema states the fixed lengths and the limits of the
+# arrays, seeds and ids, but not the range of every number nor the rules across fields (a
+# depot inside the area, `a ≤ b` in a window), so a schema-valid scenario may still get its
+# 422 with a pointer. Starts `hdnf serve` on a free loopback port with a fresh store, and stops
+# it afterwards. The SSE route is excluded (an endless stream).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 hdnf="${1:?usage: scripts/schemathesis.sh PATH/TO/hdnf}"
@@ -16,7 +21,7 @@ for _ in $(seq 1 100); do
   sleep 0.1
 done
 "$bin/schemathesis" run "http://127.0.0.1:$port/api/v1/openapi.json" \
-  --checks not_a_server_error,response_schema_conformance,content_type_conformance,status_code_conformance \
+  --exclude-checks positive_data_acceptance \
   --exclude-path '/api/v1/jobs/{id}/events' --max-examples 30 --workers 2 --seed 1
 if grep -q "panicked" "$data/serve.log"; then
   echo "schemathesis.sh: the server panicked:" >&2

@@ -153,6 +153,10 @@ pub enum Cmd {
         /// left queued for the next start, s.
         #[arg(long, default_value_t = 10.0)]
         grace_s: f64,
+        /// Delete finished jobs (record, result, events) this many days after they finished
+        /// (default: keep them).
+        #[arg(long)]
+        keep_jobs_days: Option<f64>,
     },
     /// List the deployers.
     Deployers,
@@ -368,6 +372,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             max_queue,
             job_timeout_s,
             grace_s,
+            keep_jobs_days,
         } => {
             let workers = workers.unwrap_or_else(|| {
                 std::thread::available_parallelism()
@@ -394,11 +399,20 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                     "--grace-s: {grace_s} is outside [0, 3600]"
                 )));
             }
+            if let Some(d) = keep_jobs_days
+                && !(d.is_finite() && (0.0..=36_500.0).contains(&d))
+            {
+                return Err(CliError::Input(format!(
+                    "--keep-jobs-days: {d} is outside [0, 36500]"
+                )));
+            }
             let static_dir = static_dir.unwrap_or_else(default_static_dir);
             let cfg = hdnf_http::jobs::Config {
                 workers,
                 max_queue,
                 job_timeout: std::time::Duration::from_secs_f64(job_timeout_s),
+                keep_finished: keep_jobs_days
+                    .map(|d| std::time::Duration::from_secs_f64(d * 86_400.0)),
             };
             crate::serve::serve(
                 addr,

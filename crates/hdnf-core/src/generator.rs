@@ -66,6 +66,12 @@ impl GenSpec {
                 message: format!("{} is outside [0, {}]", self.max_bs, limits::MAX_BS),
             });
         }
+        if self.seed > limits::MAX_INTEGER {
+            errors.push(FieldError {
+                path: "seed".into(),
+                message: format!("{} is above {}", self.seed, limits::MAX_INTEGER),
+            });
+        }
         if errors.is_empty() {
             Ok(())
         } else {

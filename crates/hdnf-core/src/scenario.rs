@@ -46,6 +46,9 @@ pub mod limits {
     pub const MAX_TIME_S: f64 = 604_800.0;
     /// Largest accepted body of a scenario document, bytes.
     pub const MAX_JSON_BYTES: usize = 1 << 20;
+    /// Largest seed or task id: the largest signed 64-bit integer, what the OpenAPI
+    /// document's `int64` promises.
+    pub const MAX_INTEGER: u64 = i64::MAX as u64;
 }
 
 /// A whole scenario: the area, the depot (command centre), the tasks and the model settings.
@@ -54,10 +57,13 @@ pub mod limits {
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
     /// `[W, H]`: the area is `[0, W] × [0, H]`, m.
+    #[cfg_attr(feature = "openapi", schema(schema_with = area_schema))]
     pub area_m: [f64; 2],
     /// Depot and command centre `[x, y, z]`, m.
+    #[cfg_attr(feature = "openapi", schema(schema_with = depot_schema))]
     pub depot_m: [f64; 3],
     /// Delivery tasks.
+    #[cfg_attr(feature = "openapi", schema(min_items = 1, max_items = 200))]
     pub tasks: Vec<Task>,
     /// Delivery UAVs.
     #[serde(default)]
@@ -76,6 +82,7 @@ pub struct Scenario {
     pub weights: Weights,
     /// Seed for every randomised step of the pipeline.
     #[serde(default)]
+    #[cfg_attr(feature = "openapi", schema(maximum = 9_223_372_036_854_775_807_u64))]
     pub seed: u64,
 }
 
@@ -85,12 +92,15 @@ pub struct Scenario {
 #[serde(deny_unknown_fields)]
 pub struct Task {
     /// Unique id.
+    #[cfg_attr(feature = "openapi", schema(maximum = 9_223_372_036_854_775_807_u64))]
     pub id: u64,
     /// Ground position `[x, y]`, m.
+    #[cfg_attr(feature = "openapi", schema(schema_with = pos_schema))]
     pub pos_m: [f64; 2],
     /// Payload, kg.
     pub payload_kg: f64,
     /// Service window `[a, b]`: earliest and latest arrival, s from mission start.
+    #[cfg_attr(feature = "openapi", schema(schema_with = window_schema))]
     pub window_s: [f64; 2],
 }
 
@@ -171,6 +181,7 @@ pub struct Ecsn {
     /// Most UAV-BSs a deployer may place.
     pub max_bs: usize,
     /// `[h_min, h_max]`, m.
+    #[cfg_attr(feature = "openapi", schema(schema_with = alt_schema))]
     pub alt_m: [f64; 2],
     /// Transmit power of every C2 source (stations and depot), dBm.
     pub tx_power_dbm: f64,
@@ -268,8 +279,10 @@ impl Default for Sampling {
 #[serde(default, deny_unknown_fields)]
 pub struct Weights {
     /// `(ω_t, ω_v, ω_c)` of c_syn; they sum to 1.
+    #[cfg_attr(feature = "openapi", schema(min_items = 3, max_items = 3))]
     pub phase: [f64; 3],
     /// `(γ_t, γ_v, γ_c)` of the coverage reward.
+    #[cfg_attr(feature = "openapi", schema(min_items = 3, max_items = 3))]
     pub coverage_reward: [f64; 3],
     /// Target robustness λ_req of C_conn.
     pub lambda_req: f64,
@@ -306,7 +319,90 @@ impl Default for Weights {
 #[serde(deny_unknown_fields)]
 pub struct Deployment {
     /// Station positions `[x, y, h]`, m.
+    #[cfg_attr(feature = "openapi", schema(schema_with = positions_schema))]
     pub bs: Vec<[f64; 3]>,
+}
+
+/// `n` numbers in `[min, max]`, for the fixed-length arrays (utoipa states neither the length
+/// nor the items' range of `[f64; N]`).
+#[cfg(feature = "openapi")]
+fn numbers_schema(n: usize, min: f64, max: f64, what: &str) -> utoipa::openapi::schema::Array {
+    use utoipa::openapi::schema::{ArrayBuilder, KnownFormat, ObjectBuilder, SchemaFormat, Type};
+    let number = ObjectBuilder::new()
+        .schema_type(Type::Number)
+        .format(Some(SchemaFormat::KnownFormat(KnownFormat::Double)))
+        .minimum(Some(min))
+        .maximum(Some(max));
+    ArrayBuilder::new()
+        .items(number)
+        .min_items(Some(n))
+        .max_items(Some(n))
+        .description(Some(what))
+        .build()
+}
+
+#[cfg(feature = "openapi")]
+fn area_schema() -> utoipa::openapi::schema::Array {
+    numbers_schema(
+        2,
+        1.0,
+        limits::MAX_AREA_M,
+        "`[W, H]`: the area is `[0, W] × [0, H]`, m.",
+    )
+}
+
+#[cfg(feature = "openapi")]
+fn depot_schema() -> utoipa::openapi::schema::Array {
+    numbers_schema(
+        3,
+        0.0,
+        limits::MAX_AREA_M,
+        "Depot and command centre `[x, y, z]`, m (inside the area, z at most `ecsn.alt_m[1]`).",
+    )
+}
+
+#[cfg(feature = "openapi")]
+fn pos_schema() -> utoipa::openapi::schema::Array {
+    numbers_schema(
+        2,
+        0.0,
+        limits::MAX_AREA_M,
+        "Ground position `[x, y]`, m, inside the area.",
+    )
+}
+
+#[cfg(feature = "openapi")]
+fn window_schema() -> utoipa::openapi::schema::Array {
+    numbers_schema(
+        2,
+        0.0,
+        limits::MAX_TIME_S,
+        "Service window `[a, b]`, `a ≤ b`: earliest and latest arrival, s from mission start.",
+    )
+}
+
+#[cfg(feature = "openapi")]
+fn alt_schema() -> utoipa::openapi::schema::Array {
+    numbers_schema(2, 0.0, limits::MAX_ALT_M, "`[h_min, h_max]`, m.")
+}
+
+/// The schema of [`Deployment::bs`]: at most [`limits::MAX_BS`] positions of exactly three
+/// numbers (utoipa states neither for `Vec<[f64; 3]>`).
+#[cfg(feature = "openapi")]
+fn positions_schema() -> utoipa::openapi::schema::Array {
+    use utoipa::openapi::schema::{ArrayBuilder, KnownFormat, ObjectBuilder, SchemaFormat, Type};
+    let number = ObjectBuilder::new()
+        .schema_type(Type::Number)
+        .format(Some(SchemaFormat::KnownFormat(KnownFormat::Double)));
+    let position = ArrayBuilder::new()
+        .items(number)
+        .min_items(Some(3))
+        .max_items(Some(3));
+    ArrayBuilder::new()
+        .items(position)
+        .max_items(Some(limits::MAX_BS))
+        .description(Some("Station positions `[x, y, h]`, m."))
+        .build()
 }
 
 /// One offending field.
@@ -416,15 +512,33 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Input
         Err(e) => {
             let path = e.path().to_string();
             let path = if path == "." { String::new() } else { path };
+            // The document is well-formed (checked above): whatever the typed parse refuses
+            // is a value's fault. A fixed-length array with too many items reads to serde as
+            // "trailing characters".
             let inner = e.into_inner();
-            let syntax = matches!(
-                inner.classify(),
-                serde_json::error::Category::Syntax | serde_json::error::Category::Eof
-            );
-            let msg = strip_position(&inner.to_string());
-            Err(InputError::one(syntax, FieldError::new(path, msg)))
+            let mut msg = strip_position(&inner.to_string());
+            if msg == "trailing characters" {
+                msg = "too many items: this array has a fixed length".into();
+            }
+            Err(InputError::one(false, FieldError::new(path, msg)))
         }
     }
+}
+
+/// `[lo, hi]` as a message writes it: `(0, …` for a bound of "above zero"
+/// ([`f64::MIN_POSITIVE`]) and `…, ∞]` for no upper bound.
+fn interval(lo: f64, hi: f64) -> String {
+    let lo = if lo == f64::MIN_POSITIVE {
+        "(0".to_string()
+    } else {
+        format!("[{lo}")
+    };
+    let hi = if hi == f64::MAX {
+        "∞]".to_string()
+    } else {
+        format!("{hi}]")
+    };
+    format!("{lo}, {hi}")
 }
 
 fn strip_position(msg: &str) -> String {
@@ -462,6 +576,9 @@ impl Scenario {
         if self.tasks.is_empty() {
             v.err("tasks", "at least one task is required");
         }
+        if self.seed > limits::MAX_INTEGER {
+            v.err("seed", format!("at most {}", limits::MAX_INTEGER));
+        }
         if self.tasks.len() > limits::MAX_TASKS {
             v.err(
                 "tasks",
@@ -477,6 +594,9 @@ impl Scenario {
             let p = |f: &str| format!("tasks[{i}].{f}");
             if let Some(j) = seen.insert(t.id, i) {
                 v.err(p("id"), format!("id {} is used by tasks[{j}] too", t.id));
+            }
+            if t.id > limits::MAX_INTEGER {
+                v.err(p("id"), format!("at most {}", limits::MAX_INTEGER));
             }
             if v.range(&p("pos_m"), &t.pos_m, 0.0, f64::MAX) && (t.pos_m[0] > w || t.pos_m[1] > h) {
                 v.err(
@@ -671,7 +791,7 @@ impl Validator {
             self.err(path, "must be a finite number");
             false
         } else if x < lo || x > hi {
-            self.err(path, format!("{x} is outside [{lo}, {hi}]"));
+            self.err(path, format!("{x} is outside {}", interval(lo, hi)));
             false
         } else {
             true
@@ -689,14 +809,9 @@ impl Validator {
             }
         }
         if !ok {
-            let hi_s = if hi == f64::MAX {
-                "∞".to_string()
-            } else {
-                hi.to_string()
-            };
             self.err(
                 path,
-                format!("components must lie in [{lo}, {hi_s}], got {xs:?}"),
+                format!("components must lie in {}, got {xs:?}", interval(lo, hi)),
             );
         }
         ok

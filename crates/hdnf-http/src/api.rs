@@ -23,11 +23,11 @@ use tokio_stream::wrappers::ReceiverStream;
 use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
 use tower_http::services::{ServeDir, ServeFile};
 use tower_http::trace::TraceLayer;
-use utoipa::OpenApi;
 
 use crate::jobs::{Jobs, deployer};
 use crate::model::{
-    DeployerInfo, EvaluateRequest, ExampleQuery, Health, JobEvent, JobView, PlanRequest,
+    DeployerInfo, EvaluateRequest, ExampleQuery, Health, JobEvent, JobList, JobView, ListQuery,
+    PlanRequest,
 };
 use crate::problem::{ApiError, ApiJson, FieldProblem, Problem};
 
@@ -48,8 +48,8 @@ pub fn app(state: AppState) -> Router {
     let index = state.static_dir.join("index.html");
     let static_files = ServeDir::new(&state.static_dir).fallback(ServeFile::new(index));
     let api = Router::new()
-        .route("/jobs", post(submit))
-        .route("/jobs/{id}", get(job))
+        .route("/jobs", post(submit).get(list))
+        .route("/jobs/{id}", get(job).delete(delete_job))
         .route("/jobs/{id}/result", get(result))
         .route("/jobs/{id}/events", get(events))
         .route("/jobs/{id}/cancel", post(cancel))
@@ -94,7 +94,14 @@ fn blocking_err(e: tokio::task::JoinError) -> ApiError {
 /// Submit a plan job.
 #[utoipa::path(post, path = "/api/v1/jobs", tag = "jobs", request_body = PlanRequest,
     responses(
-        (status = 202, description = "Accepted; follow `links`", body = JobView),
+        (status = 202, description = "Accepted; follow `links`", body = JobView, links(
+            ("GetJob" = (operation_id = "job", parameters(("id" = "$response.body#/id")))),
+            ("GetResult" = (operation_id = "result", parameters(("id" = "$response.body#/id")))),
+            ("GetEvents" = (operation_id = "events", parameters(("id" = "$response.body#/id")))),
+            ("GetRecording" = (operation_id = "recording", parameters(("id" = "$response.body#/id")))),
+            ("CancelJob" = (operation_id = "cancel", parameters(("id" = "$response.body#/id")))),
+            ("DeleteJob" = (operation_id = "delete_job", parameters(("id" = "$response.body#/id")))),
+        )),
         (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
         (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
         (status = 415, description = "Not application/json", body = Problem, content_type = "application/problem+json"),
@@ -115,6 +122,63 @@ pub(crate) async fn submit(
         resp.headers_mut().insert(header::LOCATION, v);
     }
     Ok(resp)
+}
+
+/// The jobs the store holds, newest first, a page at a time (`next` links the older page).
+#[utoipa::path(get, path = "/api/v1/jobs", tag = "jobs", params(ListQuery),
+    responses((status = 200, body = JobList),
+        (status = 400, description = "A bad query", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "A value out of range, with its pointer", body = Problem, content_type = "application/problem+json")))]
+pub(crate) async fn list(
+    State(st): State<AppState>,
+    q: Result<Query<ListQuery>, axum::extract::rejection::QueryRejection>,
+) -> Result<axum::Json<JobList>, ApiError> {
+    let Query(q) = q.map_err(|e| {
+        ApiError::Malformed(vec![FieldProblem {
+            pointer: String::new(),
+            detail: format!("query: {}", e.body_text()),
+        }])
+    })?;
+    let limit = q.limit.unwrap_or(50);
+    let mut bad = Vec::new();
+    if !(1..=crate::jobs::MAX_LIST).contains(&limit) {
+        bad.push(FieldProblem {
+            pointer: "/limit".into(),
+            detail: format!("must be in 1..={}", crate::jobs::MAX_LIST),
+        });
+    }
+    if q.before
+        .is_some_and(|b| b > hdnf_core::scenario::limits::MAX_INTEGER)
+    {
+        bad.push(FieldProblem {
+            pointer: "/before".into(),
+            detail: format!("at most {}", hdnf_core::scenario::limits::MAX_INTEGER),
+        });
+    }
+    if !bad.is_empty() {
+        return Err(ApiError::Invalid(bad));
+    }
+    let jobs = st.jobs.clone();
+    let page = tokio::task::spawn_blocking(move || jobs.list(q.before, limit))
+        .await
+        .map_err(blocking_err)??;
+    Ok(axum::Json(page))
+}
+
+/// Deletes a finished job, with its result, events and recording.
+#[utoipa::path(delete, path = "/api/v1/jobs/{id}", tag = "jobs", params(("id" = String, Path, description = "Job id")),
+    responses((status = 204, description = "Deleted"),
+        (status = 404, body = Problem, content_type = "application/problem+json"),
+        (status = 409, description = "Queued or running: cancel it first", body = Problem, content_type = "application/problem+json")))]
+pub(crate) async fn delete_job(
+    State(st): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<StatusCode, ApiError> {
+    let jobs = st.jobs.clone();
+    tokio::task::spawn_blocking(move || jobs.delete(&id))
+        .await
+        .map_err(blocking_err)??;
+    Ok(StatusCode::NO_CONTENT)
 }
 
 /// A job's status.
@@ -448,9 +512,7 @@ pub(crate) async fn metrics(State(st): State<AppState>) -> Response {
 pub(crate) async fn openapi() -> Response {
     (
         [(header::CONTENT_TYPE, "application/json")],
-        crate::openapi::ApiDoc::openapi()
-            .to_json()
-            .unwrap_or_default(),
+        crate::openapi::document().to_string(),
     )
         .into_response()
 }

@@ -11,7 +11,7 @@ use hdnf_core::deploy::Deployer;
 use hdnf_core::plan::{self, PlanError, PlanEvent};
 use tokio::sync::broadcast;
 
-use crate::model::{JobEvent, JobLinks, JobView, PlanRequest};
+use crate::model::{JobEvent, JobLinks, JobList, JobSummary, JobView, PlanRequest};
 use crate::problem::{ApiError, FieldProblem};
 
 /// What the job system refuses, and why; the HTTP layer maps it (`From<JobError> for ApiError`).
@@ -50,6 +50,9 @@ pub struct Config {
     pub max_queue: usize,
     /// Time limit of one plan.
     pub job_timeout: Duration,
+    /// Finished jobs older than this (since they finished) are deleted, at start and as
+    /// later jobs finish; `None` keeps them.
+    pub keep_finished: Option<Duration>,
 }
 
 impl Default for Config {
@@ -60,9 +63,16 @@ impl Default for Config {
                 .unwrap_or(1),
             max_queue: 64,
             job_timeout: Duration::from_secs(120),
+            keep_finished: None,
         }
     }
 }
+
+/// The most jobs on one page of [`Jobs::list`].
+pub const MAX_LIST: usize = 200;
+
+/// Retention runs after every this many finished jobs (and at start).
+const PRUNE_EVERY: u64 = 16;
 
 /// Events kept per finished job in memory before the oldest are evicted (they stay in the store).
 const LIVE_FINISHED: usize = 256;
@@ -102,6 +112,7 @@ struct Queue {
     accepting: bool,
     stop: bool,
     finished: VecDeque<String>,
+    finished_count: u64,
     mean_job_s: f64,
 }
 
@@ -160,6 +171,7 @@ impl Jobs {
                 accepting: true,
                 stop: false,
                 finished: VecDeque::new(),
+                finished_count: 0,
                 mean_job_s: 1.0,
             }),
             cfg: cfg.clone(),
@@ -181,6 +193,7 @@ impl Jobs {
             jobs.push_event(&live, ACCEPTED, serde_json::json!({"requeued": true}));
             lock(&jobs.inner.q).waiting.push_back(id);
         }
+        jobs.prune_expired();
         // Zero workers is allowed (a queue that only fills, for tests and tools).
         for i in 0..cfg.workers {
             let j = jobs.clone();
@@ -427,6 +440,87 @@ impl Jobs {
         self.view(id)
     }
 
+    /// A page of jobs, newest first: at most `limit` (1 to [`MAX_LIST`]) submitted before
+    /// `before`.
+    pub fn list(&self, before: Option<u64>, limit: usize) -> Result<JobList, JobError> {
+        let limit = limit.clamp(1, MAX_LIST);
+        let recs = self
+            .inner
+            .store
+            .list(before, limit)
+            .map_err(|e| JobError::Store(e.to_string()))?;
+        let next = match recs.last() {
+            Some(last) if recs.len() == limit => {
+                Some(format!("/api/v1/jobs?limit={limit}&before={}", last.seq))
+            }
+            _ => None,
+        };
+        let jobs = recs
+            .into_iter()
+            .map(|rec| JobSummary {
+                links: JobLinks::of(&rec.id),
+                deployer: rec.request.options.deployer.clone(),
+                id: rec.id,
+                seq: rec.seq,
+                status: rec.status,
+                submitted_at: rec.submitted_at,
+                started_at: rec.started_at,
+                finished_at: rec.finished_at,
+                error: rec.error,
+            })
+            .collect();
+        Ok(JobList { jobs, next })
+    }
+
+    /// Deletes a finished job with its result and events; a queued or running one is a
+    /// conflict (cancel it first).
+    pub fn delete(&self, id: &str) -> Result<(), JobError> {
+        let status = self.view(id)?.status;
+        if !status.is_terminal() {
+            return Err(JobError::Conflict(format!(
+                "job {id} is {}; cancel it first",
+                serde_json::to_value(status)
+                    .ok()
+                    .and_then(|v| v.as_str().map(str::to_string))
+                    .unwrap_or_default()
+            )));
+        }
+        lock(&self.inner.live).remove(id);
+        match self.inner.store.delete(id) {
+            Ok(true) => Ok(()),
+            Ok(false) => Err(JobError::NotFound(format!("no job {id}"))),
+            Err(e) => Err(JobError::Store(e.to_string())),
+        }
+    }
+
+    /// Deletes the finished jobs past [`Config::keep_finished`]; the number deleted.
+    pub fn prune_expired(&self) -> usize {
+        let Some(keep) = self.inner.cfg.keep_finished else {
+            return 0;
+        };
+        let cutoff = now_s() - keep.as_secs_f64();
+        let ids = match self.inner.store.finished_before(cutoff) {
+            Ok(ids) => ids,
+            Err(e) => {
+                tracing::error!(error = %e, "retention: cannot scan the store");
+                return 0;
+            }
+        };
+        let mut n = 0;
+        for id in ids {
+            lock(&self.inner.live).remove(&id);
+            match self.inner.store.delete(&id) {
+                Ok(true) => n += 1,
+                Ok(false) => {}
+                Err(e) => tracing::error!(job = %id, error = %e, "retention: cannot delete"),
+            }
+        }
+        if n > 0 {
+            tracing::info!(deleted = n, "retention: finished jobs deleted");
+        }
+        n
+    }
+
     /// `GET /metrics`: the counters in the Prometheus text format ([`crate::metrics`]).
     pub fn metrics_text(&self) -> String {
         let (queued, running) = self.counts();
@@ -666,12 +760,19 @@ impl Jobs {
             .finished(status, rec.finished_at.map(|f| f - rec.submitted_at));
         self.push_event(live, event, data);
         *lock(&live.rec) = rec;
-        let mut q = lock(&self.inner.q);
-        q.finished.push_back(id);
-        while q.finished.len() > LIVE_FINISHED {
-            if let Some(old) = q.finished.pop_front() {
-                lock(&self.inner.live).remove(&old);
+        let due = {
+            let mut q = lock(&self.inner.q);
+            q.finished.push_back(id);
+            while q.finished.len() > LIVE_FINISHED {
+                if let Some(old) = q.finished.pop_front() {
+                    lock(&self.inner.live).remove(&old);
+                }
             }
+            q.finished_count += 1;
+            q.finished_count.is_multiple_of(PRUNE_EVERY)
+        };
+        if due {
+            self.prune_expired();
         }
     }
 }

@@ -127,6 +127,51 @@ pub struct JobView {
     pub links: JobLinks,
 }
 
+/// A job in a list: what an operator scans for (the full view is at `links.self`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct JobSummary {
+    /// Id.
+    pub id: String,
+    /// Submission order (the list's cursor: `before`).
+    pub seq: u64,
+    /// Status.
+    pub status: JobStatus,
+    /// The deployer asked for.
+    pub deployer: String,
+    /// Unix time of submission, s.
+    pub submitted_at: f64,
+    /// Unix time the run started, s.
+    pub started_at: Option<f64>,
+    /// Unix time it finished, s.
+    pub finished_at: Option<f64>,
+    /// Why it failed or was cancelled.
+    pub error: Option<String>,
+    /// Links.
+    pub links: JobLinks,
+}
+
+/// A page of jobs, newest first.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct JobList {
+    /// The jobs.
+    pub jobs: Vec<JobSummary>,
+    /// The next page (older jobs), when there may be one.
+    pub next: Option<String>,
+}
+
+/// Query of the job list.
+#[derive(Debug, Clone, PartialEq, Deserialize, utoipa::IntoParams)]
+#[into_params(parameter_in = Query)]
+#[serde(deny_unknown_fields)]
+pub struct ListQuery {
+    /// Most jobs on the page, 1 to 200 (default 50).
+    #[param(minimum = 1, maximum = 200)]
+    pub limit: Option<usize>,
+    /// Only jobs submitted before this sequence number (the previous page's last `seq`).
+    #[param(maximum = 9_223_372_036_854_775_807_u64)]
+    pub before: Option<u64>,
+}
+
 /// One deployer.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ToSchema)]
 pub struct DeployerInfo {
@@ -155,15 +200,20 @@ pub struct Health {
 
 /// Query of the example scenario.
 #[derive(Debug, Clone, PartialEq, Deserialize, utoipa::IntoParams)]
+#[into_params(parameter_in = Query)]
 #[serde(deny_unknown_fields)]
 pub struct ExampleQuery {
     /// Side of the square area, m (default 3000).
+    #[param(minimum = 1, maximum = 20000)]
     pub area_m: Option<f64>,
     /// Number of tasks (default 30).
+    #[param(minimum = 1, maximum = 200)]
     pub tasks: Option<usize>,
     /// Most stations (default: paired with the area).
+    #[param(maximum = 64)]
     pub max_bs: Option<usize>,
     /// Seed (default 0).
+    #[param(maximum = 9_223_372_036_854_775_807_u64)]
     pub seed: Option<u64>,
 }
 

@@ -7,7 +7,7 @@
 
 use std::path::Path;
 
-use redb::{Database, ReadableTable, TableDefinition};
+use redb::{Database, ReadableTable, ReadableTableMetadata, TableDefinition};
 use serde::{Deserialize, Serialize};
 
 use crate::model::PlanRequest;
@@ -18,6 +18,8 @@ const JOBS: TableDefinition<'_, &str, &[u8]> = TableDefinition::new("jobs");
 const RESULTS: TableDefinition<'_, &str, &[u8]> = TableDefinition::new("results");
 /// Job id → the job's event log as a JSON array.
 const EVENTS: TableDefinition<'_, &str, &[u8]> = TableDefinition::new("events");
+/// Submission order → job id: the index that lists and retention walk.
+const BY_SEQ: TableDefinition<'_, u64, &str> = TableDefinition::new("by_seq");
 
 /// A job's lifecycle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
@@ -87,9 +89,18 @@ impl Store {
         let db = Database::create(dir.join("jobs.redb")).map_err(err)?;
         let w = db.begin_write().map_err(err)?;
         {
-            w.open_table(JOBS).map_err(err)?;
+            let jobs = w.open_table(JOBS).map_err(err)?;
             w.open_table(RESULTS).map_err(err)?;
             w.open_table(EVENTS).map_err(err)?;
+            let mut by_seq = w.open_table(BY_SEQ).map_err(err)?;
+            // A store written before the index existed gets it, in one scan.
+            if by_seq.is_empty().map_err(err)? {
+                for item in jobs.iter().map_err(err)? {
+                    let (k, v) = item.map_err(err)?;
+                    let rec: JobRecord = serde_json::from_slice(v.value()).map_err(err)?;
+                    by_seq.insert(rec.seq, k.value()).map_err(err)?;
+                }
+            }
         }
         w.commit().map_err(err)?;
         Ok(Store { db })
@@ -102,6 +113,8 @@ impl Store {
         {
             let mut t = w.open_table(JOBS).map_err(err)?;
             t.insert(rec.id.as_str(), bytes.as_slice()).map_err(err)?;
+            let mut t = w.open_table(BY_SEQ).map_err(err)?;
+            t.insert(rec.seq, rec.id.as_str()).map_err(err)?;
         }
         w.commit().map_err(err)
     }
@@ -156,6 +169,81 @@ impl Store {
     /// A finished job's events (a JSON array).
     pub fn get_events(&self, id: &str) -> Result<Option<Vec<u8>>, StoreError> {
         self.get_bytes(EVENTS, id)
+    }
+
+    /// Up to `limit` jobs, newest first, submitted before sequence number `before` (all when
+    /// `None`).
+    pub fn list(&self, before: Option<u64>, limit: usize) -> Result<Vec<JobRecord>, StoreError> {
+        let r = self.db.begin_read().map_err(err)?;
+        let idx = r.open_table(BY_SEQ).map_err(err)?;
+        let jobs = r.open_table(JOBS).map_err(err)?;
+        let mut out = Vec::new();
+        let range = idx.range(..before.unwrap_or(u64::MAX)).map_err(err)?;
+        for item in range.rev() {
+            if out.len() >= limit {
+                break;
+            }
+            let (_, id) = item.map_err(err)?;
+            if let Some(v) = jobs.get(id.value()).map_err(err)? {
+                out.push(serde_json::from_slice(v.value()).map_err(err)?);
+            }
+        }
+        Ok(out)
+    }
+
+    /// Deletes a job, its result and its events, in one transaction; false when there was no
+    /// such job.
+    pub fn delete(&self, id: &str) -> Result<bool, StoreError> {
+        let w = self.db.begin_write().map_err(err)?;
+        let found;
+        {
+            let mut jobs = w.open_table(JOBS).map_err(err)?;
+            let seq = match jobs.remove(id).map_err(err)? {
+                Some(v) => Some(
+                    serde_json::from_slice::<JobRecord>(v.value())
+                        .map_err(err)?
+                        .seq,
+                ),
+                None => None,
+            };
+            found = seq.is_some();
+            if let Some(seq) = seq {
+                w.open_table(BY_SEQ)
+                    .map_err(err)?
+                    .remove(seq)
+                    .map_err(err)?;
+            }
+            w.open_table(RESULTS)
+                .map_err(err)?
+                .remove(id)
+                .map_err(err)?;
+            w.open_table(EVENTS).map_err(err)?.remove(id).map_err(err)?;
+        }
+        w.commit().map_err(err)?;
+        Ok(found)
+    }
+
+    /// The ids of the finished jobs that finished before Unix time `cutoff_s`, oldest first,
+    /// from the oldest submission up to the first job submitted at or after the cutoff.
+    pub fn finished_before(&self, cutoff_s: f64) -> Result<Vec<String>, StoreError> {
+        let r = self.db.begin_read().map_err(err)?;
+        let idx = r.open_table(BY_SEQ).map_err(err)?;
+        let jobs = r.open_table(JOBS).map_err(err)?;
+        let mut out = Vec::new();
+        for item in idx.iter().map_err(err)? {
+            let (_, id) = item.map_err(err)?;
+            let Some(v) = jobs.get(id.value()).map_err(err)? else {
+                continue;
+            };
+            let rec: JobRecord = serde_json::from_slice(v.value()).map_err(err)?;
+            if rec.submitted_at >= cutoff_s {
+                break;
+            }
+            if rec.status.is_terminal() && rec.finished_at.is_some_and(|f| f < cutoff_s) {
+                out.push(rec.id);
+            }
+        }
+        Ok(out)
     }
 
     /// Every job not finished yet (queued or running), in submission order, and the highest

@@ -42,6 +42,7 @@ fn fixture(workers: usize, max_queue: usize) -> Fixture {
             workers,
             max_queue,
             job_timeout: Duration::from_secs(60),
+            keep_finished: None,
         },
     )
     .expect("jobs");
@@ -645,6 +646,7 @@ async fn jobs_survive_a_restart() {
         workers,
         max_queue: 8,
         job_timeout: Duration::from_secs(60),
+        keep_finished: None,
     };
     let id = {
         // No worker: the job stays queued, as when the process dies before running it.
@@ -732,6 +734,7 @@ async fn the_time_limit_stops_a_plan() {
             workers: 1,
             max_queue: 8,
             job_timeout: Duration::from_millis(1),
+            keep_finished: None,
         },
     )
     .expect("jobs");
@@ -756,7 +759,7 @@ async fn the_time_limit_stops_a_plan() {
 async fn a_wrong_method_is_a_problem_document() {
     let f = fixture(1, 4);
     for (method, uri) in [
-        ("GET", "/api/v1/jobs"),
+        ("PUT", "/api/v1/jobs"),
         ("PUT", "/api/v1/evaluate"),
         ("DELETE", "/api/v1/deployers"),
         ("GET", "/api/v1/jobs/abc/cancel"),
@@ -880,4 +883,183 @@ print(json.dumps(out))
             eprintln!("skipping prometheus-client's parser: {why}");
         }
     }
+}
+
+#[tokio::test]
+async fn jobs_are_listed_newest_first_a_page_at_a_time_and_deleted() {
+    let f = fixture(1, 8);
+    let mut ids = Vec::new();
+    for _ in 0..3 {
+        let (s, _, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": scenario()})).await;
+        assert_eq!(s, StatusCode::ACCEPTED);
+        ids.push(json_of(&b)["id"].as_str().unwrap().to_string());
+    }
+    for id in &ids {
+        wait_done(&f.app, id).await;
+    }
+    let (s, _, b) = get(&f.app, "/api/v1/jobs?limit=2").await;
+    assert_eq!(s, StatusCode::OK);
+    let page = json_of(&b);
+    let got: Vec<&str> = page["jobs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|j| j["id"].as_str().unwrap())
+        .collect();
+    assert_eq!(got, [ids[2].as_str(), ids[1].as_str()]);
+    assert_eq!(page["jobs"][0]["status"], "done");
+    assert_eq!(page["jobs"][0]["deployer"], "greedy3d");
+    let next = page["next"].as_str().expect("a next page").to_string();
+    let (_, _, b) = get(&f.app, &next).await;
+    let page = json_of(&b);
+    assert_eq!(page["jobs"].as_array().unwrap().len(), 1);
+    assert_eq!(page["jobs"][0]["id"], ids[0].as_str());
+    assert!(page["next"].is_null());
+    for (uri, status, pointer) in [
+        (
+            "/api/v1/jobs?limit=0",
+            StatusCode::UNPROCESSABLE_ENTITY,
+            Some("/limit"),
+        ),
+        (
+            "/api/v1/jobs?limit=201",
+            StatusCode::UNPROCESSABLE_ENTITY,
+            Some("/limit"),
+        ),
+        ("/api/v1/jobs?limit=x", StatusCode::BAD_REQUEST, None),
+        ("/api/v1/jobs?colour=red", StatusCode::BAD_REQUEST, None),
+    ] {
+        let (s, h, b) = get(&f.app, uri).await;
+        check_problem(s, &h, &b, status, pointer.as_slice());
+    }
+    // Delete one: gone from its routes and from the list.
+    let uri = format!("/api/v1/jobs/{}", ids[1]);
+    let (s, _, _) = call(&f.app, "DELETE", &uri, None, Vec::new()).await;
+    assert_eq!(s, StatusCode::NO_CONTENT);
+    for u in [
+        uri.clone(),
+        format!("{uri}/result"),
+        format!("{uri}/recording.rrd"),
+    ] {
+        let (s, h, b) = get(&f.app, &u).await;
+        check_problem(s, &h, &b, StatusCode::NOT_FOUND, &[]);
+    }
+    let (s, h, b) = call(&f.app, "DELETE", &uri, None, Vec::new()).await;
+    check_problem(s, &h, &b, StatusCode::NOT_FOUND, &[]);
+    let (_, _, b) = get(&f.app, "/api/v1/jobs").await;
+    let left: Vec<String> = json_of(&b)["jobs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|j| j["id"].as_str().unwrap().to_string())
+        .collect();
+    assert_eq!(left, [ids[2].clone(), ids[0].clone()]);
+}
+
+#[tokio::test]
+async fn a_queued_job_is_not_deleted_and_retention_deletes_old_finished_ones() {
+    let dir = data_dir();
+    let cfg = |workers, keep| Config {
+        workers,
+        max_queue: 8,
+        job_timeout: Duration::from_secs(60),
+        keep_finished: keep,
+    };
+    let req = || -> hdnf_http::model::PlanRequest {
+        serde_json::from_value(json!({"scenario": scenario()})).unwrap()
+    };
+    let (done, queued) = {
+        let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(1, None)).unwrap();
+        let id = jobs.submit(req()).unwrap().id;
+        let t0 = Instant::now();
+        while !jobs.view(&id).unwrap().status.is_terminal() {
+            assert!(
+                t0.elapsed() < Duration::from_secs(60),
+                "job {id} did not finish"
+            );
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        jobs.shutdown(Duration::from_millis(0));
+        drop(jobs);
+        // A second process with no worker queues one more and dies.
+        let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(0, None)).unwrap();
+        let q = jobs.submit(req()).unwrap().id;
+        assert!(
+            matches!(jobs.delete(&q), Err(hdnf_http::jobs::JobError::Conflict(_))),
+            "a queued job is cancelled first, not deleted"
+        );
+        (id, q)
+    };
+    // Retention of zero days: at start, the finished job goes, the queued one stays.
+    let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(0, Some(Duration::ZERO))).unwrap();
+    assert!(matches!(
+        jobs.view(&done),
+        Err(hdnf_http::jobs::JobError::NotFound(_))
+    ));
+    let page = jobs.list(None, 10).unwrap();
+    let ids: Vec<&str> = page.jobs.iter().map(|j| j.id.as_str()).collect();
+    assert_eq!(ids, [queued.as_str()]);
+}
+
+/// The numbers the OpenAPI document states as literals (utoipa's attributes take no constant)
+/// are the limits the code enforces.
+#[tokio::test]
+async fn the_openapi_documents_the_limits_the_code_enforces() {
+    use hdnf_core::scenario::limits;
+    let f = fixture(0, 1);
+    let (_, _, b) = get(&f.app, "/api/v1/openapi.json").await;
+    let d = json_of(&b);
+    let s = &d["components"]["schemas"];
+    let max_int = limits::MAX_INTEGER as f64;
+    assert_eq!(
+        s["Scenario"]["properties"]["tasks"]["maxItems"],
+        limits::MAX_TASKS
+    );
+    assert_eq!(
+        s["Scenario"]["properties"]["seed"]["maximum"].as_f64(),
+        Some(max_int)
+    );
+    assert_eq!(
+        s["Task"]["properties"]["id"]["maximum"].as_f64(),
+        Some(max_int)
+    );
+    assert_eq!(
+        s["Scenario"]["properties"]["area_m"]["items"]["maximum"],
+        limits::MAX_AREA_M
+    );
+    assert_eq!(
+        s["Deployment"]["properties"]["bs"]["maxItems"],
+        limits::MAX_BS
+    );
+    let param = |path: &str, name: &str| {
+        d["paths"][path]["get"]["parameters"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| p["name"] == name)
+            .unwrap_or_else(|| panic!("{path} has no parameter {name}"))
+            .clone()
+    };
+    let ex = "/api/v1/scenarios/example";
+    for name in ["area_m", "tasks", "max_bs", "seed"] {
+        assert_eq!(param(ex, name)["in"], "query", "{name}");
+    }
+    assert_eq!(
+        param(ex, "area_m")["schema"]["maximum"].as_f64(),
+        Some(limits::MAX_AREA_M)
+    );
+    assert_eq!(param(ex, "tasks")["schema"]["maximum"], limits::MAX_TASKS);
+    assert_eq!(param(ex, "max_bs")["schema"]["maximum"], limits::MAX_BS);
+    assert_eq!(
+        param(ex, "seed")["schema"]["maximum"].as_f64(),
+        Some(max_int)
+    );
+    assert_eq!(
+        param("/api/v1/jobs", "limit")["schema"]["maximum"],
+        hdnf_http::jobs::MAX_LIST
+    );
+    assert_eq!(
+        param("/api/v1/jobs", "before")["schema"]["maximum"].as_f64(),
+        Some(max_int)
+    );
 }

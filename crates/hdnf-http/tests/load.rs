@@ -31,6 +31,7 @@ async fn two_hundred_jobs_over_twenty_connections() {
             workers,
             max_queue: 64,
             job_timeout: Duration::from_secs(60),
+            keep_finished: None,
         },
     )
     .unwrap();

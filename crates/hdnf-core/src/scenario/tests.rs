@@ -105,3 +105,25 @@ fn defaults_round_trip() {
     let text = serde_json::to_string(&s).unwrap();
     assert_eq!(Scenario::from_json(&text).unwrap(), s);
 }
+
+#[test]
+fn bounds_read_as_intervals_and_a_long_window_is_a_value_error() {
+    let e = Scenario::from_json(r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "tasks": [{"id": 0, "pos_m": [1, 2], "payload_kg": 0, "window_s": [0, 100]}]}"#).unwrap_err();
+    assert_eq!(
+        e.errors[0].message,
+        "0 is outside (0, 1.7976931348623157e308]".replace("1.7976931348623157e308]", "∞]")
+    );
+    let e = Scenario::from_json(r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "tasks": [{"id": 0, "pos_m": [1, 2], "payload_kg": 1, "window_s": [0, 1, 2, 3, 4, 5, 6]}]}"#).unwrap_err();
+    assert!(
+        !e.syntax,
+        "well-formed JSON: a value error (422), not a syntax error"
+    );
+    assert_eq!(e.errors[0].pointer(), "/tasks/0/window_s");
+    assert_eq!(
+        e.errors[0].message,
+        "too many items: this array has a fixed length"
+    );
+    let e = Scenario::from_json(r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "tasks": [{"id": 9223372036854775808, "pos_m": [1, 2], "payload_kg": 1, "window_s": [0, 100]}], "seed": 18446744073709551615}"#).unwrap_err();
+    let paths: Vec<&str> = e.errors.iter().map(|f| f.path.as_str()).collect();
+    assert_eq!(paths, ["seed", "tasks[0].id"]);
+}

@@ -157,6 +157,9 @@ pub enum Cmd {
         /// (default: keep them).
         #[arg(long)]
         keep_jobs_days: Option<f64>,
+        /// How the log lines are written (`json`: one object per line).
+        #[arg(long, value_enum, default_value_t = crate::serve::LogFormat::Text)]
+        log_format: crate::serve::LogFormat,
     },
     /// List the deployers.
     Deployers,
@@ -373,6 +376,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             job_timeout_s,
             grace_s,
             keep_jobs_days,
+            log_format,
         } => {
             let workers = workers.unwrap_or_else(|| {
                 std::thread::available_parallelism()
@@ -420,6 +424,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 static_dir,
                 cfg,
                 std::time::Duration::from_secs_f64(grace_s),
+                log_format,
             )
         }
         #[cfg(feature = "lab")]

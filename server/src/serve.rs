@@ -11,21 +11,47 @@ use hdnf_http::{AppState, app};
 
 use crate::cli::CliError;
 
+/// How the log lines are written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum LogFormat {
+    /// For a terminal.
+    Text,
+    /// One JSON object per line (a log collector's input).
+    Json,
+}
+
 pub fn serve(
     addr: SocketAddr,
     data: &Path,
     static_dir: PathBuf,
     cfg: Config,
     grace: Duration,
+    log_format: LogFormat,
 ) -> Result<(), CliError> {
-    tracing_subscriber::fmt()
-        .with_env_filter(
-            tracing_subscriber::EnvFilter::try_from_default_env()
-                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,tower_http=info")),
-        )
-        .with_writer(std::io::stderr)
-        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
-        .init();
+    let filter = || {
+        tracing_subscriber::EnvFilter::try_from_default_env()
+            .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,tower_http=info"))
+    };
+    match log_format {
+        LogFormat::Text => tracing_subscriber::fmt()
+            .with_env_filter(filter())
+            .with_writer(std::io::stderr)
+            .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
+            .init(),
+        LogFormat::Json => tracing_subscriber::fmt()
+            .json()
+            .with_current_span(true)
+            .with_env_filter(filter())
+            .with_writer(std::io::stderr)
+            .init(),
+    }
+    if !addr.ip().is_loopback() {
+        tracing::warn!(
+            %addr,
+            "listening beyond loopback with no authentication: whoever reaches this address can \
+             submit, read, cancel and delete jobs; put an authenticating reverse proxy in front"
+        );
+    }
     // The learned policies: loaded and made runnable once, before the first request.
     match hdnf_policy::registry::policies() {
         Ok(p) => tracing::info!(

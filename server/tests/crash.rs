@@ -223,3 +223,55 @@ async fn sigterm_is_graceful_and_keeps_the_queue() {
     let _ = server.wait();
     let _ = std::fs::remove_dir_all(&data);
 }
+
+/// `--log-format json`: every line the server logs is one JSON object with a level, a target
+/// and the message, including the drain at SIGTERM.
+#[tokio::test]
+async fn json_logs_are_one_object_per_line() {
+    let addr: SocketAddr = format!("127.0.0.1:{}", free_port()).parse().unwrap();
+    let data = std::env::temp_dir().join(format!("hdnf-json-logs-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&data);
+    let child = Command::new(env!("CARGO_BIN_EXE_hdnf"))
+        .args([
+            "serve",
+            "--addr",
+            &addr.to_string(),
+            "--data",
+            data.to_str().unwrap(),
+        ])
+        .args(["--workers", "1", "--log-format", "json"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("start hdnf serve");
+    wait_up(addr).await;
+    let (status, _, _) = http(addr, "GET", "/readyz", None).await.unwrap();
+    assert_eq!(status, 200);
+    let pid = child.id().to_string();
+    let killed = Command::new("kill").args(["-TERM", &pid]).status().unwrap();
+    assert!(killed.success());
+    let out = tokio::task::spawn_blocking(move || child.wait_with_output())
+        .await
+        .unwrap()
+        .unwrap();
+    let text = String::from_utf8(out.stderr).unwrap();
+    let lines: Vec<Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap_or_else(|e| panic!("not JSON ({e}): {l}")))
+        .collect();
+    assert!(lines.len() >= 3, "{text}");
+    for l in &lines {
+        assert!(l["level"].is_string() && l["target"].is_string(), "{l}");
+        assert!(l["fields"]["message"].is_string(), "{l}");
+    }
+    let said = |what: &str| {
+        lines.iter().any(|l| {
+            l["fields"]["message"]
+                .as_str()
+                .is_some_and(|m| m.contains(what))
+        })
+    };
+    assert!(said("listening"), "{text}");
+    assert!(said("shutting down"), "{text}");
+    let _ = std::fs::remove_dir_all(&data);
+}

@@ -243,17 +243,11 @@ pub(crate) async fn recording(
     State(st): State<AppState>,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
+    let permit = st.jobs.heavy().acquire_owned().await;
     let jobs = st.jobs.clone();
-    let bytes = tokio::task::spawn_blocking(move || -> Result<Vec<u8>, ApiError> {
-        let (req, bytes) = jobs.result(&id)?;
-        let result: PlanResult =
-            serde_json::from_slice(&bytes).map_err(|e| ApiError::Internal(e.to_string()))?;
-        let snapshots = jobs
-            .subscribe(&id)
-            .map(|s| deploy_snapshots(&s.past))
-            .unwrap_or_default();
-        crate::recording::record(&req.scenario, &result, &snapshots)
-            .map_err(|e| ApiError::Internal(format!("recording: {e}")))
+    let bytes = tokio::task::spawn_blocking(move || {
+        let _permit = permit;
+        jobs.recording(&id)
     })
     .await
     .map_err(blocking_err)??;
@@ -398,6 +392,7 @@ pub(crate) async fn plan_stream(
         (status = 422, body = Problem, content_type = "application/problem+json"),
     ))]
 pub(crate) async fn evaluate(
+    State(st): State<AppState>,
     ApiJson(req): ApiJson<EvaluateRequest>,
 ) -> Result<axum::Json<Evaluation>, ApiError> {
     let mut errors = Vec::new();
@@ -415,10 +410,13 @@ pub(crate) async fn evaluate(
     if !errors.is_empty() {
         return Err(ApiError::Invalid(errors));
     }
-    let ev =
-        tokio::task::spawn_blocking(move || coverage::evaluate(&req.scenario, &req.deployment.bs))
-            .await
-            .map_err(blocking_err)?;
+    let permit = st.jobs.heavy().acquire_owned().await;
+    let ev = tokio::task::spawn_blocking(move || {
+        let _permit = permit;
+        coverage::evaluate(&req.scenario, &req.deployment.bs)
+    })
+    .await
+    .map_err(blocking_err)?;
     Ok(axum::Json(ev))
 }
 

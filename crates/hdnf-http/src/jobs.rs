@@ -118,6 +118,9 @@ struct Queue {
 
 struct Inner {
     store: Store,
+    /// Permits for the work the handlers run off the runtime (`/evaluate`, recordings): as
+    /// many as plan workers.
+    heavy: Arc<tokio::sync::Semaphore>,
     metrics: crate::metrics::Metrics,
     cfg: Config,
     q: Mutex<Queue>,
@@ -162,6 +165,7 @@ impl Jobs {
         let metrics = crate::metrics::Metrics::new();
         metrics.requeued.inc_by(unfinished.len() as u64);
         let inner = Arc::new(Inner {
+            heavy: Arc::new(tokio::sync::Semaphore::new(cfg.workers.max(1))),
             store,
             metrics,
             q: Mutex::new(Queue {
@@ -519,6 +523,33 @@ impl Jobs {
             tracing::info!(deleted = n, "retention: finished jobs deleted");
         }
         n
+    }
+
+    /// The permits that bound the handlers' blocking work (as many as plan workers).
+    pub fn heavy(&self) -> Arc<tokio::sync::Semaphore> {
+        self.inner.heavy.clone()
+    }
+
+    /// A finished job's mission recording: made at the first request and stored, then read.
+    pub fn recording(&self, id: &str) -> Result<Vec<u8>, JobError> {
+        let store_err = |e: crate::store::StoreError| JobError::Store(e.to_string());
+        if let Some(rrd) = self.inner.store.get_recording(id).map_err(store_err)? {
+            return Ok(rrd);
+        }
+        let (req, bytes) = self.result(id)?;
+        let result: hdnf_core::plan::PlanResult = serde_json::from_slice(&bytes)
+            .map_err(|e| JobError::Store(format!("the stored result: {e}")))?;
+        let snapshots = self
+            .subscribe(id)
+            .map(|s| crate::api::deploy_snapshots(&s.past))
+            .unwrap_or_default();
+        let rrd = crate::recording::record(&req.scenario, &result, &snapshots)
+            .map_err(|e| JobError::Store(format!("recording: {e}")))?;
+        self.inner
+            .store
+            .put_recording(id, &rrd)
+            .map_err(store_err)?;
+        Ok(rrd)
     }
 
     /// `GET /metrics`: the counters in the Prometheus text format ([`crate::metrics`]).

@@ -18,6 +18,8 @@ const JOBS: TableDefinition<'_, &str, &[u8]> = TableDefinition::new("jobs");
 const RESULTS: TableDefinition<'_, &str, &[u8]> = TableDefinition::new("results");
 /// Job id → the job's event log as a JSON array.
 const EVENTS: TableDefinition<'_, &str, &[u8]> = TableDefinition::new("events");
+/// Job id → its mission recording (`.rrd`), made at the first request for it.
+const RECORDINGS: TableDefinition<'_, &str, &[u8]> = TableDefinition::new("recordings");
 /// Submission order → job id: the index that lists and retention walk.
 const BY_SEQ: TableDefinition<'_, u64, &str> = TableDefinition::new("by_seq");
 
@@ -92,6 +94,7 @@ impl Store {
             let jobs = w.open_table(JOBS).map_err(err)?;
             w.open_table(RESULTS).map_err(err)?;
             w.open_table(EVENTS).map_err(err)?;
+            w.open_table(RECORDINGS).map_err(err)?;
             let mut by_seq = w.open_table(BY_SEQ).map_err(err)?;
             // A store written before the index existed gets it, in one scan.
             if by_seq.is_empty().map_err(err)? {
@@ -166,6 +169,21 @@ impl Store {
         self.get_bytes(RESULTS, id)
     }
 
+    /// A finished job's recording, once made.
+    pub fn get_recording(&self, id: &str) -> Result<Option<Vec<u8>>, StoreError> {
+        self.get_bytes(RECORDINGS, id)
+    }
+
+    /// Stores a finished job's recording (durably).
+    pub fn put_recording(&self, id: &str, rrd: &[u8]) -> Result<(), StoreError> {
+        let w = self.db.begin_write().map_err(err)?;
+        w.open_table(RECORDINGS)
+            .map_err(err)?
+            .insert(id, rrd)
+            .map_err(err)?;
+        w.commit().map_err(err)
+    }
+
     /// A finished job's events (a JSON array).
     pub fn get_events(&self, id: &str) -> Result<Option<Vec<u8>>, StoreError> {
         self.get_bytes(EVENTS, id)
@@ -218,6 +236,10 @@ impl Store {
                 .remove(id)
                 .map_err(err)?;
             w.open_table(EVENTS).map_err(err)?.remove(id).map_err(err)?;
+            w.open_table(RECORDINGS)
+                .map_err(err)?
+                .remove(id)
+                .map_err(err)?;
         }
         w.commit().map_err(err)?;
         Ok(found)

@@ -138,6 +138,18 @@ fn check_problem(
     }
 }
 
+/// Blocks until job `id` of `jobs` is over.
+fn wait_terminal(jobs: &Jobs, id: &str) {
+    let t0 = Instant::now();
+    while !jobs.view(id).unwrap().status.is_terminal() {
+        assert!(
+            t0.elapsed() < Duration::from_secs(60),
+            "job {id} did not finish"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
 async fn wait_done(app: &Router, id: &str) -> Value {
     let t0 = Instant::now();
     loop {
@@ -971,14 +983,7 @@ async fn a_queued_job_is_not_deleted_and_retention_deletes_old_finished_ones() {
     let (done, queued) = {
         let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(1, None)).unwrap();
         let id = jobs.submit(req()).unwrap().id;
-        let t0 = Instant::now();
-        while !jobs.view(&id).unwrap().status.is_terminal() {
-            assert!(
-                t0.elapsed() < Duration::from_secs(60),
-                "job {id} did not finish"
-            );
-            std::thread::sleep(Duration::from_millis(20));
-        }
+        wait_terminal(&jobs, &id);
         jobs.shutdown(Duration::from_millis(0));
         drop(jobs);
         // A second process with no worker queues one more and dies.
@@ -1061,5 +1066,39 @@ async fn the_openapi_documents_the_limits_the_code_enforces() {
     assert_eq!(
         param("/api/v1/jobs", "before")["schema"]["maximum"].as_f64(),
         Some(max_int)
+    );
+}
+
+#[tokio::test]
+async fn a_recording_is_made_once_and_stored_with_its_job() {
+    let dir = data_dir();
+    let cfg = Config {
+        workers: 1,
+        max_queue: 4,
+        job_timeout: Duration::from_secs(60),
+        keep_finished: None,
+    };
+    let req: hdnf_http::model::PlanRequest =
+        serde_json::from_value(json!({"scenario": scenario()})).unwrap();
+    let (id, first) = {
+        let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg.clone()).unwrap();
+        let id = jobs.submit(req).unwrap().id;
+        wait_terminal(&jobs, &id);
+        let first = jobs.recording(&id).unwrap();
+        assert_eq!(
+            jobs.recording(&id).unwrap(),
+            first,
+            "read back, not made again"
+        );
+        jobs.shutdown(Duration::from_millis(0));
+        (id, first)
+    };
+    let store = Store::open(&dir).unwrap();
+    assert_eq!(store.get_recording(&id).unwrap(), Some(first));
+    assert!(store.delete(&id).unwrap());
+    assert_eq!(
+        store.get_recording(&id).unwrap(),
+        None,
+        "deleted with its job"
     );
 }

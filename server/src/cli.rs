@@ -157,6 +157,15 @@ pub enum Cmd {
         /// (default: keep them).
         #[arg(long)]
         keep_jobs_days: Option<f64>,
+        /// The host names a request's `Host` may carry, comma-separated (`*`: any). Default:
+        /// on a loopback address `localhost`, 127.0.0.1 and ::1 (against DNS rebinding);
+        /// elsewhere any.
+        #[arg(long, value_delimiter = ',')]
+        allowed_hosts: Option<Vec<String>>,
+        /// An origin that browsers may call the API from (CORS), as `https://ops.example:8443`;
+        /// repeatable. Default: none (the page is served from the same origin).
+        #[arg(long = "cors-origin")]
+        cors_origins: Vec<String>,
         /// How the log lines are written (`json`: one object per line).
         #[arg(long, value_enum, default_value_t = crate::serve::LogFormat::Text)]
         log_format: crate::serve::LogFormat,
@@ -377,6 +386,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             grace_s,
             keep_jobs_days,
             log_format,
+            allowed_hosts,
+            cors_origins,
         } => {
             let workers = workers.unwrap_or_else(|| {
                 std::thread::available_parallelism()
@@ -410,6 +421,27 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                     "--keep-jobs-days: {d} is outside [0, 36500]"
                 )));
             }
+            let mut access = hdnf_http::Access::default_for(addr.ip());
+            if let Some(hosts) = allowed_hosts {
+                access.allowed_hosts = if hosts.iter().any(|h| h == "*") {
+                    None
+                } else {
+                    Some(hosts)
+                };
+            }
+            for o in &cors_origins {
+                let ok = (o.starts_with("http://") || o.starts_with("https://"))
+                    && !o
+                        .trim_end_matches('/')
+                        .contains(|c: char| c.is_whitespace())
+                    && axum_header_ok(o);
+                if !ok {
+                    return Err(CliError::Input(format!(
+                        "--cors-origin: {o:?} is not an origin (scheme://host[:port])"
+                    )));
+                }
+            }
+            access.cors_origins = cors_origins;
             let static_dir = static_dir.unwrap_or_else(default_static_dir);
             let cfg = hdnf_http::jobs::Config {
                 workers,
@@ -425,6 +457,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 cfg,
                 std::time::Duration::from_secs_f64(grace_s),
                 log_format,
+                access,
             )
         }
         #[cfg(feature = "lab")]
@@ -505,4 +538,9 @@ fn default_static_dir() -> PathBuf {
         return here;
     }
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../static")
+}
+
+/// Whether `o` can be a header value (what CORS sends back).
+fn axum_header_ok(o: &str) -> bool {
+    o.bytes().all(|b| (0x21..0x7f).contains(&b))
 }

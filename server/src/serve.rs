@@ -7,7 +7,7 @@ use std::time::Duration;
 use anyhow::Context;
 use hdnf_http::jobs::{Config, Jobs};
 use hdnf_http::store::Store;
-use hdnf_http::{AppState, app};
+use hdnf_http::{AppState, app_with};
 
 use crate::cli::CliError;
 
@@ -27,6 +27,7 @@ pub fn serve(
     cfg: Config,
     grace: Duration,
     log_format: LogFormat,
+    access: hdnf_http::Access,
 ) -> Result<(), CliError> {
     let filter = || {
         tracing_subscriber::EnvFilter::try_from_default_env()
@@ -83,7 +84,7 @@ pub fn serve(
             tracing::info!("shutting down: refusing new jobs, ending open streams");
             let _ = tx.send(true);
         };
-        axum::serve(listener, app(state)).with_graceful_shutdown(shutdown).await.context("serving")?;
+        axum::serve(listener, app_with(state, &access)).with_graceful_shutdown(shutdown).await.context("serving")?;
         let j = jobs.clone();
         tokio::task::spawn_blocking(move || j.shutdown(grace)).await.context("stopping the workers")?;
         tracing::info!("stopped; unfinished jobs stay queued in the store");

@@ -42,9 +42,70 @@ pub struct AppState {
     pub shutdown: watch::Receiver<bool>,
 }
 
-/// The whole service: the API, the OpenAPI document and its docs UI, and the static UI, from
-/// one origin.
+/// Who may reach the service, beyond the socket it listens on.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Access {
+    /// The host names (without port) a request's `Host` may carry; `None` answers every host.
+    /// Against DNS rebinding, a service on loopback answers only its loopback names.
+    pub allowed_hosts: Option<Vec<String>>,
+    /// The origins that browsers may call the API from (CORS); empty: none but the service's
+    /// own (the page is served from the same origin).
+    pub cors_origins: Vec<String>,
+}
+
+impl Access {
+    /// The names a service listening on `ip` answers to by default: on loopback, `localhost`
+    /// and the loopback addresses; elsewhere every host (a reverse proxy decides).
+    pub fn default_for(ip: std::net::IpAddr) -> Access {
+        let allowed_hosts = ip.is_loopback().then(|| {
+            let mut v: Vec<String> = ["localhost", "127.0.0.1", "::1"]
+                .iter()
+                .map(|s| s.to_string())
+                .collect();
+            let own = ip.to_string();
+            if !v.contains(&own) {
+                v.push(own);
+            }
+            v
+        });
+        Access {
+            allowed_hosts,
+            cors_origins: Vec::new(),
+        }
+    }
+
+    /// Whether a `Host` header value (`name`, `name:port`, `[v6]:port`) is allowed.
+    ///
+    /// ```
+    /// let a = hdnf_http::Access::default_for("127.0.0.1".parse().unwrap());
+    /// assert!(a.host_allowed("localhost:8080") && a.host_allowed("[::1]:8080") && a.host_allowed("127.0.0.1"));
+    /// assert!(!a.host_allowed("attacker.example:8080"));
+    /// ```
+    pub fn host_allowed(&self, host: &str) -> bool {
+        let Some(list) = &self.allowed_hosts else {
+            return true;
+        };
+        let host = host.trim().to_ascii_lowercase();
+        let name = if let Some(rest) = host.strip_prefix('[') {
+            rest.split(']').next().unwrap_or("")
+        } else {
+            match host.rsplit_once(':') {
+                Some((n, port)) if port.chars().all(|c| c.is_ascii_digit()) => n,
+                _ => host.as_str(),
+            }
+        };
+        list.iter().any(|h| h.eq_ignore_ascii_case(name))
+    }
+}
+
+/// The whole service, answering every host and no cross origin: see [`app_with`].
 pub fn app(state: AppState) -> Router {
+    app_with(state, &Access::default())
+}
+
+/// The whole service: the API, the OpenAPI document and its docs UI, and the static UI, from
+/// one origin, behind the [`Access`] checks.
+pub fn app_with(state: AppState, access: &Access) -> Router {
     let index = state.static_dir.join("index.html");
     let static_files = ServeDir::new(&state.static_dir).fallback(ServeFile::new(index));
     let api = Router::new()
@@ -61,7 +122,7 @@ pub fn app(state: AppState) -> Router {
         .route("/openapi.json", get(openapi))
         .fallback(api_not_found)
         .method_not_allowed_fallback(method_not_allowed);
-    Router::new()
+    let router = Router::new()
         .nest("/api/v1", api)
         .route("/healthz", get(healthz))
         .route("/readyz", get(readyz))
@@ -75,7 +136,45 @@ pub fn app(state: AppState) -> Router {
             let rid = req.headers().get("x-request-id").and_then(|v| v.to_str().ok()).unwrap_or("-").to_string();
             tracing::info_span!("request", method = %req.method(), uri = %req.uri(), request_id = %rid)
         }))
-        .layer(SetRequestIdLayer::x_request_id(MakeRequestUuid))
+        .layer(SetRequestIdLayer::x_request_id(MakeRequestUuid));
+    let router = if access.cors_origins.is_empty() {
+        router
+    } else {
+        let origins: Vec<HeaderValue> = access
+            .cors_origins
+            .iter()
+            .filter_map(|o| HeaderValue::from_str(o).ok())
+            .collect();
+        router.layer(
+            tower_http::cors::CorsLayer::new()
+                .allow_origin(origins)
+                .allow_methods([
+                    axum::http::Method::GET,
+                    axum::http::Method::POST,
+                    axum::http::Method::DELETE,
+                ])
+                .allow_headers([header::CONTENT_TYPE]),
+        )
+    };
+    let hosts = access.clone();
+    router
+        .layer(axum::middleware::from_fn(
+            move |req: axum::extract::Request, next: axum::middleware::Next| {
+                let hosts = hosts.clone();
+                async move {
+                    let host = req
+                        .headers()
+                        .get(header::HOST)
+                        .map(|h| h.to_str().unwrap_or("\u{fffd}").to_string());
+                    match host {
+                        Some(h) if !hosts.host_allowed(&h) => {
+                            ApiError::ForbiddenHost(h).into_response()
+                        }
+                        _ => next.run(req).await,
+                    }
+                }
+            },
+        ))
         .with_state(state)
 }
 

@@ -11,4 +11,4 @@ pub mod problem;
 pub mod recording;
 pub mod store;
 
-pub use api::{AppState, app};
+pub use api::{Access, AppState, app, app_with};

@@ -53,6 +53,9 @@ pub enum ApiError {
     /// No such resource.
     #[error("not found: {0}")]
     NotFound(String),
+    /// The request's `Host` is not one the service answers to (DNS rebinding).
+    #[error("host not allowed: {0}")]
+    ForbiddenHost(String),
     /// The route exists, but not for this method.
     #[error("method not allowed")]
     MethodNotAllowed,
@@ -128,6 +131,14 @@ impl ApiError {
                 summary(f, "invalid values"),
             ),
             ApiError::NotFound(w) => (StatusCode::NOT_FOUND, "not-found", "Not found", w.clone()),
+            ApiError::ForbiddenHost(h) => (
+                StatusCode::FORBIDDEN,
+                "forbidden-host",
+                "Host not allowed",
+                format!(
+                    "this service does not answer to the host {h:?} (hdnf serve --allowed-hosts)"
+                ),
+            ),
             ApiError::MethodNotAllowed => (
                 StatusCode::METHOD_NOT_ALLOWED,
                 "method-not-allowed",

@@ -1102,3 +1102,71 @@ async fn a_recording_is_made_once_and_stored_with_its_job() {
         "deleted with its job"
     );
 }
+
+#[tokio::test]
+async fn a_loopback_service_answers_only_its_own_host_names_and_allowed_origins() {
+    let f = fixture(0, 4);
+    let state = AppState {
+        jobs: f.jobs.clone(),
+        static_dir: PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../static"),
+        shutdown: f._tx.subscribe(),
+    };
+    let mut access = hdnf_http::Access::default_for("127.0.0.1".parse().unwrap());
+    access.cors_origins = vec!["https://ops.example".into()];
+    let app = hdnf_http::app_with(state, &access);
+    let send = |host: Option<&str>, origin: Option<&str>, method: &str| {
+        let mut b = Request::builder().method(method).uri("/api/v1/deployers");
+        if let Some(h) = host {
+            b = b.header(header::HOST, h);
+        }
+        if let Some(o) = origin {
+            b = b
+                .header(header::ORIGIN, o)
+                .header(header::ACCESS_CONTROL_REQUEST_METHOD, "GET");
+        }
+        b.body(Body::empty()).unwrap()
+    };
+    for host in [
+        "localhost:8080",
+        "127.0.0.1:8080",
+        "[::1]:8080",
+        "LOCALHOST",
+    ] {
+        let r = app
+            .clone()
+            .oneshot(send(Some(host), None, "GET"))
+            .await
+            .unwrap();
+        assert_eq!(r.status(), StatusCode::OK, "{host}");
+    }
+    // A rebinding name that resolves to 127.0.0.1 is refused, as problem+json.
+    let r = app
+        .clone()
+        .oneshot(send(Some("attacker.example:8080"), None, "GET"))
+        .await
+        .unwrap();
+    let (s, h) = (r.status(), r.headers().clone());
+    let b = to_bytes(r.into_body(), 1 << 20).await.unwrap();
+    check_problem(s, &h, &b, StatusCode::FORBIDDEN, &[]);
+    // CORS: the allowed origin's preflight is answered, another origin's is not, and the
+    // default service grants no origin at all.
+    let granted = |app: Router, origin: &'static str| {
+        let req = send(Some("localhost"), Some(origin), "OPTIONS");
+        async move {
+            let r = app.oneshot(req).await.unwrap();
+            r.headers()
+                .get(header::ACCESS_CONTROL_ALLOW_ORIGIN)
+                .map(|v| v.to_str().unwrap().to_string())
+        }
+    };
+    assert_eq!(
+        granted(app.clone(), "https://ops.example").await.as_deref(),
+        Some("https://ops.example")
+    );
+    assert_eq!(granted(app.clone(), "https://evil.example").await, None);
+    assert_eq!(granted(f.app.clone(), "https://ops.example").await, None);
+    // Listening beyond loopback, every host is answered (a reverse proxy decides).
+    assert!(
+        hdnf_http::Access::default_for("0.0.0.0".parse().unwrap()).host_allowed("planner.example")
+    );
+}

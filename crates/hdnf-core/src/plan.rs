@@ -178,7 +178,12 @@ struct StageOne {
     unassigned: Vec<UnassignedOut>,
 }
 
-fn stage_one(s: &Scenario, opts: &PlanOptions, energy_reserve: f64) -> Result<StageOne, PlanError> {
+fn stage_one(
+    s: &Scenario,
+    opts: &PlanOptions,
+    energy_reserve: f64,
+    stop: &dyn Fn() -> bool,
+) -> Result<StageOne, PlanError> {
     let inst = stage_one_instance(s, energy_reserve);
     let vopts = hdnf_vrp::Options {
         strict: opts.strict,
@@ -186,8 +191,9 @@ fn stage_one(s: &Scenario, opts: &PlanOptions, energy_reserve: f64) -> Result<St
         seed: s.seed,
         iterations: STAGE_ONE_ITERATIONS,
     };
-    let sol = match hdnf_vrp::solve(&inst, &vopts) {
+    let sol = match hdnf_vrp::solve_until(&inst, &vopts, stop) {
         Ok(sol) => sol,
+        Err(hdnf_vrp::SolveError::Stopped) => return Err(PlanError::Cancelled),
         Err(hdnf_vrp::SolveError::Infeasible { customer, reason }) => {
             return Err(PlanError::Infeasible {
                 task_id: s
@@ -232,7 +238,8 @@ fn route_and_fly(
     planner: &mut RoutePlanner,
     routes: &[Vec<usize>],
     clock: &Clock,
-) -> Flown {
+    stop: &dyn Fn() -> bool,
+) -> Result<Flown, PlanError> {
     let t0 = clock.ms();
     let mut planned = Vec::with_capacity(routes.len());
     let mut feasible = Vec::with_capacity(routes.len());
@@ -241,6 +248,9 @@ fn route_and_fly(
         let mut legs = Vec::new();
         let mut ok = true;
         for pair in stops.windows(2) {
+            if stop() {
+                return Err(PlanError::Cancelled);
+            }
             let leg = planner.plan_leg(pair[0], pair[1], w);
             ok &= leg.feasible;
             legs.push(leg.points_m);
@@ -258,11 +268,11 @@ fn route_and_fly(
         .enumerate()
         .map(|(u, p)| fly_uav(s, ch, planner.sources(), u, p, feasible[u]))
         .collect();
-    Flown {
+    Ok(Flown {
         uavs,
         astar_ms,
         simulate_ms: clock.ms() - t0,
-    }
+    })
 }
 
 /// The waypoints of a route (depot, its tasks, depot; none for an empty route) and the A* move
@@ -376,7 +386,7 @@ fn completed(uavs: &[UavOut]) -> usize {
 /// Stage One's routes as [`plan`] first computes them (task indices in visit order, one per
 /// UAV), for a deployer run outside the pipeline (the learned deployers' training).
 pub fn stage_one_routes(s: &Scenario, opts: &PlanOptions) -> Result<Vec<Vec<usize>>, PlanError> {
-    Ok(stage_one(s, opts, opts.energy_reserve.clamp(0.0, 0.9))?.routes)
+    Ok(stage_one(s, opts, opts.energy_reserve.clamp(0.0, 0.9), &|| false)?.routes)
 }
 
 /// Runs the whole pipeline on a validated scenario.
@@ -392,6 +402,20 @@ pub fn plan(
     opts: &PlanOptions,
     observer: &mut dyn FnMut(PlanEvent) -> bool,
 ) -> Result<PlanResult, PlanError> {
+    plan_until(s, deployer, opts, observer, &|| false)
+}
+
+/// [`plan`], asking `stop` inside the stages that emit no event for long: between Stage One's
+/// local-search iterations and before every A* leg (the observer is asked at every event, and
+/// the deployers emit one per step). When either says stop, the plan ends with
+/// [`PlanError::Cancelled`]; until then the result is [`plan`]'s.
+pub fn plan_until(
+    s: &Scenario,
+    deployer: &dyn Deployer,
+    opts: &PlanOptions,
+    observer: &mut dyn FnMut(PlanEvent) -> bool,
+    stop: &dyn Fn() -> bool,
+) -> Result<PlanResult, PlanError> {
     let clock = Clock::new();
     let mut timings = Timings::default();
     let ch = Channel::new(s);
@@ -400,7 +424,7 @@ pub fn plan(
     // Stage One.
     let t0 = clock.ms();
     let mut reserve = opts.energy_reserve.clamp(0.0, 0.9);
-    let one = stage_one(s, opts, reserve)?;
+    let one = stage_one(s, opts, reserve, stop)?;
     timings.stage_one = clock.ms() - t0;
     if !observer(PlanEvent::StageOne {
         routes: one.routes.iter().map(|r| ids(r)).collect(),
@@ -468,11 +492,8 @@ pub fn plan(
     // A* and the simulation, with bounded re-plans of Stage One.
     let mut planner =
         RoutePlanner::with_sources(s, field.channel().clone(), field.sources().to_vec());
-    let mut best = (
-        one,
-        route_and_fly(s, field.channel(), &mut planner, &[], &clock),
-    );
-    best.1 = route_and_fly(s, field.channel(), &mut planner, &best.0.routes, &clock);
+    let flown = route_and_fly(s, field.channel(), &mut planner, &one.routes, &clock, stop)?;
+    let mut best = (one, flown);
     timings.astar += best.1.astar_ms;
     timings.simulate += best.1.simulate_ms;
     for _ in 0..opts.max_replans.min(MAX_REPLANS_LIMIT) {
@@ -500,9 +521,16 @@ pub fn plan(
         }
         reserve = next;
         let t0 = clock.ms();
-        let again = stage_one(s, opts, reserve)?;
+        let again = stage_one(s, opts, reserve, stop)?;
         timings.stage_one += clock.ms() - t0;
-        let flown = route_and_fly(s, field.channel(), &mut planner, &again.routes, &clock);
+        let flown = route_and_fly(
+            s,
+            field.channel(),
+            &mut planner,
+            &again.routes,
+            &clock,
+            stop,
+        )?;
         timings.astar += flown.astar_ms;
         timings.simulate += flown.simulate_ms;
         let key = |f: &Flown| {

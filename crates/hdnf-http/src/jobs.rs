@@ -670,14 +670,23 @@ impl Jobs {
                 || live.cancel.load(Ordering::SeqCst)
                 || self.inner.abort.load(Ordering::SeqCst))
         };
+        // Asked inside the long stages too (Stage One's search, every A* leg), so that a time
+        // limit or a cancel stops a plan within about a second whatever stage it is in.
+        let stop = || {
+            Instant::now() > deadline
+                || live.cancel.load(Ordering::SeqCst)
+                || self.inner.abort.load(Ordering::SeqCst)
+        };
         let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            plan::plan(
+            plan::plan_until(
                 &req.scenario,
                 dep.as_ref(),
                 &req.options.plan_options(),
                 &mut observer,
+                &stop,
             )
         }));
+        let timed_out = timed_out || Instant::now() > deadline;
         match outcome {
             Ok(Ok(result)) => match serde_json::to_vec(&result) {
                 Ok(bytes) => {

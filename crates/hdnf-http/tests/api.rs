@@ -1170,3 +1170,44 @@ async fn a_loopback_service_answers_only_its_own_host_names_and_allowed_origins(
         hdnf_http::Access::default_for("0.0.0.0".parse().unwrap()).host_allowed("planner.example")
     );
 }
+
+/// A plan at the input limits (200 tasks, 64 stations, 50 UAVs, a 200 × 200 lattice over
+/// 10 km; about 24 s unlimited) with a 2 s limit stops within 1 s of it, although Stage One's
+/// search and the A* emit no event for seconds: the worker's stop probe is asked inside them.
+#[test]
+fn a_plan_at_the_input_limits_stops_within_a_second_of_its_time_limit() {
+    let mut s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec {
+        area_m: 10_000.0,
+        tasks: 200,
+        max_bs: 64,
+        seed: 3,
+    });
+    s.sampling.grid_k = 200;
+    s.fleet.uavs = 50;
+    let jobs = Jobs::start(
+        Store::open(&data_dir()).unwrap(),
+        Config {
+            workers: 1,
+            max_queue: 2,
+            job_timeout: Duration::from_secs(2),
+            keep_finished: None,
+        },
+    )
+    .unwrap();
+    let req: hdnf_http::model::PlanRequest =
+        serde_json::from_value(json!({"scenario": s})).unwrap();
+    let id = jobs.submit(req).unwrap().id;
+    wait_terminal(&jobs, &id);
+    let v = jobs.view(&id).unwrap();
+    assert_eq!(v.status, hdnf_http::store::JobStatus::Cancelled);
+    assert!(
+        v.error.as_deref().is_some_and(|e| e.contains("time limit")),
+        "{v:?}"
+    );
+    let ran_s = v.finished_at.unwrap() - v.started_at.unwrap();
+    assert!(
+        ran_s < 3.0,
+        "a 2 s limit stopped the plan after {ran_s:.3} s"
+    );
+    jobs.shutdown(Duration::from_millis(0));
+}

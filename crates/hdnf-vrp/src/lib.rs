@@ -202,6 +202,9 @@ pub enum SolveError {
     /// more customers or vehicles than [`MAX_CUSTOMERS`] and [`MAX_VEHICLES`].
     #[error("invalid instance: {0}")]
     InvalidInstance(String),
+    /// [`solve_until`]'s stop probe answered true.
+    #[error("stopped")]
+    Stopped,
 }
 
 /// Most customers [`solve`] accepts: it keeps an `n × n` distance matrix (O(n²) memory).
@@ -335,6 +338,17 @@ fn validate(inst: &Instance) -> Result<(), SolveError> {
 /// assert!((sol.distance - 60.0).abs() < 1e-9);
 /// ```
 pub fn solve(inst: &Instance, opts: &Options) -> Result<Solution, SolveError> {
+    solve_until(inst, opts, &|| false)
+}
+
+/// [`solve`], asking `stop` between local-search iterations (every few milliseconds): when it
+/// answers true the solve ends with [`SolveError::Stopped`]. Until then, the same solution as
+/// [`solve`].
+pub fn solve_until(
+    inst: &Instance,
+    opts: &Options,
+    stop: &dyn Fn() -> bool,
+) -> Result<Solution, SolveError> {
     validate(inst)?;
     let n = inst.customers.len();
     let all: Vec<usize> = (0..n).collect();
@@ -353,7 +367,8 @@ pub fn solve(inst: &Instance, opts: &Options) -> Result<Solution, SolveError> {
     let (routes, unassigned) = if opts.local_search {
         let pending = built.unassigned.iter().map(|&(c, _)| c).collect();
         let (routes, left) =
-            search::improve(&pb, built.routes, pending, opts.iterations, opts.seed);
+            search::improve(&pb, built.routes, pending, opts.iterations, opts.seed, stop)
+                .ok_or(SolveError::Stopped)?;
         // Classify what is left against the final routes (and place anything that now fits).
         let mut routes = routes;
         let mut unassigned = Vec::new();

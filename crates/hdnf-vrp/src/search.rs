@@ -139,10 +139,11 @@ pub(crate) fn improve(
     unassigned: Vec<usize>,
     iterations: usize,
     seed: u64,
-) -> (Vec<Route>, Vec<usize>) {
+    stop: &dyn Fn() -> bool,
+) -> Option<(Vec<Route>, Vec<usize>)> {
     let n = pb.nn - 1;
     if n == 0 || routes.is_empty() || iterations == 0 {
-        return (routes, unassigned);
+        return Some((routes, unassigned));
     }
     let mut route_of = vec![NONE; pb.nn];
     for (r, route) in routes.iter().enumerate() {
@@ -197,6 +198,9 @@ pub(crate) fn improve(
     let tf = TF_REL * scale;
 
     for it in 0..iterations {
+        if it % STOP_EVERY == 0 && stop() {
+            return None;
+        }
         let temp = t0 * (tf / t0).powf(it as f64 / iterations as f64);
         s.journal.begin(&cur);
         let cur_unassigned = cur.unassigned.len();
@@ -225,8 +229,12 @@ pub(crate) fn improve(
             s.journal.rollback(&mut cur);
         }
     }
-    (best_routes, best_unassigned)
+    Some((best_routes, best_unassigned))
 }
+
+/// The local search asks its stop probe every this many iterations (each takes microseconds
+/// to about a millisecond at 200 customers).
+const STOP_EVERY: usize = 32;
 
 impl Search<'_> {
     fn ruin(&mut self, st: &mut State) {

@@ -42,3 +42,57 @@ fn every_event_a_plan_emits_is_named_by_its_stage_tag() {
     // Every name, first seen in NAMES' order.
     assert_eq!(seen, super::PlanEvent::NAMES);
 }
+
+/// The stop probe ends a plan inside the stages that emit no event for long: Stage One's
+/// local search, and the A* legs (after pruning, before the first trajectory).
+#[test]
+fn the_stop_probe_ends_a_plan_in_stage_one_and_in_the_astar() {
+    use super::{PlanError, PlanOptions, example_scenario, plan, plan_until};
+    use std::cell::{Cell, RefCell};
+    let s = example_scenario();
+    let dep = crate::deploy::builtin("greedy3d").expect("built in");
+    let opts = PlanOptions::default();
+    // Stop at once: Stage One never reports.
+    let seen = RefCell::new(Vec::new());
+    let r = plan_until(
+        &s,
+        dep.as_ref(),
+        &opts,
+        &mut |e| {
+            seen.borrow_mut().push(e.name());
+            true
+        },
+        &|| true,
+    );
+    assert!(matches!(r, Err(PlanError::Cancelled)), "{r:?}");
+    assert!(seen.borrow().is_empty(), "{:?}", seen.borrow());
+    // Stop once the stations are pruned: no trajectory is reported.
+    let pruned = Cell::new(false);
+    let asked = Cell::new(0usize);
+    let seen = RefCell::new(Vec::new());
+    let r = plan_until(
+        &s,
+        dep.as_ref(),
+        &opts,
+        &mut |e| {
+            if e.name() == "pruned" {
+                pruned.set(true);
+            }
+            seen.borrow_mut().push(e.name());
+            true
+        },
+        &|| {
+            asked.set(asked.get() + 1);
+            pruned.get()
+        },
+    );
+    assert!(matches!(r, Err(PlanError::Cancelled)), "{r:?}");
+    let seen = seen.into_inner();
+    assert_eq!(seen.last(), Some(&"pruned"), "{seen:?}");
+    assert!(asked.get() > 1, "asked in Stage One too");
+    // A probe that never stops gives `plan`'s result.
+    let a = plan(&s, dep.as_ref(), &opts, &mut |_| true).unwrap();
+    let b = plan_until(&s, dep.as_ref(), &opts, &mut |_| true, &|| false).unwrap();
+    assert_eq!(a.uavs, b.uavs);
+    assert_eq!(a.deployment, b.deployment);
+}

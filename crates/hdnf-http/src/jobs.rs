@@ -68,6 +68,10 @@ impl Default for Config {
     }
 }
 
+/// A job found running at start (the process died while it ran) after this many runs fails
+/// for good instead of being queued again: a job that kills the process is not a crash loop.
+pub const MAX_ATTEMPTS: u32 = 3;
+
 /// The most jobs on one page of [`Jobs::list`].
 pub const MAX_LIST: usize = 200;
 
@@ -186,6 +190,17 @@ impl Jobs {
         });
         let jobs = Jobs { inner };
         for mut rec in unfinished {
+            if rec.status == JobStatus::Running && rec.attempts >= MAX_ATTEMPTS {
+                // The process died during each of its runs: a poison job, not run again.
+                let why = format!(
+                    "the service stopped unexpectedly during each of this job's {} runs; it is not run again",
+                    rec.attempts
+                );
+                tracing::error!(job = %rec.id, attempts = rec.attempts, "poison job failed for good");
+                let live = jobs.new_live(rec);
+                jobs.finish(&live, JobStatus::Failed, None, Some(why));
+                continue;
+            }
             rec.status = JobStatus::Queued;
             rec.started_at = None;
             jobs.inner
@@ -275,6 +290,7 @@ impl Jobs {
             finished_at: None,
             request: req,
             error: None,
+            attempts: 0,
         };
         self.inner
             .store
@@ -464,6 +480,7 @@ impl Jobs {
             .map(|rec| JobSummary {
                 links: JobLinks::of(&rec.id),
                 deployer: rec.request.options.deployer.clone(),
+                attempts: rec.attempts,
                 id: rec.id,
                 seq: rec.seq,
                 status: rec.status,
@@ -636,6 +653,7 @@ impl Jobs {
             let mut rec = lock(&live.rec);
             rec.status = JobStatus::Running;
             rec.started_at = Some(now_s());
+            rec.attempts += 1;
             if let Err(e) = self.inner.store.put_job(&rec) {
                 tracing::error!(job = id, error = %e, "cannot mark the job running");
             }

@@ -138,6 +138,8 @@ pub struct JobSummary {
     pub status: JobStatus,
     /// The deployer asked for.
     pub deployer: String,
+    /// How many times a worker started it.
+    pub attempts: u32,
     /// Unix time of submission, s.
     pub submitted_at: f64,
     /// Unix time the run started, s.

@@ -68,6 +68,9 @@ pub struct JobRecord {
     pub request: PlanRequest,
     /// Why it failed or was cancelled.
     pub error: Option<String>,
+    /// How many times a worker started it (0 in a store written before the counter existed).
+    #[serde(default)]
+    pub attempts: u32,
 }
 
 /// A store failure.

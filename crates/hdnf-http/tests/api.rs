@@ -1211,3 +1211,67 @@ fn a_plan_at_the_input_limits_stops_within_a_second_of_its_time_limit() {
     );
     jobs.shutdown(Duration::from_millis(0));
 }
+
+/// A job found running at start is queued again, unless it has run `MAX_ATTEMPTS` times
+/// already: then the process died during each run, and it fails for good (no crash loop).
+#[test]
+fn a_job_that_took_the_process_down_every_time_fails_for_good() {
+    use hdnf_http::store::{JobRecord, JobStatus};
+    let dir = data_dir();
+    let req: hdnf_http::model::PlanRequest =
+        serde_json::from_value(json!({"scenario": scenario()})).unwrap();
+    let record = |id: &str, seq: u64, attempts: u32| JobRecord {
+        id: id.into(),
+        seq,
+        status: JobStatus::Running,
+        submitted_at: 1.0,
+        started_at: Some(2.0),
+        finished_at: None,
+        request: req.clone(),
+        error: None,
+        attempts,
+    };
+    {
+        // As a process that died while both ran leaves them.
+        let store = Store::open(&dir).unwrap();
+        store
+            .put_job(&record("poison", 1, hdnf_http::jobs::MAX_ATTEMPTS))
+            .unwrap();
+        store.put_job(&record("unlucky", 2, 1)).unwrap();
+    }
+    let jobs = Jobs::start(
+        Store::open(&dir).unwrap(),
+        Config {
+            workers: 1,
+            max_queue: 4,
+            job_timeout: Duration::from_secs(60),
+            keep_finished: None,
+        },
+    )
+    .unwrap();
+    let v = jobs.view("poison").unwrap();
+    assert_eq!(v.status, JobStatus::Failed);
+    assert!(
+        v.error
+            .as_deref()
+            .is_some_and(|e| e.contains("each of this job's 3 runs")),
+        "{v:?}"
+    );
+    wait_terminal(&jobs, "unlucky");
+    assert_eq!(jobs.view("unlucky").unwrap().status, JobStatus::Done);
+    let page = jobs.list(None, 10).unwrap();
+    let attempts: Vec<(String, u32)> = page
+        .jobs
+        .iter()
+        .map(|j| (j.id.clone(), j.attempts))
+        .collect();
+    assert_eq!(
+        attempts,
+        [("unlucky".to_string(), 2), ("poison".to_string(), 3)]
+    );
+    assert!(
+        jobs.metrics_text()
+            .contains("hdnf_jobs_finished_total{outcome=\"failed\"} 1")
+    );
+    jobs.shutdown(Duration::from_millis(0));
+}

@@ -430,11 +430,9 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 };
             }
             for o in &cors_origins {
+                // An origin is sent back as a header value: visible ASCII only.
                 let ok = (o.starts_with("http://") || o.starts_with("https://"))
-                    && !o
-                        .trim_end_matches('/')
-                        .contains(|c: char| c.is_whitespace())
-                    && axum_header_ok(o);
+                    && o.bytes().all(|b| b.is_ascii_graphic());
                 if !ok {
                     return Err(CliError::Input(format!(
                         "--cors-origin: {o:?} is not an origin (scheme://host[:port])"
@@ -538,9 +536,4 @@ fn default_static_dir() -> PathBuf {
         return here;
     }
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../static")
-}
-
-/// Whether `o` can be a header value (what CORS sends back).
-fn axum_header_ok(o: &str) -> bool {
-    o.bytes().all(|b| (0x21..0x7f).contains(&b))
 }

@@ -22,6 +22,11 @@ fn free_port() -> u16 {
 }
 
 fn start(addr: SocketAddr, data: &std::path::Path) -> Child {
+    serve(addr, data, &["--workers", "2"], Stdio::null())
+}
+
+/// `hdnf serve` on `addr` and `data`, with `extra` flags and its log to `stderr`.
+fn serve(addr: SocketAddr, data: &std::path::Path, extra: &[&str], stderr: Stdio) -> Child {
     Command::new(env!("CARGO_BIN_EXE_hdnf"))
         .args([
             "serve",
@@ -29,11 +34,10 @@ fn start(addr: SocketAddr, data: &std::path::Path) -> Child {
             &addr.to_string(),
             "--data",
             data.to_str().unwrap(),
-            "--workers",
-            "2",
         ])
+        .args(extra)
         .stdout(Stdio::null())
-        .stderr(Stdio::null())
+        .stderr(stderr)
         .spawn()
         .expect("start hdnf serve")
 }
@@ -231,19 +235,12 @@ async fn json_logs_are_one_object_per_line() {
     let addr: SocketAddr = format!("127.0.0.1:{}", free_port()).parse().unwrap();
     let data = std::env::temp_dir().join(format!("hdnf-json-logs-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&data);
-    let child = Command::new(env!("CARGO_BIN_EXE_hdnf"))
-        .args([
-            "serve",
-            "--addr",
-            &addr.to_string(),
-            "--data",
-            data.to_str().unwrap(),
-        ])
-        .args(["--workers", "1", "--log-format", "json"])
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("start hdnf serve");
+    let child = serve(
+        addr,
+        &data,
+        &["--workers", "1", "--log-format", "json"],
+        Stdio::piped(),
+    );
     wait_up(addr).await;
     let (status, _, _) = http(addr, "GET", "/readyz", None).await.unwrap();
     assert_eq!(status, 200);

@@ -353,15 +353,6 @@ pub(crate) async fn recording(
     Ok(([(header::CONTENT_TYPE, "application/octet-stream")], bytes).into_response())
 }
 
-/// The deployment snapshots of a job's events.
-pub fn deploy_snapshots(events: &[Arc<JobEvent>]) -> Vec<Vec<[f64; 3]>> {
-    events
-        .iter()
-        .filter(|e| e.event == "deploy_snapshot")
-        .filter_map(|e| serde_json::from_value::<Vec<[f64; 3]>>(e.data.get("bs")?.clone()).ok())
-        .collect()
-}
-
 fn is_terminal(e: &JobEvent) -> bool {
     crate::jobs::is_terminal(&e.event)
 }

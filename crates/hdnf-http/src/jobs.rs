@@ -499,11 +499,7 @@ impl Jobs {
         let status = self.view(id)?.status;
         if !status.is_terminal() {
             return Err(JobError::Conflict(format!(
-                "job {id} is {}; cancel it first",
-                serde_json::to_value(status)
-                    .ok()
-                    .and_then(|v| v.as_str().map(str::to_string))
-                    .unwrap_or_default()
+                "job {id} is still queued or running; cancel it first"
             )));
         }
         lock(&self.inner.live).remove(id);
@@ -558,7 +554,7 @@ impl Jobs {
             .map_err(|e| JobError::Store(format!("the stored result: {e}")))?;
         let snapshots = self
             .subscribe(id)
-            .map(|s| crate::api::deploy_snapshots(&s.past))
+            .map(|s| crate::recording::deploy_snapshots(&s.past))
             .unwrap_or_default();
         let rrd = crate::recording::record(&req.scenario, &result, &snapshots)
             .map_err(|e| JobError::Store(format!("recording: {e}")))?;

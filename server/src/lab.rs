@@ -60,7 +60,7 @@ pub struct CompareArgs {
     #[arg(long, default_value = "0..9")]
     seeds: Seeds,
     /// Deployers, comma-separated (names, or paths to `.onnx` policies).
-    #[arg(long, value_delimiter = ',', default_value = "grid,greedy3d")]
+    #[arg(long, value_delimiter = ',', default_value = "grid,greedy3d,mincover")]
     deployers: Vec<String>,
     /// Interference modes, comma-separated (`orthogonal`, `co_channel`).
     #[arg(long, value_delimiter = ',', default_value = "orthogonal,co_channel")]

@@ -273,7 +273,8 @@ fn learned_deployers_are_listed_and_plan() {
     let (code, out, err) = hdnf(&["deployers"]);
     assert_eq!(code, 0, "{err}");
     for name in [
-        "greedy3d\tbuiltin (default)",
+        "mincover\tbuiltin (default)",
+        "greedy3d\tbuiltin",
         "grid\tbuiltin",
         "depot_lattice\tbuiltin",
         "hdnf\tpolicy",

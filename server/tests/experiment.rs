@@ -108,7 +108,7 @@ fn scaling_seed_0_matches_the_committed_csv() {
         .into_iter()
         .filter(|r| r["seed"] == "0")
         .collect();
-    assert_eq!(got.len(), 70, "5 areas × 7 schemes × 2 C2 models");
+    assert_eq!(got.len(), 80, "5 areas × 8 schemes × 2 C2 models");
     assert_eq!(got.len(), want.len());
     let key = |r: &HashMap<String, String>| {
         (
@@ -203,7 +203,7 @@ fn heatmaps_seed_0_match_the_committed_csv() {
     assert_eq!(code, 0, "{err}");
     let got = rows(&out.join("heatmaps.csv"));
     let want = rows(&repo().join("docs/results/heatmaps/heatmaps.csv"));
-    assert_eq!(got.len(), 2 * 2 * 7, "2 areas × 2 C2 models × 7 schemes");
+    assert_eq!(got.len(), 2 * 2 * 8, "2 areas × 2 C2 models × 8 schemes");
     assert_eq!(got.len(), want.len());
     for (g, w) in got.iter().zip(&want) {
         for (col, tol) in [
@@ -309,7 +309,7 @@ fn bad_experiment_input_exits_2() {
     }
 }
 
-/// `docs/compare.csv` and `scaling.csv` share the runs of `grid` and `greedy3d` under
+/// `docs/compare.csv` and `scaling.csv` share the runs of `grid`, `greedy3d` and `mincover` under
 /// orthogonal interference and end-to-end C2: they must agree there, and seed 0 of
 /// `hdnf compare` must reproduce `docs/compare.csv` (the timing column aside).
 #[test]
@@ -346,7 +346,7 @@ fn compare_csv_matches_scaling_and_a_fresh_run() {
             );
         }
     }
-    assert_eq!(shared, 100, "5 areas × 10 seeds × 2 deployers");
+    assert_eq!(shared, 150, "5 areas × 10 seeds × 3 deployers");
     let out = out_dir("compare");
     std::fs::create_dir_all(&out).unwrap();
     let csv = out.join("compare.csv");
@@ -356,8 +356,8 @@ fn compare_csv_matches_scaling_and_a_fresh_run() {
     let want: Vec<_> = compare.into_iter().filter(|r| r["seed"] == "0").collect();
     assert_eq!(
         got.len(),
-        20,
-        "5 areas × 2 deployers × 2 interference modes"
+        30,
+        "5 areas × 3 deployers × 2 interference modes"
     );
     assert_eq!(got.len(), want.len());
     for (mut g, mut w) in got.into_iter().zip(want) {

@@ -51,7 +51,7 @@ export class PlannerOptions {
     try {
       this.list = await fetchDeployers();
     } catch (e) {
-      this.list = [{ name: 'greedy3d', kind: 'builtin', default: true, uses_all_stations: false }];
+      this.list = [{ name: 'mincover', kind: 'builtin', default: true, uses_all_stations: false }];
       console.warn('deployers:', e);
     }
     const sel = $<HTMLSelectElement>('deployer-select');

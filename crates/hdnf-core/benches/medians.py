@@ -3,11 +3,13 @@
 
 Run from the workspace root after `cargo bench -p hdnf-core`:
     python3 crates/hdnf-core/benches/medians.py
+(the criterion folder is under $CARGO_TARGET_DIR when that is set, else under target/)
 """
 import json
+import os
 import pathlib
 
-root = pathlib.Path("target/criterion")
+root = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", "target")) / "criterion"
 groups = ["plan_5000m_35bs", "plan_3000m_15bs", "evaluate", "route_memo_5000m_35bs"]
 for g in groups:
     for est in sorted((root / g).glob("**/new/estimates.json")):

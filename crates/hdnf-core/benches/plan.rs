@@ -1,11 +1,12 @@
-//! A whole `hdnf_core::plan::plan` with the default deployer and options: Stage One, greedy3d
+//! A whole `hdnf_core::plan::plan` with the default deployer and options: Stage One, mincover
 //! deployment, pruning, A* for every UAV (with the bounded Stage One re-plans), the mission
 //! simulation and the link-level metrics.
 //!
-//! Groups `plan_5000m_35bs` (the acceptance case: a median under 1 s) and `plan_3000m_15bs`
-//! (reference), 30 tasks each, one bench id per generator seed. The scenario is generated
-//! outside the timed closure (the CLI parses or generates it before planning too); everything
-//! `plan` does is inside it.
+//! Groups `plan_5000m_35bs` (the acceptance case) and `plan_3000m_15bs` (reference), 30 tasks
+//! each, one bench id per deployer and generator seed: the default (`mincover`) and, as the
+//! obvious alternative in the same run, `greedy3d`. The scenario is generated outside the timed
+//! closure (the CLI parses or generates it before planning too); everything `plan` does is
+//! inside it.
 //!
 //! `cargo bench -p hdnf-core --bench plan`
 
@@ -19,18 +20,22 @@ mod common;
 const SEEDS: [u64; 3] = [0, 1, 2];
 
 fn bench(c: &mut Criterion) {
-    let deployer = common::default_deployer();
+    let default = common::default_deployer();
+    let greedy = hdnf_core::deploy::builtin("greedy3d").expect("greedy3d is built in");
     for (name, make) in [
         ("plan_5000m_35bs", common::scenario_5000 as fn(u64) -> _),
         ("plan_3000m_15bs", common::scenario_3000 as fn(u64) -> _),
     ] {
         let mut g = c.benchmark_group(name);
         g.sampling_mode(SamplingMode::Flat);
-        for seed in SEEDS {
-            let s = make(seed);
-            g.bench_with_input(BenchmarkId::new("seed", seed), &s, |b, s| {
-                b.iter(|| common::run_plan(black_box(s), black_box(&*deployer)))
-            });
+        for deployer in [&default, &greedy] {
+            for seed in SEEDS {
+                let s = make(seed);
+                let id = BenchmarkId::new(deployer.name(), seed);
+                g.bench_with_input(id, &s, |b, s| {
+                    b.iter(|| common::run_plan(black_box(s), black_box(&**deployer)))
+                });
+            }
         }
         g.finish();
     }

@@ -252,24 +252,40 @@ impl Channel {
 /// The largest horizontal distance at which a station anywhere in `ecsn.alt_m` can give a point
 /// at any height in `[0, h_max]` an SINR of at least Γ_ctrl without interference, m.
 pub fn cover_radius_m(s: &Scenario, ch: &Channel) -> f64 {
-    let max_loss_db = 10.0 * libm::log10(ch.tx_w / (ch.noise_w * db_to_lin(s.radio.ctrl_sinr_db)));
+    let max_loss_db = ch.max_loss_db(s.radio.ctrl_sinr_db);
     let top = s.ecsn.alt_m[1].max(s.fleet.cruise_alt_m);
     let mut best = 0.0f64;
     let mut dz = 0.0;
     while dz <= top {
+        best = best.max(ch.horizontal_reach_m(dz, max_loss_db));
+        dz += 5.0;
+    }
+    best * 1.02 + 1.0
+}
+
+impl Channel {
+    /// The largest path loss at which a source still gives `S ≥ threshold_db` over the noise
+    /// alone, dB.
+    pub fn max_loss_db(&self, threshold_db: f64) -> f64 {
+        10.0 * libm::log10(self.tx_w / (self.noise_w * db_to_lin(threshold_db)))
+    }
+
+    /// The horizontal distance at which the mean path loss at a height difference `dz_m`
+    /// reaches `max_loss_db`, m (bisection to well under a millimetre; up to 1000 km). The loss
+    /// grows with the distance when [`Channel::power_falls_with_distance`], so every point
+    /// nearer loses less.
+    pub fn horizontal_reach_m(&self, dz_m: f64, max_loss_db: f64) -> f64 {
         let (mut lo, mut hi) = (0.0f64, 1e6f64);
         for _ in 0..60 {
             let mid = 0.5 * (lo + hi);
-            if ch.path_loss_db_dist((mid * mid + dz * dz).sqrt(), dz) <= max_loss_db {
+            if self.path_loss_db_dist((mid * mid + dz_m * dz_m).sqrt(), dz_m) <= max_loss_db {
                 lo = mid
             } else {
                 hi = mid
             }
         }
-        best = best.max(lo);
-        dz += 5.0;
+        lo
     }
-    best * 1.02 + 1.0
 }
 
 #[cfg(test)]

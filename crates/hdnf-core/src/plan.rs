@@ -383,6 +383,20 @@ fn completed(uavs: &[UavOut]) -> usize {
     uavs.iter().map(|u| u.completed.len()).sum()
 }
 
+/// The routes a result flew, as task indices into `s.tasks` in visit order, one per UAV (the
+/// result names tasks by id; an id not in `s` is skipped).
+pub fn task_indices(s: &Scenario, r: &PlanResult) -> Vec<Vec<usize>> {
+    r.uavs
+        .iter()
+        .map(|u| {
+            u.tasks
+                .iter()
+                .filter_map(|id| s.tasks.iter().position(|t| t.id == *id))
+                .collect()
+        })
+        .collect()
+}
+
 /// Stage One's routes as [`plan`] first computes them (task indices in visit order, one per
 /// UAV), for a deployer run outside the pipeline (the learned deployers' training).
 pub fn stage_one_routes(s: &Scenario, opts: &PlanOptions) -> Result<Vec<Vec<usize>>, PlanError> {

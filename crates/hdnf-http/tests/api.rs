@@ -182,7 +182,7 @@ async fn health_model_and_docs_routes() {
         d.as_array()
             .unwrap()
             .iter()
-            .any(|x| x["name"] == "greedy3d" && x["default"] == true)
+            .any(|x| x["name"] == "mincover" && x["default"] == true)
     );
     assert!(
         d.as_array()
@@ -920,7 +920,7 @@ async fn jobs_are_listed_newest_first_a_page_at_a_time_and_deleted() {
         .collect();
     assert_eq!(got, [ids[2].as_str(), ids[1].as_str()]);
     assert_eq!(page["jobs"][0]["status"], "done");
-    assert_eq!(page["jobs"][0]["deployer"], "greedy3d");
+    assert_eq!(page["jobs"][0]["deployer"], "mincover");
     let next = page["next"].as_str().expect("a next page").to_string();
     let (_, _, b) = get(&f.app, &next).await;
     let page = json_of(&b);

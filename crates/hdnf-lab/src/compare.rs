@@ -19,6 +19,9 @@ pub struct Row {
     pub success_rate: f64,
     pub outage_slots: usize,
     pub bs_count: usize,
+    /// The lower bound on the stations the plan's flown demand needs
+    /// ([`hdnf_core::deploy::routes_lower_bound`]).
+    pub lower_bound: usize,
     pub c_syn: f64,
     pub c_conn: f64,
     /// Mean arrival time of the completed tasks, s (none when no task was completed).
@@ -91,6 +94,13 @@ pub fn run(g: &Grid, resolve: Resolve<'_>, done: &(dyn Fn() + Sync)) -> Result<V
             let r = plan::plan(&s, dep.as_ref(), &g.options, &mut |_| true)
                 .map_err(|e| format!("{area_m} m seed {seed} {name}: {e}"))?;
             let m = &r.metrics;
+            let routes = plan::task_indices(&s, &r);
+            let lower_bound = hdnf_core::deploy::routes_lower_bound(
+                &s,
+                &hdnf_core::channel::Channel::new(&s),
+                &routes,
+            )
+            .value;
             Ok(Row {
                 area_m,
                 max_bs,
@@ -100,6 +110,7 @@ pub fn run(g: &Grid, resolve: Resolve<'_>, done: &(dyn Fn() + Sync)) -> Result<V
                 success_rate: m.success_rate,
                 outage_slots: m.outage_slots,
                 bs_count: m.bs_count,
+                lower_bound,
                 c_syn: m.c_syn,
                 c_conn: m.c_conn,
                 mean_delivery_s: m.mean_delivery_s,
@@ -152,9 +163,12 @@ pub fn markdown(rows: &[Row]) -> String {
             let _ = writeln!(out, "\n**Interference: `{name}`**\n");
             let _ = writeln!(
                 out,
-                "| area (m) | max_bs | deployer | runs | success rate | outage slots | BS count | c_syn | C_conn |"
+                "| area (m) | max_bs | deployer | runs | success rate | outage slots | BS count | lower bound | BS / bound | c_syn | C_conn |"
             );
-            let _ = writeln!(out, "|---:|---:|---|---:|---:|---:|---:|---:|---:|");
+            let _ = writeln!(
+                out,
+                "|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+            );
         }
         let sel: Vec<&Row> = rows
             .iter()
@@ -164,11 +178,13 @@ pub fn markdown(rows: &[Row]) -> String {
         let mean = |f: &dyn Fn(&Row) -> f64| sel.iter().map(|r| f(r)).sum::<f64>() / n;
         let _ = writeln!(
             out,
-            "| {area} | {max_bs} | {dep} | {} | {:.3} | {:.1} | {:.1} | {:.3} | {:.3} |",
+            "| {area} | {max_bs} | {dep} | {} | {:.3} | {:.1} | {:.1} | {:.1} | {:.2} | {:.3} | {:.3} |",
             sel.len(),
             mean(&|r| r.success_rate),
             mean(&|r| r.outage_slots as f64),
             mean(&|r| r.bs_count as f64),
+            mean(&|r| r.lower_bound as f64),
+            mean(&|r| r.bs_count as f64) / mean(&|r| r.lower_bound as f64).max(f64::MIN_POSITIVE),
             mean(&|r| r.c_syn),
             mean(&|r| r.c_conn),
         );
@@ -179,11 +195,11 @@ pub fn markdown(rows: &[Row]) -> String {
 /// Every run, as CSV.
 pub fn csv(rows: &[Row]) -> String {
     let mut out = String::from(
-        "area_m,max_bs,seed,deployer,interference,success_rate,outage_slots,bs_count,c_syn,c_conn,plan_ms\n",
+        "area_m,max_bs,seed,deployer,interference,success_rate,outage_slots,bs_count,lower_bound,c_syn,c_conn,plan_ms\n",
     );
     for r in rows {
         out.push_str(&format!(
-            "{},{},{},{},{},{:.6},{},{},{:.6},{:.6},{:.1}\n",
+            "{},{},{},{},{},{:.6},{},{},{},{:.6},{:.6},{:.1}\n",
             r.area_m,
             r.max_bs,
             r.seed,
@@ -192,6 +208,7 @@ pub fn csv(rows: &[Row]) -> String {
             r.success_rate,
             r.outage_slots,
             r.bs_count,
+            r.lower_bound,
             r.c_syn,
             r.c_conn,
             r.total_ms

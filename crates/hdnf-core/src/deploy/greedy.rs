@@ -104,32 +104,33 @@ impl Ctx<'_> {
     }
 }
 
-impl Greedy3d {
-    fn candidates(&self, s: &Scenario) -> Vec<[f64; 3]> {
-        let [w, h] = s.area_m;
-        let [lo, hi] = s.ecsn.alt_m;
-        let alts: Vec<f64> = if self.altitudes <= 1 || hi <= lo {
-            vec![0.5 * (lo + hi)]
-        } else {
-            (0..self.altitudes)
-                .map(|i| lo + (hi - lo) * i as f64 / (self.altitudes - 1) as f64)
-                .collect()
-        };
-        let side = self.side.max(1);
-        let mut xy = Vec::new();
-        for iy in 0..side {
-            for ix in 0..side {
-                xy.push([
-                    (ix as f64 + 0.5) * w / side as f64,
-                    (iy as f64 + 0.5) * h / side as f64,
-                ]);
-            }
-        }
-        xy.extend(s.tasks.iter().map(|t| t.pos_m));
-        xy.iter()
-            .flat_map(|p| alts.iter().map(move |&z| [p[0], p[1], z]))
+/// The candidate positions of the built-in optimisers: a `side × side` horizontal lattice over
+/// the area plus the point above every task, each at `altitudes` altitudes evenly spread over
+/// `ecsn.alt_m`.
+pub(super) fn candidates(s: &Scenario, side: usize, altitudes: usize) -> Vec<[f64; 3]> {
+    let [w, h] = s.area_m;
+    let [lo, hi] = s.ecsn.alt_m;
+    let alts: Vec<f64> = if altitudes <= 1 || hi <= lo {
+        vec![0.5 * (lo + hi)]
+    } else {
+        (0..altitudes)
+            .map(|i| lo + (hi - lo) * i as f64 / (altitudes - 1) as f64)
             .collect()
+    };
+    let side = side.max(1);
+    let mut xy = Vec::new();
+    for iy in 0..side {
+        for ix in 0..side {
+            xy.push([
+                (ix as f64 + 0.5) * w / side as f64,
+                (iy as f64 + 0.5) * h / side as f64,
+            ]);
+        }
     }
+    xy.extend(s.tasks.iter().map(|t| t.pos_m));
+    xy.iter()
+        .flat_map(|p| alts.iter().map(move |&z| [p[0], p[1], z]))
+        .collect()
 }
 
 impl Deployer for Greedy3d {
@@ -165,7 +166,7 @@ impl Deployer for Greedy3d {
             served.pmax[i] = w;
             served.ptot[i] = w;
         }
-        let cands = self.candidates(s);
+        let cands = candidates(s, self.side, self.altitudes);
         let lists: Vec<Vec<(u32, f64)>> = cands.iter().map(|&q| c.powers(q)).collect();
         let link = |a: [f64; 3], b: [f64; 3]| ch.rx_power_w(a, b) / ch.noise_w >= gamma_bh;
         let mut linkable: Vec<bool> = cands.iter().map(|&q| link(q, s.depot_m)).collect();

@@ -3,26 +3,30 @@
 //!
 //! Learned deployers (ONNX policies) live outside this crate and plug in through the same trait.
 
+mod bound;
 mod demand;
 mod greedy;
 mod grid;
+mod mincover;
 mod prune;
 
+pub use bound::{StationBound, reach_m, routes_lower_bound, station_lower_bound};
 pub use demand::{Demand, DemandSet};
 pub use greedy::Greedy3d;
 pub use grid::{
     DEPOT_LATTICE_PITCH_M, DepotLattice, Grid, depot_lattice_positions, grid_positions,
 };
+pub use mincover::{CoverProblem, FlownDemand, MinCover, flown_demand, link_radius_m, solve_cover};
 pub use prune::{PruneRule, Pruned, leg_samples, prune};
 
 use crate::channel::Channel;
 use crate::scenario::Scenario;
 
-/// The default deployer: the non-learned optimiser, always available.
-pub const DEFAULT_DEPLOYER: &str = "greedy3d";
+/// The default deployer: the non-learned minimum-station optimiser, always available.
+pub const DEFAULT_DEPLOYER: &str = "mincover";
 
 /// The deployers this crate provides.
-pub const BUILTIN: &[&str] = &["greedy3d", "grid", "depot_lattice"];
+pub const BUILTIN: &[&str] = &["mincover", "greedy3d", "grid", "depot_lattice"];
 
 /// What a deployer sees.
 pub struct DeployContext<'a> {
@@ -74,6 +78,7 @@ pub trait Deployer: Send + Sync {
 pub fn builtin(name: &str) -> Option<Box<dyn Deployer>> {
     match name {
         "greedy3d" => Some(Box::new(Greedy3d::default())),
+        "mincover" => Some(Box::new(MinCover::default())),
         "grid" => Some(Box::new(Grid)),
         "depot_lattice" => Some(Box::new(DepotLattice)),
         _ => None,

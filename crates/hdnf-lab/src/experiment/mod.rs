@@ -84,8 +84,8 @@ impl Name {
     }
 }
 
-/// The schemes every comparison runs, in the paper's order, then the non-learned optimiser.
-pub const SCHEMES: [&str; 7] = [
+/// The schemes every comparison runs, in the paper's order, then the non-learned optimisers.
+pub const SCHEMES: [&str; 8] = [
     "hdnf",
     "matd3_2d",
     "maddpg",
@@ -93,6 +93,7 @@ pub const SCHEMES: [&str; 7] = [
     "hdnf_no_per",
     "hdnf_no_backbone",
     "greedy3d",
+    "mincover",
 ];
 
 /// The area sides of the paper's five configurations (`generator::PAPER_CONFIGS`).

@@ -1,0 +1,934 @@
+//! `mincover`: few stations that give end-to-end C2 (SPEC §11) to what a plan flies.
+//!
+//! The demand is what the UAVs fly through ([`flown_demand`]): each task's column (the terminal
+//! sample and the vertical samples up to two layers above the lowest flight layer) and the legs
+//! of Stage One's routes at that layer. The nominal depot→task corridors of §5 are not flown, so
+//! they are not demand here. A point counts as covered when one C2 source gives it
+//! `S ≥ Γ_ctrl + margin`: the A* flies its lattice, up to half a pitch off a straight leg, and the
+//! simulation samples between lattice nodes, so a point exactly at `Γ_ctrl` is not enough
+//! (measured on the paper's five configurations, seeds 0–9: 1 dB gives no outage slot, 0.5 dB
+//! gives 0.2 a mission at 5000 m).
+//!
+//! 1. **Connected greedy cover** (the greedy for connected set cover). Candidates are
+//!    `greedy3d`'s: a horizontal lattice plus the points above every task, at several altitudes.
+//!    Each step looks, by breadth-first search over the candidates' backhaul links, at every
+//!    candidate with the number of stations `h` it takes to join it to the tree (itself and the
+//!    relays on the way; of the shortest ways, the one whose relays cover most), and adds the
+//!    path with the most newly covered points per station. Every station is joined to the depot
+//!    by construction.
+//! 2. **Removal.** Stations whose removal uncovers no point and cuts no other station off the
+//!    depot are dropped, least unique coverage first, until none can be.
+//! 3. **Swap.** A station moves to a candidate within two links when the move frees another
+//!    station to be dropped (two for one).
+//! 4. Growth, removal and swaps repeat while they cover more: a swap frees budget.
+//!
+//! When `max_bs` runs out before every task's column is covered, the cover starts again with the
+//! columns first (a task whose column has no C2 fails; the A* can fly around an uncovered leg),
+//! and if even that leaves a column uncovered, `mincover` deploys as `greedy3d` does. Under
+//! co-channel interference coverage depends on every station at once, so a cover cannot be
+//! counted point by point; `mincover` then deploys as `greedy3d` does too.
+
+use super::demand::{Demand, DemandSet};
+use super::greedy::candidates;
+use super::{DeployContext, DeployError, Deployer, Greedy3d, SnapshotFn};
+use crate::channel::{Channel, db_to_lin};
+use crate::scenario::{Interference, Scenario};
+
+/// The minimum-station deployer's settings.
+#[derive(Debug, Clone)]
+pub struct MinCover {
+    /// Candidate lattice: `side × side` horizontal positions.
+    pub side: usize,
+    /// Number of candidate altitudes, evenly spread over `ecsn.alt_m`.
+    pub altitudes: usize,
+    /// Rounds of the two-for-one swap search.
+    pub swap_rounds: usize,
+    /// Most rounds of growth, removal and swaps while they cover more.
+    pub cover_rounds: usize,
+    /// Margin over `Γ_ctrl` a demand point needs to count as covered, dB.
+    pub margin_db: f64,
+}
+
+impl Default for MinCover {
+    fn default() -> Self {
+        MinCover {
+            side: 24,
+            altitudes: 5,
+            swap_rounds: 4,
+            cover_rounds: 4,
+            margin_db: 1.0,
+        }
+    }
+}
+
+/// The covering problem of one scenario: which demand point each candidate covers, and which
+/// candidates link.
+pub struct CoverProblem {
+    /// Candidate positions, m.
+    pub cands: Vec<[f64; 3]>,
+    /// Demand points, m.
+    pub points: Vec<[f64; 3]>,
+    /// Per candidate, the demand points it covers (with the point's margin).
+    pub covers: Vec<Vec<u32>>,
+    /// Per demand point, whether the depot covers it.
+    pub depot_covers: Vec<bool>,
+    /// Per candidate, the candidates it has a backhaul link with.
+    pub links: Vec<Vec<u32>>,
+    /// Per candidate, whether it has a backhaul link with the depot.
+    pub depot_link: Vec<bool>,
+    /// Per demand point, the candidates that cover it.
+    pub covered_by: Vec<Vec<u32>>,
+}
+
+impl CoverProblem {
+    /// Builds the problem for `points` over `cands`, each point needing `Γ_ctrl` plus its margin
+    /// in `margins_db` (none where the slice is short). Orthogonal channels: a point's SINR is
+    /// the strongest source's power over the noise.
+    pub fn new(
+        s: &Scenario,
+        ch: &Channel,
+        cands: Vec<[f64; 3]>,
+        points: Vec<[f64; 3]>,
+        margins_db: &[f64],
+    ) -> Self {
+        let need_w: Vec<f64> = (0..points.len())
+            .map(|i| {
+                let m = margins_db.get(i).copied().unwrap_or(0.0);
+                db_to_lin(s.radio.ctrl_sinr_db + m) * ch.noise_w
+            })
+            .collect();
+        let g_bh = db_to_lin(s.radio.backhaul_sinr_db) * ch.noise_w;
+        let r_cov = crate::channel::cover_radius_m(s, ch);
+        let r_link = link_radius_m(s, ch);
+        let mut radii = Radii::new(ch);
+        let covers: Vec<Vec<u32>> = cands
+            .iter()
+            .map(|&q| {
+                (0..points.len() as u32)
+                    .filter(|&i| {
+                        let p = points[i as usize];
+                        let d2 = (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+                        d2 <= r_cov * r_cov && radii.reaches(q, p, d2, need_w[i as usize])
+                    })
+                    .collect()
+            })
+            .collect();
+        let depot_covers = points
+            .iter()
+            .zip(&need_w)
+            .map(|(&p, &w)| ch.rx_power_w(s.depot_m, p) >= w)
+            .collect();
+        let n = cands.len();
+        let mut links = vec![Vec::new(); n];
+        // Candidates sorted by x, so each one's partners within the link radius are a window.
+        let mut by_x: Vec<u32> = (0..n as u32).collect();
+        by_x.sort_by(|&a, &b| cands[a as usize][0].total_cmp(&cands[b as usize][0]));
+        for (ia, &a) in by_x.iter().enumerate() {
+            let qa = cands[a as usize];
+            for &b in &by_x[ia + 1..] {
+                let qb = cands[b as usize];
+                if qb[0] - qa[0] > r_link {
+                    break;
+                }
+                let d2 = (qa[0] - qb[0]).powi(2) + (qa[1] - qb[1]).powi(2);
+                if d2 <= r_link * r_link && radii.reaches(qa, qb, d2, g_bh) {
+                    links[a as usize].push(b);
+                    links[b as usize].push(a);
+                }
+            }
+        }
+        for l in &mut links {
+            l.sort_unstable();
+        }
+        let depot_link = cands
+            .iter()
+            .map(|&q| ch.rx_power_w(q, s.depot_m) >= g_bh)
+            .collect();
+        let mut covered_by = vec![Vec::new(); points.len()];
+        for (k, list) in covers.iter().enumerate() {
+            for &i in list {
+                covered_by[i as usize].push(k as u32);
+            }
+        }
+        CoverProblem {
+            covered_by,
+            cands,
+            points,
+            covers,
+            depot_covers,
+            links,
+            depot_link,
+        }
+    }
+
+    /// Per demand point, whether the depot or some candidate can cover it at all.
+    pub fn coverable(&self) -> Vec<bool> {
+        let mut c = self.depot_covers.clone();
+        for list in &self.covers {
+            for &i in list {
+                c[i as usize] = true;
+            }
+        }
+        c
+    }
+
+    /// The candidates of `set` that are joined to the depot through candidates of `set`, in
+    /// `set`'s order.
+    pub fn joined_part(&self, set: &[usize]) -> Vec<usize> {
+        let seen = self.reach(set);
+        set.iter()
+            .zip(seen)
+            .filter(|(_, s)| *s)
+            .map(|(&k, _)| k)
+            .collect()
+    }
+
+    /// Per member of `set`, whether it is joined to the depot through members of `set`.
+    fn reach(&self, set: &[usize]) -> Vec<bool> {
+        let mut seen: Vec<bool> = set.iter().map(|&k| self.depot_link[k]).collect();
+        let mut stack: Vec<usize> = (0..set.len()).filter(|&i| seen[i]).collect();
+        while let Some(i) = stack.pop() {
+            let links = &self.links[set[i]];
+            for j in 0..set.len() {
+                if !seen[j] && links.binary_search(&(set[j] as u32)).is_ok() {
+                    seen[j] = true;
+                    stack.push(j);
+                }
+            }
+        }
+        seen
+    }
+
+    /// True when every candidate of `set` is joined to the depot through candidates of `set`.
+    pub fn joined(&self, set: &[usize]) -> bool {
+        self.reach(set).into_iter().all(|s| s)
+    }
+
+    /// Per demand point, how many sources of `set` (and the depot) cover it.
+    pub fn counts(&self, set: &[usize]) -> Vec<u32> {
+        let mut c: Vec<u32> = self.depot_covers.iter().map(|&d| d as u32).collect();
+        for &k in set {
+            for &i in &self.covers[k] {
+                c[i as usize] += 1;
+            }
+        }
+        c
+    }
+}
+
+/// Whether a source reaches a point with a power: the received power falls with the horizontal
+/// distance at a fixed height difference (when [`Channel::power_falls_with_distance`]), so the
+/// answer is a radius per pair of heights and power, found once
+/// ([`Channel::horizontal_reach_m`]). Distances within a millimetre of a radius are evaluated
+/// exactly, so the answers are those of [`Channel::rx_power_w`].
+struct Radii<'a> {
+    ch: &'a Channel,
+    monotone: bool,
+    table: Vec<((u64, u64, u64), f64)>,
+}
+
+impl<'a> Radii<'a> {
+    fn new(ch: &'a Channel) -> Self {
+        Radii {
+            ch,
+            monotone: ch.power_falls_with_distance(),
+            table: Vec::new(),
+        }
+    }
+
+    fn reaches(&mut self, q: [f64; 3], p: [f64; 3], d2: f64, need_w: f64) -> bool {
+        if !self.monotone {
+            return self.ch.rx_power_w(q, p) >= need_w;
+        }
+        let key = (q[2].to_bits(), p[2].to_bits(), need_w.to_bits());
+        let r = match self.table.iter().find(|(k, _)| *k == key) {
+            Some(&(_, r)) => r,
+            None => {
+                let loss_db = 10.0 * libm::log10(self.ch.tx_w / need_w);
+                let r = self.ch.horizontal_reach_m(q[2] - p[2], loss_db);
+                self.table.push((key, r));
+                r
+            }
+        };
+        let d = d2.sqrt();
+        if d < r - 1e-3 {
+            true
+        } else if d > r + 1e-3 {
+            false
+        } else {
+            self.ch.rx_power_w(q, p) >= need_w
+        }
+    }
+}
+
+/// The longest horizontal distance over which two stations in `ecsn.alt_m` (or a station and
+/// the depot) can have a backhaul link, m, with a small margin: a cull radius.
+pub fn link_radius_m(s: &Scenario, ch: &Channel) -> f64 {
+    let max_loss_db = ch.max_loss_db(s.radio.backhaul_sinr_db);
+    let top = s.ecsn.alt_m[1].max(s.depot_m[2]) - s.ecsn.alt_m[0].min(s.depot_m[2]);
+    let mut best = 0.0f64;
+    let mut dz = 0.0;
+    while dz <= top + 5.0 {
+        best = best.max(ch.horizontal_reach_m(dz, max_loss_db));
+        dz += 5.0;
+    }
+    best * 1.02 + 1.0
+}
+
+/// The demand `mincover` serves: the task columns and Stage One's legs.
+#[derive(Debug, Clone, Default)]
+pub struct FlownDemand {
+    /// Positions, m.
+    pub points: Vec<[f64; 3]>,
+    /// True for a point of a task's column (terminal or vertical), false for a leg sample.
+    pub column: Vec<bool>,
+}
+
+/// The task columns (the terminal and vertical samples of SPEC §5) up to two lattice layers
+/// above the lowest flight layer, where the A* descends to a task, and the legs of `routes` (task
+/// indices in visit order, one per UAV) at that layer ([`DemandSet`]).
+pub fn flown_demand(s: &Scenario, routes: &[Vec<usize>]) -> FlownDemand {
+    let d = DemandSet::build(s, routes);
+    let top_m = super::demand::flight_layer_m(s) + 2.0 * s.sampling.dh_m;
+    let mut out = FlownDemand::default();
+    for (p, k) in d.points.iter().zip(&d.kind) {
+        let column = match k {
+            Some(Demand::Terminal) => true,
+            Some(Demand::Vertical) if p[2] <= top_m + 1e-9 => true,
+            Some(Demand::Route) => false,
+            _ => continue,
+        };
+        out.points.push(*p);
+        out.column.push(column);
+    }
+    out
+}
+
+/// The connected greedy cover, then removal and swaps: candidate indices of `p`, at most
+/// `max_bs`, every one joined to the depot. `snapshot` sees each intermediate deployment and
+/// may stop the search (then `None`).
+///
+/// ```
+/// use hdnf_core::channel::Channel;
+/// use hdnf_core::deploy::{CoverProblem, MinCover};
+/// use hdnf_core::plan::example_scenario;
+/// let s = example_scenario();
+/// let ch = Channel::new(&s);
+/// // The depot is at (200, 100, 0). A relay high up near it, one low over the point, and one
+/// // too far to link.
+/// let cands = vec![[700.0, 100.0, 200.0], [1400.0, 100.0, 30.0], [2200.0, 100.0, 200.0]];
+/// let points = vec![[1500.0, 100.0, 30.0]];
+/// let p = CoverProblem::new(&s, &ch, cands, points, &[0.0]);
+/// let set = MinCover::default().solve(&p, 15, &mut |_| true).unwrap();
+/// assert_eq!(set, vec![0, 1]);
+/// assert_eq!(p.counts(&set), vec![1]);
+/// ```
+pub fn solve_cover(
+    mc: &MinCover,
+    p: &CoverProblem,
+    max_bs: usize,
+    first: Option<&[bool]>,
+    snapshot: &mut dyn FnMut(&[usize]) -> bool,
+) -> Option<Vec<usize>> {
+    let coverable = p.coverable();
+    let mut count = p.counts(&[]);
+    let mut set: Vec<usize> = Vec::new();
+    if let Some(first) = first {
+        // The points that must be covered first, alone.
+        let active: Vec<bool> = coverable.iter().zip(first).map(|(c, f)| *c && *f).collect();
+        grow(p, &active, &mut set, &mut count, max_bs, snapshot)?;
+        remove_redundant(p, &mut set, &mut count);
+    }
+    // Grow, then drop and swap what the growth left redundant, and grow again into the budget
+    // that frees, while that covers more.
+    let uncovered = |count: &[u32]| {
+        coverable
+            .iter()
+            .zip(count)
+            .filter(|(c, n)| **c && **n == 0)
+            .count()
+    };
+    let mut last = usize::MAX;
+    for _ in 0..mc.cover_rounds.max(1) {
+        grow(p, &coverable, &mut set, &mut count, max_bs, snapshot)?;
+        remove_redundant(p, &mut set, &mut count);
+        for _ in 0..mc.swap_rounds {
+            if !swap_two_for_one(p, &mut set, &mut count) {
+                break;
+            }
+        }
+        if !snapshot(&set) {
+            return None;
+        }
+        let left = uncovered(&count);
+        if left == 0 || left >= last {
+            break;
+        }
+        last = left;
+    }
+    Some(set)
+}
+
+/// The connected greedy: adds, while demand is left uncovered and the budget allows, the path
+/// of stations (a candidate and the relays that join it to `set`) with the most newly covered
+/// points per station. `None` when `snapshot` says stop.
+fn grow(
+    p: &CoverProblem,
+    coverable: &[bool],
+    set: &mut Vec<usize>,
+    count: &mut [u32],
+    max_bs: usize,
+    snapshot: &mut dyn FnMut(&[usize]) -> bool,
+) -> Option<()> {
+    let n = p.cands.len();
+    let mut in_set = vec![false; n];
+    for &k in set.iter() {
+        in_set[k] = true;
+    }
+    let mut gain = vec![0u32; n];
+    let mut depth = vec![0u32; n];
+    let mut parent = vec![u32::MAX; n];
+    let mut path_gain = vec![0u64; n];
+    // The uncovered points each candidate covers, kept up to date as points are covered.
+    for k in 0..n {
+        gain[k] = if in_set[k] {
+            0
+        } else {
+            p.covers[k]
+                .iter()
+                .filter(|&&i| count[i as usize] == 0 && coverable[i as usize])
+                .count() as u32
+        };
+    }
+    loop {
+        let left = max_bs.saturating_sub(set.len());
+        if left == 0 {
+            return Some(());
+        }
+        if gain.iter().all(|&g| g == 0) {
+            return Some(());
+        }
+        // Breadth-first from the tree: depth 1 links to the depot or a station.
+        depth.iter_mut().for_each(|d| *d = 0);
+        parent.iter_mut().for_each(|x| *x = u32::MAX);
+        let mut frontier: Vec<usize> = Vec::new();
+        for k in 0..n {
+            if in_set[k] {
+                continue;
+            }
+            let linked = p.depot_link[k] || p.links[k].iter().any(|&j| in_set[j as usize]);
+            if linked {
+                depth[k] = 1;
+                path_gain[k] = gain[k] as u64;
+                frontier.push(k);
+            }
+        }
+        let mut best: Option<(u64, u32, usize)> = None;
+        let mut d = 1u32;
+        while !frontier.is_empty() && d as usize <= left {
+            for &k in &frontier {
+                if gain[k] > 0 {
+                    let better = match best {
+                        None => true,
+                        // Most gain per station: a/da > b/db, compared without division.
+                        Some((bg, bd, bk)) => {
+                            let (l, r) = (path_gain[k] * bd as u64, bg * d as u64);
+                            l > r || (l == r && (d < bd || (d == bd && k < bk)))
+                        }
+                    };
+                    if better {
+                        best = Some((path_gain[k], d, k));
+                    }
+                }
+            }
+            let mut next = Vec::new();
+            for &k in &frontier {
+                for &j in &p.links[k] {
+                    let j = j as usize;
+                    if in_set[j] {
+                        continue;
+                    }
+                    let via = path_gain[k] + gain[j] as u64;
+                    if depth[j] == 0 {
+                        depth[j] = d + 1;
+                        parent[j] = k as u32;
+                        path_gain[j] = via;
+                        next.push(j);
+                    } else if depth[j] == d + 1 && via > path_gain[j] {
+                        // Of the shortest ways there, the one that covers the most.
+                        parent[j] = k as u32;
+                        path_gain[j] = via;
+                    }
+                }
+            }
+            frontier = next;
+            d += 1;
+        }
+        let Some((_, _, k)) = best else {
+            return Some(());
+        };
+        let mut path = vec![k];
+        let mut at = k;
+        while parent[at] != u32::MAX {
+            at = parent[at] as usize;
+            path.push(at);
+        }
+        for &j in path.iter().rev() {
+            in_set[j] = true;
+            gain[j] = 0;
+            set.push(j);
+            for &i in &p.covers[j] {
+                let i = i as usize;
+                count[i] += 1;
+                if count[i] == 1 && coverable[i] {
+                    for &k in &p.covered_by[i] {
+                        if !in_set[k as usize] {
+                            gain[k as usize] -= 1;
+                        }
+                    }
+                }
+            }
+        }
+        if !snapshot(set) {
+            return None;
+        }
+    }
+}
+
+/// Drops the stations that cover no point alone and whose removal keeps the rest joined, least
+/// unique coverage first, until none can go. Returns true when one went.
+fn remove_redundant(p: &CoverProblem, set: &mut Vec<usize>, count: &mut [u32]) -> bool {
+    let mut any = false;
+    loop {
+        let mut order: Vec<(usize, usize)> = set
+            .iter()
+            .enumerate()
+            .map(|(pos, &k)| {
+                let unique = p.covers[k]
+                    .iter()
+                    .filter(|&&i| count[i as usize] == 1)
+                    .count();
+                (unique, pos)
+            })
+            .filter(|&(u, _)| u == 0)
+            .collect();
+        order.sort();
+        let mut removed = false;
+        for (_, pos) in order {
+            let k = set[pos];
+            if p.covers[k].iter().any(|&i| count[i as usize] == 1) {
+                continue;
+            }
+            let rest: Vec<usize> = set.iter().copied().filter(|&j| j != k).collect();
+            if p.joined(&rest) {
+                for &i in &p.covers[k] {
+                    count[i as usize] -= 1;
+                }
+                *set = rest;
+                removed = true;
+                any = true;
+                break;
+            }
+        }
+        if !removed {
+            return any;
+        }
+    }
+}
+
+/// For a graph over `adj` whose nodes `root_link` links to a root (the depot): whether every
+/// node is joined to the root, and per node whether removing it cuts another node off (an
+/// articulation point of the graph with the root). Tarjan's low links, from the root.
+fn cut_nodes(adj: &[Vec<bool>], root_link: &[bool]) -> (bool, Vec<bool>) {
+    let n = adj.len();
+    // Node n is the root.
+    let linked = |u: usize, v: usize| -> bool {
+        if u == n {
+            root_link[v]
+        } else if v == n {
+            root_link[u]
+        } else {
+            adj[u][v]
+        }
+    };
+    let mut disc = vec![0usize; n + 1];
+    let mut low = vec![0usize; n + 1];
+    let mut cut = vec![false; n + 1];
+    let mut time = 1;
+    // Iterative depth-first search: (node, parent, next neighbour to try).
+    let mut stack: Vec<(usize, usize, usize)> = vec![(n, usize::MAX, 0)];
+    disc[n] = time;
+    low[n] = time;
+    let mut root_children = 0;
+    while let Some(&mut (u, parent, ref mut next)) = stack.last_mut() {
+        if *next <= n {
+            let v = *next;
+            *next += 1;
+            if v == u || !linked(u, v) {
+                continue;
+            }
+            if disc[v] == 0 {
+                time += 1;
+                disc[v] = time;
+                low[v] = time;
+                if u == n {
+                    root_children += 1;
+                }
+                stack.push((v, u, 0));
+            } else if v != parent {
+                low[u] = low[u].min(disc[v]);
+            }
+        } else {
+            stack.pop();
+            if parent != usize::MAX {
+                low[parent] = low[parent].min(low[u]);
+                if parent != n && low[u] >= disc[parent] {
+                    cut[parent] = true;
+                }
+            }
+        }
+    }
+    let _ = root_children;
+    let all = disc[..n].iter().all(|&d| d > 0);
+    cut.truncate(n);
+    (all, cut)
+}
+
+/// One round of two-for-one moves: for each station `a`, a candidate `c` within two links of it
+/// that takes over what `a` alone covers and lets another station `b` go. Returns true when a
+/// station went.
+fn swap_two_for_one(p: &CoverProblem, set: &mut Vec<usize>, count: &mut [u32]) -> bool {
+    let n = p.cands.len();
+    let n_pts = p.points.len();
+    let mut any = false;
+    let mut pos = 0;
+    let mut in_a = vec![false; n_pts];
+    let mut in_c = vec![false; n_pts];
+    let mut mark = vec![false; n];
+    let link = |u: usize, v: usize| p.links[u].binary_search(&(v as u32)).is_ok();
+    while pos < set.len() {
+        let a = set[pos];
+        let m = set.len();
+        let mut in_set = vec![false; n];
+        for &k in set.iter() {
+            in_set[k] = true;
+        }
+        // The set's own links; `a`'s slot is taken by each `c` in turn.
+        let mut adj: Vec<Vec<bool>> = (0..m)
+            .map(|i| (0..m).map(|j| i != j && link(set[i], set[j])).collect())
+            .collect();
+        let mut root_link: Vec<bool> = set.iter().map(|&k| p.depot_link[k]).collect();
+        // What only `a` covers: `c` must cover it.
+        let unique_a: Vec<u32> = p.covers[a]
+            .iter()
+            .copied()
+            .filter(|&i| count[i as usize] == 1)
+            .collect();
+        let mut near: Vec<usize> = Vec::new();
+        for &j in &p.links[a] {
+            for &c in std::iter::once(&j).chain(p.links[j as usize].iter()) {
+                let c = c as usize;
+                if !mark[c] && !in_set[c] {
+                    mark[c] = true;
+                    near.push(c);
+                }
+            }
+        }
+        for &c in &near {
+            mark[c] = false;
+        }
+        near.sort_unstable();
+        near.retain(|&c| {
+            unique_a
+                .iter()
+                .all(|i| p.covers[c].binary_search(i).is_ok())
+        });
+        for &i in &p.covers[a] {
+            in_a[i as usize] = true;
+        }
+        let mut done = None;
+        'moves: for &c in &near {
+            for j in 0..m {
+                let l = j != pos && link(c, set[j]);
+                adj[pos][j] = l;
+                adj[j][pos] = l;
+            }
+            root_link[pos] = p.depot_link[c];
+            let (all, cut) = cut_nodes(&adj, &root_link);
+            if !all {
+                continue;
+            }
+            for &i in &p.covers[c] {
+                in_c[i as usize] = true;
+            }
+            for (bpos, &b) in set.iter().enumerate() {
+                if bpos == pos || cut[bpos] {
+                    continue;
+                }
+                // Every point of `b` keeps a source without `a` and `b`, with `c`.
+                let keeps = p.covers[b].iter().all(|&i| {
+                    let i = i as usize;
+                    count[i] - in_a[i] as u32 - 1 + in_c[i] as u32 > 0
+                });
+                if keeps {
+                    done = Some((bpos, c));
+                    break;
+                }
+            }
+            for &i in &p.covers[c] {
+                in_c[i as usize] = false;
+            }
+            if done.is_some() {
+                break 'moves;
+            }
+        }
+        for &i in &p.covers[a] {
+            in_a[i as usize] = false;
+        }
+        if let Some((bpos, c)) = done {
+            let b = set[bpos];
+            for &i in &p.covers[a] {
+                count[i as usize] -= 1;
+            }
+            for &i in &p.covers[b] {
+                count[i as usize] -= 1;
+            }
+            for &i in &p.covers[c] {
+                count[i as usize] += 1;
+            }
+            set[pos] = c;
+            set.remove(bpos);
+            any = true;
+            remove_redundant(p, set, count);
+        } else {
+            pos += 1;
+        }
+    }
+    any
+}
+
+impl MinCover {
+    /// `greedy3d` on the same candidates, where `mincover` cannot count a cover.
+    fn greedy(&self) -> Greedy3d {
+        Greedy3d {
+            side: self.side,
+            altitudes: self.altitudes,
+            ..Greedy3d::default()
+        }
+    }
+
+    /// [`solve_cover`] with these settings.
+    pub fn solve(
+        &self,
+        p: &CoverProblem,
+        max_bs: usize,
+        snapshot: &mut dyn FnMut(&[usize]) -> bool,
+    ) -> Option<Vec<usize>> {
+        solve_cover(self, p, max_bs, None, snapshot)
+    }
+}
+
+impl Deployer for MinCover {
+    fn name(&self) -> &str {
+        "mincover"
+    }
+
+    fn deploy(
+        &self,
+        ctx: &DeployContext<'_>,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<Vec<[f64; 3]>, DeployError> {
+        let (s, ch) = (ctx.scenario, ctx.channel);
+        if ch.interference == Interference::CoChannel {
+            return self.greedy().deploy(ctx, snapshot);
+        }
+        let demand = flown_demand(s, ctx.routes);
+        let n = demand.points.len();
+        let p = CoverProblem::new(
+            s,
+            ch,
+            candidates(s, self.side, self.altitudes),
+            demand.points.clone(),
+            &vec![self.margin_db; n],
+        );
+        let pos = |set: &[usize]| set.iter().map(|&k| p.cands[k]).collect::<Vec<_>>();
+        let set = self
+            .solve(&p, s.ecsn.max_bs, &mut |set| snapshot(&pos(set)))
+            .ok_or(DeployError::Cancelled)?;
+        let coverable = p.coverable();
+        let column_left = |set: &[usize]| {
+            let count = p.counts(set);
+            (0..coverable.len()).any(|i| demand.column[i] && coverable[i] && count[i] == 0)
+        };
+        if !column_left(&set) {
+            return Ok(pos(&set));
+        }
+        // `max_bs` ran out before every task's column was covered: a task whose column has no
+        // C2 fails, while the A* can fly around an uncovered leg. Cover the columns first.
+        let set = solve_cover(self, &p, s.ecsn.max_bs, Some(&demand.column), &mut |set| {
+            snapshot(&pos(set))
+        })
+        .ok_or(DeployError::Cancelled)?;
+        if !column_left(&set) {
+            return Ok(pos(&set));
+        }
+        // Not even then: `greedy3d`, which spends the whole budget on the weighted demand.
+        self.greedy().deploy(ctx, snapshot)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::deploy::builtin;
+    use crate::plan::{PlanOptions, example_scenario, plan, stage_one_routes};
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// Whether every node reaches the root, by a plain search without one node.
+    fn joined_without(adj: &[Vec<bool>], root: &[bool], gone: Option<usize>) -> bool {
+        let n = adj.len();
+        let mut seen = vec![false; n];
+        let mut stack: Vec<usize> = (0..n).filter(|&i| root[i] && Some(i) != gone).collect();
+        for &i in &stack {
+            seen[i] = true;
+        }
+        while let Some(i) = stack.pop() {
+            for j in 0..n {
+                if adj[i][j] && !seen[j] && Some(j) != gone {
+                    seen[j] = true;
+                    stack.push(j);
+                }
+            }
+        }
+        (0..n).all(|i| seen[i] || Some(i) == gone)
+    }
+
+    #[test]
+    fn cut_nodes_agree_with_a_search_without_each_node() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        for case in 0..400 {
+            let n = rng.random_range(1..9);
+            let density: f64 = rng.random_range(0.1..0.7);
+            let mut adj = vec![vec![false; n]; n];
+            let pairs: Vec<(usize, usize)> = (0..n)
+                .flat_map(|i| ((i + 1)..n).map(move |j| (i, j)))
+                .collect();
+            for (i, j) in pairs {
+                let e = rng.random_bool(density);
+                adj[i][j] = e;
+                adj[j][i] = e;
+            }
+            let root: Vec<bool> = (0..n).map(|_| rng.random_bool(0.3)).collect();
+            let (all, cut) = cut_nodes(&adj, &root);
+            assert_eq!(all, joined_without(&adj, &root, None), "case {case}");
+            if all {
+                for (b, &is_cut) in cut.iter().enumerate() {
+                    assert_eq!(
+                        !is_cut,
+                        joined_without(&adj, &root, Some(b)),
+                        "case {case}, node {b}: {adj:?} {root:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn every_station_is_joined_and_every_coverable_point_is_covered() {
+        let s = example_scenario();
+        let ch = Channel::new(&s);
+        let routes = stage_one_routes(&s, &PlanOptions::default()).unwrap();
+        let ctx = DeployContext {
+            scenario: &s,
+            channel: &ch,
+            routes: &routes,
+        };
+        let mc = MinCover::default();
+        let bs = mc.deploy(&ctx, &mut |_| true).unwrap();
+        let bh = crate::backhaul::analyse(&s, &ch, &bs);
+        assert!(
+            bh.reaches_depot.iter().all(|&r| r),
+            "{:?}",
+            bh.reaches_depot
+        );
+        assert!(bs.len() <= s.ecsn.max_bs);
+        let demand = flown_demand(&s, &routes);
+        let n = demand.points.len();
+        let p = CoverProblem::new(
+            &s,
+            &ch,
+            candidates(&s, mc.side, mc.altitudes),
+            demand.points.clone(),
+            &vec![mc.margin_db; n],
+        );
+        let need = db_to_lin(s.radio.ctrl_sinr_db + mc.margin_db) * ch.noise_w;
+        let coverable = p.coverable();
+        for (i, q) in demand.points.iter().enumerate() {
+            if !coverable[i] {
+                continue;
+            }
+            let best = std::iter::once(s.depot_m)
+                .chain(bs.iter().copied())
+                .map(|b| ch.rx_power_w(b, *q))
+                .fold(0.0, f64::max);
+            assert!(best >= need, "point {i} at {q:?}: {best} W < {need} W");
+        }
+        // And with fewer stations than the greedy that serves the weighted demand.
+        let g = Greedy3d::default().deploy(&ctx, &mut |_| true).unwrap();
+        assert!(
+            bs.len() < g.len(),
+            "mincover {} vs greedy3d {}",
+            bs.len(),
+            g.len()
+        );
+    }
+
+    #[test]
+    fn a_plan_with_mincover_has_no_outage_and_loses_no_task() {
+        let s = example_scenario();
+        let opts = PlanOptions::default();
+        let mc = plan(
+            &s,
+            builtin("mincover").unwrap().as_ref(),
+            &opts,
+            &mut |_| true,
+        )
+        .unwrap();
+        let g = plan(
+            &s,
+            builtin("greedy3d").unwrap().as_ref(),
+            &opts,
+            &mut |_| true,
+        )
+        .unwrap();
+        assert_eq!(mc.metrics.outage_slots, 0);
+        assert!(mc.metrics.success_rate >= g.metrics.success_rate);
+        assert!(mc.metrics.bs_count < g.metrics.bs_count);
+    }
+
+    #[test]
+    fn the_links_and_covers_are_those_of_the_channel() {
+        let s = example_scenario();
+        let ch = Channel::new(&s);
+        let cands = candidates(&s, 8, 3);
+        let pts: Vec<[f64; 3]> = s
+            .tasks
+            .iter()
+            .map(|t| [t.pos_m[0], t.pos_m[1], 30.0])
+            .collect();
+        let p = CoverProblem::new(&s, &ch, cands.clone(), pts.clone(), &[]);
+        let need = db_to_lin(s.radio.ctrl_sinr_db) * ch.noise_w;
+        let g_bh = db_to_lin(s.radio.backhaul_sinr_db) * ch.noise_w;
+        for (k, &q) in cands.iter().enumerate() {
+            let want: Vec<u32> = (0..pts.len() as u32)
+                .filter(|&i| ch.rx_power_w(q, pts[i as usize]) >= need)
+                .collect();
+            assert_eq!(p.covers[k], want, "candidate {k}");
+            let links: Vec<u32> = (0..cands.len() as u32)
+                .filter(|&j| j as usize != k && ch.rx_power_w(q, cands[j as usize]) >= g_bh)
+                .collect();
+            assert_eq!(p.links[k], links, "candidate {k}");
+        }
+    }
+}

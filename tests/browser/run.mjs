@@ -336,6 +336,11 @@ async function main() {
     await waitTasks(page, 30);
     const s5 = await page.evaluate(() => window.hdnfTest.scenario());
     check(s5.ecsn.max_bs === 35 && s5.sampling.grid_k === 100 && s5.tasks.length === 30, 'the 5000 m example pairs max_bs = 35 (K = 100, 30 tasks)', `max_bs ${s5.ecsn.max_bs}, K ${s5.sampling.grid_k}`);
+    // The re-plan timing below runs on greedy3d's deployment, the workload its bounds were set
+    // on (docs/UI.md); the default deployer's sparser one is timed after it.
+    const defaultDeployer = await page.evaluate(() => document.querySelector('[data-testid=deployer-select]').value);
+    check(defaultDeployer === 'mincover', 'the page selects the default deployer (mincover)', defaultDeployer);
+    await page.selectOption('[data-testid=deployer-select]', 'greedy3d');
     await plan(page, '5000 m');
     const nst = await page.evaluate(() => window.hdnfTest.stationCount());
     await pixelChecks(page, '5000 m');
@@ -422,6 +427,28 @@ async function main() {
     }
     await page.mouse.move(2, 2);
     await shoot(page, 'ui-5000m-replanned.png');
+
+    console.log('re-plan timing on the default deployer (5000 m)');
+    {
+      // A minimal deployment has few spare stations, so a drag changes C2 along more legs:
+      // every re-plan must stay within the hard bound; the typical times are reported.
+      await page.selectOption('[data-testid=deployer-select]', defaultDeployer);
+      await page.click('[data-testid=example-5000]');
+      await page.waitForFunction(() => document.querySelector('[data-testid=area-input]').value === '5000', null, { timeout: 15000 });
+      await waitTasks(page, 30);
+      await plan(page, `5000 m, ${defaultDeployer}`);
+      const n = await page.evaluate(() => window.hdnfTest.stationCount());
+      const t = [];
+      for (const [i, dx, dy] of moves) t.push(...(await dragStation(page, Math.min(i, n - 1), dx, dy, 15)));
+      const d = stats(t);
+      const q90 = [...t].sort((a, b) => a - b)[Math.min(t.length - 1, Math.floor(0.9 * t.length))];
+      check(d.n >= 20, `enough re-plans were measured on ${defaultDeployer}'s deployment`, `${d.n}`);
+      if (process.env.HDNF_REPLAN_STRICT !== '0') {
+        check(d.max <= REPLAN_LIMIT_MS, `every re-plan on ${defaultDeployer}'s deployment takes ≤ ${REPLAN_LIMIT_MS} ms`, `max ${d.max.toFixed(1)} ms over ${d.n}`);
+      }
+      const lg = (await page.evaluate(() => window.hdnfTest.replanLog())).slice(-t.length);
+      summary.push(`re-plan at 5000 m on ${defaultDeployer}'s deployment, ${n} stations: median ${d.median.toFixed(1)} ms, p90 ${q90.toFixed(1)} ms, max ${d.max.toFixed(1)} ms, n = ${d.n}, legs re-run median ${stats(lg.map((e) => e.legs_replanned)).median} of ${lg[0]?.legs_total ?? '?'}`);
+    }
 
     console.log('errors at their fields');
     const ex = await (await fetch(`${base}/api/v1/scenarios/example?area_m=3000`)).json();

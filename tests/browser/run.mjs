@@ -450,6 +450,22 @@ async function main() {
       summary.push(`re-plan at 5000 m on ${defaultDeployer}'s deployment, ${n} stations: median ${d.median.toFixed(1)} ms, p90 ${q90.toFixed(1)} ms, max ${d.max.toFixed(1)} ms, n = ${d.n}, legs re-run median ${stats(lg.map((e) => e.legs_replanned)).median} of ${lg[0]?.legs_total ?? '?'}`);
     }
 
+    console.log('pruned stations');
+    {
+      // depot_lattice places all max_bs stations in one cluster; the pruning removes some, and
+      // the map draws them where they were, hollow and dashed.
+      await page.selectOption('[data-testid=deployer-select]', 'depot_lattice');
+      await page.click('[data-testid=example-3000]');
+      await page.waitForFunction(() => document.querySelector('[data-testid=area-input]').value === '3000', null, { timeout: 15000 });
+      await waitTasks(page, 30);
+      await plan(page, '3000 m, depot_lattice');
+      const pc = await page.evaluate(() => window.hdnfTest.prunedCheck());
+      check(pc.removed > 0 && pc.drawn === pc.removed, 'the stations the pruning removed are drawn as pruned', `${pc.drawn} drawn, ${pc.removed} removed`);
+      await page.mouse.move(2, 2);
+      await shoot(page, 'ui-pruned-3000m.png');
+      await page.selectOption('[data-testid=deployer-select]', defaultDeployer);
+    }
+
     console.log('errors at their fields');
     const ex = await (await fetch(`${base}/api/v1/scenarios/example?area_m=3000`)).json();
     const bad = structuredClone(ex);

@@ -55,6 +55,7 @@ const plan = new PlanSession({
   rejected: (e) => showProblem(errors, e),
   stageOne: (routes, unassigned) => view.streamRoutes(routes, unassigned),
   stations: (bs) => view.streamStations(bs),
+  pruned: (removed) => view.streamPruned(removed),
   trajectory: (u) => view.streamTrajectory(u),
   metrics: (m) => view.streamMetrics(m),
   result: (r, job) => view.applyResult(r, job),

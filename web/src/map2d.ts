@@ -63,6 +63,8 @@ export class MapView {
 
   scenario: Scenario | null = null;
   stations: Vec3[] = [];
+  /** Stations the pruning removed (SPEC §9): drawn hollow and dashed where they were placed. */
+  pruned: Vec3[] = [];
   reaches: boolean[] = [];
   links: [number, number][] = [];
   routes: RouteView[] = [];
@@ -230,6 +232,7 @@ export class MapView {
     if (this.layers.routes) this.drawRoutes();
     this.drawTasks();
     this.drawDepot();
+    this.drawPruned();
     this.drawStations();
     c.restore();
   }
@@ -443,6 +446,32 @@ export class MapView {
       c.textBaseline = 'bottom';
       this.label('depot', x + 9, y - 5, '#111', 'rgba(255,255,255,0.85)');
     }
+  }
+
+  private drawPruned(): void {
+    const c = this.ctx;
+    c.font = '600 10px system-ui, sans-serif';
+    this.pruned.forEach((q) => {
+      const [x, y] = this.toScreen(q[0], q[1]);
+      const r = 8;
+      c.beginPath();
+      c.moveTo(x, y - r);
+      c.lineTo(x + r * 0.9, y + r * 0.6);
+      c.lineTo(x - r * 0.9, y + r * 0.6);
+      c.closePath();
+      c.fillStyle = 'rgba(255,255,255,0.35)';
+      c.fill();
+      c.setLineDash([3, 2]);
+      c.strokeStyle = '#555';
+      c.lineWidth = 1.4;
+      c.stroke();
+      c.setLineDash([]);
+      if (this.layers.labels) {
+        c.textAlign = 'center';
+        c.textBaseline = 'top';
+        this.label('pruned', x, y + r * 0.6 + 2, '#555', 'rgba(255,255,255,0.7)');
+      }
+    });
   }
 
   private drawStations(): void {

@@ -19,6 +19,8 @@ export interface PlanListener {
   stageOne(routes: number[][], unassigned: { id: number }[]): void;
   /** Stations of the deployment so far. */
   stations(bs: Vec3[]): void;
+  /** The stations the pruning removed. */
+  pruned(removed: Vec3[]): void;
   /** One UAV's trajectory; returns how many UAVs have one now. */
   trajectory(u: UavOut): number;
   metrics(m: Metrics): void;
@@ -147,6 +149,7 @@ export class PlanSession {
         break;
       case 'pruned':
         l.stations(d.bs as Vec3[]);
+        l.pruned((d.removed ?? []) as Vec3[]);
         setStage('3D A* trajectories', 'running', 0.66);
         break;
       case 'trajectory': {

@@ -72,6 +72,11 @@ export class PlanView {
     return this.view?.deployment.bs.length ?? 0;
   }
 
+  /** Stations drawn as pruned, and how many the result removed. */
+  prunedCheck(): { drawn: number; removed: number } {
+    return { drawn: this.d.map.pruned.length, removed: this._result?.deployment.pruned_bs?.length ?? 0 };
+  }
+
   /** Outage slots in the result, and the segments marked for them. */
   outageCheck(): { slots: number; intervals: number; marked: number } {
     return {
@@ -187,6 +192,7 @@ export class PlanView {
     this.selectedStation = null;
     $('stale-note').classList.add('hidden');
     map.stations = [];
+    map.pruned = [];
     map.reaches = [];
     map.links = [];
     map.routes = [];
@@ -233,6 +239,12 @@ export class PlanView {
     map.provisional = true;
     this.refreshSlice();
     this.update3d();
+  }
+
+  /** The stations the pruning removed, as the job streams them. */
+  streamPruned(removed: Vec3[]): void {
+    this.d.map.pruned = removed;
+    this.d.map.request();
   }
 
   /** One streamed trajectory; returns the number of UAVs with one. */
@@ -324,6 +336,7 @@ export class PlanView {
     this.outage = this.outageFlags();
     const colours = v.uavs.map((_, k) => uavColour(k));
     map.stations = v.deployment.bs;
+    map.pruned = this._result?.deployment.pruned_bs ?? map.pruned;
     map.reaches = v.deployment.reaches_depot ?? [];
     map.links = v.deployment.links ?? [];
     map.routes = v.uavs.map<RouteView>((u, k) => ({

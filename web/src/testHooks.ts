@@ -26,6 +26,7 @@ export function testHooks(map: MapView, editor: Editor, view: PlanView, replan: 
     outageCheck: () => view.outageCheck(),
     outageSegments: () => view.outageSegments(),
     stationCount: () => view.stationCount(),
+    prunedCheck: () => view.prunedCheck(),
     /**
      * Times a drag of station `i` out by `steps` steps of (dx, dy) m and back, on a fresh
      * re-planner of the current plan, with nothing drawn in between: the WASM cost alone, for

@@ -38,6 +38,9 @@ target_dir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import js
 [ -x "$target_dir/release/hdnf" ] || cargo build --release --locked --bin hdnf
 python3 "$HDNF_SHARED/conformance/check.py" --bin "$target_dir/release/hdnf"
 
+echo "== GeoJSON export against geojson, shapely and pyproj (scripts/check-geojson.py)"
+python3 scripts/check-geojson.py "$target_dir/release/hdnf"
+
 echo "== schemathesis against the served OpenAPI document"
 scripts/schemathesis.sh "$target_dir/release/hdnf"
 

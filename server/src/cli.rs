@@ -103,6 +103,9 @@ pub enum Cmd {
         /// Also write the mission recording for the Rerun viewer here (`.rrd`).
         #[arg(long)]
         rrd: Option<PathBuf>,
+        /// Also write the plan as GeoJSON here (RFC 7946, WGS 84; the scenario needs `geo_origin`).
+        #[arg(long)]
+        geojson: Option<PathBuf>,
         /// Print a readable summary (to stdout) instead of the JSON.
         #[arg(long)]
         summary: bool,
@@ -325,6 +328,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             out,
             options,
             rrd,
+            geojson,
             summary,
         } => {
             let opts = options.options()?;
@@ -332,6 +336,10 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 Some(p) => load_scenario(p)?,
                 None => plan::example_scenario(),
             };
+            if geojson.is_some() {
+                hdnf_geo::Georef::of(&s)
+                    .map_err(|e| CliError::Input(format!("--geojson: scenario: {e}")))?;
+            }
             let dep = deployer_or_file(&deployer)
                 .map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
             let mut snapshots: Vec<Vec<[f64; 3]>> = Vec::new();
@@ -357,6 +365,13 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             }
             if let Some(path) = &rrd {
                 hdnf_rrd::save(path, &s, &result, &snapshots)
+                    .with_context(|| format!("writing {}", path.display()))?;
+            }
+            if let Some(path) = &geojson {
+                let fc = hdnf_geo::plan_geojson(&s, &result)
+                    .map_err(|e| CliError::Input(format!("--geojson: scenario: {e}")))?;
+                let text = serde_json::to_string_pretty(&fc).context("serialising the GeoJSON")?;
+                std::fs::write(path, text)
                     .with_context(|| format!("writing {}", path.display()))?;
             }
             if summary || out.is_some() {

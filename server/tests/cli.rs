@@ -218,6 +218,44 @@ fn plan_has_the_documented_keys() {
 }
 
 #[test]
+fn plan_writes_geojson_only_with_a_geo_origin() {
+    let out = std::env::temp_dir().join(format!("hdnf-cli-{}-plan.geojson", std::process::id()));
+    let path = out.to_str().unwrap();
+    check_bad(&["plan", "--example", "--geojson", path], "geo_origin");
+    assert!(!out.exists(), "no file without a geo_origin");
+    let (code, scen, err) = hdnf(&["scenario", "--area", "3000", "--seed", "1"]);
+    assert_eq!(code, 0, "{err}");
+    let mut s: serde_json::Value = serde_json::from_str(&scen).unwrap();
+    s["geo_origin"] = serde_json::json!({"lat_deg": -33.9, "lon_deg": 151.2, "alt_m": 20});
+    let sp = tmp("geo-scenario.json", &s.to_string());
+    let (code, _, err) = hdnf(&[
+        "plan",
+        "--scenario",
+        sp.to_str().unwrap(),
+        "--geojson",
+        path,
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let fc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(fc["type"], "FeatureCollection");
+    let kinds: Vec<&str> = fc["features"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["properties"]["kind"].as_str().unwrap())
+        .collect();
+    for k in ["area", "depot", "station", "route", "task"] {
+        assert!(kinds.contains(&k), "a {k} feature: {kinds:?}");
+    }
+    // Longitude first: Sydney is at about 151° E, 34° S.
+    let depot = &fc["features"][1]["geometry"]["coordinates"];
+    assert!((depot[0].as_f64().unwrap() - 151.2).abs() < 0.1, "{depot}");
+    assert!((depot[1].as_f64().unwrap() + 33.9).abs() < 0.1, "{depot}");
+    let _ = std::fs::remove_file(&out);
+}
+
+#[test]
 fn evaluate_prints_the_spec_keys() {
     let s = tmp("eval.json", GOOD);
     let d = tmp("eval_dep.json", r#"{"bs": [[500, 300, 100]]}"#);

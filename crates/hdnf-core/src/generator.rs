@@ -140,6 +140,7 @@ pub fn generate(g: &GenSpec) -> Scenario {
         sampling: Default::default(),
         weights: Default::default(),
         seed: g.seed,
+        geo_origin: None,
     }
 }
 

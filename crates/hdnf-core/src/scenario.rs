@@ -84,6 +84,27 @@ pub struct Scenario {
     #[serde(default)]
     #[cfg_attr(feature = "openapi", schema(maximum = 9_223_372_036_854_775_807_u64))]
     pub seed: u64,
+    /// Where the local frame sits on the Earth (SPEC §2): x east, y north, z up from this
+    /// point. Without it, positions are metres only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub geo_origin: Option<GeoOrigin>,
+}
+
+/// The origin of the local ENU frame in WGS 84 (SPEC §2).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+#[serde(deny_unknown_fields)]
+pub struct GeoOrigin {
+    /// Latitude, degrees north.
+    #[cfg_attr(feature = "openapi", schema(minimum = -90.0, maximum = 90.0))]
+    pub lat_deg: f64,
+    /// Longitude, degrees east.
+    #[cfg_attr(feature = "openapi", schema(minimum = -180.0, maximum = 180.0))]
+    pub lon_deg: f64,
+    /// Height of `z = 0` above the WGS 84 ellipsoid, m.
+    #[serde(default)]
+    #[cfg_attr(feature = "openapi", schema(minimum = -500.0, maximum = 9000.0))]
+    pub alt_m: f64,
 }
 
 /// One delivery task.
@@ -578,6 +599,11 @@ impl Scenario {
         }
         if self.seed > limits::MAX_INTEGER {
             v.err("seed", format!("at most {}", limits::MAX_INTEGER));
+        }
+        if let Some(o) = &self.geo_origin {
+            v.scalar("geo_origin.lat_deg", o.lat_deg, -90.0, 90.0);
+            v.scalar("geo_origin.lon_deg", o.lon_deg, -180.0, 180.0);
+            v.scalar("geo_origin.alt_m", o.alt_m, -500.0, 9000.0);
         }
         if self.tasks.len() > limits::MAX_TASKS {
             v.err(

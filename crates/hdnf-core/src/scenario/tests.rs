@@ -62,6 +62,18 @@ fn validation_names_the_field() {
         r#", "fleet": {"speed_mps": -3}"#,
         "fleet.speed_mps: -3 is outside [0.1, 1000]",
     );
+    check(
+        r#", "geo_origin": {"lat_deg": 37.77, "lon_deg": -122.42, "alt_m": 10}"#,
+        "ok",
+    );
+    check(
+        r#", "geo_origin": {"lat_deg": 91, "lon_deg": 200}"#,
+        "geo_origin.lat_deg: 91 is outside [-90, 90] | geo_origin.lon_deg: 200 is outside [-180, 180]",
+    );
+    check(
+        r#", "geo_origin": {"lat": 1, "lon_deg": 2}"#,
+        "geo_origin.lat: unknown field `lat`, expected one of `lat_deg`, `lon_deg`, `alt_m`",
+    );
 }
 
 #[test]

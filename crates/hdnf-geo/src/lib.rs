@@ -1,0 +1,285 @@
+//! Plans on the Earth (SPEC §2's `geo_origin`): the local ENU frame of a scenario in WGS 84, and
+//! a plan as an RFC 7946 GeoJSON FeatureCollection for GIS tools.
+//!
+//! The geodesy is `map_3d`'s (WGS 84 ellipsoid, ENU ↔ ECEF ↔ geodetic); the GeoJSON types are
+//! the `geojson` crate's. Positions are `[longitude, latitude, height]` in degrees and metres
+//! above the ellipsoid, `alt_m + z` (RFC 7946 §3.1.1).
+//!
+//! ```
+//! use hdnf_core::scenario::GeoOrigin;
+//! use hdnf_geo::Georef;
+//! let g = Georef::new(GeoOrigin { lat_deg: 60.0, lon_deg: 10.0, alt_m: 50.0 });
+//! let [lon, lat, h] = g.to_wgs84([1000.0, 0.0, 100.0]);
+//! assert!(lon > 10.0 && (lat - 60.0).abs() < 1e-3 && (h - 150.0).abs() < 0.2);
+//! let back = g.to_local(lon, lat, h);
+//! assert!((back[0] - 1000.0).abs() < 1e-6 && back[1].abs() < 1e-6);
+//! ```
+
+use geojson::{Feature, FeatureCollection, Geometry, JsonObject};
+use hdnf_core::plan::PlanResult;
+use hdnf_core::scenario::{GeoOrigin, Scenario};
+use serde_json::json;
+
+/// Why a plan cannot be placed on the Earth.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GeoError {
+    /// The scenario has no `geo_origin`.
+    #[error(
+        "geo_origin: the scenario has no geo_origin, so its positions are metres only (SPEC §2)"
+    )]
+    NoOrigin,
+}
+
+/// The local frame of SPEC §1 at a point of the WGS 84 ellipsoid: x east, y north, z up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Georef {
+    origin: GeoOrigin,
+}
+
+impl Georef {
+    /// The frame at `origin`.
+    pub fn new(origin: GeoOrigin) -> Self {
+        Georef { origin }
+    }
+
+    /// The frame of a scenario, if it has a `geo_origin`.
+    pub fn of(s: &Scenario) -> Result<Self, GeoError> {
+        s.geo_origin.map(Georef::new).ok_or(GeoError::NoOrigin)
+    }
+
+    /// `[lon_deg, lat_deg, height_m]` of the local point `[x, y, z]` (m).
+    pub fn to_wgs84(&self, p: [f64; 3]) -> [f64; 3] {
+        let o = self.origin;
+        let (lat, lon, h) = map_3d::enu2geodetic(
+            p[0],
+            p[1],
+            p[2],
+            o.lat_deg.to_radians(),
+            o.lon_deg.to_radians(),
+            o.alt_m,
+            map_3d::Ellipsoid::WGS84,
+        );
+        [lon.to_degrees(), lat.to_degrees(), h]
+    }
+
+    /// The local point `[x, y, z]` (m) of a WGS 84 position.
+    pub fn to_local(&self, lon_deg: f64, lat_deg: f64, height_m: f64) -> [f64; 3] {
+        let o = self.origin;
+        let (e, n, u) = map_3d::geodetic2enu(
+            lat_deg.to_radians(),
+            lon_deg.to_radians(),
+            height_m,
+            o.lat_deg.to_radians(),
+            o.lon_deg.to_radians(),
+            o.alt_m,
+            map_3d::Ellipsoid::WGS84,
+        );
+        [e, n, u]
+    }
+}
+
+fn feature(geometry: Geometry, props: serde_json::Value) -> Feature {
+    let properties: Option<JsonObject> = match props {
+        serde_json::Value::Object(m) => Some(m),
+        _ => None,
+    };
+    Feature {
+        bbox: None,
+        geometry: Some(geometry),
+        id: None,
+        properties,
+        foreign_members: None,
+    }
+}
+
+/// A plan of `s` as a FeatureCollection: the area (a Polygon, counter-clockwise), the depot,
+/// the stations (deployed and pruned, PointZ), each UAV's flown route (LineStringZ), each
+/// stretch it flew in outage (LineStringZ), and the tasks with their outcome. Every feature has
+/// a `kind` property: `area`, `depot`, `station`, `route`, `outage` or `task`.
+pub fn plan_geojson(s: &Scenario, r: &PlanResult) -> Result<FeatureCollection, GeoError> {
+    let g = Georef::of(s)?;
+    let ll = |p: [f64; 3]| g.to_wgs84(p).to_vec();
+    let ll2 = |x: f64, y: f64| {
+        let [lon, lat, _] = g.to_wgs84([x, y, 0.0]);
+        vec![lon, lat]
+    };
+    let mut out = Vec::new();
+    let [w, h] = s.area_m;
+    // RFC 7946 §3.1.6: an exterior ring is counter-clockwise; east is x and north is y.
+    let ring = vec![
+        ll2(0.0, 0.0),
+        ll2(w, 0.0),
+        ll2(w, h),
+        ll2(0.0, h),
+        ll2(0.0, 0.0),
+    ];
+    out.push(feature(
+        Geometry::new_polygon([ring]),
+        json!({"kind": "area", "area_m": s.area_m}),
+    ));
+    out.push(feature(
+        Geometry::new_point(ll(s.depot_m)),
+        json!({"kind": "depot", "pos_m": s.depot_m}),
+    ));
+    let d = &r.deployment;
+    for (k, q) in d.bs.iter().enumerate() {
+        out.push(feature(
+            Geometry::new_point(ll(*q)),
+            json!({"kind": "station", "index": k, "deployed": true,
+                   "reaches_depot": d.reaches_depot.get(k).copied().unwrap_or(false), "pos_m": q}),
+        ));
+    }
+    for (k, q) in d.pruned_bs.iter().enumerate() {
+        out.push(feature(
+            Geometry::new_point(ll(*q)),
+            json!({"kind": "station", "index": k, "deployed": false, "pruned": true, "pos_m": q}),
+        ));
+    }
+    for u in &r.uavs {
+        if u.trajectory.len() >= 2 {
+            out.push(feature(
+                Geometry::new_line_string(u.trajectory.iter().map(|p| ll([p[0], p[1], p[2]]))),
+                json!({"kind": "route", "uav": u.id, "tasks": u.tasks, "distance_m": u.distance_m,
+                       "energy_kj": u.energy_kj, "outage_slots": u.outage_slots}),
+            ));
+        }
+        for iv in &u.outage_intervals_s {
+            let (t0, t1) = (iv[0], iv[1]);
+            let mut pts: Vec<[f64; 3]> = Vec::new();
+            pts.extend(hdnf_core::sim::position_at(&u.trajectory, t0));
+            pts.extend(
+                u.trajectory
+                    .iter()
+                    .filter(|p| p[3] > t0 && p[3] < t1)
+                    .map(|p| [p[0], p[1], p[2]]),
+            );
+            pts.extend(hdnf_core::sim::position_at(&u.trajectory, t1));
+            if pts.len() >= 2 && pts.first() != pts.last() {
+                out.push(feature(
+                    Geometry::new_line_string(pts.into_iter().map(ll)),
+                    json!({"kind": "outage", "uav": u.id, "from_s": t0, "to_s": t1}),
+                ));
+            } else if let Some(p) = pts.first() {
+                // A single outage slot at one place: a point.
+                out.push(feature(
+                    Geometry::new_point(ll(*p)),
+                    json!({"kind": "outage", "uav": u.id, "from_s": t0, "to_s": t1}),
+                ));
+            }
+        }
+    }
+    for t in &s.tasks {
+        let delivery = r.uavs.iter().find_map(|u| {
+            u.deliveries
+                .iter()
+                .find(|d| d.id == t.id)
+                .map(|d| (u.id, d))
+        });
+        let unassigned = r.unassigned.iter().find(|x| x.id == t.id);
+        let (outcome, uav) = match (delivery, unassigned) {
+            (Some((u, d)), _) => (
+                serde_json::to_value(d.outcome).unwrap_or(serde_json::Value::Null),
+                json!(u),
+            ),
+            (None, Some(x)) => (json!(format!("unassigned: {}", x.reason)), json!(null)),
+            (None, None) => (json!("not flown"), json!(null)),
+        };
+        out.push(feature(
+            Geometry::new_point(ll([t.pos_m[0], t.pos_m[1], 0.0])),
+            json!({"kind": "task", "id": t.id, "payload_kg": t.payload_kg, "window_s": t.window_s,
+                   "outcome": outcome, "uav": uav, "pos_m": t.pos_m}),
+        ));
+    }
+    Ok(FeatureCollection::new(out))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use hdnf_core::deploy::builtin;
+    use hdnf_core::plan::{PlanOptions, example_scenario, plan};
+
+    #[test]
+    fn a_local_point_comes_back_within_a_micrometre_at_three_origins() {
+        for (lat, lon) in [(0.0, 0.0), (60.0, 10.0), (-33.9, 151.2)] {
+            let g = Georef::new(GeoOrigin {
+                lat_deg: lat,
+                lon_deg: lon,
+                alt_m: 12.0,
+            });
+            for p in [
+                [0.0, 0.0, 0.0],
+                [5000.0, 5000.0, 200.0],
+                [123.4, 4321.0, 30.0],
+            ] {
+                let [lo, la, h] = g.to_wgs84(p);
+                let q = g.to_local(lo, la, h);
+                for k in 0..3 {
+                    assert!((q[k] - p[k]).abs() < 1e-6, "{lat},{lon}: {p:?} → {q:?}");
+                }
+            }
+            // The origin is the origin, and east is east.
+            let [lo, la, h] = g.to_wgs84([0.0, 0.0, 0.0]);
+            assert!(
+                (lo - lon).abs() < 1e-12 && (la - lat).abs() < 1e-12 && (h - 12.0).abs() < 1e-6
+            );
+            assert!(g.to_wgs84([100.0, 0.0, 0.0])[0] > lon);
+            assert!(g.to_wgs84([0.0, 100.0, 0.0])[1] > lat);
+        }
+    }
+
+    #[test]
+    fn a_plan_without_origin_is_refused_by_name() {
+        let s = example_scenario();
+        let r = plan(
+            &s,
+            builtin("grid").unwrap().as_ref(),
+            &PlanOptions::default(),
+            &mut |_| true,
+        )
+        .unwrap();
+        let e = plan_geojson(&s, &r).unwrap_err();
+        assert!(e.to_string().starts_with("geo_origin"), "{e}");
+    }
+
+    #[test]
+    fn the_collection_holds_every_station_route_and_task() {
+        let mut s = example_scenario();
+        s.geo_origin = Some(GeoOrigin {
+            lat_deg: 37.77,
+            lon_deg: -122.42,
+            alt_m: 0.0,
+        });
+        let r = plan(
+            &s,
+            builtin("mincover").unwrap().as_ref(),
+            &PlanOptions::default(),
+            &mut |_| true,
+        )
+        .unwrap();
+        let fc = plan_geojson(&s, &r).unwrap();
+        let kind = |k: &str| {
+            fc.features
+                .iter()
+                .filter(|f| f.properties.as_ref().and_then(|p| p.get("kind")) == Some(&json!(k)))
+                .count()
+        };
+        assert_eq!(kind("area"), 1);
+        assert_eq!(kind("depot"), 1);
+        assert_eq!(
+            kind("station"),
+            r.deployment.bs.len() + r.deployment.pruned_bs.len()
+        );
+        assert_eq!(
+            kind("route"),
+            r.uavs.iter().filter(|u| u.trajectory.len() >= 2).count()
+        );
+        assert_eq!(kind("task"), s.tasks.len());
+        // Longitude first (RFC 7946): San Francisco is at about −122°, 38°.
+        let text = serde_json::to_string(&fc).unwrap();
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let depot = &v["features"][1]["geometry"]["coordinates"];
+        assert!((depot[0].as_f64().unwrap() + 122.4).abs() < 0.1, "{depot}");
+        assert!((depot[1].as_f64().unwrap() - 37.8).abs() < 0.1, "{depot}");
+    }
+}

@@ -16,20 +16,13 @@ import sys
 import tempfile
 
 import geojson
-import pyproj
+from enu import topocentric
 import shapely.geometry
 
 ORIGINS = [(0.0, 0.0, 0.0), (60.0, 10.0, 100.0), (-33.9, 151.2, 20.0)]
 TOL_M = 0.01
 
 
-def enu_of(origin):
-    lat0, lon0, h0 = origin
-    pipe = (f"+proj=pipeline +step +proj=unitconvert +xy_in=deg +xy_out=rad "
-            f"+step +proj=cart +ellps=WGS84 "
-            f"+step +proj=topocentric +ellps=WGS84 +lat_0={lat0} +lon_0={lon0} +h_0={h0}")
-    t = pyproj.Transformer.from_pipeline(pipe)
-    return lambda lon, lat, h: t.transform(lon, lat, h)
 
 
 def main():
@@ -51,7 +44,7 @@ def main():
             if not obj.is_valid:
                 failures.append(f"{name}: geojson says invalid: {obj.errors()}")
             fc = json.loads(text)
-            enu = enu_of(origin)
+            enu = topocentric(origin)
             worst = 0.0
             checked = 0
 
@@ -92,7 +85,7 @@ def main():
                 failures.append(f"{name}: pyproj's ENU differs by {worst:.4f} m (> {TOL_M} m)")
             # The check can fail: the same stations against an origin 1e-6° further north
             # (about 0.11 m) must be off by more than the tolerance.
-            shifted = enu_of((origin[0] + 1e-6, origin[1], origin[2]))
+            shifted = topocentric((origin[0] + 1e-6, origin[1], origin[2]))
             st = next(f for f in fc["features"] if f["properties"]["kind"] == "station")
             e, n, u = shifted(*st["geometry"]["coordinates"])
             off = max(abs(e - st["properties"]["pos_m"][0]), abs(n - st["properties"]["pos_m"][1]))

@@ -41,6 +41,9 @@ python3 "$HDNF_SHARED/conformance/check.py" --bin "$target_dir/release/hdnf"
 echo "== GeoJSON export against geojson, shapely and pyproj (scripts/check-geojson.py)"
 python3 scripts/check-geojson.py "$target_dir/release/hdnf"
 
+echo "== QGroundControl missions against the Plan file format and pyproj (scripts/check-qgc.py)"
+python3 scripts/check-qgc.py "$target_dir/release/hdnf"
+
 echo "== schemathesis against the served OpenAPI document"
 scripts/schemathesis.sh "$target_dir/release/hdnf"
 

@@ -106,6 +106,10 @@ pub enum Cmd {
         /// Also write the plan as GeoJSON here (RFC 7946, WGS 84; the scenario needs `geo_origin`).
         #[arg(long)]
         geojson: Option<PathBuf>,
+        /// Also write one QGroundControl mission per vehicle into this folder
+        /// (`delivery-K.plan`, `station-K.plan`; the scenario needs `geo_origin`).
+        #[arg(long)]
+        qgc: Option<PathBuf>,
         /// Print a readable summary (to stdout) instead of the JSON.
         #[arg(long)]
         summary: bool,
@@ -329,6 +333,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             options,
             rrd,
             geojson,
+            qgc,
             summary,
         } => {
             let opts = options.options()?;
@@ -336,9 +341,11 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 Some(p) => load_scenario(p)?,
                 None => plan::example_scenario(),
             };
-            if geojson.is_some() {
-                hdnf_geo::Georef::of(&s)
-                    .map_err(|e| CliError::Input(format!("--geojson: scenario: {e}")))?;
+            for (flag, wanted) in [("--geojson", geojson.is_some()), ("--qgc", qgc.is_some())] {
+                if wanted {
+                    hdnf_geo::Georef::of(&s)
+                        .map_err(|e| CliError::Input(format!("{flag}: scenario: {e}")))?;
+                }
             }
             let dep = deployer_or_file(&deployer)
                 .map_err(|e| CliError::Input(format!("--deployer: {e}")))?;
@@ -373,6 +380,19 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 let text = serde_json::to_string_pretty(&fc).context("serialising the GeoJSON")?;
                 std::fs::write(path, text)
                     .with_context(|| format!("writing {}", path.display()))?;
+            }
+            if let Some(dir) = &qgc {
+                let plans = hdnf_geo::qgc_plans(&s, &result)
+                    .map_err(|e| CliError::Input(format!("--qgc: scenario: {e}")))?;
+                std::fs::create_dir_all(dir)
+                    .with_context(|| format!("creating {}", dir.display()))?;
+                for (name, plan) in plans {
+                    let path = dir.join(name);
+                    let text =
+                        serde_json::to_string_pretty(&plan).context("serialising a mission")?;
+                    std::fs::write(&path, text)
+                        .with_context(|| format!("writing {}", path.display()))?;
+                }
             }
             if summary || out.is_some() {
                 print!("{}", plan::summary(&s, &result));

@@ -222,6 +222,7 @@ fn plan_writes_geojson_only_with_a_geo_origin() {
     let out = std::env::temp_dir().join(format!("hdnf-cli-{}-plan.geojson", std::process::id()));
     let path = out.to_str().unwrap();
     check_bad(&["plan", "--example", "--geojson", path], "geo_origin");
+    check_bad(&["plan", "--example", "--qgc", path], "geo_origin");
     assert!(!out.exists(), "no file without a geo_origin");
     let (code, scen, err) = hdnf(&["scenario", "--area", "3000", "--seed", "1"]);
     assert_eq!(code, 0, "{err}");

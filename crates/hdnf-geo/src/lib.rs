@@ -1,5 +1,6 @@
-//! Plans on the Earth (SPEC §2's `geo_origin`): the local ENU frame of a scenario in WGS 84, and
-//! a plan as an RFC 7946 GeoJSON FeatureCollection for GIS tools.
+//! Plans on the Earth (SPEC §2's `geo_origin`): the local ENU frame of a scenario in WGS 84, a
+//! plan as an RFC 7946 GeoJSON FeatureCollection for GIS tools, and as QGroundControl missions
+//! ([`qgc`]) for the crews who fly it.
 //!
 //! The geodesy is `map_3d`'s (WGS 84 ellipsoid, ENU ↔ ECEF ↔ geodetic); the GeoJSON types are
 //! the `geojson` crate's. Positions are `[longitude, latitude, height]` in degrees and metres
@@ -14,6 +15,10 @@
 //! let back = g.to_local(lon, lat, h);
 //! assert!((back[0] - 1000.0).abs() < 1e-6 && back[1].abs() < 1e-6);
 //! ```
+
+pub mod qgc;
+
+pub use qgc::qgc_plans;
 
 use geojson::{Feature, FeatureCollection, Geometry, JsonObject};
 use hdnf_core::plan::PlanResult;
@@ -242,21 +247,22 @@ mod tests {
         assert!(e.to_string().starts_with("geo_origin"), "{e}");
     }
 
-    #[test]
-    fn the_collection_holds_every_station_route_and_task() {
+    /// The example scenario at `(lat, lon)`, planned with the default deployer.
+    pub(crate) fn planned_at(lat_deg: f64, lon_deg: f64) -> (Scenario, PlanResult) {
         let mut s = example_scenario();
         s.geo_origin = Some(GeoOrigin {
-            lat_deg: 37.77,
-            lon_deg: -122.42,
-            alt_m: 0.0,
+            lat_deg,
+            lon_deg,
+            alt_m: 5.0,
         });
-        let r = plan(
-            &s,
-            builtin("mincover").unwrap().as_ref(),
-            &PlanOptions::default(),
-            &mut |_| true,
-        )
-        .unwrap();
+        let d = builtin(hdnf_core::deploy::DEFAULT_DEPLOYER).unwrap();
+        let r = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).unwrap();
+        (s, r)
+    }
+
+    #[test]
+    fn the_collection_holds_every_station_route_and_task() {
+        let (s, r) = planned_at(37.77, -122.42);
         let fc = plan_geojson(&s, &r).unwrap();
         let kind = |k: &str| {
             fc.features

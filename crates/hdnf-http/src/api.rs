@@ -115,6 +115,7 @@ pub fn app_with(state: AppState, access: &Access) -> Router {
         .route("/jobs/{id}/events", get(events))
         .route("/jobs/{id}/cancel", post(cancel))
         .route("/jobs/{id}/recording.rrd", get(recording))
+        .route("/jobs/{id}/plan.geojson", get(plan_geojson))
         .route("/plan/stream", post(plan_stream))
         .route("/evaluate", post(evaluate))
         .route("/scenarios/example", get(example))
@@ -198,6 +199,7 @@ fn blocking_err(e: tokio::task::JoinError) -> ApiError {
             ("GetResult" = (operation_id = "result", parameters(("id" = "$response.body#/id")))),
             ("GetEvents" = (operation_id = "events", parameters(("id" = "$response.body#/id")))),
             ("GetRecording" = (operation_id = "recording", parameters(("id" = "$response.body#/id")))),
+            ("GetGeoJson" = (operation_id = "plan_geojson", parameters(("id" = "$response.body#/id")))),
             ("CancelJob" = (operation_id = "cancel", parameters(("id" = "$response.body#/id")))),
             ("DeleteJob" = (operation_id = "delete_job", parameters(("id" = "$response.body#/id")))),
         )),
@@ -351,6 +353,37 @@ pub(crate) async fn recording(
     .await
     .map_err(blocking_err)??;
     Ok(([(header::CONTENT_TYPE, "application/octet-stream")], bytes).into_response())
+}
+
+/// A finished job's plan as GeoJSON (RFC 7946, WGS 84; docs/PLAN_SCHEMA.md), when its
+/// scenario has a `geo_origin`.
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/plan.geojson", tag = "jobs", params(("id" = String, Path, description = "Job id")),
+    responses(
+        (status = 200, description = "A GeoJSON FeatureCollection", content_type = "application/geo+json", body = Object),
+        (status = 404, body = Problem, content_type = "application/problem+json"),
+        (status = 409, description = "Not done (yet)", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "The job's scenario has no geo_origin", body = Problem, content_type = "application/problem+json"),
+    ))]
+pub(crate) async fn plan_geojson(
+    State(st): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Response, ApiError> {
+    let jobs = st.jobs.clone();
+    let text = tokio::task::spawn_blocking(move || -> Result<String, ApiError> {
+        let (req, bytes) = jobs.result(&id)?;
+        let r: hdnf_core::plan::PlanResult = serde_json::from_slice(&bytes)
+            .map_err(|e| ApiError::Internal(format!("stored result: {e}")))?;
+        let fc = hdnf_geo::plan_geojson(&req.scenario, &r).map_err(|e| {
+            ApiError::Invalid(vec![FieldProblem {
+                pointer: "/scenario/geo_origin".to_string(),
+                detail: e.to_string(),
+            }])
+        })?;
+        serde_json::to_string(&fc).map_err(|e| ApiError::Internal(format!("GeoJSON: {e}")))
+    })
+    .await
+    .map_err(blocking_err)??;
+    Ok(([(header::CONTENT_TYPE, "application/geo+json")], text).into_response())
 }
 
 fn is_terminal(e: &JobEvent) -> bool {

@@ -237,6 +237,7 @@ async fn health_model_and_docs_routes() {
         "/api/v1/jobs/{id}/events",
         "/api/v1/jobs/{id}/cancel",
         "/api/v1/jobs/{id}/recording.rrd",
+        "/api/v1/jobs/{id}/plan.geojson",
         "/api/v1/plan/stream",
         "/api/v1/evaluate",
         "/api/v1/scenarios/example",
@@ -343,6 +344,29 @@ async fn evaluate_and_its_errors() {
 }
 
 #[tokio::test]
+async fn a_georeferenced_job_serves_its_plan_as_geojson() {
+    let f = fixture(1, 8);
+    let mut sc = scenario();
+    sc["geo_origin"] = json!({"lat_deg": 60.0, "lon_deg": 10.0, "alt_m": 5});
+    let (s, _, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": sc})).await;
+    assert_eq!(s, StatusCode::ACCEPTED, "{}", String::from_utf8_lossy(&b));
+    let id = json_of(&b)["id"].as_str().unwrap().to_string();
+    let done = wait_done(&f.app, &id).await;
+    assert_eq!(done["status"], "done", "{done}");
+    let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{id}/plan.geojson")).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    assert_eq!(h.get(header::CONTENT_TYPE).unwrap(), "application/geo+json");
+    let fc = json_of(&b);
+    assert_eq!(fc["type"], "FeatureCollection");
+    let depot = &fc["features"][1];
+    assert_eq!(depot["properties"]["kind"], "depot");
+    let c = &depot["geometry"]["coordinates"];
+    // Longitude first: the depot is 200 m east and 100 m north of 60° N, 10° E.
+    assert!((c[0].as_f64().unwrap() - 10.0036).abs() < 1e-3, "{c}");
+    assert!((c[1].as_f64().unwrap() - 60.0009).abs() < 1e-3, "{c}");
+}
+
+#[tokio::test]
 async fn jobs_lifecycle_events_result_and_errors() {
     let f = fixture(1, 8);
     let (s, h, b) = post_json(
@@ -409,6 +433,15 @@ async fn jobs_lifecycle_events_result_and_errors() {
         "application/octet-stream"
     );
     assert!(b.starts_with(&hdnf_rrd::RRD_MAGIC), "an .rrd file");
+    // No geo_origin: the GeoJSON names the field.
+    let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{id}/plan.geojson")).await;
+    check_problem(
+        s,
+        &h,
+        &b,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        &["/scenario/geo_origin"],
+    );
 
     // Unknown jobs.
     for uri in [
@@ -416,6 +449,7 @@ async fn jobs_lifecycle_events_result_and_errors() {
         "/api/v1/jobs/nope/result",
         "/api/v1/jobs/nope/events",
         "/api/v1/jobs/nope/recording.rrd",
+        "/api/v1/jobs/nope/plan.geojson",
     ] {
         let (s, h, b) = get(&f.app, uri).await;
         check_problem(s, &h, &b, StatusCode::NOT_FOUND, &[]);

@@ -179,6 +179,12 @@ pub enum Cmd {
     },
     /// List the deployers.
     Deployers,
+    /// Print the scenario a GeoJSON FeatureCollection describes (the area as a Polygon, the
+    /// depot and the tasks as Points; docs/FIELD.md), as JSON.
+    ImportGeojson {
+        /// GeoJSON file.
+        file: PathBuf,
+    },
     /// Train a learned deployer (paper Algorithm 2) on the CPU and export it to ONNX.
     #[cfg(feature = "lab")]
     Train(crate::train::TrainArgs),
@@ -501,6 +507,16 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             println!(
                 "wrote the training figures (.png, .svg) and training.csv into {}",
                 out.display()
+            );
+            Ok(())
+        }
+        Cmd::ImportGeojson { file } => {
+            let text = read("FILE", &file)?;
+            let s = hdnf_geo::scenario_from_geojson(&text)
+                .map_err(|e| CliError::Input(format!("{}: {e}", file.display())))?;
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&s).context("serialising the scenario")?
             );
             Ok(())
         }

@@ -249,6 +249,26 @@ fn plan_writes_geojson_only_with_a_geo_origin() {
     for k in ["area", "depot", "station", "route", "task"] {
         assert!(kinds.contains(&k), "a {k} feature: {kinds:?}");
     }
+    // It imports back to the scenario it came from.
+    let (code, back, err) = hdnf(&["import-geojson", path]);
+    assert_eq!(code, 0, "{err}");
+    let back: serde_json::Value = serde_json::from_str(&back).unwrap();
+    assert_eq!(
+        back["tasks"].as_array().unwrap().len(),
+        s["tasks"].as_array().unwrap().len()
+    );
+    for k in ["lat_deg", "lon_deg", "alt_m"] {
+        assert_eq!(
+            back["geo_origin"][k].as_f64(),
+            s["geo_origin"][k].as_f64(),
+            "{k}"
+        );
+    }
+    let bad = tmp(
+        "bad.geojson",
+        r#"{"type": "FeatureCollection", "features": []}"#,
+    );
+    check_bad(&["import-geojson", bad.to_str().unwrap()], "features");
     // Longitude first: Sydney is at about 151° E, 34° S.
     let depot = &fc["features"][1]["geometry"]["coordinates"];
     assert!((depot[0].as_f64().unwrap() - 151.2).abs() < 0.1, "{depot}");

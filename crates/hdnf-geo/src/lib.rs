@@ -16,8 +16,10 @@
 //! assert!((back[0] - 1000.0).abs() < 1e-6 && back[1].abs() < 1e-6);
 //! ```
 
+pub mod import;
 pub mod qgc;
 
+pub use import::{ImportError, scenario_from_geojson};
 pub use qgc::qgc_plans;
 
 use geojson::{Feature, FeatureCollection, Geometry, JsonObject};
@@ -195,7 +197,15 @@ pub fn plan_geojson(s: &Scenario, r: &PlanResult) -> Result<FeatureCollection, G
                    "outcome": outcome, "uav": uav, "pos_m": t.pos_m}),
         ));
     }
-    Ok(FeatureCollection::new(out))
+    let mut fc = FeatureCollection::new(out);
+    // RFC 7946 §6.1: a foreign member, so that an import recovers the frame exactly.
+    let mut members = JsonObject::new();
+    members.insert(
+        "geo_origin".to_string(),
+        serde_json::to_value(g.origin).unwrap_or(serde_json::Value::Null),
+    );
+    fc.foreign_members = Some(members);
+    Ok(fc)
 }
 
 #[cfg(test)]
@@ -231,6 +241,57 @@ mod tests {
             assert!(g.to_wgs84([100.0, 0.0, 0.0])[0] > lon);
             assert!(g.to_wgs84([0.0, 100.0, 0.0])[1] > lat);
         }
+    }
+
+    #[test]
+    fn an_exported_plan_imports_back_to_its_scenario_within_a_centimetre() {
+        for (lat, lon) in [(0.0, 0.0), (60.0, 10.0), (-33.9, 151.2)] {
+            let (s, r) = planned_at(lat, lon);
+            let text = serde_json::to_string(&plan_geojson(&s, &r).unwrap()).unwrap();
+            let back = scenario_from_geojson(&text).unwrap();
+            assert_eq!(back.geo_origin, s.geo_origin);
+            assert_eq!(back.tasks.len(), s.tasks.len());
+            for (a, b) in back.tasks.iter().zip(&s.tasks) {
+                assert_eq!(a.id, b.id);
+                assert_eq!(a.payload_kg, b.payload_kg);
+                assert_eq!(a.window_s, b.window_s);
+                for k in 0..2 {
+                    assert!(
+                        (a.pos_m[k] - b.pos_m[k]).abs() < 0.01,
+                        "{lat},{lon}: task {}",
+                        a.id
+                    );
+                }
+            }
+            for k in 0..2 {
+                assert!((back.depot_m[k] - s.depot_m[k]).abs() < 0.01);
+                assert!(
+                    (back.area_m[k] - s.area_m[k]).abs() < 0.01,
+                    "{:?}",
+                    back.area_m
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn an_import_names_what_is_missing() {
+        let no_payload = r#"{"type": "FeatureCollection", "features": [
+            {"type": "Feature", "properties": {"kind": "area"}, "geometry": {"type": "Polygon",
+             "coordinates": [[[10, 60], [10.05, 60], [10.05, 60.03], [10, 60.03], [10, 60]]]}},
+            {"type": "Feature", "properties": {"kind": "depot"}, "geometry": {"type": "Point", "coordinates": [10.001, 60.001]}},
+            {"type": "Feature", "properties": {"kind": "task"}, "geometry": {"type": "Point", "coordinates": [10.02, 60.01]}}]}"#;
+        let e = scenario_from_geojson(no_payload).unwrap_err();
+        assert_eq!(e.path, "features[2].properties.payload_kg");
+        let ok = no_payload.replace(
+            r#"{"kind": "task"}"#,
+            r#"{"kind": "task", "payload_kg": 1.5}"#,
+        );
+        let s = scenario_from_geojson(&ok).unwrap();
+        // The south-west corner is the origin; 0.05° of longitude at 60° N is about 2.8 km.
+        assert!((s.area_m[0] - 2787.0).abs() < 10.0, "{:?}", s.area_m);
+        assert_eq!(s.tasks[0].payload_kg, 1.5);
+        assert!(scenario_from_geojson(r#"{"type": "Point", "coordinates": [1, 2]}"#).is_err());
     }
 
     #[test]

@@ -1,0 +1,137 @@
+//! A scenario from a GeoJSON FeatureCollection drawn in a GIS: the disaster area (a Polygon),
+//! the depot (a Point with `kind: "depot"`) and the tasks (Points with `payload_kg`, and
+//! optionally `id` and `window_s`). What [`crate::plan_geojson`] writes reads back the same way.
+//!
+//! The local frame's origin is the collection's `geo_origin` member when it has one (the export
+//! writes it, RFC 7946 §6.1 foreign member); otherwise the area's south-west corner, at height 0.
+//! The area is the bounding box of the polygon in that frame.
+
+use geojson::{FeatureCollection, GeoJson, GeometryValue, JsonObject};
+use hdnf_core::scenario::{GeoOrigin, Scenario, Task};
+
+use crate::Georef;
+
+/// Why a FeatureCollection is not a scenario; `path` names the member, as
+/// `features[3].properties.payload_kg`.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{path}: {message}")]
+pub struct ImportError {
+    /// Where.
+    pub path: String,
+    /// What.
+    pub message: String,
+}
+
+fn err(path: impl Into<String>, message: impl Into<String>) -> ImportError {
+    ImportError {
+        path: path.into(),
+        message: message.into(),
+    }
+}
+
+fn kind(p: &Option<JsonObject>) -> Option<&str> {
+    p.as_ref()?.get("kind")?.as_str()
+}
+
+/// The scenario a GeoJSON text describes (validated as any scenario is).
+pub fn scenario_from_geojson(text: &str) -> Result<Scenario, ImportError> {
+    let gj: GeoJson = text
+        .parse()
+        .map_err(|e| err("$", format!("not GeoJSON: {e}")))?;
+    let fc: FeatureCollection = match gj {
+        GeoJson::FeatureCollection(fc) => fc,
+        _ => return Err(err("type", "a FeatureCollection is expected")),
+    };
+    let area_idx = fc
+        .features
+        .iter()
+        .position(|f| {
+            matches!(
+                f.geometry.as_ref().map(|g| &g.value),
+                Some(GeometryValue::Polygon { .. })
+            ) && kind(&f.properties).is_none_or(|k| k == "area")
+        })
+        .ok_or_else(|| err("features", "no area: a Polygon feature is expected"))?;
+    let ring: Vec<[f64; 2]> = match &fc.features[area_idx].geometry.as_ref().map(|g| &g.value) {
+        Some(GeometryValue::Polygon { coordinates }) if !coordinates.is_empty() => coordinates[0]
+            .iter()
+            .map(|p| [p.as_slice()[0], p.as_slice()[1]])
+            .collect(),
+        _ => {
+            return Err(err(
+                format!("features[{area_idx}].geometry"),
+                "an empty polygon",
+            ));
+        }
+    };
+    let origin = match fc
+        .foreign_members
+        .as_ref()
+        .and_then(|m| m.get("geo_origin"))
+    {
+        Some(v) => serde_json::from_value::<GeoOrigin>(v.clone())
+            .map_err(|e| err("geo_origin", e.to_string()))?,
+        None => GeoOrigin {
+            lat_deg: ring.iter().map(|p| p[1]).fold(f64::INFINITY, f64::min),
+            lon_deg: ring.iter().map(|p| p[0]).fold(f64::INFINITY, f64::min),
+            alt_m: 0.0,
+        },
+    };
+    let g = Georef::new(origin);
+    let local = |pos: &[f64]| {
+        let h = pos.get(2).copied().unwrap_or(origin.alt_m);
+        g.to_local(pos[0], pos[1], h)
+    };
+    let corners: Vec<[f64; 3]> = ring.iter().map(|p| local(p)).collect();
+    let w = corners.iter().map(|p| p[0]).fold(0.0f64, f64::max);
+    let h = corners.iter().map(|p| p[1]).fold(0.0f64, f64::max);
+    let mut depot = None;
+    let mut tasks = Vec::new();
+    for (i, f) in fc.features.iter().enumerate() {
+        let Some(GeometryValue::Point { coordinates }) = f.geometry.as_ref().map(|g| &g.value)
+        else {
+            continue;
+        };
+        let at = local(coordinates.as_slice());
+        let props = f.properties.clone().unwrap_or_default();
+        let path = |k: &str| format!("features[{i}].properties.{k}");
+        match kind(&f.properties) {
+            Some("depot") => depot = Some([at[0], at[1], 0.0]),
+            Some("task") | None => {
+                let payload_kg = props
+                    .get("payload_kg")
+                    .and_then(|v| v.as_f64())
+                    .ok_or_else(|| err(path("payload_kg"), "a number is required"))?;
+                let id = match props.get("id") {
+                    Some(v) => v
+                        .as_u64()
+                        .ok_or_else(|| err(path("id"), "a whole number"))?,
+                    None => tasks.len() as u64,
+                };
+                let window_s = match props.get("window_s") {
+                    Some(v) => serde_json::from_value::<[f64; 2]>(v.clone())
+                        .map_err(|e| err(path("window_s"), e.to_string()))?,
+                    None => [0.0, hdnf_core::scenario::limits::MAX_TIME_S],
+                };
+                tasks.push(Task {
+                    id,
+                    pos_m: [at[0], at[1]],
+                    payload_kg,
+                    window_s,
+                });
+            }
+            _ => {}
+        }
+    }
+    let depot_m = depot.ok_or_else(|| err("features", "no depot: a Point with kind \"depot\""))?;
+    let doc = serde_json::json!({
+        "area_m": [w, h],
+        "depot_m": depot_m,
+        "tasks": tasks,
+        "geo_origin": origin,
+    });
+    Scenario::from_json(&doc.to_string()).map_err(|e| {
+        let first = e.errors.first().map(|f| f.to_string()).unwrap_or_default();
+        err("scenario", first)
+    })
+}

@@ -116,6 +116,7 @@ pub fn app_with(state: AppState, access: &Access) -> Router {
         .route("/jobs/{id}/cancel", post(cancel))
         .route("/jobs/{id}/recording.rrd", get(recording))
         .route("/jobs/{id}/plan.geojson", get(plan_geojson))
+        .route("/jobs/{id}/missions.json", get(missions))
         .route("/plan/stream", post(plan_stream))
         .route("/evaluate", post(evaluate))
         .route("/scenarios/example", get(example))
@@ -200,6 +201,7 @@ fn blocking_err(e: tokio::task::JoinError) -> ApiError {
             ("GetEvents" = (operation_id = "events", parameters(("id" = "$response.body#/id")))),
             ("GetRecording" = (operation_id = "recording", parameters(("id" = "$response.body#/id")))),
             ("GetGeoJson" = (operation_id = "plan_geojson", parameters(("id" = "$response.body#/id")))),
+            ("GetMissions" = (operation_id = "missions", parameters(("id" = "$response.body#/id")))),
             ("CancelJob" = (operation_id = "cancel", parameters(("id" = "$response.body#/id")))),
             ("DeleteJob" = (operation_id = "delete_job", parameters(("id" = "$response.body#/id")))),
         )),
@@ -368,22 +370,67 @@ pub(crate) async fn plan_geojson(
     State(st): State<AppState>,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
+    let text = georeferenced(&st, id, |s, r| {
+        let fc = hdnf_geo::plan_geojson(s, r).map_err(no_origin)?;
+        serde_json::to_string(&fc).map_err(|e| ApiError::Internal(format!("GeoJSON: {e}")))
+    })
+    .await?;
+    Ok(([(header::CONTENT_TYPE, "application/geo+json")], text).into_response())
+}
+
+/// A finished job's QGroundControl missions, one per vehicle (docs/FIELD.md), as one JSON
+/// object: `{"missions": {"delivery-0.plan": PLAN, …, "station-0.plan": PLAN, …}}`, each value
+/// a whole Plan file. Needs a `geo_origin`, as the GeoJSON does.
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/missions.json", tag = "jobs", params(("id" = String, Path, description = "Job id")),
+    responses(
+        (status = 200, description = "The missions by file name", content_type = "application/json", body = Object),
+        (status = 404, body = Problem, content_type = "application/problem+json"),
+        (status = 409, description = "Not done (yet)", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "The job's scenario has no geo_origin", body = Problem, content_type = "application/problem+json"),
+    ))]
+pub(crate) async fn missions(
+    State(st): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Response, ApiError> {
+    let text = georeferenced(&st, id, |s, r| {
+        let plans: serde_json::Map<String, serde_json::Value> = hdnf_geo::qgc_plans(s, r)
+            .map_err(no_origin)?
+            .into_iter()
+            .collect();
+        Ok(serde_json::json!({ "missions": plans }).to_string())
+    })
+    .await?;
+    Ok(([(header::CONTENT_TYPE, "application/json")], text).into_response())
+}
+
+/// A missing `geo_origin`: a 422 at `/scenario/geo_origin`.
+fn no_origin(e: hdnf_geo::GeoError) -> ApiError {
+    ApiError::Invalid(vec![FieldProblem {
+        pointer: "/scenario/geo_origin".to_string(),
+        detail: e.to_string(),
+    }])
+}
+
+/// `f` of a finished job's scenario and result, off the async threads.
+async fn georeferenced(
+    st: &AppState,
+    id: String,
+    f: impl FnOnce(
+        &hdnf_core::scenario::Scenario,
+        &hdnf_core::plan::PlanResult,
+    ) -> Result<String, ApiError>
+    + Send
+    + 'static,
+) -> Result<String, ApiError> {
     let jobs = st.jobs.clone();
-    let text = tokio::task::spawn_blocking(move || -> Result<String, ApiError> {
+    tokio::task::spawn_blocking(move || -> Result<String, ApiError> {
         let (req, bytes) = jobs.result(&id)?;
         let r: hdnf_core::plan::PlanResult = serde_json::from_slice(&bytes)
             .map_err(|e| ApiError::Internal(format!("stored result: {e}")))?;
-        let fc = hdnf_geo::plan_geojson(&req.scenario, &r).map_err(|e| {
-            ApiError::Invalid(vec![FieldProblem {
-                pointer: "/scenario/geo_origin".to_string(),
-                detail: e.to_string(),
-            }])
-        })?;
-        serde_json::to_string(&fc).map_err(|e| ApiError::Internal(format!("GeoJSON: {e}")))
+        f(&req.scenario, &r)
     })
     .await
-    .map_err(blocking_err)??;
-    Ok(([(header::CONTENT_TYPE, "application/geo+json")], text).into_response())
+    .map_err(blocking_err)?
 }
 
 fn is_terminal(e: &JobEvent) -> bool {

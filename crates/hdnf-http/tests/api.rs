@@ -238,6 +238,7 @@ async fn health_model_and_docs_routes() {
         "/api/v1/jobs/{id}/cancel",
         "/api/v1/jobs/{id}/recording.rrd",
         "/api/v1/jobs/{id}/plan.geojson",
+        "/api/v1/jobs/{id}/missions.json",
         "/api/v1/plan/stream",
         "/api/v1/evaluate",
         "/api/v1/scenarios/example",
@@ -364,6 +365,19 @@ async fn a_georeferenced_job_serves_its_plan_as_geojson() {
     // Longitude first: the depot is 200 m east and 100 m north of 60° N, 10° E.
     assert!((c[0].as_f64().unwrap() - 10.0036).abs() < 1e-3, "{c}");
     assert!((c[1].as_f64().unwrap() - 60.0009).abs() < 1e-3, "{c}");
+    let (s, _, b) = get(&f.app, &format!("/api/v1/jobs/{id}/missions.json")).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let m = json_of(&b);
+    let plans = m["missions"].as_object().unwrap();
+    assert!(
+        plans.contains_key("delivery-0.plan") && plans.contains_key("station-0.plan"),
+        "{:?}",
+        plans.keys()
+    );
+    for (name, p) in plans {
+        assert_eq!(p["fileType"], "Plan", "{name}");
+        assert_eq!(p["mission"]["items"][0]["command"], 22, "{name}");
+    }
 }
 
 #[tokio::test]
@@ -442,6 +456,14 @@ async fn jobs_lifecycle_events_result_and_errors() {
         StatusCode::UNPROCESSABLE_ENTITY,
         &["/scenario/geo_origin"],
     );
+    let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{id}/missions.json")).await;
+    check_problem(
+        s,
+        &h,
+        &b,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        &["/scenario/geo_origin"],
+    );
 
     // Unknown jobs.
     for uri in [
@@ -450,6 +472,7 @@ async fn jobs_lifecycle_events_result_and_errors() {
         "/api/v1/jobs/nope/events",
         "/api/v1/jobs/nope/recording.rrd",
         "/api/v1/jobs/nope/plan.geojson",
+        "/api/v1/jobs/nope/missions.json",
     ] {
         let (s, h, b) = get(&f.app, uri).await;
         check_problem(s, &h, &b, StatusCode::NOT_FOUND, &[]);

@@ -29,6 +29,27 @@ fn err(path: impl Into<String>, message: impl Into<String>) -> ImportError {
     }
 }
 
+/// `[lon, lat, height]` of a position, checked: two or three finite numbers, longitude and
+/// latitude in range (a missing height is `None`).
+fn position(path: &str, p: &[f64]) -> Result<([f64; 2], Option<f64>), ImportError> {
+    if !(2..=3).contains(&p.len()) || p.iter().any(|x| !x.is_finite()) {
+        return Err(err(
+            path,
+            "a position is [longitude, latitude] or [longitude, latitude, height] in finite numbers",
+        ));
+    }
+    if !(-180.0..=180.0).contains(&p[0]) || !(-90.0..=90.0).contains(&p[1]) {
+        return Err(err(
+            path,
+            format!(
+                "[{}, {}] is not a longitude and a latitude in degrees",
+                p[0], p[1]
+            ),
+        ));
+    }
+    Ok(([p[0], p[1]], p.get(2).copied()))
+}
+
 fn kind(p: &Option<JsonObject>) -> Option<&str> {
     p.as_ref()?.get("kind")?.as_str()
 }
@@ -52,18 +73,29 @@ pub fn scenario_from_geojson(text: &str) -> Result<Scenario, ImportError> {
             ) && kind(&f.properties).is_none_or(|k| k == "area")
         })
         .ok_or_else(|| err("features", "no area: a Polygon feature is expected"))?;
-    let ring: Vec<[f64; 2]> = match &fc.features[area_idx].geometry.as_ref().map(|g| &g.value) {
-        Some(GeometryValue::Polygon { coordinates }) if !coordinates.is_empty() => coordinates[0]
-            .iter()
-            .map(|p| [p.as_slice()[0], p.as_slice()[1]])
-            .collect(),
-        _ => {
-            return Err(err(
-                format!("features[{area_idx}].geometry"),
-                "an empty polygon",
-            ));
-        }
-    };
+    let ring: Vec<([f64; 2], Option<f64>)> =
+        match &fc.features[area_idx].geometry.as_ref().map(|g| &g.value) {
+            Some(GeometryValue::Polygon { coordinates })
+                if coordinates.first().is_some_and(|r| r.len() >= 4) =>
+            {
+                coordinates[0]
+                    .iter()
+                    .enumerate()
+                    .map(|(k, p)| {
+                        position(
+                            &format!("features[{area_idx}].geometry.coordinates[0][{k}]"),
+                            p.as_slice(),
+                        )
+                    })
+                    .collect::<Result<_, _>>()?
+            }
+            _ => {
+                return Err(err(
+                    format!("features[{area_idx}].geometry"),
+                    "the polygon needs an exterior ring of at least four positions",
+                ));
+            }
+        };
     let origin = match fc
         .foreign_members
         .as_ref()
@@ -72,17 +104,14 @@ pub fn scenario_from_geojson(text: &str) -> Result<Scenario, ImportError> {
         Some(v) => serde_json::from_value::<GeoOrigin>(v.clone())
             .map_err(|e| err("geo_origin", e.to_string()))?,
         None => GeoOrigin {
-            lat_deg: ring.iter().map(|p| p[1]).fold(f64::INFINITY, f64::min),
-            lon_deg: ring.iter().map(|p| p[0]).fold(f64::INFINITY, f64::min),
+            lat_deg: ring.iter().map(|(p, _)| p[1]).fold(f64::INFINITY, f64::min),
+            lon_deg: ring.iter().map(|(p, _)| p[0]).fold(f64::INFINITY, f64::min),
             alt_m: 0.0,
         },
     };
     let g = Georef::new(origin);
-    let local = |pos: &[f64]| {
-        let h = pos.get(2).copied().unwrap_or(origin.alt_m);
-        g.to_local(pos[0], pos[1], h)
-    };
-    let corners: Vec<[f64; 3]> = ring.iter().map(|p| local(p)).collect();
+    let local = |(p, h): ([f64; 2], Option<f64>)| g.to_local(p[0], p[1], h.unwrap_or(origin.alt_m));
+    let corners: Vec<[f64; 3]> = ring.iter().map(|&p| local(p)).collect();
     let w = corners.iter().map(|p| p[0]).fold(0.0f64, f64::max);
     let h = corners.iter().map(|p| p[1]).fold(0.0f64, f64::max);
     let mut depot = None;
@@ -92,7 +121,10 @@ pub fn scenario_from_geojson(text: &str) -> Result<Scenario, ImportError> {
         else {
             continue;
         };
-        let at = local(coordinates.as_slice());
+        let at = local(position(
+            &format!("features[{i}].geometry.coordinates"),
+            coordinates.as_slice(),
+        )?);
         let props = f.properties.clone().unwrap_or_default();
         let path = |k: &str| format!("features[{i}].properties.{k}");
         match kind(&f.properties) {

@@ -292,6 +292,14 @@ mod tests {
         assert!((s.area_m[0] - 2787.0).abs() < 10.0, "{:?}", s.area_m);
         assert_eq!(s.tasks[0].payload_kg, 1.5);
         assert!(scenario_from_geojson(r#"{"type": "Point", "coordinates": [1, 2]}"#).is_err());
+        // Bad positions are named, not a crash.
+        let short = ok.replace("[10.02, 60.01]", "[10.02]");
+        assert!(scenario_from_geojson(&short).is_err());
+        let far = ok.replace("[10.001, 60.001]", "[10.001, 95]");
+        assert_eq!(
+            scenario_from_geojson(&far).unwrap_err().path,
+            "features[1].geometry.coordinates"
+        );
     }
 
     #[test]

@@ -8,6 +8,12 @@ against the writer's own types. Then, with pyproj, every waypoint's position (fr
 relative to the launch point) must be a node of the trajectory it came from, in order, within
 1 cm, and every station's waypoint its hover point.
 
+A second plan has a no-fly zone from the ground up, beside the depot: each mission's
+`geoFence` then holds it as an exclusion polygon (`inclusion` false, `polygon` of [lat, lon],
+`version` 1) whose vertices pyproj puts on the zone's within 1 cm, and shapely finds no point of
+any mission's flight (every metre between its positions) inside it; a station mission then flies
+out and back round it and ends with a landing.
+
 Usage: python3 scripts/check-qgc.py [HDNF_BIN]   (needs pyproj)
 """
 import glob
@@ -16,6 +22,9 @@ import os
 import subprocess
 import sys
 import tempfile
+
+import shapely
+import shapely.geometry
 
 from enu import topocentric
 
@@ -41,6 +50,14 @@ def check_format(name, p, errs):
     for opt in ("geoFence", "rallyPoints"):
         if opt in p:
             need(p[opt].get("version") == 2, f"{opt}.version must be 2")
+    for k, poly in enumerate(p.get("geoFence", {}).get("polygons", [])):
+        tag = f"geoFence.polygons[{k}]"
+        need(isinstance(poly.get("inclusion"), bool), f"{tag}: inclusion must be a boolean")
+        need(poly.get("version") == 1, f"{tag}: version must be 1")
+        pts = poly.get("polygon")
+        if need(isinstance(pts, list) and len(pts) >= 3, f"{tag}: polygon must hold at least 3 vertices"):
+            need(all(isinstance(q, list) and len(q) == 2 and -90 <= q[0] <= 90 and -180 <= q[1] <= 180 for q in pts),
+                 f"{tag}: every vertex is [lat, lon]")
     m = p.get("mission")
     if not need(isinstance(m, dict), "mission must be an object"):
         return []
@@ -128,6 +145,49 @@ def main():
                     waypoints += 1
         print(f"{'ok  ' if not errs else 'FAIL'} {len(files)} missions, {waypoints} waypoints, each a trajectory node or a hover "
               f"point, largest difference from pyproj {worst * 1e6:.2f} µm")
+
+        # With a no-fly zone from the ground up next to the depot.
+        ring = [[400, 0], [700, 0], [700, 1800], [400, 1800]]
+        zone = shapely.geometry.Polygon(ring)
+        s["tasks"] = [t for t in s["tasks"] if not zone.buffer(20).intersects(shapely.geometry.Point(t["pos_m"]))]
+        s["no_fly"] = [{"id": "fire", "polygon_m": ring, "floor_m": 0, "ceiling_m": 2000}]
+        out2 = os.path.join(tmp, "qgc-zone")
+        json.dump(s, open(sp, "w"))
+        subprocess.run([binary, "plan", "--scenario", sp, "--out", rp, "--qgc", out2],
+                       check=True, capture_output=True, text=True)
+        before = len(errs)
+        fence_worst, inside, detours, n = 0.0, 0, 0, 0
+        for path in sorted(glob.glob(os.path.join(out2, "*.plan"))):
+            name = os.path.basename(path)
+            p = json.load(open(path))
+            items = check_format(name, p, errs)
+            n += 1
+            fences = p.get("geoFence", {}).get("polygons", [])
+            if len(fences) != 1 or fences[0].get("inclusion") is not False:
+                errs.append(f"{name}: one exclusion fence expected, got {fences}")
+            else:
+                got = [enu(q[1], q[0], ORIGIN[2])[:2] for q in fences[0]["polygon"]]
+                best = min(max(max(abs(g[0] - w[0]), abs(g[1] - w[1])) for g, w in zip(got, order))
+                           for order in [ring[k:] + ring[:k] for k in range(4)] + [(ring[::-1])[k:] + (ring[::-1])[:k] for k in range(4)])
+                fence_worst = max(fence_worst, best)
+            pts = [enu(it["params"][5], it["params"][4], ORIGIN[2])[:2] for it in items if it.get("command") in WITH_POSITION]
+            if len(pts) >= 2:
+                line = shapely.geometry.LineString(pts)
+                dense = [line.interpolate(d) for d in range(0, int(line.length) + 1)]
+                inside += sum(1 for q in dense if zone.intersects(q))
+            if name.startswith("station-"):
+                if items and items[-1].get("command") != LAND:
+                    errs.append(f"{name}: with a zone a station mission ends with a landing")
+                detours += int(len(pts) > 4)
+        if fence_worst > TOL_M:
+            errs.append(f"the fence's vertices differ from the zone's by {fence_worst:.4f} m")
+        if inside:
+            errs.append(f"{inside} points of the missions' flights lie in the zone")
+        if detours == 0:
+            errs.append("no station mission goes round the zone, so the check tests nothing")
+        print(f"{'ok  ' if len(errs) == before else 'FAIL'} with a no-fly zone: {n} missions, each with the zone as its exclusion fence "
+              f"(vertices within {fence_worst * 1e6:.2f} µm of pyproj's), {inside} flight points inside it, "
+              f"{detours} station missions round it")
     for e in errs[:20]:
         print("FAIL", e)
     sys.exit(1 if errs else 0)

@@ -12,3 +12,13 @@ def topocentric(origin):
             f"+step +proj=topocentric +ellps=WGS84 +lat_0={lat0} +lon_0={lon0} +h_0={h0}")
     t = pyproj.Transformer.from_pipeline(pipe)
     return lambda lon, lat, h: t.transform(lon, lat, h)
+
+
+def geodetic(origin):
+    """The inverse of `topocentric`: a function (east, north, up) -> (lon_deg, lat_deg, height_m)."""
+    lat0, lon0, h0 = origin
+    pipe = (f"+proj=pipeline +step +proj=unitconvert +xy_in=deg +xy_out=rad "
+            f"+step +proj=cart +ellps=WGS84 "
+            f"+step +proj=topocentric +ellps=WGS84 +lat_0={lat0} +lon_0={lon0} +h_0={h0}")
+    t = pyproj.Transformer.from_pipeline(pipe)
+    return lambda e, n, u: t.transform(e, n, u, direction="INVERSE")

@@ -349,7 +349,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             };
             for (flag, wanted) in [("--geojson", geojson.is_some()), ("--qgc", qgc.is_some())] {
                 if wanted {
-                    hdnf_geo::Georef::of(&s)
+                    hdnf_geo::georef(&s)
                         .map_err(|e| CliError::Input(format!("{flag}: scenario: {e}")))?;
                 }
             }

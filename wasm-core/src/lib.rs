@@ -9,12 +9,50 @@
 //! - [`sinr_slice`]: the best C2 SINR on a grid at one altitude, for the heatmap.
 //! - [`Replanner`]: fixed Stage One routes on stations that move
 //!   (`hdnf_core::replan::Replanner`).
+//! - [`c2_sinr_db`]: the best C2 SINR at given points, for the mission playback.
+//! - [`to_wgs84`]: a local point in WGS 84, for the pointer's latitude and longitude. (The
+//!   GeoJSON and QGroundControl files come from the service, which links `hdnf-geo`: in the
+//!   page it would double the WASM.)
 
 use hdnf_core::channel::Channel;
 use hdnf_core::coverage;
 use hdnf_core::replan::{self, ReplanError};
 use hdnf_core::scenario::{Deployment, InputError, Scenario, parse_json};
 use wasm_bindgen::prelude::*;
+
+/// The best C2 SINR (dB) of the stations `bs_json` (`[[x, y, h], ...]`) at each point of
+/// `points_m` (`x, y, z` triplets, m), as the mission simulation computes it: over the depot
+/// and the stations the backhaul joins to it (with `radio.c2_end_to_end`).
+#[wasm_bindgen]
+pub fn c2_sinr_db(
+    scenario_json: &str,
+    bs_json: &str,
+    points_m: &[f64],
+) -> Result<Vec<f64>, JsError> {
+    let s = scenario(scenario_json)?;
+    let bs: Vec<[f64; 3]> = parse_json(bs_json).map_err(|e| input_error("bs", e))?;
+    let field = hdnf_core::c2::C2Field::new(&s, &bs);
+    Ok(points_m
+        .chunks_exact(3)
+        .map(|p| {
+            hdnf_core::channel::lin_to_db(
+                field
+                    .channel()
+                    .best_sinr(field.sources(), [p[0], p[1], p[2]]),
+            )
+        })
+        .collect())
+}
+
+/// `[lon_deg, lat_deg, height_m]` of the local point `(x, y, z)` (m) of a scenario with a
+/// `geo_origin` (SPEC §2).
+#[wasm_bindgen]
+pub fn to_wgs84(scenario_json: &str, x: f64, y: f64, z: f64) -> Result<Vec<f64>, JsError> {
+    let s: Scenario = parse_json(scenario_json).map_err(|e| input_error("scenario", e))?;
+    let g = hdnf_core::georef::Georef::of_scenario(&s)
+        .ok_or_else(|| JsError::new("geo_origin: the scenario has no geo_origin"))?;
+    Ok(g.to_wgs84([x, y, z]).to_vec())
+}
 
 fn input_error(what: &str, e: InputError) -> JsError {
     let first = e

@@ -11,6 +11,9 @@ pub enum NodeClass {
     /// `S < Γ_ctrl`: never entered by the feasible search; entered by the fallback search at
     /// one outage each, with only the motion term as cost.
     Blocked,
+    /// Closed airspace (a no-fly zone): never entered by either search. A closed start is
+    /// left; a closed goal is [`SearchError::Unreachable`].
+    Closed,
     /// Enterable node.
     Open {
         /// Communication penalty `λ_out·Ψ(S)` added when the node is entered; finite and ≥ 0.

@@ -472,8 +472,13 @@ impl Searcher {
             move_cost,
         };
 
-        // The goal must be entered by every path: if it is blocked, skip the feasible run.
-        let goal_blocked = self.class_of(goal, &mut class)? == f64::INFINITY;
+        // The goal must be entered by every path: if it is blocked, skip the feasible run; if it
+        // is closed, no path exists.
+        let goal_penalty = self.class_of(goal, &mut class)?;
+        if goal_penalty == CLOSED {
+            return Err(SearchError::Unreachable { start, goal });
+        }
+        let goal_blocked = goal_penalty == f64::INFINITY;
         let mut budget = hint.max_expansions;
         let feasible = RunBounds {
             outage: &|_| 0,
@@ -619,6 +624,9 @@ impl Searcher {
                     sv.penalty = penalty_of(v, class(v))?;
                     sv.stamp = base;
                 }
+                if sv.penalty == CLOSED {
+                    continue;
+                }
                 let (step, o_v) = if sv.penalty == f64::INFINITY {
                     if !FALLBACK {
                         continue;
@@ -702,11 +710,15 @@ impl Searcher {
     }
 }
 
-/// Validates a class and turns it into a penalty (`INFINITY` = blocked).
+/// The penalty that stands for [`NodeClass::Closed`].
+const CLOSED: f64 = f64::NEG_INFINITY;
+
+/// Validates a class and turns it into a penalty (`INFINITY` = blocked, [`CLOSED`] = closed).
 #[inline]
 fn penalty_of(node: usize, class: NodeClass) -> Result<f64, SearchError> {
     match class {
         NodeClass::Blocked => Ok(f64::INFINITY),
+        NodeClass::Closed => Ok(CLOSED),
         NodeClass::Open { penalty } if penalty.is_finite() && penalty >= 0.0 => Ok(penalty + 0.0),
         NodeClass::Open { penalty } => Err(SearchError::BadPenalty { node, penalty }),
     }

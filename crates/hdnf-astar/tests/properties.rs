@@ -20,9 +20,11 @@ struct Case {
     w: f64,
 }
 
-fn class_strategy(p_blocked: f64) -> impl Strategy<Value = NodeClass> {
+fn class_strategy(p_blocked: f64, p_closed: f64) -> impl Strategy<Value = NodeClass> {
     (0.0f64..1.0, 0.0f64..1.0, 0.0f64..50.0).prop_map(move |(u, z, penalty)| {
-        if u < p_blocked {
+        if u < p_closed {
+            NodeClass::Closed
+        } else if u < p_closed + p_blocked * (1.0 - p_closed) {
             NodeClass::Blocked
         } else if z < 0.2 {
             NodeClass::Open { penalty: 0.0 }
@@ -41,8 +43,10 @@ fn case_strategy() -> impl Strategy<Value = Case> {
         prop_oneof![9 => 0.0f64..1.0, 1 => Just(1.0)],
         prop_oneof![Just(0.0), 0.0f64..0.6],
         prop_oneof![1 => Just(0.0), 6 => 0.01f64..3.0],
+        // Closed nodes (no-fly zones) in one case of three.
+        prop_oneof![2 => Just(0.0), 1 => 0.0f64..0.4],
     )
-        .prop_flat_map(|(nx, ny, nz, cell_m, minh_frac, p_blocked, w)| {
+        .prop_flat_map(|(nx, ny, nz, cell_m, minh_frac, p_blocked, w, p_closed)| {
             let n = nx * ny * nz;
             let lattice = Lattice {
                 nx,
@@ -54,7 +58,7 @@ fn case_strategy() -> impl Strategy<Value = Case> {
             };
             (
                 Just(lattice),
-                proptest::collection::vec(class_strategy(p_blocked), n),
+                proptest::collection::vec(class_strategy(p_blocked, p_closed), n),
                 0..n,
                 0..n,
                 Just(w),
@@ -88,8 +92,14 @@ fn is_blocked(c: NodeClass) -> bool {
     c == NodeClass::Blocked
 }
 
+/// Never entered by either search.
+fn is_closed(c: NodeClass) -> bool {
+    c == NodeClass::Closed
+}
+
 fn step_cost(c: &Case, len_m: f64, v: usize) -> f64 {
     match c.classes[v] {
+        NodeClass::Closed => f64::INFINITY,
         NodeClass::Blocked => c.w * len_m,
         NodeClass::Open { penalty } => c.w * len_m + penalty,
     }
@@ -122,7 +132,7 @@ fn reference(c: &Case, allow_blocked: bool) -> Option<(usize, f64, Vec<usize>)> 
         }
         c.lattice.neighbours(u, &mut |v, len_m| {
             let blocked = is_blocked(c.classes[v]);
-            if done[v] || (blocked && !allow_blocked) {
+            if done[v] || is_closed(c.classes[v]) || (blocked && !allow_blocked) {
                 return;
             }
             let cand = (o + usize::from(blocked), g + step_cost(c, len_m, v));
@@ -146,7 +156,7 @@ fn feasible_exists(c: &Case) -> bool {
             return true;
         }
         c.lattice.neighbours(u, &mut |v, _| {
-            if !seen[v] && !is_blocked(c.classes[v]) {
+            if !seen[v] && !is_blocked(c.classes[v]) && !is_closed(c.classes[v]) {
                 seen[v] = true;
                 queue.push_back(v);
             }
@@ -168,6 +178,9 @@ fn min_outages(c: &Case) -> Option<usize> {
             return Some(d);
         }
         c.lattice.neighbours(u, &mut |v, _| {
+            if is_closed(c.classes[v]) {
+                return;
+            }
             let b = usize::from(is_blocked(c.classes[v]));
             if d + b < dist[v] {
                 dist[v] = d + b;
@@ -223,6 +236,7 @@ fn walk_cost(c: &Case, nodes: &[usize]) -> Result<(usize, f64, f64), TestCaseErr
             }
         });
         let len_m = len_m.ok_or_else(|| TestCaseError::fail("move not in neighbours"))?;
+        prop_assert!(!is_closed(c.classes[v]), "entered closed node {}", v);
         outages += usize::from(is_blocked(c.classes[v]));
         cost += step_cost(c, len_m, v);
         length_m += len_m;
@@ -516,7 +530,7 @@ fn column_penalties(c: &Case, frac: f64) -> Vec<Option<f64>> {
             (l.min_horizontal_layer..l.nz)
                 .filter_map(|z| match c.classes[col + columns * z] {
                     NodeClass::Open { penalty } => Some(penalty * frac),
-                    NodeClass::Blocked => None,
+                    NodeClass::Blocked | NodeClass::Closed => None,
                 })
                 .fold(None, |m: Option<f64>, p| Some(m.map_or(p, |m| m.min(p))))
         })

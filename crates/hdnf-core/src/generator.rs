@@ -141,6 +141,9 @@ pub fn generate(g: &GenSpec) -> Scenario {
         weights: Default::default(),
         seed: g.seed,
         geo_origin: None,
+        area_polygon_m: None,
+        area_polygon_deg: None,
+        no_fly: Vec::new(),
     }
 }
 

@@ -9,6 +9,7 @@
 //! Frames and units: local ENU metres, z up, ground at z = 0; times in seconds from mission
 //! start; units are in the field names.
 
+pub mod airspace;
 pub mod backhaul;
 pub mod c2;
 pub mod channel;
@@ -17,6 +18,7 @@ pub mod coverage;
 pub mod deploy;
 pub mod env;
 pub mod generator;
+pub mod georef;
 pub mod names;
 pub mod plan;
 pub mod replan;

@@ -184,7 +184,41 @@ fn stage_one(
     energy_reserve: f64,
     stop: &dyn Fn() -> bool,
 ) -> Result<StageOne, PlanError> {
-    let inst = stage_one_instance(s, energy_reserve);
+    let mut inst = stage_one_instance(s, energy_reserve);
+    // Tasks that no path outside the no-fly zones reaches are left out, unassigned (SPEC §2);
+    // `keep` maps the instance's customers back to task indices.
+    let reach = crate::route::reachable_tasks(s);
+    let keep: Vec<usize> = match &reach {
+        Some(r) => (0..s.tasks.len()).filter(|&i| r[i]).collect(),
+        None => (0..s.tasks.len()).collect(),
+    };
+    let closed_off: Vec<UnassignedOut> = match &reach {
+        Some(r) => (0..s.tasks.len())
+            .filter(|&i| !r[i])
+            .map(|i| UnassignedOut {
+                id: s.tasks[i].id,
+                reason: crate::airspace::NO_FLY_REASON.to_string(),
+            })
+            .collect(),
+        None => Vec::new(),
+    };
+    if let Some(first) = closed_off.first()
+        && opts.strict
+    {
+        return Err(PlanError::Infeasible {
+            task_id: first.id,
+            reason: first.reason.clone(),
+        });
+    }
+    if keep.is_empty() {
+        return Ok(StageOne {
+            routes: vec![Vec::new(); s.fleet.uavs],
+            unassigned: closed_off,
+        });
+    }
+    if keep.len() < s.tasks.len() {
+        inst.customers = keep.iter().map(|&i| inst.customers[i].clone()).collect();
+    }
     let vopts = hdnf_vrp::Options {
         strict: opts.strict,
         local_search: opts.local_search,
@@ -198,7 +232,7 @@ fn stage_one(
             return Err(PlanError::Infeasible {
                 task_id: s
                     .tasks
-                    .get(customer)
+                    .get(keep.get(customer).copied().unwrap_or(customer))
                     .map(|t| t.id)
                     .unwrap_or(customer as u64),
                 reason: reason.as_str().to_string(),
@@ -206,18 +240,21 @@ fn stage_one(
         }
         Err(e) => return Err(PlanError::StageOne(e.to_string())),
     };
-    let unassigned = sol
+    let mut unassigned: Vec<UnassignedOut> = sol
         .unassigned
         .iter()
         .map(|u| UnassignedOut {
-            id: s.tasks[u.customer].id,
+            id: s.tasks[keep[u.customer]].id,
             reason: u.reason.as_str().to_string(),
         })
         .collect();
-    Ok(StageOne {
-        routes: sol.routes,
-        unassigned,
-    })
+    unassigned.extend(closed_off);
+    let routes = sol
+        .routes
+        .into_iter()
+        .map(|r| r.into_iter().map(|c| keep[c]).collect())
+        .collect();
+    Ok(StageOne { routes, unassigned })
 }
 
 /// Straight-line Stage One energy of a route, J (what Stage One checked against the battery).
@@ -316,6 +353,7 @@ pub(crate) fn fly_uav(
         distance_m: f.length_m,
         outage_slots: f.outage_slots,
         outage_intervals_s: outage_intervals_s(&f.slot_sinr_db, s.radio.ctrl_sinr_db),
+        no_fly_slots: f.no_fly_slots,
         completed: by(|o| *o == Outcome::Completed),
         failed: by(|o| *o != Outcome::Completed),
         deliveries: f.deliveries.clone(),
@@ -350,6 +388,7 @@ pub(crate) fn metrics(s: &Scenario, uavs: &[UavOut], bs_count: usize, ev: &Evalu
         .collect();
     Metrics {
         outage_slots: uavs.iter().map(|u| u.outage_slots).sum(),
+        no_fly_slots: uavs.iter().map(|u| u.no_fly_slots).sum(),
         bs_count,
         success_rate: completed as f64 / s.tasks.len().max(1) as f64,
         completed,
@@ -470,8 +509,9 @@ pub fn plan_until(
     }
     let mut initial = initial?;
     initial.truncate(s.ecsn.max_bs);
+    let airspace = crate::airspace::Airspace::of(s);
     for q in initial.iter_mut() {
-        *q = deploy::clamp(s, *q);
+        *q = airspace.admit(s, deploy::clamp(s, *q));
     }
     timings.deploy = clock.ms() - t0;
     if !observer(PlanEvent::Deployed {

@@ -168,6 +168,9 @@ pub struct Replanner {
     /// date as the stations move.
     field: C2Field,
     routes: Vec<Vec<usize>>,
+    /// The drawn area and the no-fly zones: a station dragged into a zone, or out of the
+    /// area, lands at the nearest allowed point, as a plan's stations do.
+    airspace: crate::airspace::Airspace,
     planner: RoutePlanner,
     legs: Vec<Vec<LegState>>,
     current: Replanned,
@@ -225,12 +228,13 @@ impl Replanner {
             }
             idx.push(out);
         }
+        let airspace = crate::airspace::Airspace::of(s);
         let mut clamped = Vec::with_capacity(bs.len());
         for (index, q) in bs.iter().enumerate() {
             if !q.iter().all(|x| x.is_finite()) {
                 return Err(ReplanError::NotFinite { index });
             }
-            clamped.push(deploy::clamp(s, *q));
+            clamped.push(airspace.admit(s, deploy::clamp(s, *q)));
         }
         let field = C2Field::new(s, &clamped);
         let ch = field.channel().clone();
@@ -241,6 +245,7 @@ impl Replanner {
             field,
             bs: clamped,
             routes: idx,
+            airspace,
             planner,
             legs: Vec::new(),
             current: Replanned {
@@ -379,7 +384,7 @@ impl Replanner {
         if !to.iter().all(|x| x.is_finite()) {
             return Err(ReplanError::NotFinite { index });
         }
-        let to = deploy::clamp(&self.s, to);
+        let to = self.airspace.admit(&self.s, deploy::clamp(&self.s, to));
         let mut bs = self.bs.clone();
         bs[index] = to;
         self.field.move_station(&self.s, index, to);
@@ -591,6 +596,7 @@ impl Replanner {
 fn empty_metrics() -> Metrics {
     Metrics {
         outage_slots: 0,
+        no_fly_slots: 0,
         bs_count: 0,
         success_rate: 0.0,
         completed: 0,

@@ -24,6 +24,11 @@ pub mod limits {
     pub const MAX_AREA_M: f64 = 20_000.0;
     /// Most delivery tasks in one scenario.
     pub const MAX_TASKS: usize = 200;
+    /// Most vertices of a drawn area or of a no-fly zone's outline (the simplicity check is
+    /// quadratic in them).
+    pub const MAX_POLYGON_VERTICES: usize = 256;
+    /// Most no-fly zones.
+    pub const MAX_NO_FLY: usize = 64;
     /// Most delivery UAVs.
     pub const MAX_UAVS: usize = 50;
     /// Most UAV base stations.
@@ -88,6 +93,75 @@ pub struct Scenario {
     /// point. Without it, positions are metres only.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub geo_origin: Option<GeoOrigin>,
+    /// A drawn disaster area inside `area_m` (SPEC §2), `[[x, y], ...]` in m: a simple polygon,
+    /// closed or not. Tasks lie inside it and stations are placed inside it; flight outside it
+    /// is allowed. Without it (and without `area_polygon_deg`) the area is the whole rectangle.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "openapi", schema(schema_with = polygon_m_schema))]
+    pub area_polygon_m: Option<Vec<[f64; 2]>>,
+    /// The drawn area in WGS 84, `[[lat, lon], ...]` in degrees (needs `geo_origin`); instead
+    /// of `area_polygon_m`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "openapi", schema(schema_with = polygon_deg_schema))]
+    pub area_polygon_deg: Option<Vec<[f64; 2]>>,
+    /// Closed airspaces (SPEC §2): no route enters one, no station is placed in one, no task
+    /// lies in one.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[cfg_attr(feature = "openapi", schema(max_items = 64))]
+    pub no_fly: Vec<NoFlyZone>,
+}
+
+/// One closed airspace: a prism over a simple polygon, from `floor_m` to `ceiling_m` (SPEC §2).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+#[serde(deny_unknown_fields)]
+pub struct NoFlyZone {
+    /// A name, unique among the zones (1 to 64 characters).
+    #[cfg_attr(feature = "openapi", schema(min_length = 1, max_length = 64))]
+    pub id: String,
+    /// The outline `[[x, y], ...]`, m; or give `polygon_deg`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "openapi", schema(schema_with = polygon_m_schema))]
+    pub polygon_m: Option<Vec<[f64; 2]>>,
+    /// The outline `[[lat, lon], ...]` in degrees (needs `geo_origin`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "openapi", schema(schema_with = polygon_deg_schema))]
+    pub polygon_deg: Option<Vec<[f64; 2]>>,
+    /// Bottom of the closed airspace, m above the ground.
+    #[serde(default)]
+    #[cfg_attr(feature = "openapi", schema(minimum = 0.0, maximum = 2000.0))]
+    pub floor_m: f64,
+    /// Top of the closed airspace, m above the ground (default: 2000 m, above any lattice).
+    #[serde(default = "default_ceiling_m")]
+    #[cfg_attr(feature = "openapi", schema(minimum = 0.0, maximum = 2000.0))]
+    pub ceiling_m: f64,
+}
+
+fn default_ceiling_m() -> f64 {
+    limits::MAX_ALT_M
+}
+
+impl NoFlyZone {
+    /// The outline in local metres: `polygon_m`, or `polygon_deg` through the scenario's
+    /// `geo_origin` (`None` when neither can be had).
+    pub fn outline_m(&self, s: &Scenario) -> Option<Vec<[f64; 2]>> {
+        outline_m(s, self.polygon_m.as_deref(), self.polygon_deg.as_deref())
+    }
+}
+
+fn outline_m(
+    s: &Scenario,
+    m: Option<&[[f64; 2]]>,
+    deg: Option<&[[f64; 2]]>,
+) -> Option<Vec<[f64; 2]>> {
+    match (m, deg) {
+        (Some(m), _) => Some(m.to_vec()),
+        (None, Some(deg)) => {
+            let g = crate::georef::Georef::of_scenario(s)?;
+            Some(deg.iter().map(|&p| g.ground_xy(p)).collect())
+        }
+        (None, None) => None,
+    }
 }
 
 /// The origin of the local ENU frame in WGS 84 (SPEC §2).
@@ -373,6 +447,40 @@ fn area_schema() -> utoipa::openapi::schema::Array {
 }
 
 #[cfg(feature = "openapi")]
+fn polygon_m_schema() -> utoipa::openapi::schema::Array {
+    utoipa::openapi::schema::ArrayBuilder::new()
+        .items(utoipa::openapi::RefOr::T(
+            utoipa::openapi::schema::Schema::Array(numbers_schema(
+                2,
+                -limits::MAX_AREA_M,
+                2.0 * limits::MAX_AREA_M,
+                "`[x, y]`, m.",
+            )),
+        ))
+        .min_items(Some(3))
+        .max_items(Some(limits::MAX_POLYGON_VERTICES))
+        .description(Some("A simple polygon `[[x, y], ...]`, m (closed or not)."))
+        .build()
+}
+
+#[cfg(feature = "openapi")]
+fn polygon_deg_schema() -> utoipa::openapi::schema::Array {
+    utoipa::openapi::schema::ArrayBuilder::new()
+        .items(utoipa::openapi::RefOr::T(utoipa::openapi::schema::Schema::Array(numbers_schema(
+            2,
+            -180.0,
+            180.0,
+            "`[lat, lon]`, degrees.",
+        ))))
+        .min_items(Some(3))
+        .max_items(Some(limits::MAX_POLYGON_VERTICES))
+        .description(Some(
+            "A simple polygon `[[lat, lon], ...]` in WGS 84 degrees (closed or not); needs `geo_origin`.",
+        ))
+        .build()
+}
+
+#[cfg(feature = "openapi")]
 fn depot_schema() -> utoipa::openapi::schema::Array {
     numbers_schema(
         3,
@@ -650,6 +758,7 @@ impl Scenario {
                 );
             }
         }
+        self.validate_airspace(&mut v);
         let f = &self.fleet;
         v.count("fleet.uavs", f.uavs, 1, limits::MAX_UAVS);
         v.scalar("fleet.speed_mps", f.speed_mps, 0.1, 1000.0);
@@ -754,6 +863,201 @@ impl Scenario {
         v.finish()
     }
 
+    /// The rules of SPEC §2 on `area_polygon_*` and `no_fly`: well-formed simple outlines,
+    /// degrees only with `geo_origin`, the depot and every task out of every zone, and every
+    /// task in the drawn area.
+    fn validate_airspace(&self, v: &mut Validator) {
+        use crate::airspace::outline_problem;
+        let [w, h] = self.area_m;
+        let origin = self.geo_origin.is_some();
+        // `Some(ring)` for a usable outline in metres.
+        let outline = |v: &mut Validator,
+                       path: &str,
+                       m: Option<&[[f64; 2]]>,
+                       deg: Option<&[[f64; 2]]>,
+                       m_lo: f64,
+                       m_hi: [f64; 2]|
+         -> Option<Vec<[f64; 2]>> {
+            let (field, ring, in_deg) = match (m, deg) {
+                (Some(_), Some(_)) => {
+                    v.err(
+                        format!("{path}_deg"),
+                        format!("give {path}_m or {path}_deg, not both"),
+                    );
+                    return None;
+                }
+                (Some(m), None) => (format!("{path}_m"), m, false),
+                (None, Some(d)) => (format!("{path}_deg"), d, true),
+                (None, None) => return None,
+            };
+            let open = match ring {
+                [first, .., last] if first == last => &ring[..ring.len() - 1],
+                _ => ring,
+            };
+            if open.len() < 3 || ring.len() > limits::MAX_POLYGON_VERTICES {
+                v.err(
+                    field,
+                    format!(
+                        "an outline has 3 to {} vertices, got {}",
+                        limits::MAX_POLYGON_VERTICES,
+                        open.len()
+                    ),
+                );
+                return None;
+            }
+            for (k, p) in ring.iter().enumerate() {
+                let path = format!("{field}[{k}]");
+                let ok = if in_deg {
+                    v.scalar(&format!("{path}[0]"), p[0], -90.0, 90.0)
+                        & v.scalar(&format!("{path}[1]"), p[1], -180.0, 180.0)
+                } else {
+                    v.scalar(&format!("{path}[0]"), p[0], m_lo, m_hi[0])
+                        & v.scalar(&format!("{path}[1]"), p[1], m_lo, m_hi[1])
+                };
+                if !ok {
+                    return None;
+                }
+            }
+            if in_deg && !origin {
+                v.err(field, "an outline in degrees needs geo_origin");
+                return None;
+            }
+            let local: Vec<[f64; 2]> = if in_deg {
+                let g = crate::georef::Georef::of_scenario(self)?;
+                open.iter().map(|&p| g.ground_xy(p)).collect()
+            } else {
+                open.to_vec()
+            };
+            if in_deg && m_lo == 0.0 {
+                // The drawn area, converted: it must still lie in the rectangle, within the
+                // centimetre that a round trip through degrees may cost.
+                let tol = crate::airspace::DEG_TOLERANCE_M;
+                let out = |x: f64, hi: f64| x < -tol || x > hi + tol;
+                if let Some(k) = local.iter().position(|p| out(p[0], w) || out(p[1], h)) {
+                    v.err(
+                        format!("{field}[{k}]"),
+                        format!("the vertex lies outside the area [0, {w}] × [0, {h}]"),
+                    );
+                    return None;
+                }
+            }
+            if let Some(problem) = outline_problem(&local) {
+                v.err(field, problem);
+                return None;
+            }
+            Some(local)
+        };
+        let area = if self.area_m.iter().all(|x| x.is_finite()) {
+            outline(
+                v,
+                "area_polygon",
+                self.area_polygon_m.as_deref(),
+                self.area_polygon_deg.as_deref(),
+                0.0,
+                [w, h],
+            )
+        } else {
+            None
+        };
+        if self.no_fly.len() > limits::MAX_NO_FLY {
+            v.err(
+                "no_fly",
+                format!(
+                    "at most {} zones are accepted, got {}",
+                    limits::MAX_NO_FLY,
+                    self.no_fly.len()
+                ),
+            );
+            return;
+        }
+        let mut zones = Vec::new();
+        let mut ids = std::collections::HashMap::new();
+        for (j, z) in self.no_fly.iter().enumerate() {
+            let p = |f: &str| format!("no_fly[{j}].{f}");
+            if z.id.is_empty() || z.id.chars().count() > 64 {
+                v.err(p("id"), "an id has 1 to 64 characters");
+            } else if let Some(k) = ids.insert(z.id.as_str(), j) {
+                v.err(p("id"), format!("id {:?} is used by no_fly[{k}] too", z.id));
+            }
+            let floor_ok = v.scalar(&p("floor_m"), z.floor_m, 0.0, limits::MAX_ALT_M);
+            let ceiling_ok = v.scalar(&p("ceiling_m"), z.ceiling_m, 0.0, limits::MAX_ALT_M);
+            if floor_ok && ceiling_ok && z.floor_m >= z.ceiling_m {
+                v.err(p("ceiling_m"), "must be above floor_m");
+            }
+            if z.polygon_m.is_none() && z.polygon_deg.is_none() {
+                v.err(p("polygon_m"), "a zone needs polygon_m or polygon_deg");
+            }
+            let span = limits::MAX_AREA_M;
+            let base = format!("no_fly[{j}].polygon");
+            if let Some(ring) = outline(
+                v,
+                &base,
+                z.polygon_m.as_deref(),
+                z.polygon_deg.as_deref(),
+                -span,
+                [2.0 * span, 2.0 * span],
+            ) {
+                zones.push((j, crate::airspace::ring_polygon(&ring)));
+            }
+        }
+        use geo::Intersects;
+        let inside = |xy: [f64; 2]| {
+            let q = geo::Point::new(xy[0], xy[1]);
+            zones
+                .iter()
+                .find(|(_, z)| z.intersects(&q))
+                .map(|(j, _)| *j)
+        };
+        if self.depot_m.iter().all(|x| x.is_finite())
+            && let Some(j) = inside([self.depot_m[0], self.depot_m[1]])
+        {
+            v.err(
+                "depot_m",
+                format!(
+                    "the depot lies in no-fly zone no_fly[{j}] ({:?})",
+                    self.no_fly[j].id
+                ),
+            );
+        }
+        let area = area.map(|r| crate::airspace::ring_polygon(&r));
+        for (i, t) in self.tasks.iter().enumerate().take(limits::MAX_TASKS) {
+            if !t.pos_m.iter().all(|x| x.is_finite()) {
+                continue;
+            }
+            let path = format!("tasks[{i}].pos_m");
+            if let Some(j) = inside(t.pos_m) {
+                v.err(
+                    path,
+                    format!(
+                        "the task lies in no-fly zone no_fly[{j}] ({:?})",
+                        self.no_fly[j].id
+                    ),
+                );
+            } else if let Some(a) = &area
+                && !a.intersects(&geo::Point::new(t.pos_m[0], t.pos_m[1]))
+            {
+                v.err(path, "the task lies outside area_polygon");
+            }
+        }
+    }
+
+    /// The drawn area in local metres (`area_polygon_m`, or `area_polygon_deg` through
+    /// `geo_origin`); `None` for the whole rectangle.
+    pub fn area_outline_m(&self) -> Option<Vec<[f64; 2]>> {
+        let [w, h] = self.area_m;
+        let ring = outline_m(
+            self,
+            self.area_polygon_m.as_deref(),
+            self.area_polygon_deg.as_deref(),
+        )?;
+        // Into the rectangle (a vertex in degrees may miss it by a round trip's error).
+        Some(
+            ring.into_iter()
+                .map(|p| [p[0].clamp(0.0, w.max(0.0)), p[1].clamp(0.0, h.max(0.0))])
+                .collect(),
+        )
+    }
+
     /// h_max, the top of the A* lattice, m.
     pub fn h_max_m(&self) -> f64 {
         self.ecsn.alt_m[1]
@@ -782,6 +1086,7 @@ impl Deployment {
                 ),
             );
         }
+        let airspace = crate::airspace::Airspace::of(s);
         for (i, q) in self.bs.iter().enumerate().take(limits::MAX_BS) {
             let p = format!("bs[{i}]");
             if v.range(&p, q, 0.0, f64::MAX)
@@ -791,6 +1096,13 @@ impl Deployment {
                     p,
                     "station lies outside the area or above the altitude limit",
                 );
+            } else if let Some(j) = airspace.zone_at(*q) {
+                v.err(
+                    p,
+                    format!("station lies in no-fly zone {:?}", airspace.zones()[j].id),
+                );
+            } else if !airspace.in_area([q[0], q[1]]) {
+                v.err(p, "station lies outside area_polygon");
             }
         }
         v.finish()

@@ -64,6 +64,8 @@ pub struct Flight {
     pub slot_sinr_db: Vec<f64>,
     /// Time of the first outage slot, s.
     pub first_outage_s: Option<f64>,
+    /// Slots inside a no-fly zone (SPEC §2: violations).
+    pub no_fly_slots: usize,
 }
 
 /// The position at time `t_s` on a flown trajectory `[x, y, z, t]` (m, s): linear on the first
@@ -174,6 +176,12 @@ pub fn fly(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], uav: &PlannedUav) -
     // Slots: t = 0, 1, ..., floor(T_end).
     let gamma = s.radio.ctrl_sinr_db;
     let slots = slot_positions(&traj);
+    let no_fly_slots = if s.no_fly.is_empty() {
+        0
+    } else {
+        let air = crate::airspace::Airspace::of(s);
+        slots.iter().filter(|&&p| air.zone_at(p).is_some()).count()
+    };
     let mut slot_sinr_db = Vec::with_capacity(slots.len());
     let cover_r_m = crate::channel::cover_radius_m(s, ch);
     let mut outage_slots = 0;
@@ -224,5 +232,6 @@ pub fn fly(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], uav: &PlannedUav) -
         outage_slots,
         slot_sinr_db,
         first_outage_s,
+        no_fly_slots,
     }
 }

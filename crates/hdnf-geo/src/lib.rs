@@ -23,8 +23,11 @@ pub use import::{ImportError, scenario_from_geojson};
 pub use qgc::qgc_plans;
 
 use geojson::{Feature, FeatureCollection, Geometry, JsonObject};
+pub use hdnf_core::georef::Georef;
 use hdnf_core::plan::PlanResult;
-use hdnf_core::scenario::{GeoOrigin, Scenario};
+#[cfg(test)]
+use hdnf_core::scenario::GeoOrigin;
+use hdnf_core::scenario::Scenario;
 use serde_json::json;
 
 /// Why a plan cannot be placed on the Earth.
@@ -37,52 +40,9 @@ pub enum GeoError {
     NoOrigin,
 }
 
-/// The local frame of SPEC §1 at a point of the WGS 84 ellipsoid: x east, y north, z up.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Georef {
-    origin: GeoOrigin,
-}
-
-impl Georef {
-    /// The frame at `origin`.
-    pub fn new(origin: GeoOrigin) -> Self {
-        Georef { origin }
-    }
-
-    /// The frame of a scenario, if it has a `geo_origin`.
-    pub fn of(s: &Scenario) -> Result<Self, GeoError> {
-        s.geo_origin.map(Georef::new).ok_or(GeoError::NoOrigin)
-    }
-
-    /// `[lon_deg, lat_deg, height_m]` of the local point `[x, y, z]` (m).
-    pub fn to_wgs84(&self, p: [f64; 3]) -> [f64; 3] {
-        let o = self.origin;
-        let (lat, lon, h) = map_3d::enu2geodetic(
-            p[0],
-            p[1],
-            p[2],
-            o.lat_deg.to_radians(),
-            o.lon_deg.to_radians(),
-            o.alt_m,
-            map_3d::Ellipsoid::WGS84,
-        );
-        [lon.to_degrees(), lat.to_degrees(), h]
-    }
-
-    /// The local point `[x, y, z]` (m) of a WGS 84 position.
-    pub fn to_local(&self, lon_deg: f64, lat_deg: f64, height_m: f64) -> [f64; 3] {
-        let o = self.origin;
-        let (e, n, u) = map_3d::geodetic2enu(
-            lat_deg.to_radians(),
-            lon_deg.to_radians(),
-            height_m,
-            o.lat_deg.to_radians(),
-            o.lon_deg.to_radians(),
-            o.alt_m,
-            map_3d::Ellipsoid::WGS84,
-        );
-        [e, n, u]
-    }
+/// The local frame of a scenario, if it has a `geo_origin`.
+pub fn georef(s: &Scenario) -> Result<Georef, GeoError> {
+    Georef::of_scenario(s).ok_or(GeoError::NoOrigin)
 }
 
 fn feature(geometry: Geometry, props: serde_json::Value) -> Feature {
@@ -99,12 +59,37 @@ fn feature(geometry: Geometry, props: serde_json::Value) -> Feature {
     }
 }
 
-/// A plan of `s` as a FeatureCollection: the area (a Polygon, counter-clockwise), the depot,
+/// A ring of local points as an RFC 7946 exterior ring: closed, counter-clockwise (§3.1.6; east
+/// is x and north is y, so the orientation in metres is the orientation on the map).
+fn exterior_ring(ring: &[[f64; 2]], ll2: impl Fn(f64, f64) -> Vec<f64>) -> Vec<Vec<f64>> {
+    let mut pts: Vec<[f64; 2]> = ring.to_vec();
+    if pts.len() >= 2 && pts.first() == pts.last() {
+        pts.pop();
+    }
+    let twice_area: f64 = (0..pts.len())
+        .map(|i| {
+            let (a, b) = (pts[i], pts[(i + 1) % pts.len()]);
+            a[0] * b[1] - b[0] * a[1]
+        })
+        .sum();
+    if twice_area < 0.0 {
+        pts.reverse();
+    }
+    let mut out: Vec<Vec<f64>> = pts.iter().map(|p| ll2(p[0], p[1])).collect();
+    if let Some(first) = out.first().cloned() {
+        out.push(first);
+    }
+    out
+}
+
+/// A plan of `s` as a FeatureCollection: the area (a Polygon, counter-clockwise), the drawn
+/// area if there is one, the no-fly zones (Polygons with their floor and ceiling), the depot,
 /// the stations (deployed and pruned, PointZ), each UAV's flown route (LineStringZ), each
 /// stretch it flew in outage (LineStringZ), and the tasks with their outcome. Every feature has
-/// a `kind` property: `area`, `depot`, `station`, `route`, `outage` or `task`.
+/// a `kind` property: `area`, `area_polygon`, `no_fly`, `depot`, `station`, `route`, `outage`
+/// or `task`.
 pub fn plan_geojson(s: &Scenario, r: &PlanResult) -> Result<FeatureCollection, GeoError> {
-    let g = Georef::of(s)?;
+    let g = georef(s)?;
     let ll = |p: [f64; 3]| g.to_wgs84(p).to_vec();
     let ll2 = |x: f64, y: f64| {
         let [lon, lat, _] = g.to_wgs84([x, y, 0.0]);
@@ -124,6 +109,21 @@ pub fn plan_geojson(s: &Scenario, r: &PlanResult) -> Result<FeatureCollection, G
         Geometry::new_polygon([ring]),
         json!({"kind": "area", "area_m": s.area_m}),
     ));
+    if let Some(drawn) = s.area_outline_m() {
+        out.push(feature(
+            Geometry::new_polygon([exterior_ring(&drawn, ll2)]),
+            json!({"kind": "area_polygon", "polygon_m": drawn}),
+        ));
+    }
+    for z in &s.no_fly {
+        if let Some(outline) = z.outline_m(s) {
+            out.push(feature(
+                Geometry::new_polygon([exterior_ring(&outline, ll2)]),
+                json!({"kind": "no_fly", "id": z.id, "floor_m": z.floor_m,
+                       "ceiling_m": z.ceiling_m, "polygon_m": outline}),
+            ));
+        }
+    }
     out.push(feature(
         Geometry::new_point(ll(s.depot_m)),
         json!({"kind": "depot", "pos_m": s.depot_m}),
@@ -147,7 +147,8 @@ pub fn plan_geojson(s: &Scenario, r: &PlanResult) -> Result<FeatureCollection, G
             out.push(feature(
                 Geometry::new_line_string(u.trajectory.iter().map(|p| ll([p[0], p[1], p[2]]))),
                 json!({"kind": "route", "uav": u.id, "tasks": u.tasks, "distance_m": u.distance_m,
-                       "energy_kj": u.energy_kj, "outage_slots": u.outage_slots}),
+                       "energy_kj": u.energy_kj, "outage_slots": u.outage_slots,
+                       "no_fly_slots": u.no_fly_slots}),
             ));
         }
         for iv in &u.outage_intervals_s {
@@ -202,7 +203,7 @@ pub fn plan_geojson(s: &Scenario, r: &PlanResult) -> Result<FeatureCollection, G
     let mut members = JsonObject::new();
     members.insert(
         "geo_origin".to_string(),
-        serde_json::to_value(g.origin).unwrap_or(serde_json::Value::Null),
+        serde_json::to_value(g.origin()).unwrap_or(serde_json::Value::Null),
     );
     fc.foreign_members = Some(members);
     Ok(fc)
@@ -271,6 +272,73 @@ mod tests {
                     back.area_m
                 );
             }
+        }
+    }
+
+    #[test]
+    fn zones_and_the_drawn_area_come_back_within_a_centimetre() {
+        use hdnf_core::scenario::NoFlyZone;
+        for (lat, lon) in [(0.0, 0.0), (60.0, 10.0), (-33.9, 151.2)] {
+            let mut s = example_scenario();
+            s.geo_origin = Some(GeoOrigin {
+                lat_deg: lat,
+                lon_deg: lon,
+                alt_m: 5.0,
+            });
+            s.area_polygon_m = Some(vec![
+                [0.0, 0.0],
+                [3000.0, 0.0],
+                [3000.0, 2600.0],
+                [0.0, 3000.0],
+            ]);
+            // Clockwise on purpose: the export turns it counter-clockwise.
+            s.no_fly = vec![NoFlyZone {
+                id: "fire".into(),
+                polygon_m: Some(vec![
+                    [900.0, 600.0],
+                    [900.0, 1400.0],
+                    [1500.0, 1400.0],
+                    [1500.0, 600.0],
+                ]),
+                polygon_deg: None,
+                floor_m: 20.0,
+                ceiling_m: 300.0,
+            }];
+            s.tasks.retain(|t| {
+                !(880.0..=1520.0).contains(&t.pos_m[0]) || !(580.0..=1420.0).contains(&t.pos_m[1])
+            });
+            s.tasks
+                .retain(|t| t.pos_m[1] <= 3000.0 - 400.0 * t.pos_m[0] / 3000.0);
+            s.validate().unwrap();
+            let d = builtin(hdnf_core::deploy::DEFAULT_DEPLOYER).unwrap();
+            let r = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).unwrap();
+            assert_eq!(r.metrics.no_fly_slots, 0);
+            let text = serde_json::to_string(&plan_geojson(&s, &r).unwrap()).unwrap();
+            let back = scenario_from_geojson(&text).unwrap();
+            let close = |a: &[[f64; 2]], b: &[[f64; 2]]| {
+                a.len() == b.len()
+                    && a.iter()
+                        .zip(b)
+                        .all(|(p, q)| (p[0] - q[0]).abs() < 0.01 && (p[1] - q[1]).abs() < 0.01)
+            };
+            let area = back.area_polygon_m.clone().expect("drawn area");
+            assert!(close(&area, s.area_polygon_m.as_ref().unwrap()), "{area:?}");
+            assert_eq!(back.no_fly.len(), 1);
+            let z = &back.no_fly[0];
+            assert_eq!(
+                (z.id.as_str(), z.floor_m, z.ceiling_m),
+                ("fire", 20.0, 300.0)
+            );
+            let mut want = s.no_fly[0].polygon_m.clone().unwrap();
+            want.reverse(); // counter-clockwise now
+            assert!(
+                close(z.polygon_m.as_ref().unwrap(), &want),
+                "{:?}",
+                z.polygon_m
+            );
+            // The imported scenario plans the same stations.
+            let r2 = plan(&back, d.as_ref(), &PlanOptions::default(), &mut |_| true).unwrap();
+            assert_eq!(r2.deployment.bs.len(), r.deployment.bs.len());
         }
     }
 

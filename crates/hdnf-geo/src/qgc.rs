@@ -9,7 +9,12 @@
 //!   depot;
 //! - a station UAV: `NAV_TAKEOFF` to its hover altitude, a waypoint at its hover point,
 //!   `NAV_LOITER_TIME` (19) there until the last delivery UAV is back, then
-//!   `NAV_RETURN_TO_LAUNCH` (20).
+//!   `NAV_RETURN_TO_LAUNCH` (20). With no-fly zones, it flies out along a lattice path round
+//!   them ([`hdnf_core::route::clear_path`]), loiters, flies the same path back and lands
+//!   (`NAV_LAND`) where it took off.
+//!
+//! The no-fly zones that span every flown altitude are the plan's exclusion geofence polygons
+//! ([`fenced_zones`]).
 //!
 //! Positions use frame 3 (`MAV_FRAME_GLOBAL_RELATIVE_ALT`): latitude and longitude on WGS 84,
 //! altitude in metres above the launch point, the depot. `plannedHomePosition` is the depot, its
@@ -85,11 +90,24 @@ impl Items {
 
     fn plan(self, s: &Scenario) -> Value {
         let [lon, lat, h] = self.g.to_wgs84(s.depot_m);
+        let polygons: Vec<Value> = fenced_zones(s)
+            .into_iter()
+            .map(|ring| {
+                let pts: Vec<Value> = ring
+                    .iter()
+                    .map(|p| {
+                        let [lon, lat, _] = self.g.to_wgs84([p[0], p[1], 0.0]);
+                        json!([lat, lon])
+                    })
+                    .collect();
+                json!({"inclusion": false, "polygon": pts, "version": 1})
+            })
+            .collect();
         json!({
             "fileType": "Plan",
             "version": 1,
             "groundStation": "QGroundControl",
-            "geoFence": {"circles": [], "polygons": [], "version": 2},
+            "geoFence": {"circles": [], "polygons": polygons, "version": 2},
             "rallyPoints": {"points": [], "version": 2},
             "mission": {
                 "version": 2,
@@ -105,12 +123,24 @@ impl Items {
     }
 }
 
+/// The outlines (m) of the no-fly zones that a geofence may hold: a QGroundControl fence polygon
+/// has no floor or ceiling, so only the zones that span every altitude a UAV flies at (floor at
+/// the ground, ceiling at or above the lattice's top) become exclusion fences; the others are
+/// kept out of by the routes alone (a fence would forbid flying over or under them).
+pub fn fenced_zones(s: &Scenario) -> Vec<Vec<[f64; 2]>> {
+    s.no_fly
+        .iter()
+        .filter(|z| z.floor_m <= 0.0 && z.ceiling_m >= s.h_max_m())
+        .filter_map(|z| z.outline_m(s))
+        .collect()
+}
+
 const NONE4: fn() -> [Value; 4] = || [json!(0), json!(0), json!(0), Value::Null];
 
 /// The missions of a plan, each with its file name: `delivery-K.plan` for every delivery UAV
 /// that flies, `station-K.plan` for every deployed station.
 pub fn qgc_plans(s: &Scenario, r: &PlanResult) -> Result<Vec<(String, Value)>, GeoError> {
-    let g = Georef::of(s)?;
+    let g = crate::georef(s)?;
     let home_z = s.depot_m[2];
     let mut out = Vec::new();
     let end_s = r
@@ -167,6 +197,25 @@ pub fn qgc_plans(s: &Scenario, r: &PlanResult) -> Result<Vec<(String, Value)>, G
             home_z,
             items: Vec::new(),
         };
+        let loiter = [json!(end_s.ceil()), json!(0), json!(0), Value::Null];
+        if let Some(path) = hdnf_core::route::clear_path(s, [s.depot_m[0], s.depot_m[1]], *q)
+            && path.len() >= 2
+        {
+            // With no-fly zones, out and back along a lattice path round them, and a landing
+            // where it took off (a return to launch would fly straight).
+            let ground = path[0];
+            it.at(cmd::TAKEOFF, [ground[0], ground[1], path[1][2]], NONE4());
+            for p in &path[1..] {
+                it.at(cmd::WAYPOINT, *p, NONE4());
+            }
+            it.at(cmd::LOITER_TIME, *q, loiter);
+            for p in path[1..path.len() - 1].iter().rev() {
+                it.at(cmd::WAYPOINT, *p, NONE4());
+            }
+            it.at(cmd::LAND, [ground[0], ground[1], home_z], NONE4());
+            out.push((format!("station-{k}.plan"), it.plan(s)));
+            continue;
+        }
         it.at(cmd::TAKEOFF, [s.depot_m[0], s.depot_m[1], q[2]], NONE4());
         it.at(cmd::WAYPOINT, *q, NONE4());
         it.at(
@@ -195,6 +244,69 @@ pub fn qgc_plans(s: &Scenario, r: &PlanResult) -> Result<Vec<(String, Value)>, G
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn with_a_no_fly_zone_every_mission_keeps_out_of_it() {
+        use hdnf_core::airspace::Airspace;
+        use hdnf_core::plan::{PlanOptions, plan};
+        use hdnf_core::scenario::NoFlyZone;
+        let (mut s, _) = crate::tests::planned_at(60.0, 10.0);
+        // A tall zone next to the depot, across the way to most hover points.
+        s.no_fly = vec![NoFlyZone {
+            id: "fire".into(),
+            polygon_m: Some(vec![
+                [400.0, 0.0],
+                [700.0, 0.0],
+                [700.0, 1800.0],
+                [400.0, 1800.0],
+            ]),
+            polygon_deg: None,
+            floor_m: 0.0,
+            ceiling_m: 2000.0,
+        }];
+        s.tasks
+            .retain(|t| !(380.0..=720.0).contains(&t.pos_m[0]) || t.pos_m[1] > 1820.0);
+        s.validate().unwrap();
+        let d = hdnf_core::deploy::builtin(hdnf_core::deploy::DEFAULT_DEPLOYER).unwrap();
+        let r = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).unwrap();
+        let g = crate::georef(&s).unwrap();
+        let air = Airspace::of(&s);
+        let plans = qgc_plans(&s, &r).unwrap();
+        let mut detours = 0;
+        for (name, p) in &plans {
+            let items = p["mission"]["items"].as_array().unwrap();
+            let pts: Vec<[f64; 3]> = items
+                .iter()
+                .filter(|i| i["frame"] == 3)
+                .map(|i| {
+                    let q = i["params"].as_array().unwrap();
+                    let (lat, lon, alt) = (
+                        q[4].as_f64().unwrap(),
+                        q[5].as_f64().unwrap(),
+                        q[6].as_f64().unwrap(),
+                    );
+                    let [x, y] = g.ground_xy([lat, lon]);
+                    [x, y, alt + s.depot_m[2]]
+                })
+                .collect();
+            for w in pts.windows(2) {
+                let p = air.segment_entry(w[0], w[1]);
+                assert_eq!(p, None, "{name} flies through the zone");
+            }
+            if name.starts_with("station") {
+                assert_eq!(items.last().unwrap()["command"], cmd::LAND, "{name}");
+                detours += usize::from(pts.len() > 4);
+            }
+        }
+        assert!(detours > 0, "no station mission goes round the zone");
+        // The zone spans every altitude, so it is each plan's exclusion fence.
+        for (name, p) in &plans {
+            let fence = p["geoFence"]["polygons"].as_array().unwrap();
+            assert_eq!(fence.len(), 1, "{name}");
+            assert_eq!(fence[0]["inclusion"], false);
+            assert_eq!(fence[0]["polygon"].as_array().unwrap().len(), 4);
+        }
+    }
 
     #[test]
     fn every_vehicle_gets_a_mission_from_takeoff_to_landing() {

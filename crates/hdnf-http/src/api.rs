@@ -120,6 +120,7 @@ pub fn app_with(state: AppState, access: &Access) -> Router {
         .route("/plan/stream", post(plan_stream))
         .route("/evaluate", post(evaluate))
         .route("/scenarios/example", get(example))
+        .route("/scenarios/from-geojson", post(from_geojson))
         .route("/deployers", get(deployers))
         .route("/openapi.json", get(openapi))
         .fallback(api_not_found)
@@ -588,6 +589,42 @@ pub(crate) async fn evaluate(
     .await
     .map_err(blocking_err)?;
     Ok(axum::Json(ev))
+}
+
+/// A scenario from a GeoJSON FeatureCollection drawn in a GIS (`hdnf import-geojson`,
+/// docs/FIELD.md): the area Polygon, the depot and task Points, the no-fly Polygons. A plan's
+/// own `plan.geojson` imports back to its scenario. A problem points at the member, as
+/// `/features/2/properties/payload_kg`.
+#[utoipa::path(post, path = "/api/v1/scenarios/from-geojson", tag = "model",
+    request_body(content = Object, content_type = "application/geo+json", description = "An RFC 7946 FeatureCollection"),
+    responses(
+        (status = 200, body = Scenario),
+        (status = 400, body = Problem, content_type = "application/problem+json"),
+        (status = 413, body = Problem, content_type = "application/problem+json"),
+        (status = 415, body = Problem, content_type = "application/problem+json"),
+        (status = 422, body = Problem, content_type = "application/problem+json"),
+    ))]
+pub(crate) async fn from_geojson(
+    State(st): State<AppState>,
+    ApiJson(doc): ApiJson<serde_json::Value>,
+) -> Result<axum::Json<Scenario>, ApiError> {
+    let permit = st.jobs.heavy().acquire_owned().await;
+    let out = tokio::task::spawn_blocking(move || {
+        let _permit = permit;
+        hdnf_geo::scenario_from_geojson(&doc.to_string())
+    })
+    .await
+    .map_err(blocking_err)?;
+    out.map(axum::Json).map_err(|e| {
+        let pointer = match e.path.as_str() {
+            "$" | "scenario" => String::new(),
+            p => hdnf_core::scenario::path_to_pointer(p),
+        };
+        ApiError::Invalid(vec![FieldProblem {
+            pointer,
+            detail: e.to_string(),
+        }])
+    })
 }
 
 /// A generated example scenario (SPEC §7).

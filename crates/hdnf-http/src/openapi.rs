@@ -15,7 +15,7 @@ use utoipa::OpenApi;
     ),
     paths(
         crate::api::submit, crate::api::list, crate::api::job, crate::api::delete_job, crate::api::result, crate::api::events, crate::api::cancel,
-        crate::api::recording, crate::api::plan_geojson, crate::api::missions, crate::api::plan_stream, crate::api::evaluate, crate::api::example,
+        crate::api::recording, crate::api::plan_geojson, crate::api::missions, crate::api::plan_stream, crate::api::evaluate, crate::api::example, crate::api::from_geojson,
         crate::api::deployers, crate::api::healthz, crate::api::readyz, crate::api::metrics, crate::api::openapi,
     ),
     tags(

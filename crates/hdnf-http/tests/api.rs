@@ -381,6 +381,106 @@ async fn a_georeferenced_job_serves_its_plan_as_geojson() {
 }
 
 #[tokio::test]
+async fn a_plans_geojson_imports_back_and_zones_are_kept_out_of() {
+    let f = fixture(1, 8);
+    let mut sc = scenario();
+    sc["geo_origin"] = json!({"lat_deg": -33.9, "lon_deg": 151.2, "alt_m": 0});
+    // A no-fly zone from the ground up across the area; tasks inside it are refused.
+    let zone =
+        json!([{"id": "fire", "polygon_m": [[900, 0], [1100, 0], [1100, 2000], [900, 2000]]}]);
+    sc["no_fly"] = zone.clone();
+    let inside = sc["tasks"].as_array().unwrap().iter().position(|t| {
+        let p = &t["pos_m"];
+        (900.0..=1100.0).contains(&p[0].as_f64().unwrap()) && p[1].as_f64().unwrap() <= 2000.0
+    });
+    if let Some(i) = inside {
+        let (s, h, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": sc})).await;
+        let want = format!("/scenario/tasks/{i}/pos_m");
+        check_problem(
+            s,
+            &h,
+            &b,
+            StatusCode::UNPROCESSABLE_ENTITY,
+            &[want.as_str()],
+        );
+        let kept: Vec<Value> = sc["tasks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|t| {
+                let p = &t["pos_m"];
+                !((890.0..=1110.0).contains(&p[0].as_f64().unwrap())
+                    && p[1].as_f64().unwrap() <= 2010.0)
+            })
+            .cloned()
+            .collect();
+        sc["tasks"] = json!(kept);
+    }
+    let (s, _, b) = post_json(&f.app, "/api/v1/jobs", &json!({"scenario": sc})).await;
+    assert_eq!(s, StatusCode::ACCEPTED, "{}", String::from_utf8_lossy(&b));
+    let id = json_of(&b)["id"].as_str().unwrap().to_string();
+    let done = wait_done(&f.app, &id).await;
+    assert_eq!(done["status"], "done", "{done}");
+    let (_, _, b) = get(&f.app, &format!("/api/v1/jobs/{id}/result")).await;
+    let r = json_of(&b);
+    assert_eq!(r["metrics"]["no_fly_slots"], 0, "{}", r["metrics"]);
+    let (s, _, b) = get(&f.app, &format!("/api/v1/jobs/{id}/plan.geojson")).await;
+    assert_eq!(s, StatusCode::OK);
+    let fc = json_of(&b);
+    // The plan's GeoJSON imports back to its scenario, the zone with it.
+    let (s, h, b) = call(
+        &f.app,
+        "POST",
+        "/api/v1/scenarios/from-geojson",
+        Some("application/geo+json"),
+        fc.to_string().into_bytes(),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    assert_eq!(h.get(header::CONTENT_TYPE).unwrap(), "application/json");
+    let back = json_of(&b);
+    assert_eq!(
+        back["tasks"].as_array().unwrap().len(),
+        sc["tasks"].as_array().unwrap().len()
+    );
+    assert_eq!(back["no_fly"][0]["id"], "fire");
+    let ring = back["no_fly"][0]["polygon_m"].as_array().unwrap();
+    assert_eq!(ring.len(), 4);
+    for v in ring {
+        let x = v[0].as_f64().unwrap();
+        assert!((x - 900.0).abs() < 0.01 || (x - 1100.0).abs() < 0.01, "{v}");
+    }
+    // A problem points at the member.
+    let mut bad = fc.clone();
+    let task = bad["features"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|f| f["properties"]["kind"] == "task")
+        .unwrap();
+    bad["features"][task]["properties"]
+        .as_object_mut()
+        .unwrap()
+        .remove("payload_kg");
+    let (s, h, b) = post_json(&f.app, "/api/v1/scenarios/from-geojson", &bad).await;
+    let want = format!("/features/{task}/properties/payload_kg");
+    check_problem(
+        s,
+        &h,
+        &b,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        &[want.as_str()],
+    );
+    let (s, h, b) = post_json(
+        &f.app,
+        "/api/v1/scenarios/from-geojson",
+        &json!({"type": "Point", "coordinates": [1, 2]}),
+    )
+    .await;
+    check_problem(s, &h, &b, StatusCode::UNPROCESSABLE_ENTITY, &["/type"]);
+}
+
+#[tokio::test]
 async fn jobs_lifecycle_events_result_and_errors() {
     let f = fixture(1, 8);
     let (s, h, b) = post_json(

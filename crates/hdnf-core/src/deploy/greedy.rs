@@ -106,7 +106,8 @@ impl Ctx<'_> {
 
 /// The candidate positions of the built-in optimisers: a `side × side` horizontal lattice over
 /// the area plus the point above every task, each at `altitudes` altitudes evenly spread over
-/// `ecsn.alt_m`.
+/// `ecsn.alt_m`; only those where a station may hover (in the drawn area, in no no-fly zone:
+/// [`crate::airspace::Airspace::station_allowed`]).
 pub(super) fn candidates(s: &Scenario, side: usize, altitudes: usize) -> Vec<[f64; 3]> {
     let [w, h] = s.area_m;
     let [lo, hi] = s.ecsn.alt_m;
@@ -128,8 +129,10 @@ pub(super) fn candidates(s: &Scenario, side: usize, altitudes: usize) -> Vec<[f6
         }
     }
     xy.extend(s.tasks.iter().map(|t| t.pos_m));
+    let airspace = crate::airspace::Airspace::of(s);
     xy.iter()
         .flat_map(|p| alts.iter().map(move |&z| [p[0], p[1], z]))
+        .filter(|&q| airspace.station_allowed(q))
         .collect()
 }
 

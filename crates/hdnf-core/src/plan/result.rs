@@ -41,6 +41,9 @@ pub struct UavOut {
     /// in outage when `S < Γ_ctrl` at the UAV's position then. Empty without outage.
     #[serde(default)]
     pub outage_intervals_s: Vec<[f64; 2]>,
+    /// Slots inside a no-fly zone (SPEC §2: violations; 0 on every plan this planner makes).
+    #[serde(default)]
+    pub no_fly_slots: usize,
     /// Task ids delivered.
     pub completed: Vec<u64>,
     /// Task ids failed.
@@ -69,6 +72,9 @@ pub struct UnassignedOut {
 pub struct Metrics {
     /// Outage slots over every slot of every planned path.
     pub outage_slots: usize,
+    /// Slots inside a no-fly zone over every planned path (SPEC §2: violations).
+    #[serde(default)]
+    pub no_fly_slots: usize,
     /// Deployed stations.
     pub bs_count: usize,
     /// Completed tasks / all tasks (unassigned ones count as failed).

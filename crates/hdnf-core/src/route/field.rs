@@ -111,6 +111,13 @@ impl RoutePlanner {
         best
     }
 
+    /// Whether a no-fly zone closes node `n` ([`super::closed_nodes`]).
+    pub fn is_closed(&self, n: usize) -> bool {
+        self.closed
+            .as_deref()
+            .is_some_and(|c| c.get(n / 64).is_some_and(|w| w >> (n % 64) & 1 == 1))
+    }
+
     /// The class A* gives node `n`: outage below `Γ_ctrl + margin_db`, else `λ_out·Ψ(S)`.
     pub fn node_class(&mut self, n: usize, margin_db: f64) -> NodeClass {
         self.split(margin_db).1.class(n)
@@ -121,6 +128,7 @@ impl RoutePlanner {
             &mut self.searcher,
             Field {
                 lattice: self.lattice,
+                closed: self.closed.as_deref().map(Vec::as_slice),
                 memo: &mut self.sinr.memo_db,
                 channel: &self.sinr.channel,
                 sources: &self.sinr.sources,
@@ -139,6 +147,7 @@ impl RoutePlanner {
 /// The memoised SINR field the search reads, borrowed from a [`RoutePlanner`].
 pub(super) struct Field<'a> {
     lattice: Lattice,
+    closed: Option<&'a [u64]>,
     memo: &'a mut [f32],
     channel: &'a Channel,
     sources: &'a [[f64; 3]],
@@ -153,6 +162,11 @@ pub(super) struct Field<'a> {
 
 impl Field<'_> {
     pub(super) fn class(&mut self, n: usize) -> NodeClass {
+        if let Some(closed) = self.closed
+            && closed[n / 64] >> (n % 64) & 1 == 1
+        {
+            return NodeClass::Closed;
+        }
         if let Some(t) = self.touched.as_deref_mut() {
             t[n / 64] |= 1 << (n % 64);
         }

@@ -136,6 +136,11 @@ impl RoutePlanner {
         move_weight_per_m: f64,
         margin_db: f64,
     ) -> Result<hdnf_astar::Path, hdnf_astar::SearchError> {
+        // A closed end is never entered, in either direction (a backwards search starts at the
+        // goal), so a leg with one has no path.
+        if start != goal && (self.is_closed(start) || self.is_closed(goal)) {
+            return Err(hdnf_astar::SearchError::Unreachable { start, goal });
+        }
         let lattice = self.lattice;
         let columns = lattice.nx * lattice.ny;
         // When the geometry proves the leg infeasible, the first run is skipped, and the
@@ -254,6 +259,8 @@ impl RoutePlanner {
         let (_, mut field) = self.split(margin_db);
         let term = |c: NodeClass| match c {
             NodeClass::Blocked => (1, 0.0),
+            // A leg's ends are open ([`super::reachable_tasks`]); a closed one adds nothing.
+            NodeClass::Closed => (0, 0.0),
             NodeClass::Open { penalty } => (0, penalty),
         };
         let (o_in, pen_in) = term(field.class(goal));

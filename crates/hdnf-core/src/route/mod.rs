@@ -114,18 +114,22 @@ pub struct Leg {
 }
 
 mod bounds;
+mod closed;
 mod field;
 mod leg;
 #[cfg(test)]
 mod tests;
 mod tracking;
 
+pub use closed::{clear_path, closed_nodes, reachable_tasks};
 pub use leg::Attempt;
 pub use tracking::{BoundCall, SourceChange};
 
 /// Plans legs on one deployment, memoising `S` per node.
 pub struct RoutePlanner {
     lattice: Lattice,
+    /// The nodes no-fly zones close ([`closed_nodes`]), shared by the planners of a scenario.
+    closed: Option<std::sync::Arc<NodeSet>>,
     searcher: Searcher,
     sinr: SinrMemo,
     bounds: Bounds,
@@ -253,6 +257,7 @@ impl RoutePlanner {
         let cover_r_m = crate::channel::cover_radius_m(s, &channel);
         let orthogonal = channel.interference == crate::scenario::Interference::Orthogonal;
         let mut p = RoutePlanner {
+            closed: closed_nodes(s).map(std::sync::Arc::new),
             searcher: Searcher::new(&lattice),
             sinr: SinrMemo {
                 memo_db: vec![f32::NAN; lattice.len()],

@@ -187,6 +187,17 @@ async function dragStation(page, i, dx, dy, steps) {
   return times.slice(before);
 }
 
+/** Ray casting: whether (x, y) lies inside the ring. */
+function insideRing(ring, x, y) {
+  let inside = false;
+  for (let i = 0, j = ring.length - 1; i < ring.length; j = i++) {
+    const [xi, yi] = ring[i];
+    const [xj, yj] = ring[j];
+    if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
+  }
+  return inside;
+}
+
 function stats(xs) {
   const s = [...xs].sort((a, b) => a - b);
   const med = s.length ? (s.length % 2 ? s[s.length >> 1] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2) : NaN;
@@ -533,6 +544,145 @@ async function main() {
     const cs = await waitStatus(page, 60000);
     // A plan takes about half a second, so the cancel may come after its end.
     check(cs === 'cancelled' || cs === 'done', 'Cancel ends the job (cancelled, or done if it finished first)', cs);
+
+    console.log('field planning: origin, drawn area, no-fly zone, playback, exports, undo and redo, reload');
+    await page.click('[data-testid=example-3000]');
+    await page.waitForFunction(() => document.querySelector('[data-testid=area-input]').value === '3000' && window.hdnfTest.scenario().tasks.length === 30, null, { timeout: 15000 });
+    await page.fill('[data-testid=geo-lat]', '60');
+    await page.fill('[data-testid=geo-lon]', '10');
+    await page.press('[data-testid=geo-lon]', 'Tab');
+    {
+      const s = await page.evaluate(() => window.hdnfTest.scenario());
+      check(s.geo_origin?.lat_deg === 60 && s.geo_origin?.lon_deg === 10, 'the origin fields set the scenario\'s geo_origin', JSON.stringify(s.geo_origin));
+      const p = await page.evaluate(() => window.hdnfTest.mapClientPos(1500, 1500));
+      await page.mouse.move(p.x, p.y);
+      const ro = await text(page, 'pointer-readout');
+      // 1500 m east and north of 60° N, 10° E: about 60.0135° N, 10.0269° E.
+      const m = ro.match(/([\d.]+)° N, ([\d.]+)° E/);
+      check(m && Math.abs(Number(m[1]) - 60.0135) < 0.002 && Math.abs(Number(m[2]) - 10.0269) < 0.003, 'the latitude and longitude under the pointer', ro);
+    }
+    // The drawn area: a corner with no task cut off.
+    const s0 = await page.evaluate(() => window.hdnfTest.scenario());
+    const corners = [[0, 3000, 1, -1], [3000, 3000, -1, -1], [3000, 0, -1, 1]];
+    const cut = corners.find(([cx, cy, sx, sy]) => !s0.tasks.some((t) => sx * (t.pos_m[0] - cx) + sy * (t.pos_m[1] - cy) < 520));
+    const ring = [[0, 0], [3000, 0], [3000, 3000], [0, 3000]];
+    const area = cut ? ring.flatMap(([x, y]) => (x === cut[0] && y === cut[1] ? [[x + cut[2] * 450, y], [x, y + cut[3] * 450]] : [[x, y]])) : ring;
+    const clickAt = async ([x, y]) => {
+      const p = await page.evaluate(([a, b]) => window.hdnfTest.mapClientPos(a, b), [x, y]);
+      await page.mouse.click(p.x, p.y);
+    };
+    await page.click('[data-testid=tool-area]');
+    for (const v of area) await clickAt(v);
+    await clickAt(area[0]);
+    // A no-fly zone: a band with no task in it, across the middle.
+    let band = null;
+    for (let x = 700; x <= 2150 && !band; x += 50) {
+      if (!s0.tasks.some((t) => t.pos_m[0] > x - 40 && t.pos_m[0] < x + 190 && t.pos_m[1] > 260 && t.pos_m[1] < 2640)) band = [x, 300, x + 150, 2600];
+    }
+    check(band !== null, 'a band free of tasks for the no-fly zone', JSON.stringify(band));
+    band ??= [1400, 300, 1550, 2600];
+    await page.click('[data-testid=tool-nofly]');
+    const zoneRing = [[band[0], band[1]], [band[2], band[1]], [band[2], band[3]], [band[0], band[3]]];
+    for (const v of zoneRing.slice(0, 3)) await clickAt(v);
+    {
+      const p = await page.evaluate(([a, b]) => window.hdnfTest.mapClientPos(a, b), zoneRing[3]);
+      await page.mouse.dblclick(p.x, p.y);
+    }
+    await page.click('[data-testid=tool-select]');
+    const drawn = await page.evaluate(() => window.hdnfTest.scenario());
+    check((drawn.area_polygon_m?.length ?? 0) === area.length, 'clicking the corners draws the area polygon', `${drawn.area_polygon_m?.length} vertices`);
+    const off = (got, want) => Math.max(...want.map((w, i) => (got?.[i] ? Math.hypot(got[i][0] - w[0], got[i][1] - w[1]) : Infinity)));
+    check(drawn.no_fly?.length === 1 && off(drawn.no_fly[0].polygon_m, zoneRing) < 10, 'a double-click closes the no-fly zone, its vertices where they were clicked', `${JSON.stringify(drawn.no_fly?.map((z) => z.polygon_m))}`);
+    check(off(drawn.area_polygon_m, area) < 10, 'the area\'s vertices are where they were clicked', `within ${off(drawn.area_polygon_m, area).toFixed(1)} m`);
+    await plan(page, '3000 m, a drawn area and a no-fly zone');
+    {
+      const r = await page.evaluate(() => window.hdnfTest.result());
+      const z = drawn.no_fly[0].polygon_m;
+      const [x0, y0, x1, y1] = [Math.min(...z.map((p) => p[0])), Math.min(...z.map((p) => p[1])), Math.max(...z.map((p) => p[0])), Math.max(...z.map((p) => p[1]))];
+      let inside = 0;
+      let across = 0;
+      let firstInside = '';
+      const planned = await page.evaluate(() => window.hdnfTest.planned());
+      for (const u of r.uavs) {
+        const tr = u.trajectory;
+        for (let i = 0; i + 1 < tr.length; i++) {
+          const n = Math.max(1, Math.ceil(Math.hypot(tr[i + 1][0] - tr[i][0], tr[i + 1][1] - tr[i][1])));
+          for (let k = 0; k <= n; k++) {
+            const x = tr[i][0] + ((tr[i + 1][0] - tr[i][0]) * k) / n;
+            const y = tr[i][1] + ((tr[i + 1][1] - tr[i][1]) * k) / n;
+            if (x >= x0 && x <= x1 && y >= y0 && y <= y1 && insideRing(z, x, y)) {
+              if (!inside) firstInside = `UAV ${u.id} at (${x.toFixed(0)}, ${y.toFixed(0)}, ${tr[i][2]}) m`;
+              inside++;
+            }
+          }
+        }
+        if (tr.some((p) => p[0] < x0) && tr.some((p) => p[0] > x1)) across++;
+      }
+      check(inside === 0 && r.metrics.no_fly_slots === 0, 'the routes keep out of the no-fly zone', `${inside} route points inside (every metre), ${r.metrics.no_fly_slots} violation slots${inside ? `; first: ${firstInside}; the plan's zones ${JSON.stringify(planned.no_fly)}, drawn ${JSON.stringify(z)}` : ''}`);
+      check(across > 0, 'some routes go round the zone from one side to the other', `${across} UAVs`);
+      check(r.deployment.bs.every((q) => !(q[0] >= x0 && q[0] <= x1 && q[1] >= y0 && q[1] <= y1)), 'no station hovers in the zone', `${r.deployment.bs.length} stations`);
+      summary.push(`field planning: ${across} UAVs round the no-fly zone, ${inside} route points inside it, success ${r.metrics.success_rate}`);
+    }
+    await shoot(page, 'ui-nofly-3000m.png');
+    // The exports: GeoJSON and the QGroundControl missions, from the job.
+    let geojsonText = '';
+    {
+      const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 10000 }), page.click('[data-testid=dl-geojson]')]);
+      geojsonText = readFileSync(await dl.path(), 'utf8');
+      const fc = JSON.parse(geojsonText);
+      const kinds = fc.features.map((f) => f.properties.kind);
+      check(fc.type === 'FeatureCollection' && kinds.includes('no_fly') && kinds.includes('area_polygon') && kinds.includes('route'), 'the GeoJSON export downloads, with the zone, the drawn area and the routes', `${dl.suggestedFilename()}, ${fc.features.length} features`);
+      const [dm] = await Promise.all([page.waitForEvent('download', { timeout: 10000 }), page.click('[data-testid=dl-missions]')]);
+      const ms = JSON.parse(readFileSync(await dm.path(), 'utf8')).missions;
+      const names = Object.keys(ms);
+      const fenced = names.filter((n) => ms[n].geoFence.polygons.length === 1).length;
+      check(names.some((n) => n.startsWith('delivery-')) && names.some((n) => n.startsWith('station-')) && fenced === names.length, 'the QGroundControl missions download, each with the zone as its fence', `${dm.suggestedFilename()}, ${names.length} missions, ${fenced} fenced`);
+    }
+    // Playback: the slider moves the UAVs and their SINR changes.
+    {
+      const max = Number(await page.getAttribute('[data-testid=pb-slider]', 'max'));
+      const at = async (t) => {
+        await page.evaluate((v) => {
+          const el = document.querySelector('[data-testid=pb-slider]');
+          el.value = String(v);
+          el.dispatchEvent(new Event('input'));
+        }, t);
+        return page.evaluate(() => window.hdnfTest.playback());
+      };
+      const a = await at(Math.round(max * 0.2));
+      const b = await at(Math.round(max * 0.35));
+      const moved = a.uavs.filter((u, k) => u && b.uavs[k] && Math.hypot(u.pos[0] - b.uavs[k].pos[0], u.pos[1] - b.uavs[k].pos[1]) > 50).length;
+      const changed = a.uavs.filter((u, k) => u && b.uavs[k] && Math.abs(u.sinrDb - b.uavs[k].sinrDb) > 0.5).length;
+      check(max > 600 && moved > 0 && changed > 0, 'scrubbing the playback moves the UAV markers and changes their SINR', `end ${max} s; from ${a.t} s to ${b.t} s: ${moved} UAVs moved, ${changed} SINRs changed`);
+      const rows = await page.locator('[data-testid=pb-uavs] li').count();
+      check(rows === b.uavs.filter(Boolean).length, 'the playback lists each flying UAV\'s SINR', `${rows} rows, time ${await text(page, 'pb-time')}`);
+      await shoot(page, 'ui-playback-3000m.png');
+    }
+    // Undo and redo: the zone goes and comes back.
+    await page.click('[data-testid=undo]');
+    const undone = await page.evaluate(() => window.hdnfTest.scenario());
+    await page.click('[data-testid=redo]');
+    const redone = await page.evaluate(() => window.hdnfTest.scenario());
+    check((undone.no_fly?.length ?? 0) === 0 && undone.area_polygon_m && redone.no_fly?.length === 1, 'undo removes the zone drawn last, redo brings it back', `${undone.no_fly?.length ?? 0} → ${redone.no_fly?.length} zones`);
+    await page.keyboard.press('Control+z');
+    const undoneKey = await page.evaluate(() => (window.hdnfTest.scenario().no_fly ?? []).length);
+    await page.keyboard.press('Control+Shift+z');
+    const redoneKey = await page.evaluate(() => (window.hdnfTest.scenario().no_fly ?? []).length);
+    check(undoneKey === 0 && redoneKey === 1, 'Ctrl+Z and Ctrl+Shift+Z undo and redo', `${undoneKey} → ${redoneKey} zones`);
+    // Import the exported GeoJSON: the same tasks, the zone and the drawn area come back.
+    await page.click('[data-testid=example-5000]');
+    await page.waitForFunction(() => document.querySelector('[data-testid=area-input]').value === '5000', null, { timeout: 15000 });
+    await page.setInputFiles('[data-testid=import-input]', { name: 'plan.geojson', mimeType: 'application/geo+json', buffer: Buffer.from(geojsonText) });
+    await page.waitForFunction(() => (window.hdnfTest.scenario().no_fly ?? []).length === 1, null, { timeout: 15000 }).catch(() => {});
+    const imported = await page.evaluate(() => window.hdnfTest.scenario());
+    check(imported.tasks.length === drawn.tasks.length && imported.no_fly?.length === 1 && imported.area_polygon_m?.length === area.length && Math.abs(imported.area_m[0] - 3000) < 0.01,
+      'importing the GeoJSON brings back the tasks, the zone and the drawn area', `${imported.tasks.length} tasks, ${imported.no_fly?.length} zones, area ${imported.area_m}`);
+    // A reload keeps the scenario (autosave).
+    await page.reload({ waitUntil: 'load' });
+    await page.waitForFunction(() => document.querySelector('[data-testid=status]')?.textContent.trim() === 'idle', null, { timeout: 15000 });
+    const reloaded = await page.evaluate(() => window.hdnfTest.scenario());
+    check(JSON.stringify(reloaded.no_fly) === JSON.stringify(imported.no_fly) && reloaded.tasks.length === imported.tasks.length && reloaded.geo_origin?.lat_deg === imported.geo_origin?.lat_deg,
+      'a reload keeps the scenario', `${reloaded.tasks.length} tasks, ${reloaded.no_fly?.length} zones, origin ${JSON.stringify(reloaded.geo_origin)}`);
 
     check(pageErrors.length === 0, 'no error in the page console', pageErrors.slice(0, 3).join(' | '));
     check(offsite.length === 0, 'the page loads nothing from outside the server', offsite.slice(0, 3).join(' '));

@@ -9,7 +9,7 @@
 //! - [`sinr_slice`]: the best C2 SINR on a grid at one altitude, for the heatmap.
 //! - [`Replanner`]: fixed Stage One routes on stations that move
 //!   (`hdnf_core::replan::Replanner`).
-//! - [`c2_sinr_db`]: the best C2 SINR at given points, for the mission playback.
+//! - [`Playback`]: the UAVs' positions and C2 SINR at a time, for the mission playback.
 //! - [`to_wgs84`]: a local point in WGS 84, for the pointer's latitude and longitude. (The
 //!   GeoJSON and QGroundControl files come from the service, which links `hdnf-geo`: in the
 //!   page it would double the WASM.)
@@ -20,28 +20,59 @@ use hdnf_core::replan::{self, ReplanError};
 use hdnf_core::scenario::{Deployment, InputError, Scenario, parse_json};
 use wasm_bindgen::prelude::*;
 
-/// The best C2 SINR (dB) of the stations `bs_json` (`[[x, y, h], ...]`) at each point of
-/// `points_m` (`x, y, z` triplets, m), as the mission simulation computes it: over the depot
-/// and the stations the backhaul joins to it (with `radio.c2_end_to_end`).
+/// What a mission playback reads: `{"bs": [[x, y, h], ...], "trajectories": [[[x, y, z, t],
+/// ...], ...]}` (m, s), the stations and each UAV's flown trajectory of the plan shown.
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Flown {
+    bs: Vec<[f64; 3]>,
+    trajectories: Vec<Vec<[f64; 4]>>,
+}
+
+/// The mission played back: each UAV's position at a time on its flown trajectory (the
+/// simulation's own interpolation, `hdnf_core::sim::position_at`) and its best C2 SINR there
+/// (over the depot and the stations the backhaul joins to it, as the simulation counts them).
 #[wasm_bindgen]
-pub fn c2_sinr_db(
-    scenario_json: &str,
-    bs_json: &str,
-    points_m: &[f64],
-) -> Result<Vec<f64>, JsError> {
-    let s = scenario(scenario_json)?;
-    let bs: Vec<[f64; 3]> = parse_json(bs_json).map_err(|e| input_error("bs", e))?;
-    let field = hdnf_core::c2::C2Field::new(&s, &bs);
-    Ok(points_m
-        .chunks_exact(3)
-        .map(|p| {
-            hdnf_core::channel::lin_to_db(
-                field
-                    .channel()
-                    .best_sinr(field.sources(), [p[0], p[1], p[2]]),
-            )
+pub struct Playback {
+    field: hdnf_core::c2::C2Field,
+    trajectories: Vec<Vec<[f64; 4]>>,
+}
+
+#[wasm_bindgen]
+impl Playback {
+    /// A playback of `flown_json` (see [`Flown`]) on a scenario.
+    #[wasm_bindgen(constructor)]
+    pub fn new(scenario_json: &str, flown_json: &str) -> Result<Playback, JsError> {
+        let s = scenario(scenario_json)?;
+        let f: Flown = parse_json(flown_json).map_err(|e| input_error("flown", e))?;
+        Ok(Playback {
+            field: hdnf_core::c2::C2Field::new(&s, &f.bs),
+            trajectories: f.trajectories,
         })
-        .collect())
+    }
+
+    /// The time the last UAV lands, s.
+    pub fn end_s(&self) -> f64 {
+        self.trajectories
+            .iter()
+            .filter_map(|t| t.last().map(|p| p[3]))
+            .fold(0.0, f64::max)
+    }
+
+    /// Per UAV, `x, y, z` (m) and the SINR (dB) at `t_s`; four NaNs for a UAV that does not fly.
+    pub fn at(&self, t_s: f64) -> Vec<f64> {
+        let mut out = Vec::with_capacity(4 * self.trajectories.len());
+        for traj in &self.trajectories {
+            match hdnf_core::sim::position_at(traj, t_s) {
+                Some(p) if traj.len() >= 2 => {
+                    let sinr = self.field.channel().best_sinr(self.field.sources(), p);
+                    out.extend([p[0], p[1], p[2], hdnf_core::channel::lin_to_db(sinr)]);
+                }
+                _ => out.extend([f64::NAN; 4]),
+            }
+        }
+        out
+    }
 }
 
 /// `[lon_deg, lat_deg, height_m]` of the local point `(x, y, z)` (m) of a scenario with a

@@ -5,9 +5,11 @@
 //!   (`HDNF_WASM_VECTORS`); the test reads them with node's `fs`.
 //! - Bad input is refused with the offending field named.
 //! - The `Replanner` binding matches the domain's re-planner after moves and drags.
+//! - The `Playback` puts each UAV where the simulation does at every slot, in outage exactly at
+//!   the simulation's outage slots; `to_wgs84` is the domain's frame.
 #![cfg(target_arch = "wasm32")]
 
-use hdnf_wasm::{Replanner, evaluate, sinr_slice, validate_scenario};
+use hdnf_wasm::{Playback, Replanner, evaluate, sinr_slice, to_wgs84, validate_scenario};
 use serde_json::Value;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
@@ -180,4 +182,67 @@ fn replanner_binding_matches_the_domain() {
     )
     .unwrap();
     assert_eq!(z, z2);
+}
+
+#[wasm_bindgen_test]
+fn playback_follows_the_simulation_slot_by_slot() {
+    let mut s = hdnf_core::plan::example_scenario();
+    // Few stations, so that some slots are in outage.
+    s.ecsn.max_bs = 4;
+    let text = serde_json::to_string(&s).unwrap();
+    let d = hdnf_core::deploy::builtin("grid").unwrap();
+    let r = hdnf_core::plan::plan(&s, d.as_ref(), &Default::default(), &mut |_| true).unwrap();
+    let flown = serde_json::json!({
+        "bs": r.deployment.bs,
+        "trajectories": r.uavs.iter().map(|u| &u.trajectory).collect::<Vec<_>>(),
+    });
+    let pb = Playback::new(&text, &flown.to_string()).unwrap();
+    let end = r
+        .uavs
+        .iter()
+        .filter_map(|u| u.trajectory.last())
+        .map(|p| p[3])
+        .fold(0.0, f64::max);
+    assert_eq!(pb.end_s(), end);
+    let (mut outages, mut slots) = (0, 0);
+    for k in 0..=(end as usize) {
+        let at = pb.at(k as f64);
+        for (u, uav) in r.uavs.iter().enumerate() {
+            let positions = hdnf_core::sim::slot_positions(&uav.trajectory);
+            let Some(p) = positions.get(k) else { continue };
+            slots += 1;
+            assert_eq!(&at[4 * u..4 * u + 3], p.as_slice(), "UAV {u} at {k} s");
+            let in_outage = uav
+                .outage_intervals_s
+                .iter()
+                .any(|iv| iv[0] <= k as f64 && k as f64 <= iv[1]);
+            assert_eq!(
+                at[4 * u + 3] < s.radio.ctrl_sinr_db,
+                in_outage,
+                "UAV {u} at {k} s: {} dB",
+                at[4 * u + 3]
+            );
+            outages += usize::from(in_outage);
+        }
+    }
+    assert_eq!(outages, r.metrics.outage_slots);
+    assert!(outages > 0 && slots > outages, "{outages} of {slots}");
+    // A bad document names its field.
+    let e = Playback::new(&text, r#"{"bs": [], "trajectories": [], "extra": 1}"#)
+        .err()
+        .unwrap();
+    assert!(message(e.into()).contains("extra"));
+    // The frame is the domain's.
+    let mut g = s.clone();
+    g.geo_origin = Some(hdnf_core::scenario::GeoOrigin {
+        lat_deg: 60.0,
+        lon_deg: 10.0,
+        alt_m: 0.0,
+    });
+    let ll = to_wgs84(&serde_json::to_string(&g).unwrap(), 1000.0, 0.0, 0.0).unwrap();
+    let want = hdnf_core::georef::Georef::of_scenario(&g)
+        .unwrap()
+        .to_wgs84([1000.0, 0.0, 0.0]);
+    assert_eq!(ll, want.to_vec());
+    assert!(to_wgs84(&text, 0.0, 0.0, 0.0).is_err());
 }

@@ -16,6 +16,8 @@ export interface JobLinks {
   events: string;
   result: string;
   recording: string;
+  geojson: string;
+  missions: string;
   cancel: string;
 }
 
@@ -89,6 +91,17 @@ export async function submitJob(scenario: Scenario, options: PlanOptions): Promi
   });
   if (!res.ok) throw await problemOf(res);
   return (await res.json()) as JobView;
+}
+
+/** The scenario a GeoJSON FeatureCollection describes (`POST /api/v1/scenarios/from-geojson`). */
+export async function scenarioFromGeojson(doc: unknown): Promise<Scenario> {
+  const res = await fetch('/api/v1/scenarios/from-geojson', {
+    method: 'POST',
+    headers: { 'content-type': 'application/geo+json', accept: 'application/json' },
+    body: JSON.stringify(doc),
+  });
+  if (!res.ok) throw await problemOf(res);
+  return (await res.json()) as Scenario;
 }
 
 export function fetchResult(job: JobView): Promise<PlanResult> {

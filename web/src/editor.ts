@@ -1,12 +1,14 @@
 // The scenario editor: the scenario being edited, its parameter forms, task table and map tools
-// (add, select and drag, delete), examples and import, and validation with the server's rules
-// (in WASM) as it changes.
+// (add, select and drag, delete, the drawn area and no-fly zones), examples and import (JSON or
+// GeoJSON), undo and redo, the autosave, and validation with the server's rules (in WASM) as it
+// changes.
 
-import { exampleScenario } from './api';
+import { exampleScenario, scenarioFromGeojson } from './api';
 import { scenarioPointer, type FieldErrors } from './errors';
 import { ECSN_FIELDS, FLEET_FIELDS, Form, MORE_FIELDS, RADIO_FIELDS, SCENARIO_FIELDS } from './form';
 import type { MapView, Tool } from './map2d';
-import { nextTaskId, setAt, withDefaults, type Assignment, type FieldProblem, type Scenario } from './model';
+import { History } from './history';
+import { nextTaskId, nextZoneId, setAt, withDefaults, type Assignment, type FieldProblem, type Scenario, type Vec2 } from './model';
 import type { ChangeKind } from './planView';
 import { TaskTable } from './taskTable';
 import { $, showProblem, showTab } from './ui';
@@ -29,6 +31,12 @@ export class Editor {
   private validateTimer = 0;
   private form: Form;
   private table: TaskTable;
+  private history = new History((canUndo, canRedo) => {
+    $<HTMLButtonElement>('undo').disabled = !canUndo;
+    $<HTMLButtonElement>('redo').disabled = !canRedo;
+  });
+  /** While an undo or redo applies a state, it is not recorded again. */
+  private restoring = false;
 
   constructor(
     private errors: FieldErrors,
@@ -87,15 +95,24 @@ export class Editor {
         this.errors.set('input', [{ pointer: '/scenario', detail: `${file.name} is not JSON: ${(e as Error).message}` }]);
         return;
       }
-      // A file saved from a job request ({"scenario": ...}) is accepted too.
       const o = obj as Record<string, unknown>;
+      if (o && typeof o === 'object' && o.type === 'FeatureCollection') {
+        // A GeoJSON drawn in a GIS, or a plan's own export: the server reads it (hdnf-geo).
+        try {
+          this.setScenario(await scenarioFromGeojson(obj));
+        } catch (e) {
+          showProblem(this.errors, e);
+        }
+        return;
+      }
+      // A file saved from a job request ({"scenario": ...}) is accepted too.
       this.setScenario(o && typeof o === 'object' && 'scenario' in o && !('tasks' in o) ? o.scenario : obj);
     } finally {
       input.value = '';
     }
   }
 
-  /** Replaces the scenario; the previous plan is dropped. */
+  /** Replaces the scenario; the previous plan is dropped. The replacement can be undone. */
   setScenario(obj: unknown): void {
     this.hooks.replacing();
     this.scenario = withDefaults(obj);
@@ -104,6 +121,63 @@ export class Editor {
     this.errors.set('input', []);
     this.hooks.replaced(this.scenario);
     this.changed('structure', false);
+  }
+
+  /** Loads the scenario an earlier visit left (the autosave); false when there is none. */
+  restoreSaved(): boolean {
+    const saved = History.saved();
+    if (!saved || typeof saved !== 'object' || !Array.isArray((saved as Scenario).tasks)) return false;
+    this.setScenario(saved);
+    this.history.reset(this.scenario);
+    return true;
+  }
+
+  undo(): void {
+    this.restore(this.history.undo());
+  }
+
+  redo(): void {
+    this.restore(this.history.redo());
+  }
+
+  private restore(state: unknown): void {
+    if (!state) return;
+    this.restoring = true;
+    try {
+      const area = JSON.stringify(this.scenario.area_m);
+      this.scenario = withDefaults(state);
+      this.selectedTask = null;
+      if (JSON.stringify(this.scenario.area_m) !== area) this.hooks.replaced(this.scenario);
+      this.changed('structure');
+    } finally {
+      this.restoring = false;
+    }
+  }
+
+  /** A drawn outline, in metres: the disaster area, or a new no-fly zone (ground to 2 000 m). */
+  addOutline(kind: 'area' | 'nofly', pts: Vec2[]): void {
+    const ring = pts.map(([x, y]) => [Math.round(x * 10) / 10, Math.round(y * 10) / 10] as Vec2);
+    if (kind === 'area') {
+      this.scenario.area_polygon_m = ring;
+      delete this.scenario.area_polygon_deg;
+    } else {
+      const zones = this.scenario.no_fly ?? [];
+      zones.push({ id: nextZoneId(this.scenario), polygon_m: ring, floor_m: 0, ceiling_m: 2000 });
+      this.scenario.no_fly = zones;
+    }
+    this.changed('structure');
+  }
+
+  /** Removes no-fly zone `j`, or the drawn area (`j` = -1). */
+  deleteOutline(j: number): void {
+    if (j < 0) {
+      delete this.scenario.area_polygon_m;
+      delete this.scenario.area_polygon_deg;
+    } else {
+      this.scenario.no_fly?.splice(j, 1);
+      if (this.scenario.no_fly?.length === 0) delete this.scenario.no_fly;
+    }
+    this.changed('structure');
   }
 
   private edit(path: (string | number)[], value: unknown): void {
@@ -145,7 +219,23 @@ export class Editor {
     this.map.request();
   }
 
+  /** The map tool in use. */
+  get tool(): Tool {
+    return this.map.tool;
+  }
+
+  /**
+   * Sets `geo_origin` from the origin fields (degrees; both empty: none). Bad values are left
+   * to the validation, which names the field.
+   */
+  setOrigin(lat: string, lon: string): void {
+    if (lat.trim() === '' && lon.trim() === '') delete this.scenario.geo_origin;
+    else this.scenario.geo_origin = { lat_deg: Number(lat), lon_deg: Number(lon), alt_m: this.scenario.geo_origin?.alt_m ?? 0 };
+    this.changed('params');
+  }
+
   setTool(t: Tool): void {
+    if (t !== this.map.tool) this.map.cancelOutline();
     this.map.tool = t;
     $('mapbox').dataset.tool = t;
     for (const b of document.querySelectorAll<HTMLButtonElement>('#tools button')) b.classList.toggle('active', b.dataset.tool === t);
@@ -156,8 +246,12 @@ export class Editor {
    * `tasks`: task values; `params`: anything else.
    */
   private changed(kind: ChangeKind, markStale = true): void {
+    if (!this.restoring) this.history.record(this.scenario, kind);
     this.errors.set('server', []);
     this.form.sync(this.scenario);
+    const o = this.scenario.geo_origin;
+    $<HTMLInputElement>('geo-lat').value = o ? String(o.lat_deg) : '';
+    $<HTMLInputElement>('geo-lon').value = o ? String(o.lon_deg) : '';
     if (kind === 'structure') this.table.render(this.scenario, this.hooks.assignment());
     this.map.scenario = this.scenario;
     this.map.selectedTask = this.selectedTask;

@@ -12,12 +12,13 @@ import { MapView, type Tool } from './map2d';
 import { PlannerOptions } from './plannerOptions';
 import { PlanSession } from './planSession';
 import { PlanView, SLICE_N } from './planView';
+import { PlaybackPanel } from './playback';
 import { ReplanSession } from './replanSession';
 import { MetricsPanel } from './results';
 import { installTestHooks, testHooks } from './testHooks';
 import { $, download, setStage, showProblem, showTab } from './ui';
 import { View3D } from './view3d';
-import { initWasm } from './wasm';
+import { initWasm, toWgs84 } from './wasm';
 
 const errors = new FieldErrors($('problem-list'));
 errors.onChange = (n) => {
@@ -43,6 +44,37 @@ const map = new MapView($('map-canvas') as HTMLCanvasElement, $('map-tooltip'), 
     if (cur && alt) replan.wheel(i, d, cur, alt);
   },
   selectStation: (i) => view.selectStation(i),
+  outline: (kind, pts) => editor.addOutline(kind, pts),
+  deleteOutline: (j) => editor.deleteOutline(j),
+  pointer: (at) => showPointer(at),
+});
+
+/** The map point under the pointer, in metres and, with a geo_origin, in degrees. */
+function showPointer(at: [number, number] | null): void {
+  const out = $('pointer-readout');
+  if (!at) {
+    out.textContent = '';
+    return;
+  }
+  let text = `x ${at[0].toFixed(0)} m, y ${at[1].toFixed(0)} m`;
+  const s = editor.scenario;
+  if (s.geo_origin) {
+    try {
+      const [lon, lat] = toWgs84(s, at[0], at[1]);
+      text += ` · ${Math.abs(lat).toFixed(5)}° ${lat >= 0 ? 'N' : 'S'}, ${Math.abs(lon).toFixed(5)}° ${lon >= 0 ? 'E' : 'W'}`;
+    } catch {
+      /* an origin out of range: metres only */
+    }
+  }
+  out.textContent = text;
+}
+
+const playback = new PlaybackPanel({
+  show: (markers) => {
+    map.playback = markers;
+    map.request();
+    view3d.setMarkers(markers);
+  },
 });
 
 const replan: ReplanSession = new ReplanSession(() => view.sliceAlt, SLICE_N, {
@@ -79,6 +111,7 @@ const view: PlanView = new PlanView({
   view3d,
   metrics: new MetricsPanel($('metrics-panel')),
   replan,
+  playback,
   editing: () => editor.scenario,
   showAssignment: (a) => editor.showAssignment(a),
 });
@@ -113,6 +146,11 @@ function wire(): void {
   $('dl-replan').addEventListener('click', () => {
     if (replan.last) download('hdnf-replan.json', JSON.stringify({ scenario: view.planned, ...replan.last }, null, 2) + '\n');
   });
+  $('undo').addEventListener('click', () => editor.undo());
+  $('redo').addEventListener('click', () => editor.redo());
+  const origin = () => editor.setOrigin($<HTMLInputElement>('geo-lat').value, $<HTMLInputElement>('geo-lon').value);
+  $('geo-lat').addEventListener('change', origin);
+  $('geo-lon').addEventListener('change', origin);
   for (const b of document.querySelectorAll<HTMLButtonElement>('#tools button')) {
     b.addEventListener('click', () => editor.setTool(b.dataset.tool as Tool));
   }
@@ -136,7 +174,23 @@ function wire(): void {
   });
   window.addEventListener('keydown', (e) => {
     const t = e.target as HTMLElement;
-    if (t.closest('input, select, textarea') || e.ctrlKey || e.metaKey || e.altKey) return;
+    if (t.closest('input, select, textarea')) return;
+    if ((e.ctrlKey || e.metaKey) && e.key.toLowerCase() === 'z') {
+      e.preventDefault();
+      if (e.shiftKey) editor.redo();
+      else editor.undo();
+      return;
+    }
+    if ((e.ctrlKey || e.metaKey) && e.key.toLowerCase() === 'y') {
+      e.preventDefault();
+      editor.redo();
+      return;
+    }
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    if (e.key === 'Enter' && (editor.tool === 'area' || editor.tool === 'nofly')) {
+      map.finishOutline();
+      return;
+    }
     if (e.key === 'a') editor.setTool('add');
     else if (e.key === 's') editor.setTool('select');
     else if (e.key === 'd') editor.setTool('delete');
@@ -144,6 +198,7 @@ function wire(): void {
       e.preventDefault();
       editor.deleteTask(editor.selected);
     } else if (e.key === 'Escape') {
+      map.cancelOutline();
       document.querySelector('.view3d-card.expanded')?.classList.remove('expanded');
       $('expand-3d').textContent = 'Enlarge';
       editor.selectTask(null);
@@ -157,12 +212,13 @@ async function start(): Promise<void> {
   setStage('loading', 'loading');
   await initWasm();
   await options.load();
-  await editor.loadExample(3000);
+  // The scenario of the last visit (the autosave), or the 3000 m example.
+  if (!editor.restoreSaved()) await editor.loadExample(3000);
   setStage('idle', 'idle');
 }
 
 wire();
-installTestHooks(testHooks(map, editor, view, replan));
+installTestHooks(testHooks(map, editor, view, replan, playback));
 start().catch((e) => {
   console.error(e);
   const st = document.getElementById('stage-name');

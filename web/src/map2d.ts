@@ -1,13 +1,22 @@
 // The 2D map: coverage heatmap (a SINR slice), its Γ_ctrl and backhaul-threshold contours, the
 // backhaul links, the stations, the routes with their outage segments, the tasks and the depot.
 // It edits by pointer: add, move and delete tasks, drag the depot, drag a station (re-planning),
-// the wheel over a station changes its altitude.
+// the wheel over a station changes its altitude; draw the disaster area and no-fly zones as
+// polygons (click the vertices, click the first one or double-click to close, Escape to drop).
+// It also draws the drawn area, the zones, and the UAVs of the mission playback.
 
 import { paintSlice, sinrRange } from './colormap';
 import { contours, type Polyline } from './contour';
-import type { Scenario, Vec3 } from './model';
+import type { Scenario, Vec2, Vec3 } from './model';
 
-export type Tool = 'select' | 'add' | 'delete';
+export type Tool = 'select' | 'add' | 'delete' | 'area' | 'nofly';
+
+/** A UAV of the mission playback, at one moment. */
+export interface PlaybackMarker {
+  pos: Vec3;
+  colour: string;
+  outage: boolean;
+}
 
 export interface Slice {
   values: Float32Array;
@@ -34,6 +43,23 @@ export interface MapEvents {
   moveStation(i: number, x: number, y: number, done: boolean): void;
   stationAltitude(i: number, delta: number): void;
   selectStation(i: number | null): void;
+  /** A drawn outline is closed: the area, or a new no-fly zone (m). */
+  outline(kind: 'area' | 'nofly', pts: Vec2[]): void;
+  /** Delete mode on no-fly zone `j`. */
+  deleteOutline(j: number): void;
+  /** The pointer is over the map at (x, y) m, or left it (null). */
+  pointer(at: Vec2 | null): void;
+}
+
+/** Ray casting: whether (x, y) lies inside the ring (for hit tests on the screen only). */
+function insideRing(ring: readonly Vec2[], x: number, y: number): boolean {
+  let inside = false;
+  for (let i = 0, j = ring.length - 1; i < ring.length; j = i++) {
+    const [xi, yi] = ring[i];
+    const [xj, yj] = ring[j];
+    if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
+  }
+  return inside;
 }
 
 export interface Layers {
@@ -76,6 +102,11 @@ export class MapView {
   layers: Layers = { heatmap: true, contours: true, links: true, routes: true, labels: true };
   /** While the deployer streams its snapshots, stations are drawn as provisional. */
   provisional = false;
+  /** The UAVs of the mission playback at the time shown (none when it is off). */
+  playback: PlaybackMarker[] = [];
+  /** The outline being drawn, m. */
+  private drawing: Vec2[] = [];
+  private hover: Vec2 | null = null;
 
   private slice: Slice | null = null;
   private gammaDb = 14;
@@ -94,7 +125,16 @@ export class MapView {
     canvas.addEventListener('pointermove', (e) => this.onMove(e));
     canvas.addEventListener('pointerup', (e) => this.onUp(e));
     canvas.addEventListener('pointercancel', (e) => this.onUp(e));
-    canvas.addEventListener('pointerleave', () => this.tooltip.classList.add('hidden'));
+    canvas.addEventListener('pointerleave', () => {
+      this.tooltip.classList.add('hidden');
+      this.events.pointer(null);
+    });
+    canvas.addEventListener('dblclick', (e) => {
+      if (this.tool === 'area' || this.tool === 'nofly') {
+        e.preventDefault();
+        this.finishOutline();
+      }
+    });
     canvas.addEventListener('wheel', (e) => this.onWheel(e), { passive: false });
     canvas.addEventListener('contextmenu', (e) => {
       const hit = this.hitTest(e.offsetX, e.offsetY);
@@ -228,13 +268,136 @@ export class MapView {
       this.drawContours(this.lineBackhaul, BLUE, [7, 5]);
       this.drawContours(this.lineGamma, RED, []);
     }
+    this.drawAirspace(ox, oy, pw, ph);
     if (this.layers.links) this.drawLinks();
     if (this.layers.routes) this.drawRoutes();
     this.drawTasks();
     this.drawDepot();
     this.drawPruned();
     this.drawStations();
+    this.drawPlayback();
+    this.drawOutlineInProgress();
     c.restore();
+  }
+
+  /** The drawn area (the outside shaded, a dashed outline) and the no-fly zones (hatched red). */
+  private drawAirspace(ox: number, oy: number, pw: number, ph: number): void {
+    const s = this.scenario;
+    if (!s) return;
+    const c = this.ctx;
+    const path = (ring: readonly Vec2[]) => {
+      ring.forEach(([x, y], i) => {
+        const [sx, sy] = this.toScreen(x, y);
+        if (i === 0) c.moveTo(sx, sy);
+        else c.lineTo(sx, sy);
+      });
+      c.closePath();
+    };
+    const area = s.area_polygon_m;
+    if (Array.isArray(area) && area.length >= 3) {
+      c.beginPath();
+      c.rect(ox, oy, pw, ph);
+      path(area);
+      c.fillStyle = 'rgba(40, 46, 56, 0.28)';
+      c.fill('evenodd');
+      c.beginPath();
+      path(area);
+      c.setLineDash([8, 5]);
+      c.strokeStyle = '#1d232c';
+      c.lineWidth = 2;
+      c.stroke();
+      c.setLineDash([]);
+    }
+    for (const z of s.no_fly ?? []) {
+      const ring = z.polygon_m;
+      if (!Array.isArray(ring) || ring.length < 3) continue;
+      c.save();
+      c.beginPath();
+      path(ring);
+      c.fillStyle = 'rgba(200, 20, 40, 0.22)';
+      c.fill();
+      c.clip();
+      // Hatching, 8 px apart.
+      c.beginPath();
+      for (let d = -ph; d < pw + ph; d += 8) {
+        c.moveTo(ox + d, oy);
+        c.lineTo(ox + d - ph, oy + ph);
+      }
+      c.strokeStyle = 'rgba(160, 0, 20, 0.45)';
+      c.lineWidth = 1;
+      c.stroke();
+      c.restore();
+      c.beginPath();
+      path(ring);
+      c.strokeStyle = '#a00014';
+      c.lineWidth = 2;
+      c.stroke();
+      if (this.layers.labels) {
+        const cx = ring.reduce((a, p) => a + p[0], 0) / ring.length;
+        const cy = ring.reduce((a, p) => a + p[1], 0) / ring.length;
+        const [sx, sy] = this.toScreen(cx, cy);
+        c.textAlign = 'center';
+        c.textBaseline = 'middle';
+        this.label(`${z.id} · ${Math.round(z.floor_m ?? 0)}–${Math.round(z.ceiling_m ?? 2000)} m`, sx, sy, '#7a0010', 'rgba(255,255,255,0.85)');
+      }
+    }
+  }
+
+  /** The outline being drawn, with a rubber band to the pointer. */
+  private drawOutlineInProgress(): void {
+    if (!this.drawing.length) return;
+    const c = this.ctx;
+    const pts = this.hover ? [...this.drawing, this.hover] : this.drawing;
+    c.beginPath();
+    pts.forEach(([x, y], i) => {
+      const [sx, sy] = this.toScreen(x, y);
+      if (i === 0) c.moveTo(sx, sy);
+      else c.lineTo(sx, sy);
+    });
+    c.strokeStyle = this.tool === 'nofly' ? '#a00014' : '#1d232c';
+    c.lineWidth = 2;
+    c.setLineDash([4, 3]);
+    c.stroke();
+    c.setLineDash([]);
+    for (const [x, y] of this.drawing) {
+      const [sx, sy] = this.toScreen(x, y);
+      c.beginPath();
+      c.arc(sx, sy, 4, 0, 2 * Math.PI);
+      c.fillStyle = '#ffffff';
+      c.fill();
+      c.stroke();
+    }
+  }
+
+  /** The playback's UAVs: a disc in the UAV's colour, ringed red in outage. */
+  private drawPlayback(): void {
+    const c = this.ctx;
+    for (const m of this.playback) {
+      const [sx, sy] = this.toScreen(m.pos[0], m.pos[1]);
+      c.beginPath();
+      c.arc(sx, sy, 7, 0, 2 * Math.PI);
+      c.fillStyle = m.colour;
+      c.fill();
+      c.lineWidth = m.outage ? 4 : 2;
+      c.strokeStyle = m.outage ? RED : '#111';
+      c.stroke();
+    }
+  }
+
+  /** Closes the outline being drawn (at least three vertices), or drops it. */
+  finishOutline(): void {
+    const pts = this.drawing;
+    this.drawing = [];
+    this.hover = null;
+    if (pts.length >= 3 && (this.tool === 'area' || this.tool === 'nofly')) this.events.outline(this.tool, pts);
+    this.request();
+  }
+
+  /** Drops the outline being drawn. */
+  cancelOutline(): void {
+    this.drawing = [];
+    this.hover = null;
+    this.request();
   }
 
   private drawAxes(ox: number, oy: number, pw: number, ph: number, W: number, H: number): void {
@@ -527,9 +690,10 @@ export class MapView {
     return null;
   }
 
-  private inside(px: number, py: number): boolean {
+  private inside(px: number, py: number, marginPx = 0): boolean {
     const { ox, oy, k, W, H } = this.layout();
-    return px >= ox && px <= ox + W * k && py >= oy && py <= oy + H * k;
+    const m = marginPx;
+    return px >= ox - m && px <= ox + W * k + m && py >= oy - m && py <= oy + H * k + m;
   }
 
   private clampWorld(x: number, y: number): [number, number] {
@@ -540,8 +704,36 @@ export class MapView {
   private onDown(e: PointerEvent): void {
     if (e.button !== 0) return;
     const hit = this.hitTest(e.offsetX, e.offsetY);
+    if (this.tool === 'area' || this.tool === 'nofly') {
+      // A corner of the area is a natural vertex: a click just outside snaps to the edge.
+      if (!this.inside(e.offsetX, e.offsetY, HIT_PX)) return;
+      const at = this.clampWorld(...this.toWorld(e.offsetX, e.offsetY));
+      const first = this.drawing[0];
+      if (first && this.drawing.length >= 3) {
+        const [fx, fy] = this.toScreen(first[0], first[1]);
+        if (Math.hypot(fx - e.offsetX, fy - e.offsetY) <= HIT_PX) {
+          this.finishOutline();
+          return;
+        }
+      }
+      // A double-click's second click lands on the vertex its first one added.
+      const last = this.drawing[this.drawing.length - 1];
+      if (last) {
+        const [lx, ly] = this.toScreen(last[0], last[1]);
+        if (Math.hypot(lx - e.offsetX, ly - e.offsetY) <= 3) return;
+      }
+      this.drawing.push(at);
+      this.request();
+      return;
+    }
     if (this.tool === 'delete') {
       if (hit?.kind === 'task') this.events.deleteTask(hit.i);
+      else if (!hit) {
+        const [x, y] = this.toWorld(e.offsetX, e.offsetY);
+        const zones = this.scenario?.no_fly ?? [];
+        const j = zones.findIndex((z) => Array.isArray(z.polygon_m) && insideRing(z.polygon_m, x, y));
+        if (j >= 0) this.events.deleteOutline(j);
+      }
       return;
     }
     // In add mode a click adds a task, except on a task or the depot, which still drag.
@@ -577,8 +769,18 @@ export class MapView {
       return;
     }
     const hit = this.hitTest(e.offsetX, e.offsetY);
-    this.canvas.style.cursor = hit && this.tool === 'select' ? 'grab' : '';
+    this.canvas.style.cursor = hit && this.tool === 'select' ? 'grab' : this.tool === 'area' || this.tool === 'nofly' ? 'crosshair' : '';
     this.showTooltip(hit, e.offsetX, e.offsetY);
+    if (this.inside(e.offsetX, e.offsetY)) {
+      const at = this.toWorld(e.offsetX, e.offsetY);
+      this.events.pointer(at);
+      if (this.drawing.length) {
+        this.hover = this.clampWorld(...at);
+        this.request();
+      }
+    } else {
+      this.events.pointer(null);
+    }
   }
 
   private onUp(e: PointerEvent): void {

@@ -65,12 +65,32 @@ export interface Weights {
   prune_epsilon: number;
 }
 
+/** A closed airspace (SPEC §2): a prism over a polygon. */
+export interface NoFlyZone {
+  id: string;
+  polygon_m?: Vec2[];
+  polygon_deg?: Vec2[];
+  floor_m?: number;
+  ceiling_m?: number;
+}
+
 /** A scenario with every section present (the editor fills in the defaults). */
 export interface Scenario extends TableI {
   area_m: Vec2;
   depot_m: Vec3;
   tasks: Task[];
+  geo_origin?: { lat_deg: number; lon_deg: number; alt_m?: number };
+  area_polygon_m?: Vec2[];
+  no_fly?: NoFlyZone[];
   [extra: string]: unknown;
+}
+
+/** A free id for a new no-fly zone: `zone-1`, `zone-2`, … */
+export function nextZoneId(s: Scenario): string {
+  const used = new Set((s.no_fly ?? []).map((z) => z.id));
+  let k = 1;
+  while (used.has(`zone-${k}`)) k++;
+  return `zone-${k}`;
 }
 
 export interface Deployment {

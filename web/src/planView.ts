@@ -9,6 +9,7 @@ import {
   clamp,
   type Assignment, type Metrics, type PlanResult, type PlanState, type ReplanResult, type Scenario, type UavOut, type Vec3,
 } from './model';
+import type { PlaybackPanel } from './playback';
 import { renderUavTable, type MetricsPanel } from './results';
 import type { ReplanSession } from './replanSession';
 import { renderStationPane, syncStationPane } from './stationPane';
@@ -26,6 +27,7 @@ export interface PlanViewDeps {
   view3d: View3D;
   metrics: MetricsPanel;
   replan: ReplanSession;
+  playback: PlaybackPanel;
   /** The scenario being edited. */
   editing(): Scenario;
   /** Shows which UAV serves each task (in the task table). */
@@ -209,7 +211,21 @@ export class PlanView {
     rec.removeAttribute('href');
     rec.classList.add('disabled');
     rec.setAttribute('aria-disabled', 'true');
+    for (const id of ['dl-geojson', 'dl-missions']) {
+      const a = $<HTMLAnchorElement>(id);
+      a.removeAttribute('href');
+      a.classList.add('disabled');
+      a.setAttribute('aria-disabled', 'true');
+    }
+    this.d.playback.clear();
     this.renderStationPane();
+  }
+
+  /** Plays back the plan shown. */
+  private loadPlayback(): void {
+    const v = this.view;
+    if (!v || !this._planned) return;
+    this.d.playback.load(this._planned, v.deployment.bs, v.uavs, v.uavs.map((_, k) => uavColour(k)));
   }
 
   /** A job of `planned` was accepted: the previous plan goes. */
@@ -286,6 +302,18 @@ export class PlanView {
     if (job) rec.href = job.links.recording;
     rec.classList.remove('disabled');
     rec.removeAttribute('aria-disabled');
+    // The field exports need the scenario on the Earth (geo_origin).
+    const geo = this._planned?.geo_origin !== undefined;
+    for (const [id, href] of [['dl-geojson', job?.links.geojson], ['dl-missions', job?.links.missions]] as const) {
+      const a = $<HTMLAnchorElement>(id);
+      if (job && geo && href) {
+        a.href = href;
+        a.classList.remove('disabled');
+        a.removeAttribute('aria-disabled');
+      }
+      a.title = geo ? '' : 'needs the scenario\'s geo_origin (Scenario → latitude and longitude of the origin)';
+    }
+    this.loadPlayback();
     this.refreshSlice();
     showTab('uavs');
   }
@@ -301,6 +329,7 @@ export class PlanView {
     syncStationPane(this.selectedStation !== null ? this.stationAt(this.selectedStation) : undefined);
     $('replan-ms').textContent = ms.toFixed(1);
     $('replan-stats').textContent = summary;
+    this.loadPlayback();
   }
 
   replanFailed(e: unknown): void {

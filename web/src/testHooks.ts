@@ -4,10 +4,17 @@
 import type { Editor } from './editor';
 import type { MapView } from './map2d';
 import type { PlanView } from './planView';
+import type { PlaybackPanel } from './playback';
 import { benchDrag, type ReplanSession } from './replanSession';
 
-export function testHooks(map: MapView, editor: Editor, view: PlanView, replan: ReplanSession) {
+export function testHooks(map: MapView, editor: Editor, view: PlanView, replan: ReplanSession, playback: PlaybackPanel) {
   return {
+    /** The playback's last state: the time and each UAV's position and SINR. */
+    playback: () => structuredClone(playback.shown),
+    /** The scenario of the plan shown. */
+    planned: () => structuredClone(view.planned),
+    /** The plan shown (the server's result). */
+    result: () => structuredClone(view.result),
     stationScreenPos: (i: number) => map.stationClientPos(i),
     /** Client coordinates of the map point (x, y) in metres. */
     mapClientPos: (x: number, y: number) => {

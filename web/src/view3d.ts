@@ -42,6 +42,9 @@ export class View3D {
   private controls: OrbitControls | null = null;
   private staticGroup = new THREE.Group();
   private dynGroup = new THREE.Group();
+  /** The UAVs of the mission playback. */
+  private markerGroup = new THREE.Group();
+  private markers: { pos: Vec3; colour: string; outage: boolean }[] = [];
   private sliceMesh: THREE.Mesh | null = null;
   private sliceTexture: THREE.CanvasTexture | null = null;
   private lineMaterials: LineMaterial[] = [];
@@ -80,7 +83,7 @@ export class View3D {
     const sun = new THREE.DirectionalLight(0xffffff, 1.4);
     sun.position.set(0.4, 1, 0.3);
     this.scene.add(sun);
-    this.scene.add(this.staticGroup, this.dynGroup);
+    this.scene.add(this.staticGroup, this.dynGroup, this.markerGroup);
     if (this.renderer) {
       this.controls = new OrbitControls(this.camera, this.canvas);
       this.controls.addEventListener('change', () => this.request());
@@ -296,6 +299,30 @@ export class View3D {
       const mat = (o as THREE.Mesh).material as THREE.Material | undefined;
       if (mat) mat.transparent = true;
     });
+    this.placeMarkers();
+    this.request();
+  }
+
+  /** The playback's UAVs at the time shown: a sphere each, red in outage. */
+  setMarkers(markers: { pos: Vec3; colour: string; outage: boolean }[]): void {
+    this.markers = markers;
+    this.placeMarkers();
+  }
+
+  private placeMarkers(): void {
+    disposeGroup(this.markerGroup);
+    if (!this.data) return;
+    const s = this.data.scenario;
+    const r = Math.max(s.area_m[0], s.area_m[1]) / 150;
+    const geom = new THREE.SphereGeometry(r * 0.9, 16, 12);
+    for (const m of this.markers) {
+      const colour = m.outage ? '#e8112d' : m.colour;
+      const mat = this.shared(`lambert:${colour}:#222222`, () => new THREE.MeshLambertMaterial({ color: colour, emissive: '#222222' }));
+      const mesh = new THREE.Mesh(geom, mat);
+      mesh.position.copy(this.toThree(m.pos[0], m.pos[1], m.pos[2]));
+      mesh.renderOrder = 3;
+      this.markerGroup.add(mesh);
+    }
     this.request();
   }
 

@@ -2,7 +2,7 @@
 // src/wasm/). The module takes and returns JSON text; every encoding and decoding of it is here,
 // and no other module imports the package.
 
-import init, { Replanner as WasmReplanner, evaluate as wasmEvaluate, sinr_slice, validate_scenario } from './wasm/hdnf_wasm.js';
+import init, { Playback as WasmPlayback, Replanner as WasmReplanner, evaluate as wasmEvaluate, sinr_slice, to_wgs84, validate_scenario } from './wasm/hdnf_wasm.js';
 import type { Evaluation, FieldProblem, ReplanResult, Scenario, StationMove, Vec3 } from './model';
 
 /** Loads and instantiates the module; call once before anything else here. */
@@ -88,6 +88,43 @@ export class Replanner {
     const slice = this.inner.sinr_slice(altM, n);
     const ms = performance.now() - t0;
     return { result: JSON.parse(json) as ReplanResult, slice, ms };
+  }
+
+  free(): void {
+    this.inner.free();
+  }
+}
+
+/** `[lon, lat]` in degrees of the local point (x, y) of a scenario with a `geo_origin`. */
+export function toWgs84(s: Scenario, x: number, y: number): [number, number] {
+  const p = to_wgs84(JSON.stringify(s), x, y, 0);
+  return [p[0], p[1]];
+}
+
+/** One UAV at one moment of the playback. */
+export interface PlaybackUav {
+  pos: Vec3;
+  sinrDb: number;
+}
+
+/** The mission played back: each UAV's position and C2 SINR at a time (`sim::position_at`). */
+export class Playback {
+  private inner: WasmPlayback;
+  readonly endS: number;
+
+  constructor(s: Scenario, bs: readonly Vec3[], trajectories: readonly (readonly number[][])[]) {
+    this.inner = new WasmPlayback(JSON.stringify(s), JSON.stringify({ bs, trajectories }));
+    this.endS = this.inner.end_s();
+  }
+
+  /** Per UAV (in order), its position and SINR at `tS`; `null` for a UAV that does not fly. */
+  at(tS: number): (PlaybackUav | null)[] {
+    const v = this.inner.at(tS);
+    const out: (PlaybackUav | null)[] = [];
+    for (let i = 0; i + 3 < v.length; i += 4) {
+      out.push(Number.isNaN(v[i]) ? null : { pos: [v[i], v[i + 1], v[i + 2]], sinrDb: v[i + 3] });
+    }
+    return out;
   }
 
   free(): void {

@@ -86,6 +86,10 @@ pub struct JobLinks {
     pub result: String,
     /// Its mission recording (`.rrd`), once done.
     pub recording: String,
+    /// Its plan as GeoJSON, once done (needs the scenario's `geo_origin`).
+    pub geojson: String,
+    /// Its QGroundControl missions, once done (needs the scenario's `geo_origin`).
+    pub missions: String,
     /// Cancels it.
     pub cancel: String,
 }
@@ -98,6 +102,8 @@ impl JobLinks {
             events: format!("{base}/events"),
             result: format!("{base}/result"),
             recording: format!("{base}/recording.rrd"),
+            geojson: format!("{base}/plan.geojson"),
+            missions: format!("{base}/missions.json"),
             cancel: format!("{base}/cancel"),
             self_: base,
         }

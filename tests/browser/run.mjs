@@ -684,6 +684,27 @@ async function main() {
     check(JSON.stringify(reloaded.no_fly) === JSON.stringify(imported.no_fly) && reloaded.tasks.length === imported.tasks.length && reloaded.geo_origin?.lat_deg === imported.geo_origin?.lat_deg,
       'a reload keeps the scenario', `${reloaded.tasks.length} tasks, ${reloaded.no_fly?.length} zones, origin ${JSON.stringify(reloaded.geo_origin)}`);
 
+    // A scenario whose tasks are given in degrees only (from the GeoJSON's task points).
+    {
+      const fc = JSON.parse(geojsonText);
+      const pts = new Map(fc.features.filter((f) => f.properties.kind === 'task').map((f) => [f.properties.id, f]));
+      const deg = structuredClone(reloaded);
+      for (const task of deg.tasks) {
+        const f = pts.get(task.id);
+        task.pos_deg = [f.geometry.coordinates[1], f.geometry.coordinates[0]];
+        delete task.pos_m;
+      }
+      await page.setInputFiles('[data-testid=import-input]', { name: 'degrees.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(deg)) });
+      await page.waitForFunction(() => window.hdnfTest.scenario().tasks.every((t) => Array.isArray(t.pos_m)), null, { timeout: 10000 }).catch(() => {});
+      const got = await page.evaluate(() => window.hdnfTest.scenario());
+      const worst = Math.max(...got.tasks.map((task) => {
+        const want = pts.get(task.id)?.properties.pos_m;
+        return want && task.pos_m ? Math.hypot(task.pos_m[0] - want[0], task.pos_m[1] - want[1]) : Infinity;
+      }));
+      const problems = await page.locator('[data-testid=field-error]').count();
+      check(worst < 0.01 && problems === 0, 'a scenario with its tasks in degrees (pos_deg) imports onto the map', `${got.tasks.length} tasks within ${(worst * 1000).toFixed(2)} mm of their metres, ${problems} field errors`);
+    }
+
     check(pageErrors.length === 0, 'no error in the page console', pageErrors.slice(0, 3).join(' | '));
     check(offsite.length === 0, 'the page loads nothing from outside the server', offsite.slice(0, 3).join(' '));
     if (wasmStub) summary.push('NOTE: the WASM module is the development stub: re-plan times are not those of the real module');

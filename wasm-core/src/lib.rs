@@ -10,6 +10,7 @@
 //! - [`Replanner`]: fixed Stage One routes on stations that move
 //!   (`hdnf_core::replan::Replanner`).
 //! - [`Playback`]: the UAVs' positions and C2 SINR at a time, for the mission playback.
+//! - [`resolve_degrees`]: positions given in degrees, in metres.
 //! - [`to_wgs84`]: a local point in WGS 84, for the pointer's latitude and longitude. (The
 //!   GeoJSON and QGroundControl files come from the service, which links `hdnf-geo`: in the
 //!   page it would double the WASM.)
@@ -59,20 +60,31 @@ impl Playback {
             .fold(0.0, f64::max)
     }
 
-    /// Per UAV, `x, y, z` (m) and the SINR (dB) at `t_s`; four NaNs for a UAV that does not fly.
+    /// Per UAV, `x, y, z` (m) and the SINR (dB) at `t_s` (`hdnf_core::sim::snapshot_at`);
+    /// four NaNs for a UAV that does not fly.
     pub fn at(&self, t_s: f64) -> Vec<f64> {
-        let mut out = Vec::with_capacity(4 * self.trajectories.len());
-        for traj in &self.trajectories {
-            match hdnf_core::sim::position_at(traj, t_s) {
-                Some(p) if traj.len() >= 2 => {
-                    let sinr = self.field.channel().best_sinr(self.field.sources(), p);
-                    out.extend([p[0], p[1], p[2], hdnf_core::channel::lin_to_db(sinr)]);
-                }
-                _ => out.extend([f64::NAN; 4]),
-            }
-        }
-        out
+        hdnf_core::sim::snapshot_at(
+            self.field.channel(),
+            self.field.sources(),
+            &self.trajectories,
+            t_s,
+        )
+        .into_iter()
+        .flat_map(|u| match u {
+            Some((p, db)) => [p[0], p[1], p[2], db],
+            None => [f64::NAN; 4],
+        })
+        .collect()
     }
+}
+
+/// The scenario with `pos_m` and `depot_m` filled in where only degrees were given
+/// (`Scenario::resolve_degrees`), for the page to draw; unchanged without a `geo_origin`.
+#[wasm_bindgen]
+pub fn resolve_degrees(scenario_json: &str) -> Result<String, JsError> {
+    let mut s: Scenario = parse_json(scenario_json).map_err(|e| input_error("scenario", e))?;
+    s.resolve_degrees();
+    to_json(&s)
 }
 
 /// `[lon_deg, lat_deg, height_m]` of the local point `(x, y, z)` (m) of a scenario with a

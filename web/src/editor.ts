@@ -12,7 +12,7 @@ import { nextTaskId, nextZoneId, setAt, withDefaults, type Assignment, type Fiel
 import type { ChangeKind } from './planView';
 import { TaskTable } from './taskTable';
 import { $, showProblem, showTab } from './ui';
-import { validateScenario } from './wasm';
+import { resolveDegrees, validateScenario } from './wasm';
 
 export interface EditorHooks {
   /** Which UAV serves each task in the plan shown. */
@@ -115,7 +115,9 @@ export class Editor {
   /** Replaces the scenario; the previous plan is dropped. The replacement can be undone. */
   setScenario(obj: unknown): void {
     this.hooks.replacing();
-    this.scenario = withDefaults(obj);
+    const o = obj as Scenario | null;
+    const inDegrees = !!o && typeof o === 'object' && (('depot_deg' in o && !('depot_m' in o)) || (Array.isArray(o.tasks) && o.tasks.some((t) => t && !('pos_m' in t) && 'pos_deg' in t)));
+    this.scenario = withDefaults(inDegrees ? resolveDegrees(obj) : obj);
     this.selectedTask = null;
     this.errors.set('server', []);
     this.errors.set('input', []);

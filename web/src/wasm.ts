@@ -2,7 +2,7 @@
 // src/wasm/). The module takes and returns JSON text; every encoding and decoding of it is here,
 // and no other module imports the package.
 
-import init, { Playback as WasmPlayback, Replanner as WasmReplanner, evaluate as wasmEvaluate, sinr_slice, to_wgs84, validate_scenario } from './wasm/hdnf_wasm.js';
+import init, { Playback as WasmPlayback, Replanner as WasmReplanner, evaluate as wasmEvaluate, resolve_degrees, sinr_slice, to_wgs84, validate_scenario } from './wasm/hdnf_wasm.js';
 import type { Evaluation, FieldProblem, ReplanResult, Scenario, StationMove, Vec3 } from './model';
 
 /** Loads and instantiates the module; call once before anything else here. */
@@ -92,6 +92,18 @@ export class Replanner {
 
   free(): void {
     this.inner.free();
+  }
+}
+
+/**
+ * The scenario with positions given only in degrees (`pos_deg`, `depot_deg`) filled in in
+ * metres, as the server does; the input itself when it cannot be read (validation says why).
+ */
+export function resolveDegrees(obj: unknown): unknown {
+  try {
+    return JSON.parse(resolve_degrees(JSON.stringify(obj)));
+  } catch {
+    return obj;
   }
 }
 

@@ -122,6 +122,7 @@ pub fn generate(g: &GenSpec) -> Scenario {
             Task {
                 id: i as u64,
                 pos_m: [x, y],
+                pos_deg: None,
                 payload_kg,
                 window_s: [a, b],
             }
@@ -130,6 +131,7 @@ pub fn generate(g: &GenSpec) -> Scenario {
     Scenario {
         area_m: [g.area_m, g.area_m],
         depot_m: [200.0_f64.min(g.area_m), 100.0_f64.min(g.area_m), 0.0],
+        depot_deg: None,
         tasks,
         fleet: Default::default(),
         ecsn: Ecsn {

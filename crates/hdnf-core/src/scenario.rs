@@ -64,9 +64,15 @@ pub struct Scenario {
     /// `[W, H]`: the area is `[0, W] × [0, H]`, m.
     #[cfg_attr(feature = "openapi", schema(schema_with = area_schema))]
     pub area_m: [f64; 2],
-    /// Depot and command centre `[x, y, z]`, m.
+    /// Depot and command centre `[x, y, z]`, m; or give `depot_deg`.
+    #[serde(default = "unset3")]
     #[cfg_attr(feature = "openapi", schema(schema_with = depot_schema))]
     pub depot_m: [f64; 3],
+    /// The depot in WGS 84, `[lat, lon]` in degrees, on the ground (needs `geo_origin`):
+    /// instead of `depot_m`, or beside it (then the two must agree within 1 m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "openapi", schema(schema_with = deg_schema))]
+    pub depot_deg: Option<[f64; 2]>,
     /// Delivery tasks.
     #[cfg_attr(feature = "openapi", schema(min_items = 1, max_items = 200))]
     pub tasks: Vec<Task>,
@@ -137,6 +143,18 @@ pub struct NoFlyZone {
     pub ceiling_m: f64,
 }
 
+/// A position not given in metres (filled from degrees by [`Scenario::resolve_degrees`]).
+fn unset2() -> [f64; 2] {
+    [f64::NAN; 2]
+}
+
+fn unset3() -> [f64; 3] {
+    [f64::NAN, f64::NAN, 0.0]
+}
+
+/// How far a position given both ways may differ between its metres and its degrees, m.
+pub const DEG_AGREEMENT_M: f64 = 1.0;
+
 fn default_ceiling_m() -> f64 {
     limits::MAX_ALT_M
 }
@@ -189,9 +207,15 @@ pub struct Task {
     /// Unique id.
     #[cfg_attr(feature = "openapi", schema(maximum = 9_223_372_036_854_775_807_u64))]
     pub id: u64,
-    /// Ground position `[x, y]`, m.
+    /// Ground position `[x, y]`, m; or give `pos_deg`.
+    #[serde(default = "unset2")]
     #[cfg_attr(feature = "openapi", schema(schema_with = pos_schema))]
     pub pos_m: [f64; 2],
+    /// The position in WGS 84, `[lat, lon]` in degrees (SPEC §2; needs `geo_origin`): instead
+    /// of `pos_m`, or beside it (then the two must agree within 1 m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "openapi", schema(schema_with = deg_schema))]
+    pub pos_deg: Option<[f64; 2]>,
     /// Payload, kg.
     pub payload_kg: f64,
     /// Service window `[a, b]`: earliest and latest arrival, s from mission start.
@@ -481,6 +505,16 @@ fn polygon_deg_schema() -> utoipa::openapi::schema::Array {
 }
 
 #[cfg(feature = "openapi")]
+fn deg_schema() -> utoipa::openapi::schema::Array {
+    numbers_schema(
+        2,
+        -180.0,
+        180.0,
+        "`[lat, lon]` in WGS 84 degrees; needs `geo_origin`.",
+    )
+}
+
+#[cfg(feature = "openapi")]
 fn depot_schema() -> utoipa::openapi::schema::Array {
     numbers_schema(
         3,
@@ -678,11 +712,37 @@ fn strip_position(msg: &str) -> String {
 }
 
 impl Scenario {
-    /// Parses and validates a scenario document.
+    /// Parses and validates a scenario document (positions in degrees resolved first).
     pub fn from_json(text: &str) -> Result<Scenario, InputError> {
-        let s: Scenario = parse_json(text)?;
+        let mut s: Scenario = parse_json(text)?;
+        s.resolve_degrees();
         s.validate()?;
         Ok(s)
+    }
+
+    /// Fills in `pos_m` and `depot_m` where only `pos_deg` or `depot_deg` was given, through
+    /// `geo_origin` (SPEC §2); the degrees are kept. Without an origin nothing changes, and the
+    /// validation names the field. Call it after deserialising and before validating.
+    pub fn resolve_degrees(&mut self) {
+        let Some(g) = crate::georef::Georef::of_scenario(self) else {
+            return;
+        };
+        let ok = |d: &[f64; 2]| (-90.0..=90.0).contains(&d[0]) && (-180.0..=180.0).contains(&d[1]);
+        if let Some(d) = self.depot_deg
+            && ok(&d)
+            && self.depot_m[..2].iter().all(|x| x.is_nan())
+        {
+            let [x, y] = g.ground_xy(d);
+            self.depot_m = [x, y, self.depot_m[2]];
+        }
+        for t in &mut self.tasks {
+            if let Some(d) = t.pos_deg
+                && ok(&d)
+                && t.pos_m.iter().all(|x| x.is_nan())
+            {
+                t.pos_m = g.ground_xy(d);
+            }
+        }
     }
 
     /// Checks every range and limit; returns all offending fields.
@@ -690,8 +750,17 @@ impl Scenario {
         let mut v = Validator::default();
         let [w, h] = self.area_m;
         v.range("area_m", &self.area_m, 1.0, limits::MAX_AREA_M);
-        v.range("depot_m", &self.depot_m, 0.0, f64::MAX);
-        if v.ok_since_start() {
+        self.validate_degrees(&mut v);
+        let depot_unset = self.depot_m[..2].iter().all(|x| x.is_nan());
+        if depot_unset && self.depot_deg.is_none() {
+            v.err(
+                "depot_m",
+                "missing: give depot_m, or depot_deg with geo_origin",
+            );
+        } else if !depot_unset {
+            v.range("depot_m", &self.depot_m, 0.0, f64::MAX);
+        }
+        if v.ok_since_start() && !depot_unset {
             if self.depot_m[0] > w || self.depot_m[1] > h {
                 v.err(
                     "depot_m",
@@ -732,7 +801,17 @@ impl Scenario {
             if t.id > limits::MAX_INTEGER {
                 v.err(p("id"), format!("at most {}", limits::MAX_INTEGER));
             }
-            if v.range(&p("pos_m"), &t.pos_m, 0.0, f64::MAX) && (t.pos_m[0] > w || t.pos_m[1] > h) {
+            if t.pos_m.iter().all(|x| x.is_nan()) {
+                // Not given in metres: in degrees (checked above), or not at all.
+                if t.pos_deg.is_none() {
+                    v.err(
+                        p("pos_m"),
+                        "missing: give pos_m, or pos_deg with geo_origin",
+                    );
+                }
+            } else if v.range(&p("pos_m"), &t.pos_m, 0.0, f64::MAX)
+                && (t.pos_m[0] > w || t.pos_m[1] > h)
+            {
                 v.err(
                     p("pos_m"),
                     format!("task lies outside the area [0, {w}] × [0, {h}]"),
@@ -861,6 +940,39 @@ impl Scenario {
         v.scalar("weights.lambda_out", wt.lambda_out, 0.0, 1e12);
         v.scalar("weights.prune_epsilon", wt.prune_epsilon, 0.0, 1.0);
         v.finish()
+    }
+
+    /// Positions in degrees: in range, with a `geo_origin`, and, when metres are given too,
+    /// within [`DEG_AGREEMENT_M`] of them.
+    fn validate_degrees(&self, v: &mut Validator) {
+        let g = crate::georef::Georef::of_scenario(self);
+        let one = |v: &mut Validator, path: String, deg: &[f64; 2], m: [f64; 2]| {
+            if !(v.scalar(&format!("{path}[0]"), deg[0], -90.0, 90.0)
+                & v.scalar(&format!("{path}[1]"), deg[1], -180.0, 180.0))
+            {
+                return;
+            }
+            let Some(g) = g else {
+                v.err(path, "a position in degrees needs geo_origin");
+                return;
+            };
+            let at = g.ground_xy(*deg);
+            let d = (at[0] - m[0]).hypot(at[1] - m[1]);
+            if m.iter().all(|x| x.is_finite()) && d > DEG_AGREEMENT_M {
+                v.err(
+                    path,
+                    format!("{d:.1} m from the position in metres; give one, or two that agree"),
+                );
+            }
+        };
+        if let Some(d) = &self.depot_deg {
+            one(v, "depot_deg".into(), d, [self.depot_m[0], self.depot_m[1]]);
+        }
+        for (i, t) in self.tasks.iter().enumerate().take(limits::MAX_TASKS) {
+            if let Some(d) = &t.pos_deg {
+                one(v, format!("tasks[{i}].pos_deg"), d, t.pos_m);
+            }
+        }
     }
 
     /// The rules of SPEC §2 on `area_polygon_*` and `no_fly`: well-formed simple outlines,

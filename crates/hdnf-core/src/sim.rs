@@ -116,6 +116,35 @@ pub fn slot_positions(traj: &[[f64; 4]]) -> Vec<[f64; 3]> {
         .collect()
 }
 
+/// The mission at one moment, for a playback: per UAV, its position at `t_s` on its flown
+/// trajectory ([`position_at`], as the slots are sampled) and its best C2 SINR there (dB, over
+/// `sources`, with every source counted); `None` for a UAV with fewer than two points.
+///
+/// ```
+/// use hdnf_core::channel::Channel;
+/// let s = hdnf_core::plan::example_scenario();
+/// let ch = Channel::new(&s);
+/// let traj = vec![vec![[200.0, 100.0, 0.0, 0.0], [200.0, 100.0, 100.0, 5.0]], vec![]];
+/// let at = hdnf_core::sim::snapshot_at(&ch, &[[200.0, 100.0, 0.0]], &traj, 2.5);
+/// assert_eq!(at[0].map(|(p, _)| p), Some([200.0, 100.0, 50.0]));
+/// assert!(at[0].is_some_and(|(_, db)| db > 14.0)); // 50 m above the depot
+/// assert_eq!(at[1], None);
+/// ```
+pub fn snapshot_at(
+    ch: &Channel,
+    sources: &[[f64; 3]],
+    trajectories: &[Vec<[f64; 4]>],
+    t_s: f64,
+) -> Vec<Option<([f64; 3], f64)>> {
+    trajectories
+        .iter()
+        .map(|traj| {
+            let p = position_at(traj, t_s).filter(|_| traj.len() >= 2)?;
+            Some((p, lin_to_db(ch.best_sinr(sources, p))))
+        })
+        .collect()
+}
+
 /// Simulates one UAV over the C2 `sources`.
 pub fn fly(s: &Scenario, ch: &Channel, sources: &[[f64; 3]], uav: &PlannedUav) -> Flight {
     let f = &s.fleet;

@@ -157,6 +157,7 @@ pub fn scenario_from_geojson(text: &str) -> Result<Scenario, ImportError> {
                 tasks.push(Task {
                     id,
                     pos_m: [at[0], at[1]],
+                    pos_deg: None,
                     payload_kg,
                     window_s,
                 });

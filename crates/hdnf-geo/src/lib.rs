@@ -215,6 +215,23 @@ mod tests {
     use hdnf_core::deploy::builtin;
     use hdnf_core::plan::{PlanOptions, example_scenario, plan};
 
+    /// The same tasks (id, payload, window) and depot, each place within 1 cm.
+    fn assert_same_places(back: &Scenario, s: &Scenario) {
+        assert_eq!(back.tasks.len(), s.tasks.len());
+        for (a, b) in back.tasks.iter().zip(&s.tasks) {
+            assert_eq!(
+                (a.id, a.payload_kg, a.window_s),
+                (b.id, b.payload_kg, b.window_s)
+            );
+            for k in 0..2 {
+                assert!((a.pos_m[k] - b.pos_m[k]).abs() < 0.01, "task {}", a.id);
+            }
+        }
+        for k in 0..2 {
+            assert!((back.depot_m[k] - s.depot_m[k]).abs() < 0.01);
+        }
+    }
+
     #[test]
     fn a_local_point_comes_back_within_a_micrometre_at_three_origins() {
         for (lat, lon) in [(0.0, 0.0), (60.0, 10.0), (-33.9, 151.2)] {
@@ -252,20 +269,8 @@ mod tests {
             let back = scenario_from_geojson(&text).unwrap();
             assert_eq!(back.geo_origin, s.geo_origin);
             assert_eq!(back.tasks.len(), s.tasks.len());
-            for (a, b) in back.tasks.iter().zip(&s.tasks) {
-                assert_eq!(a.id, b.id);
-                assert_eq!(a.payload_kg, b.payload_kg);
-                assert_eq!(a.window_s, b.window_s);
-                for k in 0..2 {
-                    assert!(
-                        (a.pos_m[k] - b.pos_m[k]).abs() < 0.01,
-                        "{lat},{lon}: task {}",
-                        a.id
-                    );
-                }
-            }
+            assert_same_places(&back, &s);
             for k in 0..2 {
-                assert!((back.depot_m[k] - s.depot_m[k]).abs() < 0.01);
                 assert!(
                     (back.area_m[k] - s.area_m[k]).abs() < 0.01,
                     "{:?}",
@@ -340,6 +345,85 @@ mod tests {
             let r2 = plan(&back, d.as_ref(), &PlanOptions::default(), &mut |_| true).unwrap();
             assert_eq!(r2.deployment.bs.len(), r.deployment.bs.len());
         }
+    }
+
+    #[test]
+    fn a_scenario_given_in_wgs84_round_trips_through_its_plans_geojson() {
+        for (lat, lon) in [(0.0, 0.0), (60.0, 10.0), (-33.9, 151.2)] {
+            // The example scenario, every position and outline in degrees only.
+            let mut m = example_scenario();
+            m.geo_origin = Some(GeoOrigin {
+                lat_deg: lat,
+                lon_deg: lon,
+                alt_m: 20.0,
+            });
+            let g = Georef::of_scenario(&m).unwrap();
+            let deg = |x: f64, y: f64| {
+                let [lo, la, _] = g.to_wgs84([x, y, 0.0]);
+                serde_json::json!([la, lo])
+            };
+            let mut doc = serde_json::to_value(&m).unwrap();
+            doc["depot_deg"] = deg(m.depot_m[0], m.depot_m[1]);
+            doc.as_object_mut().unwrap().remove("depot_m");
+            for (i, t) in m.tasks.iter().enumerate() {
+                doc["tasks"][i]["pos_deg"] = deg(t.pos_m[0], t.pos_m[1]);
+                doc["tasks"][i].as_object_mut().unwrap().remove("pos_m");
+            }
+            doc["no_fly"] = serde_json::json!([{"id": "fire", "polygon_deg":
+                [deg(2900.0, 2900.0), deg(2990.0, 2900.0), deg(2990.0, 2990.0)]}]);
+            let s = Scenario::from_json(&doc.to_string()).unwrap();
+            for (a, b) in s.tasks.iter().zip(&m.tasks) {
+                assert!(
+                    (a.pos_m[0] - b.pos_m[0]).abs() < 0.01
+                        && (a.pos_m[1] - b.pos_m[1]).abs() < 0.01
+                );
+            }
+            let d = builtin(hdnf_core::deploy::DEFAULT_DEPLOYER).unwrap();
+            let r = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).unwrap();
+            let text = serde_json::to_string(&plan_geojson(&s, &r).unwrap()).unwrap();
+            let back = scenario_from_geojson(&text).unwrap();
+            assert_same_places(&back, &s);
+            // Every station of the export, back in metres, is the plan's.
+            let fc: serde_json::Value = serde_json::from_str(&text).unwrap();
+            let gb = Georef::of_scenario(&back).unwrap();
+            let mut n = 0;
+            for f in fc["features"].as_array().unwrap() {
+                if f["properties"]["kind"] == "station" && f["properties"]["deployed"] == true {
+                    let c = f["geometry"]["coordinates"].as_array().unwrap();
+                    let p = gb.to_local(
+                        c[0].as_f64().unwrap(),
+                        c[1].as_f64().unwrap(),
+                        c[2].as_f64().unwrap(),
+                    );
+                    let q = r.deployment.bs[f["properties"]["index"].as_u64().unwrap() as usize];
+                    assert!((0..3).all(|k| (p[k] - q[k]).abs() < 0.01), "{p:?} vs {q:?}");
+                    n += 1;
+                }
+            }
+            assert_eq!(n, r.deployment.bs.len());
+        }
+        // Degrees without an origin, and two positions that disagree, name their field.
+        let mut s = example_scenario();
+        s.tasks[0].pos_deg = Some([60.0, 10.0]);
+        let paths = |s: &Scenario| {
+            s.validate()
+                .unwrap_err()
+                .errors
+                .iter()
+                .map(|f| f.path.clone())
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(paths(&s), vec!["tasks[0].pos_deg"]);
+        s.geo_origin = Some(GeoOrigin {
+            lat_deg: 60.0,
+            lon_deg: 10.0,
+            alt_m: 0.0,
+        });
+        assert_eq!(paths(&s), vec!["tasks[0].pos_deg"]); // 1 km and more from pos_m
+        let mut doc = serde_json::to_value(example_scenario()).unwrap();
+        doc["tasks"][3].as_object_mut().unwrap().remove("pos_m");
+        let e = Scenario::from_json(&doc.to_string()).unwrap_err();
+        assert_eq!(e.errors[0].path, "tasks[3].pos_m");
     }
 
     #[test]

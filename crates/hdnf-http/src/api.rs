@@ -564,8 +564,9 @@ pub(crate) async fn plan_stream(
     ))]
 pub(crate) async fn evaluate(
     State(st): State<AppState>,
-    ApiJson(req): ApiJson<EvaluateRequest>,
+    ApiJson(mut req): ApiJson<EvaluateRequest>,
 ) -> Result<axum::Json<Evaluation>, ApiError> {
+    req.scenario.resolve_degrees();
     let mut errors = Vec::new();
     if let Err(e) = req.scenario.validate()
         && let ApiError::Invalid(f) = ApiError::from_input(e, "scenario")

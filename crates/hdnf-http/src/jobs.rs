@@ -256,7 +256,8 @@ impl Jobs {
     }
 
     /// Validates and enqueues a plan; the record is durable before this returns.
-    pub fn submit(&self, req: PlanRequest) -> Result<JobView, JobError> {
+    pub fn submit(&self, mut req: PlanRequest) -> Result<JobView, JobError> {
+        req.scenario.resolve_degrees();
         let refused = |reason: &str| {
             self.inner
                 .metrics

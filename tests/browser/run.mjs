@@ -669,6 +669,21 @@ async function main() {
     await page.keyboard.press('Control+Shift+z');
     const redoneKey = await page.evaluate(() => (window.hdnfTest.scenario().no_fly ?? []).length);
     check(undoneKey === 0 && redoneKey === 1, 'Ctrl+Z and Ctrl+Shift+Z undo and redo', `${undoneKey} → ${redoneKey} zones`);
+    // A smaller drawn area cuts the rectangle down to its box (the depot in it): the lattice and
+    // the heatmap span that box. An undo brings the whole rectangle back.
+    {
+      await page.click('[data-testid=tool-area]');
+      for (const v of [[1000, 1000], [2000, 1200], [1500, 2000]]) await clickAt(v);
+      await clickAt([1000, 1000]);
+      await page.click('[data-testid=tool-select]');
+      const c = await page.evaluate(() => window.hdnfTest.scenario());
+      // The box from the depot (200, 100) to (2000, 2000): 1800 m × 1900 m, within the clicks' metre.
+      check(Math.abs(c.area_m[0] - 1800) < 15 && Math.abs(c.area_m[1] - 1900) < 15 && Math.abs(c.depot_m[0]) < 1,
+        'a drawn area cuts the rectangle down to its bounding box', `area ${c.area_m.map((v) => v.toFixed(1))}, depot at (${c.depot_m[0].toFixed(2)}, ${c.depot_m[1].toFixed(2)})`);
+      await page.click('[data-testid=undo]');
+      const u = await page.evaluate(() => window.hdnfTest.scenario());
+      check(u.area_m[0] === 3000 && u.area_m[1] === 3000, 'undo gives the rectangle back', `${u.area_m}`);
+    }
     // Import the exported GeoJSON: the same tasks, the zone and the drawn area come back.
     await page.click('[data-testid=example-5000]');
     await page.waitForFunction(() => document.querySelector('[data-testid=area-input]').value === '5000', null, { timeout: 15000 });

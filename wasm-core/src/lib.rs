@@ -10,7 +10,8 @@
 //! - [`Replanner`]: fixed Stage One routes on stations that move
 //!   (`hdnf_core::replan::Replanner`).
 //! - [`Playback`]: the UAVs' positions and C2 SINR at a time, for the mission playback.
-//! - [`resolve_degrees`]: positions given in degrees, in metres.
+//! - [`resolve_degrees`]: positions given in degrees, in metres; [`crop_to_area`]: the
+//!   rectangle cut down to the drawn area.
 //! - [`to_wgs84`]: a local point in WGS 84, for the pointer's latitude and longitude. (The
 //!   GeoJSON and QGroundControl files come from the service, which links `hdnf-geo`: in the
 //!   page it would double the WASM.)
@@ -85,6 +86,14 @@ pub fn resolve_degrees(scenario_json: &str) -> Result<String, JsError> {
     let mut s: Scenario = parse_json(scenario_json).map_err(|e| input_error("scenario", e))?;
     s.resolve_degrees();
     to_json(&s)
+}
+
+/// The scenario cut down to its drawn area's bounding box (`hdnf_core::airspace::crop_to_area`),
+/// or unchanged when there is nothing to cut.
+#[wasm_bindgen]
+pub fn crop_to_area(scenario_json: &str) -> Result<String, JsError> {
+    let s: Scenario = parse_json(scenario_json).map_err(|e| input_error("scenario", e))?;
+    to_json(&hdnf_core::airspace::crop_to_area(&s).unwrap_or(s))
 }
 
 /// `[lon_deg, lat_deg, height_m]` of the local point `(x, y, z)` (m) of a scenario with a

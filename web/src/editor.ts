@@ -12,7 +12,7 @@ import { nextTaskId, nextZoneId, setAt, withDefaults, type Assignment, type Fiel
 import type { ChangeKind } from './planView';
 import { TaskTable } from './taskTable';
 import { $, showProblem, showTab } from './ui';
-import { resolveDegrees, validateScenario } from './wasm';
+import { cropToArea, resolveDegrees, validateScenario } from './wasm';
 
 export interface EditorHooks {
   /** Which UAV serves each task in the plan shown. */
@@ -162,6 +162,13 @@ export class Editor {
     if (kind === 'area') {
       this.scenario.area_polygon_m = ring;
       delete this.scenario.area_polygon_deg;
+      // The lattice, the heatmap and the A* span the drawn area's box: the rectangle shrinks.
+      const before = JSON.stringify(this.scenario.area_m);
+      const cropped = withDefaults(cropToArea(this.scenario));
+      if (JSON.stringify(cropped.area_m) !== before) {
+        this.scenario = cropped;
+        this.hooks.replaced(this.scenario);
+      }
     } else {
       const zones = this.scenario.no_fly ?? [];
       zones.push({ id: nextZoneId(this.scenario), polygon_m: ring, floor_m: 0, ceiling_m: 2000 });

@@ -2,7 +2,7 @@
 // src/wasm/). The module takes and returns JSON text; every encoding and decoding of it is here,
 // and no other module imports the package.
 
-import init, { Playback as WasmPlayback, Replanner as WasmReplanner, evaluate as wasmEvaluate, resolve_degrees, sinr_slice, to_wgs84, validate_scenario } from './wasm/hdnf_wasm.js';
+import init, { Playback as WasmPlayback, Replanner as WasmReplanner, crop_to_area, evaluate as wasmEvaluate, resolve_degrees, sinr_slice, to_wgs84, validate_scenario } from './wasm/hdnf_wasm.js';
 import type { Evaluation, FieldProblem, ReplanResult, Scenario, StationMove, Vec3 } from './model';
 
 /** Loads and instantiates the module; call once before anything else here. */
@@ -104,6 +104,19 @@ export function resolveDegrees(obj: unknown): unknown {
     return JSON.parse(resolve_degrees(JSON.stringify(obj)));
   } catch {
     return obj;
+  }
+}
+
+/**
+ * The scenario with its rectangle cut down to the drawn area's bounding box (and the depot), the
+ * frame moved with it so that every place stays where it is on the Earth; unchanged when there
+ * is nothing to cut or it cannot be read.
+ */
+export function cropToArea(s: Scenario): Scenario {
+  try {
+    return JSON.parse(crop_to_area(JSON.stringify(s))) as Scenario;
+  } catch {
+    return s;
   }
 }
 

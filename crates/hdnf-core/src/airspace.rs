@@ -300,6 +300,133 @@ impl Airspace {
     }
 }
 
+/// The scenario with its rectangle cut down to the drawn area's bounding box (with the depot in
+/// it), so that the lattice, the heatmap and the A* span that box (SPEC §2's drawn area); `None`
+/// without a drawn area, or when the box is the rectangle already (within 1 m).
+///
+/// The frame's origin moves to the box's south-west corner. With a `geo_origin`, every position
+/// in metres is carried through WGS 84 into the new frame, so that each stays where it is on the
+/// Earth (the two ENU frames differ by more than a translation); without one, they are
+/// translated. Positions and outlines in degrees are kept as they are.
+///
+/// ```
+/// let mut s = hdnf_core::plan::example_scenario();
+/// s.tasks.retain(|t| t.pos_m[0] <= 2000.0 && t.pos_m[1] <= 1500.0);
+/// s.area_polygon_m = Some(vec![[0.0, 0.0], [2000.0, 0.0], [2000.0, 1500.0], [0.0, 1500.0]]);
+/// let c = hdnf_core::airspace::crop_to_area(&s).unwrap();
+/// assert_eq!(c.area_m, [2000.0, 1500.0]);
+/// assert!(c.validate().is_ok());
+/// ```
+pub fn crop_to_area(s: &Scenario) -> Option<Scenario> {
+    let ring = s.area_outline_m()?;
+    let xs = ring.iter().map(|p| p[0]).chain([s.depot_m[0]]);
+    let ys = ring.iter().map(|p| p[1]).chain([s.depot_m[1]]);
+    let (x0, x1) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+        (a.min(x), b.max(x))
+    });
+    let (y0, y1) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
+        (a.min(y), b.max(y))
+    });
+    let [w, h] = s.area_m;
+    if !(x0.is_finite() && y0.is_finite()) || (x0 < 1.0 && y0 < 1.0 && x1 > w - 1.0 && y1 > h - 1.0)
+    {
+        return None;
+    }
+    let old = crate::georef::Georef::of_scenario(s);
+    // With a frame on the Earth, the new origin is the WGS 84 point of the box's corner; the new
+    // ENU frame is turned a little against the old one (the meridians converge), so the box's
+    // corner is found again in the new frame and the origin moved there, twice.
+    let mut corner = [x0, y0];
+    let mut out = s.clone();
+    for _ in 0..3 {
+        let new = old.map(|g| {
+            let [lon, lat, height] = g.to_wgs84([corner[0], corner[1], 0.0]);
+            crate::scenario::GeoOrigin {
+                lat_deg: lat,
+                lon_deg: lon,
+                alt_m: height,
+            }
+        });
+        out = s.clone();
+        out.geo_origin = new.or(s.geo_origin);
+        let to_new = |p: [f64; 2]| -> [f64; 2] {
+            match (old, new) {
+                (Some(g), Some(o)) => {
+                    let [lon, lat, height] = g.to_wgs84([p[0], p[1], 0.0]);
+                    let q = crate::georef::Georef::new(o).to_local(lon, lat, height);
+                    [q[0], q[1]]
+                }
+                _ => [p[0] - x0, p[1] - y0],
+            }
+        };
+        let d = to_new([s.depot_m[0], s.depot_m[1]]);
+        out.depot_m = [d[0], d[1], s.depot_m[2]];
+        for t in &mut out.tasks {
+            t.pos_m = to_new(t.pos_m);
+        }
+        if let Some(r) = &mut out.area_polygon_m {
+            for p in r.iter_mut() {
+                *p = to_new(*p);
+            }
+        }
+        for z in &mut out.no_fly {
+            if let Some(r) = &mut z.polygon_m {
+                for p in r.iter_mut() {
+                    *p = to_new(*p);
+                }
+            }
+        }
+        let (Some(g), Some(o)) = (old, new) else {
+            break;
+        };
+        let drawn = out.area_outline_m().unwrap_or_default();
+        let pts = drawn
+            .iter()
+            .copied()
+            .chain([[out.depot_m[0], out.depot_m[1]]]);
+        let (mx, my) = pts.fold((f64::INFINITY, f64::INFINITY), |(a, b), p| {
+            (a.min(p[0]), b.min(p[1]))
+        });
+        if mx.abs() < 1e-6 && my.abs() < 1e-6 {
+            break;
+        }
+        // The corner in the new frame, back in the old one.
+        let [lon, lat, height] = crate::georef::Georef::new(o).to_wgs84([mx, my, 0.0]);
+        let q = g.to_local(lon, lat, height);
+        corner = [q[0], q[1]];
+    }
+    // The box in the new frame; what the rounding left a hair outside it is put on its edge.
+    let drawn = out.area_outline_m().unwrap_or_default();
+    let pts = drawn
+        .iter()
+        .copied()
+        .chain([[out.depot_m[0], out.depot_m[1]]]);
+    let (mx, my) = pts.fold((0.0f64, 0.0f64), |(a, b), p| (a.max(p[0]), b.max(p[1])));
+    out.area_m = [mx.max(1.0), my.max(1.0)];
+    let [nw, nh] = out.area_m;
+    let snap = |x: f64, hi: f64| {
+        if x < 0.0 && x > -DEG_TOLERANCE_M {
+            0.0
+        } else {
+            x.min(hi)
+        }
+    };
+    out.depot_m = [
+        snap(out.depot_m[0], nw),
+        snap(out.depot_m[1], nh),
+        out.depot_m[2],
+    ];
+    for t in &mut out.tasks {
+        t.pos_m = [snap(t.pos_m[0], nw), snap(t.pos_m[1], nh)];
+    }
+    if let Some(r) = &mut out.area_polygon_m {
+        for p in r.iter_mut() {
+            *p = [snap(p[0], nw), snap(p[1], nh)];
+        }
+    }
+    Some(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -341,6 +468,75 @@ mod tests {
             [0.0, 0.0],
         ];
         assert_eq!(outline_problem(&concave), None);
+    }
+
+    #[test]
+    fn a_crop_keeps_every_place_on_the_earth() {
+        use crate::georef::Georef;
+        use crate::scenario::GeoOrigin;
+        for origin in [
+            None,
+            Some((0.0, 0.0)),
+            Some((60.0, 10.0)),
+            Some((-33.9, 151.2)),
+        ] {
+            let mut s = crate::plan::example_scenario();
+            s.geo_origin = origin.map(|(lat_deg, lon_deg)| GeoOrigin {
+                lat_deg,
+                lon_deg,
+                alt_m: 30.0,
+            });
+            // A triangle in the north-east; the depot stays at (200, 100), so the box reaches it.
+            let ring = vec![[800.0, 900.0], [2900.0, 1200.0], [1500.0, 2950.0]];
+            let air = Airspace::new(Some(ring.clone()), Vec::new());
+            s.tasks.retain(|t| air.in_area(t.pos_m));
+            s.area_polygon_m = Some(ring);
+            s.no_fly = vec![crate::scenario::NoFlyZone {
+                id: "z".into(),
+                polygon_m: Some(vec![[1400.0, 1300.0], [1500.0, 1300.0], [1500.0, 1400.0]]),
+                polygon_deg: None,
+                floor_m: 0.0,
+                ceiling_m: 500.0,
+            }];
+            let zones = Airspace::of(&s);
+            s.tasks.retain(|t| zones.zone_under(t.pos_m).is_none());
+            s.validate().unwrap();
+            let c = crop_to_area(&s).unwrap();
+            c.validate().unwrap();
+            // The box, up to the turn of the frame (meridian convergence: 0.2 m at most here).
+            assert!(
+                (c.area_m[0] - 2700.0).abs() < 0.5 && (c.area_m[1] - 2850.0).abs() < 0.5,
+                "{:?}",
+                c.area_m
+            );
+            let place = |sc: &crate::scenario::Scenario, p: [f64; 2]| match Georef::of_scenario(sc)
+            {
+                Some(g) => {
+                    let [lon, lat, _] = g.to_wgs84([p[0], p[1], 0.0]);
+                    Georef::of_scenario(&s)
+                        .unwrap()
+                        .to_local(lon, lat, s.geo_origin.unwrap().alt_m)
+                }
+                None => [p[0] + 200.0, p[1] + 100.0, 0.0],
+            };
+            for (a, b) in c.tasks.iter().zip(&s.tasks) {
+                let q = place(&c, a.pos_m);
+                assert!(
+                    (q[0] - b.pos_m[0]).abs() < 0.01 && (q[1] - b.pos_m[1]).abs() < 0.01,
+                    "{origin:?}: {q:?} vs {:?}",
+                    b.pos_m
+                );
+            }
+            let z = c.no_fly[0].polygon_m.as_ref().unwrap()[0];
+            let q = place(&c, z);
+            assert!((q[0] - 1400.0).abs() < 0.01 && (q[1] - 1300.0).abs() < 0.01);
+            assert!(
+                c.depot_m[0].abs() < 0.01 && c.depot_m[1].abs() < 0.01,
+                "{:?}",
+                c.depot_m
+            );
+            assert!(crop_to_area(&c).is_none(), "cropped once");
+        }
     }
 
     #[test]

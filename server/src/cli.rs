@@ -173,6 +173,10 @@ pub enum Cmd {
         /// repeatable. Default: none (the page is served from the same origin).
         #[arg(long = "cors-origin")]
         cors_origins: Vec<String>,
+        /// A file whose first line is the token every API call must bring (`Authorization:
+        /// Bearer TOKEN`; the page asks for it once and keeps it in a cookie). Default: none.
+        #[arg(long)]
+        auth_token_file: Option<PathBuf>,
         /// How the log lines are written (`json`: one object per line).
         #[arg(long, value_enum, default_value_t = crate::serve::LogFormat::Text)]
         log_format: crate::serve::LogFormat,
@@ -429,6 +433,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             log_format,
             allowed_hosts,
             cors_origins,
+            auth_token_file,
         } => {
             let workers = workers.unwrap_or_else(|| {
                 std::thread::available_parallelism()
@@ -481,6 +486,25 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 }
             }
             access.cors_origins = cors_origins;
+            if let Some(path) = &auth_token_file {
+                let text = std::fs::read_to_string(path).map_err(|e| {
+                    CliError::Input(format!("--auth-token-file: {}: {e}", path.display()))
+                })?;
+                let token = text.lines().next().unwrap_or("").trim().to_string();
+                // A cookie value and a header value: visible ASCII, no separators.
+                let ok = token.len() >= 16
+                    && token
+                        .bytes()
+                        .all(|b| b.is_ascii_graphic() && b != b';' && b != b',');
+                if !ok {
+                    return Err(CliError::Input(format!(
+                        "--auth-token-file: {}: the first line must be a token of at least 16 \
+                         visible ASCII characters (no ';' or ',')",
+                        path.display()
+                    )));
+                }
+                access.auth_token = Some(token);
+            }
             let static_dir = static_dir.unwrap_or_else(default_static_dir);
             let cfg = hdnf_http::jobs::Config {
                 workers,

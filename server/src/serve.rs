@@ -46,12 +46,16 @@ pub fn serve(
             .with_writer(std::io::stderr)
             .init(),
     }
-    if !addr.ip().is_loopback() {
+    if !addr.ip().is_loopback() && access.auth_token.is_none() {
         tracing::warn!(
             %addr,
             "listening beyond loopback with no authentication: whoever reaches this address can \
-             submit, read, cancel and delete jobs; put an authenticating reverse proxy in front"
+             submit, read, cancel and delete jobs; give --auth-token-file, or put an \
+             authenticating reverse proxy in front"
         );
+    }
+    if access.auth_token.is_some() {
+        tracing::info!("the API asks for the bearer token of --auth-token-file");
     }
     // The learned policies: loaded and made runnable once, before the first request.
     match hdnf_policy::registry::policies() {

@@ -720,6 +720,49 @@ async function main() {
       check(worst < 0.01 && problems === 0, 'a scenario with its tasks in degrees (pos_deg) imports onto the map', `${got.tasks.length} tasks within ${(worst * 1000).toFixed(2)} mm of their metres, ${problems} field errors`);
     }
 
+    console.log('a service with a token');
+    {
+      const tport = await freePort();
+      const tdata = mkdtempSync(path.join(os.tmpdir(), 'hdnf-browser-token-'));
+      const tokenFile = path.join(tdata, 'token');
+      const token = 'browser-test-token-0123456789';
+      writeFileSync(tokenFile, `${token}\n`);
+      const tlog = [];
+      const tserver = spawn(BIN, ['serve', '--addr', `127.0.0.1:${tport}`, '--data', path.join(tdata, 'data'), '--static', STATIC, '--auth-token-file', tokenFile], { stdio: ['ignore', 'pipe', 'pipe'] });
+      tserver.stdout.on('data', (d) => tlog.push(String(d)));
+      tserver.stderr.on('data', (d) => tlog.push(String(d)));
+      try {
+        const tbase = `http://127.0.0.1:${tport}`;
+        await waitReady(tbase, tserver, tlog);
+        const bare = await fetch(`${tbase}/api/v1/deployers`);
+        check(bare.status === 401, 'without the token the API answers 401', `${bare.status} ${bare.headers.get('www-authenticate')}`);
+        const ctx = await browser.newContext({ viewport: { width: 1680, height: 1050 } });
+        const tpage = await ctx.newPage();
+        const tErrors = [];
+        tpage.on('pageerror', (e) => tErrors.push(String(e)));
+        let asked = 0;
+        tpage.on('dialog', async (d) => {
+          asked++;
+          await d.accept(token);
+        });
+        await tpage.goto(tbase, { waitUntil: 'load' });
+        await tpage.waitForFunction(() => document.querySelector('[data-testid=status]')?.textContent.trim() === 'idle', null, { timeout: 20000 });
+        await waitTasks(tpage, 30);
+        check(asked === 1, 'the page asks for the token once, then loads the example', `${asked} prompt(s)`);
+        await tpage.click('[data-testid=plan-button]');
+        const st = await waitStatus(tpage, 60000);
+        check(st === 'done', 'a plan runs with the token (the event stream sends its cookie)', `${st}, ${asked} prompt(s)`);
+        const href = await tpage.getAttribute('#dl-recording', 'href');
+        const rec = await tpage.evaluate(async (h) => (await fetch(h)).status, href);
+        check(rec === 200, 'the download links send it too', `${href}: ${rec}`);
+        check(tErrors.length === 0, 'no error in the page with a token', tErrors.slice(0, 2).join(' | '));
+        await ctx.close();
+      } finally {
+        if (tserver.exitCode === null) tserver.kill('SIGTERM');
+        rmSync(tdata, { recursive: true, force: true });
+      }
+    }
+
     check(pageErrors.length === 0, 'no error in the page console', pageErrors.slice(0, 3).join(' | '));
     check(offsite.length === 0, 'the page loads nothing from outside the server', offsite.slice(0, 3).join(' '));
     if (wasmStub) summary.push('NOTE: the WASM module is the development stub: re-plan times are not those of the real module');

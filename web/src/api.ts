@@ -66,8 +66,29 @@ async function problemOf(res: Response): Promise<ProblemError> {
   return new ProblemError(res.status, String(body.title ?? res.statusText), String(body.detail ?? ''), errors);
 }
 
+/** The question in flight, so that the calls refused at once ask the planner only once. */
+let asking: Promise<boolean> | null = null;
+
+/**
+ * `fetch`, and on a 401 (a service started with `--auth-token-file`) the planner is asked for
+ * the token once; it is kept in the `hdnf_token` cookie, which the event streams and the
+ * download links send too, and the call is made again.
+ */
+async function apiFetch(url: string, init?: RequestInit): Promise<Response> {
+  const res = await fetch(url, init);
+  if (res.status !== 401) return res;
+  asking ??= new Promise<boolean>((resolve) => {
+    const token = window.prompt('This planning service asks for its access token:')?.trim();
+    if (token) document.cookie = `hdnf_token=${token}; path=/; SameSite=Strict`;
+    resolve(!!token);
+  }).finally(() => {
+    asking = null;
+  });
+  return (await asking) ? fetch(url, init) : res;
+}
+
 async function getJson<T>(url: string): Promise<T> {
-  const res = await fetch(url, { headers: { accept: 'application/json' } });
+  const res = await apiFetch(url, { headers: { accept: 'application/json' } });
   if (!res.ok) throw await problemOf(res);
   return (await res.json()) as T;
 }
@@ -84,7 +105,7 @@ export function deployers(): Promise<Deployer[]> {
 }
 
 export async function submitJob(scenario: Scenario, options: PlanOptions): Promise<JobView> {
-  const res = await fetch('/api/v1/jobs', {
+  const res = await apiFetch('/api/v1/jobs', {
     method: 'POST',
     headers: { 'content-type': 'application/json', accept: 'application/json' },
     body: JSON.stringify({ scenario, options }),
@@ -95,7 +116,7 @@ export async function submitJob(scenario: Scenario, options: PlanOptions): Promi
 
 /** The scenario a GeoJSON FeatureCollection describes (`POST /api/v1/scenarios/from-geojson`). */
 export async function scenarioFromGeojson(doc: unknown): Promise<Scenario> {
-  const res = await fetch('/api/v1/scenarios/from-geojson', {
+  const res = await apiFetch('/api/v1/scenarios/from-geojson', {
     method: 'POST',
     headers: { 'content-type': 'application/geo+json', accept: 'application/json' },
     body: JSON.stringify(doc),
@@ -114,7 +135,7 @@ export function fetchJob(job: JobView): Promise<JobView> {
 
 /** Asks the server to cancel; false when the job was already over (409). */
 export async function cancelJob(job: JobView): Promise<boolean> {
-  const res = await fetch(job.links.cancel, { method: 'POST' });
+  const res = await apiFetch(job.links.cancel, { method: 'POST' });
   if (res.status === 409) return false;
   if (!res.ok) throw await problemOf(res);
   return true;

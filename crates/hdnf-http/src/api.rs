@@ -51,6 +51,70 @@ pub struct Access {
     /// The origins that browsers may call the API from (CORS); empty: none but the service's
     /// own (the page is served from the same origin).
     pub cors_origins: Vec<String>,
+    /// When set, every `/api/v1/…` route and `/metrics` ask for this token, as
+    /// `Authorization: Bearer TOKEN` or as the `hdnf_token` cookie (the page's: a link or an
+    /// event stream cannot send a header). The page, `/healthz`, `/readyz`, the OpenAPI document
+    /// and its docs page stay open.
+    pub auth_token: Option<String>,
+}
+
+/// The cookie that carries the token for the page.
+pub const TOKEN_COOKIE: &str = "hdnf_token";
+
+impl Access {
+    /// Whether a request with these headers may pass the token check.
+    ///
+    /// ```
+    /// use axum::http::{HeaderMap, HeaderValue, header};
+    /// let a = hdnf_http::Access { auth_token: Some("s3cret".into()), ..Default::default() };
+    /// let mut h = HeaderMap::new();
+    /// assert!(!a.authorized(&h));
+    /// h.insert(header::AUTHORIZATION, HeaderValue::from_static("Bearer s3cret"));
+    /// assert!(a.authorized(&h));
+    /// let mut c = HeaderMap::new();
+    /// c.insert(header::COOKIE, HeaderValue::from_static("theme=dark; hdnf_token=s3cret"));
+    /// assert!(a.authorized(&c));
+    /// c.insert(header::COOKIE, HeaderValue::from_static("hdnf_token=s3cre"));
+    /// assert!(!a.authorized(&c));
+    /// ```
+    pub fn authorized(&self, headers: &axum::http::HeaderMap) -> bool {
+        let Some(want) = &self.auth_token else {
+            return true;
+        };
+        let bearer = headers
+            .get(header::AUTHORIZATION)
+            .and_then(|v| v.to_str().ok())
+            .and_then(|v| v.strip_prefix("Bearer "))
+            .map(str::trim);
+        let cookie = headers
+            .get_all(header::COOKIE)
+            .iter()
+            .filter_map(|v| v.to_str().ok())
+            .flat_map(|v| v.split(';'))
+            .filter_map(|kv| kv.trim().split_once('='))
+            .find(|(k, _)| *k == TOKEN_COOKIE)
+            .map(|(_, v)| v.trim());
+        [bearer, cookie]
+            .into_iter()
+            .flatten()
+            .any(|got| constant_time_eq(got.as_bytes(), want.as_bytes()))
+    }
+}
+
+/// Equality that takes the same time wherever the first difference is (a token check must not
+/// tell an attacker how much of a guess was right).
+fn constant_time_eq(a: &[u8], b: &[u8]) -> bool {
+    if a.len() != b.len() {
+        return false;
+    }
+    a.iter().zip(b).fold(0u8, |acc, (x, y)| acc | (x ^ y)) == 0
+}
+
+/// Whether `path` asks for the token (when the service has one).
+fn guarded(path: &str) -> bool {
+    (path.starts_with("/api/v1/") || path == "/metrics")
+        && path != "/api/v1/openapi.json"
+        && path != "/api/v1/docs"
 }
 
 impl Access {
@@ -71,6 +135,7 @@ impl Access {
         Access {
             allowed_hosts,
             cors_origins: Vec::new(),
+            auth_token: None,
         }
     }
 
@@ -156,7 +221,7 @@ pub fn app_with(state: AppState, access: &Access) -> Router {
                     axum::http::Method::POST,
                     axum::http::Method::DELETE,
                 ])
-                .allow_headers([header::CONTENT_TYPE]),
+                .allow_headers([header::CONTENT_TYPE, header::AUTHORIZATION]),
         )
     };
     let hosts = access.clone();
@@ -172,6 +237,12 @@ pub fn app_with(state: AppState, access: &Access) -> Router {
                     match host {
                         Some(h) if !hosts.host_allowed(&h) => {
                             ApiError::ForbiddenHost(h).into_response()
+                        }
+                        _ if req.method() != axum::http::Method::OPTIONS
+                            && guarded(req.uri().path())
+                            && !hosts.authorized(req.headers()) =>
+                        {
+                            ApiError::Unauthorized.into_response()
                         }
                         _ => next.run(req).await,
                     }

@@ -56,6 +56,9 @@ pub enum ApiError {
     /// The request's `Host` is not one the service answers to (DNS rebinding).
     #[error("host not allowed: {0}")]
     ForbiddenHost(String),
+    /// The service asks for a bearer token, and the request brought none or another.
+    #[error("unauthorized")]
+    Unauthorized,
     /// The route exists, but not for this method.
     #[error("method not allowed")]
     MethodNotAllowed,
@@ -138,6 +141,14 @@ impl ApiError {
                 format!(
                     "this service does not answer to the host {h:?} (hdnf serve --allowed-hosts)"
                 ),
+            ),
+            ApiError::Unauthorized => (
+                StatusCode::UNAUTHORIZED,
+                "unauthorized",
+                "Token required",
+                "this service asks for its token: `Authorization: Bearer TOKEN` (or the page's \
+                 hdnf_token cookie); see hdnf serve --auth-token-file"
+                    .into(),
             ),
             ApiError::MethodNotAllowed => (
                 StatusCode::METHOD_NOT_ALLOWED,
@@ -239,6 +250,12 @@ impl IntoResponse for ApiError {
             && let Ok(v) = HeaderValue::from_str(&retry_after_s.to_string())
         {
             resp.headers_mut().insert(header::RETRY_AFTER, v);
+        }
+        if let ApiError::Unauthorized = self {
+            resp.headers_mut().insert(
+                header::WWW_AUTHENTICATE,
+                HeaderValue::from_static("Bearer realm=\"hdnf\""),
+            );
         }
         resp
     }

@@ -1432,3 +1432,90 @@ fn a_job_that_took_the_process_down_every_time_fails_for_good() {
     );
     jobs.shutdown(Duration::from_millis(0));
 }
+
+#[tokio::test]
+async fn with_a_token_the_api_asks_for_it_and_the_page_and_health_stay_open() {
+    let f = fixture(1, 4);
+    let state = AppState {
+        jobs: f.jobs.clone(),
+        static_dir: PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../static"),
+        shutdown: f._tx.subscribe(),
+    };
+    let access = hdnf_http::Access {
+        auth_token: Some("0123456789abcdef-token".into()),
+        ..hdnf_http::Access::default_for("127.0.0.1".parse().unwrap())
+    };
+    let app = hdnf_http::app_with(state, &access);
+    let send = |method: &str, uri: &str, auth: Option<(&str, &str)>, body: Option<Value>| {
+        let mut b = Request::builder()
+            .method(method)
+            .uri(uri)
+            .header(header::HOST, "localhost");
+        if let Some((k, v)) = auth {
+            b = b.header(k, v);
+        }
+        let body = match body {
+            Some(v) => {
+                b = b.header(header::CONTENT_TYPE, "application/json");
+                Body::from(v.to_string())
+            }
+            None => Body::empty(),
+        };
+        app.clone().oneshot(b.body(body).unwrap())
+    };
+    // Without the token, or with another: 401 problem+json with a Bearer challenge.
+    for auth in [
+        None,
+        Some(("authorization", "Bearer wrong-token-0123456")),
+        Some(("cookie", "hdnf_token=nope")),
+    ] {
+        for (m, uri, body) in [
+            ("GET", "/api/v1/deployers", None),
+            ("GET", "/api/v1/jobs", None),
+            (
+                "POST",
+                "/api/v1/jobs",
+                Some(json!({"scenario": scenario()})),
+            ),
+            ("GET", "/metrics", None),
+        ] {
+            let r = send(m, uri, auth, body).await.unwrap();
+            let (s, h) = (r.status(), r.headers().clone());
+            assert_eq!(
+                h.get(header::WWW_AUTHENTICATE).unwrap(),
+                "Bearer realm=\"hdnf\"",
+                "{m} {uri}"
+            );
+            let b = to_bytes(r.into_body(), 1 << 20).await.unwrap();
+            check_problem(s, &h, &b, StatusCode::UNAUTHORIZED, &[]);
+        }
+    }
+    // The page, health, readiness and the OpenAPI document stay open.
+    for uri in ["/", "/healthz", "/readyz", "/api/v1/openapi.json"] {
+        let r = send("GET", uri, None, None).await.unwrap();
+        assert_eq!(r.status(), StatusCode::OK, "{uri}");
+    }
+    // With the token, as a header or as the page's cookie, a job runs to its end.
+    let bearer = Some(("authorization", "Bearer 0123456789abcdef-token"));
+    let r = send(
+        "POST",
+        "/api/v1/jobs",
+        bearer,
+        Some(json!({"scenario": scenario()})),
+    )
+    .await
+    .unwrap();
+    assert_eq!(r.status(), StatusCode::ACCEPTED);
+    let id = json_of(&to_bytes(r.into_body(), 1 << 20).await.unwrap())["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    wait_terminal(&f.jobs, &id);
+    let cookie = Some(("cookie", "theme=dark; hdnf_token=0123456789abcdef-token"));
+    let r = send("GET", &format!("/api/v1/jobs/{id}/result"), cookie, None)
+        .await
+        .unwrap();
+    assert_eq!(r.status(), StatusCode::OK);
+    let r = send("GET", "/metrics", bearer, None).await.unwrap();
+    assert_eq!(r.status(), StatusCode::OK);
+}

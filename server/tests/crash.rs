@@ -272,3 +272,109 @@ async fn json_logs_are_one_object_per_line() {
     assert!(said("shutting down"), "{text}");
     let _ = std::fs::remove_dir_all(&data);
 }
+
+/// A job whose deployer aborts the process (the test-only `test_abort_process`) takes the
+/// service down at each of its runs; after `MAX_ATTEMPTS` of them it fails for good, with its
+/// reason, and the service stays up and plans the next job.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_poison_job_fails_for_good_and_the_service_stays_up() {
+    let data = std::env::temp_dir().join(format!("hdnf-poison-test-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&data);
+    std::fs::create_dir_all(&data).unwrap();
+    let addr: SocketAddr = format!("127.0.0.1:{}", free_port()).parse().unwrap();
+    let start_poisoned = || {
+        Command::new(env!("CARGO_BIN_EXE_hdnf"))
+            .args([
+                "serve",
+                "--addr",
+                &addr.to_string(),
+                "--data",
+                data.to_str().unwrap(),
+                "--workers",
+                "1",
+            ])
+            .env(hdnf_http::jobs::POISON_ENV, "1")
+            // A core file, where the machine writes them, lands with the store, not in the tree.
+            .current_dir(&data)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("start hdnf serve")
+    };
+    let mut server = start_poisoned();
+    wait_up(addr).await;
+    let body =
+        json!({"scenario": scenario(0), "options": {"deployer": hdnf_http::jobs::POISON_DEPLOYER}})
+            .to_string();
+    let (status, _, b) = http(addr, "POST", "/api/v1/jobs", Some(&body))
+        .await
+        .unwrap();
+    assert_eq!(status, 202, "{b}");
+    let id = serde_json::from_str::<Value>(&b).unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    // Each start runs it again, and it aborts the process: MAX_ATTEMPTS crashes.
+    let mut crashes = 0;
+    for _ in 0..hdnf_http::jobs::MAX_ATTEMPTS {
+        let t0 = Instant::now();
+        let code = loop {
+            if let Some(s) = server.try_wait().unwrap() {
+                break s;
+            }
+            assert!(
+                t0.elapsed() < Duration::from_secs(60),
+                "the poison job did not abort the service"
+            );
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        };
+        assert!(!code.success(), "aborted: {code}");
+        crashes += 1;
+        server = start_poisoned();
+        wait_up(addr).await;
+    }
+    // The start after the last crash fails it for good, and does not run it again.
+    let (status, _, b) = http(addr, "GET", &format!("/api/v1/jobs/{id}"), None)
+        .await
+        .unwrap();
+    assert_eq!(status, 200, "{b}");
+    let v: Value = serde_json::from_str(&b).unwrap();
+    assert_eq!(v["status"], "failed", "{v}");
+    assert!(
+        v["error"].as_str().unwrap_or("").contains("not run again"),
+        "{v}"
+    );
+    assert_eq!(crashes, hdnf_http::jobs::MAX_ATTEMPTS);
+    // The service stays up, and plans the next job.
+    let body = json!({"scenario": scenario(1)}).to_string();
+    let (status, _, b) = http(addr, "POST", "/api/v1/jobs", Some(&body))
+        .await
+        .unwrap();
+    assert_eq!(status, 202, "{b}");
+    let next = serde_json::from_str::<Value>(&b).unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let t0 = Instant::now();
+    loop {
+        let (status, _, b) = http(addr, "GET", &format!("/api/v1/jobs/{next}/result"), None)
+            .await
+            .unwrap();
+        if status == 200 {
+            break;
+        }
+        assert_eq!(status, 409, "{b}");
+        assert!(
+            t0.elapsed() < Duration::from_secs(60),
+            "the next job never completed"
+        );
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    assert!(
+        server.try_wait().unwrap().is_none(),
+        "the service is still up"
+    );
+    server.kill().unwrap();
+    server.wait().unwrap();
+    let _ = std::fs::remove_dir_all(&data);
+}

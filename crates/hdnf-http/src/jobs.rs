@@ -848,7 +848,35 @@ fn view_of(rec: &JobRecord, events: usize, last: Option<String>) -> JobView {
 
 /// A deployer by name.
 pub fn deployer(name: &str) -> Option<Box<dyn Deployer>> {
+    if name == POISON_DEPLOYER && std::env::var_os(POISON_ENV).is_some_and(|v| v == "1") {
+        return Some(Box::new(Poison));
+    }
     hdnf_policy::registry::deployer(name)
+}
+
+/// The name of the test-only deployer that aborts the process (a poison job), known only when
+/// the service was started with [`POISON_ENV`]` = 1`: the crash tests prove with it that such a
+/// job fails for good after [`MAX_ATTEMPTS`] runs instead of crashing every start.
+pub const POISON_DEPLOYER: &str = "test_abort_process";
+
+/// The environment variable that makes [`POISON_DEPLOYER`] known.
+pub const POISON_ENV: &str = "HDNF_TEST_POISON_DEPLOYER";
+
+struct Poison;
+
+impl Deployer for Poison {
+    fn name(&self) -> &str {
+        POISON_DEPLOYER
+    }
+
+    fn deploy(
+        &self,
+        _ctx: &hdnf_core::deploy::DeployContext<'_>,
+        _snapshot: &mut hdnf_core::deploy::SnapshotFn<'_>,
+    ) -> Result<Vec<[f64; 3]>, hdnf_core::deploy::DeployError> {
+        tracing::error!("the test-only deployer {POISON_DEPLOYER} aborts the process");
+        std::process::abort()
+    }
 }
 
 /// Checks what the scenario's own validation does not: the options, with pointers.

@@ -53,6 +53,22 @@ async fn wait_up(addr: SocketAddr) {
     }
 }
 
+/// Waits for job `id`'s result (409 until then), at most `limit`.
+async fn wait_result(addr: SocketAddr, id: &str, limit: Duration) -> Value {
+    let t0 = Instant::now();
+    loop {
+        let (status, _, b) = http(addr, "GET", &format!("/api/v1/jobs/{id}/result"), None)
+            .await
+            .unwrap();
+        if status == 200 {
+            return serde_json::from_str(&b).unwrap();
+        }
+        assert_eq!(status, 409, "job {id}: {b}");
+        assert!(t0.elapsed() < limit, "job {id} never completed");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+}
+
 fn scenario(seed: u64) -> Value {
     let s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec {
         area_m: 3000.0,
@@ -207,21 +223,7 @@ async fn sigterm_is_graceful_and_keeps_the_queue() {
     let mut server = start(addr, &data);
     wait_up(addr).await;
     for id in &ids {
-        let t0 = Instant::now();
-        loop {
-            let (status, _, b) = http(addr, "GET", &format!("/api/v1/jobs/{id}/result"), None)
-                .await
-                .unwrap();
-            if status == 200 {
-                break;
-            }
-            assert_eq!(status, 409, "job {id}: {b}");
-            assert!(
-                t0.elapsed() < Duration::from_secs(120),
-                "job {id} never completed after the restart"
-            );
-            tokio::time::sleep(Duration::from_millis(50)).await;
-        }
+        wait_result(addr, id, Duration::from_secs(120)).await;
     }
     server.kill().unwrap();
     let _ = server.wait();
@@ -355,21 +357,7 @@ async fn a_poison_job_fails_for_good_and_the_service_stays_up() {
         .as_str()
         .unwrap()
         .to_string();
-    let t0 = Instant::now();
-    loop {
-        let (status, _, b) = http(addr, "GET", &format!("/api/v1/jobs/{next}/result"), None)
-            .await
-            .unwrap();
-        if status == 200 {
-            break;
-        }
-        assert_eq!(status, 409, "{b}");
-        assert!(
-            t0.elapsed() < Duration::from_secs(60),
-            "the next job never completed"
-        );
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
+    wait_result(addr, &next, Duration::from_secs(60)).await;
     assert!(
         server.try_wait().unwrap().is_none(),
         "the service is still up"

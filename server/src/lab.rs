@@ -91,6 +91,14 @@ pub struct CompareArgs {
     /// The pruning rule after deployment (SPEC §9).
     #[arg(long, value_enum, default_value_t = PruneRule::default())]
     prune: PruneRule,
+    /// Run the plans as jobs of this planning service (`http://host:port`, `hdnf serve`)
+    /// instead of here: the same CSV, with the work spread over its replicas. Deployers by name.
+    #[arg(long)]
+    server: Option<String>,
+    /// The service's bearer token, from the first line of this file (`hdnf serve
+    /// --auth-token-file`).
+    #[arg(long, requires = "server")]
+    token_file: Option<PathBuf>,
 }
 
 pub fn compare(a: CompareArgs) -> Result<(), CliError> {
@@ -100,7 +108,38 @@ pub fn compare(a: CompareArgs) -> Result<(), CliError> {
         ..Default::default()
     };
     options.validate().map_err(|e| flag_error(&e))?;
+    let server = match &a.server {
+        Some(url) => {
+            let token = match &a.token_file {
+                Some(p) => Some(
+                    std::fs::read_to_string(p)
+                        .map_err(|e| {
+                            CliError::Input(format!("--token-file: {}: {e}", p.display()))
+                        })?
+                        .lines()
+                        .next()
+                        .unwrap_or("")
+                        .trim()
+                        .to_string(),
+                ),
+                None => None,
+            };
+            Some(
+                hdnf_lab::remote::Remote::new(url, token)
+                    .map_err(|e| CliError::Input(format!("--server: {e}")))?,
+            )
+        }
+        None => None,
+    };
     for d in &a.deployers {
+        if server.is_some() {
+            if d.ends_with(".onnx") {
+                return Err(CliError::Input(format!(
+                    "--deployers: {d}: a policy file runs only here; with --server, give the service's deployer names"
+                )));
+            }
+            continue;
+        }
         deployer_or_file(d).map_err(|e| CliError::Input(format!("--deployers: {e}")))?;
     }
     let mut configs = Vec::new();
@@ -129,6 +168,7 @@ pub fn compare(a: CompareArgs) -> Result<(), CliError> {
         options,
         c2_end_to_end: !a.link_level_c2,
         energy_model: EnergyModel::default(),
+        server,
     };
     let rows = compare::run(&grid, &deployer_or_file, &|| {})?;
     if let Some(path) = a.csv {

@@ -6,20 +6,12 @@
 #[path = "../../crates/hdnf-http/tests/common/mod.rs"]
 mod common;
 
-use std::net::{SocketAddr, TcpListener};
+use std::net::SocketAddr;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-use common::http;
+use common::{free_port, http};
 use serde_json::{Value, json};
-
-fn free_port() -> u16 {
-    TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
-}
 
 fn start(addr: SocketAddr, data: &std::path::Path) -> Child {
     serve(addr, data, &["--workers", "2"], Stdio::null())
@@ -332,9 +324,10 @@ async fn a_poison_job_fails_for_good_and_the_service_stays_up() {
         };
         assert!(!code.success(), "aborted: {code}");
         crashes += 1;
+        // Restarted, it runs the job again at once, and may go down before it answers.
         server = start_poisoned();
-        wait_up(addr).await;
     }
+    wait_up(addr).await;
     // The start after the last crash fails it for good, and does not run it again.
     let (status, _, b) = http(addr, "GET", &format!("/api/v1/jobs/{id}"), None)
         .await

@@ -45,6 +45,9 @@ pub struct Grid {
     pub c2_end_to_end: bool,
     /// `fleet.energy_model` of every scenario (SPEC §6).
     pub energy_model: EnergyModel,
+    /// Where the plans run: here, or as jobs of a planning service (`--server`), which gives
+    /// the same results.
+    pub server: Option<crate::remote::Remote>,
 }
 
 /// How a batch finds a deployer by name: the registry's names, and for the CLI also policy
@@ -90,9 +93,15 @@ pub fn run(g: &Grid, resolve: Resolve<'_>, done: &(dyn Fn() + Sync)) -> Result<V
             s.radio.interference = mode;
             s.radio.c2_end_to_end = g.c2_end_to_end;
             s.fleet.energy_model = g.energy_model;
-            let dep = resolve(name)?;
-            let r = plan::plan(&s, dep.as_ref(), &g.options, &mut |_| true)
-                .map_err(|e| format!("{area_m} m seed {seed} {name}: {e}"))?;
+            let r = match &g.server {
+                Some(remote) => remote.plan(&s, name, &g.options),
+                None => {
+                    let dep = resolve(name)?;
+                    plan::plan(&s, dep.as_ref(), &g.options, &mut |_| true)
+                        .map_err(|e| e.to_string())
+                }
+            }
+            .map_err(|e| format!("{area_m} m seed {seed} {name}: {e}"))?;
             let m = &r.metrics;
             let routes = plan::task_indices(&s, &r);
             let lower_bound = hdnf_core::deploy::routes_lower_bound(

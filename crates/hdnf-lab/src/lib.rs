@@ -17,6 +17,7 @@ mod error;
 pub mod experiment;
 pub mod machine;
 pub mod parallel;
+pub mod remote;
 pub mod stats;
 pub mod training;
 

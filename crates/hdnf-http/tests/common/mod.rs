@@ -67,3 +67,12 @@ pub fn header<'a>(head: &'a str, name: &str) -> Option<&'a str> {
         (k.trim().eq_ignore_ascii_case(name)).then(|| v.trim())
     })
 }
+
+/// A free local port.
+pub fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}

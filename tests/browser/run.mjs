@@ -709,6 +709,9 @@ async function main() {
         task.pos_deg = [f.geometry.coordinates[1], f.geometry.coordinates[0]];
         delete task.pos_m;
       }
+      // The zone in degrees too (the GeoJSON's ring: [lon, lat], closed).
+      const zf = fc.features.find((f) => f.properties.kind === 'no_fly');
+      deg.no_fly = [{ id: zf.properties.id, polygon_deg: zf.geometry.coordinates[0].slice(0, -1).map(([lon, lat]) => [lat, lon]), floor_m: 0, ceiling_m: 2000 }];
       await page.setInputFiles('[data-testid=import-input]', { name: 'degrees.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(deg)) });
       await page.waitForFunction(() => window.hdnfTest.scenario().tasks.every((t) => Array.isArray(t.pos_m)), null, { timeout: 10000 }).catch(() => {});
       const got = await page.evaluate(() => window.hdnfTest.scenario());
@@ -718,6 +721,10 @@ async function main() {
       }));
       const problems = await page.locator('[data-testid=field-error]').count();
       check(worst < 0.01 && problems === 0, 'a scenario with its tasks in degrees (pos_deg) imports onto the map', `${got.tasks.length} tasks within ${(worst * 1000).toFixed(2)} mm of their metres, ${problems} field errors`);
+      const drawnZone = (await page.evaluate(() => window.hdnfTest.outlines())).zones[0] ?? [];
+      const want = zf.properties.polygon_m;
+      const zoneOff = Math.max(...want.map((w) => Math.min(...drawnZone.map((p) => Math.hypot(p[0] - w[0], p[1] - w[1])))));
+      check(drawnZone.length === want.length && zoneOff < 0.01, 'a zone given in degrees is drawn where it lies', `${drawnZone.length} vertices, within ${(zoneOff * 1000).toFixed(2)} mm`);
     }
 
     console.log('a service with a token');

@@ -10,7 +10,8 @@
 //! - [`Replanner`]: fixed Stage One routes on stations that move
 //!   (`hdnf_core::replan::Replanner`).
 //! - [`Playback`]: the UAVs' positions and C2 SINR at a time, for the mission playback.
-//! - [`resolve_degrees`]: positions given in degrees, in metres; [`crop_to_area`]: the
+//! - [`resolve_degrees`]: positions given in degrees, in metres; [`outlines_m`]: the outlines
+//!   in metres; [`crop_to_area`]: the
 //!   rectangle cut down to the drawn area.
 //! - [`to_wgs84`]: a local point in WGS 84, for the pointer's latitude and longitude. (The
 //!   GeoJSON and QGroundControl files come from the service, which links `hdnf-geo`: in the
@@ -86,6 +87,16 @@ pub fn resolve_degrees(scenario_json: &str) -> Result<String, JsError> {
     let mut s: Scenario = parse_json(scenario_json).map_err(|e| input_error("scenario", e))?;
     s.resolve_degrees();
     to_json(&s)
+}
+
+/// The drawn area's and each no-fly zone's outline in metres (those given in degrees through
+/// `geo_origin`), for the page to draw: `{"area": [[x, y], ...] | null, "zones": [[[x, y], ...]
+/// | null, ...]}`, the zones in their order.
+#[wasm_bindgen]
+pub fn outlines_m(scenario_json: &str) -> Result<String, JsError> {
+    let s: Scenario = parse_json(scenario_json).map_err(|e| input_error("scenario", e))?;
+    let zones: Vec<Option<Vec<[f64; 2]>>> = s.no_fly.iter().map(|z| z.outline_m(&s)).collect();
+    to_json(&serde_json::json!({ "area": s.area_outline_m(), "zones": zones }))
 }
 
 /// The scenario cut down to its drawn area's bounding box (`hdnf_core::airspace::crop_to_area`),

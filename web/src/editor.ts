@@ -12,7 +12,7 @@ import { nextTaskId, nextZoneId, setAt, withDefaults, type Assignment, type Fiel
 import type { ChangeKind } from './planView';
 import { TaskTable } from './taskTable';
 import { $, showProblem, showTab } from './ui';
-import { cropToArea, resolveDegrees, validateScenario } from './wasm';
+import { cropToArea, outlinesM, resolveDegrees, validateScenario } from './wasm';
 
 export interface EditorHooks {
   /** Which UAV serves each task in the plan shown. */
@@ -263,6 +263,7 @@ export class Editor {
     $<HTMLInputElement>('geo-lon').value = o ? String(o.lon_deg) : '';
     if (kind === 'structure') this.table.render(this.scenario, this.hooks.assignment());
     this.map.scenario = this.scenario;
+    this.map.outlines = outlinesM(this.scenario);
     this.map.selectedTask = this.selectedTask;
     if (kind === 'structure') this.table.setSelected(this.selectedTask);
     this.hooks.changed(kind, markStale);

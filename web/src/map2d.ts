@@ -104,6 +104,8 @@ export class MapView {
   provisional = false;
   /** The UAVs of the mission playback at the time shown (none when it is off). */
   playback: PlaybackMarker[] = [];
+  /** The drawn area's and the zones' outlines in metres (set with the scenario). */
+  outlines: { area: Vec2[] | null; zones: (Vec2[] | null)[] } = { area: null, zones: [] };
   /** The outline being drawn, m. */
   private drawing: Vec2[] = [];
   private hover: Vec2 | null = null;
@@ -293,7 +295,7 @@ export class MapView {
       });
       c.closePath();
     };
-    const area = s.area_polygon_m;
+    const area = this.outlines.area;
     if (Array.isArray(area) && area.length >= 3) {
       c.beginPath();
       c.rect(ox, oy, pw, ph);
@@ -308,8 +310,8 @@ export class MapView {
       c.stroke();
       c.setLineDash([]);
     }
-    for (const z of s.no_fly ?? []) {
-      const ring = z.polygon_m;
+    for (const [j, z] of (s.no_fly ?? []).entries()) {
+      const ring = this.outlines.zones[j];
       if (!Array.isArray(ring) || ring.length < 3) continue;
       c.save();
       c.beginPath();
@@ -730,8 +732,7 @@ export class MapView {
       if (hit?.kind === 'task') this.events.deleteTask(hit.i);
       else if (!hit) {
         const [x, y] = this.toWorld(e.offsetX, e.offsetY);
-        const zones = this.scenario?.no_fly ?? [];
-        const j = zones.findIndex((z) => Array.isArray(z.polygon_m) && insideRing(z.polygon_m, x, y));
+        const j = this.outlines.zones.findIndex((ring) => Array.isArray(ring) && insideRing(ring, x, y));
         if (j >= 0) this.events.deleteOutline(j);
       }
       return;

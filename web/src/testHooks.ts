@@ -11,6 +11,8 @@ export function testHooks(map: MapView, editor: Editor, view: PlanView, replan: 
   return {
     /** The playback's last state: the time and each UAV's position and SINR. */
     playback: () => structuredClone(playback.shown),
+    /** The outlines the map draws, in metres. */
+    outlines: () => structuredClone(map.outlines),
     /** The scenario of the plan shown. */
     planned: () => structuredClone(view.planned),
     /** The plan shown (the server's result). */

@@ -2,8 +2,8 @@
 // src/wasm/). The module takes and returns JSON text; every encoding and decoding of it is here,
 // and no other module imports the package.
 
-import init, { Playback as WasmPlayback, Replanner as WasmReplanner, crop_to_area, evaluate as wasmEvaluate, resolve_degrees, sinr_slice, to_wgs84, validate_scenario } from './wasm/hdnf_wasm.js';
-import type { Evaluation, FieldProblem, ReplanResult, Scenario, StationMove, Vec3 } from './model';
+import init, { Playback as WasmPlayback, Replanner as WasmReplanner, crop_to_area, evaluate as wasmEvaluate, outlines_m, resolve_degrees, sinr_slice, to_wgs84, validate_scenario } from './wasm/hdnf_wasm.js';
+import type { Evaluation, FieldProblem, ReplanResult, Scenario, StationMove, Vec2, Vec3 } from './model';
 
 /** Loads and instantiates the module; call once before anything else here. */
 export async function initWasm(): Promise<void> {
@@ -118,6 +118,26 @@ export function cropToArea(s: Scenario): Scenario {
   } catch {
     return s;
   }
+}
+
+/** The drawn area's and the zones' outlines in metres (the zones in their order). */
+export interface Outlines {
+  area: Vec2[] | null;
+  zones: (Vec2[] | null)[];
+}
+
+/** The outlines to draw: those in metres as given, those in degrees through `geo_origin`. */
+export function outlinesM(s: Scenario): Outlines {
+  const zones = s.no_fly ?? [];
+  const inDegrees = 'area_polygon_deg' in s || zones.some((z) => z.polygon_deg && !z.polygon_m);
+  if (inDegrees) {
+    try {
+      return JSON.parse(outlines_m(JSON.stringify(s))) as Outlines;
+    } catch {
+      /* not readable yet: the validation says why */
+    }
+  }
+  return { area: s.area_polygon_m ?? null, zones: zones.map((z) => z.polygon_m ?? null) };
 }
 
 /** `[lon, lat]` in degrees of the local point (x, y) of a scenario with a `geo_origin`. */

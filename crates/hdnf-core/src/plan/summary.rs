@@ -47,6 +47,19 @@ pub fn summary(s: &Scenario, r: &PlanResult) -> String {
             .map(|x| format!("{x:.0}"))
             .unwrap_or_else(|| "-".into()),
     );
+    if !s.no_fly.is_empty() {
+        let _ = writeln!(
+            o,
+            "  no-fly zones: {} ({}), {} slots inside them",
+            s.no_fly.len(),
+            s.no_fly
+                .iter()
+                .map(|z| z.id.as_str())
+                .collect::<Vec<_>>()
+                .join(", "),
+            m.no_fly_slots
+        );
+    }
     for u in &r.uavs {
         let _ = writeln!(
             o,

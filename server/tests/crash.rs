@@ -45,6 +45,18 @@ async fn wait_up(addr: SocketAddr) {
     }
 }
 
+/// Submits a job (202 expected); its id.
+async fn submit(addr: SocketAddr, request: Value) -> String {
+    let (status, _, b) = http(addr, "POST", "/api/v1/jobs", Some(&request.to_string()))
+        .await
+        .unwrap();
+    assert_eq!(status, 202, "{b}");
+    serde_json::from_str::<Value>(&b).unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string()
+}
+
 /// Waits for job `id`'s result (409 until then), at most `limit`.
 async fn wait_result(addr: SocketAddr, id: &str, limit: Duration) -> Value {
     let t0 = Instant::now();
@@ -88,15 +100,7 @@ async fn kill_9_loses_no_accepted_job() {
     wait_up(addr).await;
     let mut jobs = Vec::new();
     for seed in 0..8u64 {
-        let body = json!({"scenario": scenario(seed)}).to_string();
-        let (status, _, b) = http(addr, "POST", "/api/v1/jobs", Some(&body))
-            .await
-            .unwrap();
-        assert_eq!(status, 202, "{b}");
-        let id = serde_json::from_str::<Value>(&b).unwrap()["id"]
-            .as_str()
-            .unwrap()
-            .to_string();
+        let id = submit(addr, json!({"scenario": scenario(seed)})).await;
         jobs.push((seed, id));
     }
     // Wait until something runs, then crash.
@@ -172,17 +176,7 @@ async fn sigterm_is_graceful_and_keeps_the_queue() {
     wait_up(addr).await;
     let mut ids = Vec::new();
     for seed in 10..16u64 {
-        let body = json!({"scenario": scenario(seed)}).to_string();
-        let (status, _, b) = http(addr, "POST", "/api/v1/jobs", Some(&body))
-            .await
-            .unwrap();
-        assert_eq!(status, 202, "{b}");
-        ids.push(
-            serde_json::from_str::<Value>(&b).unwrap()["id"]
-                .as_str()
-                .unwrap()
-                .to_string(),
-        );
+        ids.push(submit(addr, json!({"scenario": scenario(seed)})).await);
     }
     // An open SSE stream on the last job (still queued): the shutdown must end it.
     let last = ids.last().unwrap().clone();
@@ -297,17 +291,12 @@ async fn a_poison_job_fails_for_good_and_the_service_stays_up() {
     };
     let mut server = start_poisoned();
     wait_up(addr).await;
-    let body =
-        json!({"scenario": scenario(0), "options": {"deployer": hdnf_http::jobs::POISON_DEPLOYER}})
-            .to_string();
-    let (status, _, b) = http(addr, "POST", "/api/v1/jobs", Some(&body))
-        .await
-        .unwrap();
-    assert_eq!(status, 202, "{b}");
-    let id = serde_json::from_str::<Value>(&b).unwrap()["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
+    let poison = hdnf_http::jobs::POISON_DEPLOYER;
+    let id = submit(
+        addr,
+        json!({"scenario": scenario(0), "options": {"deployer": poison}}),
+    )
+    .await;
     // Each start runs it again, and it aborts the process: MAX_ATTEMPTS crashes.
     let mut crashes = 0;
     for _ in 0..hdnf_http::jobs::MAX_ATTEMPTS {
@@ -341,15 +330,7 @@ async fn a_poison_job_fails_for_good_and_the_service_stays_up() {
     );
     assert_eq!(crashes, hdnf_http::jobs::MAX_ATTEMPTS);
     // The service stays up, and plans the next job.
-    let body = json!({"scenario": scenario(1)}).to_string();
-    let (status, _, b) = http(addr, "POST", "/api/v1/jobs", Some(&body))
-        .await
-        .unwrap();
-    assert_eq!(status, 202, "{b}");
-    let next = serde_json::from_str::<Value>(&b).unwrap()["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
+    let next = submit(addr, json!({"scenario": scenario(1)})).await;
     wait_result(addr, &next, Duration::from_secs(60)).await;
     assert!(
         server.try_wait().unwrap().is_none(),

@@ -84,7 +84,7 @@ impl Playback {
 /// (`Scenario::resolve_degrees`), for the page to draw; unchanged without a `geo_origin`.
 #[wasm_bindgen]
 pub fn resolve_degrees(scenario_json: &str) -> Result<String, JsError> {
-    let mut s: Scenario = parse_json(scenario_json).map_err(|e| input_error("scenario", e))?;
+    let mut s = unvalidated(scenario_json)?;
     s.resolve_degrees();
     to_json(&s)
 }
@@ -94,7 +94,7 @@ pub fn resolve_degrees(scenario_json: &str) -> Result<String, JsError> {
 /// | null, ...]}`, the zones in their order.
 #[wasm_bindgen]
 pub fn outlines_m(scenario_json: &str) -> Result<String, JsError> {
-    let s: Scenario = parse_json(scenario_json).map_err(|e| input_error("scenario", e))?;
+    let s = unvalidated(scenario_json)?;
     let zones: Vec<Option<Vec<[f64; 2]>>> = s.no_fly.iter().map(|z| z.outline_m(&s)).collect();
     to_json(&serde_json::json!({ "area": s.area_outline_m(), "zones": zones }))
 }
@@ -103,7 +103,7 @@ pub fn outlines_m(scenario_json: &str) -> Result<String, JsError> {
 /// or unchanged when there is nothing to cut.
 #[wasm_bindgen]
 pub fn crop_to_area(scenario_json: &str) -> Result<String, JsError> {
-    let s: Scenario = parse_json(scenario_json).map_err(|e| input_error("scenario", e))?;
+    let s = unvalidated(scenario_json)?;
     to_json(&hdnf_core::airspace::crop_to_area(&s).unwrap_or(s))
 }
 
@@ -111,7 +111,7 @@ pub fn crop_to_area(scenario_json: &str) -> Result<String, JsError> {
 /// `geo_origin` (SPEC §2).
 #[wasm_bindgen]
 pub fn to_wgs84(scenario_json: &str, x: f64, y: f64, z: f64) -> Result<Vec<f64>, JsError> {
-    let s: Scenario = parse_json(scenario_json).map_err(|e| input_error("scenario", e))?;
+    let s = unvalidated(scenario_json)?;
     let g = hdnf_core::georef::Georef::of_scenario(&s)
         .ok_or_else(|| JsError::new("geo_origin: the scenario has no geo_origin"))?;
     Ok(g.to_wgs84([x, y, z]).to_vec())
@@ -136,6 +136,11 @@ fn to_json<T: serde::Serialize>(v: &T) -> Result<String, JsError> {
 
 fn scenario(text: &str) -> Result<Scenario, JsError> {
     Scenario::from_json(text).map_err(|e| input_error("scenario", e))
+}
+
+/// A scenario as parsed, not yet validated (for conversions the page needs while it edits).
+fn unvalidated(text: &str) -> Result<Scenario, JsError> {
+    parse_json(text).map_err(|e| input_error("scenario", e))
 }
 
 fn stations(text: &str, s: &Scenario) -> Result<Vec<[f64; 3]>, JsError> {

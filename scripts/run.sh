@@ -8,4 +8,4 @@
 # that authenticates.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-exec cargo run --release --locked --quiet --bin hdnf --no-default-features -- serve "$@"
+exec cargo run --profile serve --locked --quiet --bin hdnf --no-default-features -- serve "$@"

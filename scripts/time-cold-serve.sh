@@ -3,13 +3,15 @@
 # cargo home (no registry, no downloaded crates) and an empty target dir, until the page answers.
 # The toolchain itself (rustup) is kept. Prints the seconds; the README quotes the result.
 #   scripts/time-cold-serve.sh [PORT]
+# With HDNF_KEEP_BIN=FILE the serve-only binary it built is copied to FILE (to compare its plans
+# with a release build's: scripts/check-serve-profile.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 port=${1:-18099}
 scratch=$(mktemp -d)
 cleanup() {
   [ -n "${pid:-}" ] && kill "$pid" 2>/dev/null || true
-  pkill -f "$scratch/target/release/hdnf" 2>/dev/null || true
+  pkill -f "$scratch/target/serve/hdnf" 2>/dev/null || true
   rm -rf "$scratch"
 }
 trap cleanup EXIT
@@ -20,7 +22,7 @@ export CARGO_HOME="$scratch/cargo-home" CARGO_TARGET_DIR="$scratch/target"
 t0=$(date +%s)
 # The build first, with cargo's timings (which crates the wait is spent on), then run.sh, which
 # finds it built; the time is counted from the first step to the page's answer.
-cargo build --release --locked --quiet --bin hdnf --no-default-features --timings > "$scratch/build.log" 2>&1 \
+cargo build --profile serve --locked --quiet --bin hdnf --no-default-features --timings > "$scratch/build.log" 2>&1 \
   || { tail -20 "$scratch/build.log" >&2; exit 1; }
 scripts/run.sh --addr "127.0.0.1:$port" --data "$scratch/data" > "$scratch/serve.log" 2>&1 &
 pid=$!
@@ -33,6 +35,7 @@ until curl -sf "http://127.0.0.1:$port/" > /dev/null; do
   sleep 2
 done
 t1=$(date +%s)
+if [ -n "${HDNF_KEEP_BIN:-}" ]; then cp "$scratch/target/serve/hdnf" "$HDNF_KEEP_BIN"; fi
 python3 - "$scratch/target/cargo-timings/cargo-timing.html" <<'PY'
 import json, re, sys
 html = open(sys.argv[1]).read()

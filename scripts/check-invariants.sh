@@ -107,6 +107,23 @@ code_map_names() {
   echo ".ci/run"
 }
 
+# No source file is over MAX_LINES lines, its test module aside (the lines from its first
+# `#[cfg(test)]` or `mod tests`); files of tests (`tests/`, `tests.rs`) are not counted.
+max_lines=800
+check_file_sizes() { # DIR...
+  local f n tests_at bad=()
+  while IFS= read -r f; do
+    case "$f" in */tests/*|*/tests.rs|*_tests.rs) continue ;; esac
+    tests_at=$(grep -nE '^\s*(#\[cfg\(test\)\]|mod tests)' "$f" | head -1 | cut -d: -f1 || true)
+    if [ -n "$tests_at" ]; then n=$((tests_at - 1)); else n=$(wc -l < "$f"); fi
+    [ "$n" -le "$max_lines" ] || bad+=("$f ($n lines)")
+  done < <(find "$@" -name '*.rs' -path '*/src/*' | sort)
+  if [ ${#bad[@]} -gt 0 ]; then
+    echo "invariant broken (files small enough to hold in one head): over $max_lines lines, tests aside: ${bad[*]}" >&2
+    return 1
+  fi
+}
+
 self_test() {
   local tmp; tmp=$(mktemp -d); trap 'rm -rf "$tmp"' RETURN
   local ok=1
@@ -129,6 +146,11 @@ self_test() {
   expect_fail "the dependency check (a forbidden crate)" check_no_deps "test" hdnf-core '^serde$'
   printf 'pub fn f(x: f64) -> f64 { x.log10() }\n' > "$tmp/src/c.rs"
   expect_fail "the thin-shell check" check_thin_shells "$tmp/src/c.rs"
+  seq 1 $((max_lines + 1)) | sed 's/^/\/\/ /' > "$tmp/src/long.rs"
+  expect_fail "the file-size check" check_file_sizes "$tmp/src"
+  { seq 1 10 | sed 's/^/\/\/ /'; echo '#[cfg(test)]'; seq 1 $((max_lines + 1)) | sed 's/^/\/\/ /'; } > "$tmp/src/long.rs"
+  if ! check_file_sizes "$tmp/src"; then echo "self-test: the file-size check counted a test module" >&2; ok=0; fi
+  rm "$tmp/src/long.rs"
   printf '# Architecture\ncrates/hdnf-core\n' > "$tmp/ARCH.md"
   expect_fail "the code-map check" check_code_map "$tmp/ARCH.md" hdnf-core hdnf-http
   if [ "$ok" -ne 1 ]; then exit 1; fi
@@ -161,9 +183,11 @@ if ! grep -qE '^wasm-bindgen = "=[0-9.]+"' wasm-core/Cargo.toml; then
   echo "invariant broken: wasm-bindgen is not pinned with = in wasm-core/Cargo.toml" >&2
   fail=1
 fi
-# 5. The code map is complete.
+# 5. No file is too big to hold in one head.
+check_file_sizes crates server wasm-core || fail=1
+# 6. The code map is complete.
 mapfile -t names < <(code_map_names)
 check_code_map ARCHITECTURE.md "${names[@]}" || fail=1
 
 if [ "$fail" -ne 0 ]; then exit 1; fi
-echo "invariants hold: light and IO-free domain crates, inference without training, a service and a serve-only binary without research tooling, thin shells, wasm-bindgen pinned, a complete code map (${#names[@]} names)"
+echo "invariants hold: light and IO-free domain crates, inference without training, a service and a serve-only binary without research tooling, thin shells, wasm-bindgen pinned, files of at most $max_lines lines (tests aside), a complete code map (${#names[@]} names)"

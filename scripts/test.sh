@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The project's test command (README, .ci/run): the architecture invariants, rustfmt and
-# clippy, every Rust test in release mode, the shared conformance vectors through the CLI, API fuzzing, the WASM
+# clippy, every Rust test in release mode (the service's against both job stores, redb and a
+# throwaway PostgreSQL), the shared conformance vectors through the CLI, API fuzzing, the WASM
 # bindings on node, a check that static/ is what web/ and wasm-core/ build, and the browser
 # tests in headless Chromium against the real server.
 set -euo pipefail
@@ -28,8 +29,11 @@ echo "== format and lints (rustfmt, clippy -D warnings)"
 cargo fmt --all --check
 cargo clippy --release --workspace --all-targets --locked -- -D warnings
 
-echo "== cargo test (release)"
-cargo test --release --workspace --locked
+echo "== cargo test (release), beside a throwaway PostgreSQL for the replica tests"
+HDNF_REQUIRE_POSTGRES=1 scripts/with-postgres.sh cargo test --release --workspace --locked
+
+echo "== the API tests again, on the PostgreSQL job store"
+HDNF_TEST_API_STORE=postgres scripts/with-postgres.sh cargo test --release --workspace --locked --test api
 
 echo "== conformance (../shared/conformance/check.py)"
 target_dir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json,sys; print(json.load(sys.stdin)["target_directory"])')

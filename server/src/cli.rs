@@ -141,9 +141,18 @@ pub enum Cmd {
         /// Address to listen on.
         #[arg(long, default_value = "127.0.0.1:8080")]
         addr: std::net::SocketAddr,
-        /// Directory of the job store (created if missing).
+        /// Directory of the embedded job store (redb; created if missing), when no `--store`
+        /// is given.
         #[arg(long, default_value = "data")]
         data: PathBuf,
+        /// A PostgreSQL job store shared by replicas, as `postgres://user@host:port/db` (in
+        /// place of `--data`; docs/DEPLOY.md). Builds without the `postgres` feature refuse it.
+        #[arg(long)]
+        store: Option<String>,
+        /// With `--store`: how long a replica's claim on a running job holds without a
+        /// heartbeat before another replica runs the job again, s.
+        #[arg(long, default_value_t = 10.0)]
+        lease_s: f64,
         /// The built UI (default: `static/` of this checkout).
         #[arg(long = "static")]
         static_dir: Option<PathBuf>,
@@ -424,6 +433,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Cmd::Serve {
             addr,
             data,
+            store,
+            lease_s,
             static_dir,
             workers,
             max_queue,
@@ -458,6 +469,19 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             if !(grace_s.is_finite() && (0.0..=3600.0).contains(&grace_s)) {
                 return Err(CliError::Input(format!(
                     "--grace-s: {grace_s} is outside [0, 3600]"
+                )));
+            }
+            if !(lease_s.is_finite() && (1.0..=3600.0).contains(&lease_s)) {
+                return Err(CliError::Input(format!(
+                    "--lease-s: {lease_s} is outside [1, 3600]"
+                )));
+            }
+            if let Some(url) = &store
+                && !(url.starts_with("postgres://") || url.starts_with("postgresql://"))
+            {
+                return Err(CliError::Input(format!(
+                    "--store: `{url}` is not a postgres:// URL (the embedded store is chosen \
+                     with --data)"
                 )));
             }
             if let Some(d) = keep_jobs_days
@@ -512,10 +536,15 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 job_timeout: std::time::Duration::from_secs_f64(job_timeout_s),
                 keep_finished: keep_jobs_days
                     .map(|d| std::time::Duration::from_secs_f64(d * 86_400.0)),
+                lease: std::time::Duration::from_secs_f64(lease_s),
+            };
+            let store = match store {
+                Some(url) => crate::serve::StoreAt::Postgres(url),
+                None => crate::serve::StoreAt::Dir(data),
             };
             crate::serve::serve(
                 addr,
-                &data,
+                &store,
                 static_dir,
                 cfg,
                 std::time::Duration::from_secs_f64(grace_s),

@@ -1,7 +1,7 @@
 //! `hdnf serve`: the runtime, the store, the workers, the listener and the graceful shutdown.
 
 use std::net::SocketAddr;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Duration;
 
 use anyhow::Context;
@@ -20,9 +20,49 @@ pub enum LogFormat {
     Json,
 }
 
+/// Where the jobs are kept.
+pub enum StoreAt {
+    /// The embedded redb store in this directory (one process).
+    Dir(PathBuf),
+    /// A PostgreSQL database (any number of replicas).
+    Postgres(String),
+}
+
+impl StoreAt {
+    fn open(&self, cfg: Config) -> Result<Jobs, CliError> {
+        match self {
+            StoreAt::Dir(data) => {
+                let store =
+                    Store::open(data).map_err(|e| CliError::Input(format!("--data: {e}")))?;
+                Jobs::start(store, cfg).map_err(|e| CliError::Other(anyhow::anyhow!("{e}")))
+            }
+            #[cfg(feature = "postgres")]
+            StoreAt::Postgres(url) => Jobs::start_postgres(url, None, cfg)
+                .map_err(|e| CliError::Input(format!("--store: {e}"))),
+            #[cfg(not(feature = "postgres"))]
+            StoreAt::Postgres(_) => Err(CliError::Input(
+                "--store: this build has no PostgreSQL store; build with `--features postgres` \
+                 (docs/DEPLOY.md)"
+                    .into(),
+            )),
+        }
+    }
+
+    fn describe(&self) -> String {
+        match self {
+            StoreAt::Dir(d) => format!("redb in {}", d.display()),
+            // The URL without its password.
+            StoreAt::Postgres(url) => match url.split_once('@') {
+                Some((_, host)) => format!("postgres://…@{host}"),
+                None => url.clone(),
+            },
+        }
+    }
+}
+
 pub fn serve(
     addr: SocketAddr,
-    data: &Path,
+    store: &StoreAt,
     static_dir: PathBuf,
     cfg: Config,
     grace: Duration,
@@ -66,9 +106,7 @@ pub fn serve(
         ),
         Err(e) => tracing::warn!("no learned deployers: {e}"),
     }
-    let store = Store::open(data).map_err(|e| CliError::Input(format!("--data: {e}")))?;
-    let jobs =
-        Jobs::start(store, cfg.clone()).map_err(|e| CliError::Other(anyhow::anyhow!("{e}")))?;
+    let jobs = store.open(cfg.clone())?;
     let (queued, _) = jobs.counts();
     let rt = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
@@ -78,7 +116,7 @@ pub fn serve(
         let listener = tokio::net::TcpListener::bind(addr).await.map_err(|e| CliError::Input(format!("--addr: cannot listen on {addr}: {e}")))?;
         let (tx, rx) = tokio::sync::watch::channel(false);
         let state = AppState { jobs: jobs.clone(), static_dir: static_dir.clone(), shutdown: rx };
-        tracing::info!(%addr, data = %data.display(), static_dir = %static_dir.display(), workers = cfg.workers, max_queue = cfg.max_queue, requeued = queued, "hdnf serve: listening on http://{addr}/");
+        tracing::info!(%addr, store = %store.describe(), static_dir = %static_dir.display(), workers = cfg.workers, max_queue = cfg.max_queue, requeued = queued, "hdnf serve: listening on http://{addr}/");
         let draining = jobs.clone();
         let shutdown = async move {
             wait_for_signal().await;

@@ -14,8 +14,8 @@ use utoipa::OpenApi;
                        JSON pointer to each offending field."
     ),
     paths(
-        crate::api::submit, crate::api::list, crate::api::job, crate::api::delete_job, crate::api::result, crate::api::events, crate::api::cancel,
-        crate::api::recording, crate::api::plan_geojson, crate::api::missions, crate::api::plan_stream, crate::api::evaluate, crate::api::example, crate::api::from_geojson,
+        crate::api::submit, crate::api::list, crate::api::job, crate::api::delete_job, crate::api::result, crate::api::stream::events, crate::api::cancel,
+        crate::api::recording, crate::api::plan_geojson, crate::api::missions, crate::api::stream::plan_stream, crate::api::evaluate, crate::api::example, crate::api::from_geojson,
         crate::api::deployers, crate::api::healthz, crate::api::readyz, crate::api::metrics, crate::api::openapi,
     ),
     tags(

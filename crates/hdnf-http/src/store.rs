@@ -78,6 +78,13 @@ pub struct JobRecord {
 #[error("job store: {0}")]
 pub struct StoreError(String);
 
+impl StoreError {
+    /// A failure, said in words.
+    pub fn new(why: impl Into<String>) -> StoreError {
+        StoreError(why.into())
+    }
+}
+
 fn err<E: std::fmt::Display>(e: E) -> StoreError {
     StoreError(e.to_string())
 }

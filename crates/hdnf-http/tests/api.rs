@@ -19,8 +19,37 @@ struct Fixture {
     _tx: tokio::sync::watch::Sender<bool>,
 }
 
-fn data_dir() -> PathBuf {
-    std::env::temp_dir().join(format!("hdnf-api-test-{}", uuid_like()))
+/// Where a test keeps its jobs: a fresh redb directory or, with `HDNF_TEST_API_STORE=postgres`,
+/// a fresh schema of the database `HDNF_TEST_POSTGRES` names (`scripts/with-postgres.sh` sets
+/// it), so that every test here runs against both stores (`scripts/test.sh` runs both).
+#[derive(Clone)]
+struct Place(String);
+
+fn data_dir() -> Place {
+    Place(format!("hdnf_api_test_{}", uuid_like().replace('-', "_")))
+}
+
+fn postgres_url() -> Option<String> {
+    if std::env::var("HDNF_TEST_API_STORE").as_deref() != Ok("postgres") {
+        return None;
+    }
+    let url = std::env::var("HDNF_TEST_POSTGRES")
+        .ok()
+        .filter(|u| !u.is_empty());
+    Some(url.expect("HDNF_TEST_API_STORE=postgres needs HDNF_TEST_POSTGRES"))
+}
+
+fn open_jobs(place: &Place, cfg: Config) -> Jobs {
+    match postgres_url() {
+        #[cfg(feature = "postgres")]
+        Some(url) => Jobs::start_postgres(&url, Some(&place.0), cfg).expect("jobs on postgres"),
+        #[cfg(not(feature = "postgres"))]
+        Some(_) => panic!("HDNF_TEST_POSTGRES needs the `postgres` feature"),
+        None => {
+            let store = Store::open(&std::env::temp_dir().join(&place.0)).expect("store");
+            Jobs::start(store, cfg).expect("jobs")
+        }
+    }
 }
 
 fn uuid_like() -> String {
@@ -35,17 +64,16 @@ fn uuid_like() -> String {
 }
 
 fn fixture(workers: usize, max_queue: usize) -> Fixture {
-    let store = Store::open(&data_dir()).expect("store");
-    let jobs = Jobs::start(
-        store,
+    let jobs = open_jobs(
+        &data_dir(),
         Config {
             workers,
             max_queue,
             job_timeout: Duration::from_secs(60),
             keep_finished: None,
+            lease: Duration::from_secs(10),
         },
-    )
-    .expect("jobs");
+    );
     let (tx, rx) = tokio::sync::watch::channel(false);
     let static_dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../static");
     Fixture {
@@ -531,6 +559,22 @@ async fn jobs_lifecycle_events_result_and_errors() {
     for e in sent {
         assert!(text.contains(&format!("event: {e}\n")), "SSE lacks {e}");
     }
+    // A client that reconnects with Last-Event-ID gets only the later events.
+    let ids = |t: &str| -> Vec<usize> {
+        t.lines()
+            .filter_map(|l| l.strip_prefix("id: ").and_then(|v| v.parse().ok()))
+            .collect()
+    };
+    let all = ids(&text);
+    assert_eq!(all, (0..all.len()).collect::<Vec<_>>(), "ids 0, 1, 2, …");
+    let req = Request::builder()
+        .uri(format!("/api/v1/jobs/{id}/events"))
+        .header("last-event-id", "2")
+        .body(Body::empty())
+        .unwrap();
+    let resp = f.app.clone().oneshot(req).await.unwrap();
+    let b = to_bytes(resp.into_body(), usize::MAX).await.unwrap();
+    assert_eq!(ids(&String::from_utf8_lossy(&b)), all[3..].to_vec());
     let (s, h, b) = call(
         &f.app,
         "POST",
@@ -816,15 +860,16 @@ async fn jobs_survive_a_restart() {
         max_queue: 8,
         job_timeout: Duration::from_secs(60),
         keep_finished: None,
+        lease: Duration::from_secs(10),
     };
     let id = {
         // No worker: the job stays queued, as when the process dies before running it.
-        let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(0)).unwrap();
+        let jobs = open_jobs(&dir, cfg(0));
         let req: hdnf_http::model::PlanRequest =
             serde_json::from_value(json!({"scenario": scenario()})).unwrap();
         jobs.submit(req).unwrap().id
     };
-    let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(1)).unwrap();
+    let jobs = open_jobs(&dir, cfg(1));
     let t0 = Instant::now();
     while jobs.view(&id).unwrap().status != hdnf_http::store::JobStatus::Done {
         assert!(
@@ -896,17 +941,16 @@ async fn real_socket_streams_to_done() {
 
 #[tokio::test]
 async fn the_time_limit_stops_a_plan() {
-    let store = Store::open(&data_dir()).expect("store");
-    let jobs = Jobs::start(
-        store,
+    let jobs = open_jobs(
+        &data_dir(),
         Config {
             workers: 1,
             max_queue: 8,
             job_timeout: Duration::from_millis(1),
             keep_finished: None,
+            lease: Duration::from_secs(10),
         },
-    )
-    .expect("jobs");
+    );
     let (_tx, rx) = tokio::sync::watch::channel(false);
     let static_dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../static");
     let app = app(AppState {
@@ -1133,18 +1177,19 @@ async fn a_queued_job_is_not_deleted_and_retention_deletes_old_finished_ones() {
         max_queue: 8,
         job_timeout: Duration::from_secs(60),
         keep_finished: keep,
+        lease: Duration::from_secs(10),
     };
     let req = || -> hdnf_http::model::PlanRequest {
         serde_json::from_value(json!({"scenario": scenario()})).unwrap()
     };
     let (done, queued) = {
-        let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(1, None)).unwrap();
+        let jobs = open_jobs(&dir, cfg(1, None));
         let id = jobs.submit(req()).unwrap().id;
         wait_terminal(&jobs, &id);
         jobs.shutdown(Duration::from_millis(0));
         drop(jobs);
         // A second process with no worker queues one more and dies.
-        let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(0, None)).unwrap();
+        let jobs = open_jobs(&dir, cfg(0, None));
         let q = jobs.submit(req()).unwrap().id;
         assert!(
             matches!(jobs.delete(&q), Err(hdnf_http::jobs::JobError::Conflict(_))),
@@ -1153,7 +1198,7 @@ async fn a_queued_job_is_not_deleted_and_retention_deletes_old_finished_ones() {
         (id, q)
     };
     // Retention of zero days: at start, the finished job goes, the queued one stays.
-    let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg(0, Some(Duration::ZERO))).unwrap();
+    let jobs = open_jobs(&dir, cfg(0, Some(Duration::ZERO)));
     assert!(matches!(
         jobs.view(&done),
         Err(hdnf_http::jobs::JobError::NotFound(_))
@@ -1234,11 +1279,12 @@ async fn a_recording_is_made_once_and_stored_with_its_job() {
         max_queue: 4,
         job_timeout: Duration::from_secs(60),
         keep_finished: None,
+        lease: Duration::from_secs(10),
     };
     let req: hdnf_http::model::PlanRequest =
         serde_json::from_value(json!({"scenario": scenario()})).unwrap();
     let (id, first) = {
-        let jobs = Jobs::start(Store::open(&dir).unwrap(), cfg.clone()).unwrap();
+        let jobs = open_jobs(&dir, cfg.clone());
         let id = jobs.submit(req).unwrap().id;
         wait_terminal(&jobs, &id);
         let first = jobs.recording(&id).unwrap();
@@ -1250,14 +1296,14 @@ async fn a_recording_is_made_once_and_stored_with_its_job() {
         jobs.shutdown(Duration::from_millis(0));
         (id, first)
     };
-    let store = Store::open(&dir).unwrap();
-    assert_eq!(store.get_recording(&id).unwrap(), Some(first));
-    assert!(store.delete(&id).unwrap());
-    assert_eq!(
-        store.get_recording(&id).unwrap(),
-        None,
-        "deleted with its job"
-    );
+    // The next process reads it from the store, and deletes it with its job.
+    let jobs = open_jobs(&dir, Config { workers: 0, ..cfg });
+    assert_eq!(jobs.recording(&id).unwrap(), first, "kept in the store");
+    jobs.delete(&id).unwrap();
+    assert!(matches!(
+        jobs.recording(&id),
+        Err(hdnf_http::jobs::JobError::NotFound(_))
+    ));
 }
 
 #[tokio::test]
@@ -1341,16 +1387,16 @@ fn a_plan_at_the_input_limits_stops_within_a_second_of_its_time_limit() {
     });
     s.sampling.grid_k = 200;
     s.fleet.uavs = 50;
-    let jobs = Jobs::start(
-        Store::open(&data_dir()).unwrap(),
+    let jobs = open_jobs(
+        &data_dir(),
         Config {
             workers: 1,
             max_queue: 2,
             job_timeout: Duration::from_secs(2),
             keep_finished: None,
+            lease: Duration::from_secs(10),
         },
-    )
-    .unwrap();
+    );
     let req: hdnf_http::model::PlanRequest =
         serde_json::from_value(json!({"scenario": s})).unwrap();
     let id = jobs.submit(req).unwrap().id;
@@ -1374,7 +1420,11 @@ fn a_plan_at_the_input_limits_stops_within_a_second_of_its_time_limit() {
 #[test]
 fn a_job_that_took_the_process_down_every_time_fails_for_good() {
     use hdnf_http::store::{JobRecord, JobStatus};
-    let dir = data_dir();
+    if postgres_url().is_some() {
+        // The shared store's poison jobs are replicas killed for real: server/tests/replicas.rs.
+        return;
+    }
+    let dir = std::env::temp_dir().join(data_dir().0);
     let req: hdnf_http::model::PlanRequest =
         serde_json::from_value(json!({"scenario": scenario()})).unwrap();
     let record = |id: &str, seq: u64, attempts: u32| JobRecord {
@@ -1403,6 +1453,7 @@ fn a_job_that_took_the_process_down_every_time_fails_for_good() {
             max_queue: 4,
             job_timeout: Duration::from_secs(60),
             keep_finished: None,
+            lease: Duration::from_secs(10),
         },
     )
     .unwrap();

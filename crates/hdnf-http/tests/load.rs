@@ -32,6 +32,7 @@ async fn two_hundred_jobs_over_twenty_connections() {
             max_queue: 64,
             job_timeout: Duration::from_secs(60),
             keep_finished: None,
+            lease: Duration::from_secs(10),
         },
     )
     .unwrap();

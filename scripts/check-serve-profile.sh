@@ -23,12 +23,20 @@ for cfg in 3000:15 3500:20 4000:25 4500:30 5000:35; do
     python3 - "$tmp/a.json" "$tmp/b.json" "$area" "$d" <<'PY'
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
-for r in (a, b):
-    r.pop("timings_ms", None)
+ms = [r.pop("timings_ms", {}).get("total", 0.0) for r in (a, b)]
+with open(sys.argv[1] + ".ms", "a") as f:
+    f.write(f"{ms[0]} {ms[1]}\n")
 if a != b:
     sys.exit(f"check-serve-profile: {sys.argv[4]} at {sys.argv[3]} m plans differently in the serve profile")
 PY
     n=$((n + 1))
   done
 done
+python3 - "$tmp/a.json.ms" <<'PY'
+import statistics, sys
+pairs = [tuple(map(float, l.split())) for l in open(sys.argv[1])]
+ratio = statistics.median(a / b for a, b in pairs if b > 0)
+print(f"check-serve-profile: plan time, serve / release build: median ratio {ratio:.2f} over {len(pairs)} plans "
+      f"(total {sum(a for a, _ in pairs) / 1000:.1f} s against {sum(b for _, b in pairs) / 1000:.1f} s)")
+PY
 echo "check-serve-profile: $n plans (every deployer, five configurations, seed 0) identical in the serve and release builds, timings aside"

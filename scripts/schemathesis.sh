@@ -5,15 +5,19 @@
 # except `positive_data_acceptance`: the schema states the fixed lengths and the limits of the
 # arrays, seeds and ids, but not the range of every number nor the rules across fields (a
 # depot inside the area, `a ≤ b` in a window), so a schema-valid scenario may still get its
-# 422 with a pointer. Starts `hdnf serve` on a free loopback port with a fresh store, and stops
-# it afterwards. The SSE route is excluded (an endless stream).
+# 422 with a pointer. Starts `hdnf serve` on a free loopback port with a fresh store and a
+# bearer token (every request brings it, as a deployment's clients do), and stops it
+# afterwards. The SSE route is excluded (an endless stream).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 hdnf="${1:?usage: scripts/schemathesis.sh PATH/TO/hdnf}"
 bin=$(scripts/setup-tools.sh)
 port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 data=$(mktemp -d)
-"$hdnf" serve --addr "127.0.0.1:$port" --data "$data" --workers 2 --max-queue 16 >"$data/serve.log" 2>&1 &
+token=$(python3 -c 'import secrets; print(secrets.token_hex(24))')
+echo "$token" > "$data/token"
+"$hdnf" serve --addr "127.0.0.1:$port" --data "$data" --workers 2 --max-queue 16 \
+  --auth-token-file "$data/token" >"$data/serve.log" 2>&1 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true; wait $pid 2>/dev/null || true; rm -rf "$data"' EXIT
 for _ in $(seq 1 100); do
@@ -21,6 +25,7 @@ for _ in $(seq 1 100); do
   sleep 0.1
 done
 "$bin/schemathesis" run "http://127.0.0.1:$port/api/v1/openapi.json" \
+  --header "Authorization: Bearer $token" \
   --exclude-checks positive_data_acceptance \
   --exclude-path '/api/v1/jobs/{id}/events' --max-examples 30 --workers 2 --seed 1
 if grep -q "panicked" "$data/serve.log"; then

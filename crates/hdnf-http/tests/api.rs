@@ -1374,11 +1374,9 @@ async fn a_loopback_service_answers_only_its_own_host_names_and_allowed_origins(
     );
 }
 
-/// A plan at the input limits (200 tasks, 64 stations, 50 UAVs, a 200 × 200 lattice over
-/// 10 km; about 24 s unlimited) with a 2 s limit stops within 1 s of it, although Stage One's
-/// search and the A* emit no event for seconds: the worker's stop probe is asked inside them.
-#[test]
-fn a_plan_at_the_input_limits_stops_within_a_second_of_its_time_limit() {
+/// The plan at the input limits (200 tasks, 64 stations, 50 UAVs, a 200 × 200 lattice over
+/// 10 km).
+fn plan_at_the_limits() -> hdnf_http::model::PlanRequest {
     let mut s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec {
         area_m: 10_000.0,
         tasks: 200,
@@ -1387,6 +1385,65 @@ fn a_plan_at_the_input_limits_stops_within_a_second_of_its_time_limit() {
     });
     s.sampling.grid_k = 200;
     s.fleet.uavs = 50;
+    serde_json::from_value(json!({"scenario": s})).unwrap()
+}
+
+/// A cancel stops the plan at the input limits within a second whatever stage it is in: Stage
+/// One's search (cancelled as soon as the job runs), the deployer (after its first snapshot),
+/// and the A* with the simulation (after the pruned deployment). None of these stages emits an
+/// event for seconds; the worker's stop probe is asked inside them.
+#[test]
+fn a_cancel_stops_the_plan_at_the_limits_within_a_second_in_every_stage() {
+    // (the last event when the cancel is sent, the stage that then runs)
+    let stages = [
+        (hdnf_http::jobs::ACCEPTED, "Stage One"),
+        ("deploy_snapshot", "the deployer"),
+        ("pruned", "the A* and the simulation"),
+    ];
+    for (after, stage) in stages {
+        let jobs = open_jobs(
+            &data_dir(),
+            Config {
+                workers: 1,
+                max_queue: 2,
+                job_timeout: Duration::from_secs(120),
+                keep_finished: None,
+                // The shared store's heartbeat, which carries the cancel: every 0.25 s.
+                lease: Duration::from_secs(1),
+            },
+        );
+        let id = jobs.submit(plan_at_the_limits()).unwrap().id;
+        let t0 = Instant::now();
+        loop {
+            let v = jobs.view(&id).unwrap();
+            if v.status == hdnf_http::store::JobStatus::Running
+                && v.last_stage.as_deref() == Some(after)
+            {
+                break;
+            }
+            assert!(
+                !v.status.is_terminal() && t0.elapsed() < Duration::from_secs(100),
+                "the plan never reached {stage}: {v:?}"
+            );
+            std::thread::sleep(Duration::from_millis(2));
+        }
+        let sent = Instant::now();
+        jobs.cancel(&id).unwrap();
+        wait_terminal(&jobs, &id);
+        let v = jobs.view(&id).unwrap();
+        assert_eq!(v.status, hdnf_http::store::JobStatus::Cancelled, "{v:?}");
+        let stop_s = sent.elapsed().as_secs_f64();
+        assert!(stop_s < 1.0, "a cancel during {stage} took {stop_s:.3} s");
+        eprintln!("cancel during {stage}: stopped after {stop_s:.3} s");
+        jobs.shutdown(Duration::from_millis(0));
+    }
+}
+
+/// A plan at the input limits (200 tasks, 64 stations, 50 UAVs, a 200 × 200 lattice over
+/// 10 km; about 24 s unlimited) with a 2 s limit stops within 1 s of it, although Stage One's
+/// search and the A* emit no event for seconds: the worker's stop probe is asked inside them.
+#[test]
+fn a_plan_at_the_input_limits_stops_within_a_second_of_its_time_limit() {
     let jobs = open_jobs(
         &data_dir(),
         Config {
@@ -1397,9 +1454,7 @@ fn a_plan_at_the_input_limits_stops_within_a_second_of_its_time_limit() {
             lease: Duration::from_secs(10),
         },
     );
-    let req: hdnf_http::model::PlanRequest =
-        serde_json::from_value(json!({"scenario": s})).unwrap();
-    let id = jobs.submit(req).unwrap().id;
+    let id = jobs.submit(plan_at_the_limits()).unwrap().id;
     wait_terminal(&jobs, &id);
     let v = jobs.view(&id).unwrap();
     assert_eq!(v.status, hdnf_http::store::JobStatus::Cancelled);

@@ -124,6 +124,8 @@ fn bad_input_exits_2_and_names_the_field() {
     check_bad(&["vrptw", "/no/such/C101.txt"], "C101.txt");
     check_bad(&["vrptw", good], "line");
     check_bad(&["plan", "--no-such-flag"], "--no-such-flag");
+    check_bad(&["serve", "--store", "mysql://db.internal/hdnf"], "--store");
+    check_bad(&["serve", "--lease-s", "0"], "--lease-s");
 }
 
 #[test]

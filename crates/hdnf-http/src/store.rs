@@ -83,6 +83,11 @@ impl StoreError {
     pub fn new(why: impl Into<String>) -> StoreError {
         StoreError(why.into())
     }
+
+    /// What failed, without the `job store:` of its display.
+    pub fn why(&self) -> &str {
+        &self.0
+    }
 }
 
 fn err<E: std::fmt::Display>(e: E) -> StoreError {

@@ -55,7 +55,7 @@ pub enum JobError {
 
 impl From<crate::store::StoreError> for JobError {
     fn from(e: crate::store::StoreError) -> Self {
-        JobError::Store(e.to_string())
+        JobError::Store(e.why().to_string())
     }
 }
 

@@ -101,6 +101,29 @@ pub struct CompareArgs {
     token_file: Option<PathBuf>,
 }
 
+/// The planning service of `--server`, with the token of `--token-file`.
+fn remote(
+    server: Option<&str>,
+    token_file: Option<&std::path::Path>,
+) -> Result<Option<hdnf_lab::remote::Remote>, CliError> {
+    let Some(url) = server else { return Ok(None) };
+    let token = match token_file {
+        Some(p) => Some(
+            std::fs::read_to_string(p)
+                .map_err(|e| CliError::Input(format!("--token-file: {}: {e}", p.display())))?
+                .lines()
+                .next()
+                .unwrap_or("")
+                .trim()
+                .to_string(),
+        ),
+        None => None,
+    };
+    hdnf_lab::remote::Remote::new(url, token)
+        .map(Some)
+        .map_err(|e| CliError::Input(format!("--server: {e}")))
+}
+
 pub fn compare(a: CompareArgs) -> Result<(), CliError> {
     let options = plan::PlanOptions {
         max_replans: a.max_replans,
@@ -108,29 +131,7 @@ pub fn compare(a: CompareArgs) -> Result<(), CliError> {
         ..Default::default()
     };
     options.validate().map_err(|e| flag_error(&e))?;
-    let server = match &a.server {
-        Some(url) => {
-            let token = match &a.token_file {
-                Some(p) => Some(
-                    std::fs::read_to_string(p)
-                        .map_err(|e| {
-                            CliError::Input(format!("--token-file: {}: {e}", p.display()))
-                        })?
-                        .lines()
-                        .next()
-                        .unwrap_or("")
-                        .trim()
-                        .to_string(),
-                ),
-                None => None,
-            };
-            Some(
-                hdnf_lab::remote::Remote::new(url, token)
-                    .map_err(|e| CliError::Input(format!("--server: {e}")))?,
-            )
-        }
-        None => None,
-    };
+    let server = remote(a.server.as_deref(), a.token_file.as_deref())?;
     for d in &a.deployers {
         if server.is_some() {
             if d.ends_with(".onnx") {
@@ -205,9 +206,17 @@ pub struct ExperimentArgs {
     /// Energy model of every scenario (SPEC §6): `carried_payload` or `paper_linear`.
     #[arg(long, default_value = "carried_payload")]
     energy_model: EnergyModel,
+    /// Run the plans as jobs of this planning service (`http://host:port`, `hdnf serve`)
+    /// instead of here: the same CSVs and figures, the work spread over its replicas.
+    #[arg(long)]
+    server: Option<String>,
+    /// The service's bearer token, from the first line of this file.
+    #[arg(long, requires = "server")]
+    token_file: Option<PathBuf>,
 }
 
 pub fn experiment(a: ExperimentArgs) -> Result<(), CliError> {
+    let server = remote(a.server.as_deref(), a.token_file.as_deref())?;
     let models = experiment::Models {
         interference: a.interference,
         energy: a.energy_model,
@@ -232,6 +241,7 @@ pub fn experiment(a: ExperimentArgs) -> Result<(), CliError> {
         threads: threads(a.threads)?,
         quiet: a.quiet,
         models,
+        server,
     };
     experiment::run(&req, &|line| eprintln!("{line}"))?;
     Ok(())

@@ -81,3 +81,55 @@ fn a_sweep_on_a_service_gives_the_local_csv() {
     assert!(e.contains("exit Some(2)") && e.contains("--server"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `hdnf experiment --server`: an experiment's plans run as jobs of the service, and its CSVs
+/// are the local run's, byte for byte.
+#[test]
+fn an_experiment_on_a_service_gives_the_local_csvs() {
+    let dir = std::env::temp_dir().join(format!("hdnf-remote-exp-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let run = |out: &str, extra: &[&str]| {
+        let o = Command::new(env!("CARGO_BIN_EXE_hdnf"))
+            .args([
+                "experiment",
+                "sinr-phases",
+                "--seeds",
+                "0",
+                "--quiet",
+                "--out",
+            ])
+            .arg(dir.join(out))
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let mut csvs: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir.join(out))
+            .unwrap()
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "csv"))
+            .map(|p| {
+                let name = p.file_name().unwrap().to_string_lossy().into_owned();
+                (name, std::fs::read(&p).unwrap())
+            })
+            .collect();
+        csvs.sort();
+        csvs
+    };
+    let local = run("local", &[]);
+    assert!(!local.is_empty(), "the experiment wrote CSVs");
+    let port = free_port();
+    let _server = serve(port, &dir, &[]);
+    let remote = run("remote", &["--server", &format!("http://127.0.0.1:{port}")]);
+    assert_eq!(
+        remote.iter().map(|(n, _)| n).collect::<Vec<_>>(),
+        local.iter().map(|(n, _)| n).collect::<Vec<_>>()
+    );
+    for ((name, a), (_, b)) in local.iter().zip(&remote) {
+        assert!(
+            a == b,
+            "{name} differs between the local and the service's run"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

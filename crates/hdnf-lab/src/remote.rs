@@ -12,6 +12,7 @@ use serde_json::{Value, json};
 const PLAN_TIMEOUT_S: u64 = 600;
 
 /// A planning service.
+#[derive(Clone)]
 pub struct Remote {
     base: String,
     token: Option<String>,

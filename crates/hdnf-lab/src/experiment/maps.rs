@@ -53,8 +53,8 @@ fn map_runs(ctx: &Ctx<'_>, label: &str, with_slice: bool) -> Result<(u64, Vec<Ma
             });
             ctx.models.apply(&mut s);
             s.radio.c2_end_to_end = end_to_end;
-            let result =
-                plan_with(&s, scheme).map_err(|e| format!("{area_m} m seed {seed}: {e}"))?;
+            let result = plan_with(ctx.req, &s, scheme)
+                .map_err(|e| format!("{area_m} m seed {seed}: {e}"))?;
             let slice_db = if with_slice {
                 let ch = hdnf_core::channel::Channel::new(&s);
                 let sources = hdnf_core::backhaul::c2_sources(&s, &ch, &result.deployment.bs);

@@ -159,6 +159,9 @@ pub struct Request {
     pub threads: usize,
     pub quiet: bool,
     pub models: Models,
+    /// Run the plans as jobs of this planning service instead of here (`hdnf experiment
+    /// --server`): the same results, the work spread over its replicas.
+    pub server: Option<crate::remote::Remote>,
 }
 
 /// Every run of `scaling` under one model combination, with its C2 model.
@@ -284,11 +287,17 @@ fn parallel<J: Sync, R: Send>(
         .map_err(LabError::Plan)
 }
 
-/// Plans `s` with the deployer `name`.
+/// Plans `s` with the deployer `name`: here, or on the request's planning service.
 fn plan_with(
+    req: &Request,
     s: &hdnf_core::scenario::Scenario,
     name: &str,
 ) -> Result<hdnf_core::plan::PlanResult, String> {
+    if let Some(remote) = &req.server {
+        return remote
+            .plan(s, name, &PlanOptions::default())
+            .map_err(|e| format!("{name}: {e}"));
+    }
     let d = compare::by_name(name)?;
     hdnf_core::plan::plan(s, d.as_ref(), &PlanOptions::default(), &mut |_| true)
         .map_err(|e| format!("{name}: {e}"))

@@ -34,7 +34,7 @@ pub(super) fn sinr_phases(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
             seed,
         });
         ctx.models.apply(&mut s);
-        let r = plan_with(&s, scheme).map_err(|e| format!("{area} m seed {seed}: {e}"))?;
+        let r = plan_with(ctx.req, &s, scheme).map_err(|e| format!("{area} m seed {seed}: {e}"))?;
         let ev = hdnf_core::coverage::evaluate(&s, &r.deployment.bs);
         let mut p = [[0.0; THRESHOLDS_DB.len()]; 3];
         for (k, xs) in [
@@ -177,7 +177,8 @@ pub(super) fn weights(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
         });
         s.weights.phase = w;
         ctx.models.apply(&mut s);
-        let r = plan_with(&s, deployer).map_err(|e| format!("weights {w:?} seed {seed}: {e}"))?;
+        let r = plan_with(ctx.req, &s, deployer)
+            .map_err(|e| format!("weights {w:?} seed {seed}: {e}"))?;
         Ok((r.metrics.c_syn, r.metrics.success_rate, r.metrics.bs_count))
     })?;
     let results: Vec<([f64; 3], u64, f64, f64, usize)> = jobs

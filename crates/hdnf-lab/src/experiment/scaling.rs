@@ -46,7 +46,7 @@ pub(super) fn scaling_rows(ctx: &Ctx<'_>) -> Result<ScalingRuns, LabError> {
             options: PlanOptions::default(),
             c2_end_to_end: end_to_end,
             energy_model: ctx.models.energy,
-            server: None,
+            server: req.server.clone(),
         };
         let rows = compare::run(&grid, &compare::by_name, &|| bar.inc(1))?;
         all.extend(rows.into_iter().map(|r| (model, r)));

@@ -11,8 +11,8 @@ use tokio::sync::broadcast;
 
 use super::run::{Outcome, execute};
 use super::{
-    ACCEPTED, Backend, Core, JobError, MAX_ATTEMPTS, Subscription, lock, now_s, terminal_event,
-    view_of,
+    ACCEPTED, Backend, Core, JobError, MAX_ATTEMPTS, Subscription, lock, now_s, poison_reason,
+    terminal_event, view_of,
 };
 use crate::model::{JobEvent, JobLinks, JobView, PlanRequest};
 use crate::store::{JobRecord, JobStatus, Store};
@@ -284,13 +284,6 @@ impl LocalJobs {
             self.prune_expired();
         }
     }
-}
-
-/// Why a job that was running at each of its starts fails for good.
-pub(crate) fn poison_reason(attempts: u32) -> String {
-    format!(
-        "the service stopped unexpectedly during each of this job's {attempts} runs; it is not run again"
-    )
 }
 
 impl Backend for LocalJobs {

@@ -95,6 +95,13 @@ impl Default for Config {
 /// loop.
 pub const MAX_ATTEMPTS: u32 = 3;
 
+/// Why a job whose [`MAX_ATTEMPTS`] runs all ended with their process fails for good.
+pub(crate) fn poison_reason(attempts: u32) -> String {
+    format!(
+        "the service stopped unexpectedly during each of this job's {attempts} runs; it is not run again"
+    )
+}
+
 /// The most jobs on one page of [`Jobs::list`].
 pub const MAX_LIST: usize = 200;
 

@@ -11,10 +11,10 @@ use std::time::{Duration, Instant};
 
 use tokio::sync::broadcast;
 
-use super::local::poison_reason;
 use super::run::{Outcome, execute};
 use super::{
-    Backend, Core, JobError, MAX_ATTEMPTS, Subscription, lock, now_s, terminal_event, view_of,
+    Backend, Core, JobError, MAX_ATTEMPTS, Subscription, lock, now_s, poison_reason,
+    terminal_event, view_of,
 };
 use crate::model::{JobEvent, JobLinks, JobView, PlanRequest};
 use crate::pg::{Admitted, Cancelled, PgStore, off_runtime};

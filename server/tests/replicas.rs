@@ -135,6 +135,19 @@ impl Replica {
     }
 
     /// Whether the process has exited by itself.
+    /// The name this start of the replica gives its leases (its log's last `replica=`).
+    fn replica_name(&self) -> String {
+        let log = std::fs::read_to_string(&self.log).unwrap_or_default();
+        let at = log
+            .rfind("replica=")
+            .expect("the replica logs its name at start");
+        log[at + "replica=".len()..]
+            .split(|c: char| c.is_whitespace())
+            .next()
+            .unwrap_or_default()
+            .to_string()
+    }
+
     fn died(&mut self) -> bool {
         match self.child.as_mut().map(|c| c.try_wait()) {
             Some(Ok(Some(_))) => {
@@ -364,42 +377,63 @@ fn replicas_share_the_work_survive_a_kill_and_stop_a_poison_job() {
     drop((a, b, bench));
 
     // 2 000 jobs over 200 connections; replica A killed with SIGKILL a third of the way in,
-    // then restarted.
+    // then restarted. A kill that lands between two runs (a plan takes about 10 ms, its claim
+    // and its commit a few) interrupts nothing: the store says so, and A is killed again, a
+    // hundred jobs later, until one kill has cut a run short.
     let (store, store_url) = schema(&url, "scale");
     let a = Arc::new(Mutex::new(Replica::new(&store_url, &dir, "a", &args)));
     let mut b = Replica::new(&store_url, &dir, "b", &args);
     a.lock().unwrap().start();
     b.start();
     let bases = [a.lock().unwrap().base(), b.base()];
-    let killed_at = Mutex::new(None);
+    let (kills, interrupted) = (AtomicUsize::new(0), AtomicUsize::new(0));
     let (jobs, wall) = std::thread::scope(|s| {
         let (tx, rx) = std::sync::mpsc::channel::<()>();
-        let a2 = a.clone();
-        let killed_at = &killed_at;
+        let (a2, store, kills, interrupted) = (a.clone(), &store, &kills, &interrupted);
         s.spawn(move || {
-            if rx.recv().is_ok() {
+            while rx.recv().is_ok() {
+                if interrupted.load(Ordering::SeqCst) > 0 {
+                    continue;
+                }
+                let name = a2.lock().unwrap().replica_name();
                 a2.lock().unwrap().kill9();
-                *killed_at.lock().unwrap() = Some(Instant::now());
+                kills.fetch_add(1, Ordering::SeqCst);
+                // Nothing of A commits after the kill: a run of A still open was cut short.
+                let open = store
+                    .runs()
+                    .unwrap()
+                    .iter()
+                    .filter(|r| r.2.starts_with(&format!("{name}/")) && r.5.is_none())
+                    .count();
+                interrupted.fetch_add(open, Ordering::SeqCst);
                 std::thread::sleep(Duration::from_secs(2));
                 a2.lock().unwrap().start();
             }
         });
-        let tx = Mutex::new(Some(tx));
+        let tx = Mutex::new(tx);
         load(&bases, 2000, 200, &|over| {
-            if over == 700
-                && let Some(tx) = tx.lock().unwrap().take()
-            {
-                let _ = tx.send(());
+            if (700..=1500).contains(&over) && over % 100 == 0 {
+                let _ = tx.lock().unwrap().send(());
             }
         })
     });
-    assert!(killed_at.lock().unwrap().is_some(), "replica A was killed");
-    assert_eq!(a.lock().unwrap().starts, 2, "replica A was restarted");
+    let kills = kills.into_inner();
+    assert!(kills >= 1, "replica A was killed");
+    assert!(
+        interrupted.into_inner() >= 1,
+        "none of {kills} kills cut a run short"
+    );
+    assert_eq!(
+        a.lock().unwrap().starts,
+        kills + 1,
+        "replica A was restarted"
+    );
     assert_eq!(jobs.len(), 2000);
     let (tp, p50, p99) = figures(&bases[1], &jobs);
     eprintln!(
         "replicas: 2000 jobs over 200 connections, two replicas, one killed (SIGKILL) and \
-         restarted: {:.1} s, {tp:.1} jobs/s, latency p50 {p50:.2} s, p99 {p99:.2} s",
+         restarted (kills: {kills}; the last cut a run short): {:.1} s, {tp:.1} jobs/s, latency \
+         p50 {p50:.2} s, p99 {p99:.2} s",
         wall.as_secs_f64()
     );
 
@@ -445,8 +479,8 @@ fn replicas_share_the_work_survive_a_kill_and_stop_a_poison_job() {
     );
     let lost_answers = stored.len() - jobs.len();
     assert!(
-        lost_answers <= 5,
-        "{lost_answers} jobs the clients never heard of"
+        lost_answers <= 5 * kills,
+        "{lost_answers} jobs the clients never heard of, over {kills} kills"
     );
     // The runs: one that ended `done` per job, the others ended by the kill (their lease ran
     // out); each run started after the one before it had ended or lost its lease.

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# Fuzzes the running API from its own OpenAPI document with schemathesis's default checks (no
-# 5xx; every response conforms to its documented status, content type and schema; requests
-# that violate the schema are refused), the stateful phase following the document's links,
-# except `positive_data_acceptance`: the schema states the fixed lengths and the limits of the
-# arrays, seeds and ids, but not the range of every number nor the rules across fields (a
-# depot inside the area, `a ≤ b` in a window), so a schema-valid scenario may still get its
-# 422 with a pointer. Starts `hdnf serve` on a free loopback port with a fresh store and a
-# bearer token (every request brings it, as a deployment's clients do), and stops it
-# afterwards. The SSE route is excluded (an endless stream).
+# Fuzzes the running API from its own OpenAPI document with every default check of
+# schemathesis: no 5xx; every response conforms to its documented status, content type and
+# schema; requests that violate the schema are refused (`negative_data_rejection`), and those
+# that follow it are accepted (`positive_data_acceptance`); the stateful phase follows the
+# document's links. The document states every rule on one field (scenario/bounds.rs); the
+# rules across fields (a depot inside the area, `a <= b`, ...) are repaired in positive cases by
+# scripts/schemathesis_hooks.py. Then scripts/schemathesis_routes.py shows, from the access log,
+# that the stateful phase reached every job route with a job it created. Starts `hdnf serve` on
+# a free loopback port with a fresh store and a bearer token (every request brings it, as a
+# deployment's clients do), and stops it afterwards. The SSE route is excluded (an endless
+# stream). HDNF_SCHEMATHESIS_EXAMPLES sets `--max-examples` (default 100).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 hdnf="${1:?usage: scripts/schemathesis.sh PATH/TO/hdnf}"
@@ -16,7 +18,7 @@ port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); p
 data=$(mktemp -d)
 token=$(python3 -c 'import secrets; print(secrets.token_hex(24))')
 echo "$token" > "$data/token"
-"$hdnf" serve --addr "127.0.0.1:$port" --data "$data" --workers 2 --max-queue 16 \
+RUST_LOG=info,tower_http=debug "$hdnf" serve --addr "127.0.0.1:$port" --data "$data" --workers 2 --max-queue 16 \
   --auth-token-file "$data/token" >"$data/serve.log" 2>&1 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true; wait $pid 2>/dev/null || true; rm -rf "$data"' EXIT
@@ -24,10 +26,14 @@ for _ in $(seq 1 100); do
   curl -fs "http://127.0.0.1:$port/healthz" >/dev/null 2>&1 && break
   sleep 0.1
 done
-"$bin/schemathesis" run "http://127.0.0.1:$port/api/v1/openapi.json" \
+PYTHONPATH="$PWD/scripts${PYTHONPATH:+:$PYTHONPATH}" SCHEMATHESIS_HOOKS=schemathesis_hooks \
+  "$bin/schemathesis" run "http://127.0.0.1:$port/api/v1/openapi.json" \
   --header "Authorization: Bearer $token" \
-  --exclude-checks positive_data_acceptance \
-  --exclude-path '/api/v1/jobs/{id}/events' --max-examples 30 --workers 2 --seed 1
+  --exclude-path '/api/v1/jobs/{id}/events' --max-examples "${HDNF_SCHEMATHESIS_EXAMPLES:-100}" \
+  --workers 2 --seed 1
+# The stateful phase reaches every job route with a job it created: each answered 2xx at least
+# once (from the access log of the served requests).
+python3 scripts/schemathesis_routes.py "$data/serve.log"
 if grep -q "panicked" "$data/serve.log"; then
   echo "schemathesis.sh: the server panicked:" >&2
   grep -A3 panicked "$data/serve.log" >&2

@@ -25,3 +25,4 @@ pub mod replan;
 pub mod route;
 pub mod scenario;
 pub mod sim;
+pub mod whole;

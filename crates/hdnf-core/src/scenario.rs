@@ -18,6 +18,7 @@
 
 use serde::{Deserialize, Serialize};
 
+pub mod bounds;
 #[cfg(feature = "openapi")]
 mod schema;
 mod validate;
@@ -98,6 +99,7 @@ pub struct Scenario {
     /// Seed for every randomised step of the pipeline.
     #[serde(default)]
     #[cfg_attr(feature = "openapi", schema(maximum = 9_223_372_036_854_775_807_u64))]
+    #[serde(deserialize_with = "crate::whole::u64")]
     pub seed: u64,
     /// Where the local frame sits on the Earth (SPEC §2): x east, y north, z up from this
     /// point. Without it, positions are metres only.
@@ -139,11 +141,9 @@ pub struct NoFlyZone {
     pub polygon_deg: Option<Vec<[f64; 2]>>,
     /// Bottom of the closed airspace, m above the ground.
     #[serde(default)]
-    #[cfg_attr(feature = "openapi", schema(minimum = 0.0, maximum = 2000.0))]
     pub floor_m: f64,
     /// Top of the closed airspace, m above the ground (default: 2000 m, above any lattice).
     #[serde(default = "default_ceiling_m")]
-    #[cfg_attr(feature = "openapi", schema(minimum = 0.0, maximum = 2000.0))]
     pub ceiling_m: f64,
 }
 
@@ -192,14 +192,11 @@ fn outline_m(
 #[serde(deny_unknown_fields)]
 pub struct GeoOrigin {
     /// Latitude, degrees north.
-    #[cfg_attr(feature = "openapi", schema(minimum = -90.0, maximum = 90.0))]
     pub lat_deg: f64,
     /// Longitude, degrees east.
-    #[cfg_attr(feature = "openapi", schema(minimum = -180.0, maximum = 180.0))]
     pub lon_deg: f64,
     /// Height of `z = 0` above the WGS 84 ellipsoid, m.
     #[serde(default)]
-    #[cfg_attr(feature = "openapi", schema(minimum = -500.0, maximum = 9000.0))]
     pub alt_m: f64,
 }
 
@@ -210,6 +207,7 @@ pub struct GeoOrigin {
 pub struct Task {
     /// Unique id.
     #[cfg_attr(feature = "openapi", schema(maximum = 9_223_372_036_854_775_807_u64))]
+    #[serde(deserialize_with = "crate::whole::u64")]
     pub id: u64,
     /// Ground position `[x, y]`, m; or give `pos_deg`.
     #[serde(default = "unset2")]
@@ -261,6 +259,7 @@ crate::names::named_enum!(Interference { Orthogonal => "orthogonal", CoChannel =
 #[serde(default, deny_unknown_fields)]
 pub struct Fleet {
     /// Number of delivery UAVs.
+    #[serde(deserialize_with = "crate::whole::usize")]
     pub uavs: usize,
     /// Flight speed, m/s.
     pub speed_mps: f64,
@@ -302,6 +301,7 @@ impl Default for Fleet {
 #[serde(default, deny_unknown_fields)]
 pub struct Ecsn {
     /// Most UAV-BSs a deployer may place.
+    #[serde(deserialize_with = "crate::whole::usize")]
     pub max_bs: usize,
     /// `[h_min, h_max]`, m.
     #[cfg_attr(feature = "openapi", schema(schema_with = schema::alt_schema))]
@@ -378,10 +378,13 @@ pub struct Sampling {
     /// Vertical sampling interval Δh, also the lattice layer spacing, m.
     pub dh_m: f64,
     /// Number of vertical sampling intervals M_v.
+    #[serde(deserialize_with = "crate::whole::usize")]
     pub mv: usize,
     /// Corridor sampling intervals I_t.
+    #[serde(deserialize_with = "crate::whole::usize")]
     pub corridor_density: usize,
     /// Horizontal resolution K of the K×K grid.
+    #[serde(deserialize_with = "crate::whole::usize")]
     pub grid_k: usize,
 }
 
@@ -566,14 +569,9 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Input
     }
 }
 
-/// `[lo, hi]` as a message writes it: `(0, …` for a bound of "above zero"
-/// ([`f64::MIN_POSITIVE`]) and `…, ∞]` for no upper bound.
+/// `[lo, hi]` as a message writes it, `…, ∞]` for no upper bound.
 fn interval(lo: f64, hi: f64) -> String {
-    let lo = if lo == f64::MIN_POSITIVE {
-        "(0".to_string()
-    } else {
-        format!("[{lo}")
-    };
+    let lo = format!("[{lo}");
     let hi = if hi == f64::MAX {
         "∞]".to_string()
     } else {

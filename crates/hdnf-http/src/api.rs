@@ -437,15 +437,14 @@ pub(crate) async fn recording(
     responses(
         (status = 200, description = "A GeoJSON FeatureCollection", content_type = "application/geo+json", body = Object),
         (status = 404, body = Problem, content_type = "application/problem+json"),
-        (status = 409, description = "Not done (yet)", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "The job's scenario has no geo_origin", body = Problem, content_type = "application/problem+json"),
+        (status = 409, description = "Not done (yet), or the job's scenario has no geo_origin (so no positions in degrees)", body = Problem, content_type = "application/problem+json"),
     ))]
 pub(crate) async fn plan_geojson(
     State(st): State<AppState>,
     Path(id): Path<String>,
 ) -> Result<Response, ApiError> {
     let text = georeferenced(&st, id, |s, r| {
-        let fc = hdnf_geo::plan_geojson(s, r).map_err(no_origin)?;
+        let fc = hdnf_geo::plan_geojson(s, r).map_err(|e| no_origin("plan.geojson", e))?;
         serde_json::to_string(&fc).map_err(|e| ApiError::Internal(format!("GeoJSON: {e}")))
     })
     .await?;
@@ -459,8 +458,7 @@ pub(crate) async fn plan_geojson(
     responses(
         (status = 200, description = "The missions by file name", content_type = "application/json", body = Object),
         (status = 404, body = Problem, content_type = "application/problem+json"),
-        (status = 409, description = "Not done (yet)", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "The job's scenario has no geo_origin", body = Problem, content_type = "application/problem+json"),
+        (status = 409, description = "Not done (yet), or the job's scenario has no geo_origin (so no positions in degrees)", body = Problem, content_type = "application/problem+json"),
     ))]
 pub(crate) async fn missions(
     State(st): State<AppState>,
@@ -468,7 +466,7 @@ pub(crate) async fn missions(
 ) -> Result<Response, ApiError> {
     let text = georeferenced(&st, id, |s, r| {
         let plans: serde_json::Map<String, serde_json::Value> = hdnf_geo::qgc_plans(s, r)
-            .map_err(no_origin)?
+            .map_err(|e| no_origin("missions.json", e))?
             .into_iter()
             .collect();
         Ok(serde_json::json!({ "missions": plans }).to_string())
@@ -477,12 +475,10 @@ pub(crate) async fn missions(
     Ok(([(header::CONTENT_TYPE, "application/json")], text).into_response())
 }
 
-/// A missing `geo_origin`: a 422 at `/scenario/geo_origin`.
-fn no_origin(e: hdnf_geo::GeoError) -> ApiError {
-    ApiError::Invalid(vec![FieldProblem {
-        pointer: "/scenario/geo_origin".to_string(),
-        detail: e.to_string(),
-    }])
+/// A job whose scenario has no `geo_origin` has no `what` (a representation in degrees): a
+/// 409 that says why. The request is valid (not a 422) and the job exists (not a 404).
+fn no_origin(what: &str, e: hdnf_geo::GeoError) -> ApiError {
+    ApiError::Conflict(format!("this job has no {what}: {e}"))
 }
 
 /// `f` of a finished job's scenario and result, off the async threads.

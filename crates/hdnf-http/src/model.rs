@@ -32,6 +32,7 @@ pub struct PlanRequestOptions {
     /// Battery share Stage One keeps in reserve, in [0, 0.9].
     pub energy_reserve: f64,
     /// Most Stage One re-plans, in [0, 8].
+    #[serde(deserialize_with = "hdnf_core::whole::usize")]
     pub max_replans: usize,
     /// The pruning rule after deployment (SPEC §9): `end_to_end` (default) or `paper`.
     pub prune: PruneRule,

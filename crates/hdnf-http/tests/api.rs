@@ -591,23 +591,19 @@ async fn jobs_lifecycle_events_result_and_errors() {
         "application/octet-stream"
     );
     assert!(b.starts_with(&hdnf_rrd::RRD_MAGIC), "an .rrd file");
-    // No geo_origin: the GeoJSON names the field.
-    let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{id}/plan.geojson")).await;
-    check_problem(
-        s,
-        &h,
-        &b,
-        StatusCode::UNPROCESSABLE_ENTITY,
-        &["/scenario/geo_origin"],
-    );
-    let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{id}/missions.json")).await;
-    check_problem(
-        s,
-        &h,
-        &b,
-        StatusCode::UNPROCESSABLE_ENTITY,
-        &["/scenario/geo_origin"],
-    );
+    // No geo_origin: no representation in degrees, a 409 that names the field.
+    for what in ["plan.geojson", "missions.json"] {
+        let (s, h, b) = get(&f.app, &format!("/api/v1/jobs/{id}/{what}")).await;
+        check_problem(s, &h, &b, StatusCode::CONFLICT, &[]);
+        let detail = json_of(&b)["detail"]
+            .as_str()
+            .unwrap_or_default()
+            .to_string();
+        assert!(
+            detail.contains(what) && detail.contains("geo_origin"),
+            "{detail}"
+        );
+    }
 
     // Unknown jobs.
     for uri in [

@@ -112,7 +112,9 @@ pub(super) fn positions_schema() -> utoipa::openapi::schema::Array {
     use utoipa::openapi::schema::{ArrayBuilder, KnownFormat, ObjectBuilder, SchemaFormat, Type};
     let number = ObjectBuilder::new()
         .schema_type(Type::Number)
-        .format(Some(SchemaFormat::KnownFormat(KnownFormat::Double)));
+        .format(Some(SchemaFormat::KnownFormat(KnownFormat::Double)))
+        .minimum(Some(0.0))
+        .maximum(Some(limits::MAX_AREA_M));
     let position = ArrayBuilder::new()
         .items(number)
         .min_items(Some(3))
@@ -120,6 +122,9 @@ pub(super) fn positions_schema() -> utoipa::openapi::schema::Array {
     ArrayBuilder::new()
         .items(position)
         .max_items(Some(limits::MAX_BS))
-        .description(Some("Station positions `[x, y, h]`, m."))
+        .description(Some(format!(
+            "Station positions `[x, y, h]`, m: inside the area, `h` at most {} m.",
+            limits::MAX_ALT_M
+        )))
         .build()
 }

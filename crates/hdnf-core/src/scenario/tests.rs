@@ -121,10 +121,7 @@ fn defaults_round_trip() {
 #[test]
 fn bounds_read_as_intervals_and_a_long_window_is_a_value_error() {
     let e = Scenario::from_json(r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "tasks": [{"id": 0, "pos_m": [1, 2], "payload_kg": 0, "window_s": [0, 100]}]}"#).unwrap_err();
-    assert_eq!(
-        e.errors[0].message,
-        "0 is outside (0, 1.7976931348623157e308]".replace("1.7976931348623157e308]", "∞]")
-    );
+    assert_eq!(e.errors[0].message, "0 is outside (0, 1000000]");
     let e = Scenario::from_json(r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "tasks": [{"id": 0, "pos_m": [1, 2], "payload_kg": 1, "window_s": [0, 1, 2, 3, 4, 5, 6]}]}"#).unwrap_err();
     assert!(
         !e.syntax,
@@ -138,4 +135,19 @@ fn bounds_read_as_intervals_and_a_long_window_is_a_value_error() {
     let e = Scenario::from_json(r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "tasks": [{"id": 9223372036854775808, "pos_m": [1, 2], "payload_kg": 1, "window_s": [0, 100]}], "seed": 18446744073709551615}"#).unwrap_err();
     let paths: Vec<&str> = e.errors.iter().map(|f| f.path.as_str()).collect();
     assert_eq!(paths, ["seed", "tasks[0].id"]);
+}
+
+#[test]
+fn whole_numbers_may_be_written_as_floats_and_fractions_are_refused_by_name() {
+    let s = Scenario::from_json(r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "seed": 7.0, "sampling": {"grid_k": 40.0}, "tasks": [{"id": 3.0, "pos_m": [1, 2], "payload_kg": 1, "window_s": [0, 100]}]}"#).unwrap();
+    assert_eq!((s.seed, s.sampling.grid_k, s.tasks[0].id), (7, 40, 3));
+    let e = Scenario::from_json(r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "tasks": [{"id": 3.5, "pos_m": [1, 2], "payload_kg": 1, "window_s": [0, 100]}]}"#).unwrap_err();
+    assert_eq!(e.errors[0].pointer(), "/tasks/0/id");
+    assert!(
+        e.errors[0].message.contains("a whole number"),
+        "{}",
+        e.errors[0].message
+    );
+    let e = Scenario::from_json(r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "fleet": {"uavs": -2}, "tasks": [{"id": 1, "pos_m": [1, 2], "payload_kg": 1, "window_s": [0, 100]}]}"#).unwrap_err();
+    assert_eq!(e.errors[0].pointer(), "/fleet/uavs");
 }

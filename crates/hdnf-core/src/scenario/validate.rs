@@ -2,6 +2,7 @@
 //! deployment, each with its path.
 
 use super::*;
+use crate::scenario::bounds;
 
 impl Scenario {
     /// Checks every range and limit; returns all offending fields.
@@ -37,9 +38,9 @@ impl Scenario {
             v.err("seed", format!("at most {}", limits::MAX_INTEGER));
         }
         if let Some(o) = &self.geo_origin {
-            v.scalar("geo_origin.lat_deg", o.lat_deg, -90.0, 90.0);
-            v.scalar("geo_origin.lon_deg", o.lon_deg, -180.0, 180.0);
-            v.scalar("geo_origin.alt_m", o.alt_m, -500.0, 9000.0);
+            v.within("geo_origin.lat_deg", o.lat_deg, &bounds::GEO_ORIGIN_LAT_DEG);
+            v.within("geo_origin.lon_deg", o.lon_deg, &bounds::GEO_ORIGIN_LON_DEG);
+            v.within("geo_origin.alt_m", o.alt_m, &bounds::GEO_ORIGIN_ALT_M);
         }
         if self.tasks.len() > limits::MAX_TASKS {
             v.err(
@@ -76,7 +77,7 @@ impl Scenario {
                     format!("task lies outside the area [0, {w}] × [0, {h}]"),
                 );
             }
-            if v.scalar(&p("payload_kg"), t.payload_kg, f64::MIN_POSITIVE, f64::MAX)
+            if v.within(&p("payload_kg"), t.payload_kg, &bounds::TASK_PAYLOAD_KG)
                 && t.payload_kg > self.fleet.max_payload_kg
             {
                 v.err(
@@ -98,14 +99,17 @@ impl Scenario {
         }
         self.validate_airspace(&mut v);
         let f = &self.fleet;
-        v.count("fleet.uavs", f.uavs, 1, limits::MAX_UAVS);
-        v.scalar("fleet.speed_mps", f.speed_mps, 0.1, 1000.0);
-        v.scalar("fleet.cruise_alt_m", f.cruise_alt_m, 0.0, limits::MAX_ALT_M);
-        v.scalar(
+        v.count_within("fleet.uavs", f.uavs, &bounds::FLEET_UAVS);
+        v.within("fleet.speed_mps", f.speed_mps, &bounds::FLEET_SPEED_MPS);
+        v.within(
+            "fleet.cruise_alt_m",
+            f.cruise_alt_m,
+            &bounds::FLEET_CRUISE_ALT_M,
+        );
+        v.within(
             "fleet.min_flight_alt_m",
             f.min_flight_alt_m,
-            0.0,
-            limits::MAX_ALT_M,
+            &bounds::FLEET_MIN_FLIGHT_ALT_M,
         );
         if f.min_flight_alt_m > self.ecsn.alt_m[1] {
             v.err(
@@ -113,34 +117,69 @@ impl Scenario {
                 "must not exceed ecsn.alt_m[1], the top of the lattice",
             );
         }
-        v.scalar(
+        v.within(
             "fleet.max_payload_kg",
             f.max_payload_kg,
-            f64::MIN_POSITIVE,
-            1e6,
+            &bounds::FLEET_MAX_PAYLOAD_KG,
         );
-        v.scalar("fleet.battery_kj", f.battery_kj, f64::MIN_POSITIVE, 1e9);
-        v.scalar("fleet.energy_j_per_m_kg", f.energy_j_per_m_kg, 0.0, 1e9);
-        v.scalar("fleet.service_s", f.service_s, 0.0, limits::MAX_TIME_S);
+        v.within("fleet.battery_kj", f.battery_kj, &bounds::FLEET_BATTERY_KJ);
+        v.within(
+            "fleet.energy_j_per_m_kg",
+            f.energy_j_per_m_kg,
+            &bounds::FLEET_ENERGY_J_PER_M_KG,
+        );
+        v.within("fleet.service_s", f.service_s, &bounds::FLEET_SERVICE_S);
         let e = &self.ecsn;
-        v.count("ecsn.max_bs", e.max_bs, 0, limits::MAX_BS);
+        v.count_within("ecsn.max_bs", e.max_bs, &bounds::ECSN_MAX_BS);
         if v.range("ecsn.alt_m", &e.alt_m, 0.0, limits::MAX_ALT_M) && e.alt_m[0] > e.alt_m[1] {
             v.err("ecsn.alt_m", "h_min must not exceed h_max");
         }
-        v.scalar("ecsn.tx_power_dbm", e.tx_power_dbm, -50.0, 60.0);
+        v.within(
+            "ecsn.tx_power_dbm",
+            e.tx_power_dbm,
+            &bounds::ECSN_TX_POWER_DBM,
+        );
         let r = &self.radio;
-        v.scalar("radio.carrier_ghz", r.carrier_ghz, 0.01, 300.0);
-        v.scalar("radio.noise_dbm_per_hz", r.noise_dbm_per_hz, -250.0, 0.0);
-        v.scalar("radio.bandwidth_mhz", r.bandwidth_mhz, 1e-6, 1e5);
-        v.scalar("radio.ctrl_sinr_db", r.ctrl_sinr_db, -100.0, 100.0);
-        v.scalar("radio.backhaul_sinr_db", r.backhaul_sinr_db, -100.0, 100.0);
-        v.scalar("radio.c_max_bps_per_hz", r.c_max_bps_per_hz, 1e-6, 1e3);
-        v.scalar("radio.eta_los_db", r.eta_los_db, 0.0, 200.0);
-        v.scalar("radio.eta_nlos_db", r.eta_nlos_db, 0.0, 200.0);
-        v.scalar("radio.env_alpha", r.env_alpha, 0.0, 100.0);
-        v.scalar("radio.env_beta", r.env_beta, 0.0, 100.0);
+        v.within(
+            "radio.carrier_ghz",
+            r.carrier_ghz,
+            &bounds::RADIO_CARRIER_GHZ,
+        );
+        v.within(
+            "radio.noise_dbm_per_hz",
+            r.noise_dbm_per_hz,
+            &bounds::RADIO_NOISE_DBM_PER_HZ,
+        );
+        v.within(
+            "radio.bandwidth_mhz",
+            r.bandwidth_mhz,
+            &bounds::RADIO_BANDWIDTH_MHZ,
+        );
+        v.within(
+            "radio.ctrl_sinr_db",
+            r.ctrl_sinr_db,
+            &bounds::RADIO_CTRL_SINR_DB,
+        );
+        v.within(
+            "radio.backhaul_sinr_db",
+            r.backhaul_sinr_db,
+            &bounds::RADIO_BACKHAUL_SINR_DB,
+        );
+        v.within(
+            "radio.c_max_bps_per_hz",
+            r.c_max_bps_per_hz,
+            &bounds::RADIO_C_MAX_BPS_PER_HZ,
+        );
+        v.within("radio.eta_los_db", r.eta_los_db, &bounds::RADIO_ETA_LOS_DB);
+        v.within(
+            "radio.eta_nlos_db",
+            r.eta_nlos_db,
+            &bounds::RADIO_ETA_NLOS_DB,
+        );
+        v.within("radio.env_alpha", r.env_alpha, &bounds::RADIO_ENV_ALPHA);
+        v.within("radio.env_beta", r.env_beta, &bounds::RADIO_ENV_BETA);
         let s = &self.sampling;
-        if v.scalar("sampling.dh_m", s.dh_m, 0.1, 1000.0) {
+        if v.within("sampling.dh_m", s.dh_m, &bounds::SAMPLING_DH_M) {
             let layers = (e.alt_m[1] / s.dh_m).floor() + 1.0;
             if layers > limits::MAX_LAYERS as f64 {
                 v.err(
@@ -150,12 +189,7 @@ impl Scenario {
                         limits::MAX_LAYERS
                     ),
                 );
-            } else if v.count(
-                "sampling.grid_k",
-                s.grid_k,
-                limits::MIN_GRID_K,
-                limits::MAX_GRID_K,
-            ) {
+            } else if v.count_within("sampling.grid_k", s.grid_k, &bounds::SAMPLING_GRID_K) {
                 let nodes = s.grid_k * s.grid_k * layers as usize;
                 if nodes > limits::MAX_LATTICE_NODES {
                     v.err(
@@ -178,26 +212,45 @@ impl Scenario {
                 );
             }
         }
-        v.count("sampling.mv", s.mv, 0, limits::MAX_MV);
-        v.count(
+        v.count_within("sampling.mv", s.mv, &bounds::SAMPLING_MV);
+        v.count_within(
             "sampling.corridor_density",
             s.corridor_density,
-            1,
-            limits::MAX_CORRIDOR_DENSITY,
+            &bounds::SAMPLING_CORRIDOR_DENSITY,
         );
         let wt = &self.weights;
-        if v.range("weights.phase", &wt.phase, 0.0, 1.0)
+        if v.all_within("weights.phase", &wt.phase, &bounds::WEIGHTS_PHASE)
             && ((wt.phase.iter().sum::<f64>()) - 1.0).abs() > 1e-6
         {
             v.err("weights.phase", "ω_t + ω_v + ω_c must equal 1");
         }
-        v.range("weights.coverage_reward", &wt.coverage_reward, 0.0, 1e6);
-        v.scalar("weights.lambda_req", wt.lambda_req, 1e-9, 1e6);
-        v.scalar("weights.omega_e", wt.omega_e, 0.0, 1e6);
-        v.scalar("weights.omega_wait", wt.omega_wait, 0.0, 1e6);
-        v.scalar("weights.omega_d", wt.omega_d, 0.0, 1e6);
-        v.scalar("weights.lambda_out", wt.lambda_out, 0.0, 1e12);
-        v.scalar("weights.prune_epsilon", wt.prune_epsilon, 0.0, 1.0);
+        v.all_within(
+            "weights.coverage_reward",
+            &wt.coverage_reward,
+            &bounds::WEIGHTS_COVERAGE_REWARD,
+        );
+        v.within(
+            "weights.lambda_req",
+            wt.lambda_req,
+            &bounds::WEIGHTS_LAMBDA_REQ,
+        );
+        v.within("weights.omega_e", wt.omega_e, &bounds::WEIGHTS_OMEGA_E);
+        v.within(
+            "weights.omega_wait",
+            wt.omega_wait,
+            &bounds::WEIGHTS_OMEGA_WAIT,
+        );
+        v.within("weights.omega_d", wt.omega_d, &bounds::WEIGHTS_OMEGA_D);
+        v.within(
+            "weights.lambda_out",
+            wt.lambda_out,
+            &bounds::WEIGHTS_LAMBDA_OUT,
+        );
+        v.within(
+            "weights.prune_epsilon",
+            wt.prune_epsilon,
+            &bounds::WEIGHTS_PRUNE_EPSILON,
+        );
         v.finish()
     }
 
@@ -350,8 +403,8 @@ impl Scenario {
             } else if let Some(k) = ids.insert(z.id.as_str(), j) {
                 v.err(p("id"), format!("id {:?} is used by no_fly[{k}] too", z.id));
             }
-            let floor_ok = v.scalar(&p("floor_m"), z.floor_m, 0.0, limits::MAX_ALT_M);
-            let ceiling_ok = v.scalar(&p("ceiling_m"), z.ceiling_m, 0.0, limits::MAX_ALT_M);
+            let floor_ok = v.within(&p("floor_m"), z.floor_m, &bounds::NO_FLY_FLOOR_M);
+            let ceiling_ok = v.within(&p("ceiling_m"), z.ceiling_m, &bounds::NO_FLY_CEILING_M);
             if floor_ok && ceiling_ok && z.floor_m >= z.ceiling_m {
                 v.err(p("ceiling_m"), "must be above floor_m");
             }
@@ -503,9 +556,35 @@ impl Validator {
         }
         ok
     }
-    fn count(&mut self, path: &str, n: usize, lo: usize, hi: usize) -> bool {
-        if n < lo || n > hi {
-            self.err(path, format!("{n} is outside [{lo}, {hi}]"));
+    /// A number of [`bounds`]: finite and in its interval.
+    fn within(&mut self, path: &str, x: f64, b: &bounds::Bound) -> bool {
+        if !x.is_finite() {
+            self.err(path, "must be a finite number");
+            false
+        } else if !b.contains(x) {
+            self.err(path, format!("{x} is outside {}", b.interval()));
+            false
+        } else {
+            true
+        }
+    }
+    /// The items of an array field of [`bounds`].
+    fn all_within(&mut self, path: &str, xs: &[f64], b: &bounds::Bound) -> bool {
+        if xs.iter().any(|x| !x.is_finite()) {
+            self.err(path, "every component must be a finite number");
+            false
+        } else if !xs.iter().all(|&x| b.contains(x)) {
+            let within = b.interval();
+            self.err(path, format!("components must lie in {within}, got {xs:?}"));
+            false
+        } else {
+            true
+        }
+    }
+    /// A count of [`bounds`].
+    fn count_within(&mut self, path: &str, n: usize, b: &bounds::Bound) -> bool {
+        if !b.contains(n as f64) {
+            self.err(path, format!("{n} is outside {}", b.interval()));
             false
         } else {
             true

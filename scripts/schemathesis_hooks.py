@@ -182,6 +182,23 @@ def repair_feature_collection(fc):
     return {"type": "FeatureCollection", "features": features}
 
 
+def quick(s):
+    """A plan that finishes in a fraction of a second, with a geo origin in one of two cases:
+    so that the stateful phase finds its jobs done, and their GeoJSON and missions there
+    (the hard-limit tests of crates/hdnf-http/tests/api.rs plan at the input limits)."""
+    s["tasks"] = s["tasks"][:6]
+    ecsn = s.setdefault("ecsn", {})
+    ecsn["max_bs"] = min(ecsn.get("max_bs", 15), 6)
+    sampling = s.setdefault("sampling", {})
+    sampling["grid_k"] = min(sampling.get("grid_k", DEFAULT_GRID_K), 24)
+    sampling["mv"] = min(sampling.get("mv", 15), 15)
+    sampling["corridor_density"] = min(sampling.get("corridor_density", 20), 20)
+    s.setdefault("fleet", {})["uavs"] = min(s["fleet"].get("uavs", 7), 4)
+    if "geo_origin" not in s and sum(t["id"] for t in s["tasks"]) % 2 == 0:
+        s["geo_origin"] = {"lat_deg": 47.0, "lon_deg": 8.0, "alt_m": 400.0}
+    return s
+
+
 @schemathesis.hook
 def map_case(ctx, case):
     if not _positive(case) or not isinstance(case.body, dict):
@@ -192,6 +209,8 @@ def map_case(ctx, case):
         return case
     if isinstance(body.get("scenario"), dict):
         body["scenario"] = repair_scenario(body["scenario"])
+        if "deployment" not in body:
+            body["scenario"] = quick(body["scenario"])
         if isinstance(body.get("deployment"), dict):
             body["deployment"] = repair_deployment(body["deployment"], body["scenario"])
     return case

@@ -229,7 +229,9 @@ pub struct ExampleQuery {
 /// One event of a job's stream (SSE `data`, or one NDJSON line).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ToSchema)]
 pub struct JobEvent {
-    /// 0, 1, 2, … within the job.
+    /// Grows within the job, from 0: the SSE `id`. A job queued again when the service
+    /// restarted numbers its new run's events above every earlier one (far above, on the
+    /// embedded store, whose log of the run that died went with its process).
     pub seq: usize,
     /// The job.
     pub job_id: String,

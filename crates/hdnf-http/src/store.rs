@@ -22,6 +22,8 @@ const EVENTS: TableDefinition<'_, &str, &[u8]> = TableDefinition::new("events");
 const RECORDINGS: TableDefinition<'_, &str, &[u8]> = TableDefinition::new("recordings");
 /// Submission order → job id: the index that lists and retention walk.
 const BY_SEQ: TableDefinition<'_, u64, &str> = TableDefinition::new("by_seq");
+/// The store's counters by name (`opened`: how many times a process opened it).
+const META: TableDefinition<'_, &str, u64> = TableDefinition::new("meta");
 
 /// A job's lifecycle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
@@ -97,6 +99,7 @@ fn err<E: std::fmt::Display>(e: E) -> StoreError {
 /// The store.
 pub struct Store {
     db: Database,
+    opened: u64,
 }
 
 impl Store {
@@ -120,8 +123,21 @@ impl Store {
                 }
             }
         }
+        let opened = {
+            let mut meta = w.open_table(META).map_err(err)?;
+            let n = meta.get("opened").map_err(err)?.map_or(0, |v| v.value()) + 1;
+            meta.insert("opened", n).map_err(err)?;
+            n
+        };
         w.commit().map_err(err)?;
-        Ok(Store { db })
+        Ok(Store { db, opened })
+    }
+
+    /// How many times a process has opened this store, this opening included (1 for a new
+    /// store): what makes the event numbers of a job queued again at start-up ([`crate::jobs`])
+    /// greater than any that the process before gave it.
+    pub fn opened(&self) -> u64 {
+        self.opened
     }
 
     /// Writes a job record (durably).

@@ -878,6 +878,67 @@ async fn jobs_survive_a_restart() {
     jobs.shutdown(Duration::from_millis(0));
 }
 
+/// A stream that resumes with `Last-Event-ID` after the service restarted gets every event of
+/// the job's next run: the numbers of the new run lie above those of the run that was cut
+/// short (the embedded store starts the log anew, PostgreSQL keeps it).
+#[test]
+fn a_stream_resumed_across_a_restart_misses_no_event_of_the_next_run() {
+    let dir = data_dir();
+    let cfg = |workers| Config {
+        workers,
+        max_queue: 8,
+        job_timeout: Duration::from_secs(120),
+        keep_finished: None,
+        lease: Duration::from_secs(10),
+    };
+    let (id, last) = {
+        let jobs = open_jobs(&dir, cfg(1));
+        let req: hdnf_http::model::PlanRequest =
+            serde_json::from_value(json!({"scenario": big_scenario()})).unwrap();
+        let id = jobs.submit(req).unwrap().id;
+        // Stopped during its run, after Stage One: what a client had seen is its last number.
+        let t0 = Instant::now();
+        let seen = loop {
+            let evs = jobs.subscribe(&id).unwrap().past;
+            if evs.iter().any(|e| e.event == "stage_one") {
+                break evs;
+            }
+            assert!(t0.elapsed() < Duration::from_secs(60), "no stage_one");
+            std::thread::sleep(Duration::from_millis(2));
+        };
+        jobs.shutdown(Duration::ZERO);
+        let over = jobs.view(&id).unwrap().status.is_terminal();
+        assert!(
+            !over,
+            "the job finished before the stop; the test needs a longer plan"
+        );
+        (id, seen.last().unwrap().seq)
+    };
+    let jobs = open_jobs(&dir, cfg(1));
+    wait_terminal(&jobs, &id);
+    assert_eq!(
+        jobs.view(&id).unwrap().status,
+        hdnf_http::store::JobStatus::Done
+    );
+    let all = jobs.subscribe(&id).unwrap().past;
+    let resumed: Vec<&str> = all
+        .iter()
+        .filter(|e| e.seq > last)
+        .map(|e| e.event.as_str())
+        .collect();
+    // What a client resuming after `last` receives: the next run, from its Stage One to its end.
+    assert!(
+        resumed.contains(&"stage_one") && resumed.last() == Some(&"done"),
+        "after {last}: {resumed:?}"
+    );
+    assert!(
+        all.windows(2).all(|w| w[0].seq < w[1].seq),
+        "the numbers grow: {:?}",
+        all.iter().map(|e| e.seq).collect::<Vec<_>>()
+    );
+    jobs.shutdown(Duration::ZERO);
+}
+
 /// A real socket: the SSE stream and the NDJSON stream, read to `done`.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn real_socket_streams_to_done() {

@@ -26,6 +26,9 @@ const LIVE_FINISHED: usize = 256;
 /// The in-memory state of one job.
 struct Live {
     events: Mutex<Vec<Arc<JobEvent>>>,
+    /// The number of the first event: 0, or for a job queued again at start-up
+    /// [`requeued_event_base`].
+    event_base: usize,
     tx: broadcast::Sender<Arc<JobEvent>>,
     cancel: AtomicBool,
     rec: Mutex<JobRecord>,
@@ -50,6 +53,19 @@ struct Inner {
     live: Mutex<HashMap<String, Arc<Live>>>,
     abort: AtomicBool,
     workers: Mutex<Vec<std::thread::JoinHandle<()>>>,
+}
+
+/// How far apart the event numbers of two openings of the store lie: far more events than a
+/// run gives (a few per stage, one per deployment step and per UAV: a few hundred at the input
+/// limits).
+const EVENTS_PER_OPENING: usize = 1 << 20;
+
+/// The first event number of a job queued again by the `opened`-th opening of the store: above
+/// every number that an earlier opening gave (at most `(opened - 1) · EVENTS_PER_OPENING` plus
+/// one run's events), and below 2^53, which a page's JavaScript reads exactly, for 2^33
+/// openings.
+fn requeued_event_base(opened: u64) -> usize {
+    (opened as usize).saturating_mul(EVENTS_PER_OPENING)
 }
 
 /// The local backend. Cheap to clone.
@@ -97,7 +113,9 @@ impl LocalJobs {
             rec.started_at = None;
             jobs.inner.store.put_job(&rec)?;
             let id = rec.id.clone();
-            let live = jobs.new_live(rec);
+            // The log of the run that died lived in that process; this one's numbers start
+            // above any it gave, so a stream resumed with `Last-Event-ID` misses none.
+            let live = jobs.new_live_from(rec, requeued_event_base(jobs.inner.store.opened()));
             jobs.push_event(&live, ACCEPTED, serde_json::json!({"requeued": true}));
             lock(&jobs.inner.q).waiting.push_back(id);
         }
@@ -115,10 +133,16 @@ impl LocalJobs {
     }
 
     fn new_live(&self, rec: JobRecord) -> Arc<Live> {
+        self.new_live_from(rec, 0)
+    }
+
+    /// A live job whose first event is numbered `event_base`.
+    fn new_live_from(&self, rec: JobRecord, event_base: usize) -> Arc<Live> {
         let (tx, _) = broadcast::channel(1024);
         let id = rec.id.clone();
         let live = Arc::new(Live {
             events: Mutex::new(Vec::new()),
+            event_base,
             tx,
             cancel: AtomicBool::new(false),
             rec: Mutex::new(rec),
@@ -130,7 +154,7 @@ impl LocalJobs {
     fn push_event(&self, live: &Live, event: &str, data: serde_json::Value) {
         let mut events = lock(&live.events);
         let ev = Arc::new(JobEvent {
-            seq: events.len(),
+            seq: live.event_base + events.len(),
             job_id: lock(&live.rec).id.clone(),
             event: event.to_string(),
             data,

@@ -131,16 +131,23 @@ def repair_feature_collection(fc):
     tasks inside a small area near the first generated Point, one depot, one area Polygon."""
     if not isinstance(fc, dict):
         return fc
+    # The body's schema is any object: read what looks like a Point's [lon, lat], skip the rest.
+    def number(x):
+        if isinstance(x, bool) or not isinstance(x, (int, float)):
+            return False
+        return abs(x) <= 1e300 and math.isfinite(x)
+
     points = []
-    for f in fc.get("features") or []:
+    features = fc.get("features")
+    for f in features if isinstance(features, list) else []:
         g = f.get("geometry") if isinstance(f, dict) else None
-        if isinstance(g, dict) and g.get("type") == "Point":
-            c = g.get("coordinates") or [0.0, 0.0]
-            points.append((c[0], c[1]))
+        c = g.get("coordinates") if isinstance(g, dict) and g.get("type") == "Point" else None
+        if isinstance(c, list) and len(c) >= 2 and number(c[0]) and number(c[1]):
+            points.append((float(c[0]), float(c[1])))
     lon0 = _clamp(points[0][0], -179.0, 179.0) if points else 0.0
     lat0 = _clamp(points[0][1], -80.0, 80.0) if points else 0.0
     side = 0.01  # degrees: about a kilometre
-    frac = lambda x: (x % 1.0) if math.isfinite(x) else 0.5
+    frac = lambda x: x % 1.0
     features = [
         {
             "type": "Feature",

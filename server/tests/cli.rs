@@ -519,3 +519,27 @@ fn compare_can_use_the_link_level_c2_model() {
     let link = success(&["--link-level-c2"], "link.csv");
     assert!(link > e2e + 0.3, "link-level {link} vs end-to-end {e2e}");
 }
+
+/// A PostgreSQL store that cannot be reached: exit 2 at once, with the reason, not after the
+/// pool's 10 s of retries.
+#[cfg(feature = "postgres")]
+#[test]
+fn serve_on_an_unreachable_database_exits_2_at_once_and_says_why() {
+    // Port 1 on loopback: nothing listens there, so the connection is refused.
+    let t0 = std::time::Instant::now();
+    let (code, out, err) = hdnf(&[
+        "serve",
+        "--addr",
+        "127.0.0.1:0",
+        "--store",
+        "postgres://hdnf@127.0.0.1:1/hdnf",
+    ]);
+    let took = t0.elapsed();
+    assert_eq!(code, 2, "exit code (stderr: {err})");
+    assert!(out.is_empty(), "{out}");
+    assert!(
+        err.contains("--store") && err.contains("connect"),
+        "names the flag and the reason: {err}"
+    );
+    assert!(took.as_secs_f64() < 5.0, "took {took:?}: {err}");
+}

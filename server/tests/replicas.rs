@@ -134,7 +134,6 @@ impl Replica {
         }
     }
 
-    /// Whether the process has exited by itself.
     /// The name this start of the replica gives its leases (its log's last `replica=`).
     fn replica_name(&self) -> String {
         let log = std::fs::read_to_string(&self.log).unwrap_or_default();
@@ -148,6 +147,7 @@ impl Replica {
             .to_string()
     }
 
+    /// Whether the process has exited by itself.
     fn died(&mut self) -> bool {
         match self.child.as_mut().map(|c| c.try_wait()) {
             Some(Ok(Some(_))) => {
@@ -408,6 +408,9 @@ fn replicas_share_the_work_survive_a_kill_and_stop_a_poison_job() {
                 interrupted.fetch_add(open, Ordering::SeqCst);
                 std::thread::sleep(Duration::from_secs(2));
                 a2.lock().unwrap().start();
+                // The progress signals that came while A was down: the next kill waits for
+                // the next one.
+                while rx.try_recv().is_ok() {}
             }
         });
         let tx = Mutex::new(tx);

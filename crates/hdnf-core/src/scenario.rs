@@ -109,7 +109,7 @@ pub struct Scenario {
     /// closed or not. Tasks lie inside it and stations are placed inside it; flight outside it
     /// is allowed. Without it (and without `area_polygon_deg`) the area is the whole rectangle.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    #[cfg_attr(feature = "openapi", schema(schema_with = schema::polygon_m_schema))]
+    #[cfg_attr(feature = "openapi", schema(schema_with = schema::area_polygon_m_schema))]
     pub area_polygon_m: Option<Vec<[f64; 2]>>,
     /// The drawn area in WGS 84, `[[lat, lon], ...]` in degrees (needs `geo_origin`); instead
     /// of `area_polygon_m`.

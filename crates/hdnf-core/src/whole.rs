@@ -1,6 +1,7 @@
 //! Whole numbers as JSON may write them: `7` or `7.0`. JSON has one number type, and JSON
 //! Schema counts `7.0` as an integer, so the fields that the OpenAPI document types as integers
-//! accept both; `7.5`, a negative number or one past the type's range is refused by name.
+//! accept both; `7.5`, a negative number, one past the type's range, or one written with a
+//! fraction from 2^53 on (where a float no longer holds every whole number) is refused by name.
 //!
 //! ```
 //! #[derive(serde::Deserialize)]
@@ -41,8 +42,10 @@ impl Visitor<'_> for Whole {
     }
 
     fn visit_f64<E: Error>(self, v: f64) -> Result<u64, E> {
-        // Below 2^64, `v as u64` is exact for a whole `v`.
-        if v.fract() == 0.0 && (0.0..18_446_744_073_709_551_616.0).contains(&v) {
+        // Below 2^53 a float is the whole number it was written as; from 2^53 on it may not be
+        // (`9007199254740993.0` reads as ...992), so such a number must be written without a
+        // fraction.
+        if v.fract() == 0.0 && (0.0..9_007_199_254_740_992.0).contains(&v) {
             self.visit_u64(v as u64)
         } else {
             Err(E::invalid_value(Unexpected::Float(v), &self))

@@ -44,10 +44,13 @@ pub fn document() -> serde_json::Value {
                 state_bound(p, b);
             }
         }
+        // Every name a job may give: the listed deployers and the learned ones untrained.
         let names: Vec<serde_json::Value> = hdnf_policy::registry::names()
             .into_iter()
-            .filter(|(n, _)| crate::jobs::deployer(n).is_some())
-            .map(|(n, _)| n.into())
+            .map(|(n, _)| n)
+            .chain(hdnf_policy::registry::untrained_names())
+            .filter(|n| crate::jobs::deployer(n).is_some())
+            .map(serde_json::Value::from)
             .collect();
         if let Some(p) = schemas.get_mut("PlanRequestOptions").and_then(|s| {
             s.pointer_mut("/properties/deployer")

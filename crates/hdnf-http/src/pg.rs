@@ -28,6 +28,9 @@ type Conn = r2d2::PooledConnection<PostgresConnectionManager<NoTls>>;
 /// The schema, in order: (version, SQL).
 const MIGRATIONS: &[(i32, &str)] = &[(1, include_str!("../migrations/0001_jobs.sql"))];
 
+/// How long one connection attempt may take where the URL sets no `connect_timeout`.
+const CONNECT_TIMEOUT: Duration = Duration::from_secs(5);
+
 /// The advisory lock keys: migrations, and the submissions (the queue bound is counted under
 /// it, so that two replicas cannot both admit the last place).
 const LOCK_MIGRATE: i64 = 0x6864_6e66_0001;
@@ -163,21 +166,30 @@ impl PgStore {
     /// at most `max_conns`, and migrates the schema. With `schema`, everything lives in that
     /// schema (created if missing) instead of `public`.
     pub fn open(url: &str, schema: Option<&str>, max_conns: u32) -> Result<PgStore, StoreError> {
-        let config: postgres::Config = url.parse().map_err(err)?;
+        let mut config: postgres::Config = url.parse().map_err(err)?;
+        if config.get_connect_timeout().is_none() {
+            config.connect_timeout(CONNECT_TIMEOUT);
+        }
         let mut builder = r2d2::Pool::builder()
             .max_size(max_conns.max(2))
             .min_idle(Some(1))
             .connection_timeout(Duration::from_secs(10));
+        if let Some(s) = schema
+            && !s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+        {
+            return Err(StoreError::new(format!("postgres: bad schema name {s}")));
+        }
+        // One connection first, outside the pool: a database that cannot be reached is said at
+        // once, with the reason (r2d2 would retry for its whole timeout, then say "timed out").
+        let mut first = config.connect(NoTls).map_err(err)?;
         if let Some(s) = schema {
-            if !s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
-                return Err(StoreError::new(format!("postgres: bad schema name {s}")));
-            }
             // The schema must exist before a connection can be customised into it.
-            let mut c = config.connect(NoTls).map_err(err)?;
-            c.batch_execute(&format!("CREATE SCHEMA IF NOT EXISTS \"{s}\""))
+            first
+                .batch_execute(&format!("CREATE SCHEMA IF NOT EXISTS \"{s}\""))
                 .map_err(err)?;
             builder = builder.connection_customizer(Box::new(SearchPath(s.to_string())));
         }
+        drop(first);
         let manager = PostgresConnectionManager::new(config, NoTls);
         let pool = builder.build(manager).map_err(err)?;
         let store = PgStore { pool: Some(pool) };

@@ -914,8 +914,13 @@ fn a_stream_resumed_across_a_restart_misses_no_event_of_the_next_run() {
         );
         (id, seen.last().unwrap().seq)
     };
-    let jobs = open_jobs(&dir, cfg(1));
-    wait_terminal(&jobs, &id);
+    {
+        let jobs = open_jobs(&dir, cfg(1));
+        wait_terminal(&jobs, &id);
+        jobs.shutdown(Duration::ZERO);
+    }
+    // Opened once more: the job's log as the store keeps it, its terminal event included.
+    let jobs = open_jobs(&dir, cfg(0));
     assert_eq!(
         jobs.view(&id).unwrap().status,
         hdnf_http::store::JobStatus::Done

@@ -34,15 +34,20 @@ pub(super) fn area_schema() -> utoipa::openapi::schema::Array {
     )
 }
 
+/// A no-fly zone's outline: anywhere within an area's span around the area.
 pub(super) fn polygon_m_schema() -> utoipa::openapi::schema::Array {
+    outline_m_schema(-limits::MAX_AREA_M, 2.0 * limits::MAX_AREA_M)
+}
+
+/// The drawn area's outline: inside the area, so at most its largest side.
+pub(super) fn area_polygon_m_schema() -> utoipa::openapi::schema::Array {
+    outline_m_schema(0.0, limits::MAX_AREA_M)
+}
+
+fn outline_m_schema(min: f64, max: f64) -> utoipa::openapi::schema::Array {
     utoipa::openapi::schema::ArrayBuilder::new()
         .items(utoipa::openapi::RefOr::T(
-            utoipa::openapi::schema::Schema::Array(numbers_schema(
-                2,
-                -limits::MAX_AREA_M,
-                2.0 * limits::MAX_AREA_M,
-                "`[x, y]`, m.",
-            )),
+            utoipa::openapi::schema::Schema::Array(numbers_schema(2, min, max, "`[x, y]`, m.")),
         ))
         .min_items(Some(3))
         .max_items(Some(limits::MAX_POLYGON_VERTICES))

@@ -150,4 +150,9 @@ fn whole_numbers_may_be_written_as_floats_and_fractions_are_refused_by_name() {
     );
     let e = Scenario::from_json(r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "fleet": {"uavs": -2}, "tasks": [{"id": 1, "pos_m": [1, 2], "payload_kg": 1, "window_s": [0, 100]}]}"#).unwrap_err();
     assert_eq!(e.errors[0].pointer(), "/fleet/uavs");
+    // Above 2^53 a float no longer holds every whole number: written so, it is refused.
+    let e = Scenario::from_json(r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "seed": 9007199254740993.0, "tasks": [{"id": 1, "pos_m": [1, 2], "payload_kg": 1, "window_s": [0, 100]}]}"#).unwrap_err();
+    assert_eq!(e.errors[0].pointer(), "/seed");
+    let s = Scenario::from_json(r#"{"area_m": [3000, 3000], "depot_m": [200, 100, 0], "seed": 9007199254740993, "tasks": [{"id": 1, "pos_m": [1, 2], "payload_kg": 1, "window_s": [0, 100]}]}"#).unwrap();
+    assert_eq!(s.seed, 9_007_199_254_740_993);
 }

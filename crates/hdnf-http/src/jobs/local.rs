@@ -262,7 +262,7 @@ impl LocalJobs {
         let events = {
             let evs = lock(&live.events);
             let terminal = JobEvent {
-                seq: evs.len(),
+                seq: live.event_base + evs.len(),
                 job_id: id.clone(),
                 event: event.to_string(),
                 data: data.clone(),

@@ -8,8 +8,9 @@
 # scripts/schemathesis_hooks.py. Then scripts/schemathesis_routes.py shows, from the access log,
 # that the stateful phase reached every job route with a job it created. Starts `hdnf serve` on
 # a free loopback port with a fresh store and a bearer token (every request brings it, as a
-# deployment's clients do), and stops it afterwards. The SSE route is excluded (an endless
-# stream). HDNF_SCHEMATHESIS_EXAMPLES sets `--max-examples` (default 100).
+# deployment's clients do), and stops it afterwards. Every operation is tested, the SSE route
+# too (a stream ends with its job, and the hooks keep jobs small). HDNF_SCHEMATHESIS_EXAMPLES
+# sets `--max-examples` (default 100).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 hdnf="${1:?usage: scripts/schemathesis.sh PATH/TO/hdnf}"
@@ -29,7 +30,7 @@ done
 PYTHONPATH="$PWD/scripts${PYTHONPATH:+:$PYTHONPATH}" SCHEMATHESIS_HOOKS=schemathesis_hooks \
   "$bin/schemathesis" run "http://127.0.0.1:$port/api/v1/openapi.json" \
   --header "Authorization: Bearer $token" \
-  --exclude-path '/api/v1/jobs/{id}/events' --max-examples "${HDNF_SCHEMATHESIS_EXAMPLES:-100}" \
+  --max-examples "${HDNF_SCHEMATHESIS_EXAMPLES:-100}" \
   --workers 2 --seed 1
 # The stateful phase reaches every job route with a job it created: each answered 2xx at least
 # once (from the access log of the served requests).

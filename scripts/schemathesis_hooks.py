@@ -190,14 +190,17 @@ def repair_feature_collection(fc):
 
 
 def quick(s):
-    """A plan that finishes in a fraction of a second, with a geo origin in one of two cases:
-    so that the stateful phase finds its jobs done, and their GeoJSON and missions there
-    (the hard-limit tests of crates/hdnf-http/tests/api.rs plan at the input limits)."""
-    s["tasks"] = s["tasks"][:6]
+    """A plan that finishes in a fraction of a second (one in four in about a second), with a
+    geo origin in one of two cases: so that the stateful phase finds its jobs done, with their
+    GeoJSON and missions, and some still running to cancel (the hard-limit tests of
+    crates/hdnf-http/tests/api.rs plan at the input limits)."""
+    # One job in four a little longer (about a second), so that a cancel finds some running.
+    longer = sum(t["id"] for t in s["tasks"]) % 4 == 1
+    s["tasks"] = s["tasks"][: 20 if longer else 6]
     ecsn = s.setdefault("ecsn", {})
-    ecsn["max_bs"] = min(ecsn.get("max_bs", 15), 6)
+    ecsn["max_bs"] = min(ecsn.get("max_bs", 15), 12 if longer else 6)
     sampling = s.setdefault("sampling", {})
-    sampling["grid_k"] = min(sampling.get("grid_k", DEFAULT_GRID_K), 24)
+    sampling["grid_k"] = min(sampling.get("grid_k", DEFAULT_GRID_K), 60 if longer else 24)
     sampling["mv"] = min(sampling.get("mv", 15), 15)
     sampling["corridor_density"] = min(sampling.get("corridor_density", 20), 20)
     s.setdefault("fleet", {})["uavs"] = min(s["fleet"].get("uavs", 7), 4)

@@ -11,6 +11,7 @@ JOB_ROUTES = [
     ("GET", "/api/v1/jobs/{id}"),
     ("DELETE", "/api/v1/jobs/{id}"),
     ("GET", "/api/v1/jobs/{id}/result"),
+    ("GET", "/api/v1/jobs/{id}/events"),
     ("POST", "/api/v1/jobs/{id}/cancel"),
     ("GET", "/api/v1/jobs/{id}/recording.rrd"),
     ("GET", "/api/v1/jobs/{id}/plan.geojson"),

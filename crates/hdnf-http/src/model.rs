@@ -226,6 +226,19 @@ pub struct ExampleQuery {
     pub seed: Option<u64>,
 }
 
+/// One Server-Sent Event of `GET /api/v1/jobs/{id}/events`, as a client's SSE parser reads it
+/// (the OpenAPI 3.2 reading of `text/event-stream`): its name, its id, and its data, a
+/// [`JobEvent`] as JSON.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct SseEvent {
+    /// The JobEvent's `event`.
+    pub event: String,
+    /// The JobEvent's `seq`, in decimal: what `Last-Event-ID` gives back.
+    pub id: String,
+    /// The JobEvent, as JSON.
+    pub data: String,
+}
+
 /// One event of a job's stream (SSE `data`, or one NDJSON line).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ToSchema)]
 pub struct JobEvent {

@@ -52,6 +52,18 @@ pub fn document() -> serde_json::Value {
             .filter(|n| crate::jobs::deployer(n).is_some())
             .map(serde_json::Value::from)
             .collect();
+        // An SSE event's `data` is a JobEvent as JSON (JSON Schema's content annotations).
+        if let Some(p) = schemas
+            .get_mut("SseEvent")
+            .and_then(|s| s.pointer_mut("/properties/data"))
+            .and_then(|p| p.as_object_mut())
+        {
+            p.insert("contentMediaType".into(), "application/json".into());
+            p.insert(
+                "contentSchema".into(),
+                serde_json::json!({"$ref": "#/components/schemas/JobEvent"}),
+            );
+        }
         if let Some(p) = schemas.get_mut("PlanRequestOptions").and_then(|s| {
             s.pointer_mut("/properties/deployer")
                 .and_then(|p| p.as_object_mut())

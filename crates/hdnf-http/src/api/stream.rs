@@ -69,7 +69,7 @@ fn forward(
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/events", tag = "jobs", params(("id" = String, Path, description = "Job id"),
         ("Last-Event-ID" = Option<String>, Header, description = "The `seq` of the last event received: only later events are sent")),
     responses(
-        (status = 200, description = "An SSE stream; each `data` is a JobEvent", content_type = "text/event-stream", body = JobEvent),
+        (status = 200, description = "An SSE stream: each event is named after its JobEvent's `event`, has its `seq` as `id`, and the JobEvent as JSON in `data`", content_type = "text/event-stream", body = crate::model::SseEvent),
         (status = 404, body = Problem, content_type = "application/problem+json"),
     ))]
 pub(crate) async fn events(

@@ -1,6 +1,6 @@
 //! The OpenAPI 3.1 document, generated from the handlers' annotations.
 
-use hdnf_core::scenario::bounds::Bound;
+use hdnf_core::scenario::bounds::{Bound, closed};
 use utoipa::OpenApi;
 
 /// The API's document.
@@ -100,20 +100,18 @@ pub fn document() -> serde_json::Value {
 
 /// The plan options' limits, from `hdnf_core::plan` (the checks are `PlanOptions::validate`).
 const OPTION_BOUNDS: &[Bound] = &[
-    Bound {
-        schema: "PlanRequestOptions",
-        field: "energy_reserve",
-        min: 0.0,
-        max: hdnf_core::plan::MAX_ENERGY_RESERVE,
-        min_exclusive: false,
-    },
-    Bound {
-        schema: "PlanRequestOptions",
-        field: "max_replans",
-        min: 0.0,
-        max: hdnf_core::plan::MAX_REPLANS_LIMIT as f64,
-        min_exclusive: false,
-    },
+    closed(
+        "PlanRequestOptions",
+        "energy_reserve",
+        0.0,
+        hdnf_core::plan::MAX_ENERGY_RESERVE,
+    ),
+    closed(
+        "PlanRequestOptions",
+        "max_replans",
+        0.0,
+        hdnf_core::plan::MAX_REPLANS_LIMIT as f64,
+    ),
 ];
 
 /// Writes `b` into the schema of its property (into `items` for an array): `minimum` or

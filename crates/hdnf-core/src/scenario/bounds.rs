@@ -38,7 +38,8 @@ impl Bound {
     }
 }
 
-const fn closed(schema: &'static str, field: &'static str, min: f64, max: f64) -> Bound {
+/// `[min, max]` for `schema.field`.
+pub const fn closed(schema: &'static str, field: &'static str, min: f64, max: f64) -> Bound {
     Bound {
         schema,
         field,

@@ -526,16 +526,9 @@ impl Validator {
         self.mark = self.errors.len();
         ok
     }
+    /// A number in `[lo, hi]` (both finite), for a range that depends on the call.
     fn scalar(&mut self, path: &str, x: f64, lo: f64, hi: f64) -> bool {
-        if !x.is_finite() {
-            self.err(path, "must be a finite number");
-            false
-        } else if x < lo || x > hi {
-            self.err(path, format!("{x} is outside {}", interval(lo, hi)));
-            false
-        } else {
-            true
-        }
+        self.within(path, x, &bounds::closed("", "", lo, hi))
     }
     fn range(&mut self, path: &str, xs: &[f64], lo: f64, hi: f64) -> bool {
         let mut ok = true;

@@ -28,6 +28,22 @@ pub struct DemandSet {
     pub kind: Vec<Option<Demand>>,
     /// The task each terminal/vertical point belongs to (index into `scenario.tasks`).
     pub task: Vec<Option<usize>>,
+    /// The leg each route point samples (index into [`route_legs`]).
+    pub leg: Vec<Option<usize>>,
+}
+
+/// The legs of Stage One's routes, in order: for each non-empty route, depot → its tasks →
+/// depot, as `(from, to)` horizontal positions, m.
+pub fn route_legs(s: &Scenario, routes: &[Vec<usize>]) -> Vec<([f64; 2], [f64; 2])> {
+    let depot = [s.depot_m[0], s.depot_m[1]];
+    let mut legs = Vec::new();
+    for r in routes.iter().filter(|r| !r.is_empty()) {
+        let mut stops = vec![depot];
+        stops.extend(r.iter().filter_map(|&i| s.tasks.get(i)).map(|t| t.pos_m));
+        stops.push(depot);
+        legs.extend(stops.windows(2).map(|w| (w[0], w[1])));
+    }
+    legs
 }
 
 /// Spacing of the route samples, m.
@@ -50,7 +66,8 @@ impl DemandSet {
                     pts: &[[f64; 3]],
                     w: f64,
                     k: Demand,
-                    task_of: &dyn Fn(usize) -> Option<usize>| {
+                    task_of: &dyn Fn(usize) -> Option<usize>,
+                    leg_of: &dyn Fn(usize) -> Option<usize>| {
             if pts.is_empty() {
                 return;
             }
@@ -60,33 +77,42 @@ impl DemandSet {
                 d.weights.push(w);
                 d.kind.push(Some(k));
                 d.task.push(task_of(i));
+                d.leg.push(leg_of(i));
             }
         };
-        push(&mut d, &smp.terminal, gt, Demand::Terminal, &|i| Some(i));
-        push(&mut d, &smp.vertical, gv, Demand::Vertical, &|i| {
-            Some(i / mv)
-        });
-        push(&mut d, &smp.corridor, gc, Demand::Corridor, &|i| {
-            Some(i / it)
-        });
+        let none = |_| None;
+        push(&mut d, &smp.terminal, gt, Demand::Terminal, &Some, &none);
+        push(
+            &mut d,
+            &smp.vertical,
+            gv,
+            Demand::Vertical,
+            &|i| Some(i / mv),
+            &none,
+        );
+        push(
+            &mut d,
+            &smp.corridor,
+            gc,
+            Demand::Corridor,
+            &|i| Some(i / it),
+            &none,
+        );
         let z = flight_layer_m(s);
         let mut route_pts = Vec::new();
-        let depot = [s.depot_m[0], s.depot_m[1]];
-        for r in routes.iter().filter(|r| !r.is_empty()) {
-            let mut stops = vec![depot];
-            stops.extend(r.iter().filter_map(|&i| s.tasks.get(i)).map(|t| t.pos_m));
-            stops.push(depot);
-            for w in stops.windows(2) {
-                let (a, b) = (w[0], w[1]);
-                let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
-                let n = (len / ROUTE_STEP_M).ceil().max(1.0) as usize;
-                for i in 1..n {
-                    let f = i as f64 / n as f64;
-                    route_pts.push([a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), z]);
-                }
+        let mut route_leg = Vec::new();
+        for (g, (a, b)) in route_legs(s, routes).into_iter().enumerate() {
+            let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
+            let n = (len / ROUTE_STEP_M).ceil().max(1.0) as usize;
+            for i in 1..n {
+                let f = i as f64 / n as f64;
+                route_pts.push([a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), z]);
+                route_leg.push(g);
             }
         }
-        push(&mut d, &route_pts, gc, Demand::Route, &|_| None);
+        push(&mut d, &route_pts, gc, Demand::Route, &none, &|i| {
+            Some(route_leg[i])
+        });
         d
     }
 

@@ -22,6 +22,13 @@
 //!    station to be dropped (two for one).
 //! 4. Growth, removal and swaps repeat while they cover more: a swap frees budget.
 //!
+//! With [`MinCover::detour`] set, the legs become demand only where they must: the cover starts
+//! from the task columns alone, and a leg joins the demand when its way through the covered
+//! airspace (a grid of the flight layer, eroded by a cell) is more than `detour` longer than its
+//! straight line, round by round. Not the default: at `detour = 0.2` it deploys 1–10 % fewer
+//! stations on the paper's five configurations, but held out (seeds 10–19) one plan of 50 flew
+//! an outage slot (docs/RESULTS.md, "Legs as needed").
+//!
 //! When `max_bs` runs out before every task's column is covered, the cover starts again with the
 //! columns first (a task whose column has no C2 fails; the A* can fly around an uncovered leg),
 //! and if even that leaves a column uncovered, `mincover` deploys as `greedy3d` does. Under
@@ -29,7 +36,9 @@
 //! counted point by point; `mincover` then deploys as `greedy3d` does too.
 
 use super::demand::{Demand, DemandSet};
+use super::detour::CoveredGrid;
 use super::greedy::candidates;
+use super::swap::swap_two_for_one;
 use super::{DeployContext, DeployError, Deployer, Greedy3d, SnapshotFn};
 use crate::channel::{Channel, db_to_lin};
 use crate::scenario::{Interference, Scenario};
@@ -47,6 +56,12 @@ pub struct MinCover {
     pub cover_rounds: usize,
     /// Margin over `Γ_ctrl` a demand point needs to count as covered, dB.
     pub margin_db: f64,
+    /// The longest detour, as a share of its length, that a leg of Stage One's routes may take
+    /// through the covered airspace before its straight line becomes demand too. `None` (the
+    /// default): every leg is demand from the start. See the module's last paragraph.
+    pub detour: Option<f64>,
+    /// Most rounds of adding the legs whose detour is too long.
+    pub detour_rounds: usize,
 }
 
 impl Default for MinCover {
@@ -57,6 +72,8 @@ impl Default for MinCover {
             swap_rounds: 4,
             cover_rounds: 4,
             margin_db: 1.0,
+            detour: None,
+            detour_rounds: 4,
         }
     }
 }
@@ -282,6 +299,8 @@ pub struct FlownDemand {
     pub points: Vec<[f64; 3]>,
     /// True for a point of a task's column (terminal or vertical), false for a leg sample.
     pub column: Vec<bool>,
+    /// The leg a leg sample lies on (index into [`super::demand::route_legs`]).
+    pub leg: Vec<Option<usize>>,
 }
 
 /// The task columns (the terminal and vertical samples of SPEC §5) up to two lattice layers
@@ -291,7 +310,7 @@ pub fn flown_demand(s: &Scenario, routes: &[Vec<usize>]) -> FlownDemand {
     let d = DemandSet::build(s, routes);
     let top_m = super::demand::flight_layer_m(s) + 2.0 * s.sampling.dh_m;
     let mut out = FlownDemand::default();
-    for (p, k) in d.points.iter().zip(&d.kind) {
+    for ((p, k), leg) in d.points.iter().zip(&d.kind).zip(&d.leg) {
         let column = match k {
             Some(Demand::Terminal) => true,
             Some(Demand::Vertical) if p[2] <= top_m + 1e-9 => true,
@@ -300,13 +319,19 @@ pub fn flown_demand(s: &Scenario, routes: &[Vec<usize>]) -> FlownDemand {
         };
         out.points.push(*p);
         out.column.push(column);
+        out.leg.push(*leg);
     }
     out
 }
 
+/// A count that stands for "not demand" in [`solve_cover`].
+const NOT_DEMAND: u32 = 1 << 24;
+
 /// The connected greedy cover, then removal and swaps: candidate indices of `p`, at most
-/// `max_bs`, every one joined to the depot. `snapshot` sees each intermediate deployment and
-/// may stop the search (then `None`).
+/// `max_bs`, every one joined to the depot. The search grows from `start` (candidates joined to
+/// the depot; empty for a fresh cover), serves only the points of `only` when given, and, with
+/// `first`, covers those points before the rest.
+/// `snapshot` sees each intermediate deployment and may stop the search (then `None`).
 ///
 /// ```
 /// use hdnf_core::channel::Channel;
@@ -327,12 +352,24 @@ pub fn solve_cover(
     mc: &MinCover,
     p: &CoverProblem,
     max_bs: usize,
+    start: &[usize],
+    only: Option<&[bool]>,
     first: Option<&[bool]>,
     snapshot: &mut dyn FnMut(&[usize]) -> bool,
 ) -> Option<Vec<usize>> {
-    let coverable = p.coverable();
-    let mut count = p.counts(&[]);
-    let mut set: Vec<usize> = Vec::new();
+    let mut coverable = p.coverable();
+    let mut set: Vec<usize> = start.to_vec();
+    let mut count = p.counts(&set);
+    if let Some(only) = only {
+        // A point outside the demand counts as covered many times over: no growth seeks it,
+        // and no removal or swap keeps a station for it.
+        for ((c, n), &o) in coverable.iter_mut().zip(count.iter_mut()).zip(only) {
+            if !o {
+                *c = false;
+                *n += NOT_DEMAND;
+            }
+        }
+    }
     if let Some(first) = first {
         // The points that must be covered first, alone.
         let active: Vec<bool> = coverable.iter().zip(first).map(|(c, f)| *c && *f).collect();
@@ -497,7 +534,7 @@ fn grow(
 
 /// Drops the stations that cover no point alone and whose removal keeps the rest joined, least
 /// unique coverage first, until none can go. Returns true when one went.
-fn remove_redundant(p: &CoverProblem, set: &mut Vec<usize>, count: &mut [u32]) -> bool {
+pub(super) fn remove_redundant(p: &CoverProblem, set: &mut Vec<usize>, count: &mut [u32]) -> bool {
     let mut any = false;
     loop {
         let mut order: Vec<(usize, usize)> = set
@@ -536,177 +573,6 @@ fn remove_redundant(p: &CoverProblem, set: &mut Vec<usize>, count: &mut [u32]) -
     }
 }
 
-/// For a graph over `adj` whose nodes `root_link` links to a root (the depot): whether every
-/// node is joined to the root, and per node whether removing it cuts another node off (an
-/// articulation point of the graph with the root). Tarjan's low links, from the root.
-fn cut_nodes(adj: &[Vec<bool>], root_link: &[bool]) -> (bool, Vec<bool>) {
-    let n = adj.len();
-    // Node n is the root.
-    let linked = |u: usize, v: usize| -> bool {
-        if u == n {
-            root_link[v]
-        } else if v == n {
-            root_link[u]
-        } else {
-            adj[u][v]
-        }
-    };
-    let mut disc = vec![0usize; n + 1];
-    let mut low = vec![0usize; n + 1];
-    let mut cut = vec![false; n + 1];
-    let mut time = 1;
-    // Iterative depth-first search: (node, parent, next neighbour to try).
-    let mut stack: Vec<(usize, usize, usize)> = vec![(n, usize::MAX, 0)];
-    disc[n] = time;
-    low[n] = time;
-    let mut root_children = 0;
-    while let Some(&mut (u, parent, ref mut next)) = stack.last_mut() {
-        if *next <= n {
-            let v = *next;
-            *next += 1;
-            if v == u || !linked(u, v) {
-                continue;
-            }
-            if disc[v] == 0 {
-                time += 1;
-                disc[v] = time;
-                low[v] = time;
-                if u == n {
-                    root_children += 1;
-                }
-                stack.push((v, u, 0));
-            } else if v != parent {
-                low[u] = low[u].min(disc[v]);
-            }
-        } else {
-            stack.pop();
-            if parent != usize::MAX {
-                low[parent] = low[parent].min(low[u]);
-                if parent != n && low[u] >= disc[parent] {
-                    cut[parent] = true;
-                }
-            }
-        }
-    }
-    let _ = root_children;
-    let all = disc[..n].iter().all(|&d| d > 0);
-    cut.truncate(n);
-    (all, cut)
-}
-
-/// One round of two-for-one moves: for each station `a`, a candidate `c` within two links of it
-/// that takes over what `a` alone covers and lets another station `b` go. Returns true when a
-/// station went.
-fn swap_two_for_one(p: &CoverProblem, set: &mut Vec<usize>, count: &mut [u32]) -> bool {
-    let n = p.cands.len();
-    let n_pts = p.points.len();
-    let mut any = false;
-    let mut pos = 0;
-    let mut in_a = vec![false; n_pts];
-    let mut in_c = vec![false; n_pts];
-    let mut mark = vec![false; n];
-    let link = |u: usize, v: usize| p.links[u].binary_search(&(v as u32)).is_ok();
-    while pos < set.len() {
-        let a = set[pos];
-        let m = set.len();
-        let mut in_set = vec![false; n];
-        for &k in set.iter() {
-            in_set[k] = true;
-        }
-        // The set's own links; `a`'s slot is taken by each `c` in turn.
-        let mut adj: Vec<Vec<bool>> = (0..m)
-            .map(|i| (0..m).map(|j| i != j && link(set[i], set[j])).collect())
-            .collect();
-        let mut root_link: Vec<bool> = set.iter().map(|&k| p.depot_link[k]).collect();
-        // What only `a` covers: `c` must cover it.
-        let unique_a: Vec<u32> = p.covers[a]
-            .iter()
-            .copied()
-            .filter(|&i| count[i as usize] == 1)
-            .collect();
-        let mut near: Vec<usize> = Vec::new();
-        for &j in &p.links[a] {
-            for &c in std::iter::once(&j).chain(p.links[j as usize].iter()) {
-                let c = c as usize;
-                if !mark[c] && !in_set[c] {
-                    mark[c] = true;
-                    near.push(c);
-                }
-            }
-        }
-        for &c in &near {
-            mark[c] = false;
-        }
-        near.sort_unstable();
-        near.retain(|&c| {
-            unique_a
-                .iter()
-                .all(|i| p.covers[c].binary_search(i).is_ok())
-        });
-        for &i in &p.covers[a] {
-            in_a[i as usize] = true;
-        }
-        let mut done = None;
-        'moves: for &c in &near {
-            for j in 0..m {
-                let l = j != pos && link(c, set[j]);
-                adj[pos][j] = l;
-                adj[j][pos] = l;
-            }
-            root_link[pos] = p.depot_link[c];
-            let (all, cut) = cut_nodes(&adj, &root_link);
-            if !all {
-                continue;
-            }
-            for &i in &p.covers[c] {
-                in_c[i as usize] = true;
-            }
-            for (bpos, &b) in set.iter().enumerate() {
-                if bpos == pos || cut[bpos] {
-                    continue;
-                }
-                // Every point of `b` keeps a source without `a` and `b`, with `c`.
-                let keeps = p.covers[b].iter().all(|&i| {
-                    let i = i as usize;
-                    count[i] - in_a[i] as u32 - 1 + in_c[i] as u32 > 0
-                });
-                if keeps {
-                    done = Some((bpos, c));
-                    break;
-                }
-            }
-            for &i in &p.covers[c] {
-                in_c[i as usize] = false;
-            }
-            if done.is_some() {
-                break 'moves;
-            }
-        }
-        for &i in &p.covers[a] {
-            in_a[i as usize] = false;
-        }
-        if let Some((bpos, c)) = done {
-            let b = set[bpos];
-            for &i in &p.covers[a] {
-                count[i as usize] -= 1;
-            }
-            for &i in &p.covers[b] {
-                count[i as usize] -= 1;
-            }
-            for &i in &p.covers[c] {
-                count[i as usize] += 1;
-            }
-            set[pos] = c;
-            set.remove(bpos);
-            any = true;
-            remove_redundant(p, set, count);
-        } else {
-            pos += 1;
-        }
-    }
-    any
-}
-
 impl MinCover {
     /// `greedy3d` on the same candidates, where `mincover` cannot count a cover.
     fn greedy(&self) -> Greedy3d {
@@ -724,7 +590,7 @@ impl MinCover {
         max_bs: usize,
         snapshot: &mut dyn FnMut(&[usize]) -> bool,
     ) -> Option<Vec<usize>> {
-        solve_cover(self, p, max_bs, None, snapshot)
+        solve_cover(self, p, max_bs, &[], None, None, snapshot)
     }
 }
 
@@ -743,6 +609,111 @@ impl Deployer for MinCover {
             return self.greedy().deploy(ctx, snapshot);
         }
         let demand = flown_demand(s, ctx.routes);
+        if let Some(detour) = self.detour
+            && let Some(bs) = self.cover_as_needed(ctx, &demand, detour, snapshot)?
+        {
+            return Ok(bs);
+        }
+        self.cover_every_leg(ctx, &demand, snapshot)
+    }
+}
+
+impl MinCover {
+    /// The cover that starts from the task columns alone and makes a leg demand only when the
+    /// covered airspace would make its UAV detour by more than `detour` of its length
+    /// ([`CoveredGrid::detours`]), round by round. `None` when a coverable column is left
+    /// uncovered.
+    fn cover_as_needed(
+        &self,
+        ctx: &DeployContext<'_>,
+        demand: &FlownDemand,
+        detour: f64,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<Option<Vec<[f64; 3]>>, DeployError> {
+        let (s, ch) = (ctx.scenario, ctx.channel);
+        let cands = candidates(s, self.side, self.altitudes);
+        let legs = super::demand::route_legs(s, ctx.routes);
+        let grid = CoveredGrid::new(s, ch, self.margin_db);
+        let n = demand.points.len();
+        let p = CoverProblem::new(
+            s,
+            ch,
+            cands,
+            demand.points.clone(),
+            &vec![self.margin_db; n],
+        );
+        let pos = |set: &[usize]| set.iter().map(|&k| p.cands[k]).collect::<Vec<_>>();
+        let coverable = p.coverable();
+        // The rounds before the demand settles run one round of swaps; the full swaps run once
+        // it has, and the legs are looked at again after them, since a swap moves a station.
+        let quick = MinCover {
+            swap_rounds: 1,
+            cover_rounds: 1,
+            ..self.clone()
+        };
+        let mut full = false;
+        let mut active = demand.column.clone();
+        let mut set: Vec<usize> = Vec::new();
+        for round in 0..=self.detour_rounds {
+            let last = round == self.detour_rounds;
+            if last {
+                full = true;
+            }
+            set = solve_cover(
+                if full { self } else { &quick },
+                &p,
+                s.ecsn.max_bs,
+                &set,
+                Some(&active),
+                None,
+                &mut |set| snapshot(&pos(set)),
+            )
+            .ok_or(DeployError::Cancelled)?;
+            let count = p.counts(&set);
+            if (0..n).any(|i| demand.column[i] && coverable[i] && count[i] == 0) {
+                return Ok(None);
+            }
+            if last {
+                break;
+            }
+            let ratio = grid.detours(&pos(&set), &legs, detour);
+            let mut open_leg = vec![false; legs.len()];
+            for (i, a) in active.iter().enumerate() {
+                if let Some(g) = demand.leg[i]
+                    && !*a
+                {
+                    open_leg[g] = true;
+                }
+            }
+            let long: Vec<bool> = (0..legs.len())
+                .map(|g| open_leg[g] && ratio[g] > 1.0 + detour)
+                .collect();
+            let mut added = false;
+            for (i, a) in active.iter_mut().enumerate() {
+                if !*a && demand.leg[i].is_some_and(|g| long[g]) {
+                    *a = true;
+                    added = true;
+                }
+            }
+            if !added {
+                if full {
+                    break;
+                }
+                full = true;
+            }
+        }
+        Ok(Some(pos(&set)))
+    }
+
+    /// The cover of every column and every leg of Stage One's routes; the columns first when
+    /// `max_bs` cannot cover both, and `greedy3d` when it cannot cover even the columns.
+    fn cover_every_leg(
+        &self,
+        ctx: &DeployContext<'_>,
+        demand: &FlownDemand,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<Vec<[f64; 3]>, DeployError> {
+        let (s, ch) = (ctx.scenario, ctx.channel);
         let n = demand.points.len();
         let p = CoverProblem::new(
             s,
@@ -765,9 +736,15 @@ impl Deployer for MinCover {
         }
         // `max_bs` ran out before every task's column was covered: a task whose column has no
         // C2 fails, while the A* can fly around an uncovered leg. Cover the columns first.
-        let set = solve_cover(self, &p, s.ecsn.max_bs, Some(&demand.column), &mut |set| {
-            snapshot(&pos(set))
-        })
+        let set = solve_cover(
+            self,
+            &p,
+            s.ecsn.max_bs,
+            &[],
+            None,
+            Some(&demand.column),
+            &mut |set| snapshot(&pos(set)),
+        )
         .ok_or(DeployError::Cancelled)?;
         if !column_left(&set) {
             return Ok(pos(&set));
@@ -782,60 +759,11 @@ mod tests {
     use super::*;
     use crate::deploy::builtin;
     use crate::plan::{PlanOptions, example_scenario, plan, stage_one_routes};
-    use rand::{Rng, SeedableRng};
-    use rand_chacha::ChaCha8Rng;
 
-    /// Whether every node reaches the root, by a plain search without one node.
-    fn joined_without(adj: &[Vec<bool>], root: &[bool], gone: Option<usize>) -> bool {
-        let n = adj.len();
-        let mut seen = vec![false; n];
-        let mut stack: Vec<usize> = (0..n).filter(|&i| root[i] && Some(i) != gone).collect();
-        for &i in &stack {
-            seen[i] = true;
-        }
-        while let Some(i) = stack.pop() {
-            for j in 0..n {
-                if adj[i][j] && !seen[j] && Some(j) != gone {
-                    seen[j] = true;
-                    stack.push(j);
-                }
-            }
-        }
-        (0..n).all(|i| seen[i] || Some(i) == gone)
-    }
+    type Deployed = (Scenario, Channel, Vec<Vec<usize>>, Vec<[f64; 3]>);
 
-    #[test]
-    fn cut_nodes_agree_with_a_search_without_each_node() {
-        let mut rng = ChaCha8Rng::seed_from_u64(3);
-        for case in 0..400 {
-            let n = rng.random_range(1..9);
-            let density: f64 = rng.random_range(0.1..0.7);
-            let mut adj = vec![vec![false; n]; n];
-            let pairs: Vec<(usize, usize)> = (0..n)
-                .flat_map(|i| ((i + 1)..n).map(move |j| (i, j)))
-                .collect();
-            for (i, j) in pairs {
-                let e = rng.random_bool(density);
-                adj[i][j] = e;
-                adj[j][i] = e;
-            }
-            let root: Vec<bool> = (0..n).map(|_| rng.random_bool(0.3)).collect();
-            let (all, cut) = cut_nodes(&adj, &root);
-            assert_eq!(all, joined_without(&adj, &root, None), "case {case}");
-            if all {
-                for (b, &is_cut) in cut.iter().enumerate() {
-                    assert_eq!(
-                        !is_cut,
-                        joined_without(&adj, &root, Some(b)),
-                        "case {case}, node {b}: {adj:?} {root:?}"
-                    );
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn every_station_is_joined_and_every_coverable_point_is_covered() {
+    /// The example scenario, its channel, Stage One's routes and `mc`'s deployment.
+    fn deployed(mc: &MinCover) -> Deployed {
         let s = example_scenario();
         let ch = Channel::new(&s);
         let routes = stage_one_routes(&s, &PlanOptions::default()).unwrap();
@@ -844,8 +772,14 @@ mod tests {
             channel: &ch,
             routes: &routes,
         };
-        let mc = MinCover::default();
         let bs = mc.deploy(&ctx, &mut |_| true).unwrap();
+        (s, ch, routes, bs)
+    }
+
+    #[test]
+    fn every_station_is_joined_and_every_coverable_point_is_covered() {
+        let mc = MinCover::default();
+        let (s, ch, routes, bs) = deployed(&mc);
         let bh = crate::backhaul::analyse(&s, &ch, &bs);
         assert!(
             bh.reaches_depot.iter().all(|&r| r),
@@ -875,6 +809,11 @@ mod tests {
             assert!(best >= need, "point {i} at {q:?}: {best} W < {need} W");
         }
         // And with fewer stations than the greedy that serves the weighted demand.
+        let ctx = DeployContext {
+            scenario: &s,
+            channel: &ch,
+            routes: &routes,
+        };
         let g = Greedy3d::default().deploy(&ctx, &mut |_| true).unwrap();
         assert!(
             bs.len() < g.len(),
@@ -882,6 +821,64 @@ mod tests {
             bs.len(),
             g.len()
         );
+    }
+
+    #[test]
+    fn legs_as_needed_keep_every_column_and_every_station_joined_with_fewer_stations() {
+        let every = deployed(&MinCover::default()).3;
+        let mc = MinCover {
+            detour: Some(0.2),
+            ..MinCover::default()
+        };
+        let (s, ch, routes, bs) = deployed(&mc);
+        assert!(bs.len() < every.len(), "{} vs {}", bs.len(), every.len());
+        let bh = crate::backhaul::analyse(&s, &ch, &bs);
+        assert!(bh.reaches_depot.iter().all(|&r| r));
+        let demand = flown_demand(&s, &routes);
+        let need = db_to_lin(s.radio.ctrl_sinr_db + mc.margin_db) * ch.noise_w;
+        let p = CoverProblem::new(
+            &s,
+            &ch,
+            candidates(&s, mc.side, mc.altitudes),
+            demand.points.clone(),
+            &vec![mc.margin_db; demand.points.len()],
+        );
+        let coverable = p.coverable();
+        for (i, q) in demand.points.iter().enumerate() {
+            if demand.column[i] && coverable[i] {
+                let best = std::iter::once(s.depot_m)
+                    .chain(bs.iter().copied())
+                    .map(|b| ch.rx_power_w(b, *q))
+                    .fold(0.0, f64::max);
+                assert!(best >= need, "column point {i} at {q:?}");
+            }
+        }
+        // Every leg has a way through the coverage within the detour, or is covered itself.
+        let grid = CoveredGrid::new(&s, &ch, mc.margin_db);
+        let legs = crate::deploy::demand::route_legs(&s, &routes);
+        let ratio = grid.detours(&bs, &legs, 0.2);
+        assert_eq!(ratio.len(), legs.len());
+        assert!(ratio.iter().all(|&r| r >= 1.0));
+        let long: Vec<usize> = (0..legs.len()).filter(|&g| ratio[g] > 1.2).collect();
+        assert!(long.len() < legs.len() / 2, "{long:?} of {}", legs.len());
+        // And the plan flies it without an outage.
+        let r = plan(&s, &mc, &PlanOptions::default(), &mut |_| true).unwrap();
+        assert_eq!(r.metrics.outage_slots, 0);
+    }
+
+    #[test]
+    fn the_covered_grid_detour_is_one_in_the_open_and_infinite_behind_a_gap() {
+        let mut s = example_scenario();
+        s.area_m = [3000.0, 3000.0];
+        let ch = Channel::new(&s);
+        let grid = CoveredGrid::new(&s, &ch, 1.0);
+        let d = [s.depot_m[0], s.depot_m[1]];
+        // Near the depot everything is covered: straight. Far off with no station: no way.
+        let near = [d[0] + 150.0, d[1] + 60.0];
+        let far = [2900.0, 2900.0];
+        let r = grid.detours(&[], &[(d, near), (d, far)], 0.2);
+        assert_eq!(r[0], 1.0);
+        assert!(r[1].is_infinite());
     }
 
     #[test]

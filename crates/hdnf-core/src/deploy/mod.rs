@@ -5,10 +5,12 @@
 
 mod bound;
 mod demand;
+mod detour;
 mod greedy;
 mod grid;
 mod mincover;
 mod prune;
+mod swap;
 
 pub use bound::{StationBound, reach_m, routes_lower_bound, station_lower_bound};
 pub use demand::{Demand, DemandSet};

@@ -1,0 +1,70 @@
+//! `mincover` with its legs as demand only where they must be ([`MinCover::detour`]), against
+//! the default, over the paper's five configurations (30 tasks, orthogonal channels, end-to-end
+//! C2). Prints, per configuration, each variant's mean stations, mean success, mean outage slots
+//! and the runs with an outage. docs/RESULTS.md ("Legs as needed") cites it:
+//!
+//! ```sh
+//! cargo run --release --example mincover_detour -- 0.2 0 9     # detour, first and last seed
+//! cargo run --release --example mincover_detour -- 0.2 10 19   # seeds that tuned nothing
+//! ```
+
+use hdnf_core::deploy::MinCover;
+use hdnf_core::generator::{GenSpec, PAPER_CONFIGS, generate};
+use hdnf_core::plan::{PlanOptions, plan};
+use hdnf_core::scenario::Interference;
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let arg = |i: usize, d: f64| args.get(i).and_then(|a| a.parse::<f64>().ok()).unwrap_or(d);
+    let detour = arg(0, 0.2);
+    let (first, last) = (arg(1, 0.0) as u64, arg(2, 9.0) as u64);
+    let variants = [
+        ("every leg", MinCover::default()),
+        (
+            "legs as needed",
+            MinCover {
+                detour: Some(detour),
+                ..MinCover::default()
+            },
+        ),
+    ];
+    println!("detour {detour}, seeds {first}..={last}");
+    println!(
+        "| area (m) | max_bs | variant | stations | success rate | outage slots | runs with an outage |"
+    );
+    println!("|---|---|---|---|---|---|---|");
+    for (area_m, max_bs) in PAPER_CONFIGS {
+        for (name, mc) in &variants {
+            let (mut bs, mut ok, mut out, mut bad) = (0.0, 0.0, 0.0, Vec::new());
+            for seed in first..=last {
+                let mut s = generate(&GenSpec {
+                    area_m,
+                    tasks: 30,
+                    max_bs,
+                    seed,
+                });
+                s.radio.interference = Interference::Orthogonal;
+                let r = match plan(&s, mc, &PlanOptions::default(), &mut |_| true) {
+                    Ok(r) => r,
+                    Err(e) => {
+                        eprintln!("{area_m} m, seed {seed}: {e}");
+                        std::process::exit(1);
+                    }
+                };
+                bs += r.metrics.bs_count as f64;
+                ok += r.metrics.success_rate;
+                out += r.metrics.outage_slots as f64;
+                if r.metrics.outage_slots > 0 {
+                    bad.push(seed);
+                }
+            }
+            let n = (last + 1 - first) as f64;
+            println!(
+                "| {area_m} | {max_bs} | {name} | {:.1} | {:.3} | {:.1} | {bad:?} |",
+                bs / n,
+                ok / n,
+                out / n
+            );
+        }
+    }
+}

@@ -1,0 +1,191 @@
+//! How far a UAV must detour when it keeps to the covered airspace, for `mincover`'s legs as
+//! needed ([`super::MinCover::detour`]).
+
+use crate::channel::{Channel, db_to_lin};
+use crate::scenario::Scenario;
+
+/// The flight layer's airspace on a grid of about 50 × 50 cells, to tell how far a UAV must
+/// detour when it keeps to the covered airspace: the A* refuses an outage where it can, so a
+/// leg whose straight line is not covered bends round the gap.
+pub(super) struct CoveredGrid<'a> {
+    s: &'a Scenario,
+    ch: &'a Channel,
+    pitch_m: f64,
+    nx: usize,
+    ny: usize,
+    z_m: f64,
+    need_w: f64,
+    r_cull_m: f64,
+    /// Cells no UAV may enter (inside a no-fly zone at the flight layer).
+    closed: Vec<bool>,
+}
+
+/// The grid's cost of a straight move and of a diagonal one (octile distance, in tenths of a
+/// cell).
+const STRAIGHT: u32 = 10;
+const DIAGONAL: u32 = 14;
+
+impl<'a> CoveredGrid<'a> {
+    pub(super) fn new(s: &'a Scenario, ch: &'a Channel, margin_db: f64) -> Self {
+        let [w, h] = s.area_m;
+        let pitch_m = (w.max(h) / 50.0).max(1.0);
+        let (nx, ny) = (
+            ((w / pitch_m).ceil() as usize).max(1),
+            ((h / pitch_m).ceil() as usize).max(1),
+        );
+        let z_m = super::demand::flight_layer_m(s);
+        let airspace = crate::airspace::Airspace::of(s);
+        let mut closed = vec![false; nx * ny];
+        if !airspace.is_empty() {
+            for (c, x) in closed.iter_mut().enumerate() {
+                let (ix, iy) = (c % nx, c / nx);
+                let q = [
+                    (ix as f64 + 0.5) * pitch_m,
+                    (iy as f64 + 0.5) * pitch_m,
+                    z_m,
+                ];
+                *x = airspace.zone_at(q).is_some();
+            }
+        }
+        CoveredGrid {
+            s,
+            ch,
+            pitch_m,
+            nx,
+            ny,
+            z_m,
+            need_w: db_to_lin(s.radio.ctrl_sinr_db + margin_db) * ch.noise_w,
+            r_cull_m: crate::channel::cover_radius_m(s, ch),
+            closed,
+        }
+    }
+
+    fn cell(&self, xy: [f64; 2]) -> usize {
+        let ix = ((xy[0] / self.pitch_m).floor().max(0.0) as usize).min(self.nx - 1);
+        let iy = ((xy[1] / self.pitch_m).floor().max(0.0) as usize).min(self.ny - 1);
+        iy * self.nx + ix
+    }
+
+    /// Per cell, whether the depot or one of `bs` gives its centre `Γ_ctrl` plus the margin.
+    fn covered(&self, bs: &[[f64; 3]]) -> Vec<bool> {
+        let mut cov = vec![false; self.nx * self.ny];
+        for &q in std::iter::once(&self.s.depot_m).chain(bs) {
+            let r = self.r_cull_m;
+            let lo = |v: f64| ((v - r) / self.pitch_m).floor().max(0.0) as usize;
+            let hi = |v: f64, n: usize| (((v + r) / self.pitch_m).ceil().max(0.0) as usize).min(n);
+            for iy in lo(q[1])..hi(q[1], self.ny) {
+                for ix in lo(q[0])..hi(q[0], self.nx) {
+                    let c = iy * self.nx + ix;
+                    if cov[c] {
+                        continue;
+                    }
+                    let p = [
+                        (ix as f64 + 0.5) * self.pitch_m,
+                        (iy as f64 + 0.5) * self.pitch_m,
+                        self.z_m,
+                    ];
+                    cov[c] = self.ch.rx_power_w(q, p) >= self.need_w;
+                }
+            }
+        }
+        cov
+    }
+
+    /// Per leg `(from, to)`, the length of its shortest way through covered, open cells (its own
+    /// two end cells always allowed) over the straight way on the same grid: 1 for a straight
+    /// way, infinite for none. The search gives up beyond `1 + detour`.
+    pub(super) fn detours(
+        &self,
+        bs: &[[f64; 3]],
+        legs: &[([f64; 2], [f64; 2])],
+        detour: f64,
+    ) -> Vec<f64> {
+        use std::cmp::Reverse;
+        use std::collections::BinaryHeap;
+        let cov0 = self.covered(bs);
+        let n = self.nx * self.ny;
+        // Eroded by a cell: a way through keeps a cell's width from the edge of the coverage
+        // (without it, a leg judged short flew an outage in 3 of 50 held-out plans).
+        let cov: Vec<bool> = (0..n)
+            .map(|c| {
+                let (x, y) = ((c % self.nx) as i64, (c / self.nx) as i64);
+                (-1..=1).all(|dy| {
+                    (-1..=1).all(|dx| {
+                        let (u, v) = (x + dx, y + dy);
+                        u < 0
+                            || v < 0
+                            || u >= self.nx as i64
+                            || v >= self.ny as i64
+                            || cov0[v as usize * self.nx + u as usize]
+                    })
+                })
+            })
+            .collect();
+        let mut dist = vec![u32::MAX; n];
+        let mut touched: Vec<usize> = Vec::new();
+        legs.iter()
+            .map(|&(a, b)| {
+                let (ca, cb) = (self.cell(a), self.cell(b));
+                let (dx, dy) = (
+                    (ca % self.nx).abs_diff(cb % self.nx) as u32,
+                    (ca / self.nx).abs_diff(cb / self.nx) as u32,
+                );
+                let straight = STRAIGHT * dx.max(dy) + (DIAGONAL - STRAIGHT) * dx.min(dy);
+                if straight == 0 {
+                    return 1.0;
+                }
+                let limit = (straight as f64 * (1.0 + detour)).floor() as u32;
+                for &c in &touched {
+                    dist[c] = u32::MAX;
+                }
+                touched.clear();
+                let mut heap = BinaryHeap::new();
+                dist[ca] = 0;
+                touched.push(ca);
+                heap.push(Reverse((0u32, ca)));
+                while let Some(Reverse((d, c))) = heap.pop() {
+                    if c == cb {
+                        return d as f64 / straight as f64;
+                    }
+                    if d > dist[c] || d > limit {
+                        continue;
+                    }
+                    let (x, y) = ((c % self.nx) as i64, (c / self.nx) as i64);
+                    for (ddx, ddy) in [
+                        (1, 0),
+                        (-1, 0),
+                        (0, 1),
+                        (0, -1),
+                        (1, 1),
+                        (1, -1),
+                        (-1, 1),
+                        (-1, -1),
+                    ] {
+                        let (u, v) = (x + ddx, y + ddy);
+                        if u < 0 || v < 0 || u >= self.nx as i64 || v >= self.ny as i64 {
+                            continue;
+                        }
+                        let e = v as usize * self.nx + u as usize;
+                        if e != cb && (!cov[e] || self.closed[e]) {
+                            continue;
+                        }
+                        let step = if ddx != 0 && ddy != 0 {
+                            DIAGONAL
+                        } else {
+                            STRAIGHT
+                        };
+                        let nd = d + step;
+                        if nd < dist[e] {
+                            if dist[e] == u32::MAX {
+                                touched.push(e);
+                            }
+                            dist[e] = nd;
+                            heap.push(Reverse((nd, e)));
+                        }
+                    }
+                }
+                f64::INFINITY
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,230 @@
+//! The two-for-one swaps of `mincover`'s local search, and the cut nodes they keep joined.
+
+use super::mincover::{CoverProblem, remove_redundant};
+
+/// For a graph over `adj` whose nodes `root_link` links to a root (the depot): whether every
+/// node is joined to the root, and per node whether removing it cuts another node off (an
+/// articulation point of the graph with the root). Tarjan's low links, from the root.
+fn cut_nodes(adj: &[Vec<bool>], root_link: &[bool]) -> (bool, Vec<bool>) {
+    let n = adj.len();
+    // Node n is the root.
+    let linked = |u: usize, v: usize| -> bool {
+        if u == n {
+            root_link[v]
+        } else if v == n {
+            root_link[u]
+        } else {
+            adj[u][v]
+        }
+    };
+    let mut disc = vec![0usize; n + 1];
+    let mut low = vec![0usize; n + 1];
+    let mut cut = vec![false; n + 1];
+    let mut time = 1;
+    // Iterative depth-first search: (node, parent, next neighbour to try).
+    let mut stack: Vec<(usize, usize, usize)> = vec![(n, usize::MAX, 0)];
+    disc[n] = time;
+    low[n] = time;
+    let mut root_children = 0;
+    while let Some(&mut (u, parent, ref mut next)) = stack.last_mut() {
+        if *next <= n {
+            let v = *next;
+            *next += 1;
+            if v == u || !linked(u, v) {
+                continue;
+            }
+            if disc[v] == 0 {
+                time += 1;
+                disc[v] = time;
+                low[v] = time;
+                if u == n {
+                    root_children += 1;
+                }
+                stack.push((v, u, 0));
+            } else if v != parent {
+                low[u] = low[u].min(disc[v]);
+            }
+        } else {
+            stack.pop();
+            if parent != usize::MAX {
+                low[parent] = low[parent].min(low[u]);
+                if parent != n && low[u] >= disc[parent] {
+                    cut[parent] = true;
+                }
+            }
+        }
+    }
+    let _ = root_children;
+    let all = disc[..n].iter().all(|&d| d > 0);
+    cut.truncate(n);
+    (all, cut)
+}
+
+/// One round of two-for-one moves: for each station `a`, a candidate `c` within two links of it
+/// that takes over what `a` alone covers and lets another station `b` go. Returns true when a
+/// station went.
+pub(super) fn swap_two_for_one(p: &CoverProblem, set: &mut Vec<usize>, count: &mut [u32]) -> bool {
+    let n = p.cands.len();
+    let n_pts = p.points.len();
+    let mut any = false;
+    let mut pos = 0;
+    let mut in_a = vec![false; n_pts];
+    let mut in_c = vec![false; n_pts];
+    let mut mark = vec![false; n];
+    let link = |u: usize, v: usize| p.links[u].binary_search(&(v as u32)).is_ok();
+    while pos < set.len() {
+        let a = set[pos];
+        let m = set.len();
+        let mut in_set = vec![false; n];
+        for &k in set.iter() {
+            in_set[k] = true;
+        }
+        // The set's own links; `a`'s slot is taken by each `c` in turn.
+        let mut adj: Vec<Vec<bool>> = (0..m)
+            .map(|i| (0..m).map(|j| i != j && link(set[i], set[j])).collect())
+            .collect();
+        let mut root_link: Vec<bool> = set.iter().map(|&k| p.depot_link[k]).collect();
+        // What only `a` covers: `c` must cover it.
+        let unique_a: Vec<u32> = p.covers[a]
+            .iter()
+            .copied()
+            .filter(|&i| count[i as usize] == 1)
+            .collect();
+        let mut near: Vec<usize> = Vec::new();
+        for &j in &p.links[a] {
+            for &c in std::iter::once(&j).chain(p.links[j as usize].iter()) {
+                let c = c as usize;
+                if !mark[c] && !in_set[c] {
+                    mark[c] = true;
+                    near.push(c);
+                }
+            }
+        }
+        for &c in &near {
+            mark[c] = false;
+        }
+        near.sort_unstable();
+        near.retain(|&c| {
+            unique_a
+                .iter()
+                .all(|i| p.covers[c].binary_search(i).is_ok())
+        });
+        for &i in &p.covers[a] {
+            in_a[i as usize] = true;
+        }
+        let mut done = None;
+        'moves: for &c in &near {
+            for j in 0..m {
+                let l = j != pos && link(c, set[j]);
+                adj[pos][j] = l;
+                adj[j][pos] = l;
+            }
+            root_link[pos] = p.depot_link[c];
+            let (all, cut) = cut_nodes(&adj, &root_link);
+            if !all {
+                continue;
+            }
+            for &i in &p.covers[c] {
+                in_c[i as usize] = true;
+            }
+            for (bpos, &b) in set.iter().enumerate() {
+                if bpos == pos || cut[bpos] {
+                    continue;
+                }
+                // Every point of `b` keeps a source without `a` and `b`, with `c`.
+                let keeps = p.covers[b].iter().all(|&i| {
+                    let i = i as usize;
+                    count[i] - in_a[i] as u32 - 1 + in_c[i] as u32 > 0
+                });
+                if keeps {
+                    done = Some((bpos, c));
+                    break;
+                }
+            }
+            for &i in &p.covers[c] {
+                in_c[i as usize] = false;
+            }
+            if done.is_some() {
+                break 'moves;
+            }
+        }
+        for &i in &p.covers[a] {
+            in_a[i as usize] = false;
+        }
+        if let Some((bpos, c)) = done {
+            let b = set[bpos];
+            for &i in &p.covers[a] {
+                count[i as usize] -= 1;
+            }
+            for &i in &p.covers[b] {
+                count[i as usize] -= 1;
+            }
+            for &i in &p.covers[c] {
+                count[i as usize] += 1;
+            }
+            set[pos] = c;
+            set.remove(bpos);
+            any = true;
+            remove_redundant(p, set, count);
+        } else {
+            pos += 1;
+        }
+    }
+    any
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// Whether every node reaches the root, by a plain search without one node.
+    fn joined_without(adj: &[Vec<bool>], root: &[bool], gone: Option<usize>) -> bool {
+        let n = adj.len();
+        let mut seen = vec![false; n];
+        let mut stack: Vec<usize> = (0..n).filter(|&i| root[i] && Some(i) != gone).collect();
+        for &i in &stack {
+            seen[i] = true;
+        }
+        while let Some(i) = stack.pop() {
+            for j in 0..n {
+                if adj[i][j] && !seen[j] && Some(j) != gone {
+                    seen[j] = true;
+                    stack.push(j);
+                }
+            }
+        }
+        (0..n).all(|i| seen[i] || Some(i) == gone)
+    }
+
+    #[test]
+    fn cut_nodes_agree_with_a_search_without_each_node() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        for case in 0..400 {
+            let n = rng.random_range(1..9);
+            let density: f64 = rng.random_range(0.1..0.7);
+            let mut adj = vec![vec![false; n]; n];
+            let pairs: Vec<(usize, usize)> = (0..n)
+                .flat_map(|i| ((i + 1)..n).map(move |j| (i, j)))
+                .collect();
+            for (i, j) in pairs {
+                let e = rng.random_bool(density);
+                adj[i][j] = e;
+                adj[j][i] = e;
+            }
+            let root: Vec<bool> = (0..n).map(|_| rng.random_bool(0.3)).collect();
+            let (all, cut) = cut_nodes(&adj, &root);
+            assert_eq!(all, joined_without(&adj, &root, None), "case {case}");
+            if all {
+                for (b, &is_cut) in cut.iter().enumerate() {
+                    assert_eq!(
+                        !is_cut,
+                        joined_without(&adj, &root, Some(b)),
+                        "case {case}, node {b}: {adj:?} {root:?}"
+                    );
+                }
+            }
+        }
+    }
+}

@@ -1,12 +1,15 @@
 //! `mincover` with its legs as demand only where they must be ([`MinCover::detour`]), against
-//! the default, over the paper's five configurations (30 tasks, orthogonal channels, end-to-end
-//! C2). Prints, per configuration, each variant's mean stations, mean success, mean outage slots
-//! and the runs with an outage. docs/RESULTS.md ("Legs as needed") cites it:
+//! every leg as demand, over the paper's five configurations (30 tasks, orthogonal channels,
+//! end-to-end C2, the default plan options). Prints, per configuration and variant, the mean
+//! stations, success rate and outage slots, the seeds of the plans with an outage, and the
+//! median plan time (one thread). docs/RESULTS.md and docs/PERFORMANCE.md cite it:
 //!
 //! ```sh
 //! cargo run --release --example mincover_detour -- 0.2 0 9     # detour, first and last seed
-//! cargo run --release --example mincover_detour -- 0.2 10 19   # seeds that tuned nothing
+//! cargo run --release --example mincover_detour -- 0.2 10 19   # seeds that chose nothing
 //! ```
+
+use std::time::Instant;
 
 use hdnf_core::deploy::MinCover;
 use hdnf_core::generator::{GenSpec, PAPER_CONFIGS, generate};
@@ -19,7 +22,13 @@ fn main() {
     let detour = arg(0, 0.2);
     let (first, last) = (arg(1, 0.0) as u64, arg(2, 9.0) as u64);
     let variants = [
-        ("every leg", MinCover::default()),
+        (
+            "every leg",
+            MinCover {
+                detour: None,
+                ..MinCover::default()
+            },
+        ),
         (
             "legs as needed",
             MinCover {
@@ -30,12 +39,13 @@ fn main() {
     ];
     println!("detour {detour}, seeds {first}..={last}");
     println!(
-        "| area (m) | max_bs | variant | stations | success rate | outage slots | runs with an outage |"
+        "| area (m) | max_bs | variant | stations | success rate | outage slots | plans with an outage | median plan (ms) |"
     );
-    println!("|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|");
     for (area_m, max_bs) in PAPER_CONFIGS {
         for (name, mc) in &variants {
-            let (mut bs, mut ok, mut out, mut bad) = (0.0, 0.0, 0.0, Vec::new());
+            let (mut bs, mut ok, mut out) = (0.0, 0.0, 0.0);
+            let (mut bad, mut ms) = (Vec::new(), Vec::new());
             for seed in first..=last {
                 let mut s = generate(&GenSpec {
                     area_m,
@@ -44,6 +54,7 @@ fn main() {
                     seed,
                 });
                 s.radio.interference = Interference::Orthogonal;
+                let t = Instant::now();
                 let r = match plan(&s, mc, &PlanOptions::default(), &mut |_| true) {
                     Ok(r) => r,
                     Err(e) => {
@@ -51,6 +62,7 @@ fn main() {
                         std::process::exit(1);
                     }
                 };
+                ms.push(t.elapsed().as_secs_f64() * 1e3);
                 bs += r.metrics.bs_count as f64;
                 ok += r.metrics.success_rate;
                 out += r.metrics.outage_slots as f64;
@@ -59,11 +71,13 @@ fn main() {
                 }
             }
             let n = (last + 1 - first) as f64;
+            ms.sort_by(f64::total_cmp);
             println!(
-                "| {area_m} | {max_bs} | {name} | {:.1} | {:.3} | {:.1} | {bad:?} |",
+                "| {area_m} | {max_bs} | {name} | {:.1} | {:.3} | {:.1} | {bad:?} | {:.0} |",
                 bs / n,
                 ok / n,
-                out / n
+                out / n,
+                ms[ms.len() / 2]
             );
         }
     }

@@ -32,16 +32,27 @@ pub struct DemandSet {
     pub leg: Vec<Option<usize>>,
 }
 
+/// One leg of a Stage One route.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RouteLeg {
+    /// Where it starts and ends, horizontally, m.
+    pub from: [f64; 2],
+    pub to: [f64; 2],
+    /// Its UAV's A* move weight `ω_e·η·W_u` ([`crate::plan`]'s `route_stops`).
+    pub move_weight_per_m: f64,
+}
+
 /// The legs of Stage One's routes, in order: for each non-empty route, depot → its tasks →
-/// depot, as `(from, to)` horizontal positions, m.
-pub fn route_legs(s: &Scenario, routes: &[Vec<usize>]) -> Vec<([f64; 2], [f64; 2])> {
-    let depot = [s.depot_m[0], s.depot_m[1]];
+/// depot, as the A* flies them.
+pub fn route_legs(s: &Scenario, routes: &[Vec<usize>]) -> Vec<RouteLeg> {
     let mut legs = Vec::new();
-    for r in routes.iter().filter(|r| !r.is_empty()) {
-        let mut stops = vec![depot];
-        stops.extend(r.iter().filter_map(|&i| s.tasks.get(i)).map(|t| t.pos_m));
-        stops.push(depot);
-        legs.extend(stops.windows(2).map(|w| (w[0], w[1])));
+    for r in routes {
+        let (stops, w) = crate::plan::route_stops(s, r);
+        legs.extend(stops.windows(2).map(|p| RouteLeg {
+            from: p[0],
+            to: p[1],
+            move_weight_per_m: w,
+        }));
     }
     legs
 }
@@ -101,7 +112,8 @@ impl DemandSet {
         let z = flight_layer_m(s);
         let mut route_pts = Vec::new();
         let mut route_leg = Vec::new();
-        for (g, (a, b)) in route_legs(s, routes).into_iter().enumerate() {
+        for (g, leg) in route_legs(s, routes).into_iter().enumerate() {
+            let (a, b) = (leg.from, leg.to);
             let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
             let n = (len / ROUTE_STEP_M).ceil().max(1.0) as usize;
             for i in 1..n {

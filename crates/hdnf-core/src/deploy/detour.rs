@@ -97,7 +97,7 @@ impl<'a> CoveredGrid<'a> {
     pub(super) fn detours(
         &self,
         bs: &[[f64; 3]],
-        legs: &[([f64; 2], [f64; 2])],
+        legs: &[super::demand::RouteLeg],
         detour: f64,
     ) -> Vec<f64> {
         use std::cmp::Reverse;
@@ -124,7 +124,8 @@ impl<'a> CoveredGrid<'a> {
         let mut dist = vec![u32::MAX; n];
         let mut touched: Vec<usize> = Vec::new();
         legs.iter()
-            .map(|&(a, b)| {
+            .map(|leg| {
+                let (a, b) = (leg.from, leg.to);
                 let (ca, cb) = (self.cell(a), self.cell(b));
                 let (dx, dy) = (
                     (ca % self.nx).abs_diff(cb % self.nx) as u32,
@@ -188,4 +189,66 @@ impl<'a> CoveredGrid<'a> {
             })
             .collect()
     }
+}
+
+/// Per leg, whether it is `open` (not all of it demand) and the A* on the stations `bs` flies
+/// it with an outage, with less than `margin_db` over `Γ_ctrl` somewhere, or with a horizontal
+/// detour of more than `detour` of its straight length (and a grid cell).
+pub(super) fn flown_long(
+    s: &Scenario,
+    ch: &Channel,
+    bs: &[[f64; 3]],
+    legs: &[super::demand::RouteLeg],
+    open: &[bool],
+    detour: f64,
+    margin_db: f64,
+) -> Vec<bool> {
+    let bh = crate::backhaul::analyse(s, ch, bs);
+    let sources = crate::backhaul::c2_sources_of(s, bs, &bh);
+    // The A* keeps `Γ_ctrl` along its path; a bent path may keep no more, so a dip between the
+    // simulation's samples could be an outage. A path counts only with `margin_db` all along.
+    let need = db_to_lin(s.radio.ctrl_sinr_db + margin_db);
+    let cover_r_m = crate::channel::cover_radius_m(s, ch);
+    let keeps_margin = |pts: &[[f64; 3]]| {
+        pts.windows(2).all(|w| {
+            let (a, b) = (w[0], w[1]);
+            let len = dist_m(a, b);
+            let n = (len / crate::route::EDGE_CHECK_STEP_M).ceil().max(1.0) as usize;
+            (0..n).all(|i| {
+                let f = i as f64 / n as f64;
+                let x = [
+                    a[0] + f * (b[0] - a[0]),
+                    a[1] + f * (b[1] - a[1]),
+                    a[2] + f * (b[2] - a[2]),
+                ];
+                ch.sinr_within(&sources, x, cover_r_m) >= need
+            })
+        })
+    };
+    let mut planner = crate::route::RoutePlanner::with_sources(s, ch.clone(), sources.clone());
+    let pitch_m = s.area_m[0].max(s.area_m[1]) / 50.0;
+    legs.iter()
+        .zip(open)
+        .map(|(leg, &open)| {
+            if !open {
+                return false;
+            }
+            let flown = planner.plan_leg(leg.from, leg.to, leg.move_weight_per_m);
+            let flat = |p: [f64; 2]| [p[0], p[1], 0.0];
+            let straight = dist_m(flat(leg.from), flat(leg.to));
+            let length: f64 = flown
+                .points_m
+                .windows(2)
+                .map(|w| dist_m([w[0][0], w[0][1], 0.0], [w[1][0], w[1][1], 0.0]))
+                .sum();
+            !flown.feasible
+                || length > (1.0 + detour) * straight + pitch_m
+                || !keeps_margin(&flown.points_m)
+        })
+        .collect()
+}
+
+/// The distance between two points, m.
+fn dist_m(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt()
 }

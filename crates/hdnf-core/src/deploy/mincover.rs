@@ -25,9 +25,10 @@
 //! With [`MinCover::detour`] set, the legs become demand only where they must: the cover starts
 //! from the task columns alone, and a leg joins the demand when its way through the covered
 //! airspace (a grid of the flight layer, eroded by a cell) is more than `detour` longer than its
-//! straight line, round by round. Not the default: at `detour = 0.2` it deploys 1–10 % fewer
-//! stations on the paper's five configurations, but held out (seeds 10–19) one plan of 50 flew
-//! an outage slot (docs/RESULTS.md, "Legs as needed").
+//! straight line, round by round; then when the A* flies it with an outage, a longer bend, or
+//! less than [`MinCover::path_margin_db`] somewhere. Not the default: at `detour = 0.2` it
+//! deploys 1–8 % fewer stations on the paper's five configurations, with the same success and no
+//! outage in 100 plans, but takes 1.2–1.9 times as long (docs/RESULTS.md, "Legs as needed").
 //!
 //! When `max_bs` runs out before every task's column is covered, the cover starts again with the
 //! columns first (a task whose column has no C2 fails; the A* can fly around an uncovered leg),
@@ -62,6 +63,9 @@ pub struct MinCover {
     pub detour: Option<f64>,
     /// Most rounds of adding the legs whose detour is too long.
     pub detour_rounds: usize,
+    /// Margin over `Γ_ctrl` that the A*'s path of a leg left out of the demand must keep all
+    /// along, dB (checked every [`crate::route::EDGE_CHECK_STEP_M`]).
+    pub path_margin_db: f64,
 }
 
 impl Default for MinCover {
@@ -73,7 +77,8 @@ impl Default for MinCover {
             cover_rounds: 4,
             margin_db: 1.0,
             detour: None,
-            detour_rounds: 4,
+            detour_rounds: 6,
+            path_margin_db: 0.25,
         }
     }
 }
@@ -685,9 +690,23 @@ impl MinCover {
                     open_leg[g] = true;
                 }
             }
-            let long: Vec<bool> = (0..legs.len())
+            let mut long: Vec<bool> = (0..legs.len())
                 .map(|g| open_leg[g] && ratio[g] > 1.0 + detour)
                 .collect();
+            if full && !long.contains(&true) {
+                // The grid is a proxy: the A* itself flies every leg that is left out of the
+                // demand, and one it cannot fly without an outage, or only with a longer
+                // detour, becomes demand.
+                long = super::detour::flown_long(
+                    s,
+                    ch,
+                    &pos(&set),
+                    &legs,
+                    &open_leg,
+                    detour,
+                    self.path_margin_db,
+                );
+            }
             let mut added = false;
             for (i, a) in active.iter_mut().enumerate() {
                 if !*a && demand.leg[i].is_some_and(|g| long[g]) {
@@ -876,7 +895,12 @@ mod tests {
         // Near the depot everything is covered: straight. Far off with no station: no way.
         let near = [d[0] + 150.0, d[1] + 60.0];
         let far = [2900.0, 2900.0];
-        let r = grid.detours(&[], &[(d, near), (d, far)], 0.2);
+        let leg = |to| crate::deploy::demand::RouteLeg {
+            from: d,
+            to,
+            move_weight_per_m: 0.0,
+        };
+        let r = grid.detours(&[], &[leg(near), leg(far)], 0.2);
         assert_eq!(r[0], 1.0);
         assert!(r[1].is_infinite());
     }

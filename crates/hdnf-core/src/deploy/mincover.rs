@@ -28,7 +28,7 @@
 //! straight line, round by round; then when the A* flies it with an outage, a longer bend, or
 //! less than [`MinCover::path_margin_db`] somewhere. Not the default: at `detour = 0.2` it
 //! deploys 1–8 % fewer stations on the paper's five configurations, with the same success and no
-//! outage in 100 plans, but takes 1.2–1.9 times as long (docs/RESULTS.md, "Legs as needed").
+//! outage in 100 plans, but takes 1.1–1.8 times as long (docs/RESULTS.md, "Legs as needed").
 //!
 //! When `max_bs` runs out before every task's column is covered, the cover starts again with the
 //! columns first (a task whose column has no C2 fails; the A* can fly around an uncovered leg),
@@ -61,7 +61,8 @@ pub struct MinCover {
     /// through the covered airspace before its straight line becomes demand too. `None` (the
     /// default): every leg is demand from the start. See the module's last paragraph.
     pub detour: Option<f64>,
-    /// Most rounds of adding the legs whose detour is too long.
+    /// Most covers of the legs as needed (each adds the legs found too long); when the demand
+    /// has not settled by then, every leg is demand.
     pub detour_rounds: usize,
     /// Margin over `Γ_ctrl` that the A*'s path of a leg left out of the demand must keep all
     /// along, dB (checked every [`crate::route::EDGE_CHECK_STEP_M`]).
@@ -77,7 +78,7 @@ impl Default for MinCover {
             cover_rounds: 4,
             margin_db: 1.0,
             detour: None,
-            detour_rounds: 6,
+            detour_rounds: 8,
             path_margin_db: 0.25,
         }
     }
@@ -626,8 +627,8 @@ impl Deployer for MinCover {
 impl MinCover {
     /// The cover that starts from the task columns alone and makes a leg demand only when the
     /// covered airspace would make its UAV detour by more than `detour` of its length
-    /// ([`CoveredGrid::detours`]), round by round. `None` when a coverable column is left
-    /// uncovered.
+    /// ([`CoveredGrid::detours`]), round by round, then when the A* flies it badly. `None` when
+    /// a coverable column is left uncovered, or the demand does not settle within the rounds.
     fn cover_as_needed(
         &self,
         ctx: &DeployContext<'_>,
@@ -659,11 +660,7 @@ impl MinCover {
         let mut full = false;
         let mut active = demand.column.clone();
         let mut set: Vec<usize> = Vec::new();
-        for round in 0..=self.detour_rounds {
-            let last = round == self.detour_rounds;
-            if last {
-                full = true;
-            }
+        for _ in 0..self.detour_rounds {
             set = solve_cover(
                 if full { self } else { &quick },
                 &p,
@@ -678,10 +675,6 @@ impl MinCover {
             if (0..n).any(|i| demand.column[i] && coverable[i] && count[i] == 0) {
                 return Ok(None);
             }
-            if last {
-                break;
-            }
-            let ratio = grid.detours(&pos(&set), &legs, detour);
             let mut open_leg = vec![false; legs.len()];
             for (i, a) in active.iter().enumerate() {
                 if let Some(g) = demand.leg[i]
@@ -690,10 +683,15 @@ impl MinCover {
                     open_leg[g] = true;
                 }
             }
+            let ratio = grid.detours(&pos(&set), &legs, detour);
             let mut long: Vec<bool> = (0..legs.len())
                 .map(|g| open_leg[g] && ratio[g] > 1.0 + detour)
                 .collect();
-            if full && !long.contains(&true) {
+            if !long.contains(&true) {
+                if !full {
+                    full = true;
+                    continue;
+                }
                 // The grid is a proxy: the A* itself flies every leg that is left out of the
                 // demand, and one it cannot fly without an outage, or only with a longer
                 // detour, becomes demand.
@@ -706,22 +704,18 @@ impl MinCover {
                     detour,
                     self.path_margin_db,
                 );
+                if !long.contains(&true) {
+                    return Ok(Some(pos(&set)));
+                }
             }
-            let mut added = false;
             for (i, a) in active.iter_mut().enumerate() {
-                if !*a && demand.leg[i].is_some_and(|g| long[g]) {
+                if demand.leg[i].is_some_and(|g| long[g]) {
                     *a = true;
-                    added = true;
                 }
-            }
-            if !added {
-                if full {
-                    break;
-                }
-                full = true;
             }
         }
-        Ok(Some(pos(&set)))
+        // Not settled within the rounds: every leg is demand.
+        Ok(None)
     }
 
     /// The cover of every column and every leg of Stage One's routes; the columns first when

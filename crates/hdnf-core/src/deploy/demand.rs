@@ -35,8 +35,9 @@ pub struct DemandSet {
 /// One leg of a Stage One route.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RouteLeg {
-    /// Where it starts and ends, horizontally, m.
+    /// Where it starts, horizontally, m.
     pub from: [f64; 2],
+    /// Where it ends, horizontally, m.
     pub to: [f64; 2],
     /// Its UAV's A* move weight `ω_e·η·W_u` ([`crate::plan`]'s `route_stops`).
     pub move_weight_per_m: f64,

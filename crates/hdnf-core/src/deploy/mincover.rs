@@ -305,7 +305,7 @@ pub struct FlownDemand {
     pub points: Vec<[f64; 3]>,
     /// True for a point of a task's column (terminal or vertical), false for a leg sample.
     pub column: Vec<bool>,
-    /// The leg a leg sample lies on (index into [`super::demand::route_legs`]).
+    /// The leg a leg sample lies on (index into [`super::route_legs`]).
     pub leg: Vec<Option<usize>>,
 }
 

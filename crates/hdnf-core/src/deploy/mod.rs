@@ -13,7 +13,7 @@ mod prune;
 mod swap;
 
 pub use bound::{StationBound, reach_m, routes_lower_bound, station_lower_bound};
-pub use demand::{Demand, DemandSet};
+pub use demand::{Demand, DemandSet, RouteLeg, route_legs};
 pub use greedy::Greedy3d;
 pub use grid::{
     DEPOT_LATTICE_PITCH_M, DepotLattice, Grid, depot_lattice_positions, grid_positions,

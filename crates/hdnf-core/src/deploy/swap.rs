@@ -2,19 +2,24 @@
 
 use super::mincover::{CoverProblem, remove_redundant};
 
-/// For a graph over `adj` whose nodes `root_link` links to a root (the depot): whether every
-/// node is joined to the root, and per node whether removing it cuts another node off (an
-/// articulation point of the graph with the root). Tarjan's low links, from the root.
-fn cut_nodes(adj: &[Vec<bool>], root_link: &[bool]) -> (bool, Vec<bool>) {
+/// The most stations a set may have for [`cut_nodes`]'s masks (one bit per station and one for
+/// the root); `limits::MAX_BS` is far below it.
+const MASK_NODES: usize = 127;
+
+/// For a graph over `adj` (bit `v` of `adj[u]` set when `u` and `v` link) whose nodes
+/// `root_link` links to a root (the depot; bit `u` set when `u` does): whether every node is
+/// joined to the root, and per node whether removing it cuts another node off (an articulation
+/// point of the graph with the root). Tarjan's low links, from the root, visiting each node's
+/// neighbours in increasing order.
+fn cut_nodes(adj: &[u128], root_link: u128) -> (bool, Vec<bool>) {
     let n = adj.len();
+    debug_assert!(n <= MASK_NODES);
     // Node n is the root.
-    let linked = |u: usize, v: usize| -> bool {
+    let neighbours = |u: usize| -> u128 {
         if u == n {
-            root_link[v]
-        } else if v == n {
-            root_link[u]
+            root_link
         } else {
-            adj[u][v]
+            (adj[u] & !(1u128 << u)) | (((root_link >> u) & 1) << n)
         }
     };
     let mut disc = vec![0usize; n + 1];
@@ -27,12 +32,14 @@ fn cut_nodes(adj: &[Vec<bool>], root_link: &[bool]) -> (bool, Vec<bool>) {
     low[n] = time;
     let mut root_children = 0;
     while let Some(&mut (u, parent, ref mut next)) = stack.last_mut() {
-        if *next <= n {
-            let v = *next;
-            *next += 1;
-            if v == u || !linked(u, v) {
-                continue;
-            }
+        let rest = if *next <= n {
+            neighbours(u) & (!0u128 << *next)
+        } else {
+            0
+        };
+        if rest != 0 {
+            let v = rest.trailing_zeros() as usize;
+            *next = v + 1;
             if disc[v] == 0 {
                 time += 1;
                 disc[v] = time;
@@ -60,12 +67,24 @@ fn cut_nodes(adj: &[Vec<bool>], root_link: &[bool]) -> (bool, Vec<bool>) {
     (all, cut)
 }
 
+/// Sets or clears bit `i` of `mask`.
+fn set_bit(mask: &mut u128, i: usize, on: bool) {
+    if on {
+        *mask |= 1 << i;
+    } else {
+        *mask &= !(1 << i);
+    }
+}
+
 /// One round of two-for-one moves: for each station `a`, a candidate `c` within two links of it
 /// that takes over what `a` alone covers and lets another station `b` go. Returns true when a
 /// station went.
 pub(super) fn swap_two_for_one(p: &CoverProblem, set: &mut Vec<usize>, count: &mut [u32]) -> bool {
     let n = p.cands.len();
     let n_pts = p.points.len();
+    if set.len() > MASK_NODES {
+        return false;
+    }
     let mut any = false;
     let mut pos = 0;
     let mut in_a = vec![false; n_pts];
@@ -80,10 +99,16 @@ pub(super) fn swap_two_for_one(p: &CoverProblem, set: &mut Vec<usize>, count: &m
             in_set[k] = true;
         }
         // The set's own links; `a`'s slot is taken by each `c` in turn.
-        let mut adj: Vec<Vec<bool>> = (0..m)
-            .map(|i| (0..m).map(|j| i != j && link(set[i], set[j])).collect())
+        let mut adj: Vec<u128> = (0..m)
+            .map(|i| {
+                (0..m)
+                    .filter(|&j| i != j && link(set[i], set[j]))
+                    .fold(0u128, |mask, j| mask | 1 << j)
+            })
             .collect();
-        let mut root_link: Vec<bool> = set.iter().map(|&k| p.depot_link[k]).collect();
+        let mut root_link: u128 = (0..m)
+            .filter(|&i| p.depot_link[set[i]])
+            .fold(0u128, |mask, i| mask | 1 << i);
         // What only `a` covers: `c` must cover it.
         let unique_a: Vec<u32> = p.covers[a]
             .iter()
@@ -116,11 +141,11 @@ pub(super) fn swap_two_for_one(p: &CoverProblem, set: &mut Vec<usize>, count: &m
         'moves: for &c in &near {
             for j in 0..m {
                 let l = j != pos && link(c, set[j]);
-                adj[pos][j] = l;
-                adj[j][pos] = l;
+                set_bit(&mut adj[pos], j, l);
+                set_bit(&mut adj[j], pos, l);
             }
-            root_link[pos] = p.depot_link[c];
-            let (all, cut) = cut_nodes(&adj, &root_link);
+            set_bit(&mut root_link, pos, p.depot_link[c]);
+            let (all, cut) = cut_nodes(&adj, root_link);
             if !all {
                 continue;
             }
@@ -214,7 +239,12 @@ mod tests {
                 adj[j][i] = e;
             }
             let root: Vec<bool> = (0..n).map(|_| rng.random_bool(0.3)).collect();
-            let (all, cut) = cut_nodes(&adj, &root);
+            let masks: Vec<u128> = adj
+                .iter()
+                .map(|row| (0..n).filter(|&j| row[j]).fold(0u128, |m, j| m | 1 << j))
+                .collect();
+            let root_mask = (0..n).filter(|&i| root[i]).fold(0u128, |m, i| m | 1 << i);
+            let (all, cut) = cut_nodes(&masks, root_mask);
             assert_eq!(all, joined_without(&adj, &root, None), "case {case}");
             if all {
                 for (b, &is_cut) in cut.iter().enumerate() {

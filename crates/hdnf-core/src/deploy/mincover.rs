@@ -28,7 +28,7 @@
 //! straight line, round by round; then when the A* flies it with an outage, a longer bend, or
 //! less than [`MinCover::path_margin_db`] somewhere. Not the default: at `detour = 0.2` it
 //! deploys 1–8 % fewer stations on the paper's five configurations, with the same success and no
-//! outage in 100 plans, but takes 1.1–1.8 times as long (docs/RESULTS.md, "Legs as needed").
+//! outage in 100 plans, but takes 1.14 times the instructions (docs/RESULTS.md, "Legs as needed").
 //!
 //! When `max_bs` runs out before every task's column is covered, the cover starts again with the
 //! columns first (a task whose column has no C2 fails; the A* can fly around an uncovered leg),
@@ -693,14 +693,18 @@ impl MinCover {
                     continue;
                 }
                 // The grid is a proxy: the A* itself flies every leg that is left out of the
-                // demand, and one it cannot fly without an outage, or only with a longer
-                // detour, becomes demand.
+                // demand and bends on the grid, and one it cannot fly without an outage, or only
+                // with a longer detour, becomes demand. (A leg straight on the eroded grid keeps
+                // a cell's width inside the coverage.)
+                let bent: Vec<bool> = (0..legs.len())
+                    .map(|g| open_leg[g] && ratio[g] > 1.0)
+                    .collect();
                 long = super::detour::flown_long(
                     s,
                     ch,
                     &pos(&set),
                     &legs,
-                    &open_leg,
+                    &bent,
                     detour,
                     self.path_margin_db,
                 );

@@ -207,25 +207,7 @@ pub(super) fn flown_long(
     let sources = crate::backhaul::c2_sources_of(s, bs, &bh);
     // The A* keeps `Γ_ctrl` along its path; a bent path may keep no more, so a dip between the
     // simulation's samples could be an outage. A path counts only with `margin_db` all along.
-    let need = db_to_lin(s.radio.ctrl_sinr_db + margin_db);
-    let cover_r_m = crate::channel::cover_radius_m(s, ch);
-    let keeps_margin = |pts: &[[f64; 3]]| {
-        pts.windows(2).all(|w| {
-            let (a, b) = (w[0], w[1]);
-            let len = dist_m(a, b);
-            let n = (len / crate::route::EDGE_CHECK_STEP_M).ceil().max(1.0) as usize;
-            (0..n).all(|i| {
-                let f = i as f64 / n as f64;
-                let x = [
-                    a[0] + f * (b[0] - a[0]),
-                    a[1] + f * (b[1] - a[1]),
-                    a[2] + f * (b[2] - a[2]),
-                ];
-                ch.sinr_within(&sources, x, cover_r_m) >= need
-            })
-        })
-    };
-    let mut planner = crate::route::RoutePlanner::with_sources(s, ch.clone(), sources.clone());
+    let mut planner = crate::route::RoutePlanner::with_sources(s, ch.clone(), sources);
     let pitch_m = s.area_m[0].max(s.area_m[1]) / 50.0;
     legs.iter()
         .zip(open)
@@ -243,7 +225,7 @@ pub(super) fn flown_long(
                 .sum();
             !flown.feasible
                 || length > (1.0 + detour) * straight + pitch_m
-                || !keeps_margin(&flown.points_m)
+                || !planner.keeps_margin(&flown.points_m, margin_db)
         })
         .collect()
 }

@@ -65,15 +65,27 @@ impl RoutePlanner {
 
     /// True when `S ≥ Γ_ctrl` all along the polyline (sampled every [`EDGE_CHECK_STEP_M`]).
     pub fn edges_covered(&self, points_m: &[[f64; 3]]) -> bool {
-        let gamma = crate::channel::db_to_lin(self.sinr.gamma_db);
-        // Only a source within the cover radius can lift a point to Γ_ctrl (orthogonal mode),
-        // so the others are skipped before their received power is computed.
-        let covered = |x: [f64; 3]| {
-            self.sinr
-                .channel
-                .sinr_within(&self.sinr.sources, x, self.sinr.cover_r_m)
-                >= gamma
-        };
+        self.edges_above(points_m, crate::channel::db_to_lin(self.sinr.gamma_db))
+    }
+
+    /// True when `S ≥ Γ_ctrl + margin_db` at every node of the polyline and all along its edges
+    /// (sampled as [`Self::edges_covered`] samples them).
+    pub fn keeps_margin(&self, points_m: &[[f64; 3]], margin_db: f64) -> bool {
+        let need = crate::channel::db_to_lin(self.sinr.gamma_db + margin_db);
+        points_m.iter().all(|&x| self.sinr_lin(x) >= need) && self.edges_above(points_m, need)
+    }
+
+    /// The SINR at `x`, linear. Only a source within the cover radius can lift a point to
+    /// Γ_ctrl (orthogonal mode), so the others are skipped before their power is computed.
+    fn sinr_lin(&self, x: [f64; 3]) -> f64 {
+        self.sinr
+            .channel
+            .sinr_within(&self.sinr.sources, x, self.sinr.cover_r_m)
+    }
+
+    /// True when the SINR reaches `need` (linear) between the nodes of the polyline, every
+    /// [`EDGE_CHECK_STEP_M`].
+    fn edges_above(&self, points_m: &[[f64; 3]], need: f64) -> bool {
         for w in points_m.windows(2) {
             let (a, b) = (w[0], w[1]);
             let len =
@@ -86,7 +98,7 @@ impl RoutePlanner {
                     a[1] + f * (b[1] - a[1]),
                     a[2] + f * (b[2] - a[2]),
                 ];
-                if !covered(x) {
+                if self.sinr_lin(x) < need {
                     return false;
                 }
             }

@@ -14,7 +14,9 @@ out="$target_dir/wasm-node"
 rm -rf "$out"
 "$wasm_bin/wasm-bindgen" --target nodejs --out-dir "$out" --out-name hdnf_wasm "$target_dir/wasm32-unknown-unknown/release/hdnf_wasm.wasm"
 "$target_dir/release/hdnf" scenario --area 5000 --tasks 30 --max-bs 35 --seed 0 > "$out/session.json"
-"$target_dir/release/hdnf" plan --scenario "$out/session.json" --out "$out/session-plan.json" >/dev/null 2>&1
+# The session's own deployer (the browser test plans it with greedy3d), so the moves move the same stations.
+session_deployer=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["deployer"])' crates/hdnf-core/benches/replan_session_5000m.json)
+"$target_dir/release/hdnf" plan --scenario "$out/session.json" --deployer "$session_deployer" --out "$out/session-plan.json" >/dev/null 2>&1
 echo "== the browser's 5000 m session"
 node wasm-core/bench/session.mjs "$out" "$out/session.json" "$out/session-plan.json" crates/hdnf-core/benches/replan_session_5000m.json
 [ "${SESSION_ONLY:-0}" = 1 ] && exit 0

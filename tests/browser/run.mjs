@@ -415,8 +415,10 @@ async function main() {
       // The session's moves, in metres, for the native replay (`cargo bench -p hdnf-core --bench replan`).
       const moves = log5.map((e) => ({ kind: e.kind, move: e.move ?? null, ms: Number(e.ms.toFixed(2)), legs_replanned: e.legs_replanned }));
       const alt = await page.evaluate(() => window.hdnfTest.sliceAlt());
+      // The benchmarks plan the scenario with the same deployer before they replay the moves.
+      const sessionDeployer = await page.evaluate(() => document.querySelector('[data-testid=deployer-select]').value);
       const lines = moves.map((m) => `  ${JSON.stringify(m)}`).join(',\n');
-      writeFileSync(process.env.HDNF_REPLAN_SESSION, `{\n "scenario": "hdnf scenario --area 5000 (the page example)",\n "slice_alt_m": ${alt},\n "moves": [\n${lines}\n ]\n}\n`);
+      writeFileSync(process.env.HDNF_REPLAN_SESSION, `{\n "scenario": "hdnf scenario --area 5000 (the page example)",\n "deployer": ${JSON.stringify(sessionDeployer)},\n "slice_alt_m": ${alt},\n "moves": [\n${lines}\n ]\n}\n`);
     }
     {
       const slowest = (log, n) => log.map((e, k) => ({ k, ...e })).sort((a, b) => b.ms - a.ms).slice(0, n)

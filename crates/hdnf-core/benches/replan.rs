@@ -59,6 +59,9 @@ fn replay_session(rounds: usize) -> Vec<f64> {
     }
     #[derive(serde::Deserialize)]
     struct Session {
+        /// The deployer the page planned with before the moves (the browser test picks
+        /// `greedy3d` for this session), so that the replay moves the same stations.
+        deployer: String,
         slice_alt_m: f64,
         moves: Vec<Step>,
     }
@@ -76,7 +79,7 @@ fn replay_session(rounds: usize) -> Vec<f64> {
         max_bs: 35,
         seed: 0,
     });
-    let d = deploy::builtin(DEFAULT_DEPLOYER).expect("default deployer");
+    let d = deploy::builtin(&session.deployer).expect("the session's deployer");
     let p = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).expect("plan");
     let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();
     let mut worst = vec![0.0f64; session.moves.len()];

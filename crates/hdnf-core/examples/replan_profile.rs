@@ -8,11 +8,15 @@
 //! HOT=77 valgrind --tool=callgrind --toggle-collect='*replan_profile::hot*' target/release/examples/replan_profile 0
 //! ```
 //!
-//! (`HOT=k` runs step `k` through `hot`, so that a profile can isolate it.) docs/UI.md cites it.
+//! (`HOT=k` runs step `k` through `hot`, so that a profile can isolate it.) The stations are
+//! `greedy3d`'s, the deployment the browser test times its re-plans on. With `session` in place
+//! of the seed it replays the browser's recorded session instead
+//! (`benches/replan_session_5000m.json`, on the deployer it names), move for move as the
+//! re-plan benchmark does, the heatmap slice included. docs/UI.md cites it.
 
 use std::time::Instant;
 
-use hdnf_core::deploy::{self, DEFAULT_DEPLOYER};
+use hdnf_core::deploy;
 use hdnf_core::generator::{GenSpec, generate};
 use hdnf_core::plan::{PlanOptions, plan};
 use hdnf_core::replan::Replanner;
@@ -55,25 +59,90 @@ fn step(
     }
 }
 
+/// The browser's recorded session (the fields the replay reads).
+#[derive(serde::Deserialize)]
+struct Session {
+    deployer: String,
+    slice_alt_m: f64,
+    moves: Vec<SessionStep>,
+}
+
+#[derive(serde::Deserialize)]
+struct SessionStep {
+    kind: String,
+    #[serde(rename = "move")]
+    mv: Option<SessionMove>,
+}
+
+#[derive(serde::Deserialize)]
+struct SessionMove {
+    i: usize,
+    x: f64,
+    y: f64,
+    h: f64,
+}
+
+/// One recorded step, timed as the page times it: the move, then the heatmap slice.
+#[inline(never)]
+fn session_step(r: &mut Replanner, step: &SessionStep, alt_m: f64) -> Step {
+    let t = Instant::now();
+    let out = match (step.kind.as_str(), &step.mv) {
+        ("end", _) => r.end_drag().clone(),
+        ("drag", Some(m)) => r.drag_station(m.i, [m.x, m.y, m.h]).expect("drag").clone(),
+        (_, Some(m)) => r.move_station(m.i, [m.x, m.y, m.h]).expect("move").clone(),
+        (kind, None) => panic!("a {kind} without a move"),
+    };
+    std::hint::black_box(r.sinr_slice_db(alt_m, 100));
+    (
+        t.elapsed().as_secs_f64() * 1e3,
+        out.stats.legs_replanned,
+        out.stats.reason,
+    )
+}
+
+#[inline(never)]
+fn hot_session(r: &mut Replanner, step: &SessionStep, alt_m: f64) -> Step {
+    session_step(r, step, alt_m)
+}
+
 fn main() {
-    let seed: u64 = std::env::args()
-        .nth(1)
-        .and_then(|a| a.parse().ok())
-        .unwrap_or(0);
+    let arg = std::env::args().nth(1);
     let hot_at: Option<usize> = std::env::var("HOT").ok().and_then(|v| v.parse().ok());
+    let session: Option<Session> = (arg.as_deref() == Some("session")).then(|| {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/benches/replan_session_5000m.json"
+        );
+        serde_json::from_str(&std::fs::read_to_string(path).expect("the session file"))
+            .expect("a session")
+    });
+    let seed: u64 = arg.and_then(|a| a.parse().ok()).unwrap_or(0);
     let s = generate(&GenSpec {
         area_m: 5000.0,
         tasks: 30,
         max_bs: 35,
         seed,
     });
-    let d = deploy::builtin(DEFAULT_DEPLOYER).expect("the default deployer");
+    let deployer = session.as_ref().map_or("greedy3d", |x| x.deployer.as_str());
+    let d = deploy::builtin(deployer).expect("a built-in deployer");
     let p = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).expect("a plan");
     let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();
     let bs = p.deployment.bs.clone();
     let mut r = Replanner::new(&s, &bs, &routes).expect("a re-planner");
     let n = bs.len();
     let mut log = Vec::new();
+    if let Some(session) = &session {
+        r.sinr_slice_db(session.slice_alt_m, 100);
+        for (k, st) in session.moves.iter().enumerate() {
+            let x = if hot_at == Some(k) {
+                hot_session(&mut r, st, session.slice_alt_m)
+            } else {
+                session_step(&mut r, st, session.slice_alt_m)
+            };
+            let i = st.mv.as_ref().map_or(usize::MAX, |m| m.i);
+            log.push((i, st.kind.clone(), x));
+        }
+    }
     for (i, dx, dy) in [
         (0usize, 900.0, -450.0),
         (3.min(n - 1), -750.0, -600.0),
@@ -81,6 +150,9 @@ fn main() {
         (12.min(n - 1), -600.0, 450.0),
         (0, -900.0, 450.0),
     ] {
+        if session.is_some() {
+            break;
+        }
         let q = r.stations()[i];
         for k in 1..=15 {
             let f = k as f64 / 15.0;
@@ -98,11 +170,21 @@ fn main() {
         log.push((i, "end".to_string(), x));
     }
     let total: f64 = log.iter().map(|l| l.2.0).sum();
-    println!("seed {seed}: {} re-plans, {total:.1} ms in all", log.len());
+    let what = if session.is_some() {
+        "the browser's session".to_string()
+    } else {
+        format!("seed {seed}")
+    };
+    println!("{what}: {} re-plans, {total:.1} ms in all", log.len());
     let mut order: Vec<usize> = (0..log.len()).collect();
     order.sort_by(|&a, &b| log[b].2.0.total_cmp(&log[a].2.0));
     for &k in order.iter().take(6) {
-        let (i, what, (ms, legs, why)) = &log[k];
-        println!("  #{k} station {i} {what}: {ms:.1} ms, {legs} legs re-planned {why}");
+        let (i, step, (ms, legs, why)) = &log[k];
+        let i = if *i == usize::MAX {
+            "-".to_string()
+        } else {
+            i.to_string()
+        };
+        println!("  #{k} station {i} {step}: {ms:.1} ms, {legs} legs re-planned {why}");
     }
 }

@@ -46,7 +46,11 @@ const FRESH: NodeState = NodeState {
 /// the heaps compare plain integers:
 ///
 /// * feasible run: one `u128` per entry, `f_bits << 64 | tie << 32 | node`;
-/// * fallback run: `(outages << 96 | f_bits << 32 | tie, node)`.
+/// * fallback run: `(outages << 96 | f_bits << 32 | tie, node)`. The entries at one outage
+///   count, `level` (the last popped when its heap ran empty), go to a heap of their own, keyed
+///   as the feasible run's, and a pop takes the smaller of the two heaps' tops. The fallback
+///   run's outage key rarely changes (its bound is often exact from the start), so most of its
+///   entries are 16 bytes, not 32, in the same order.
 ///
 /// `tie = !(g_bits >> 31)` (the complement of `g`'s exponent and top 20 mantissa bits) breaks
 /// exact `f` ties towards the larger `g`, i.e. the deeper node, which keeps plateaus of equal
@@ -54,12 +58,16 @@ const FRESH: NodeState = NodeState {
 #[derive(Debug, Clone, Default)]
 struct OpenList {
     feasible: BinaryHeap<Reverse<u128>>,
+    /// The fallback entries pushed at outage count `level`, keyed as `feasible`'s.
+    level_heap: BinaryHeap<Reverse<u128>>,
+    level: u32,
     fallback: BinaryHeap<Reverse<(u128, u32)>>,
 }
 
 impl OpenList {
     fn clear(&mut self) {
         self.feasible.clear();
+        self.level_heap.clear();
         self.fallback.clear();
     }
 
@@ -67,9 +75,18 @@ impl OpenList {
     fn push<const FALLBACK: bool>(&mut self, outages: u32, f: f64, g: f64, node: u32) {
         let tie = !((g.to_bits() >> 31) as u32);
         if FALLBACK {
-            let key =
-                (u128::from(outages) << 96) | (u128::from(f.to_bits()) << 32) | u128::from(tie);
-            self.fallback.push(Reverse((key, node)));
+            if self.level_heap.is_empty() && self.fallback.is_empty() {
+                self.level = outages;
+            }
+            if outages == self.level {
+                let key =
+                    (u128::from(f.to_bits()) << 64) | (u128::from(tie) << 32) | u128::from(node);
+                self.level_heap.push(Reverse(key));
+            } else {
+                let key =
+                    (u128::from(outages) << 96) | (u128::from(f.to_bits()) << 32) | u128::from(tie);
+                self.fallback.push(Reverse((key, node)));
+            }
         } else {
             let key = (u128::from(f.to_bits()) << 64) | (u128::from(tie) << 32) | u128::from(node);
             self.feasible.push(Reverse(key));
@@ -79,10 +96,31 @@ impl OpenList {
     #[inline]
     fn pop<const FALLBACK: bool>(&mut self) -> Option<u32> {
         if FALLBACK {
-            self.fallback.pop().map(|Reverse((_, node))| node)
+            // The level heap's top as a fallback entry: `(outages << 96 | f << 32 | tie, node)`.
+            let level_top = self.level_heap.peek().map(|&Reverse(k)| {
+                (
+                    (u128::from(self.level) << 96) | ((k >> 64) << 32) | ((k >> 32) & 0xFFFF_FFFF),
+                    k as u32,
+                )
+            });
+            match (level_top, self.fallback.peek()) {
+                (Some(a), Some(&Reverse(b))) if b < a => self.pop_other(),
+                (Some(_), _) => self.level_heap.pop().map(|Reverse(k)| k as u32),
+                (None, _) => self.pop_other(),
+            }
         } else {
             self.feasible.pop().map(|Reverse(key)| key as u32)
         }
+    }
+
+    /// Pops the fallback heap; its count becomes the level when the level heap is empty.
+    #[inline]
+    fn pop_other(&mut self) -> Option<u32> {
+        let Reverse((key, node)) = self.fallback.pop()?;
+        if self.level_heap.is_empty() {
+            self.level = (key >> 96) as u32;
+        }
+        Some(node)
     }
 }
 

@@ -106,3 +106,36 @@ fn negative_zero_weight_and_penalty_are_fine() {
     assert_eq!(p.cost.to_bits(), 0.0f64.to_bits());
     assert_eq!(p.nodes, vec![0, 1, 2, 3]);
 }
+
+proptest::proptest! {
+    /// The fallback open list pops in the order of one heap of `(outages, f, tie, node)`,
+    /// whatever the outage counts pushed (rising, falling back, far apart, equal keys).
+    #[test]
+    fn fallback_open_list_pops_in_key_order(
+        ops in proptest::collection::vec(
+            (proptest::bool::weighted(0.6), 0u32..4, 0u32..3, 0u32..50, 0.0f64..8.0),
+            1..300,
+        ),
+    ) {
+        let mut list = OpenList::default();
+        let mut reference = BinaryHeap::new();
+        list.clear();
+        for (push, bump, f, node, g) in ops {
+            if push {
+                // Counts near a running level, sometimes far above it.
+                let outages = bump + if node % 7 == 0 { 1_000 } else { 0 };
+                let f = f64::from(f) * 0.5;
+                list.push::<true>(outages, f, g, node);
+                let tie = !((g.to_bits() >> 31) as u32);
+                reference.push(Reverse((outages, f.to_bits(), tie, node)));
+            } else {
+                let want = reference.pop().map(|Reverse((_, _, _, n))| n);
+                proptest::prop_assert_eq!(list.pop::<true>(), want);
+            }
+        }
+        while let Some(Reverse((_, _, _, n))) = reference.pop() {
+            proptest::prop_assert_eq!(list.pop::<true>(), Some(n));
+        }
+        proptest::prop_assert_eq!(list.pop::<true>(), None);
+    }
+}

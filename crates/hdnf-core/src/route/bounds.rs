@@ -198,41 +198,68 @@ impl RoutePlanner {
         }
     }
 
-    /// The 0-1 BFS of [`Self::column_outage_bound`] from the goal's column `gc`.
+    /// The 0-1 BFS of [`Self::column_outage_bound`] from the goal's column `gc`: per column, the
+    /// fewest columns without an open node at a horizontal layer entered on the way to `gc`.
+    /// It runs on the column grid with a border of one cell whose distance is 0, so that no
+    /// move leaves the grid and none needs a bounds check; level by level, each level's
+    /// columns on a stack (moves out of an open column stay on the level).
     pub(super) fn column_distances(&self, gc: usize) -> Vec<u32> {
         let (nx, ny) = (self.lattice.nx, self.lattice.ny);
-        let mut dist = vec![u32::MAX; nx * ny];
-        let mut done = vec![false; nx * ny];
-        let mut deque = std::collections::VecDeque::with_capacity(2 * nx * ny);
-        dist[gc] = 0;
-        deque.push_back(gc as u32);
-        while let Some(c) = deque.pop_front() {
-            let c = c as usize;
-            // A 0-1 BFS pops a column first at its final distance; later pops are stale.
-            if std::mem::replace(&mut done[c], true) {
-                continue;
+        let w = nx + 2;
+        let len = w * (ny + 2);
+        let mut dist = vec![0u32; len];
+        let mut weight = vec![0u8; len];
+        for y in 0..ny {
+            let row = (y + 1) * w + 1;
+            dist[row..row + nx].fill(u32::MAX);
+            for (x, wt) in weight[row..row + nx].iter_mut().enumerate() {
+                *wt = u8::from(self.bounds.flight[y * nx + x] != COLUMN_OPEN);
             }
-            // Entering `c` from a neighbour costs its weight.
-            let w = u32::from(self.bounds.flight[c] != COLUMN_OPEN);
-            let d = dist[c] + w;
-            let (x, y) = (c % nx, c / nx);
-            for v in y.saturating_sub(1)..=(y + 1).min(ny - 1) {
-                let row = v * nx;
-                let lo = row + x.saturating_sub(1);
-                for (k, dn) in dist[lo..=row + (x + 1).min(nx - 1)].iter_mut().enumerate() {
-                    let n = lo + k;
-                    if d < *dn {
-                        *dn = d;
-                        if w == 0 {
-                            deque.push_front(n as u32);
+        }
+        let mut done = vec![false; len];
+        let start = (gc / nx + 1) * w + gc % nx + 1;
+        dist[start] = 0;
+        let (mut level, mut next) = (vec![start], Vec::new());
+        loop {
+            while let Some(c) = level.pop() {
+                // A column may be stacked again at a lower distance; the first pop is final.
+                if std::mem::replace(&mut done[c], true) {
+                    continue;
+                }
+                // Entering `c` from a neighbour costs its weight.
+                let wc = weight[c];
+                let d = dist[c] + u32::from(wc);
+                for n in [
+                    c - w - 1,
+                    c - w,
+                    c - w + 1,
+                    c - 1,
+                    c + 1,
+                    c + w - 1,
+                    c + w,
+                    c + w + 1,
+                ] {
+                    if d < dist[n] {
+                        dist[n] = d;
+                        if wc == 0 {
+                            level.push(n);
                         } else {
-                            deque.push_back(n as u32);
+                            next.push(n);
                         }
                     }
                 }
             }
+            if next.is_empty() {
+                break;
+            }
+            std::mem::swap(&mut level, &mut next);
         }
-        dist
+        let mut out = Vec::with_capacity(nx * ny);
+        for y in 0..ny {
+            let row = (y + 1) * w + 1;
+            out.extend_from_slice(&dist[row..row + nx]);
+        }
+        out
     }
 
     /// [`Self::col_up`] at column `c`, computed when unknown (`INFINITY` with no bound).
@@ -350,9 +377,12 @@ impl RoutePlanner {
         } else {
             d_goal.saturating_add(climb)
         };
+        let g = goal as u32;
+        let (layer, nx) = ((lattice.nx * lattice.ny) as u32, lattice.nx as u32);
+        let goal_xyz = [g % layer % nx, g % layer / nx, g / layer];
         OutageBound {
             lattice,
-            goal,
+            goal_xyz,
             exit,
             column_bound,
             to_go,
@@ -373,7 +403,8 @@ impl RoutePlanner {
 /// of that and [`ColumnBound`] (and of [`OutagesToGo`] from a covered start).
 pub(super) struct OutageBound {
     lattice: Lattice,
-    goal: usize,
+    /// The goal's coordinates on the lattice.
+    goal_xyz: [u32; 3],
     exit: u32,
     column_bound: Option<ColumnBound>,
     pub(super) to_go: Option<OutagesToGo>,
@@ -392,7 +423,7 @@ impl OutageBound {
             let y = c / nx;
             (c - y * nx, y, z, c)
         };
-        let (gx, gy, gz, _) = split(self.goal as u32);
+        let [gx, gy, gz] = self.goal_xyz;
         let (x, y, z, c) = split(n as u32);
         let climb = |z: u32| min_layer.saturating_sub(z);
         let across_xy = x.abs_diff(gx).max(y.abs_diff(gy));

@@ -161,3 +161,67 @@ fn provably_blocked_legs_have_no_feasible_path() {
         "{proven} proven, {at_layer_m} by the goal's layer m alone"
     );
 }
+
+/// The column distances of the outage bound equal a plain Dijkstra's over the column grid
+/// (8-connected, entering a column without an open horizontal node costs 1), on random
+/// patterns of open and blocked columns and goals, the grid's edges and corners included.
+#[test]
+fn column_distances_match_dijkstra() {
+    use rand::{Rng, SeedableRng};
+    let mut s = generate(&GenSpec {
+        area_m: 3000.0,
+        tasks: 2,
+        max_bs: 4,
+        seed: 3,
+    });
+    s.sampling.grid_k = 23;
+    let ch = Channel::new(&s);
+    let mut p = RoutePlanner::with_sources(&s, ch, vec![[1500.0, 1500.0, 100.0]]);
+    let (nx, ny) = (p.lattice.nx, p.lattice.ny);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    for round in 0..40 {
+        let share_open = [0.0, 0.1, 0.5, 0.9, 1.0][round % 5];
+        for f in p.bounds.flight.iter_mut() {
+            *f = if rng.random_bool(share_open) {
+                COLUMN_OPEN
+            } else {
+                COLUMN_BLOCKED
+            };
+        }
+        let gc = match round % 4 {
+            0 => 0,
+            1 => nx * ny - 1,
+            2 => nx - 1,
+            _ => rng.random_range(0..nx * ny),
+        };
+        let got = p.column_distances(gc);
+        // Dijkstra: the cost of a move from `c` towards the goal is the weight of `c`'s
+        // neighbour nearer the goal, i.e. searching from the goal, a move out of `c` costs
+        // `c`'s weight.
+        let mut want = vec![u32::MAX; nx * ny];
+        let mut heap = std::collections::BinaryHeap::new();
+        want[gc] = 0;
+        heap.push(std::cmp::Reverse((0u32, gc)));
+        while let Some(std::cmp::Reverse((d, c))) = heap.pop() {
+            if d > want[c] {
+                continue;
+            }
+            let step = u32::from(p.bounds.flight[c] != COLUMN_OPEN);
+            let (x, y) = ((c % nx) as i64, (c / nx) as i64);
+            for dy in -1..=1 {
+                for dx in -1..=1 {
+                    let (u, v) = (x + dx, y + dy);
+                    if (dx, dy) == (0, 0) || u < 0 || v < 0 || u >= nx as i64 || v >= ny as i64 {
+                        continue;
+                    }
+                    let n = u as usize + nx * v as usize;
+                    if d + step < want[n] {
+                        want[n] = d + step;
+                        heap.push(std::cmp::Reverse((d + step, n)));
+                    }
+                }
+            }
+        }
+        assert_eq!(got, want, "round {round}, goal column {gc}");
+    }
+}

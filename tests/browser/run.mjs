@@ -10,11 +10,11 @@
 //
 // Environment: HDNF_BIN (default target/release/hdnf), HDNF_CHROMIUM (default
 // /usr/bin/chromium), HDNF_SCREENSHOTS (default docs/screenshots; "" to skip),
-// HDNF_REPLAN_LIMIT_MS (default 200: about twice the slowest re-plan of the same session in the
+// HDNF_REPLAN_LIMIT_MS (default 120: about twice the slowest re-plan of the same session in the
 // WASM benchmark, scripts/bench-replan-wasm.sh, on the development machine; docs/UI.md),
 // HDNF_REPLAN_TYPICAL_MS (default 20: the median and the 90th percentile, about 8 times the
 // measured median), HDNF_REPLAN_STRICT (default 1: every re-plan within HDNF_REPLAN_LIMIT_MS; 0:
-// only the median and the 90th percentile), HDNF_REPLAN_MINIMAL_LIMIT_MS (default 400: every
+// only the median and the 90th percentile), HDNF_REPLAN_MINIMAL_LIMIT_MS (default 300: every
 // re-plan on the default deployer's minimal deployment), HDNF_REPLAN_SESSION (a path: the 5000 m
 // session's moves are written there, for the native replay of the replan bench).
 
@@ -34,11 +34,11 @@ const { PNG } = require('pngjs');
 const BIN = process.env.HDNF_BIN || path.join(root, 'target', 'release', 'hdnf');
 const CHROMIUM = process.env.HDNF_CHROMIUM || '/usr/bin/chromium';
 const SHOTS = process.env.HDNF_SCREENSHOTS ?? path.join(root, 'docs', 'screenshots');
-const REPLAN_LIMIT_MS = Number(process.env.HDNF_REPLAN_LIMIT_MS || 200);
+const REPLAN_LIMIT_MS = Number(process.env.HDNF_REPLAN_LIMIT_MS || 120);
 const REPLAN_TYPICAL_MS = Number(process.env.HDNF_REPLAN_TYPICAL_MS || 20);
 // On the default deployer's minimal deployment more drags re-plan many legs: its slowest
 // re-plan was 156–254 ms over four runs here (docs/UI.md); the bound is about 1.6 times that.
-const REPLAN_MINIMAL_LIMIT_MS = Number(process.env.HDNF_REPLAN_MINIMAL_LIMIT_MS || 400);
+const REPLAN_MINIMAL_LIMIT_MS = Number(process.env.HDNF_REPLAN_MINIMAL_LIMIT_MS || 300);
 const STATIC = path.join(root, 'static');
 
 let passed = 0;

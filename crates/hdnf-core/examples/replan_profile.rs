@@ -9,7 +9,8 @@
 //! ```
 //!
 //! (`HOT=k` runs step `k` through `hot`, so that a profile can isolate it.) The stations are
-//! `greedy3d`'s, the deployment the browser test times its re-plans on. With `session` in place
+//! `greedy3d`'s, the deployment the browser test times its re-plans on, or those of the deployer
+//! named after the seed (`replan_profile 0 mincover`, the browser test's second session). With `session` in place
 //! of the seed it replays the browser's recorded session instead
 //! (`benches/replan_session_5000m.json`, on the deployer it names), move for move as the
 //! re-plan benchmark does, the heatmap slice included. docs/UI.md cites it.
@@ -123,7 +124,12 @@ fn main() {
         max_bs: 35,
         seed,
     });
-    let deployer = session.as_ref().map_or("greedy3d", |x| x.deployer.as_str());
+    let named = std::env::args().nth(2);
+    let deployer = session
+        .as_ref()
+        .map(|x| x.deployer.as_str())
+        .or(named.as_deref())
+        .unwrap_or("greedy3d");
     let d = deploy::builtin(deployer).expect("a built-in deployer");
     let p = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).expect("a plan");
     let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();

@@ -7,7 +7,12 @@
 //! ```sh
 //! cargo run --release --example mincover_detour -- 0.2 0 9     # detour, first and last seed
 //! cargo run --release --example mincover_detour -- 0.2 10 19   # seeds that chose nothing
+//! MC_SIDE=32 MC_MIN_AREA=4500 cargo run --release --example mincover_detour -- 0.2 0 9
 //! ```
+//!
+//! `MC_SIDE`, `MC_ALT`, `MC_SWAP`, `MC_ROUNDS` and `MC_MARGIN` set the cover's other settings
+//! (`MinCover`'s `side`, `altitudes`, `swap_rounds`, `cover_rounds`, `margin_db`) for both
+//! variants; `MC_MIN_AREA` skips the configurations below that side.
 
 use std::time::Instant;
 
@@ -21,19 +26,32 @@ fn main() {
     let arg = |i: usize, d: f64| args.get(i).and_then(|a| a.parse::<f64>().ok()).unwrap_or(d);
     let detour = arg(0, 0.2);
     let (first, last) = (arg(1, 0.0) as u64, arg(2, 9.0) as u64);
+    // Settings other than the defaults, for sweeps (docs/RESULTS.md): MC_SIDE, MC_ALT,
+    // MC_SWAP, MC_ROUNDS, MC_MARGIN; MC_MIN_AREA skips the smaller configurations.
+    let env = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<f64>().ok());
+    let d0 = MinCover::default();
+    let base = MinCover {
+        side: env("MC_SIDE").map_or(d0.side, |v| v as usize),
+        altitudes: env("MC_ALT").map_or(d0.altitudes, |v| v as usize),
+        swap_rounds: env("MC_SWAP").map_or(d0.swap_rounds, |v| v as usize),
+        cover_rounds: env("MC_ROUNDS").map_or(d0.cover_rounds, |v| v as usize),
+        margin_db: env("MC_MARGIN").unwrap_or(d0.margin_db),
+        ..d0
+    };
+    let min_area_m = env("MC_MIN_AREA").unwrap_or(0.0);
     let variants = [
         (
             "every leg",
             MinCover {
                 detour: None,
-                ..MinCover::default()
+                ..base.clone()
             },
         ),
         (
             "legs as needed",
             MinCover {
                 detour: Some(detour),
-                ..MinCover::default()
+                ..base.clone()
             },
         ),
     ];
@@ -43,6 +61,9 @@ fn main() {
     );
     println!("|---|---|---|---|---|---|---|---|");
     for (area_m, max_bs) in PAPER_CONFIGS {
+        if area_m < min_area_m {
+            continue;
+        }
         for (name, mc) in &variants {
             let (mut bs, mut ok, mut out) = (0.0, 0.0, 0.0);
             let (mut bad, mut ms) = (Vec::new(), Vec::new());

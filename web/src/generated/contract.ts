@@ -91,7 +91,7 @@ export const PRUNE_RULES = ['end_to_end', 'paper'] as const;
 export type PruneRule = (typeof PRUNE_RULES)[number];
 
 /** Every deployer the server knows: the built-in ones, then the shipped policies. */
-export const DEPLOYERS = ['mincover', 'greedy3d', 'grid', 'depot_lattice', 'hdnf', 'hdnf_no_per', 'hdnf_no_backbone', 'maddpg', 'matd3_2d'] as const;
+export const DEPLOYERS = ['mincover', 'mincover_detour', 'greedy3d', 'grid', 'depot_lattice', 'hdnf', 'hdnf_no_per', 'hdnf_no_backbone', 'maddpg', 'matd3_2d'] as const;
 
 /** A job's stream events, in the order a job emits them. */
 export const JOB_EVENTS = ['accepted', 'stage_one', 'deploy_snapshot', 'deployed', 'pruned', 'trajectory', 'metrics', 'done', 'failed', 'cancelled'] as const;

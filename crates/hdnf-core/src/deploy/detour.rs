@@ -1,6 +1,10 @@
-//! How far a UAV must detour when it keeps to the covered airspace, for `mincover`'s legs as
-//! needed ([`super::MinCover::detour`]).
+//! `mincover`'s legs as needed ([`super::MinCover::detour`], the built-in `mincover_detour`):
+//! how far a UAV must detour when it keeps to the covered airspace, and the cover that makes a
+//! leg demand only when that detour is too long.
 
+use super::greedy::candidates;
+use super::mincover::{CoverProblem, FlownDemand, MinCover, solve_cover};
+use super::{DeployContext, DeployError, SnapshotFn};
 use crate::channel::{Channel, db_to_lin};
 use crate::scenario::Scenario;
 
@@ -233,4 +237,103 @@ pub(super) fn flown_long(
 /// The distance between two points, m.
 fn dist_m(a: [f64; 3], b: [f64; 3]) -> f64 {
     ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt()
+}
+
+impl MinCover {
+    /// The cover that starts from the task columns alone and makes a leg demand only when the
+    /// covered airspace would make its UAV detour by more than `detour` of its length
+    /// ([`CoveredGrid::detours`]), round by round, then when the A* flies it badly. `None` when
+    /// a coverable column is left uncovered, or the demand does not settle within the rounds.
+    pub(super) fn cover_as_needed(
+        &self,
+        ctx: &DeployContext<'_>,
+        demand: &FlownDemand,
+        detour: f64,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<Option<Vec<[f64; 3]>>, DeployError> {
+        let (s, ch) = (ctx.scenario, ctx.channel);
+        let cands = candidates(s, self.side, self.altitudes);
+        let legs = super::demand::route_legs(s, ctx.routes);
+        let grid = CoveredGrid::new(s, ch, self.margin_db);
+        let n = demand.points.len();
+        let p = CoverProblem::new(
+            s,
+            ch,
+            cands,
+            demand.points.clone(),
+            &vec![self.margin_db; n],
+        );
+        let pos = |set: &[usize]| set.iter().map(|&k| p.cands[k]).collect::<Vec<_>>();
+        let coverable = p.coverable();
+        // The rounds before the demand settles run one round of swaps; the full swaps run once
+        // it has, and the legs are looked at again after them, since a swap moves a station.
+        let quick = MinCover {
+            swap_rounds: 1,
+            cover_rounds: 1,
+            ..self.clone()
+        };
+        let mut full = false;
+        let mut active = demand.column.clone();
+        let mut set: Vec<usize> = Vec::new();
+        for _ in 0..self.detour_rounds {
+            set = solve_cover(
+                if full { self } else { &quick },
+                &p,
+                s.ecsn.max_bs,
+                &set,
+                Some(&active),
+                None,
+                &mut |set| snapshot(&pos(set)),
+            )
+            .ok_or(DeployError::Cancelled)?;
+            let count = p.counts(&set);
+            if (0..n).any(|i| demand.column[i] && coverable[i] && count[i] == 0) {
+                return Ok(None);
+            }
+            let mut open_leg = vec![false; legs.len()];
+            for (i, a) in active.iter().enumerate() {
+                if let Some(g) = demand.leg[i]
+                    && !*a
+                {
+                    open_leg[g] = true;
+                }
+            }
+            let ratio = grid.detours(&pos(&set), &legs, detour);
+            let mut long: Vec<bool> = (0..legs.len())
+                .map(|g| open_leg[g] && ratio[g] > 1.0 + detour)
+                .collect();
+            if !long.contains(&true) {
+                if !full {
+                    full = true;
+                    continue;
+                }
+                // The grid is a proxy: the A* itself flies every leg that is left out of the
+                // demand and bends on the grid, and one it cannot fly without an outage, or only
+                // with a longer detour, becomes demand. (A leg straight on the eroded grid keeps
+                // a cell's width inside the coverage.)
+                let bent: Vec<bool> = (0..legs.len())
+                    .map(|g| open_leg[g] && ratio[g] > 1.0)
+                    .collect();
+                long = super::detour::flown_long(
+                    s,
+                    ch,
+                    &pos(&set),
+                    &legs,
+                    &bent,
+                    detour,
+                    self.path_margin_db,
+                );
+                if !long.contains(&true) {
+                    return Ok(Some(pos(&set)));
+                }
+            }
+            for (i, a) in active.iter_mut().enumerate() {
+                if demand.leg[i].is_some_and(|g| long[g]) {
+                    *a = true;
+                }
+            }
+        }
+        // Not settled within the rounds: every leg is demand.
+        Ok(None)
+    }
 }

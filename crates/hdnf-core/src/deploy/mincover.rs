@@ -22,13 +22,14 @@
 //!    station to be dropped (two for one).
 //! 4. Growth, removal and swaps repeat while they cover more: a swap frees budget.
 //!
-//! With [`MinCover::detour`] set, the legs become demand only where they must: the cover starts
-//! from the task columns alone, and a leg joins the demand when its way through the covered
-//! airspace (a grid of the flight layer, eroded by a cell) is more than `detour` longer than its
-//! straight line, round by round; then when the A* flies it with an outage, a longer bend, or
-//! less than [`MinCover::path_margin_db`] somewhere. Not the default: at `detour = 0.2` it
-//! deploys 1–8 % fewer stations on the paper's five configurations, with the same success and no
-//! outage in 100 plans, but takes 1.14 times the instructions (docs/RESULTS.md, "Legs as needed").
+//! With [`MinCover::detour`] set (the built-in `mincover_detour`), the legs become demand only
+//! where they must: the cover starts from the task columns alone, and a leg joins the demand
+//! when its way through the covered airspace (a grid of the flight layer, eroded by a cell) is
+//! more than `detour` longer than its straight line, round by round; then when the A* flies it
+//! with an outage, a longer bend, or less than [`MinCover::path_margin_db`] somewhere. Not the
+//! default: at `detour = 0.2` it deploys 1–8 % fewer stations on the paper's five
+//! configurations, with the same success and no outage in 100 plans, but takes 1.14 times the
+//! instructions (docs/RESULTS.md, "Legs as needed").
 //!
 //! When `max_bs` runs out before every task's column is covered, the cover starts again with the
 //! columns first (a task whose column has no C2 fails; the A* can fly around an uncovered leg),
@@ -37,7 +38,6 @@
 //! counted point by point; `mincover` then deploys as `greedy3d` does too.
 
 use super::demand::{Demand, DemandSet};
-use super::detour::CoveredGrid;
 use super::greedy::candidates;
 use super::swap::swap_two_for_one;
 use super::{DeployContext, DeployError, Deployer, Greedy3d, SnapshotFn};
@@ -579,7 +579,30 @@ pub(super) fn remove_redundant(p: &CoverProblem, set: &mut Vec<usize>, count: &m
     }
 }
 
+/// The detour of the built-in `mincover_detour` ([`MinCover::legs_as_needed`]), as a share of a
+/// leg's length: the setting measured on the paper's five configurations (docs/RESULTS.md).
+pub const DEFAULT_DETOUR: f64 = 0.2;
+
 impl MinCover {
+    /// The built-in `mincover_detour`: the legs of Stage One's routes become demand only where
+    /// they must ([`MinCover::detour`] = [`DEFAULT_DETOUR`]). 1–8 % fewer stations than
+    /// `mincover` on the paper's five configurations, with the same success and no outage in
+    /// 100 plans, in 1.14 times the instructions.
+    ///
+    /// ```
+    /// use hdnf_core::deploy::{Deployer, MinCover, builtin};
+    /// let d = MinCover::legs_as_needed();
+    /// assert_eq!(d.detour, Some(0.2));
+    /// assert_eq!(d.name(), "mincover_detour");
+    /// assert_eq!(builtin("mincover_detour").unwrap().name(), "mincover_detour");
+    /// ```
+    pub fn legs_as_needed() -> Self {
+        MinCover {
+            detour: Some(DEFAULT_DETOUR),
+            ..MinCover::default()
+        }
+    }
+
     /// `greedy3d` on the same candidates, where `mincover` cannot count a cover.
     fn greedy(&self) -> Greedy3d {
         Greedy3d {
@@ -602,7 +625,11 @@ impl MinCover {
 
 impl Deployer for MinCover {
     fn name(&self) -> &str {
-        "mincover"
+        if self.detour.is_some() {
+            "mincover_detour"
+        } else {
+            "mincover"
+        }
     }
 
     fn deploy(
@@ -625,103 +652,6 @@ impl Deployer for MinCover {
 }
 
 impl MinCover {
-    /// The cover that starts from the task columns alone and makes a leg demand only when the
-    /// covered airspace would make its UAV detour by more than `detour` of its length
-    /// ([`CoveredGrid::detours`]), round by round, then when the A* flies it badly. `None` when
-    /// a coverable column is left uncovered, or the demand does not settle within the rounds.
-    fn cover_as_needed(
-        &self,
-        ctx: &DeployContext<'_>,
-        demand: &FlownDemand,
-        detour: f64,
-        snapshot: &mut SnapshotFn<'_>,
-    ) -> Result<Option<Vec<[f64; 3]>>, DeployError> {
-        let (s, ch) = (ctx.scenario, ctx.channel);
-        let cands = candidates(s, self.side, self.altitudes);
-        let legs = super::demand::route_legs(s, ctx.routes);
-        let grid = CoveredGrid::new(s, ch, self.margin_db);
-        let n = demand.points.len();
-        let p = CoverProblem::new(
-            s,
-            ch,
-            cands,
-            demand.points.clone(),
-            &vec![self.margin_db; n],
-        );
-        let pos = |set: &[usize]| set.iter().map(|&k| p.cands[k]).collect::<Vec<_>>();
-        let coverable = p.coverable();
-        // The rounds before the demand settles run one round of swaps; the full swaps run once
-        // it has, and the legs are looked at again after them, since a swap moves a station.
-        let quick = MinCover {
-            swap_rounds: 1,
-            cover_rounds: 1,
-            ..self.clone()
-        };
-        let mut full = false;
-        let mut active = demand.column.clone();
-        let mut set: Vec<usize> = Vec::new();
-        for _ in 0..self.detour_rounds {
-            set = solve_cover(
-                if full { self } else { &quick },
-                &p,
-                s.ecsn.max_bs,
-                &set,
-                Some(&active),
-                None,
-                &mut |set| snapshot(&pos(set)),
-            )
-            .ok_or(DeployError::Cancelled)?;
-            let count = p.counts(&set);
-            if (0..n).any(|i| demand.column[i] && coverable[i] && count[i] == 0) {
-                return Ok(None);
-            }
-            let mut open_leg = vec![false; legs.len()];
-            for (i, a) in active.iter().enumerate() {
-                if let Some(g) = demand.leg[i]
-                    && !*a
-                {
-                    open_leg[g] = true;
-                }
-            }
-            let ratio = grid.detours(&pos(&set), &legs, detour);
-            let mut long: Vec<bool> = (0..legs.len())
-                .map(|g| open_leg[g] && ratio[g] > 1.0 + detour)
-                .collect();
-            if !long.contains(&true) {
-                if !full {
-                    full = true;
-                    continue;
-                }
-                // The grid is a proxy: the A* itself flies every leg that is left out of the
-                // demand and bends on the grid, and one it cannot fly without an outage, or only
-                // with a longer detour, becomes demand. (A leg straight on the eroded grid keeps
-                // a cell's width inside the coverage.)
-                let bent: Vec<bool> = (0..legs.len())
-                    .map(|g| open_leg[g] && ratio[g] > 1.0)
-                    .collect();
-                long = super::detour::flown_long(
-                    s,
-                    ch,
-                    &pos(&set),
-                    &legs,
-                    &bent,
-                    detour,
-                    self.path_margin_db,
-                );
-                if !long.contains(&true) {
-                    return Ok(Some(pos(&set)));
-                }
-            }
-            for (i, a) in active.iter_mut().enumerate() {
-                if demand.leg[i].is_some_and(|g| long[g]) {
-                    *a = true;
-                }
-            }
-        }
-        // Not settled within the rounds: every leg is demand.
-        Ok(None)
-    }
-
     /// The cover of every column and every leg of Stage One's routes; the columns first when
     /// `max_bs` cannot cover both, and `greedy3d` when it cannot cover even the columns.
     fn cover_every_leg(
@@ -775,9 +705,32 @@ impl MinCover {
 mod tests {
     use super::*;
     use crate::deploy::builtin;
+    use crate::deploy::detour::CoveredGrid;
     use crate::plan::{PlanOptions, example_scenario, plan, stage_one_routes};
 
     type Deployed = (Scenario, Channel, Vec<Vec<usize>>, Vec<[f64; 3]>);
+
+    /// The built-in `mincover_detour` plans the example with a station fewer than `mincover`
+    /// (13 against 14), the same task success, and no outage slot.
+    #[test]
+    fn the_detour_builtin_saves_a_station_on_the_example_at_the_same_success() {
+        let s = example_scenario();
+        let opts = PlanOptions::default();
+        let run = |name: &str| {
+            let d = builtin(name).unwrap();
+            assert_eq!(d.name(), name);
+            plan(&s, d.as_ref(), &opts, &mut |_| true).unwrap()
+        };
+        let (every, needed) = (run("mincover"), run("mincover_detour"));
+        assert_eq!(needed.metrics.outage_slots, 0);
+        assert!(needed.metrics.success_rate >= every.metrics.success_rate);
+        assert!(
+            needed.metrics.bs_count < every.metrics.bs_count,
+            "{} stations with legs as needed, {} with every leg",
+            needed.metrics.bs_count,
+            every.metrics.bs_count
+        );
+    }
 
     /// The example scenario, its channel, Stage One's routes and `mc`'s deployment.
     fn deployed(mc: &MinCover) -> Deployed {

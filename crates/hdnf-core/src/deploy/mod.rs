@@ -18,7 +18,9 @@ pub use greedy::Greedy3d;
 pub use grid::{
     DEPOT_LATTICE_PITCH_M, DepotLattice, Grid, depot_lattice_positions, grid_positions,
 };
-pub use mincover::{CoverProblem, FlownDemand, MinCover, flown_demand, link_radius_m, solve_cover};
+pub use mincover::{
+    CoverProblem, DEFAULT_DETOUR, FlownDemand, MinCover, flown_demand, link_radius_m, solve_cover,
+};
 pub use prune::{PruneRule, Pruned, leg_samples, prune};
 
 use crate::channel::Channel;
@@ -28,7 +30,13 @@ use crate::scenario::Scenario;
 pub const DEFAULT_DEPLOYER: &str = "mincover";
 
 /// The deployers this crate provides.
-pub const BUILTIN: &[&str] = &["mincover", "greedy3d", "grid", "depot_lattice"];
+pub const BUILTIN: &[&str] = &[
+    "mincover",
+    "mincover_detour",
+    "greedy3d",
+    "grid",
+    "depot_lattice",
+];
 
 /// What a deployer sees.
 pub struct DeployContext<'a> {
@@ -81,6 +89,7 @@ pub fn builtin(name: &str) -> Option<Box<dyn Deployer>> {
     match name {
         "greedy3d" => Some(Box::new(Greedy3d::default())),
         "mincover" => Some(Box::new(MinCover::default())),
+        "mincover_detour" => Some(Box::new(MinCover::legs_as_needed())),
         "grid" => Some(Box::new(Grid)),
         "depot_lattice" => Some(Box::new(DepotLattice)),
         _ => None,

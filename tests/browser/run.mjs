@@ -37,7 +37,7 @@ const SHOTS = process.env.HDNF_SCREENSHOTS ?? path.join(root, 'docs', 'screensho
 const REPLAN_LIMIT_MS = Number(process.env.HDNF_REPLAN_LIMIT_MS || 120);
 const REPLAN_TYPICAL_MS = Number(process.env.HDNF_REPLAN_TYPICAL_MS || 20);
 // On the default deployer's minimal deployment more drags re-plan many legs: its slowest
-// re-plan was 156–254 ms over four runs here (docs/UI.md); the bound is about 1.6 times that.
+// re-plan was 142–158 ms over three runs here (docs/UI.md); the bound is about twice that.
 const REPLAN_MINIMAL_LIMIT_MS = Number(process.env.HDNF_REPLAN_MINIMAL_LIMIT_MS || 300);
 const STATIC = path.join(root, 'static');
 

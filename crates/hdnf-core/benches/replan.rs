@@ -60,7 +60,9 @@ fn replay_session(rounds: usize) -> Vec<f64> {
     #[derive(serde::Deserialize)]
     struct Session {
         /// The deployer the page planned with before the moves (the browser test picks
-        /// `greedy3d` for this session), so that the replay moves the same stations.
+        /// `greedy3d` for this session), so that the replay moves the same stations; sessions
+        /// recorded before the field existed were `greedy3d`'s.
+        #[serde(default = "greedy3d")]
         deployer: String,
         slice_alt_m: f64,
         moves: Vec<Step>,
@@ -131,6 +133,11 @@ fn replay_session(rounds: usize) -> Vec<f64> {
         slowest.join(", ")
     );
     worst
+}
+
+/// The deployer of a session recorded without one.
+fn greedy3d() -> String {
+    "greedy3d".into()
 }
 
 /// A speed-up of the route planner that the bench turns on and off.

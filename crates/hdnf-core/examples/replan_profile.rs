@@ -63,9 +63,15 @@ fn step(
 /// The browser's recorded session (the fields the replay reads).
 #[derive(serde::Deserialize)]
 struct Session {
+    /// Sessions recorded before the field existed were `greedy3d`'s.
+    #[serde(default = "greedy3d")]
     deployer: String,
     slice_alt_m: f64,
     moves: Vec<SessionStep>,
+}
+
+fn greedy3d() -> String {
+    "greedy3d".into()
 }
 
 #[derive(serde::Deserialize)]

@@ -201,8 +201,8 @@ impl RoutePlanner {
     /// The 0-1 BFS of [`Self::column_outage_bound`] from the goal's column `gc`: per column, the
     /// fewest columns without an open node at a horizontal layer entered on the way to `gc`.
     /// It runs on the column grid with a border of one cell whose distance is 0, so that no
-    /// move leaves the grid and none needs a bounds check; level by level, each level's
-    /// columns on a stack (moves out of an open column stay on the level).
+    /// move leaves the grid and none needs a test for the grid's edge; level by level, each
+    /// level's columns on a stack (moves out of an open column stay on the level).
     pub(super) fn column_distances(&self, gc: usize) -> Vec<u32> {
         let (nx, ny) = (self.lattice.nx, self.lattice.ny);
         let w = nx + 2;

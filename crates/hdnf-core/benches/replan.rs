@@ -26,7 +26,7 @@ use std::time::Instant;
 use hdnf_core::deploy::{self, DEFAULT_DEPLOYER};
 use hdnf_core::generator::{GenSpec, generate};
 use hdnf_core::plan::{PlanOptions, plan};
-use hdnf_core::replan::Replanner;
+use hdnf_core::replan::{RecordedSession, Replanner};
 use hdnf_core::route::RoutePlanner;
 
 fn quantile(v: &[f64], p: f64) -> f64 {
@@ -44,29 +44,6 @@ const SESSION_TARGET_MS: f64 = 50.0;
 /// same plan: every step as the page times it (the move, then the heatmap slice). Returns the
 /// times, ms, and prints the slowest.
 fn replay_session(rounds: usize) -> Vec<f64> {
-    #[derive(serde::Deserialize)]
-    struct Move {
-        i: usize,
-        x: f64,
-        y: f64,
-        h: f64,
-    }
-    #[derive(serde::Deserialize)]
-    struct Step {
-        kind: String,
-        #[serde(rename = "move")]
-        mv: Option<Move>,
-    }
-    #[derive(serde::Deserialize)]
-    struct Session {
-        /// The deployer the page planned with before the moves (the browser test picks
-        /// `greedy3d` for this session), so that the replay moves the same stations; sessions
-        /// recorded before the field existed were `greedy3d`'s.
-        #[serde(default = "greedy3d")]
-        deployer: String,
-        slice_alt_m: f64,
-        moves: Vec<Step>,
-    }
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/benches/replan_session_5000m.json"
@@ -74,7 +51,7 @@ fn replay_session(rounds: usize) -> Vec<f64> {
     let text =
         std::fs::read_to_string(std::env::var("REPLAN_SESSION").unwrap_or_else(|_| path.into()))
             .expect("the session file");
-    let session: Session = serde_json::from_str(&text).expect("a session");
+    let session: RecordedSession = serde_json::from_str(&text).expect("a session");
     let s = generate(&GenSpec {
         area_m: 5000.0,
         tasks: 30,
@@ -91,12 +68,7 @@ fn replay_session(rounds: usize) -> Vec<f64> {
         r.sinr_slice_db(session.slice_alt_m, 100);
         for (k, step) in session.moves.iter().enumerate() {
             let t = Instant::now();
-            let out = match (step.kind.as_str(), &step.mv) {
-                ("end", _) => r.end_drag(),
-                ("drag", Some(m)) => r.drag_station(m.i, [m.x, m.y, m.h]).expect("drag"),
-                (_, Some(m)) => r.move_station(m.i, [m.x, m.y, m.h]).expect("move"),
-                (kind, None) => panic!("step {k}: a {kind} without a move"),
-            };
+            let out = step.apply(&mut r).expect("a recorded step");
             legs[k] = out.stats.legs_replanned;
             std::hint::black_box(r.sinr_slice_db(session.slice_alt_m, 100));
             let ms = t.elapsed().as_secs_f64() * 1e3;
@@ -116,7 +88,9 @@ fn replay_session(rounds: usize) -> Vec<f64> {
         .map(|&k| {
             format!(
                 "#{k} {} {:.1} ms {} legs",
-                session.moves[k].kind, worst[k], legs[k]
+                session.moves[k].kind(),
+                worst[k],
+                legs[k]
             )
         })
         .collect();
@@ -133,11 +107,6 @@ fn replay_session(rounds: usize) -> Vec<f64> {
         slowest.join(", ")
     );
     worst
-}
-
-/// The deployer of a session recorded without one.
-fn greedy3d() -> String {
-    "greedy3d".into()
 }
 
 /// A speed-up of the route planner that the bench turns on and off.

@@ -20,7 +20,7 @@ use std::time::Instant;
 use hdnf_core::deploy;
 use hdnf_core::generator::{GenSpec, generate};
 use hdnf_core::plan::{PlanOptions, plan};
-use hdnf_core::replan::Replanner;
+use hdnf_core::replan::{RecordedSession, RecordedStep, Replanner};
 
 type Step = (f64, usize, &'static str);
 
@@ -60,45 +60,11 @@ fn step(
     }
 }
 
-/// The browser's recorded session (the fields the replay reads).
-#[derive(serde::Deserialize)]
-struct Session {
-    /// Sessions recorded before the field existed were `greedy3d`'s.
-    #[serde(default = "greedy3d")]
-    deployer: String,
-    slice_alt_m: f64,
-    moves: Vec<SessionStep>,
-}
-
-fn greedy3d() -> String {
-    "greedy3d".into()
-}
-
-#[derive(serde::Deserialize)]
-struct SessionStep {
-    kind: String,
-    #[serde(rename = "move")]
-    mv: Option<SessionMove>,
-}
-
-#[derive(serde::Deserialize)]
-struct SessionMove {
-    i: usize,
-    x: f64,
-    y: f64,
-    h: f64,
-}
-
 /// One recorded step, timed as the page times it: the move, then the heatmap slice.
 #[inline(never)]
-fn session_step(r: &mut Replanner, step: &SessionStep, alt_m: f64) -> Step {
+fn session_step(r: &mut Replanner, step: &RecordedStep, alt_m: f64) -> Step {
     let t = Instant::now();
-    let out = match (step.kind.as_str(), &step.mv) {
-        ("end", _) => r.end_drag().clone(),
-        ("drag", Some(m)) => r.drag_station(m.i, [m.x, m.y, m.h]).expect("drag").clone(),
-        (_, Some(m)) => r.move_station(m.i, [m.x, m.y, m.h]).expect("move").clone(),
-        (kind, None) => panic!("a {kind} without a move"),
-    };
+    let out = step.apply(r).expect("a recorded step").clone();
     std::hint::black_box(r.sinr_slice_db(alt_m, 100));
     (
         t.elapsed().as_secs_f64() * 1e3,
@@ -108,14 +74,14 @@ fn session_step(r: &mut Replanner, step: &SessionStep, alt_m: f64) -> Step {
 }
 
 #[inline(never)]
-fn hot_session(r: &mut Replanner, step: &SessionStep, alt_m: f64) -> Step {
+fn hot_session(r: &mut Replanner, step: &RecordedStep, alt_m: f64) -> Step {
     session_step(r, step, alt_m)
 }
 
 fn main() {
     let arg = std::env::args().nth(1);
     let hot_at: Option<usize> = std::env::var("HOT").ok().and_then(|v| v.parse().ok());
-    let session: Option<Session> = (arg.as_deref() == Some("session")).then(|| {
+    let session: Option<RecordedSession> = (arg.as_deref() == Some("session")).then(|| {
         let path = concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/benches/replan_session_5000m.json"
@@ -151,8 +117,8 @@ fn main() {
             } else {
                 session_step(&mut r, st, session.slice_alt_m)
             };
-            let i = st.mv.as_ref().map_or(usize::MAX, |m| m.i);
-            log.push((i, st.kind.clone(), x));
+            let i = st.station().unwrap_or(usize::MAX);
+            log.push((i, st.kind().to_string(), x));
         }
     }
     for (i, dx, dy) in [

@@ -48,6 +48,9 @@ use crate::route::{self, Attempt, BoundCall, Leg, NodeSet, RoutePlanner, SourceC
 use crate::scenario::{Scenario, limits};
 use crate::sim::PlannedUav;
 
+mod session;
+pub use session::{RecordedSession, RecordedStep};
+
 /// Why a re-planner could not be built or moved.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ReplanError {

@@ -8,7 +8,10 @@
 //! HOT=77 valgrind --tool=callgrind --toggle-collect='*replan_profile::hot*' target/release/examples/replan_profile 0
 //! ```
 //!
-//! (`HOT=k` runs step `k` through `hot`, so that a profile can isolate it.) The stations are
+//! (`HOT=k` runs step `k` through `hot`, so that a profile can isolate it; with `LEGS=1` as
+//! well, every leg of the state after step `k` is then planned again from scratch and listed
+//! with the nodes its search expanded, its outages, its length flown and horizontally, and the
+//! octile distance between its ends.) The stations are
 //! `greedy3d`'s, the deployment the browser test times its re-plans on, or those of the deployer
 //! named after the seed (`replan_profile 0 mincover`, the browser test's second session). With `session` in place
 //! of the seed it replays the browser's recorded session instead
@@ -17,10 +20,13 @@
 
 use std::time::Instant;
 
+use hdnf_core::channel::Channel;
 use hdnf_core::deploy;
 use hdnf_core::generator::{GenSpec, generate};
-use hdnf_core::plan::{PlanOptions, plan};
+use hdnf_core::plan::{PlanOptions, plan, route_stops};
 use hdnf_core::replan::{RecordedSession, RecordedStep, Replanner};
+use hdnf_core::route::RoutePlanner;
+use hdnf_core::scenario::Scenario;
 
 type Step = (f64, usize, &'static str);
 
@@ -78,6 +84,40 @@ fn hot_session(r: &mut Replanner, step: &RecordedStep, alt_m: f64) -> Step {
     session_step(r, step, alt_m)
 }
 
+/// Plans every leg of `routes` (task ids) from scratch on the re-planner's current sources, and
+/// lists each one's search (`LEGS=1`).
+fn list_legs(s: &Scenario, r: &Replanner, routes: &[Vec<u64>]) {
+    let mut planner = RoutePlanner::with_sources(s, Channel::new(s), r.sources().to_vec());
+    for (u, ids) in routes.iter().enumerate() {
+        let route: Vec<usize> = ids
+            .iter()
+            .filter_map(|id| s.tasks.iter().position(|t| t.id == *id))
+            .collect();
+        let (stops, w) = route_stops(s, &route);
+        for pair in stops.windows(2) {
+            let before = planner.expansions();
+            let leg = planner.plan_leg(pair[0], pair[1], w);
+            let expanded = planner.expansions() - before;
+            let p = &leg.points_m;
+            let horizontal_m: f64 = p
+                .windows(2)
+                .map(|e| (e[1][0] - e[0][0]).hypot(e[1][1] - e[0][1]))
+                .sum();
+            let (dx, dy) = match (p.first(), p.last()) {
+                (Some(a), Some(b)) => ((a[0] - b[0]).abs(), (a[1] - b[1]).abs()),
+                _ => (0.0, 0.0),
+            };
+            let octile_m = dx.max(dy) + (2f64.sqrt() - 1.0) * dx.min(dy);
+            let top_m = p.iter().map(|q| q[2]).fold(0.0, f64::max);
+            println!(
+                "  uav {u} ({:.0}, {:.0}) -> ({:.0}, {:.0}): {expanded} nodes expanded, {} outages, \
+                 {:.0} m flown, {horizontal_m:.0} m horizontally (octile {octile_m:.0} m), up to {top_m:.0} m",
+                pair[0][0], pair[0][1], pair[1][0], pair[1][1], leg.outage_nodes, leg.length_m,
+            );
+        }
+    }
+}
+
 fn main() {
     let arg = std::env::args().nth(1);
     let hot_at: Option<usize> = std::env::var("HOT").ok().and_then(|v| v.parse().ok());
@@ -119,6 +159,10 @@ fn main() {
             };
             let i = st.station().unwrap_or(usize::MAX);
             log.push((i, st.kind().to_string(), x));
+            if hot_at == Some(k) && std::env::var_os("LEGS").is_some() {
+                println!("the legs after step {k}, planned from scratch:");
+                list_legs(&s, &r, &routes);
+            }
         }
     }
     for (i, dx, dy) in [

@@ -314,7 +314,7 @@ fn route_and_fly(
 
 /// The waypoints of a route (depot, its tasks, depot; none for an empty route) and the A* move
 /// weight `ω_e·η·W_u` of its UAV.
-pub(crate) fn route_stops(s: &Scenario, route: &[usize]) -> (Vec<[f64; 2]>, f64) {
+pub fn route_stops(s: &Scenario, route: &[usize]) -> (Vec<[f64; 2]>, f64) {
     if route.is_empty() {
         return (Vec::new(), 0.0);
     }

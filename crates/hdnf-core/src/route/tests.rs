@@ -1,17 +1,24 @@
 use super::*;
 use crate::generator::{GenSpec, generate};
 
-/// The column bound on `S` is at least `S` at every covered node of the column at a
-/// horizontal layer, for stations at any altitude, and it follows a moved station.
-#[test]
-fn column_bound_is_above_every_node() {
+/// A 3000 m scenario of seed `seed` with 2 tasks and 4 stations, on a `grid_k` × `grid_k`
+/// lattice.
+fn small_scenario(seed: u64, grid_k: usize) -> crate::scenario::Scenario {
     let mut s = generate(&GenSpec {
         area_m: 3000.0,
         tasks: 2,
         max_bs: 4,
-        seed: 3,
+        seed,
     });
-    s.sampling.grid_k = 60;
+    s.sampling.grid_k = grid_k;
+    s
+}
+
+/// The column bound on `S` is at least `S` at every covered node of the column at a
+/// horizontal layer, for stations at any altitude, and it follows a moved station.
+#[test]
+fn column_bound_is_above_every_node() {
+    let s = small_scenario(3, 60);
     let ch = Channel::new(&s);
     let mut sources = vec![
         [700.0, 900.0, 35.0],
@@ -168,13 +175,7 @@ fn provably_blocked_legs_have_no_feasible_path() {
 #[test]
 fn column_distances_match_dijkstra() {
     use rand::{Rng, SeedableRng};
-    let mut s = generate(&GenSpec {
-        area_m: 3000.0,
-        tasks: 2,
-        max_bs: 4,
-        seed: 3,
-    });
-    s.sampling.grid_k = 23;
+    let s = small_scenario(3, 23);
     let ch = Channel::new(&s);
     let mut p = RoutePlanner::with_sources(&s, ch, vec![[1500.0, 1500.0, 100.0]]);
     let (nx, ny) = (p.lattice.nx, p.lattice.ny);

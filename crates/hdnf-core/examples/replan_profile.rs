@@ -11,7 +11,8 @@
 //! (`HOT=k` runs step `k` through `hot`, so that a profile can isolate it; with `LEGS=1` as
 //! well, every leg of the state after step `k` is then planned again from scratch and listed
 //! with the nodes its search expanded, its outages, its length flown and horizontally, and the
-//! octile distance between its ends.) The stations are
+//! octile distance between its ends, its highest altitude, and its cost, in all and per metre
+//! flown.) The stations are
 //! `greedy3d`'s, the deployment the browser test times its re-plans on, or those of the deployer
 //! named after the seed (`replan_profile 0 mincover`, the browser test's second session). With `session` in place
 //! of the seed it replays the browser's recorded session instead
@@ -111,8 +112,16 @@ fn list_legs(s: &Scenario, r: &Replanner, routes: &[Vec<u64>]) {
             let top_m = p.iter().map(|q| q[2]).fold(0.0, f64::max);
             println!(
                 "  uav {u} ({:.0}, {:.0}) -> ({:.0}, {:.0}): {expanded} nodes expanded, {} outages, \
-                 {:.0} m flown, {horizontal_m:.0} m horizontally (octile {octile_m:.0} m), up to {top_m:.0} m",
-                pair[0][0], pair[0][1], pair[1][0], pair[1][1], leg.outage_nodes, leg.length_m,
+                 {:.0} m flown, {horizontal_m:.0} m horizontally (octile {octile_m:.0} m), up to {top_m:.0} m, \
+                 cost {:.0} ({:.1} per m flown)",
+                pair[0][0],
+                pair[0][1],
+                pair[1][0],
+                pair[1][1],
+                leg.outage_nodes,
+                leg.length_m,
+                leg.cost,
+                leg.cost / leg.length_m.max(1e-9),
             );
         }
     }

@@ -24,7 +24,15 @@ struct NodeState {
     stamp: u32,
     /// Index of the move from the parent into this node, [`NO_MOVE`] for the start.
     parent_move: u8,
+    /// Whether `bound` holds the fallback run's outage bound at this node (cleared whenever
+    /// the class is cached anew, so it belongs to the current call; in padding).
+    has_bound: bool,
+    /// The outage bound at this node, when `has_bound` (bounds above `u16::MAX` are not kept).
+    bound: u16,
 }
+
+// The two bound fields sit in what would be padding.
+const _: () = assert!(std::mem::size_of::<NodeState>() == 24);
 
 /// Stamp values used by one search call (see [`NodeState`]).
 const STAMPS_PER_CALL: u32 = 5;
@@ -37,6 +45,8 @@ const FRESH: NodeState = NodeState {
     penalty: f64::INFINITY,
     stamp: 0,
     parent_move: NO_MOVE,
+    has_bound: false,
+    bound: 0,
 };
 
 /// The open list: binary min-heaps of packed integer keys, with lazy deletion (stale entries are
@@ -130,7 +140,8 @@ impl OpenList {
 ///   enters (`v` itself not counted), consistent: for every move `u → v`, `outage_bound(u) ≤
 ///   [v blocked] + outage_bound(v)`. The fallback run orders its nodes by it, as the distance
 ///   heuristic orders the cost; the result is the same optimum as with the bound 0. The
-///   feasible run does not use it.
+///   feasible run does not use it; the fallback run asks it at most once per node (bounds up to
+///   `u16::MAX` are kept in the node's state).
 /// - `cost_bound(v)` is a lower bound on the cost from `v` to `goal` for the feasible run, used
 ///   where it exceeds the distance heuristic: consistent (for every move `u → v` into an open
 ///   node, `cost_bound(u) ≤ step cost + cost_bound(v)`, and 0 at the goal), and `INFINITY`
@@ -571,6 +582,7 @@ impl Searcher {
         if st.stamp < base {
             st.penalty = penalty_of(v, class(v))?;
             st.stamp = base;
+            st.has_bound = false;
         }
         Ok(st.penalty)
     }
@@ -661,6 +673,7 @@ impl Searcher {
                 if sv.stamp < base {
                     sv.penalty = penalty_of(v, class(v))?;
                     sv.stamp = base;
+                    sv.has_bound = false;
                 }
                 if sv.penalty == CLOSED {
                     continue;
@@ -699,7 +712,18 @@ impl Searcher {
                     h = h.max(cost_bound(v));
                 }
                 let key_o = if FALLBACK {
-                    o_v.saturating_add(outage_bound(v)).max(outage_floor)
+                    // A node is often labelled more than once; its bound is computed once.
+                    let b = if sv.has_bound {
+                        u32::from(sv.bound)
+                    } else {
+                        let b = outage_bound(v);
+                        if let Ok(kept) = u16::try_from(b) {
+                            sv.bound = kept;
+                            sv.has_bound = true;
+                        }
+                        b
+                    };
+                    o_v.saturating_add(b).max(outage_floor)
                 } else {
                     0
                 };

@@ -38,6 +38,73 @@ fn generation_wrap_around_resets_state() {
     assert!(searcher.base < 100 * STAMPS_PER_CALL);
 }
 
+/// The fallback run asks the outage bound once per node, and what it keeps belongs to one
+/// call: a reused searcher, on another bound, returns what a fresh one returns.
+#[test]
+fn the_fallback_bound_is_asked_once_per_node_and_per_call() {
+    let lattice = Lattice::new(12, 9, 4, [10.0, 10.0, 5.0], 1).unwrap();
+    let (start, goal) = (
+        lattice.index(0, 4, 0).unwrap(),
+        lattice.index(11, 4, 0).unwrap(),
+    );
+    // Every path crosses a wall of blocked nodes at x = 6, where the penalties vary, so that
+    // nodes are labelled more than once; left of it one outage is still to come.
+    let class = |v: usize| {
+        if v % 12 == 6 {
+            NodeClass::Blocked
+        } else {
+            NodeClass::Open {
+                penalty: (v % 5) as f64,
+            }
+        }
+    };
+    let wall = |v: usize| u32::from(v % 12 < 6);
+    let asked = std::cell::RefCell::new(std::collections::HashMap::<usize, u32>::new());
+    let counting = |v: usize| {
+        *asked.borrow_mut().entry(v).or_default() += 1;
+        wall(v)
+    };
+    fn spec<B: Fn(usize) -> u32>(start: usize, goal: usize, b: B) -> SearchSpec<B> {
+        SearchSpec::new(start, goal, 1.0)
+            .skip_feasible_run()
+            .with_outage_bound(b)
+    }
+    let mut reused = Searcher::new(&lattice);
+    let first = reused
+        .search_spec(&lattice, spec(start, goal, counting), class, |_| {})
+        .unwrap();
+    assert!(
+        asked.borrow().values().all(|&n| n == 1),
+        "{:?}",
+        asked.borrow()
+    );
+    assert!(asked.borrow().len() > 20);
+    assert_eq!(
+        first,
+        Searcher::new(&lattice)
+            .search_spec(&lattice, spec(start, goal, wall), class, |_| {})
+            .unwrap()
+    );
+    // On the zero bound, the reused searcher asks for every node that a fresh one asks for: it
+    // keeps nothing of the first call.
+    let run = |searcher: &mut Searcher| {
+        let asked = std::cell::RefCell::new(std::collections::BTreeMap::<usize, u32>::new());
+        let zero = |v: usize| {
+            *asked.borrow_mut().entry(v).or_default() += 1;
+            0
+        };
+        let p = searcher
+            .search_spec(&lattice, spec(start, goal, zero), class, |_| {})
+            .unwrap();
+        (p, asked.into_inner())
+    };
+    let (again, asked_again) = run(&mut reused);
+    let (fresh, asked_fresh) = run(&mut Searcher::new(&lattice));
+    assert_eq!((again, &asked_again), (fresh, &asked_fresh));
+    assert_eq!(first.outage_nodes, 1);
+    assert!(asked_again.len() >= asked.borrow().len());
+}
+
 #[test]
 fn searcher_resizes_for_another_lattice() {
     let small = Lattice::new(2, 2, 1, [1.0; 3], 0).unwrap();

@@ -158,16 +158,20 @@ impl RoutePlanner {
         // When the geometry proves the leg infeasible, the first run is skipped, and the
         // lexicographic run gets a second bound: the columns beyond reach it must still cross.
         let blocked = self.provably_blocked(start, goal);
-        // A fallback leg from a dead zone into a covered region is searched the other way.
-        // Forwards, the extra cost that the covered end asks for (climbing to where its open
-        // nodes are) comes last, where the heuristic cannot see it, and the search fills every
-        // layer of the dead zone first; backwards it comes first, and the dead zone, where
-        // the heuristic is exact, is crossed along one path. Path costs differ between the
-        // directions only by the two end nodes' terms, the same for every path, so the optimum
-        // is the same path set.
+        // A fallback leg from a dead zone into a covered region is searched the other way
+        // when the dead zone spans most of the way. Forwards, the extra cost that the covered
+        // end asks for (climbing to where its open nodes are) comes last, where the heuristic
+        // cannot see it, and the search fills every layer of the dead zone first; backwards it
+        // comes first, and the dead zone, where the heuristic is exact, is crossed along one
+        // path. But where the dead zone is short and a large covered region lies between it
+        // and the goal, the backwards search fills that region first, and forwards is the
+        // cheaper way ([`REVERSE_MIN_DEAD_SHARE`]). Path costs differ between the directions
+        // only by the two end nodes' terms, the same for every path, so the optimum is the
+        // same path set.
         let reverse = blocked
             && self.bounds.flight[start % columns] != COLUMN_OPEN
-            && self.bounds.flight[goal % columns] == COLUMN_OPEN;
+            && self.bounds.flight[goal % columns] == COLUMN_OPEN
+            && self.dead_zone_spans_the_way(start, goal);
         if reverse {
             let mut p = self.search_one_way(
                 goal,
@@ -202,6 +206,23 @@ impl RoutePlanner {
             0,
             usize::MAX,
         )
+    }
+
+    /// Whether the dead zone around the start column spans at least [`REVERSE_MIN_DEAD_SHARE`]
+    /// of the columns between the ends (Chebyshev), measured by `band`: the fewest columns from
+    /// the start's to one within a source's reach.
+    fn dead_zone_spans_the_way(&self, start: usize, goal: usize) -> bool {
+        let l = self.lattice;
+        let xy = |n: usize| (n % l.nx, (n / l.nx) % l.ny);
+        let ((sx, sy), (gx, gy)) = (xy(start), xy(goal));
+        let way = sx.abs_diff(gx).max(sy.abs_diff(gy));
+        let dead = self
+            .bounds
+            .band
+            .get(start % (l.nx * l.ny))
+            .copied()
+            .unwrap_or(u16::MAX);
+        f64::from(dead) >= REVERSE_MIN_DEAD_SHARE * way as f64
     }
 
     /// The search of a provably blocked leg from a covered region (a column with an open node

@@ -78,6 +78,11 @@ const COST_BOUND_MIN_COLUMNS: usize = 12;
 const FLOOR_TRY_EXPANSIONS: usize = 3_000;
 /// See [`FLOOR_TRY_EXPANSIONS`].
 const FLOOR_PROBE_EXPANSIONS: usize = 5_000;
+/// A fallback leg from a dead zone into a covered region is searched backwards only when the
+/// dead zone around its start spans at least this share of the way: the columns from the start
+/// to the nearest one within a source's reach (`band`), against the columns between the ends
+/// (`RoutePlanner::search_nodes`). Measured on the drags of `replan_profile` (docs/PERFORMANCE.md).
+const REVERSE_MIN_DEAD_SHARE: f64 = 0.4;
 
 /// The penalty Ψ of eq. 33 (dB inputs): `None` for an outage node (`S < Γ_ctrl`).
 ///

@@ -211,7 +211,7 @@ impl RoutePlanner {
     /// Whether the dead zone around the start column spans at least [`REVERSE_MIN_DEAD_SHARE`]
     /// of the columns between the ends (Chebyshev), measured by `band`: the fewest columns from
     /// the start's to one within a source's reach.
-    fn dead_zone_spans_the_way(&self, start: usize, goal: usize) -> bool {
+    pub(super) fn dead_zone_spans_the_way(&self, start: usize, goal: usize) -> bool {
         let l = self.lattice;
         let xy = |n: usize| (n % l.nx, (n / l.nx) % l.ny);
         let ((sx, sy), (gx, gy)) = (xy(start), xy(goal));

@@ -187,8 +187,8 @@ impl RoutePlanner {
     }
 
     /// What the outage bounds of `calls` read, on the current sources: for each call, whether
-    /// the columns of its ends have an open node at a horizontal layer, then its bound at every
-    /// node of `nodes`. A search whose classes did not change and whose digest did not change
+    /// the columns of its ends have an open node at a horizontal layer and which way the leg is
+    /// searched ([`Self::search_nodes`]), then its bound at every node of `nodes`. A search whose classes did not change and whose digest did not change
     /// runs the same way: these are all it reads of nodes it never asked for.
     pub fn bound_digest(&mut self, calls: &[BoundCall], nodes: &[u64]) -> Vec<u32> {
         let columns = self.lattice.nx * self.lattice.ny;
@@ -198,9 +198,13 @@ impl RoutePlanner {
         }
         self.ensure_flight();
         for c in calls {
+            // The ends' classes, and which way `search_nodes` would search the leg (either
+            // orientation of the call: a backwards search records its ends swapped).
             out.push(
                 u32::from(self.bounds.flight[c.start % columns]) << 8
-                    | u32::from(self.bounds.flight[c.goal % columns]),
+                    | u32::from(self.bounds.flight[c.goal % columns])
+                    | u32::from(self.dead_zone_spans_the_way(c.start, c.goal)) << 16
+                    | u32::from(self.dead_zone_spans_the_way(c.goal, c.start)) << 17,
             );
             let ob = self.outage_bound(c.start, c.goal, c.margin_db, c.blocked);
             out.extend(set_nodes(nodes).map(|n| ob.at(&self.bounds.band, n)));

@@ -57,5 +57,13 @@ scripts/wasm-test.sh "$target_dir/release/hdnf"
 echo "== static/ is what web/ and wasm-core/ build"
 scripts/build-web.sh --check
 
+# The browser test's time bounds were set on the development machine; they scale with this
+# machine's own speed, measured here on the same recorded session (tests/browser/run.mjs).
+echo "== this machine's re-plan speed: the browser's 5000 m session in WASM on node (scripts/bench-replan-wasm.sh)"
+bench_out=$(SESSION_ONLY=1 scripts/bench-replan-wasm.sh)
+printf '%s\n' "$bench_out"
+bench_max=$(printf '%s\n' "$bench_out" | sed -n 's/.*in WASM on node .*: median [0-9.]* ms, max \([0-9.]*\) ms.*/\1/p')
+[ -n "$bench_max" ] || { echo "test.sh: the WASM session bench printed no maximum" >&2; exit 1; }
+
 echo "== browser tests (headless Chromium, real server)"
-HDNF_BIN="$target_dir/release/hdnf" node tests/browser/run.mjs
+HDNF_REPLAN_BENCH_MS="$bench_max" HDNF_BIN="$target_dir/release/hdnf" node tests/browser/run.mjs

@@ -10,12 +10,17 @@
 //
 // Environment: HDNF_BIN (default target/release/hdnf), HDNF_CHROMIUM (default
 // /usr/bin/chromium), HDNF_SCREENSHOTS (default docs/screenshots; "" to skip),
-// HDNF_REPLAN_LIMIT_MS (default 120: about twice the slowest re-plan of the same session in the
-// WASM benchmark, scripts/bench-replan-wasm.sh, on the development machine; docs/UI.md),
-// HDNF_REPLAN_TYPICAL_MS (default 20: the median and the 90th percentile, about 8 times the
-// measured median), HDNF_REPLAN_STRICT (default 1: every re-plan within HDNF_REPLAN_LIMIT_MS; 0:
-// only the median and the 90th percentile), HDNF_REPLAN_MINIMAL_LIMIT_MS (default 300: every
-// re-plan on the default deployer's minimal deployment), HDNF_REPLAN_SESSION (a path: the 5000 m
+// HDNF_REPLAN_BENCH_MS (this machine's speed: the slowest re-plan of the recorded 5000 m session in
+// WASM on node, from `SESSION_ONLY=1 scripts/bench-replan-wasm.sh`, which scripts/test.sh runs
+// just before this test; the three bounds below were set where it was REPLAN_BENCH_REF_MS, and
+// grow in proportion on a slower machine, never shrink), HDNF_REPLAN_LIMIT_MS (default 120 × that
+// scale: about twice the bench's slowest re-plan on the development machine; docs/UI.md),
+// HDNF_REPLAN_TYPICAL_MS (default 20 × the scale: the median and the 90th percentile, about 8
+// times the measured median), HDNF_REPLAN_STRICT (default 1: every re-plan within
+// HDNF_REPLAN_LIMIT_MS; 0: only the median and the 90th percentile), HDNF_REPLAN_MINIMAL_LIMIT_MS
+// (default 300 × the scale: every re-plan on the default deployer's minimal deployment). A
+// session whose slowest re-plan misses its bound is dragged once more from a fresh plan; it
+// fails if the second round misses too. HDNF_REPLAN_SESSION (a path: the 5000 m
 // session's moves are written there, for the native replay of the replan bench).
 
 import { spawn } from 'node:child_process';
@@ -34,11 +39,17 @@ const { PNG } = require('pngjs');
 const BIN = process.env.HDNF_BIN || path.join(root, 'target', 'release', 'hdnf');
 const CHROMIUM = process.env.HDNF_CHROMIUM || '/usr/bin/chromium';
 const SHOTS = process.env.HDNF_SCREENSHOTS ?? path.join(root, 'docs', 'screenshots');
-const REPLAN_LIMIT_MS = Number(process.env.HDNF_REPLAN_LIMIT_MS || 120);
-const REPLAN_TYPICAL_MS = Number(process.env.HDNF_REPLAN_TYPICAL_MS || 20);
+// The WASM session bench's slowest re-plan on the development machine (54.9–57.1 ms, docs/UI.md),
+// rounded up: the bounds below hold there, and scale with this machine's own figure.
+const REPLAN_BENCH_REF_MS = 60;
+const REPLAN_BENCH_MS = Number(process.env.HDNF_REPLAN_BENCH_MS || 0);
+const REPLAN_SCALE = Math.max(1, REPLAN_BENCH_MS / REPLAN_BENCH_REF_MS);
+const scaled = (ms) => Math.round(ms * REPLAN_SCALE);
+const REPLAN_LIMIT_MS = Number(process.env.HDNF_REPLAN_LIMIT_MS || scaled(120));
+const REPLAN_TYPICAL_MS = Number(process.env.HDNF_REPLAN_TYPICAL_MS || scaled(20));
 // On the default deployer's minimal deployment more drags re-plan many legs: its slowest
 // re-plan was 142–158 ms over three runs here (docs/UI.md); the bound is about twice that.
-const REPLAN_MINIMAL_LIMIT_MS = Number(process.env.HDNF_REPLAN_MINIMAL_LIMIT_MS || 300);
+const REPLAN_MINIMAL_LIMIT_MS = Number(process.env.HDNF_REPLAN_MINIMAL_LIMIT_MS || scaled(300));
 const STATIC = path.join(root, 'static');
 
 let passed = 0;
@@ -196,6 +207,21 @@ function insideRing(ring, x, y) {
     if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
   }
   return inside;
+}
+
+/** The `n` slowest re-plans of a log, as `#index kind ms legs/total (reason)`. */
+function slowestOf(log, n) {
+  return log.map((e, k) => ({ k, ...e })).sort((a, b) => b.ms - a.ms).slice(0, n)
+    .map((e) => `#${e.k} ${e.kind} ${e.ms.toFixed(0)} ms ${e.legs_replanned}/${e.legs_total}${e.reason ? ` (${e.reason})` : ''}`).join(', ');
+}
+
+/** Drags the stations of `moves` ([station, dx, dy] in pixels, 15 steps each, clamped to the
+ * stations there are); returns the re-plan times they added. */
+async function dragRound(page, moves) {
+  const n = await page.evaluate(() => window.hdnfTest.stationCount());
+  const t = [];
+  for (const [i, dx, dy] of moves) t.push(...(await dragStation(page, Math.min(i, n - 1), dx, dy, 15)));
+  return t;
 }
 
 function stats(xs) {
@@ -371,7 +397,7 @@ async function main() {
     // Station 0 is away and back last, so that the final state (the screenshot) is a partial
     // loss of C2 rather than a backhaul cut at the depot.
     const moves = [[0, 120, 60], [Math.min(3, nst - 1), -100, 80], [Math.min(7, nst - 1), 90, -110], [Math.min(12, nst - 1), -80, -60], [0, -120, -60]];
-    for (const [i, dx, dy] of moves) times.push(...(await dragStation(page, i, dx, dy, 15)));
+    times.push(...(await dragRound(page, moves)));
     // The wheel over a station changes its altitude (and re-plans).
     {
       const p = await page.evaluate(() => window.hdnfTest.stationScreenPos(1));
@@ -397,9 +423,7 @@ async function main() {
     const p90 = [...times].sort((a, b) => a - b)[Math.min(times.length - 1, Math.floor(0.9 * times.length))];
     const over = times.filter((x) => x > REPLAN_LIMIT_MS).length;
     check(st.median <= REPLAN_TYPICAL_MS && p90 <= REPLAN_TYPICAL_MS, `re-plans at 5000 m: median and p90 ≤ ${REPLAN_TYPICAL_MS} ms`, `median ${st.median.toFixed(1)} ms, p90 ${p90.toFixed(1)} ms, max ${st.max.toFixed(1)} ms; ${over} of ${st.n} over ${REPLAN_LIMIT_MS} ms`);
-    if (process.env.HDNF_REPLAN_STRICT !== '0') {
-      check(st.max <= REPLAN_LIMIT_MS, `every re-plan at 5000 m takes ≤ ${REPLAN_LIMIT_MS} ms`, `max ${st.max.toFixed(1)} ms over ${st.n}`);
-    }
+    summary.push(`re-plan bounds: ${REPLAN_TYPICAL_MS} / ${REPLAN_LIMIT_MS} / ${REPLAN_MINIMAL_LIMIT_MS} ms (× ${REPLAN_SCALE.toFixed(2)}: this machine's WASM session bench, ${REPLAN_BENCH_MS ? `${REPLAN_BENCH_MS} ms` : 'not given'}, against ${REPLAN_BENCH_REF_MS} ms)`);
     summary.push(`re-plan (station move + sinr_slice, WASM) at 5000 m, ${nst} stations: median ${st.median.toFixed(1)} ms, p90 ${p90.toFixed(1)} ms, max ${st.max.toFixed(1)} ms, n = ${st.n}, over ${REPLAN_LIMIT_MS} ms: ${over}`);
     summary.push(`re-plan, whole session: median ${sa.median.toFixed(1)} ms, max ${sa.max.toFixed(1)} ms, n = ${sa.n}`);
     {
@@ -421,8 +445,7 @@ async function main() {
       writeFileSync(process.env.HDNF_REPLAN_SESSION, `{\n "scenario": "hdnf scenario --area 5000 (the page example)",\n "deployer": ${JSON.stringify(sessionDeployer)},\n "slice_alt_m": ${alt},\n "moves": [\n${lines}\n ]\n}\n`);
     }
     {
-      const slowest = (log, n) => log.map((e, k) => ({ k, ...e })).sort((a, b) => b.ms - a.ms).slice(0, n)
-        .map((e) => `#${e.k} ${e.kind} ${e.ms.toFixed(0)} ms ${e.legs_replanned}/${e.legs_total}${e.reason ? ` (${e.reason})` : ''}`).join(', ');
+      const slowest = slowestOf;
       const log3 = logAll.slice(0, logAll.length - times.length);
       summary.push(`  3000 m re-plans: n = ${log3.length}, slowest: ${slowest(log3, 3)}`);
       summary.push(`  5000 m re-plans: n = ${log5.length}, slowest: ${slowest(log5, 5)}`);
@@ -444,6 +467,20 @@ async function main() {
     }
     await page.mouse.move(2, 2);
     await shoot(page, 'ui-5000m-replanned.png');
+    if (process.env.HDNF_REPLAN_STRICT !== '0') {
+      let detail = `max ${st.max.toFixed(1)} ms over ${st.n}`;
+      let within = st.max <= REPLAN_LIMIT_MS;
+      if (!within) {
+        // A second round of the same drags from a fresh plan: a shared machine's noise passes
+        // one of two, a slower page or core misses both.
+        await plan(page, '5000 m, second round');
+        const s2 = stats(await dragRound(page, moves));
+        within = s2.max <= REPLAN_LIMIT_MS;
+        detail += `; second round from a fresh plan: max ${s2.max.toFixed(1)} ms over ${s2.n}`;
+        summary.push(`re-plan at 5000 m, second round: median ${s2.median.toFixed(1)} ms, max ${s2.max.toFixed(1)} ms, n = ${s2.n}`);
+      }
+      check(within, `every re-plan at 5000 m takes ≤ ${REPLAN_LIMIT_MS} ms`, detail);
+    }
 
     console.log('re-plan timing on the default deployer (5000 m)');
     {
@@ -455,16 +492,25 @@ async function main() {
       await waitTasks(page, 30);
       await plan(page, `5000 m, ${defaultDeployer}`);
       const n = await page.evaluate(() => window.hdnfTest.stationCount());
-      const t = [];
-      for (const [i, dx, dy] of moves) t.push(...(await dragStation(page, Math.min(i, n - 1), dx, dy, 15)));
+      const t = await dragRound(page, moves);
       const d = stats(t);
       const q90 = [...t].sort((a, b) => a - b)[Math.min(t.length - 1, Math.floor(0.9 * t.length))];
       check(d.n >= 20, `enough re-plans were measured on ${defaultDeployer}'s deployment`, `${d.n}`);
-      if (process.env.HDNF_REPLAN_STRICT !== '0') {
-        check(d.max <= REPLAN_MINIMAL_LIMIT_MS, `every re-plan on ${defaultDeployer}'s deployment takes ≤ ${REPLAN_MINIMAL_LIMIT_MS} ms`, `max ${d.max.toFixed(1)} ms over ${d.n}`);
-      }
       const lg = (await page.evaluate(() => window.hdnfTest.replanLog())).slice(-t.length);
       summary.push(`re-plan at 5000 m on ${defaultDeployer}'s deployment, ${n} stations: median ${d.median.toFixed(1)} ms, p90 ${q90.toFixed(1)} ms, max ${d.max.toFixed(1)} ms, n = ${d.n}, legs re-run median ${stats(lg.map((e) => e.legs_replanned)).median} of ${lg[0]?.legs_total ?? '?'}`);
+      summary.push(`  slowest: ${slowestOf(lg, 5)}`);
+      if (process.env.HDNF_REPLAN_STRICT !== '0') {
+        let detail = `max ${d.max.toFixed(1)} ms over ${d.n}`;
+        let within = d.max <= REPLAN_MINIMAL_LIMIT_MS;
+        if (!within) {
+          await plan(page, `5000 m, ${defaultDeployer}, second round`);
+          const d2 = stats(await dragRound(page, moves));
+          within = d2.max <= REPLAN_MINIMAL_LIMIT_MS;
+          detail += `; second round from a fresh plan: max ${d2.max.toFixed(1)} ms over ${d2.n}`;
+          summary.push(`re-plan on ${defaultDeployer}'s deployment, second round: median ${d2.median.toFixed(1)} ms, max ${d2.max.toFixed(1)} ms, n = ${d2.n}`);
+        }
+        check(within, `every re-plan on ${defaultDeployer}'s deployment takes ≤ ${REPLAN_MINIMAL_LIMIT_MS} ms`, detail);
+      }
     }
 
     console.log('pruned stations');

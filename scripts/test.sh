@@ -2,8 +2,9 @@
 # The project's test command (README, .ci/run): the architecture invariants, rustfmt and
 # clippy, every Rust test in release mode (the service's against both job stores, redb and a
 # throwaway PostgreSQL), the shared conformance vectors through the CLI, API fuzzing, the WASM
-# bindings on node, a check that static/ is what web/ and wasm-core/ build, and the browser
-# tests in headless Chromium against the real server.
+# bindings on node, a check that static/ is what web/ and wasm-core/ build, the re-planner's
+# instruction budget under callgrind, and the browser tests in headless Chromium against the
+# real server (their time bounds scaled by this machine's speed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -56,6 +57,12 @@ scripts/wasm-test.sh "$target_dir/release/hdnf"
 
 echo "== static/ is what web/ and wasm-core/ build"
 scripts/build-web.sh --check
+
+# The re-planner's speed in instructions, the same on every machine (`cargo test` built the
+# example); the browser test's time bounds below scale with the machine, so they cannot see it.
+echo "== the re-planner's instruction budget: the recorded 5000 m session under callgrind (scripts/replan-instructions.sh)"
+[ -x "$target_dir/release/examples/replan_profile" ] || cargo build --release --locked -p hdnf-core --example replan_profile
+scripts/replan-instructions.sh "$target_dir/release/examples/replan_profile"
 
 # The browser test's time bounds were set on the development machine; they scale with this
 # machine's own speed, measured here on the same recorded session (tests/browser/run.mjs).

@@ -394,6 +394,9 @@ async function main() {
 
     console.log(`re-plan timing (5000 m, ${nst} stations)`);
     const times = [];
+    // Where this session starts in the page's log (a drag's last re-plan may land after its
+    // times were read, so counting back from the end would shift the log by one).
+    const log5Start = (await page.evaluate(() => window.hdnfTest.replanLog())).length;
     // Station 0 is away and back last, so that the final state (the screenshot) is a partial
     // loss of C2 rather than a backhaul cut at the depot.
     const moves = [[0, 120, 60], [Math.min(3, nst - 1), -100, 80], [Math.min(7, nst - 1), 90, -110], [Math.min(12, nst - 1), -80, -60], [0, -120, -60]];
@@ -434,7 +437,7 @@ async function main() {
       summary.push(`  station 0 out 900 m and back, WASM only (no drawing): median ${bs.median.toFixed(1)} ms, max ${bs.max.toFixed(1)} ms over ${bs.n} steps (legs re-planned at the max: ${b.reduce((m, e) => (e.ms > m.ms ? e : m), b[0]).legs}/37)`);
     }
     const logAll = await page.evaluate(() => window.hdnfTest.replanLog());
-    const log5 = logAll.slice(logAll.length - times.length);
+    const log5 = logAll.slice(log5Start);
     if (process.env.HDNF_REPLAN_SESSION) {
       // The session's moves, in metres, for the native replay (`cargo bench -p hdnf-core --bench replan`).
       const moves = log5.map((e) => ({ kind: e.kind, move: e.move ?? null, ms: Number(e.ms.toFixed(2)), legs_replanned: e.legs_replanned }));
@@ -446,7 +449,7 @@ async function main() {
     }
     {
       const slowest = slowestOf;
-      const log3 = logAll.slice(0, logAll.length - times.length);
+      const log3 = logAll.slice(0, log5Start);
       summary.push(`  3000 m re-plans: n = ${log3.length}, slowest: ${slowest(log3, 3)}`);
       summary.push(`  5000 m re-plans: n = ${log5.length}, slowest: ${slowest(log5, 5)}`);
     }
@@ -492,11 +495,12 @@ async function main() {
       await waitTasks(page, 30);
       await plan(page, `5000 m, ${defaultDeployer}`);
       const n = await page.evaluate(() => window.hdnfTest.stationCount());
+      const lgStart = (await page.evaluate(() => window.hdnfTest.replanLog())).length;
       const t = await dragRound(page, moves);
       const d = stats(t);
       const q90 = [...t].sort((a, b) => a - b)[Math.min(t.length - 1, Math.floor(0.9 * t.length))];
       check(d.n >= 20, `enough re-plans were measured on ${defaultDeployer}'s deployment`, `${d.n}`);
-      const lg = (await page.evaluate(() => window.hdnfTest.replanLog())).slice(-t.length);
+      const lg = (await page.evaluate(() => window.hdnfTest.replanLog())).slice(lgStart);
       summary.push(`re-plan at 5000 m on ${defaultDeployer}'s deployment, ${n} stations: median ${d.median.toFixed(1)} ms, p90 ${q90.toFixed(1)} ms, max ${d.max.toFixed(1)} ms, n = ${d.n}, legs re-run median ${stats(lg.map((e) => e.legs_replanned)).median} of ${lg[0]?.legs_total ?? '?'}`);
       summary.push(`  slowest: ${slowestOf(lg, 5)}`);
       if (process.env.HDNF_REPLAN_STRICT !== '0') {

@@ -28,6 +28,5 @@ if ! valgrind --tool=callgrind --callgrind-out-file="$out/callgrind.out" \
 fi
 n=$(sed -n 's/.*Collected : \([0-9][0-9]*\).*/\1/p' "$out/log" | tail -1)
 [ -n "$n" ] && [ "$n" -gt 0 ] || { tail -30 "$out/log" >&2; echo "replan-instructions.sh: callgrind counted nothing" >&2; exit 1; }
-grep -m1 "the browser's 5000 m session" "$out/log" || true
 printf 'the recorded session: %s instructions, budget %s (%.1f %% of it)\n' "$n" "$budget" "$(python3 -c "print(100 * $n / $budget)")"
 [ "$n" -le "$budget" ] || { echo "replan-instructions.sh: over the budget" >&2; exit 1; }

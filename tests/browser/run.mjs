@@ -224,6 +224,24 @@ async function dragRound(page, moves) {
   return t;
 }
 
+/**
+ * Checks that the slowest re-plan of a drag session (`first`, its `stats`) is within `limit` ms.
+ * If it is not, the same drags run once more from a fresh plan, and the check passes if that
+ * round is within: a shared machine's noise passes one of two, a slower page misses both.
+ */
+async function checkSlowest(page, first, limit, moves, label, what) {
+  let detail = `max ${first.max.toFixed(1)} ms over ${first.n}`;
+  let within = first.max <= limit;
+  if (!within) {
+    await plan(page, `${label}, second round`);
+    const again = stats(await dragRound(page, moves));
+    within = again.max <= limit;
+    detail += `; second round from a fresh plan: max ${again.max.toFixed(1)} ms over ${again.n}`;
+    summary.push(`${label}, second round: median ${again.median.toFixed(1)} ms, max ${again.max.toFixed(1)} ms, n = ${again.n}`);
+  }
+  check(within, `${what} takes ≤ ${limit} ms`, detail);
+}
+
 function stats(xs) {
   const s = [...xs].sort((a, b) => a - b);
   const med = s.length ? (s.length % 2 ? s[s.length >> 1] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2) : NaN;
@@ -471,18 +489,7 @@ async function main() {
     await page.mouse.move(2, 2);
     await shoot(page, 'ui-5000m-replanned.png');
     if (process.env.HDNF_REPLAN_STRICT !== '0') {
-      let detail = `max ${st.max.toFixed(1)} ms over ${st.n}`;
-      let within = st.max <= REPLAN_LIMIT_MS;
-      if (!within) {
-        // A second round of the same drags from a fresh plan: a shared machine's noise passes
-        // one of two, a slower page or core misses both.
-        await plan(page, '5000 m, second round');
-        const s2 = stats(await dragRound(page, moves));
-        within = s2.max <= REPLAN_LIMIT_MS;
-        detail += `; second round from a fresh plan: max ${s2.max.toFixed(1)} ms over ${s2.n}`;
-        summary.push(`re-plan at 5000 m, second round: median ${s2.median.toFixed(1)} ms, max ${s2.max.toFixed(1)} ms, n = ${s2.n}`);
-      }
-      check(within, `every re-plan at 5000 m takes ≤ ${REPLAN_LIMIT_MS} ms`, detail);
+      await checkSlowest(page, st, REPLAN_LIMIT_MS, moves, '5000 m', 'every re-plan at 5000 m');
     }
 
     console.log('re-plan timing on the default deployer (5000 m)');
@@ -504,16 +511,7 @@ async function main() {
       summary.push(`re-plan at 5000 m on ${defaultDeployer}'s deployment, ${n} stations: median ${d.median.toFixed(1)} ms, p90 ${q90.toFixed(1)} ms, max ${d.max.toFixed(1)} ms, n = ${d.n}, legs re-run median ${stats(lg.map((e) => e.legs_replanned)).median} of ${lg[0]?.legs_total ?? '?'}`);
       summary.push(`  slowest: ${slowestOf(lg, 5)}`);
       if (process.env.HDNF_REPLAN_STRICT !== '0') {
-        let detail = `max ${d.max.toFixed(1)} ms over ${d.n}`;
-        let within = d.max <= REPLAN_MINIMAL_LIMIT_MS;
-        if (!within) {
-          await plan(page, `5000 m, ${defaultDeployer}, second round`);
-          const d2 = stats(await dragRound(page, moves));
-          within = d2.max <= REPLAN_MINIMAL_LIMIT_MS;
-          detail += `; second round from a fresh plan: max ${d2.max.toFixed(1)} ms over ${d2.n}`;
-          summary.push(`re-plan on ${defaultDeployer}'s deployment, second round: median ${d2.median.toFixed(1)} ms, max ${d2.max.toFixed(1)} ms, n = ${d2.n}`);
-        }
-        check(within, `every re-plan on ${defaultDeployer}'s deployment takes ≤ ${REPLAN_MINIMAL_LIMIT_MS} ms`, detail);
+        await checkSlowest(page, d, REPLAN_MINIMAL_LIMIT_MS, moves, `5000 m, ${defaultDeployer}`, `every re-plan on ${defaultDeployer}'s deployment`);
       }
     }
 

@@ -47,10 +47,6 @@ fn cpu_id_of(text: &str) -> Option<String> {
     ))
 }
 
-fn cpuinfo() -> String {
-    std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default()
-}
-
 #[cfg(target_arch = "x86_64")]
 fn simd() -> Vec<&'static str> {
     use std::arch::is_x86_feature_detected as has;
@@ -95,11 +91,12 @@ fn simd() -> Vec<&'static str> {
 
 /// This machine.
 pub fn this() -> Machine {
+    let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
     Machine {
-        cpu_model: cpuinfo_field(&cpuinfo(), "model name")
+        cpu_model: cpuinfo_field(&cpuinfo, "model name")
             .unwrap_or("unknown")
             .to_string(),
-        cpu_id: cpu_id_of(&cpuinfo()).unwrap_or_else(|| "unknown".into()),
+        cpu_id: cpu_id_of(&cpuinfo).unwrap_or_else(|| "unknown".into()),
         arch: std::env::consts::ARCH,
         cores: std::thread::available_parallelism()
             .map(|n| n.get())

@@ -114,6 +114,13 @@ pub struct TrainKnobs {
     /// Validation scenarios per configuration (1 to 20; default 2).
     #[arg(long)]
     pub validation_scenarios: Option<usize>,
+    /// Keep the backhaul joined: a step may not cut a station that the backhaul joined to the
+    /// depot off it (hdnf_core::env::EnvConfig::tether; off by default).
+    #[arg(long)]
+    pub tether: bool,
+    /// T_step: decision steps per episode (1 to 1000; default 25).
+    #[arg(long)]
+    pub t_steps: Option<usize>,
 }
 
 /// Trains one learned deployer, with a progress bar, and prints where it wrote.
@@ -150,6 +157,8 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
         delta_safe_m,
         select,
         validation_scenarios,
+        tether,
+        t_steps,
     } = *knobs;
     let variant = *deployer;
     let deployer = variant.name;
@@ -269,6 +278,15 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
     }
     if let Some(d) = delta_safe_m {
         cfg.env.delta_safe_m = d;
+    }
+    cfg.env.tether = tether;
+    if let Some(t) = t_steps {
+        if !(1..=1000).contains(&t) {
+            return Err(CliError::Input(format!(
+                "--t-steps: {t} is outside [1, 1000]"
+            )));
+        }
+        cfg.env.t_steps = t;
     }
     cfg.bootstrap_time_limit = !terminal_at_time_limit;
     if let Some(x) = priority_cap {

@@ -74,7 +74,19 @@ pub struct EnvConfig {
     pub start: Start,
     /// What the reward pays for.
     pub reward: RewardKind,
+    /// Keep the backhaul joined (a safety layer over the actions, not in the paper): a step may
+    /// not cut an open station that the backhaul joined to the depot before it off the depot.
+    /// A gate that would close a relay stays as it was; then each cut-off station's move is
+    /// halved, up to three times, and then undone; if that is not enough, the whole step's
+    /// motion is undone ([`TETHER_HALVINGS`]). Stations that were not joined move freely.
+    /// The actions the learner stores are its own; what the projection changes is part of the
+    /// environment's transition, at training as at deployment.
+    pub tether: bool,
 }
+
+/// [`EnvConfig::tether`]: how many times a cut-off station's move is halved before it is
+/// undone.
+pub const TETHER_HALVINGS: usize = 3;
 
 /// What the reward pays for ([`EnvConfig::reward`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -150,6 +162,7 @@ impl Default for EnvConfig {
             start_pitch_m: None,
             start: Start::Lattice,
             reward: RewardKind::Paper,
+            tether: false,
         }
     }
 }
@@ -509,6 +522,7 @@ impl Env {
     /// `v_cmd` clipped to [−1, 1]³ and the gate to [0, 1]; then the reward.
     pub fn step(&mut self, actions: &[[f64; 4]]) -> Step {
         let v = self.s.fleet.speed_mps * self.cfg.dt_s;
+        let before = self.cfg.tether.then(|| (self.q.clone(), self.gate.clone()));
         for (i, a) in actions.iter().enumerate().take(self.q.len()) {
             let c = |x: f64| {
                 if x.is_finite() {
@@ -526,6 +540,9 @@ impl Env {
             } else {
                 0.0
             };
+        }
+        if let Some((q, gate)) = before {
+            self.keep_joined(&q, &gate);
         }
         self.refresh();
         self.t += 1;
@@ -575,6 +592,63 @@ impl Env {
 }
 
 impl Env {
+    /// Per agent: whether its gate is open in `gate` and the backhaul joins it, at `q`, to the
+    /// depot.
+    fn joined(&self, q: &[[f64; 3]], gate: &[f64]) -> Vec<bool> {
+        let open: Vec<usize> = (0..q.len())
+            .filter(|&i| gate[i] > self.cfg.gate_threshold)
+            .collect();
+        let bs: Vec<[f64; 3]> = open.iter().map(|&i| q[i]).collect();
+        let adj = backhaul::adjacency(
+            &self.ch,
+            &backhaul::nodes(&self.s, &bs),
+            self.s.radio.backhaul_sinr_db,
+        );
+        let reach = backhaul::reaches_node0(&adj);
+        let mut out = vec![false; q.len()];
+        for (k, &i) in open.iter().enumerate() {
+            out[i] = reach[k + 1];
+        }
+        out
+    }
+
+    /// [`EnvConfig::tether`]: projects the step just applied (from positions `q0` and gates
+    /// `gate0`) so that every station joined before stays joined.
+    fn keep_joined(&mut self, q0: &[[f64; 3]], gate0: &[f64]) {
+        let was = self.joined(q0, gate0);
+        let cut = |now: &[bool]| -> Vec<usize> {
+            (0..was.len()).filter(|&i| was[i] && !now[i]).collect()
+        };
+        // Gates first, at the old positions: a closing gate that cuts a joined station off
+        // stays open (every closing gate at once, so one step cannot trade one relay for another).
+        if !cut(&self.joined(q0, &self.gate)).is_empty() {
+            for i in 0..self.gate.len() {
+                if was[i] && self.gate[i] <= self.cfg.gate_threshold {
+                    self.gate[i] = gate0[i];
+                }
+            }
+        }
+        // Then the motion: the cut-off stations' moves halved, then undone.
+        for round in 0..=TETHER_HALVINGS {
+            let broken = cut(&self.joined(&self.q, &self.gate));
+            if broken.is_empty() {
+                return;
+            }
+            for i in broken {
+                if round == TETHER_HALVINGS {
+                    self.q[i] = q0[i];
+                } else {
+                    for (now, was) in self.q[i].iter_mut().zip(q0[i]) {
+                        *now = 0.5 * (was + *now);
+                    }
+                }
+            }
+        }
+        if !cut(&self.joined(&self.q, &self.gate)).is_empty() {
+            self.q.copy_from_slice(q0);
+        }
+    }
+
     /// Agent `i`'s collision term: `Σ_{j∈N_i} η_coll exp(−‖q_i−q_j‖²/δ_safe²)` over its 𝔳
     /// nearest agents.
     fn collision_of(&self, i: usize) -> f64 {

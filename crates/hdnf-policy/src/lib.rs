@@ -25,7 +25,8 @@
 //!   `hdnf.start_pitch_m` (default empty: the episode starts on a lattice over the area; a
 //!   pitch in m: on a lattice of that pitch over the depot); `hdnf.start`, `lattice` (the
 //!   default: that lattice) or `greedy3d` (the episode starts from `greedy3d`'s deployment,
-//!   `hdnf_core::env::Start`).
+//!   `hdnf_core::env::Start`); `hdnf.tether` (default false; true: a step may not cut a
+//!   station joined to the depot off it, `hdnf_core::env::EnvConfig::tether`).
 //!
 //! A policy file's untrained twin, the actor with its initial weights, is `NAME.init.onnx`
 //! beside it; the shipped ones are the deployers `NAME@init` (see [`registry`]).
@@ -155,6 +156,7 @@ impl Policy {
             gate_threshold: num("gate_threshold", d.gate_threshold)?.min(1.0),
             planar: matches!(get("planar"), Some("true") | Some("1")),
             end_to_end: matches!(get("end_to_end"), Some("true") | Some("1")),
+            tether: matches!(get("tether"), Some("true") | Some("1")),
             start_pitch_m: match get("start_pitch_m") {
                 None | Some("") => None,
                 Some(_) => Some(num("start_pitch_m", 0.0)?).filter(|p| *p > 0.0),

@@ -84,11 +84,12 @@ fn fresh_exports_of_each_architecture_agree() {
         }
         actor = actor.with_params(params).unwrap();
         // The environment settings travel in the metadata: here `hdnf`'s export asks for the
-        // end-to-end terms and the Voronoi guide, the others for the defaults.
+        // end-to-end terms, the tether and the Voronoi guide, the others for the defaults.
         let e2e = name == "hdnf";
         let meta: BTreeMap<String, String> = [
             ("planar".to_string(), cfg.env.planar.to_string()),
             ("end_to_end".to_string(), e2e.to_string()),
+            ("tether".to_string(), e2e.to_string()),
             (
                 "guide".to_string(),
                 if e2e { "voronoi" } else { "centroid" }.to_string(),
@@ -103,6 +104,7 @@ fn fresh_exports_of_each_architecture_agree() {
         let policy = Policy::from_bytes(name, &bytes).unwrap();
         assert_eq!(policy.meta().env.planar, cfg.env.planar);
         assert_eq!(policy.meta().env.end_to_end, e2e);
+        assert_eq!(policy.meta().env.tether, e2e);
         assert_eq!(
             policy.meta().env.guide == hdnf_core::env::Guide::Voronoi,
             e2e

@@ -355,3 +355,64 @@ fn the_plan_reward_pays_for_covered_columns_and_legs_and_charges_stations() {
         assert_eq!(bare.plan_cover[1], 1.0);
     });
 }
+
+#[test]
+fn a_tethered_step_cuts_no_joined_station_off_the_depot() {
+    let s = generate(&GenSpec {
+        area_m: 5000.0,
+        tasks: 12,
+        max_bs: 12,
+        seed: 4,
+    });
+    let cfg = |tether| EnvConfig {
+        start_pitch_m: Some(500.0),
+        end_to_end: true,
+        tether,
+        ..EnvConfig::default()
+    };
+    let n = s.ecsn.max_bs;
+    // Every station flies away from the depot at full speed, and the depot's own neighbour
+    // closes its gate: untethered, the cluster comes apart.
+    let away = |e: &Env| -> Vec<[f64; 4]> {
+        (0..n)
+            .map(|i| {
+                let q = e.q[i];
+                let (dx, dy) = (q[0] - s.depot_m[0], q[1] - s.depot_m[1]);
+                let r = (dx * dx + dy * dy).sqrt().max(1.0);
+                let gate = if i == 0 { 0.0 } else { 1.0 };
+                // Station i's speed grows with i, so the stations drift apart.
+                let k = (i as f64 + 1.0) / n as f64;
+                [k * dx / r, k * dy / r, 0.0, gate]
+            })
+            .collect()
+    };
+    let mut free = Env::new(&s, cfg(false));
+    let mut tied = Env::new(&s, cfg(true));
+    assert_eq!(tied.c2_stations().len(), n, "the start is joined");
+    let mut free_min = n;
+    for _ in 0..25 {
+        let a = away(&free);
+        free.step(&a);
+        free_min = free_min.min(free.c2_stations().len());
+        let a = away(&tied);
+        tied.step(&a);
+        assert_eq!(tied.deployment().len(), n, "the relay's gate stays open");
+        assert_eq!(tied.c2_stations().len(), n, "every station stays joined");
+    }
+    assert!(
+        free_min < n / 2,
+        "untethered, the cluster breaks ({free_min} of {n} joined)"
+    );
+    // The tether holds them, but they still spread.
+    let spread = |e: &Env| {
+        e.q.iter()
+            .map(|q| ((q[0] - s.depot_m[0]).powi(2) + (q[1] - s.depot_m[1]).powi(2)).sqrt())
+            .fold(0.0f64, f64::max)
+    };
+    let start = spread(&Env::new(&s, cfg(true)));
+    assert!(
+        spread(&tied) > start + 200.0,
+        "{} against {start}",
+        spread(&tied)
+    );
+}

@@ -185,6 +185,7 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
         ("start", c.env.start.to_string()),
         ("reward", c.env.reward.to_string()),
         ("end_to_end", c.env.end_to_end.to_string()),
+        ("tether", c.env.tether.to_string()),
         (
             "start_pitch_m",
             c.env

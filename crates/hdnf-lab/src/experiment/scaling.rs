@@ -416,7 +416,7 @@ pub(super) fn models(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
     md.push_str(
         "\nThe energy model enters the deployments too: it decides which tasks Stage One can assign, and so \
          which corridors a deployer covers. `topologies` and `training` depend on neither model.\n\nMeans over \
-         the five configurations and the seeds (models.csv):\n",
+         the five configurations and the seeds (models.csv; – where no run completed a task):\n",
     );
     for (c2, _) in C2_MODELS {
         let _ = writeln!(md, "\n## C2 model `{c2}`\n");
@@ -440,7 +440,9 @@ pub(super) fn models(ctx: &Ctx<'_>, dir: &Path) -> Result<(), LabError> {
                             .map_or(f64::NAN, |r| r.3[k])
                     })
                     .map(|v| {
-                        if *col == "success_rate" {
+                        if v.is_nan() {
+                            "–".to_string()
+                        } else if *col == "success_rate" {
                             format!("{:.1} %", 100.0 * v)
                         } else {
                             format!("{v:.2}")

@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 episodes=${1:-60}
 seeds=${SEEDS:-0}
 # The shipped recipe: every flag that departs from `hdnf train`'s defaults.
-recipe=(--tether --t-steps 50 --reward plan)
+recipe="--tether --t-steps 50 --reward plan"
 target=${CARGO_TARGET_DIR:-target}
 cargo build --release --locked --bin hdnf
 # Copy the binary: the runs read the embedded models of the build they started with.
@@ -28,12 +28,11 @@ run() {
   if [ "$s" = 0 ]; then out=models/$d; else out=target/train-seeds/${d}_s$s; fi
   RAYON_NUM_THREADS=1 /usr/bin/time -f "$d cpu %U user %S sys %e wall" -o "$out.time" \
     "$target/release/hdnf-train-run" train --deployer "$d" --episodes "$episodes" --seed "$s" \
-    "${recipe[@]}" --out "$out.onnx" --quiet
+    $recipe --out "$out.onnx" --quiet
 }
 export -f run
-export episodes target
-export recipe_flags="${recipe[*]}"
-printf '%s\n' "${jobs[@]}" | xargs -P 2 -I{} bash -c 'recipe=($recipe_flags); run "$1"' _ {}
+export episodes target recipe
+printf '%s\n' "${jobs[@]}" | xargs -P 2 -I{} bash -c 'run "$1"' _ {}
 if [[ " $seeds " == *" 0 "* ]]; then
   "$target/release/hdnf" train-figures --logs models --out docs/results/training
 fi

@@ -11,6 +11,8 @@
 //!   the delayed-update schedule and the soft update `θ' ← τθ + (1 − τ)θ'`, on plain numbers.
 //! - [`net`]: the actor (shared backbone and role-aware heads) and the pooled centralised
 //!   critics, with Adam and the soft update on candle tensors.
+//! - [`ops`]: a bias add and a sum over one dimension with candle's floats, without its slow
+//!   strided reduction.
 //! - [`train`]: the episode loop, checkpoints and resume.
 //! - [`onnx`]: the export to an ONNX `ModelProto` (opset 13) through `tract_onnx::pb`.
 //!
@@ -22,6 +24,7 @@
 
 pub mod net;
 pub mod onnx;
+pub mod ops;
 pub mod per;
 pub mod td3;
 pub mod train;

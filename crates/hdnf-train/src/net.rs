@@ -9,6 +9,8 @@
 //! and the downsampled outage grid flattened to `3·G·G`.
 
 use candle_core::{D, Device, Result, Tensor, Var};
+
+use crate::ops::{Act, bias_add, dense, sum_dim};
 use rand::Rng;
 
 /// A named, ordered set of trainable tensors.
@@ -124,7 +126,12 @@ impl Linear {
 
     /// `x·W + b`, broadcasting the leading dimensions of `x`.
     pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
-        matmul(x, &self.w)?.broadcast_add(&self.b)
+        dense(x, &self.w, &self.b, Act::Identity)
+    }
+
+    /// `max(x·W + b, 0)`.
+    pub fn forward_relu(&self, x: &Tensor) -> Result<Tensor> {
+        dense(x, &self.w, &self.b, Act::Relu)
     }
 }
 
@@ -293,36 +300,38 @@ impl Actor {
     pub fn backbone(&self, obs: &Tensor, grid: &Tensor) -> Result<Tensor> {
         match self.spec.per_agent {
             None => {
-                let g = self.grid_enc.forward(grid)?.relu()?;
+                let g = self.grid_enc.forward_relu(grid)?;
                 let gp = self.grid_proj.forward(&g)?.unsqueeze(1)?;
-                let h1 = matmul(obs, &self.obs_in.w)?
-                    .broadcast_add(&gp)?
-                    .broadcast_add(&self.obs_in.b)?
-                    .relu()?;
-                self.hidden.forward(&h1)?.relu()
+                let h1 = bias_add(
+                    &bias_add(&matmul(obs, &self.obs_in.w)?, &gp)?,
+                    &self.obs_in.b,
+                )?
+                .relu()?;
+                self.hidden.forward_relu(&h1)
             }
             Some(slots) => {
                 // One encoder per agent slot: agent-major batched products.
                 let a = obs.dim(1)?;
                 let sel = |t: &Tensor| t.narrow(0, 0, a.min(slots));
                 let obs_t = obs.transpose(0, 1)?.contiguous()?; // [A, B, D]
-                let g = grid
-                    .unsqueeze(0)?
-                    .broadcast_matmul(&sel(&self.grid_enc.w)?)?
-                    .broadcast_add(&sel(&self.grid_enc.b)?)?
-                    .relu()?;
-                let gp = g
-                    .matmul(&sel(&self.grid_proj.w)?)?
-                    .broadcast_add(&sel(&self.grid_proj.b)?)?;
-                let h1 = obs_t
-                    .matmul(&sel(&self.obs_in.w)?)?
-                    .add(&gp)?
-                    .broadcast_add(&sel(&self.obs_in.b)?)?
-                    .relu()?;
-                let h = h1
-                    .matmul(&sel(&self.hidden.w)?)?
-                    .broadcast_add(&sel(&self.hidden.b)?)?
-                    .relu()?;
+                let g = bias_add(
+                    &grid
+                        .unsqueeze(0)?
+                        .broadcast_matmul(&sel(&self.grid_enc.w)?)?,
+                    &sel(&self.grid_enc.b)?,
+                )?
+                .relu()?;
+                let gp = bias_add(
+                    &g.matmul(&sel(&self.grid_proj.w)?)?,
+                    &sel(&self.grid_proj.b)?,
+                )?;
+                let h1 = bias_add(
+                    &obs_t.matmul(&sel(&self.obs_in.w)?)?.add(&gp)?,
+                    &sel(&self.obs_in.b)?,
+                )?
+                .relu()?;
+                let h =
+                    bias_add(&h1.matmul(&sel(&self.hidden.w)?)?, &sel(&self.hidden.b)?)?.relu()?;
                 h.transpose(0, 1)?.contiguous()
             }
         }
@@ -335,7 +344,7 @@ impl Actor {
         let z: Vec<Tensor> = self
             .heads
             .iter()
-            .map(|[a, b]| b.forward(&a.forward(&h)?.relu()?))
+            .map(|[a, b]| b.forward(&a.forward_relu(&h)?))
             .collect::<Result<_>>()?;
         let l = obs.narrow(2, self.spec.flag_index, 1)?;
         let z = z[0].add(&z[1].sub(&z[0])?.broadcast_mul(&l)?)?;
@@ -499,16 +508,14 @@ impl Critic {
         grid: &Tensor,
     ) -> Result<Tensor> {
         let x = Tensor::cat(&[obs, act], 2)?;
-        let e = self.l2.forward(&self.l1.forward(&x)?.relu()?)?.relu()?;
-        let count = mask.sum(1)?; // [B, 1]
-        let pooled = e
-            .broadcast_mul(mask)?
-            .sum(1)?
-            .broadcast_div(&count.clamp(1.0, f64::MAX)?)?;
-        let g = self.grid_enc.forward(grid)?.relu()?;
+        let e = self.l2.forward_relu(&self.l1.forward_relu(&x)?)?;
+        let count = sum_dim(mask, 1)?; // [B, 1]
+        let pooled =
+            sum_dim(&e.broadcast_mul(mask)?, 1)?.broadcast_div(&count.clamp(1.0, f64::MAX)?)?;
+        let g = self.grid_enc.forward_relu(grid)?;
         let n = count.affine(1.0 / self.spec.slots as f64, 0.0)?;
         let z = Tensor::cat(&[pooled, g, n], D::Minus1)?;
-        self.l4.forward(&self.l3.forward(&z)?.relu()?)
+        self.l4.forward(&self.l3.forward_relu(&z)?)
     }
 }
 

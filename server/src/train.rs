@@ -121,6 +121,10 @@ pub struct TrainKnobs {
     /// T_step: decision steps per episode (1 to 1000; default 25).
     #[arg(long)]
     pub t_steps: Option<usize>,
+    /// With `--reward plan`: the cost of opening all `max_bs` stations, per step (0 to 1000;
+    /// default 2, against 10 for all task columns and 10 for all of Stage One's legs).
+    #[arg(long)]
+    pub station_cost: Option<f64>,
 }
 
 /// Trains one learned deployer, with a progress bar, and prints where it wrote.
@@ -159,6 +163,7 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
         validation_scenarios,
         tether,
         t_steps,
+        station_cost,
     } = *knobs;
     let variant = *deployer;
     let deployer = variant.name;
@@ -280,6 +285,19 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
         cfg.env.delta_safe_m = d;
     }
     cfg.env.tether = tether;
+    if let Some(c) = station_cost {
+        if !(c.is_finite() && (0.0..=1000.0).contains(&c)) {
+            return Err(CliError::Input(format!(
+                "--station-cost: {c} is outside [0, 1000]"
+            )));
+        }
+        if cfg.env.reward != RewardKind::Plan {
+            return Err(CliError::Input(
+                "--station-cost: only the plan reward (--reward plan) has a station cost".into(),
+            ));
+        }
+        cfg.env.plan_station_cost = c;
+    }
     if let Some(t) = t_steps {
         if !(1..=1000).contains(&t) {
             return Err(CliError::Input(format!(

@@ -458,6 +458,22 @@ fn train_rejects_bad_flags_with_exit_2() {
         "--select",
     );
     check_bad(
+        &["train", "--deployer", "hdnf", "--station-cost", "4"],
+        "--station-cost",
+    );
+    check_bad(
+        &[
+            "train",
+            "--deployer",
+            "hdnf",
+            "--reward",
+            "plan",
+            "--station-cost",
+            "2000",
+        ],
+        "--station-cost",
+    );
+    check_bad(
         &[
             "train",
             "--deployer",

@@ -82,6 +82,8 @@ pub struct EnvConfig {
     /// The actions the learner stores are its own; what the projection changes is part of the
     /// environment's transition, at training as at deployment.
     pub tether: bool,
+    /// [`RewardKind::Plan`]'s cost of opening all `max_bs` stations (default [`PLAN_W_BS`]).
+    pub plan_station_cost: f64,
 }
 
 /// [`EnvConfig::tether`]: how many times a cut-off station's move is halved before it is
@@ -95,7 +97,7 @@ pub enum RewardKind {
     Paper,
     /// What a plan needs, per step: [`PLAN_W_TASK`] × the share of tasks whose whole column
     /// (the ground and every vertical sample) has end-to-end C2, plus [`PLAN_W_LEG`] × the share
-    /// of Stage One's leg samples ([`crate::deploy::leg_samples`]) with it, less [`PLAN_W_BS`] ×
+    /// of Stage One's leg samples ([`crate::deploy::leg_samples`]) with it, less [`EnvConfig::plan_station_cost`] ×
     /// the open stations over `max_bs`, less eq. 26's collision term (no altitude term). In a
     /// [`Reward`], `vol` holds the coverage, `net` the station cost and `topo` the collisions.
     /// Without routes (an episode made by [`Env::new`]) the legs count as covered. The planar
@@ -110,7 +112,8 @@ crate::names::named_enum!(RewardKind { Paper => "paper", Plan => "plan" });
 pub const PLAN_W_TASK: f64 = 10.0;
 /// [`RewardKind::Plan`]'s weight of the share of leg samples covered.
 pub const PLAN_W_LEG: f64 = 10.0;
-/// [`RewardKind::Plan`]'s cost of opening all `max_bs` stations.
+/// [`RewardKind::Plan`]'s default cost of opening all `max_bs` stations
+/// ([`EnvConfig::plan_station_cost`]).
 pub const PLAN_W_BS: f64 = 2.0;
 
 /// What an episode starts from ([`EnvConfig::start`]).
@@ -163,6 +166,7 @@ impl Default for EnvConfig {
             start: Start::Lattice,
             reward: RewardKind::Paper,
             tether: false,
+            plan_station_cost: PLAN_W_BS,
         }
     }
 }
@@ -561,7 +565,7 @@ impl Env {
             let [tasks, legs] = self.plan_cover;
             return Reward {
                 vol: PLAN_W_TASK * tasks + PLAN_W_LEG * legs,
-                net: -PLAN_W_BS * open,
+                net: -self.cfg.plan_station_cost * open,
                 topo: -self.collisions(),
             };
         }

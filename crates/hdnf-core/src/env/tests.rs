@@ -350,6 +350,18 @@ fn the_plan_reward_pays_for_covered_columns_and_legs_and_charges_stations() {
         let c = closed.step(&vec![[0.0, 0.0, 0.0, 0.0]; n]).terms;
         assert_eq!(c.net, 0.0);
         assert!(c.vol < 0.5 * r.vol, "{c:?} against {r:?}");
+        // Another station cost charges the same stations at its own rate.
+        let dear = EnvConfig {
+            plan_station_cost: 7.0,
+            ..e.config().clone()
+        };
+        let mut dear = Env::start(ctx, dear).expect("starts");
+        let d = dear.step(&hold).terms;
+        assert!(
+            (d.net + 7.0 * open as f64 / n as f64).abs() < 1e-12,
+            "{d:?}"
+        );
+        assert_eq!(d.vol, r.vol);
         // Without routes the legs count as covered.
         let bare = Env::new(s, e.config().clone());
         assert_eq!(bare.plan_cover[1], 1.0);

@@ -184,6 +184,7 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
         ("guide", c.env.guide.to_string()),
         ("start", c.env.start.to_string()),
         ("reward", c.env.reward.to_string()),
+        ("plan_station_cost", c.env.plan_station_cost.to_string()),
         ("end_to_end", c.env.end_to_end.to_string()),
         ("tether", c.env.tether.to_string()),
         (

@@ -1,4 +1,4 @@
-//! Two tensor operations that candle's CPU backend runs slowly here, as custom operations with
+//! Tensor operations that candle's CPU backend runs slowly here, as custom operations with
 //! the same floats, forwards and backwards.
 //!
 //! candle reduces over a dimension that is not the last with a division per element and
@@ -14,6 +14,20 @@
 //! (reshape, product, bias, ReLU, reshape), and its backward pass fills a zeroed gradient for
 //! each and adds into it. `dense` keeps candle's product, and makes the bias, the ReLU and the
 //! reshape one operation, with candle's floats.
+//!
+//! ```
+//! use candle_core::{Device, Tensor};
+//! # fn main() -> candle_core::Result<()> {
+//! let dev = Device::Cpu;
+//! let x = Tensor::from_vec((0..24).map(|v| v as f32).collect::<Vec<_>>(), (2, 3, 4), &dev)?;
+//! let b = Tensor::from_vec(vec![0.5f32, 1.0, 1.5, 2.0], 4, &dev)?;
+//! let fast = hdnf_train::ops::bias_add(&x, &b)?;
+//! assert_eq!(fast.to_vec3::<f32>()?, x.broadcast_add(&b)?.to_vec3::<f32>()?);
+//! let pooled = hdnf_train::ops::sum_dim(&x, 1)?;
+//! assert_eq!(pooled.to_vec2::<f32>()?, x.sum(1)?.to_vec2::<f32>()?);
+//! # Ok(())
+//! # }
+//! ```
 
 use std::sync::{Arc, OnceLock};
 

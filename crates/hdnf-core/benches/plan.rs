@@ -6,7 +6,9 @@
 //! each, one bench id per deployer and generator seed: the default (`mincover`) and, as the
 //! obvious alternative in the same run, `greedy3d`. The scenario is generated outside the timed
 //! closure (the CLI parses or generates it before planning too); everything `plan` does is
-//! inside it.
+//! inside it. The plan's parallel loops run on rayon's default pool (every core, or
+//! `RAYON_NUM_THREADS`); the ids `mincover@1thread/…` run the default deployer's plans in a pool
+//! of one thread, the single-thread time, in the same run.
 //!
 //! `cargo bench -p hdnf-core --bench plan`
 
@@ -22,6 +24,7 @@ const SEEDS: [u64; 3] = [0, 1, 2];
 fn bench(c: &mut Criterion) {
     let default = common::default_deployer();
     let greedy = hdnf_core::deploy::builtin("greedy3d").expect("greedy3d is built in");
+    let one = common::one_thread();
     for (name, make) in [
         ("plan_5000m_35bs", common::scenario_5000 as fn(u64) -> _),
         ("plan_3000m_15bs", common::scenario_3000 as fn(u64) -> _),
@@ -36,6 +39,13 @@ fn bench(c: &mut Criterion) {
                     b.iter(|| common::run_plan(black_box(s), black_box(&**deployer)))
                 });
             }
+        }
+        for seed in SEEDS {
+            let s = make(seed);
+            let id = BenchmarkId::new(format!("{}@1thread", default.name()), seed);
+            g.bench_with_input(id, &s, |b, s| {
+                one.install(|| b.iter(|| common::run_plan(black_box(s), black_box(&*default))))
+            });
         }
         g.finish();
     }

@@ -4,6 +4,11 @@
 //! `total − Σ stages` (channel set-up, the pruning's sample sets, event clones, result
 //! assembly).
 //!
+//! Each plan runs twice, one after the other: on rayon's default pool (every core, or
+//! `RAYON_NUM_THREADS`), then in a pool of one thread (the single-thread time), so that both
+//! tables come from the same minutes of a machine whose speed drifts; the last line gives the
+//! ratio of the median totals.
+//!
 //! `cargo bench -p hdnf-core --bench plan_stages`
 //!
 //! Without `--bench` (e.g. `cargo test --benches`) it plans once per configuration, as a smoke test.
@@ -69,43 +74,63 @@ fn main() {
         "",
         FIELDS.map(|f| format!("{f:>8}")).join(" ")
     );
+    let one = common::one_thread();
+    let mut ratios = Vec::new();
     for (name, make) in [
         ("5000m_35bs", common::scenario_5000 as fn(u64) -> _),
         ("3000m_15bs", common::scenario_3000 as fn(u64) -> _),
     ] {
-        let mut all = Vec::new();
+        let (mut all, mut all_one) = (Vec::new(), Vec::new());
         for seed in SEEDS {
             let s = make(seed);
             let mut info = String::new();
-            let runs: Vec<[f64; 8]> = (0..reps)
-                .map(|_| {
-                    let r = common::run_plan(std::hint::black_box(&s), &*deployer);
-                    // The plan is deterministic per seed; describe it once.
-                    if info.is_empty() {
-                        info = format!(
-                            "{} stations ({} placed), {}/{} tasks done, energy_reserve {:.3} ({})",
-                            r.metrics.bs_count,
-                            r.deployment.initial_bs.len(),
-                            r.metrics.completed,
-                            s.tasks.len(),
-                            r.models.energy_reserve,
-                            if r.models.energy_reserve > hdnf_core::plan::DEFAULT_ENERGY_RESERVE {
-                                "Stage One re-planned"
-                            } else {
-                                "no re-plan"
-                            },
-                        );
-                    }
-                    fields(&r.timings_ms)
-                })
-                .collect();
+            let mut runs = Vec::new();
+            let mut runs_one = Vec::new();
+            for _ in 0..reps {
+                let r = common::run_plan(std::hint::black_box(&s), &*deployer);
+                let r1 = one.install(|| common::run_plan(std::hint::black_box(&s), &*deployer));
+                assert_eq!(
+                    r.deployment.bs, r1.deployment.bs,
+                    "one thread deploys as many"
+                );
+                assert_eq!(r.uavs, r1.uavs, "one thread flies as many");
+                // The plan is deterministic per seed; describe it once.
+                if info.is_empty() {
+                    info = format!(
+                        "{} stations ({} placed), {}/{} tasks done, energy_reserve {:.3} ({})",
+                        r.metrics.bs_count,
+                        r.deployment.initial_bs.len(),
+                        r.metrics.completed,
+                        s.tasks.len(),
+                        r.models.energy_reserve,
+                        if r.models.energy_reserve > hdnf_core::plan::DEFAULT_ENERGY_RESERVE {
+                            "Stage One re-planned"
+                        } else {
+                            "no re-plan"
+                        },
+                    );
+                }
+                runs.push(fields(&r.timings_ms));
+                runs_one.push(fields(&r1.timings_ms));
+            }
             row(&format!("{name}/s{seed}"), &runs);
+            row(&format!("{name}/s{seed}@1"), &runs_one);
             eprintln!("{:<14}    {info}", "");
             all.extend(runs);
+            all_one.extend(runs_one);
             if !timed {
                 break;
             }
         }
         row(&format!("{name}/all"), &all);
+        row(&format!("{name}/all@1"), &all_one);
+        let total =
+            |runs: &[[f64; 8]]| common::median(&runs.iter().map(|r| r[7]).collect::<Vec<_>>());
+        ratios.push(format!("{name}: {:.2}x", total(&all_one) / total(&all)));
     }
+    eprintln!(
+        "{} workers against one, median totals: {}",
+        rayon::current_num_threads(),
+        ratios.join(", ")
+    );
 }

@@ -20,6 +20,7 @@ pub mod env;
 pub mod generator;
 pub mod georef;
 pub mod names;
+mod par;
 pub mod plan;
 pub mod replan;
 pub mod route;

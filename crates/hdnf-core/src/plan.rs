@@ -275,28 +275,35 @@ fn route_and_fly(
     planner: &mut RoutePlanner,
     routes: &[Vec<usize>],
     clock: &Clock,
-    stop: &dyn Fn() -> bool,
+    stop: &(dyn Fn() -> bool + Sync),
 ) -> Result<Flown, PlanError> {
     let t0 = clock.ms();
-    let mut planned = Vec::with_capacity(routes.len());
-    let mut feasible = Vec::with_capacity(routes.len());
-    for r in routes {
+    // Every leg on whichever worker is free: a worker's planner memoises `S` for the legs it
+    // runs, and a leg's path does not depend on what its planner ran before (the re-planner's
+    // tests hold it to the path planned from scratch).
+    let mut legs: Vec<(usize, [f64; 2], [f64; 2], f64)> = Vec::new();
+    for (u, r) in routes.iter().enumerate() {
         let (stops, w) = route_stops(s, r);
-        let mut legs = Vec::new();
-        let mut ok = true;
-        for pair in stops.windows(2) {
-            if stop() {
-                return Err(PlanError::Cancelled);
-            }
-            let leg = planner.plan_leg(pair[0], pair[1], w);
-            ok &= leg.feasible;
-            legs.push(leg.points_m);
-        }
-        planned.push(PlannedUav {
+        legs.extend(stops.windows(2).map(|pair| (u, pair[0], pair[1], w)));
+    }
+    let flown = crate::par::map_with(
+        planner,
+        RoutePlanner::clone,
+        &legs,
+        |planner, &(_, from, to, w)| (!stop()).then(|| planner.plan_leg(from, to, w)),
+    );
+    let mut planned: Vec<PlannedUav> = routes
+        .iter()
+        .map(|r| PlannedUav {
             tasks: r.clone(),
-            legs,
-        });
-        feasible.push(ok);
+            legs: Vec::new(),
+        })
+        .collect();
+    let mut feasible = vec![true; routes.len()];
+    for (&(u, ..), leg) in legs.iter().zip(flown) {
+        let leg = leg.ok_or(PlanError::Cancelled)?;
+        feasible[u] &= leg.feasible;
+        planned[u].legs.push(leg.points_m);
     }
     let astar_ms = clock.ms() - t0;
     let t0 = clock.ms();
@@ -467,7 +474,7 @@ pub fn plan_until(
     deployer: &dyn Deployer,
     opts: &PlanOptions,
     observer: &mut dyn FnMut(PlanEvent) -> bool,
-    stop: &dyn Fn() -> bool,
+    stop: &(dyn Fn() -> bool + Sync),
 ) -> Result<PlanResult, PlanError> {
     let clock = Clock::new();
     let mut timings = Timings::default();

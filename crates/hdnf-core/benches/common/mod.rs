@@ -41,6 +41,15 @@ pub fn run_plan(s: &Scenario, d: &dyn Deployer) -> PlanResult {
     plan::plan(s, d, &PlanOptions::default(), &mut |_| true).expect("plan succeeds")
 }
 
+/// A pool of one worker: the plan's parallel loops run one after another in it, as in WASM (the
+/// single-thread time beside the default pool's, in the same run).
+pub fn one_thread() -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("a pool of one thread")
+}
+
 /// The shared folder: `$HDNF_SHARED`, else `<CARGO_MANIFEST_DIR>/../../../shared`.
 pub fn shared() -> PathBuf {
     std::env::var_os("HDNF_SHARED")

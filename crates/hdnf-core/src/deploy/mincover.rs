@@ -123,19 +123,45 @@ impl CoverProblem {
         let g_bh = db_to_lin(s.radio.backhaul_sinr_db) * ch.noise_w;
         let r_cov = crate::channel::cover_radius_m(s, ch);
         let r_link = link_radius_m(s, ch);
-        let mut radii = Radii::new(ch);
-        let covers: Vec<Vec<u32>> = cands
-            .iter()
-            .map(|&q| {
-                (0..points.len() as u32)
+        // The radius of every pair of heights (and power), once: `covers[k]` and `links[k]` then
+        // test distances only. Each candidate's points, and each one's partners, on every worker.
+        let cand_z = Classes::of(cands.iter().map(|q| (q[2].to_bits(), 0)));
+        let point_z = Classes::of(
+            points
+                .iter()
+                .zip(&need_w)
+                .map(|(p, w)| (p[2].to_bits(), w.to_bits())),
+        );
+        let cover_r = Radii::new(ch, &cand_z, &point_z);
+        let link_z = Classes::of(cands.iter().map(|q| (q[2].to_bits(), g_bh.to_bits())));
+        let link_r = Radii::new(ch, &cand_z, &link_z);
+        // Points by x, so that each candidate's points within the cover radius are a window.
+        let mut pts_x: Vec<u32> = (0..points.len() as u32).collect();
+        pts_x.sort_by(|&a, &b| points[a as usize][0].total_cmp(&points[b as usize][0]));
+        let xs: Vec<f64> = pts_x.iter().map(|&i| points[i as usize][0]).collect();
+        let order: Vec<usize> = (0..cands.len()).collect();
+        let covers: Vec<Vec<u32>> = crate::par::map_init(
+            &order,
+            || (),
+            |_, &k| {
+                let q = cands[k];
+                let lo = xs.partition_point(|&x| x < q[0] - r_cov);
+                let mut list: Vec<u32> = pts_x[lo..]
+                    .iter()
+                    .zip(&xs[lo..])
+                    .take_while(|&(_, &x)| x <= q[0] + r_cov)
+                    .map(|(&i, _)| i)
                     .filter(|&i| {
                         let p = points[i as usize];
                         let d2 = (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
-                        d2 <= r_cov * r_cov && radii.reaches(q, p, d2, need_w[i as usize])
+                        d2 <= r_cov * r_cov
+                            && cover_r.reaches(k, i as usize, q, p, d2, need_w[i as usize])
                     })
-                    .collect()
-            })
-            .collect();
+                    .collect();
+                list.sort_unstable();
+                list
+            },
+        );
         let depot_covers = points
             .iter()
             .zip(&need_w)
@@ -146,18 +172,30 @@ impl CoverProblem {
         // Candidates sorted by x, so each one's partners within the link radius are a window.
         let mut by_x: Vec<u32> = (0..n as u32).collect();
         by_x.sort_by(|&a, &b| cands[a as usize][0].total_cmp(&cands[b as usize][0]));
-        for (ia, &a) in by_x.iter().enumerate() {
-            let qa = cands[a as usize];
-            for &b in &by_x[ia + 1..] {
-                let qb = cands[b as usize];
-                if qb[0] - qa[0] > r_link {
-                    break;
+        let partners: Vec<Vec<u32>> = crate::par::map_init(
+            &order,
+            || (),
+            |_, &ia| {
+                let a = by_x[ia] as usize;
+                let qa = cands[a];
+                let mut out = Vec::new();
+                for &b in &by_x[ia + 1..] {
+                    let qb = cands[b as usize];
+                    if qb[0] - qa[0] > r_link {
+                        break;
+                    }
+                    let d2 = (qa[0] - qb[0]).powi(2) + (qa[1] - qb[1]).powi(2);
+                    if d2 <= r_link * r_link && link_r.reaches(a, b as usize, qa, qb, d2, g_bh) {
+                        out.push(b);
+                    }
                 }
-                let d2 = (qa[0] - qb[0]).powi(2) + (qa[1] - qb[1]).powi(2);
-                if d2 <= r_link * r_link && radii.reaches(qa, qb, d2, g_bh) {
-                    links[a as usize].push(b);
-                    links[b as usize].push(a);
-                }
+                out
+            },
+        );
+        for (&a, list) in by_x.iter().zip(&partners) {
+            for &b in list {
+                links[a as usize].push(b);
+                links[b as usize].push(a);
             }
         }
         for l in &mut links {
@@ -239,40 +277,83 @@ impl CoverProblem {
     }
 }
 
+/// The distinct keys of a list (by their bits), and each item's index into them.
+struct Classes {
+    keys: Vec<(u64, u64)>,
+    of: Vec<u32>,
+}
+
+impl Classes {
+    fn of(items: impl Iterator<Item = (u64, u64)>) -> Self {
+        let items: Vec<(u64, u64)> = items.collect();
+        let mut keys = items.clone();
+        keys.sort_unstable();
+        keys.dedup();
+        let of = items
+            .iter()
+            .map(|k| keys.binary_search(k).unwrap_or(0) as u32)
+            .collect();
+        Classes { keys, of }
+    }
+}
+
 /// Whether a source reaches a point with a power: the received power falls with the horizontal
 /// distance at a fixed height difference (when [`Channel::power_falls_with_distance`]), so the
-/// answer is a radius per pair of heights and power, found once
-/// ([`Channel::horizontal_reach_m`]). Distances within a millimetre of a radius are evaluated
-/// exactly, so the answers are those of [`Channel::rx_power_w`].
+/// answer is a radius per pair of heights and power ([`Channel::horizontal_reach_m`]), found
+/// once for each pair of a source's height class and a target's (height, power) class.
+/// Distances within a millimetre of a radius are evaluated exactly, so the answers are those of
+/// [`Channel::rx_power_w`].
 struct Radii<'a> {
     ch: &'a Channel,
     monotone: bool,
-    table: Vec<((u64, u64, u64), f64)>,
+    /// Per source, per target: their classes.
+    from: &'a [u32],
+    to: &'a [u32],
+    /// `radius_m[from class · targets' classes + to class]`.
+    radius_m: Vec<f64>,
+    to_classes: usize,
 }
 
 impl<'a> Radii<'a> {
-    fn new(ch: &'a Channel) -> Self {
+    fn new(ch: &'a Channel, from: &'a Classes, to: &'a Classes) -> Self {
+        let monotone = ch.power_falls_with_distance();
+        let pairs: Vec<(f64, f64, f64)> = if monotone {
+            from.keys
+                .iter()
+                .flat_map(|&(qz, _)| {
+                    to.keys.iter().map(move |&(pz, w)| {
+                        (f64::from_bits(qz), f64::from_bits(pz), f64::from_bits(w))
+                    })
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
+        let radius_m = crate::par::map_init(
+            &pairs,
+            || (),
+            |_, &(qz, pz, need_w)| {
+                let loss_db = 10.0 * libm::log10(ch.tx_w / need_w);
+                ch.horizontal_reach_m(qz - pz, loss_db)
+            },
+        );
         Radii {
             ch,
-            monotone: ch.power_falls_with_distance(),
-            table: Vec::new(),
+            monotone,
+            from: &from.of,
+            to: &to.of,
+            radius_m,
+            to_classes: to.keys.len(),
         }
     }
 
-    fn reaches(&mut self, q: [f64; 3], p: [f64; 3], d2: f64, need_w: f64) -> bool {
+    /// Whether source `k` at `q` reaches target `i` at `p` (`d2` apart horizontally, m²) with
+    /// `need_w`.
+    fn reaches(&self, k: usize, i: usize, q: [f64; 3], p: [f64; 3], d2: f64, need_w: f64) -> bool {
         if !self.monotone {
             return self.ch.rx_power_w(q, p) >= need_w;
         }
-        let key = (q[2].to_bits(), p[2].to_bits(), need_w.to_bits());
-        let r = match self.table.iter().find(|(k, _)| *k == key) {
-            Some(&(_, r)) => r,
-            None => {
-                let loss_db = 10.0 * libm::log10(self.ch.tx_w / need_w);
-                let r = self.ch.horizontal_reach_m(q[2] - p[2], loss_db);
-                self.table.push((key, r));
-                r
-            }
-        };
+        let r = self.radius_m[self.from[k] as usize * self.to_classes + self.to[i] as usize];
         let d = d2.sqrt();
         if d < r - 1e-3 {
             true
@@ -443,6 +524,11 @@ fn grow(
                 .count() as u32
         };
     }
+    // Per candidate, whether it links to the depot or a station (kept up to date as stations
+    // join).
+    let mut linked: Vec<bool> = (0..n)
+        .map(|k| p.depot_link[k] || p.links[k].iter().any(|&j| in_set[j as usize]))
+        .collect();
     loop {
         let left = max_bs.saturating_sub(set.len());
         if left == 0 {
@@ -459,8 +545,7 @@ fn grow(
             if in_set[k] {
                 continue;
             }
-            let linked = p.depot_link[k] || p.links[k].iter().any(|&j| in_set[j as usize]);
-            if linked {
+            if linked[k] {
                 depth[k] = 1;
                 path_gain[k] = gain[k] as u64;
                 frontier.push(k);
@@ -520,6 +605,9 @@ fn grow(
             in_set[j] = true;
             gain[j] = 0;
             set.push(j);
+            for &l in &p.links[j] {
+                linked[l as usize] = true;
+            }
             for &i in &p.covers[j] {
                 let i = i as usize;
                 count[i] += 1;

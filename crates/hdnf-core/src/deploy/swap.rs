@@ -79,123 +79,159 @@ fn set_bit(mask: &mut u128, i: usize, on: bool) {
 /// One round of two-for-one moves: for each station `a`, a candidate `c` within two links of it
 /// that takes over what `a` alone covers and lets another station `b` go. Returns true when a
 /// station went.
+///
+/// The stations are tried in order, and a move is made at the first that has one; the search
+/// for it runs on every worker ([`crate::par::find_map_first`]), which finds the move that the
+/// loop over the stations, one after another, would find first.
 pub(super) fn swap_two_for_one(p: &CoverProblem, set: &mut Vec<usize>, count: &mut [u32]) -> bool {
-    let n = p.cands.len();
-    let n_pts = p.points.len();
     if set.len() > MASK_NODES {
         return false;
     }
     let mut any = false;
     let mut pos = 0;
-    let mut in_a = vec![false; n_pts];
-    let mut in_c = vec![false; n_pts];
-    let mut mark = vec![false; n];
-    let link = |u: usize, v: usize| p.links[u].binary_search(&(v as u32)).is_ok();
     while pos < set.len() {
-        let a = set[pos];
+        let (set_now, count_now) = (&*set, &*count);
+        let links = SetLinks::new(p, set_now);
+        let found = crate::par::find_map_first(pos..set_now.len(), |at| {
+            move_at(p, set_now, count_now, &links, at).map(|(bpos, c)| (at, bpos, c))
+        });
+        let Some((at, bpos, c)) = found else {
+            break;
+        };
+        let (a, b) = (set[at], set[bpos]);
+        for &i in &p.covers[a] {
+            count[i as usize] -= 1;
+        }
+        for &i in &p.covers[b] {
+            count[i as usize] -= 1;
+        }
+        for &i in &p.covers[c] {
+            count[i as usize] += 1;
+        }
+        set[at] = c;
+        set.remove(bpos);
+        any = true;
+        remove_redundant(p, set, count);
+        pos = at;
+    }
+    any
+}
+
+/// A set's own links, as [`cut_nodes`] reads them.
+struct SetLinks {
+    in_set: Vec<bool>,
+    adj: Vec<u128>,
+    root_link: u128,
+}
+
+impl SetLinks {
+    fn new(p: &CoverProblem, set: &[usize]) -> Self {
         let m = set.len();
-        let mut in_set = vec![false; n];
-        for &k in set.iter() {
+        let mut in_set = vec![false; p.cands.len()];
+        for &k in set {
             in_set[k] = true;
         }
-        // The set's own links; `a`'s slot is taken by each `c` in turn.
-        let mut adj: Vec<u128> = (0..m)
+        let adj = (0..m)
             .map(|i| {
                 (0..m)
-                    .filter(|&j| i != j && link(set[i], set[j]))
+                    .filter(|&j| i != j && linked(p, set[i], set[j]))
                     .fold(0u128, |mask, j| mask | 1 << j)
             })
             .collect();
-        let mut root_link: u128 = (0..m)
+        let root_link = (0..m)
             .filter(|&i| p.depot_link[set[i]])
             .fold(0u128, |mask, i| mask | 1 << i);
-        // What only `a` covers: `c` must cover it.
-        let unique_a: Vec<u32> = p.covers[a]
-            .iter()
-            .copied()
-            .filter(|&i| count[i as usize] == 1)
-            .collect();
-        let mut near: Vec<usize> = Vec::new();
-        for &j in &p.links[a] {
-            for &c in std::iter::once(&j).chain(p.links[j as usize].iter()) {
-                let c = c as usize;
-                if !mark[c] && !in_set[c] {
-                    mark[c] = true;
-                    near.push(c);
-                }
-            }
-        }
-        for &c in &near {
-            mark[c] = false;
-        }
-        near.sort_unstable();
-        near.retain(|&c| {
-            unique_a
-                .iter()
-                .all(|i| p.covers[c].binary_search(i).is_ok())
-        });
-        for &i in &p.covers[a] {
-            in_a[i as usize] = true;
-        }
-        let mut done = None;
-        'moves: for &c in &near {
-            for j in 0..m {
-                let l = j != pos && link(c, set[j]);
-                set_bit(&mut adj[pos], j, l);
-                set_bit(&mut adj[j], pos, l);
-            }
-            set_bit(&mut root_link, pos, p.depot_link[c]);
-            let (all, cut) = cut_nodes(&adj, root_link);
-            if !all {
-                continue;
-            }
-            for &i in &p.covers[c] {
-                in_c[i as usize] = true;
-            }
-            for (bpos, &b) in set.iter().enumerate() {
-                if bpos == pos || cut[bpos] {
-                    continue;
-                }
-                // Every point of `b` keeps a source without `a` and `b`, with `c`.
-                let keeps = p.covers[b].iter().all(|&i| {
-                    let i = i as usize;
-                    count[i] - in_a[i] as u32 - 1 + in_c[i] as u32 > 0
-                });
-                if keeps {
-                    done = Some((bpos, c));
-                    break;
-                }
-            }
-            for &i in &p.covers[c] {
-                in_c[i as usize] = false;
-            }
-            if done.is_some() {
-                break 'moves;
-            }
-        }
-        for &i in &p.covers[a] {
-            in_a[i as usize] = false;
-        }
-        if let Some((bpos, c)) = done {
-            let b = set[bpos];
-            for &i in &p.covers[a] {
-                count[i as usize] -= 1;
-            }
-            for &i in &p.covers[b] {
-                count[i as usize] -= 1;
-            }
-            for &i in &p.covers[c] {
-                count[i as usize] += 1;
-            }
-            set[pos] = c;
-            set.remove(bpos);
-            any = true;
-            remove_redundant(p, set, count);
-        } else {
-            pos += 1;
+        SetLinks {
+            in_set,
+            adj,
+            root_link,
         }
     }
-    any
+}
+
+fn linked(p: &CoverProblem, u: usize, v: usize) -> bool {
+    p.links[u].binary_search(&(v as u32)).is_ok()
+}
+
+/// The move that replaces the station at `pos` (`a`): the first candidate `c` near `a`, in
+/// index order, with a station `b` (the first by position) that can go once `c` takes `a`'s
+/// slot. `(b's position, c)`.
+fn move_at(
+    p: &CoverProblem,
+    set: &[usize],
+    count: &[u32],
+    links: &SetLinks,
+    pos: usize,
+) -> Option<(usize, usize)> {
+    let a = set[pos];
+    let m = set.len();
+    let n_pts = p.points.len();
+    // `a`'s slot is taken by each `c` in turn.
+    let mut adj = links.adj.clone();
+    let mut root_link = links.root_link;
+    // What only `a` covers: `c` must cover it.
+    let unique_a: Vec<u32> = p.covers[a]
+        .iter()
+        .copied()
+        .filter(|&i| count[i as usize] == 1)
+        .collect();
+    let mut near: Vec<usize> = Vec::new();
+    let mut mark = vec![false; p.cands.len()];
+    for &j in &p.links[a] {
+        for &c in std::iter::once(&j).chain(p.links[j as usize].iter()) {
+            let c = c as usize;
+            if !mark[c] && !links.in_set[c] {
+                mark[c] = true;
+                near.push(c);
+            }
+        }
+    }
+    near.sort_unstable();
+    near.retain(|&c| {
+        unique_a
+            .iter()
+            .all(|i| p.covers[c].binary_search(i).is_ok())
+    });
+    if near.is_empty() {
+        return None;
+    }
+    let mut in_a = vec![false; n_pts];
+    let mut in_c = vec![false; n_pts];
+    for &i in &p.covers[a] {
+        in_a[i as usize] = true;
+    }
+    for &c in &near {
+        for j in 0..m {
+            let l = j != pos && linked(p, c, set[j]);
+            set_bit(&mut adj[pos], j, l);
+            set_bit(&mut adj[j], pos, l);
+        }
+        set_bit(&mut root_link, pos, p.depot_link[c]);
+        let (all, cut) = cut_nodes(&adj, root_link);
+        if !all {
+            continue;
+        }
+        for &i in &p.covers[c] {
+            in_c[i as usize] = true;
+        }
+        for (bpos, &b) in set.iter().enumerate() {
+            if bpos == pos || cut[bpos] {
+                continue;
+            }
+            // Every point of `b` keeps a source without `a` and `b`, with `c`.
+            let keeps = p.covers[b].iter().all(|&i| {
+                let i = i as usize;
+                count[i] - in_a[i] as u32 - 1 + in_c[i] as u32 > 0
+            });
+            if keeps {
+                return Some((bpos, c));
+            }
+        }
+        for &i in &p.covers[c] {
+            in_c[i as usize] = false;
+        }
+    }
+    None
 }
 
 #[cfg(test)]

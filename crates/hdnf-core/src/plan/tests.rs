@@ -48,7 +48,8 @@ fn every_event_a_plan_emits_is_named_by_its_stage_tag() {
 #[test]
 fn the_stop_probe_ends_a_plan_in_stage_one_and_in_the_astar() {
     use super::{PlanError, PlanOptions, example_scenario, plan, plan_until};
-    use std::cell::{Cell, RefCell};
+    use std::cell::RefCell;
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
     let s = example_scenario();
     let dep = crate::deploy::builtin("greedy3d").expect("built in");
     let opts = PlanOptions::default();
@@ -67,8 +68,9 @@ fn the_stop_probe_ends_a_plan_in_stage_one_and_in_the_astar() {
     assert!(matches!(r, Err(PlanError::Cancelled)), "{r:?}");
     assert!(seen.borrow().is_empty(), "{:?}", seen.borrow());
     // Stop once the stations are pruned: no trajectory is reported.
-    let pruned = Cell::new(false);
-    let asked = Cell::new(0usize);
+    // Atomics: the A* legs ask from every worker.
+    let pruned = AtomicBool::new(false);
+    let asked = AtomicUsize::new(0);
     let seen = RefCell::new(Vec::new());
     let r = plan_until(
         &s,
@@ -76,23 +78,55 @@ fn the_stop_probe_ends_a_plan_in_stage_one_and_in_the_astar() {
         &opts,
         &mut |e| {
             if e.name() == "pruned" {
-                pruned.set(true);
+                pruned.store(true, Ordering::SeqCst);
             }
             seen.borrow_mut().push(e.name());
             true
         },
         &|| {
-            asked.set(asked.get() + 1);
-            pruned.get()
+            asked.fetch_add(1, Ordering::SeqCst);
+            pruned.load(Ordering::SeqCst)
         },
     );
     assert!(matches!(r, Err(PlanError::Cancelled)), "{r:?}");
     let seen = seen.into_inner();
     assert_eq!(seen.last(), Some(&"pruned"), "{seen:?}");
-    assert!(asked.get() > 1, "asked in Stage One too");
+    assert!(asked.load(Ordering::SeqCst) > 1, "asked in Stage One too");
     // A probe that never stops gives `plan`'s result.
     let a = plan(&s, dep.as_ref(), &opts, &mut |_| true).unwrap();
     let b = plan_until(&s, dep.as_ref(), &opts, &mut |_| true, &|| false).unwrap();
     assert_eq!(a.uavs, b.uavs);
     assert_eq!(a.deployment, b.deployment);
+}
+
+/// The plan's parallel loops (`crate::par`: the A* legs, the cover's problem and swaps) give
+/// the plan of one worker, on a pool of four (more workers than this machine may have cores, so
+/// that the legs interleave in other orders).
+#[test]
+fn a_plan_is_the_same_on_one_worker_and_on_four() {
+    use super::{PlanOptions, plan};
+    use crate::generator::{GenSpec, generate};
+    let pool = |n| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .expect("a pool")
+    };
+    let (one, four) = (pool(1), pool(4));
+    let dep = crate::deploy::builtin(crate::deploy::DEFAULT_DEPLOYER).expect("built in");
+    let s = generate(&GenSpec {
+        area_m: 5000.0,
+        tasks: 30,
+        max_bs: 35,
+        seed: 1,
+    });
+    let run = |p: &rayon::ThreadPool| {
+        p.install(|| plan(&s, dep.as_ref(), &PlanOptions::default(), &mut |_| true))
+            .expect("plans")
+    };
+    let (a, b) = (run(&one), run(&four));
+    assert_eq!(a.deployment, b.deployment);
+    assert_eq!(a.uavs, b.uavs);
+    assert_eq!(a.metrics, b.metrics);
+    assert!(a.metrics.bs_count > 0 && !a.uavs.is_empty());
 }

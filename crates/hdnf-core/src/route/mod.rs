@@ -131,6 +131,7 @@ pub use leg::Attempt;
 pub use tracking::{BoundCall, SourceChange};
 
 /// Plans legs on one deployment, memoising `S` per node.
+#[derive(Clone)]
 pub struct RoutePlanner {
     lattice: Lattice,
     /// The nodes no-fly zones close ([`closed_nodes`]), shared by the planners of a scenario.
@@ -143,6 +144,7 @@ pub struct RoutePlanner {
 }
 
 /// The SINR field of the C2 sources, computed at the nodes the searches ask for.
+#[derive(Clone)]
 struct SinrMemo {
     channel: Channel,
     sources: Vec<[f64; 3]>,
@@ -162,6 +164,7 @@ struct SinrMemo {
 }
 
 /// What geometry proves before a search, per column, and the bounds built on it.
+#[derive(Clone)]
 struct Bounds {
     /// Per lattice column: the fewest horizontal moves to a column within the cover radius of a
     /// source (beyond it every node is blocked), for the fallback search's outage bound.
@@ -194,6 +197,7 @@ struct Bounds {
 }
 
 /// Which of the optional speed-ups the searches use (the paths are the same either way).
+#[derive(Clone)]
 struct Strategy {
     /// Long legs get the penalty bound (see [`RoutePlanner::set_cost_bound`]).
     cost_bound_on: bool,
@@ -203,6 +207,7 @@ struct Strategy {
 }
 
 /// What the searches asked for, for the re-planner.
+#[derive(Clone)]
 struct Tracking {
     /// When set, one bit per lattice node: the nodes whose class the searches asked for, and
     /// the nodes they expanded.

@@ -31,8 +31,8 @@ pub(crate) fn execute(
     req: &PlanRequest,
     timeout: Duration,
     emit: &mut dyn FnMut(&str, serde_json::Value),
-    cancelled: &dyn Fn() -> bool,
-    interrupted: &dyn Fn() -> bool,
+    cancelled: &(dyn Fn() -> bool + Sync),
+    interrupted: &(dyn Fn() -> bool + Sync),
 ) -> Outcome {
     let Some(dep) = deployer(&req.options.deployer) else {
         return Outcome::Failed(format!("unknown deployer {}", req.options.deployer));

@@ -1,0 +1,129 @@
+//! The plan's parallel loops, in one place: on rayon's pool natively (as many workers as
+//! `RAYON_NUM_THREADS` or the cores allow), a plain loop in WASM. Each returns exactly what its
+//! sequential loop returns, in the same order, whatever the number of workers: the work of an
+//! item may not depend on which worker ran it, or on what that worker ran before.
+
+/// The number of workers a loop may use.
+pub(crate) fn workers() -> usize {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        rayon::current_num_threads().max(1)
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        1
+    }
+}
+
+/// `f(state, item)` for every item, in the items' order. Each worker has a state: the first is
+/// `first`, the others `fork(first)`, made before any item runs. Items go to whichever worker is
+/// free, so a state must change only what an item's answer does not depend on (a memo).
+pub(crate) fn map_with<S: Send, T: Sync, R: Send>(
+    first: &mut S,
+    fork: impl Fn(&S) -> S,
+    items: &[T],
+    f: impl Fn(&mut S, &T) -> R + Sync,
+) -> Vec<R> {
+    let n = workers().min(items.len());
+    if n <= 1 {
+        return items.iter().map(|t| f(first, t)).collect();
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        let _ = fork;
+        unreachable!("one worker in WASM")
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        use std::sync::Mutex;
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        let mut others: Vec<S> = (1..n).map(|_| fork(first)).collect();
+        let next = AtomicUsize::new(0);
+        let slots: Vec<Mutex<Option<R>>> = items.iter().map(|_| Mutex::new(None)).collect();
+        let work = |state: &mut S| {
+            loop {
+                let i = next.fetch_add(1, Ordering::Relaxed);
+                let Some(item) = items.get(i) else { return };
+                let r = f(state, item);
+                *slots[i].lock().unwrap_or_else(|p| p.into_inner()) = Some(r);
+            }
+        };
+        rayon::scope(|scope| {
+            for state in others.iter_mut() {
+                scope.spawn(|_| work(state));
+            }
+            work(first);
+        });
+        // Every slot is filled: a worker that panicked has panicked the scope.
+        slots
+            .into_iter()
+            .filter_map(|m| m.into_inner().unwrap_or_else(|p| p.into_inner()))
+            .collect()
+    }
+}
+
+/// `f` of every item, in the items' order, with a scratch state per run of `init`.
+pub(crate) fn map_init<S, T: Sync, R: Send>(
+    items: &[T],
+    init: impl Fn() -> S + Sync + Send,
+    f: impl Fn(&mut S, &T) -> R + Sync + Send,
+) -> Vec<R> {
+    #[cfg(not(target_arch = "wasm32"))]
+    if workers() > 1 {
+        use rayon::prelude::*;
+        return items.par_iter().map_init(init, f).collect();
+    }
+    let mut state = init();
+    items.iter().map(|t| f(&mut state, t)).collect()
+}
+
+/// The first `Some` of `f` over `range`, in order: what the sequential search would find. Items
+/// after the first found may not be run.
+pub(crate) fn find_map_first<R: Send>(
+    range: std::ops::Range<usize>,
+    f: impl Fn(usize) -> Option<R> + Sync + Send,
+) -> Option<R> {
+    #[cfg(not(target_arch = "wasm32"))]
+    if workers() > 1 && range.len() > 1 {
+        use rayon::prelude::*;
+        return range.into_par_iter().find_map_first(f);
+    }
+    range.into_iter().find_map(f)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_loops_answer_as_their_sequential_loops() {
+        let items: Vec<u64> = (0..57).collect();
+        let mut memo = Vec::new();
+        let got = map_with(
+            &mut memo,
+            |m| m.clone(),
+            &items,
+            |m: &mut Vec<u64>, &x| {
+                m.push(x);
+                x * x
+            },
+        );
+        assert_eq!(got, items.iter().map(|x| x * x).collect::<Vec<_>>());
+        assert!(!memo.is_empty() && memo.windows(2).all(|w| w[0] < w[1]));
+        let got = map_init(&items, || 3, |k, &x| x + *k);
+        assert_eq!(got, items.iter().map(|x| x + 3).collect::<Vec<_>>());
+        let first = find_map_first(0..1000, |i| (i % 97 == 50).then_some(i));
+        assert_eq!(first, Some(50));
+        assert_eq!(find_map_first(0..10, |_| None::<usize>), None);
+    }
+
+    #[test]
+    fn a_pool_of_two_gives_the_same_answers() {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build();
+        let Ok(pool) = pool else { return };
+        pool.install(|| {
+            assert_eq!(workers(), 2);
+            the_loops_answer_as_their_sequential_loops();
+        });
+    }
+}

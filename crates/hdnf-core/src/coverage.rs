@@ -210,10 +210,12 @@ impl PowerTable {
             .chain(&smp.corridor)
             .copied()
             .collect();
-        let pw = backhaul::nodes(s, bs)
-            .iter()
-            .map(|&q| pts.iter().map(|&x| ch.rx_power_w(q, x)).collect())
-            .collect();
+        // One row per source, on every worker.
+        let pw = crate::par::map_init(
+            &backhaul::nodes(s, bs),
+            || (),
+            |_, &q| pts.iter().map(|&x| ch.rx_power_w(q, x)).collect(),
+        );
         PowerTable {
             layer_len: [smp.terminal.len(), smp.vertical.len(), smp.corridor.len()],
             pts,

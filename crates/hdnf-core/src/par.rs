@@ -62,6 +62,18 @@ pub(crate) fn map_with<S: Send, T: Sync, R: Send>(
     }
 }
 
+/// `(a(), b())`, the two on two workers when there are.
+pub(crate) fn join<A: Send, B: Send>(
+    a: impl FnOnce() -> A + Send,
+    b: impl FnOnce() -> B + Send,
+) -> (A, B) {
+    #[cfg(not(target_arch = "wasm32"))]
+    if workers() > 1 {
+        return rayon::join(a, b);
+    }
+    (a(), b())
+}
+
 /// `f` of every item, in the items' order, with a scratch state per run of `init`.
 pub(crate) fn map_init<S, T: Sync, R: Send>(
     items: &[T],
@@ -115,6 +127,7 @@ mod tests {
         let first = find_map_first(0..1000, |i| (i % 97 == 50).then_some(i));
         assert_eq!(first, Some(50));
         assert_eq!(find_map_first(0..10, |_| None::<usize>), None);
+        assert_eq!(join(|| 2, || "b"), (2, "b"));
     }
 
     #[test]

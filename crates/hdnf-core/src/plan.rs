@@ -286,12 +286,21 @@ fn route_and_fly(
         let (stops, w) = route_stops(s, r);
         legs.extend(stops.windows(2).map(|pair| (u, pair[0], pair[1], w)));
     }
-    let flown = crate::par::map_with(
-        planner,
-        RoutePlanner::clone,
-        &legs,
-        |planner, &(_, from, to, w)| (!stop()).then(|| planner.plan_leg(from, to, w)),
-    );
+    // The longest legs first, so that no long one is left for the end.
+    let mut order: Vec<usize> = (0..legs.len()).collect();
+    let length = |k: usize| {
+        let (_, a, b, _) = legs[k];
+        (a[0] - b[0]).hypot(a[1] - b[1])
+    };
+    order.sort_by(|&a, &b| length(b).total_cmp(&length(a)).then(a.cmp(&b)));
+    let by_length = crate::par::map_with(planner, RoutePlanner::clone, &order, |planner, &k| {
+        let (_, from, to, w) = legs[k];
+        (!stop()).then(|| planner.plan_leg(from, to, w))
+    });
+    let mut flown = vec![None; legs.len()];
+    for (&k, leg) in order.iter().zip(by_length) {
+        flown[k] = leg;
+    }
     let mut planned: Vec<PlannedUav> = routes
         .iter()
         .map(|r| PlannedUav {
@@ -301,17 +310,19 @@ fn route_and_fly(
         .collect();
     let mut feasible = vec![true; routes.len()];
     for (&(u, ..), leg) in legs.iter().zip(flown) {
-        let leg = leg.ok_or(PlanError::Cancelled)?;
+        let leg: crate::route::Leg = leg.ok_or(PlanError::Cancelled)?;
         feasible[u] &= leg.feasible;
         planned[u].legs.push(leg.points_m);
     }
     let astar_ms = clock.ms() - t0;
     let t0 = clock.ms();
-    let uavs = planned
-        .iter()
-        .enumerate()
-        .map(|(u, p)| fly_uav(s, ch, planner.sources(), u, p, feasible[u]))
-        .collect();
+    let sources = planner.sources();
+    let uav_ids: Vec<usize> = (0..planned.len()).collect();
+    let uavs = crate::par::map_init(
+        &uav_ids,
+        || (),
+        |_, &u| fly_uav(s, ch, sources, u, &planned[u], feasible[u]),
+    );
     Ok(Flown {
         uavs,
         astar_ms,
@@ -481,10 +492,15 @@ pub fn plan_until(
     let ch = Channel::new(s);
     let ids = |r: &[usize]| r.iter().map(|&i| s.tasks[i].id).collect::<Vec<u64>>();
 
-    // Stage One.
+    // Stage One, and beside it the part of the deployment that needs no routes
+    // (`Deployer::prepare`).
     let t0 = clock.ms();
     let mut reserve = opts.energy_reserve.clamp(0.0, 0.9);
-    let one = stage_one(s, opts, reserve, stop)?;
+    let (one, prepared) = crate::par::join(
+        || stage_one(s, opts, reserve, stop),
+        || deployer.prepare(s, &ch),
+    );
+    let one = one?;
     timings.stage_one = clock.ms() - t0;
     if !observer(PlanEvent::StageOne {
         routes: one.routes.iter().map(|r| ids(r)).collect(),
@@ -502,7 +518,7 @@ pub fn plan_until(
     };
     let mut step = 0;
     let mut cancelled = false;
-    let initial = deployer.deploy(&ctx, &mut |bs: &[[f64; 3]]| {
+    let initial = deployer.deploy_prepared(&ctx, prepared, &mut |bs: &[[f64; 3]]| {
         let go = observer(PlanEvent::DeploySnapshot {
             step,
             bs: bs.to_vec(),

@@ -2,8 +2,7 @@
 //! how far a UAV must detour when it keeps to the covered airspace, and the cover that makes a
 //! leg demand only when that detour is too long.
 
-use super::greedy::candidates;
-use super::mincover::{CoverProblem, FlownDemand, MinCover, solve_cover};
+use super::mincover::{CandidateGraph, CoverProblem, FlownDemand, MinCover, solve_cover};
 use super::{DeployContext, DeployError, SnapshotFn};
 use crate::channel::{Channel, db_to_lin};
 use crate::scenario::Scenario;
@@ -247,19 +246,19 @@ impl MinCover {
     pub(super) fn cover_as_needed(
         &self,
         ctx: &DeployContext<'_>,
+        graph: CandidateGraph,
         demand: &FlownDemand,
         detour: f64,
         snapshot: &mut SnapshotFn<'_>,
     ) -> Result<Option<Vec<[f64; 3]>>, DeployError> {
         let (s, ch) = (ctx.scenario, ctx.channel);
-        let cands = candidates(s, self.side, self.altitudes);
         let legs = super::demand::route_legs(s, ctx.routes);
         let grid = CoveredGrid::new(s, ch, self.margin_db);
         let n = demand.points.len();
-        let p = CoverProblem::new(
+        let p = CoverProblem::over(
             s,
             ch,
-            cands,
+            graph,
             demand.points.clone(),
             &vec![self.margin_db; n],
         );

@@ -9,6 +9,7 @@ mod detour;
 mod greedy;
 mod grid;
 mod mincover;
+mod problem;
 mod prune;
 mod swap;
 
@@ -19,7 +20,8 @@ pub use grid::{
     DEPOT_LATTICE_PITCH_M, DepotLattice, Grid, depot_lattice_positions, grid_positions,
 };
 pub use mincover::{
-    CoverProblem, DEFAULT_DETOUR, FlownDemand, MinCover, flown_demand, link_radius_m, solve_cover,
+    CandidateGraph, CoverProblem, DEFAULT_DETOUR, FlownDemand, MinCover, flown_demand,
+    link_radius_m, solve_cover,
 };
 pub use prune::{PruneRule, Pruned, leg_samples, prune};
 
@@ -68,6 +70,10 @@ pub enum DeployError {
 /// Returning `false` asks the deployer to stop (cancellation).
 pub type SnapshotFn<'a> = dyn FnMut(&[[f64; 3]]) -> bool + 'a;
 
+/// What a deployer computed from the scenario alone ([`Deployer::prepare`]), for its
+/// [`Deployer::deploy_prepared`].
+pub type Prepared = Option<Box<dyn std::any::Any + Send>>;
+
 /// Places UAV base stations.
 pub trait Deployer: Send + Sync {
     /// The name by which it is selected.
@@ -82,6 +88,21 @@ pub trait Deployer: Send + Sync {
         ctx: &DeployContext<'_>,
         snapshot: &mut SnapshotFn<'_>,
     ) -> Result<Vec<[f64; 3]>, DeployError>;
+    /// The part of the deployment that needs only the scenario and its channel, not Stage
+    /// One's routes: a plan runs it beside Stage One. Nothing by default.
+    fn prepare(&self, _s: &Scenario, _ch: &Channel) -> Prepared {
+        None
+    }
+    /// [`Deployer::deploy`], given what [`Deployer::prepare`] returned for the same scenario:
+    /// the same deployment.
+    fn deploy_prepared(
+        &self,
+        ctx: &DeployContext<'_>,
+        _prepared: Prepared,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<Vec<[f64; 3]>, DeployError> {
+        self.deploy(ctx, snapshot)
+    }
 }
 
 /// A built-in deployer by name.

@@ -103,14 +103,17 @@ pub fn prune(
     let eps = s.weights.prune_epsilon;
     let mut alive = vec![true; n];
     let base = table.c_syn(s, ch, &alive);
-    let mut order: Vec<(f64, usize)> = (0..n)
-        .map(|i| {
+    let stations: Vec<usize> = (0..n).collect();
+    let mut order: Vec<(f64, usize)> = crate::par::map_init(
+        &stations,
+        || alive.clone(),
+        |alive, &i| {
             alive[i] = false;
-            let c = table.c_syn(s, ch, &alive);
+            let c = table.c_syn(s, ch, alive);
             alive[i] = true;
             (base - c, i)
-        })
-        .collect();
+        },
+    );
     order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
 
     // The backhaul of the stations `alive`: over [depot, alive stations...].
@@ -161,26 +164,40 @@ pub fn prune(
         covered = covered_points(&table, &legs_table, ch, &sources, gamma);
     }
 
-    let mut removed = Vec::new();
-    for (_, i) in order {
+    // Whether station `i` may go from the stations `alive` (it among them).
+    let may_go = |alive: &mut [bool], i: usize| -> bool {
         alive[i] = false;
         let keep = match rule {
-            PruneRule::Paper => backhaul_of(&alive).1.c_conn >= 1.0,
+            PruneRule::Paper => backhaul_of(alive).1.c_conn >= 1.0,
             PruneRule::EndToEnd => {
-                let now = joined_of(&alive);
+                let now = joined_of(alive);
                 let backhaul_kept = (0..n).all(|k| !alive[k] || !joined[k] || now[k]);
                 backhaul_kept && {
-                    let sources = sources_of(&alive, &now);
+                    let sources = sources_of(alive, &now);
                     let still = covered_points(&table, &legs_table, ch, &sources, gamma);
                     covered.iter().zip(&still).all(|(&was, &is)| !was || is)
                 }
             }
         };
-        if keep && table.c_syn(s, ch, &alive) >= base - eps {
-            removed.push(q_init[i]);
-        } else {
-            alive[i] = true;
-        }
+        let go = keep && table.c_syn(s, ch, alive) >= base - eps;
+        alive[i] = true;
+        go
+    };
+    // The stations in `order`, one after another, each dropped when it may go. Until one goes
+    // the others are asked of the same stations, so the next to go is the first in order that
+    // may, whichever worker finds it.
+    let mut removed = Vec::new();
+    let mut next = 0;
+    while next < order.len() {
+        let found = crate::par::find_map_first(next..order.len(), |k| {
+            let mut trial = alive.clone();
+            may_go(&mut trial, order[k].1).then_some(k)
+        });
+        let Some(k) = found else { break };
+        let i = order[k].1;
+        alive[i] = false;
+        removed.push(q_init[i]);
+        next = k + 1;
     }
     Pruned {
         kept: q_init

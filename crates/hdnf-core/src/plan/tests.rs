@@ -99,9 +99,9 @@ fn the_stop_probe_ends_a_plan_in_stage_one_and_in_the_astar() {
     assert_eq!(a.deployment, b.deployment);
 }
 
-/// The plan's parallel loops (`crate::par`: the A* legs, the cover's problem and swaps) give
-/// the plan of one worker, on a pool of four (more workers than this machine may have cores, so
-/// that the legs interleave in other orders).
+/// The plan's parallel parts (`crate::par`: Stage One beside the candidate graph, the A* legs,
+/// the cover, the pruning, the simulation) give the plan of one worker, on a pool of four (more
+/// workers than this machine may have cores, so that the legs interleave in other orders).
 #[test]
 fn a_plan_is_the_same_on_one_worker_and_on_four() {
     use super::{PlanOptions, plan};

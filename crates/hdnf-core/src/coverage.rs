@@ -211,11 +211,9 @@ impl PowerTable {
             .copied()
             .collect();
         // One row per source, on every worker.
-        let pw = crate::par::map_init(
-            &backhaul::nodes(s, bs),
-            || (),
-            |_, &q| pts.iter().map(|&x| ch.rx_power_w(q, x)).collect(),
-        );
+        let pw = crate::par::map(&backhaul::nodes(s, bs), |&q| {
+            pts.iter().map(|&x| ch.rx_power_w(q, x)).collect()
+        });
         PowerTable {
             layer_len: [smp.terminal.len(), smp.vertical.len(), smp.corridor.len()],
             pts,

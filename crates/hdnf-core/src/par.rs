@@ -74,6 +74,21 @@ pub(crate) fn join<A: Send, B: Send>(
     (a(), b())
 }
 
+/// `f` of every item, in the items' order.
+pub(crate) fn map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync + Send) -> Vec<R> {
+    map_range(items.len(), |k| f(&items[k]))
+}
+
+/// `f(k)` for every `k` in `0..n`, in order.
+pub(crate) fn map_range<R: Send>(n: usize, f: impl Fn(usize) -> R + Sync + Send) -> Vec<R> {
+    #[cfg(not(target_arch = "wasm32"))]
+    if workers() > 1 {
+        use rayon::prelude::*;
+        return (0..n).into_par_iter().map(f).collect();
+    }
+    (0..n).map(f).collect()
+}
+
 /// `f` of every item, in the items' order, with a scratch state per run of `init`.
 pub(crate) fn map_init<S, T: Sync, R: Send>(
     items: &[T],
@@ -128,6 +143,8 @@ mod tests {
         assert_eq!(first, Some(50));
         assert_eq!(find_map_first(0..10, |_| None::<usize>), None);
         assert_eq!(join(|| 2, || "b"), (2, "b"));
+        assert_eq!(map(&items, |x| x + 1), (1..58).collect::<Vec<u64>>());
+        assert_eq!(map_range(5, |k| k * 2), [0, 2, 4, 6, 8]);
     }
 
     #[test]

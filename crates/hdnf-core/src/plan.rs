@@ -317,12 +317,9 @@ fn route_and_fly(
     let astar_ms = clock.ms() - t0;
     let t0 = clock.ms();
     let sources = planner.sources();
-    let uav_ids: Vec<usize> = (0..planned.len()).collect();
-    let uavs = crate::par::map_init(
-        &uav_ids,
-        || (),
-        |_, &u| fly_uav(s, ch, sources, u, &planned[u], feasible[u]),
-    );
+    let uavs = crate::par::map_range(planned.len(), |u| {
+        fly_uav(s, ch, sources, u, &planned[u], feasible[u])
+    });
     Ok(Flown {
         uavs,
         astar_ms,

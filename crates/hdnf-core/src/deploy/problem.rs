@@ -47,31 +47,26 @@ impl CandidateGraph {
         let link_z = Classes::of(cands.iter().map(|q| (q[2].to_bits(), g_bh.to_bits())));
         let link_r = Radii::new(ch, &cand_z, &link_z);
         let n = cands.len();
-        let order: Vec<usize> = (0..n).collect();
         let mut links = vec![Vec::new(); n];
         // Candidates sorted by x, so each one's partners within the link radius are a window.
         let mut by_x: Vec<u32> = (0..n as u32).collect();
         by_x.sort_by(|&a, &b| cands[a as usize][0].total_cmp(&cands[b as usize][0]));
-        let partners: Vec<Vec<u32>> = crate::par::map_init(
-            &order,
-            || (),
-            |_, &ia| {
-                let a = by_x[ia] as usize;
-                let qa = cands[a];
-                let mut out = Vec::new();
-                for &b in &by_x[ia + 1..] {
-                    let qb = cands[b as usize];
-                    if qb[0] - qa[0] > r_link {
-                        break;
-                    }
-                    let d2 = (qa[0] - qb[0]).powi(2) + (qa[1] - qb[1]).powi(2);
-                    if d2 <= r_link * r_link && link_r.reaches(a, b as usize, qa, qb, d2, g_bh) {
-                        out.push(b);
-                    }
+        let partners: Vec<Vec<u32>> = crate::par::map_range(n, |ia| {
+            let a = by_x[ia] as usize;
+            let qa = cands[a];
+            let mut out = Vec::new();
+            for &b in &by_x[ia + 1..] {
+                let qb = cands[b as usize];
+                if qb[0] - qa[0] > r_link {
+                    break;
                 }
-                out
-            },
-        );
+                let d2 = (qa[0] - qb[0]).powi(2) + (qa[1] - qb[1]).powi(2);
+                if d2 <= r_link * r_link && link_r.reaches(a, b as usize, qa, qb, d2, g_bh) {
+                    out.push(b);
+                }
+            }
+            out
+        });
         for (&a, list) in by_x.iter().zip(&partners) {
             for &b in list {
                 links[a as usize].push(b);
@@ -141,29 +136,24 @@ impl CoverProblem {
         let mut pts_x: Vec<u32> = (0..points.len() as u32).collect();
         pts_x.sort_by(|&a, &b| points[a as usize][0].total_cmp(&points[b as usize][0]));
         let xs: Vec<f64> = pts_x.iter().map(|&i| points[i as usize][0]).collect();
-        let order: Vec<usize> = (0..cands.len()).collect();
-        let covers: Vec<Vec<u32>> = crate::par::map_init(
-            &order,
-            || (),
-            |_, &k| {
-                let q = cands[k];
-                let lo = xs.partition_point(|&x| x < q[0] - r_cov);
-                let mut list: Vec<u32> = pts_x[lo..]
-                    .iter()
-                    .zip(&xs[lo..])
-                    .take_while(|&(_, &x)| x <= q[0] + r_cov)
-                    .map(|(&i, _)| i)
-                    .filter(|&i| {
-                        let p = points[i as usize];
-                        let d2 = (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
-                        d2 <= r_cov * r_cov
-                            && cover_r.reaches(k, i as usize, q, p, d2, need_w[i as usize])
-                    })
-                    .collect();
-                list.sort_unstable();
-                list
-            },
-        );
+        let covers: Vec<Vec<u32>> = crate::par::map_range(cands.len(), |k| {
+            let q = cands[k];
+            let lo = xs.partition_point(|&x| x < q[0] - r_cov);
+            let mut list: Vec<u32> = pts_x[lo..]
+                .iter()
+                .zip(&xs[lo..])
+                .take_while(|&(_, &x)| x <= q[0] + r_cov)
+                .map(|(&i, _)| i)
+                .filter(|&i| {
+                    let p = points[i as usize];
+                    let d2 = (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+                    d2 <= r_cov * r_cov
+                        && cover_r.reaches(k, i as usize, q, p, d2, need_w[i as usize])
+                })
+                .collect();
+            list.sort_unstable();
+            list
+        });
         let depot_covers = points
             .iter()
             .zip(&need_w)
@@ -293,14 +283,10 @@ impl<'a> Radii<'a> {
         } else {
             Vec::new()
         };
-        let radius_m = crate::par::map_init(
-            &pairs,
-            || (),
-            |_, &(qz, pz, need_w)| {
-                let loss_db = 10.0 * libm::log10(ch.tx_w / need_w);
-                ch.horizontal_reach_m(qz - pz, loss_db)
-            },
-        );
+        let radius_m = crate::par::map(&pairs, |&(qz, pz, need_w)| {
+            let loss_db = 10.0 * libm::log10(ch.tx_w / need_w);
+            ch.horizontal_reach_m(qz - pz, loss_db)
+        });
         Radii {
             ch,
             monotone,

@@ -150,6 +150,9 @@ pub(crate) struct Route {
     pub cumdist: Vec<f64>,
     /// Demand delivered up to and including each position.
     pub delivered: Vec<f64>,
+    /// The waits (s) at each position and after it, summed (what an insertion before the
+    /// position can remove downstream).
+    pub wait_after: Vec<f64>,
     pub load: f64,
     pub distance: f64,
     pub energy_j: f64,
@@ -245,6 +248,13 @@ impl Route {
             let due = if i == 0 { f64::INFINITY } else { pb.due[node] };
             self.latest[i] = due.min(self.latest[i + 1] - pb.service[node] - pb.t(node, next));
         }
+        self.wait_after.clear();
+        self.wait_after.resize(np, 0.0);
+        for i in (1..np - 1).rev() {
+            let node = self.nodes[i - 1];
+            let w = (pb.ready[node] - self.arrival[i]).max(0.0);
+            self.wait_after[i] = self.wait_after[i + 1] + w;
+        }
         let mut carried = 0.0;
         for i in 0..np - 1 {
             let leg = self.cumdist[i + 1] - self.cumdist[i];
@@ -293,12 +303,22 @@ impl Route {
     /// Feasibility of inserting `c` between positions `p` and `p + 1`: O(1). Reports the first
     /// failed check in the order payload, time window, energy.
     pub fn check(&self, pb: &Problem, p: usize, c: usize) -> Check {
+        match self.try_insert(pb, p, c) {
+            Ok(_) => Check::Ok,
+            Err(reason) => Check::Fail(reason),
+        }
+    }
+
+    /// [`Self::check`], and for a feasible insertion `c`'s arrival (s) and the energy increase
+    /// (J, [`Self::delta_energy`]; 0 without an energy limit), which the cost reads too.
+    #[inline]
+    fn try_insert(&self, pb: &Problem, p: usize, c: usize) -> Result<(f64, f64), Reason> {
         if !leq(self.load + pb.demand[c], pb.capacity) {
-            return Check::Fail(Reason::Payload);
+            return Err(Reason::Payload);
         }
         let arr = self.arrival_if_inserted(pb, p, c);
         if !leq(arr, pb.due[c]) {
-            return Check::Fail(Reason::TimeWindow);
+            return Err(Reason::TimeWindow);
         }
         let start_c = arr.max(pb.ready[c]);
         let next = self.node_at(p + 1);
@@ -309,14 +329,16 @@ impl Route {
             arr_next.max(pb.ready[next])
         };
         if !leq(start_next, self.latest[p + 1]) {
-            return Check::Fail(Reason::TimeWindow);
+            return Err(Reason::TimeWindow);
         }
-        if let Some(e) = pb.energy
-            && !leq(self.energy_j + self.delta_energy(pb, p, c), e.battery_j)
-        {
-            return Check::Fail(Reason::Energy);
+        let mut de = 0.0;
+        if let Some(e) = pb.energy {
+            de = self.delta_energy(pb, p, c);
+            if !leq(self.energy_j + de, e.battery_j) {
+                return Err(Reason::Energy);
+            }
         }
-        Check::Ok
+        Ok((arr, de))
     }
 
     /// Algorithm 1's marginal cost of inserting `c` between `p` and `p + 1` (feasibility not
@@ -350,6 +372,82 @@ impl Route {
                 omega_e * de + omega_wait * dw
             }
         }
+    }
+
+    /// The local search's scan of this route for customer `c`: every position in order, each
+    /// skipped when `blink()` says so (asked at every position, so that the caller's random
+    /// stream does not depend on the costs), and otherwise taken when its exact insertion cost
+    /// ([`Self::insertion_cost`] with `exact_wait`) is below `best` and the insertion is
+    /// feasible ([`Self::check`]). Lowers `best` and returns the last position taken: what the
+    /// loop of those two calls gives.
+    ///
+    /// The waits an insertion removes downstream are at most the delay it adds at the next
+    /// customer (each customer's wait absorbs part of the delay, and passes on the rest), and
+    /// at most the waits there are, so a position whose cost without them exceeds `best` by
+    /// more than rounding is dropped before they are counted.
+    pub fn best_insertion(
+        &self,
+        pb: &Problem,
+        c: usize,
+        best: &mut f64,
+        mut blink: impl FnMut() -> bool,
+    ) -> Option<usize> {
+        let Objective::Hdnf {
+            omega_e,
+            omega_wait,
+        } = pb.objective
+        else {
+            let mut choice = None;
+            for p in 0..=self.len() {
+                if blink() {
+                    continue;
+                }
+                let cost = self.insertion_cost(pb, p, c, true);
+                if cost < *best && matches!(self.check(pb, p, c), Check::Ok) {
+                    *best = cost;
+                    choice = Some(p);
+                }
+            }
+            return choice;
+        };
+        let m = self.len();
+        let mut choice = None;
+        for p in 0..=m {
+            if blink() {
+                continue;
+            }
+            // Both tests are pure, so the feasibility first (the cheaper, and the one that
+            // fails most on full batteries) gives the same choice.
+            let Ok((arr, de)) = self.try_insert(pb, p, c) else {
+                continue;
+            };
+            let de = if omega_e != 0.0 { de } else { 0.0 };
+            let mut dw = 0.0;
+            if omega_wait != 0.0 {
+                dw = (pb.ready[c] - arr).max(0.0);
+                let start_c = arr.max(pb.ready[c]);
+                if p < m {
+                    // The delay at the next customer, and the waits there and after it, bound
+                    // the waits removed.
+                    let next = self.nodes[p];
+                    let delay = (start_c + pb.service[c] + pb.t(c, next) - self.arrival[p + 1])
+                        .max(0.0)
+                        .min(self.wait_after[p + 1]);
+                    let floor = omega_e * de + omega_wait * (dw - delay);
+                    let slack = 1e-9 * (floor.abs() + omega_wait * (dw - delay) + best.abs());
+                    if floor > *best + slack {
+                        continue;
+                    }
+                }
+                dw += self.downstream_wait_change(pb, p, c, start_c);
+            }
+            let cost = omega_e * de + omega_wait * dw;
+            if cost < *best {
+                *best = cost;
+                choice = Some(p);
+            }
+        }
+        choice
     }
 
     /// Change of the total wait (s) of the customers after position `p` when `c` is inserted

@@ -18,7 +18,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::construct::insert;
-use crate::problem::{Check, DEPOT, Problem, Route};
+use crate::problem::{DEPOT, Problem, Route};
 
 const NONE: usize = usize::MAX;
 /// Length of each customer's neighbour list (the nearest customers, itself first).
@@ -63,6 +63,7 @@ fn copy_route(dst: &mut Route, src: &Route) {
     dst.latest.clone_from(&src.latest);
     dst.cumdist.clone_from(&src.cumdist);
     dst.delivered.clone_from(&src.delivered);
+    dst.wait_after.clone_from(&src.wait_after);
     dst.load = src.load;
     dst.distance = src.distance;
     dst.energy_j = src.energy_j;
@@ -354,15 +355,11 @@ impl Search<'_> {
                 if !crate::problem::leq(route.load + pb.demand[c], pb.capacity) {
                     continue;
                 }
-                for p in 0..=route.len() {
-                    if self.rng.random::<f64>() < BLINK_RATE {
-                        continue;
-                    }
-                    let cost = route.insertion_cost(pb, p, c, true);
-                    if cost < best && matches!(route.check(pb, p, c), Check::Ok) {
-                        best = cost;
-                        choice = Some((r, p));
-                    }
+                let rng = &mut self.rng;
+                if let Some(p) =
+                    route.best_insertion(pb, c, &mut best, || rng.random::<f64>() < BLINK_RATE)
+                {
+                    choice = Some((r, p));
                 }
             }
             let placed = match choice {

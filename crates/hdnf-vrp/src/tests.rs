@@ -495,5 +495,41 @@ mod o1_checks {
                 }
             }
         }
+
+        /// The local search's scan of a route takes the position that the loop of
+        /// `insertion_cost` and `check` takes, with the same blinks and the same best cost,
+        /// from any best so far.
+        #[test]
+        fn best_insertion_is_the_plain_loop(inst in instance(), blinks in any::<u64>(), start in prop::option::of(0.0..3000.0f64)) {
+            let all: Vec<usize> = (0..inst.customers.len()).collect();
+            let pb = Problem::new(&inst, &all, true);
+            let Ok(built) = sequential_insertion(&pb, inst.vehicles, false) else {
+                return Err(TestCaseError::fail("partial mode cannot fail"));
+            };
+            for route in &built.routes {
+                for c in (1..pb.nn).filter(|c| !route.nodes.contains(c)) {
+                    let blink = |p: usize| (blinks >> ((p + c) % 64)) & 1 == 1 && p.is_multiple_of(3);
+                    let (mut want_best, mut want) = (start.unwrap_or(f64::INFINITY), None);
+                    for p in 0..=route.len() {
+                        if blink(p) {
+                            continue;
+                        }
+                        let cost = route.insertion_cost(&pb, p, c, true);
+                        if cost < want_best && matches!(route.check(&pb, p, c), Check::Ok) {
+                            want_best = cost;
+                            want = Some(p);
+                        }
+                    }
+                    let (mut best, mut p) = (start.unwrap_or(f64::INFINITY), 0);
+                    let got = route.best_insertion(&pb, c, &mut best, || {
+                        p += 1;
+                        blink(p - 1)
+                    });
+                    prop_assert_eq!(got, want, "c={} route={:?}", c, route.nodes);
+                    prop_assert_eq!(best.to_bits(), want_best.to_bits());
+                    prop_assert_eq!(p, route.len() + 1, "a blink asked at every position");
+                }
+            }
+        }
     }
 }

@@ -275,6 +275,21 @@ fn grow(
                     }
                 }
             }
+            // A path deeper than `d` gains at most the frontier's most, plus, per station
+            // more, the most that a station not yet reached gains: when even that cannot beat
+            // the best's gain per station, no deeper path can.
+            if let Some((bg, bd, _)) = best {
+                let most_here = frontier.iter().map(|&k| path_gain[k]).max().unwrap_or(0);
+                let most_new = (0..n)
+                    .filter(|&j| depth[j] == 0 && !in_set[j])
+                    .map(|j| gain[j] as u64)
+                    .max()
+                    .unwrap_or(0);
+                let bd = bd as u64;
+                if (most_here + most_new) * bd <= bg * (d as u64 + 1) && most_new * bd <= bg {
+                    break;
+                }
+            }
             let mut next = Vec::new();
             for &k in &frontier {
                 for &j in &p.links[k] {

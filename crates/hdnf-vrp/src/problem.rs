@@ -300,6 +300,18 @@ impl Route {
         }
     }
 
+    /// A floor on the route's energy (J) with `c` inserted anywhere: `c`'s load rides at least
+    /// the straight way from the depot (carried payload), or the route gets no shorter (paper
+    /// linear). [`Self::best_insertion`] lowers it by a relative 1e-6, far above rounding.
+    fn energy_floor_j(&self, pb: &Problem, c: usize) -> f64 {
+        let Some(e) = pb.energy else { return 0.0 };
+        let w = pb.demand[c];
+        match e.model {
+            EnergyModel::CarriedPayload => self.energy_j + e.eta_j_per_m_kg * w * pb.d(DEPOT, c),
+            EnergyModel::PaperLinear => e.eta_j_per_m_kg * self.distance * (self.load + w),
+        }
+    }
+
     /// Feasibility of inserting `c` between positions `p` and `p + 1`: O(1). Reports the first
     /// failed check in the order payload, time window, energy.
     pub fn check(&self, pb: &Problem, p: usize, c: usize) -> Check {
@@ -381,6 +393,7 @@ impl Route {
     /// feasible ([`Self::check`]). Lowers `best` and returns the last position taken: what the
     /// loop of those two calls gives.
     ///
+    /// A route whose energy floor ([`Self::energy_floor_j`]) is over the battery is not scanned.
     /// The waits an insertion removes downstream are at most the delay it adds at the next
     /// customer (each customer's wait absorbs part of the delay, and passes on the rest), and
     /// at most the waits there are, so a position whose cost without them exceeds `best` by
@@ -392,6 +405,15 @@ impl Route {
         best: &mut f64,
         mut blink: impl FnMut() -> bool,
     ) -> Option<usize> {
+        if let Some(e) = pb.energy
+            && !leq(self.energy_floor_j(pb, c) * (1.0 - 1e-6), e.battery_j)
+        {
+            // No position fits the battery.
+            for _ in 0..=self.len() {
+                blink();
+            }
+            return None;
+        }
         let Objective::Hdnf {
             omega_e,
             omega_wait,

@@ -266,30 +266,60 @@ impl LatticeDistances {
     /// The table for a lattice's shape (`nx × ny × nz` displacements).
     pub fn new(lattice: &Lattice) -> LatticeDistances {
         let (nx, ny, nz) = (lattice.nx.max(1), lattice.ny.max(1), lattice.nz.max(1));
-        let moves: Vec<([usize; 3], f64)> = (1..8usize)
+        // The seven moves towards the origin, `m = 1..8` with `(dx, dy, dz)` its bits.
+        let len: Vec<f64> = (0..8usize)
             .map(|m| {
-                let d = [m & 1, (m >> 1) & 1, (m >> 2) & 1];
-                (
-                    d,
-                    metric_length_m(lattice.cell_m, d[0] as i64, d[1] as i64, d[2] as i64),
+                metric_length_m(
+                    lattice.cell_m,
+                    (m & 1) as i64,
+                    ((m >> 1) & 1) as i64,
+                    ((m >> 2) & 1) as i64,
                 )
             })
             .collect();
         let mut table = vec![f64::INFINITY; nx * ny * nz];
         table[0] = 0.0;
+        let layer = nx * ny;
+        // Row by row: each cell from the cells a move before it, tried in the order of `m`
+        // (this row, the row before, the layer before), so that ties fall as they always did.
         for z in 0..nz {
             for y in 0..ny {
+                let base = nx * (y + ny * z);
+                let (before, rest) = table.split_at_mut(base);
+                let row = &mut rest[..nx];
+                let prev_y = (y >= 1).then(|| &before[base - nx..base]);
+                let prev_z = (z >= 1).then(|| &before[base - layer..base - layer + nx]);
+                let prev_yz = (y >= 1 && z >= 1).then(|| &before[base - layer - nx..base - layer]);
                 for x in 0..nx {
-                    let i = x + nx * (y + ny * z);
-                    for &(d, len) in &moves {
-                        if x >= d[0] && y >= d[1] && z >= d[2] {
-                            let j = (x - d[0]) + nx * ((y - d[1]) + ny * (z - d[2]));
-                            let v = table[j] + len;
-                            if v < table[i] {
-                                table[i] = v;
-                            }
+                    let mut best = row[x];
+                    let mut relax = |from: f64, m: usize| {
+                        let v = from + len[m];
+                        if v < best {
+                            best = v;
+                        }
+                    };
+                    if x >= 1 {
+                        relax(row[x - 1], 1);
+                    }
+                    if let Some(r) = prev_y {
+                        relax(r[x], 2);
+                        if x >= 1 {
+                            relax(r[x - 1], 3);
                         }
                     }
+                    if let Some(r) = prev_z {
+                        relax(r[x], 4);
+                        if x >= 1 {
+                            relax(r[x - 1], 5);
+                        }
+                    }
+                    if let Some(r) = prev_yz {
+                        relax(r[x], 6);
+                        if x >= 1 {
+                            relax(r[x - 1], 7);
+                        }
+                    }
+                    row[x] = best;
                 }
             }
         }
@@ -374,4 +404,60 @@ pub(crate) fn metric_length_m(cell_m: [f64; 3], dx: i64, dy: i64, dz: i64) -> f6
     let y = dy as f64 * cell_m[1];
     let z = dz as f64 * cell_m[2];
     (x * x + y * y + z * z).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The table as first written: every cell from every move, with a test of the lattice's
+    /// edge at each.
+    fn table_reference(lattice: &Lattice) -> Vec<f64> {
+        let (nx, ny, nz) = (lattice.nx.max(1), lattice.ny.max(1), lattice.nz.max(1));
+        let moves: Vec<([usize; 3], f64)> = (1..8usize)
+            .map(|m| {
+                let d = [m & 1, (m >> 1) & 1, (m >> 2) & 1];
+                let len = metric_length_m(lattice.cell_m, d[0] as i64, d[1] as i64, d[2] as i64);
+                (d, len)
+            })
+            .collect();
+        let mut table = vec![f64::INFINITY; nx * ny * nz];
+        table[0] = 0.0;
+        for z in 0..nz {
+            for y in 0..ny {
+                for x in 0..nx {
+                    let i = x + nx * (y + ny * z);
+                    for &(d, len) in &moves {
+                        if x >= d[0] && y >= d[1] && z >= d[2] {
+                            let j = (x - d[0]) + nx * ((y - d[1]) + ny * (z - d[2]));
+                            let v = table[j] + len;
+                            if v < table[i] {
+                                table[i] = v;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        table.iter().map(|v| v * (1.0 - 1e-12)).collect()
+    }
+
+    #[test]
+    fn the_table_by_rows_is_the_table_cell_by_cell_bit_for_bit() {
+        for (nx, ny, nz, cell_m) in [
+            (1, 1, 1, [50.0, 50.0, 10.0]),
+            (7, 1, 3, [10.0, 10.0, 5.0]),
+            (1, 9, 4, [25.0, 40.0, 12.5]),
+            (13, 11, 6, [50.0, 50.0, 10.0]),
+            (40, 37, 9, [33.3, 47.1, 7.7]),
+        ] {
+            let lattice = Lattice::new(nx, ny, nz, cell_m, 1).unwrap();
+            let got = LatticeDistances::new(&lattice);
+            let want = table_reference(&lattice);
+            assert_eq!(got.table.len(), want.len());
+            for (i, (a, b)) in got.table.iter().zip(&want).enumerate() {
+                assert_eq!(a.to_bits(), b.to_bits(), "{nx}×{ny}×{nz}, cell {i}");
+            }
+        }
+    }
 }

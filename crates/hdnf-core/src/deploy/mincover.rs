@@ -243,19 +243,21 @@ fn grow(
         if gain.iter().all(|&g| g == 0) {
             return Some(());
         }
-        // Breadth-first from the tree: depth 1 links to the depot or a station.
-        depth.iter_mut().for_each(|d| *d = 0);
-        parent.iter_mut().for_each(|x| *x = u32::MAX);
+        // Breadth-first from the tree: depth 1 links to the depot or a station. A station's
+        // depth is `IN_SET`, which no level reaches, so the search never enters it.
+        const IN_SET: u32 = u32::MAX;
         let mut frontier: Vec<usize> = Vec::new();
         for k in 0..n {
-            if in_set[k] {
-                continue;
-            }
-            if linked[k] {
-                depth[k] = 1;
+            parent[k] = u32::MAX;
+            depth[k] = if in_set[k] {
+                IN_SET
+            } else if linked[k] {
                 path_gain[k] = gain[k] as u64;
                 frontier.push(k);
-            }
+                1
+            } else {
+                0
+            };
         }
         let mut best: Option<(u64, u32, usize)> = None;
         let mut d = 1u32;
@@ -281,7 +283,7 @@ fn grow(
             if let Some((bg, bd, _)) = best {
                 let most_here = frontier.iter().map(|&k| path_gain[k]).max().unwrap_or(0);
                 let most_new = (0..n)
-                    .filter(|&j| depth[j] == 0 && !in_set[j])
+                    .filter(|&j| depth[j] == 0)
                     .map(|j| gain[j] as u64)
                     .max()
                     .unwrap_or(0);
@@ -292,18 +294,20 @@ fn grow(
             }
             let mut next = Vec::new();
             for &k in &frontier {
+                let here = path_gain[k];
                 for &j in &p.links[k] {
                     let j = j as usize;
-                    if in_set[j] {
+                    let dj = depth[j];
+                    if dj != 0 && dj != d + 1 {
                         continue;
                     }
-                    let via = path_gain[k] + gain[j] as u64;
-                    if depth[j] == 0 {
+                    let via = here + gain[j] as u64;
+                    if dj == 0 {
                         depth[j] = d + 1;
                         parent[j] = k as u32;
                         path_gain[j] = via;
                         next.push(j);
-                    } else if depth[j] == d + 1 && via > path_gain[j] {
+                    } else if via > path_gain[j] {
                         // Of the shortest ways there, the one that covers the most.
                         parent[j] = k as u32;
                         path_gain[j] = via;

@@ -456,7 +456,7 @@ impl Route {
                         .max(0.0)
                         .min(self.wait_after[p + 1]);
                     let floor = omega_e * de + omega_wait * (dw - delay);
-                    let slack = 1e-9 * (floor.abs() + omega_wait * (dw - delay) + best.abs());
+                    let slack = 1e-9 * (floor.abs() + omega_wait * (dw + delay) + best.abs());
                     if floor > *best + slack {
                         continue;
                     }

@@ -5,12 +5,12 @@
 # the machine's speed, measured on the same re-planner, so they cannot see the core slow down;
 # this count can, on any machine (the same binary and inputs give the same count).
 #   scripts/replan-instructions.sh [PATH/TO/replan_profile]
-# HDNF_REPLAN_INSTR_BUDGET (default 1 540 000 000): the session measured 1 400.6 million
+# HDNF_REPLAN_INSTR_BUDGET (default 1 305 000 000): the session measured 1 185.6 million
 # instructions when the budget was set (docs/UI.md), plus 10 %.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${1:-target/release/examples/replan_profile}
-budget=${HDNF_REPLAN_INSTR_BUDGET:-1540000000}
+budget=${HDNF_REPLAN_INSTR_BUDGET:-1305000000}
 [ -x "$bin" ] || { echo "replan-instructions.sh: no $bin (cargo build --release -p hdnf-core --example replan_profile)" >&2; exit 1; }
 if ! command -v valgrind >/dev/null; then
   echo "== installing valgrind (Debian's valgrind package)" >&2

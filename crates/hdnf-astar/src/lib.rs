@@ -23,7 +23,9 @@
 //! * [`NodeClass::Blocked`] nodes (`S < Γ_ctrl`) are never entered by the feasible search. When
 //!   no path avoids them, the search falls back to the path that first minimises the number of
 //!   blocked nodes entered and then the cost (a blocked node costs only its motion term), and
-//!   marks it infeasible.
+//!   marks it infeasible. Its costs are compared to a relative 2⁻³⁶, and costs that close go
+//!   to the deeper node: across a dead zone many paths cost the same but for rounding, and
+//!   ordered by their rounding the search filled the zone (`Searcher`'s open list).
 //!
 //! ```
 //! use hdnf_astar::{astar, Lattice, NodeClass};

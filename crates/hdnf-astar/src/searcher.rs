@@ -34,6 +34,20 @@ struct NodeState {
 // The two bound fields sit in what would be padding.
 const _: () = assert!(std::mem::size_of::<NodeState>() == 24);
 
+/// The low mantissa bits of `f` that the fallback run's key leaves out ([`fallback_f_bits`]).
+const FALLBACK_KEY_DROP_BITS: u32 = 16;
+
+/// The fallback run's cost key: the bits of `f ≥ 0` with the lowest [`FALLBACK_KEY_DROP_BITS`]
+/// of its 52 mantissa bits cleared, i.e. `f` rounded down to a relative 2⁻³⁶ (1.5·10⁻¹¹). The
+/// order of the keys is that of `f`, except that values so close compare equal. So a fallback
+/// path's cost is the least to within that much per node whose label it settled, far below
+/// anything the plan reports, and where two costs are that close the deeper node goes first
+/// ([`OpenList`]).
+#[inline]
+fn fallback_f_bits(f: f64) -> u64 {
+    f.to_bits() & !((1u64 << FALLBACK_KEY_DROP_BITS) - 1)
+}
+
 /// Stamp values used by one search call (see [`NodeState`]).
 const STAMPS_PER_CALL: u32 = 5;
 
@@ -65,6 +79,13 @@ const FRESH: NodeState = NodeState {
 /// `tie = !(g_bits >> 31)` (the complement of `g`'s exponent and top 20 mantissa bits) breaks
 /// exact `f` ties towards the larger `g`, i.e. the deeper node, which keeps plateaus of equal
 /// `f` (zero penalties) from being explored breadth-first.
+///
+/// In the fallback run `f_bits` is [`fallback_f_bits`]: `f` to a relative 2⁻³⁶, so that the
+/// tie rule also reaches the plateaus that rounding breaks up. Blocked nodes cost their motion
+/// term only, so across a dead zone the many lattice paths of the same moves in another order
+/// have the same cost, and their `f` differ only by how the sums of those moves were rounded
+/// (a relative 10⁻¹⁴). Ordered by those last bits, the run searched such a plateau at random,
+/// every layer of it; ordered as equal, it follows one path down.
 #[derive(Debug, Clone, Default)]
 struct OpenList {
     feasible: BinaryHeap<Reverse<u128>>,
@@ -88,13 +109,13 @@ impl OpenList {
             if self.level_heap.is_empty() && self.fallback.is_empty() {
                 self.level = outages;
             }
+            let f_bits = fallback_f_bits(f);
             if outages == self.level {
-                let key =
-                    (u128::from(f.to_bits()) << 64) | (u128::from(tie) << 32) | u128::from(node);
+                let key = (u128::from(f_bits) << 64) | (u128::from(tie) << 32) | u128::from(node);
                 self.level_heap.push(Reverse(key));
             } else {
                 let key =
-                    (u128::from(outages) << 96) | (u128::from(f.to_bits()) << 32) | u128::from(tie);
+                    (u128::from(outages) << 96) | (u128::from(f_bits) << 32) | u128::from(tie);
                 self.fallback.push(Reverse((key, node)));
             }
         } else {
@@ -399,7 +420,8 @@ impl Searcher {
     ///
     /// When some path enters no [`NodeClass::Blocked`] node, the result is a minimum-cost such
     /// path with `feasible = true`. Otherwise a second, lexicographic run returns the path with
-    /// the fewest blocked nodes and then the least cost, with `feasible = false`. When
+    /// the fewest blocked nodes and then the least cost (costs are compared to a relative 2⁻³⁶,
+    /// and costs that close go to the deeper node first), with `feasible = false`. When
     /// `start == goal` the path is `[start]` with cost 0 and no class is asked.
     ///
     /// The searcher may be reused with other lattices; it re-sizes itself when needed.

@@ -174,27 +174,73 @@ fn negative_zero_weight_and_penalty_are_fine() {
     assert_eq!(p.nodes, vec![0, 1, 2, 3]);
 }
 
+/// Across a dead zone (every node blocked) the lattice paths that make the same moves in
+/// another order cost the same, and the fallback run follows one of them down. Ordered by how
+/// their sums happened to round, it searched that plateau at random: 934 expansions here for a
+/// path of 66 nodes, against 66 now.
+#[test]
+fn the_fallback_run_crosses_a_dead_zone_along_one_path() -> Result<(), Box<dyn std::error::Error>> {
+    let lattice = Lattice::new(60, 60, 12, [50.0, 50.0, 10.0], 3)?;
+    let start = lattice.index(0, 0, 0).ok_or("start")?;
+    let goal = lattice.index(59, 31, 0).ok_or("goal")?;
+    let hood = Neighbourhood::new(&lattice)?;
+    let mut to_go = OutagesToGo::default();
+    to_go.run(&hood, goal, |_| true, usize::MAX, usize::MAX);
+    let spec = SearchSpec::new(start, goal, 1.7)
+        .skip_feasible_run()
+        .with_outage_bound(|v| to_go.at(v));
+    let mut expanded = 0;
+    let path = Searcher::new(&lattice).search_spec(
+        &lattice,
+        spec,
+        |_| NodeClass::Blocked,
+        |_| expanded += 1,
+    )?;
+    // Up to the first horizontal layer, across 59 columns, down again: every node entered.
+    assert_eq!(path.outage_nodes, 3 + 59 + 3);
+    assert!(
+        expanded <= 2 * path.nodes.len(),
+        "{expanded} nodes expanded for a path of {}",
+        path.nodes.len()
+    );
+    // The least cost among them: three vertical moves up, 31 diagonal and 28 straight ones
+    // at that layer, three down (to rounding).
+    let least_m = 60.0 + 31.0 * 50.0 * 2f64.sqrt() + 28.0 * 50.0;
+    assert!(
+        (path.length_m - least_m).abs() < 1e-9 * least_m,
+        "{} m",
+        path.length_m
+    );
+    assert!(
+        (path.cost - 1.7 * least_m).abs() < 1e-9 * path.cost,
+        "cost {}",
+        path.cost
+    );
+    Ok(())
+}
+
 proptest::proptest! {
     /// The fallback open list pops in the order of one heap of `(outages, f, tie, node)`,
     /// whatever the outage counts pushed (rising, falling back, far apart, equal keys).
     #[test]
     fn fallback_open_list_pops_in_key_order(
         ops in proptest::collection::vec(
-            (proptest::bool::weighted(0.6), 0u32..4, 0u32..3, 0u32..50, 0.0f64..8.0),
+            (proptest::bool::weighted(0.6), 0u32..4, 0u32..3, 0u32..50, 0.0f64..8.0, 0u64..3),
             1..300,
         ),
     ) {
         let mut list = OpenList::default();
         let mut reference = BinaryHeap::new();
         list.clear();
-        for (push, bump, f, node, g) in ops {
+        for (push, bump, f, node, g, ulps) in ops {
             if push {
                 // Counts near a running level, sometimes far above it.
                 let outages = bump + if node % 7 == 0 { 1_000 } else { 0 };
-                let f = f64::from(f) * 0.5;
+                // Keys a few units in the last place apart as well (what rounding leaves).
+                let f = f64::from_bits((f64::from(f) * 0.5 + 1.0).to_bits() + ulps * 40_000);
                 list.push::<true>(outages, f, g, node);
                 let tie = !((g.to_bits() >> 31) as u32);
-                reference.push(Reverse((outages, f.to_bits(), tie, node)));
+                reference.push(Reverse((outages, fallback_f_bits(f), tie, node)));
             } else {
                 let want = reference.pop().map(|Reverse((_, _, _, n))| n);
                 proptest::prop_assert_eq!(list.pop::<true>(), want);

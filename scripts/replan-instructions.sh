@@ -20,8 +20,10 @@ if ! command -v valgrind >/dev/null; then
 fi
 out=$(mktemp -d "${TMPDIR:-/tmp}/hdnf-callgrind.XXXXXX")
 trap 'rm -rf "$out"' EXIT
-# Only the recorded steps count (the plan before them is not the re-planner's work).
-if ! valgrind --tool=callgrind --callgrind-out-file="$out/callgrind.out" \
+# Only the recorded steps count (the plan before them is not the re-planner's work). On one
+# worker: callgrind counts a function's instructions only on the thread that called it, so
+# the legs that rayon's workers plan would go uncounted; one worker does all of the work.
+if ! RAYON_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file="$out/callgrind.out" \
     --toggle-collect='*replan_profile::session_step*' "$bin" session > "$out/log" 2>&1; then
   tail -30 "$out/log" >&2
   exit 1

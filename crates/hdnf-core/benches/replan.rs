@@ -41,8 +41,10 @@ const SESSION_TARGET_MS: f64 = 50.0;
 
 /// The browser test's 5000 m session (`HDNF_REPLAN_SESSION=… node tests/browser/run.mjs`
 /// writes one; `benches/replan_session_5000m.json` is committed), replayed natively on the
-/// same plan: every step as the page times it (the move, then the heatmap slice). Returns the
-/// times, ms, and prints the slowest.
+/// same plan: every step as the page times it (the move, then the heatmap slice), with the
+/// legs of an update on every core (the default) and, in the same rounds, on one
+/// (`Replanner::set_parallel_legs(None)`, what WASM does). Returns the default's times, ms, and
+/// prints the slowest of both.
 fn replay_session(rounds: usize) -> Vec<f64> {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -61,52 +63,73 @@ fn replay_session(rounds: usize) -> Vec<f64> {
     let d = deploy::builtin(&session.deployer).expect("the session's deployer");
     let p = plan(&s, d.as_ref(), &PlanOptions::default(), &mut |_| true).expect("plan");
     let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();
-    let mut worst = vec![0.0f64; session.moves.len()];
+    // [every core, one worker]
+    let mut worst = [
+        vec![0.0f64; session.moves.len()],
+        vec![0.0f64; session.moves.len()],
+    ];
     let mut legs = vec![0usize; session.moves.len()];
     for _ in 0..rounds {
-        let mut r = Replanner::new(&s, &p.deployment.bs, &routes).expect("replanner");
-        r.sinr_slice_db(session.slice_alt_m, 100);
-        for (k, step) in session.moves.iter().enumerate() {
-            let t = Instant::now();
-            let out = step.apply(&mut r).expect("a recorded step");
-            legs[k] = out.stats.legs_replanned;
-            std::hint::black_box(r.sinr_slice_db(session.slice_alt_m, 100));
-            let ms = t.elapsed().as_secs_f64() * 1e3;
-            // The fastest of the rounds: the machine's noise only ever adds.
-            worst[k] = if worst[k] == 0.0 {
-                ms
-            } else {
-                worst[k].min(ms)
-            };
+        for (mode, worst) in worst.iter_mut().enumerate() {
+            let mut r = Replanner::new(&s, &p.deployment.bs, &routes).expect("replanner");
+            if mode == 1 {
+                r.set_parallel_legs(None);
+            }
+            r.sinr_slice_db(session.slice_alt_m, 100);
+            for (k, step) in session.moves.iter().enumerate() {
+                let t = Instant::now();
+                let out = step.apply(&mut r).expect("a recorded step");
+                legs[k] = out.stats.legs_replanned;
+                std::hint::black_box(r.sinr_slice_db(session.slice_alt_m, 100));
+                let ms = t.elapsed().as_secs_f64() * 1e3;
+                // The fastest of the rounds: the machine's noise only ever adds.
+                worst[k] = if worst[k] == 0.0 {
+                    ms
+                } else {
+                    worst[k].min(ms)
+                };
+            }
         }
     }
-    let mut order: Vec<usize> = (0..worst.len()).collect();
-    order.sort_by(|&a, &b| worst[b].total_cmp(&worst[a]));
-    let slowest: Vec<String> = order
-        .iter()
-        .take(5)
-        .map(|&k| {
-            format!(
-                "#{k} {} {:.1} ms {} legs",
-                session.moves[k].kind(),
-                worst[k],
-                legs[k]
-            )
-        })
-        .collect();
-    let max = quantile(&worst, 1.0);
+    let [all, one] = worst;
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    for (label, worst) in [
+        (format!("legs on {cores} cores"), &all),
+        ("legs on one core".to_string(), &one),
+    ] {
+        let mut order: Vec<usize> = (0..worst.len()).collect();
+        order.sort_by(|&a, &b| worst[b].total_cmp(&worst[a]));
+        let slowest: Vec<String> = order
+            .iter()
+            .take(5)
+            .map(|&k| {
+                format!(
+                    "#{k} {} {:.1} ms {} legs",
+                    session.moves[k].kind(),
+                    worst[k],
+                    legs[k]
+                )
+            })
+            .collect();
+        let max = quantile(worst, 1.0);
+        eprintln!(
+            "the browser's 5000 m session, {label} ({} re-plans, fastest of {rounds} rounds each): median {:.1} ms, max {max:.1} ms ({} the target of {SESSION_TARGET_MS} ms); slowest {}",
+            worst.len(),
+            quantile(worst, 0.5),
+            if max <= SESSION_TARGET_MS {
+                "within"
+            } else {
+                "over"
+            },
+            slowest.join(", ")
+        );
+    }
     eprintln!(
-        "the browser's 5000 m session ({} re-plans, fastest of {rounds} rounds each): median {:.1} ms, max {max:.1} ms ({} the target of {SESSION_TARGET_MS} ms); slowest {}",
-        worst.len(),
-        quantile(&worst, 0.5),
-        if max <= SESSION_TARGET_MS {
-            "within"
-        } else {
-            "over"
-        },
-        slowest.join(", ")
+        "  one core / {cores} cores: max {:.2}x, sum {:.2}x",
+        quantile(&one, 1.0) / quantile(&all, 1.0),
+        one.iter().sum::<f64>() / all.iter().sum::<f64>()
     );
-    worst
+    all
 }
 
 /// A speed-up of the route planner that the bench turns on and off.

@@ -17,7 +17,10 @@
 //! named after the seed (`replan_profile 0 mincover`, the browser test's second session). With `session` in place
 //! of the seed it replays the browser's recorded session instead
 //! (`benches/replan_session_5000m.json`, on the deployer it names), move for move as the
-//! re-plan benchmark does, the heatmap slice included. docs/UI.md cites it.
+//! re-plan benchmark does, the heatmap slice included. docs/UI.md cites it. `PAR=0` plans an
+//! update's legs on one worker (`Replanner::set_parallel_legs(None)`); under callgrind, which
+//! counts a function's instructions only on the thread that calls it, run with
+//! `RAYON_NUM_THREADS=1` (as `scripts/replan-instructions.sh` does).
 
 use std::time::Instant;
 
@@ -156,6 +159,9 @@ fn main() {
     let routes: Vec<Vec<u64>> = p.uavs.iter().map(|u| u.tasks.clone()).collect();
     let bs = p.deployment.bs.clone();
     let mut r = Replanner::new(&s, &bs, &routes).expect("a re-planner");
+    if std::env::var("PAR").as_deref() == Ok("0") {
+        r.set_parallel_legs(None);
+    }
     let n = bs.len();
     let mut log = Vec::new();
     if let Some(session) = &session {

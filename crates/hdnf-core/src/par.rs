@@ -24,19 +24,32 @@ pub(crate) fn map_with<S: Send, T: Sync, R: Send>(
     items: &[T],
     f: impl Fn(&mut S, &T) -> R + Sync,
 ) -> Vec<R> {
+    map_with_merge(first, fork, items, f, |_, _| {})
+}
+
+/// [`map_with`], then `merge(first, other)` for every other worker's state, in the order they
+/// were made: what a memo learned on another worker comes back to `first`.
+pub(crate) fn map_with_merge<S: Send, T: Sync, R: Send>(
+    first: &mut S,
+    fork: impl FnMut(&S) -> S,
+    items: &[T],
+    f: impl Fn(&mut S, &T) -> R + Sync,
+    merge: impl FnMut(&mut S, S),
+) -> Vec<R> {
     let n = workers().min(items.len());
     if n <= 1 {
         return items.iter().map(|t| f(first, t)).collect();
     }
     #[cfg(target_arch = "wasm32")]
     {
-        let _ = fork;
+        let _ = (fork, merge);
         unreachable!("one worker in WASM")
     }
     #[cfg(not(target_arch = "wasm32"))]
     {
         use std::sync::Mutex;
         use std::sync::atomic::{AtomicUsize, Ordering};
+        let mut fork = fork;
         let mut others: Vec<S> = (1..n).map(|_| fork(first)).collect();
         let next = AtomicUsize::new(0);
         let slots: Vec<Mutex<Option<R>>> = items.iter().map(|_| Mutex::new(None)).collect();
@@ -54,6 +67,10 @@ pub(crate) fn map_with<S: Send, T: Sync, R: Send>(
             }
             work(first);
         });
+        let mut merge = merge;
+        for state in others {
+            merge(first, state);
+        }
         // Every slot is filled: a worker that panicked has panicked the scope.
         slots
             .into_iter()
@@ -137,6 +154,21 @@ mod tests {
         );
         assert_eq!(got, items.iter().map(|x| x * x).collect::<Vec<_>>());
         assert!(!memo.is_empty() && memo.windows(2).all(|w| w[0] < w[1]));
+        // Every item lands in the first state once the others are merged into it.
+        let mut seen = Vec::new();
+        let got = map_with_merge(
+            &mut seen,
+            |_| Vec::new(),
+            &items,
+            |m: &mut Vec<u64>, &x| {
+                m.push(x);
+                x + 1
+            },
+            |first, other| first.extend(other),
+        );
+        assert_eq!(got, (1..58).collect::<Vec<u64>>());
+        seen.sort_unstable();
+        assert_eq!(seen, items);
         let got = map_init(&items, || 3, |k, &x| x + *k);
         assert_eq!(got, items.iter().map(|x| x + 3).collect::<Vec<_>>());
         let first = find_map_first(0..1000, |i| (i % 97 == 50).then_some(i));

@@ -178,6 +178,10 @@ pub struct Replanner {
     legs: Vec<Vec<LegState>>,
     current: Replanned,
     slice: SliceCache,
+    /// See [`Replanner::set_parallel_legs`].
+    parallel_min_work: Option<usize>,
+    /// The search states of the forks of the last parallel update, for the next.
+    spare_searchers: Vec<hdnf_astar::Searcher>,
 }
 
 /// The heatmap slice's received power from each source on its grid, by the source's position,
@@ -267,6 +271,8 @@ impl Replanner {
                 },
             },
             slice: SliceCache::default(),
+            parallel_min_work: Some(PARALLEL_MIN_WORK),
+            spare_searchers: Vec::new(),
         };
         r.plan_all("first");
         Ok(r)
@@ -329,9 +335,8 @@ impl Replanner {
             let i = match self.slice.grids.iter().position(|(k, _)| *k == bits) {
                 Some(i) => i,
                 None => {
-                    let grid = (0..n * n)
-                        .map(|k| self.ch.rx_power_w(*q, cell(k)))
-                        .collect();
+                    let ch = &self.ch;
+                    let grid = crate::par::map_range(n * n, |k| ch.rx_power_w(*q, cell(k)));
                     self.slice.grids.push((bits, grid));
                     self.slice.grids.len() - 1
                 }
@@ -412,14 +417,28 @@ impl Replanner {
     fn plan_all(&mut self, reason: &'static str) {
         self.planner.track_nodes();
         self.planner.track_bounds();
-        self.legs = Vec::with_capacity(self.routes.len());
+        let mut jobs = Vec::new();
         for u in 0..self.routes.len() {
             let (stops, w) = plan::route_stops(&self.s, &self.routes[u]);
-            let mut legs = Vec::with_capacity(stops.len().saturating_sub(1));
-            for pair in stops.windows(2) {
-                legs.push(self.leg(pair[0], pair[1], w));
+            for (l, pair) in stops.windows(2).enumerate() {
+                // No search ran yet: ten nodes per lattice step of the straight line stand for
+                // its work.
+                let d = (pair[0][0] - pair[1][0]).hypot(pair[0][1] - pair[1][1]);
+                let work = (10.0 * d / self.planner.lattice().cell_m[0]) as usize;
+                jobs.push(LegJob {
+                    u,
+                    l,
+                    from: pair[0],
+                    to: pair[1],
+                    w,
+                    work,
+                });
             }
-            self.legs.push(legs);
+        }
+        self.legs = self.routes.iter().map(|_| Vec::new()).collect();
+        for (job, state) in jobs.iter().zip(self.plan_legs(&jobs)) {
+            debug_assert_eq!(self.legs[job.u].len(), job.l);
+            self.legs[job.u].push(state);
         }
         let total = self.legs.iter().map(Vec::len).sum();
         self.finish(
@@ -433,36 +452,50 @@ impl Replanner {
         );
     }
 
-    fn leg(&mut self, from: [f64; 2], to: [f64; 2], w: f64) -> LegState {
-        self.planner.take_touched();
-        self.planner.take_shadow();
-        self.planner.take_bound_calls();
-        let ends = (self.planner.ground_node(from), self.planner.ground_node(to));
-        let provably_blocked = self.planner.provably_blocked(ends.0, ends.1);
-        let mut attempts = Vec::new();
-        let leg = self
-            .planner
-            .plan_leg_traced(from, to, w, &mut |a| attempts.push(a));
-        let (touched, expanded) = self.planner.take_touched();
-        let shadow = self.planner.take_shadow();
-        let (bound_calls, bounds) = if leg.feasible {
-            (Vec::new(), Vec::new())
-        } else {
-            let calls = self.planner.take_bound_calls();
-            let bounds = self.planner.bound_digest(&calls, &touched);
-            (calls, bounds)
-        };
-        LegState {
-            leg,
-            touched,
-            expanded,
-            attempts,
-            ends,
-            provably_blocked,
-            shadow,
-            bound_calls,
-            bounds,
+    /// Plans `jobs`, on as many workers as the work is worth ([`Self::set_parallel_legs`]):
+    /// each on a [`RoutePlanner::fork`], the longest first, whose memo comes back after. A
+    /// leg's path, and what its searches asked for, do not depend on the planner that ran it,
+    /// so the states are those of the sequential loop (the tests hold both to a plan from
+    /// scratch, and to each other).
+    fn plan_legs(&mut self, jobs: &[LegJob]) -> Vec<LegState> {
+        let work: usize = jobs.iter().map(|j| j.work).sum();
+        let parallel = self
+            .parallel_min_work
+            .is_some_and(|min| jobs.len() > 1 && work >= min && crate::par::workers() > 1);
+        if !parallel {
+            return jobs
+                .iter()
+                .map(|j| leg_state(&mut self.planner, j.from, j.to, j.w))
+                .collect();
         }
+        let mut order: Vec<usize> = (0..jobs.len()).collect();
+        order.sort_by(|&a, &b| jobs[b].work.cmp(&jobs[a].work).then(a.cmp(&b)));
+        let spare = &mut self.spare_searchers;
+        let mut given = Vec::new();
+        let by_work = crate::par::map_with_merge(
+            &mut self.planner,
+            |p| p.fork(spare.pop()),
+            &order,
+            |planner, &k| {
+                let j = &jobs[k];
+                leg_state(planner, j.from, j.to, j.w)
+            },
+            |p, fork| given.push(p.absorb(fork)),
+        );
+        self.spare_searchers.append(&mut given);
+        let mut states: Vec<Option<LegState>> = jobs.iter().map(|_| None).collect();
+        for (&k, state) in order.iter().zip(by_work) {
+            states[k] = Some(state);
+        }
+        states.into_iter().flatten().collect()
+    }
+
+    /// Whether legs are planned on several workers, natively: `Some(min)` (the default
+    /// [`PARALLEL_MIN_WORK`]) when the legs of an update are worth `min` expanded nodes or
+    /// more, `None` for one worker always. The results are the same either way (benchmarks
+    /// compare the two). WASM has one worker.
+    pub fn set_parallel_legs(&mut self, min_work: Option<usize>) {
+        self.parallel_min_work = min_work;
     }
 
     /// Whether a leg can come out differently after `change`: one of its searches expanded a
@@ -490,7 +523,10 @@ impl Replanner {
                 return true;
             }
             let leg = &self.legs[u][l];
-            if self.planner.bound_digest(&leg.bound_calls, &leg.touched) != leg.bounds {
+            if !self
+                .planner
+                .bound_digest_is(&leg.bound_calls, &leg.touched, &leg.bounds)
+            {
                 return true;
             }
         }
@@ -519,6 +555,9 @@ impl Replanner {
         let mut total = 0;
         let mut refly = vec![false; self.routes.len()];
         let open = s_max_changed.then(|| self.planner.open_nodes());
+        // Which legs to plan first (what `affected` reads does not depend on the legs planned
+        // before it), then all of them at once.
+        let mut jobs = Vec::new();
         for (u, again) in refly.iter_mut().enumerate() {
             let (stops, w) = plan::route_stops(&self.s, &self.routes[u]);
             for (l, pair) in stops.windows(2).enumerate() {
@@ -527,7 +566,21 @@ impl Replanner {
                     .as_ref()
                     .is_some_and(|o| route::sets_intersect(&self.legs[u][l].touched, o));
                 if penalties || change.is_some_and(|c| self.affected(u, l, c)) {
-                    self.legs[u][l] = self.leg(pair[0], pair[1], w);
+                    // What the leg's searches expanded last time stands for its work.
+                    let work = self.legs[u][l]
+                        .expanded
+                        .iter()
+                        .map(|w| w.count_ones() as usize)
+                        .sum::<usize>()
+                        .max(1);
+                    jobs.push(LegJob {
+                        u,
+                        l,
+                        from: pair[0],
+                        to: pair[1],
+                        w,
+                        work,
+                    });
                     replanned += 1;
                     *again = true;
                 }
@@ -542,6 +595,9 @@ impl Replanner {
                     .collect();
                 *again |= self.planner.edges_affected(&points, &c.moved);
             }
+        }
+        for (job, state) in jobs.iter().zip(self.plan_legs(&jobs)) {
+            self.legs[job.u][job.l] = state;
         }
         let reason = if s_max_changed { "s_max" } else { "" };
         self.finish(
@@ -558,29 +614,21 @@ impl Replanner {
     /// Simulates the UAVs (those `refly` marks, or all), evaluates coverage and sets the state.
     fn finish(&mut self, stats: ReplanStats, refly: Option<&[bool]>) {
         let s = &self.s;
-        let uavs: Vec<UavOut> = self
-            .routes
-            .iter()
-            .zip(&self.legs)
-            .enumerate()
-            .map(|(u, (r, legs))| match (refly, self.current.uavs.get(u)) {
+        // The UAVs fly on whichever worker is free (each flight reads only the sources).
+        let (routes, legs, current) = (&self.routes, &self.legs, &self.current);
+        let (ch, sources) = (&self.ch, self.planner.sources());
+        let uavs: Vec<UavOut> =
+            crate::par::map_range(routes.len(), |u| match (refly, current.uavs.get(u)) {
                 (Some(again), Some(flown)) if !again[u] => flown.clone(),
                 _ => {
                     let p = PlannedUav {
-                        tasks: r.clone(),
-                        legs: legs.iter().map(|l| l.leg.points_m.clone()).collect(),
+                        tasks: routes[u].clone(),
+                        legs: legs[u].iter().map(|l| l.leg.points_m.clone()).collect(),
                     };
-                    plan::fly_uav(
-                        s,
-                        &self.ch,
-                        self.planner.sources(),
-                        u,
-                        &p,
-                        legs.iter().all(|l| l.leg.feasible),
-                    )
+                    let feasible = legs[u].iter().all(|l| l.leg.feasible);
+                    plan::fly_uav(s, ch, sources, u, &p, feasible)
                 }
-            })
-            .collect();
+            });
         let bh = self.field.backhaul();
         let ev = self.field.evaluation(s);
         self.current = Replanned {
@@ -593,6 +641,52 @@ impl Replanner {
             uavs,
             stats,
         };
+    }
+}
+
+/// One leg to plan: route `u`'s leg `l`, with the work it is expected to take (expanded nodes).
+struct LegJob {
+    u: usize,
+    l: usize,
+    from: [f64; 2],
+    to: [f64; 2],
+    w: f64,
+    work: usize,
+}
+
+/// Below this many expected expanded nodes an update's legs run on one worker: a fork copies
+/// the planner (its memo and search state, about a millisecond at 5000 m), which a few
+/// thousand expansions repay.
+pub const PARALLEL_MIN_WORK: usize = 3000;
+
+/// Plans one leg on `planner`, with what the re-planner keeps of its searches.
+fn leg_state(planner: &mut RoutePlanner, from: [f64; 2], to: [f64; 2], w: f64) -> LegState {
+    planner.take_touched();
+    planner.take_shadow();
+    planner.take_bound_calls();
+    let ends = (planner.ground_node(from), planner.ground_node(to));
+    let provably_blocked = planner.provably_blocked(ends.0, ends.1);
+    let mut attempts = Vec::new();
+    let leg = planner.plan_leg_traced(from, to, w, &mut |a| attempts.push(a));
+    let (touched, expanded) = planner.take_touched();
+    let shadow = planner.take_shadow();
+    let (bound_calls, bounds) = if leg.feasible {
+        (Vec::new(), Vec::new())
+    } else {
+        let calls = planner.take_bound_calls();
+        let bounds = planner.bound_digest(&calls, &touched);
+        (calls, bounds)
+    };
+    LegState {
+        leg,
+        touched,
+        expanded,
+        attempts,
+        ends,
+        provably_blocked,
+        shadow,
+        bound_calls,
+        bounds,
     }
 }
 

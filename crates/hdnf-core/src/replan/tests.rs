@@ -3,14 +3,20 @@ use crate::generator::{GenSpec, generate};
 use crate::route::RoutePlanner;
 use crate::scenario::Interference;
 
-fn small(seed: u64, interference: Interference) -> Scenario {
+/// 8 tasks over `area_m`, with `grid_k` samples a side.
+fn eight_tasks(area_m: f64, grid_k: usize, seed: u64) -> Scenario {
     let mut s = generate(&GenSpec {
-        area_m: 2000.0,
+        area_m,
         tasks: 8,
         max_bs: 8,
         seed,
     });
-    s.sampling.grid_k = 40;
+    s.sampling.grid_k = grid_k;
+    s
+}
+
+fn small(seed: u64, interference: Interference) -> Scenario {
+    let mut s = eight_tasks(2000.0, 40, seed);
     s.radio.interference = interference;
     s
 }
@@ -32,6 +38,24 @@ fn stations(seed: u64) -> Vec<[f64; 3]> {
             ]
         })
         .collect()
+}
+
+/// A 3000 m scenario with 8 stations at random (most legs partly covered), and the random
+/// source that placed them, for the moves.
+fn partly_covered(seed: u64) -> (Scenario, Vec<[f64; 3]>, rand_chacha::ChaCha8Rng) {
+    use rand::{Rng, SeedableRng};
+    let s = eight_tasks(3000.0, 50, seed);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let bs: Vec<[f64; 3]> = (0..8)
+        .map(|_| {
+            [
+                rng.random_range(100.0..2900.0),
+                rng.random_range(100.0..2900.0),
+                rng.random_range(30.0..200.0),
+            ]
+        })
+        .collect();
+    (s, bs, rng)
 }
 
 /// Drops the stats, which legitimately differ.
@@ -94,27 +118,11 @@ fn incremental_equals_from_scratch() {
 /// re-planned whenever a source appears at a new position.
 #[test]
 fn many_small_moves_are_exact() {
-    use rand::{Rng, SeedableRng};
+    use rand::Rng;
     let (mut partial, mut moves) = (0, 0);
     for seed in 10..22 {
-        let mut s = generate(&GenSpec {
-            area_m: 3000.0,
-            tasks: 8,
-            max_bs: 8,
-            seed,
-        });
-        s.sampling.grid_k = 50;
+        let (s, bs, mut rng) = partly_covered(seed);
         let routes = routes_of(&s);
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-        let bs: Vec<[f64; 3]> = (0..8)
-            .map(|_| {
-                [
-                    rng.random_range(100.0..2900.0),
-                    rng.random_range(100.0..2900.0),
-                    rng.random_range(30.0..200.0),
-                ]
-            })
-            .collect();
         let mut r = Replanner::new(&s, &bs, &routes).unwrap();
         for _ in 0..25 {
             let i = rng.random_range(0..r.stations().len());
@@ -294,4 +302,71 @@ fn refuses_bad_routes() {
         r.move_station(0, [f64::NAN, 0.0, 0.0]),
         Err(ReplanError::NotFinite { index: 0 })
     ));
+}
+
+/// Legs planned on two workers (each on a fork of the planner, its memo merged back) give
+/// what one worker gives, move after move: the same results and stats, and the same record
+/// of each leg's searches, so that the next move re-plans the same legs. Large jumps, drags
+/// and their ends, on partly covered deployments where many legs fall back.
+#[test]
+fn two_workers_plan_as_one() {
+    use rand::Rng;
+    let Ok(pool) = rayon::ThreadPoolBuilder::new().num_threads(2).build() else {
+        return;
+    };
+    let (mut parallel_updates, mut fallback) = (0, 0);
+    pool.install(|| {
+        assert_eq!(crate::par::workers(), 2);
+        for seed in [10, 13, 17] {
+            let (s, bs, mut rng) = partly_covered(seed);
+            let routes = routes_of(&s);
+            let mut one = Replanner::new(&s, &bs, &routes).unwrap();
+            one.set_parallel_legs(None);
+            let mut two = Replanner::new(&s, &bs, &routes).unwrap();
+            two.set_parallel_legs(Some(0));
+            assert_eq!(one.result(), two.result());
+            for k in 0..18 {
+                let i = rng.random_range(0..bs.len());
+                let q = one.stations()[i];
+                let reach = if k % 3 == 0 { 600.0 } else { 60.0 };
+                let to = [
+                    q[0] + rng.random_range(-reach..reach),
+                    q[1] + rng.random_range(-reach..reach),
+                    q[2] + rng.random_range(-10.0..10.0),
+                ];
+                let (a, b) = if k % 4 == 3 {
+                    (one.end_drag().clone(), two.end_drag().clone())
+                } else if k % 2 == 1 {
+                    (
+                        one.drag_station(i, to).unwrap().clone(),
+                        two.drag_station(i, to).unwrap().clone(),
+                    )
+                } else {
+                    (
+                        one.move_station(i, to).unwrap().clone(),
+                        two.move_station(i, to).unwrap().clone(),
+                    )
+                };
+                assert_eq!(a, b, "seed {seed}, move {k}");
+                parallel_updates += usize::from(b.stats.legs_replanned > 1);
+                for (x, y) in one.legs.iter().flatten().zip(two.legs.iter().flatten()) {
+                    assert_eq!(x.leg, y.leg);
+                    assert_eq!((&x.touched, &x.expanded), (&y.touched, &y.expanded));
+                    assert_eq!((x.ends, x.provably_blocked), (y.ends, y.provably_blocked));
+                    assert_eq!((&x.shadow, &x.bounds), (&y.shadow, &y.bounds));
+                    assert_eq!(x.bound_calls, y.bound_calls);
+                    fallback += usize::from(!x.leg.feasible);
+                }
+                assert!(
+                    one.planner.open_nodes() == two.planner.open_nodes(),
+                    "seed {seed}, move {k}: the memos differ"
+                );
+            }
+        }
+    });
+    assert!(
+        parallel_updates >= 10,
+        "{parallel_updates} updates on two workers"
+    );
+    assert!(fallback > 0, "no fallback leg");
 }

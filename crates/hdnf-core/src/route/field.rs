@@ -132,7 +132,7 @@ impl RoutePlanner {
                 memo: &mut self.sinr.memo_db,
                 channel: &self.sinr.channel,
                 sources: &self.sinr.sources,
-                near: self.sinr.near.as_deref(),
+                near: self.sinr.near.as_deref().map(Vec::as_slice),
                 touched: self.tracking.touched.as_deref_mut(),
                 evaluations: &mut self.sinr.evaluations,
                 gamma_db: self.sinr.gamma_db,

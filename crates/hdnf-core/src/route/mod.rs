@@ -158,7 +158,7 @@ struct SinrMemo {
     evaluations: usize,
     /// Orthogonal mode only: per lattice column, the sources close enough to give any node of
     /// it `S ≥ Γ_ctrl` (the others cannot change a node's class or penalty).
-    near: Option<Vec<Vec<u16>>>,
+    near: Option<std::sync::Arc<Vec<Vec<u16>>>>,
     /// [`crate::channel::cover_radius_m`] of the scenario, m.
     cover_r_m: f64,
 }
@@ -309,7 +309,7 @@ impl RoutePlanner {
         p.bounds.band = p.compute_band();
         if orthogonal {
             let near = (0..columns).map(|c| p.near_list(c)).collect();
-            p.sinr.near = Some(near);
+            p.sinr.near = Some(std::sync::Arc::new(near));
         }
         p
     }

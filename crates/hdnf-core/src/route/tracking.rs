@@ -29,6 +29,56 @@ pub struct BoundCall {
 }
 
 impl RoutePlanner {
+    /// A copy that plans legs on another worker: the same sources, `S_max` and memo, and
+    /// counters from zero. Its legs' paths are the ones this planner would give (a leg's path
+    /// does not depend on what its planner ran before); [`Self::absorb`] takes back what it
+    /// learned.
+    ///
+    /// `searcher` is the fork's search state (what an earlier fork's [`Self::absorb`] gave
+    /// back, or `None` for a new one): it holds nothing a search reads before it writes.
+    pub fn fork(&self, searcher: Option<Searcher>) -> RoutePlanner {
+        let mut sinr = self.sinr.clone();
+        sinr.evaluations = 0;
+        let mut tracking = self.tracking.clone();
+        tracking.expansions = 0;
+        RoutePlanner {
+            lattice: self.lattice,
+            closed: self.closed.clone(),
+            searcher: searcher.unwrap_or_else(|| Searcher::new(&self.lattice)),
+            sinr,
+            bounds: self.bounds.clone(),
+            strategy: self.strategy.clone(),
+            tracking,
+        }
+    }
+
+    /// Takes back what a [`Self::fork`] made on the same sources computed: the memoised `S`
+    /// of the nodes its searches asked for, the column classes and bounds on `S`, and its
+    /// counters. The re-planner finds the legs a move changes from the memo
+    /// ([`Self::set_sources`]), so a node a fork's leg asked for must be in it.
+    /// Gives back the fork's search state, for the next fork.
+    pub fn absorb(&mut self, fork: RoutePlanner) -> Searcher {
+        debug_assert!(fork.sinr.sources == self.sinr.sources);
+        for (m, f) in self.sinr.memo_db.iter_mut().zip(&fork.sinr.memo_db) {
+            if m.is_nan() {
+                *m = *f;
+            }
+        }
+        for (m, f) in self.bounds.flight.iter_mut().zip(&fork.bounds.flight) {
+            if *m == COLUMN_UNKNOWN {
+                *m = *f;
+            }
+        }
+        for (m, f) in self.bounds.col_up.iter_mut().zip(&fork.bounds.col_up) {
+            if m.is_nan() {
+                *m = *f;
+            }
+        }
+        self.sinr.evaluations += fork.sinr.evaluations;
+        self.tracking.expansions += fork.tracking.expansions;
+        fork.searcher
+    }
+
     /// Starts (or restarts) recording which lattice nodes the searches ask for and expand.
     pub fn track_nodes(&mut self) {
         self.tracking.shadow = Some(vec![0; (self.lattice.nx * self.lattice.ny).div_ceil(64)]);
@@ -95,7 +145,7 @@ impl RoutePlanner {
         for c in 0..columns {
             near.push(self.near_list(c));
         }
-        self.sinr.near = Some(near);
+        self.sinr.near = Some(std::sync::Arc::new(near));
         self.bounds.band = self.compute_band();
         self.bounds.flight_comp.clear();
         self.bounds.to_go_key = None;
@@ -191,28 +241,58 @@ impl RoutePlanner {
     /// searched ([`Self::search_nodes`]), then its bound at every node of `nodes`. A search whose classes did not change and whose digest did not change
     /// runs the same way: these are all it reads of nodes it never asked for.
     pub fn bound_digest(&mut self, calls: &[BoundCall], nodes: &[u64]) -> Vec<u32> {
-        let columns = self.lattice.nx * self.lattice.ny;
         let mut out = Vec::new();
+        self.digest_into(calls, nodes, &mut |x| {
+            out.push(x);
+            true
+        });
+        out
+    }
+
+    /// `self.bound_digest(calls, nodes) == digest`, stopping at the first value that differs.
+    pub fn bound_digest_is(&mut self, calls: &[BoundCall], nodes: &[u64], digest: &[u32]) -> bool {
+        let mut at = 0;
+        let all = self.digest_into(calls, nodes, &mut |x| {
+            let same = digest.get(at) == Some(&x);
+            at += 1;
+            same
+        });
+        all && at == digest.len()
+    }
+
+    /// Gives [`Self::bound_digest`]'s values in order to `put`, until it answers false; true
+    /// when every value was given.
+    fn digest_into(
+        &mut self,
+        calls: &[BoundCall],
+        nodes: &[u64],
+        put: &mut dyn FnMut(u32) -> bool,
+    ) -> bool {
+        let columns = self.lattice.nx * self.lattice.ny;
         if calls.is_empty() {
-            return out;
+            return true;
         }
         self.ensure_flight();
         for c in calls {
             // The ends' classes, and which way `search_nodes` would search the leg (either
             // orientation of the call: a backwards search records its ends swapped).
-            out.push(
-                u32::from(self.bounds.flight[c.start % columns]) << 8
-                    | u32::from(self.bounds.flight[c.goal % columns])
-                    | u32::from(self.dead_zone_spans_the_way(c.start, c.goal)) << 16
-                    | u32::from(self.dead_zone_spans_the_way(c.goal, c.start)) << 17,
-            );
+            let head = u32::from(self.bounds.flight[c.start % columns]) << 8
+                | u32::from(self.bounds.flight[c.goal % columns])
+                | u32::from(self.dead_zone_spans_the_way(c.start, c.goal)) << 16
+                | u32::from(self.dead_zone_spans_the_way(c.goal, c.start)) << 17;
+            if !put(head) {
+                return false;
+            }
             let ob = self.outage_bound(c.start, c.goal, c.margin_db, c.blocked);
-            out.extend(set_nodes(nodes).map(|n| ob.at(&self.bounds.band, n)));
-            out.push(ob.at(&self.bounds.band, c.start));
+            let band = &self.bounds.band;
+            let all = set_nodes(nodes).all(|n| put(ob.at(band, n))) && put(ob.at(band, c.start));
             if let Some(t) = ob.to_go {
                 self.bounds.to_go = t;
             }
+            if !all {
+                return false;
+            }
         }
-        out
+        true
     }
 }

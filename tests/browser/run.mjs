@@ -454,6 +454,24 @@ async function main() {
       const bs = stats(b.map((e) => e.ms));
       summary.push(`  station 0 out 900 m and back, WASM only (no drawing): median ${bs.median.toFixed(1)} ms, max ${bs.max.toFixed(1)} ms over ${bs.n} steps (legs re-planned at the max: ${b.reduce((m, e) => (e.ms > m.ms ? e : m), b[0]).legs}/37)`);
     }
+    {
+      // The re-plan benchmark in Chromium: the recorded session (the moves the native and node
+      // benchmarks replay) on fresh re-planners of this plan, the fastest of 5 rounds per step,
+      // nothing drawn in between. Its maximum is the figure docs/UI.md compares with the target;
+      // the live session above keeps the wider bound.
+      const rec = JSON.parse(readFileSync(path.join(root, 'crates/hdnf-core/benches/replan_session_5000m.json'), 'utf8'));
+      const deployerNow = await page.evaluate(() => document.querySelector('[data-testid=deployer-select]').value);
+      if (rec.deployer !== deployerNow) {
+        summary.push(`  the recorded session was planned with ${rec.deployer}, this page with ${deployerNow}: not replayed`);
+      } else {
+        const b = await page.evaluate(([m, alt]) => window.hdnfTest.replaySession(m, alt, 5), [rec.moves, rec.slice_alt_m]);
+        const bs = stats(b.map((e) => e.ms));
+        const order = b.map((e, k) => [e, k]).sort((x, y) => y[0].ms - x[0].ms).slice(0, 5);
+        check(bs.n === rec.moves.length && bs.max <= REPLAN_LIMIT_MS, `the recorded 5000 m session replayed in the page: every step ≤ ${REPLAN_LIMIT_MS} ms`, `max ${bs.max.toFixed(1)} ms over ${bs.n}`);
+        summary.push(`the browser's 5000 m session in WASM in Chromium (${bs.n} re-plans, fastest of 5 rounds each): median ${bs.median.toFixed(1)} ms, max ${bs.max.toFixed(1)} ms; slowest ` +
+          order.map(([e, k]) => `#${k} ${rec.moves[k].kind} ${e.ms.toFixed(1)} ms ${e.legs} legs`).join(', '));
+      }
+    }
     const logAll = await page.evaluate(() => window.hdnfTest.replanLog());
     const log5 = logAll.slice(log5Start);
     if (process.env.HDNF_REPLAN_SESSION) {

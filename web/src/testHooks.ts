@@ -5,7 +5,7 @@ import type { Editor } from './editor';
 import type { MapView } from './map2d';
 import type { PlanView } from './planView';
 import type { PlaybackPanel } from './playback';
-import { benchDrag, type ReplanSession } from './replanSession';
+import { benchDrag, replaySession, type ReplanSession, type SessionMove } from './replanSession';
 
 export function testHooks(map: MapView, editor: Editor, view: PlanView, replan: ReplanSession, playback: PlaybackPanel) {
   return {
@@ -43,6 +43,12 @@ export function testHooks(map: MapView, editor: Editor, view: PlanView, replan: 
      */
     benchDrag: (i: number, steps: number, dx: number, dy: number) =>
       view.planned && view.result ? benchDrag(view.planned, view.result, i, steps, dx, dy) : [],
+    /**
+     * Replays a recorded session's moves on fresh re-planners of the current plan, `rounds`
+     * times: each step's fastest time (move and heatmap slice) and legs re-planned.
+     */
+    replaySession: (moves: SessionMove[], altM: number, rounds: number) =>
+      view.planned && view.result ? replaySession(view.planned, view.result, moves, altM, rounds) : [],
   };
 }
 

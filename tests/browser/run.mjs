@@ -3,8 +3,9 @@
 // 3000 m and 5000 m examples through the API and SSE, checks the heatmap, routes and 3D view by
 // their pixels, drags stations (interactive re-planning in WASM at 5000 m / K = 100 / 35
 // stations: every re-plan within a bound with room for a slower machine, the median and the 90th
-// percentile within tight ones; the exact figures come from the replan benchmarks), and
-// checks that errors attach to their fields.
+// percentile within tight ones; the exact figures come from the replan benchmarks, one of which
+// runs here: the recorded 5000 m session replayed in the page's module, fastest of 5 per step),
+// and checks that errors attach to their fields.
 //
 //   scripts/setup-web.sh && (cd web && npm run build) && node tests/browser/run.mjs
 //

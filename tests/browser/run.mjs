@@ -462,9 +462,8 @@ async function main() {
       // the live session above keeps the wider bound.
       const rec = JSON.parse(readFileSync(path.join(root, 'crates/hdnf-core/benches/replan_session_5000m.json'), 'utf8'));
       const deployerNow = await page.evaluate(() => document.querySelector('[data-testid=deployer-select]').value);
-      if (rec.deployer !== deployerNow) {
-        summary.push(`  the recorded session was planned with ${rec.deployer}, this page with ${deployerNow}: not replayed`);
-      } else {
+      check(rec.deployer === deployerNow, 'the recorded 5000 m session was planned with the deployer of this page', `${rec.deployer} against ${deployerNow}`);
+      if (rec.deployer === deployerNow) {
         const b = await page.evaluate(([m, alt]) => window.hdnfTest.replaySession(m, alt, 5), [rec.moves, rec.slice_alt_m]);
         const bs = stats(b.map((e) => e.ms));
         const order = b.map((e, k) => [e, k]).sort((x, y) => y[0].ms - x[0].ms).slice(0, 5);

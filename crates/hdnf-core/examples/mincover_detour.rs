@@ -5,18 +5,22 @@
 //! median plan time (one thread). docs/RESULTS.md and docs/PERFORMANCE.md cite it:
 //!
 //! ```sh
-//! cargo run --release --example mincover_detour -- 0.2 0 9     # detour, first and last seed
-//! cargo run --release --example mincover_detour -- 0.2 10 19   # seeds that chose nothing
+//! cargo run --release --example mincover_detour -- 0.5 0 9     # detour, first and last seed
+//! cargo run --release --example mincover_detour -- 0.5 10 19   # seeds that chose nothing
+//! MC_BUDGET=none cargo run --release --example mincover_detour -- 0.2 0 9   # no route budget
 //! MC_SIDE=32 MC_MIN_AREA=4500 cargo run --release --example mincover_detour -- 0.2 0 9
 //! ```
 //!
-//! `MC_SIDE`, `MC_ALT`, `MC_SWAP`, `MC_ROUNDS` and `MC_MARGIN` set the cover's other settings
-//! (`MinCover`'s `side`, `altitudes`, `swap_rounds`, `cover_rounds`, `margin_db`) for both
-//! variants; `MC_MIN_AREA` skips the configurations below that side.
+//! "Legs as needed" is the built-in `mincover_detour` (`MinCover::legs_as_needed`) with the
+//! detour given (default `DEFAULT_DETOUR`) and the route budget `MC_BUDGET` (default
+//! `DEFAULT_ROUTE_BUDGET`; `none` for none). `MC_SIDE`, `MC_ALT`, `MC_SWAP`, `MC_ROUNDS` and
+//! `MC_MARGIN` set the cover's other settings (`MinCover`'s `side`, `altitudes`, `swap_rounds`,
+//! `cover_rounds`, `margin_db`) for both variants; `MC_MIN_AREA` skips the configurations below
+//! that side.
 
 use std::time::Instant;
 
-use hdnf_core::deploy::MinCover;
+use hdnf_core::deploy::{DEFAULT_DETOUR, MinCover};
 use hdnf_core::generator::{GenSpec, PAPER_CONFIGS, generate};
 use hdnf_core::plan::{PlanOptions, plan};
 use hdnf_core::scenario::Interference;
@@ -24,18 +28,23 @@ use hdnf_core::scenario::Interference;
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let arg = |i: usize, d: f64| args.get(i).and_then(|a| a.parse::<f64>().ok()).unwrap_or(d);
-    let detour = arg(0, 0.2);
+    let detour = arg(0, DEFAULT_DETOUR);
     let (first, last) = (arg(1, 0.0) as u64, arg(2, 9.0) as u64);
     // Settings other than the defaults, for sweeps (docs/RESULTS.md): MC_SIDE, MC_ALT,
     // MC_SWAP, MC_ROUNDS, MC_MARGIN; MC_MIN_AREA skips the smaller configurations.
     let env = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<f64>().ok());
-    let d0 = MinCover::default();
+    let d0 = MinCover::legs_as_needed();
     let base = MinCover {
         side: env("MC_SIDE").map_or(d0.side, |v| v as usize),
         altitudes: env("MC_ALT").map_or(d0.altitudes, |v| v as usize),
         swap_rounds: env("MC_SWAP").map_or(d0.swap_rounds, |v| v as usize),
         cover_rounds: env("MC_ROUNDS").map_or(d0.cover_rounds, |v| v as usize),
         margin_db: env("MC_MARGIN").unwrap_or(d0.margin_db),
+        route_budget: match std::env::var("MC_BUDGET").ok().as_deref() {
+            Some("none") => None,
+            Some(v) => Some(v.parse().expect("MC_BUDGET: a number or none")),
+            None => d0.route_budget,
+        },
         ..d0
     };
     let min_area_m = env("MC_MIN_AREA").unwrap_or(0.0);
@@ -55,7 +64,10 @@ fn main() {
             },
         ),
     ];
-    println!("detour {detour}, seeds {first}..={last}");
+    println!(
+        "detour {detour}, route budget {:?}, seeds {first}..={last}",
+        base.route_budget
+    );
     println!(
         "| area (m) | max_bs | variant | stations | success rate | outage slots | plans with an outage | median plan (ms) |"
     );

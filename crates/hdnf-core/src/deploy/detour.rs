@@ -196,7 +196,8 @@ impl<'a> CoveredGrid<'a> {
 
 /// Per leg, whether it is `open` (not all of it demand) and the A* on the stations `bs` flies
 /// it with an outage, with less than `margin_db` over `Γ_ctrl` somewhere, or with a horizontal
-/// detour of more than `detour` of its straight length (and a grid cell).
+/// detour of more than `detour` of its straight length (and a grid cell); and how much longer
+/// than its straight line the A* flies it horizontally, m (0 for a leg not flown).
 pub(super) fn flown_long(
     s: &Scenario,
     ch: &Channel,
@@ -205,7 +206,7 @@ pub(super) fn flown_long(
     open: &[bool],
     detour: f64,
     margin_db: f64,
-) -> Vec<bool> {
+) -> Vec<(bool, f64)> {
     let bh = crate::backhaul::analyse(s, ch, bs);
     let sources = crate::backhaul::c2_sources_of(s, bs, &bh);
     // The A* keeps `Γ_ctrl` along its path; a bent path may keep no more, so a dip between the
@@ -216,7 +217,7 @@ pub(super) fn flown_long(
         .zip(open)
         .map(|(leg, &open)| {
             if !open {
-                return false;
+                return (false, 0.0);
             }
             let flown = planner.plan_leg(leg.from, leg.to, leg.move_weight_per_m);
             let flat = |p: [f64; 2]| [p[0], p[1], 0.0];
@@ -226,11 +227,69 @@ pub(super) fn flown_long(
                 .windows(2)
                 .map(|w| dist_m([w[0][0], w[0][1], 0.0], [w[1][0], w[1][1], 0.0]))
                 .sum();
-            !flown.feasible
+            let bad = !flown.feasible
                 || length > (1.0 + detour) * straight + pitch_m
-                || !planner.keeps_margin(&flown.points_m, margin_db)
+                || !planner.keeps_margin(&flown.points_m, margin_db);
+            (bad, (length - straight).max(0.0))
         })
         .collect()
+}
+
+/// Per route of `routes` (task indices), the largest share `δ` by which all of its legs may
+/// grow (each flown `1 + δ` times as long) with the route still within its battery, less the
+/// plan's default energy reserve, and within its tasks' windows: Stage One's own schedule
+/// ([`hdnf_vrp::route_schedule`]) at a speed `1 + δ` times lower and an energy per metre `1 + δ`
+/// times higher, by bisection to 1 %. 0 for a route outside them as it is; at most 1.
+pub(super) fn route_slack(s: &Scenario, routes: &[Vec<usize>]) -> Vec<f64> {
+    let inst = crate::plan::stage_one_instance(s, crate::plan::DEFAULT_ENERGY_RESERVE);
+    let fits = |route: &[usize], grow: f64| {
+        let mut i = inst.clone();
+        i.speed /= 1.0 + grow;
+        if let Some(e) = i.energy.as_mut() {
+            e.eta_j_per_m_kg *= 1.0 + grow;
+        }
+        hdnf_vrp::route_schedule(&i, route).feasible
+    };
+    routes
+        .iter()
+        .map(|r| {
+            if r.is_empty() || !fits(r, 0.0) {
+                return 0.0;
+            }
+            if fits(r, 1.0) {
+                return 1.0;
+            }
+            let (mut lo, mut hi) = (0.0, 1.0);
+            while hi - lo > 0.01 {
+                let mid = 0.5 * (lo + hi);
+                if fits(r, mid) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            lo
+        })
+        .collect()
+}
+
+/// Marks as `long`, route by route, the legs that would lengthen it most, until what its other
+/// legs add (`extra_m`, over their straight lines) fits in its `budget_m`.
+fn over_budget(extra_m: &[f64], leg_route: &[usize], budget_m: &[f64], long: &mut [bool]) {
+    for (u, &budget) in budget_m.iter().enumerate() {
+        let mut mine: Vec<usize> = (0..extra_m.len())
+            .filter(|&g| leg_route[g] == u && !long[g] && extra_m[g] > 0.0)
+            .collect();
+        let mut total: f64 = mine.iter().map(|&g| extra_m[g]).sum();
+        mine.sort_by(|&a, &b| extra_m[b].total_cmp(&extra_m[a]).then(a.cmp(&b)));
+        for g in mine {
+            if total <= budget {
+                break;
+            }
+            long[g] = true;
+            total -= extra_m[g];
+        }
+    }
 }
 
 /// The distance between two points, m.
@@ -254,6 +313,27 @@ impl MinCover {
         let (s, ch) = (ctx.scenario, ctx.channel);
         let legs = super::demand::route_legs(s, ctx.routes);
         let grid = CoveredGrid::new(s, ch, self.margin_db);
+        // Each route's legs, and what its battery and windows let them add ([`route_slack`]).
+        let mut leg_route = Vec::with_capacity(legs.len());
+        let mut route_m = vec![0.0; ctx.routes.len()];
+        for (u, r) in ctx.routes.iter().enumerate() {
+            let (stops, _) = crate::plan::route_stops(s, r);
+            for w in stops.windows(2) {
+                leg_route.push(u);
+                route_m[u] += (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]);
+            }
+        }
+        let straight_m: Vec<f64> = legs
+            .iter()
+            .map(|l| (l.to[0] - l.from[0]).hypot(l.to[1] - l.from[1]))
+            .collect();
+        let budget_m: Option<Vec<f64>> = self.route_budget.map(|share| {
+            route_slack(s, ctx.routes)
+                .iter()
+                .zip(&route_m)
+                .map(|(d, l)| share * d * l)
+                .collect()
+        });
         let n = demand.points.len();
         let p = CoverProblem::over(
             s,
@@ -301,6 +381,18 @@ impl MinCover {
             let mut long: Vec<bool> = (0..legs.len())
                 .map(|g| open_leg[g] && ratio[g] > 1.0 + detour)
                 .collect();
+            if let Some(budget_m) = &budget_m {
+                let extra: Vec<f64> = (0..legs.len())
+                    .map(|g| {
+                        if open_leg[g] {
+                            (ratio[g] - 1.0) * straight_m[g]
+                        } else {
+                            0.0
+                        }
+                    })
+                    .collect();
+                over_budget(&extra, &leg_route, budget_m, &mut long);
+            }
             if !long.contains(&true) {
                 if !full {
                     full = true;
@@ -313,7 +405,7 @@ impl MinCover {
                 let bent: Vec<bool> = (0..legs.len())
                     .map(|g| open_leg[g] && ratio[g] > 1.0)
                     .collect();
-                long = super::detour::flown_long(
+                let flown = super::detour::flown_long(
                     s,
                     ch,
                     &pos(&set),
@@ -322,6 +414,14 @@ impl MinCover {
                     detour,
                     self.path_margin_db,
                 );
+                long = flown.iter().map(|f| f.0).collect();
+                if let Some(budget_m) = &budget_m {
+                    // Legs straight on the grid are flown about straight.
+                    let extra: Vec<f64> = (0..legs.len())
+                        .map(|g| if bent[g] { flown[g].1 } else { 0.0 })
+                        .collect();
+                    over_budget(&extra, &leg_route, budget_m, &mut long);
+                }
                 if !long.contains(&true) {
                     return Ok(Some(pos(&set)));
                 }
@@ -334,5 +434,59 @@ impl MinCover {
         }
         // Not settled within the rounds: every leg is demand.
         Ok(None)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_route_over_its_budget_gives_up_its_longest_bends_first() {
+        // Route 0 may add 150 m and its bends add 300 + 100 (a leg already long does not
+        // count); route 1 may add 300 and adds 250.
+        let extra_m = [300.0, 0.0, 100.0, 500.0, 250.0];
+        let leg_route = [0, 0, 0, 0, 1];
+        let mut long = [false, false, false, true, false];
+        over_budget(&extra_m, &leg_route, &[150.0, 300.0], &mut long);
+        assert_eq!(long, [true, false, false, true, false]);
+        // With no budget at all every bend goes.
+        let mut long = [false; 5];
+        over_budget(&extra_m, &leg_route, &[0.0, 0.0], &mut long);
+        assert_eq!(long, [true, false, true, true, true]);
+    }
+
+    /// Each route's slack is the largest growth (to 1 %) at which Stage One's schedule of it
+    /// still fits its battery and windows: it fits at the slack and not 2 % above it.
+    #[test]
+    fn a_route_fits_at_its_slack_and_not_beyond() {
+        let s = crate::generator::generate(&crate::generator::GenSpec {
+            area_m: 5000.0,
+            tasks: 30,
+            max_bs: 35,
+            seed: 0,
+        });
+        let routes =
+            crate::plan::stage_one_routes(&s, &crate::plan::PlanOptions::default()).unwrap();
+        let slack = route_slack(&s, &routes);
+        assert_eq!(slack.len(), routes.len());
+        let inst = crate::plan::stage_one_instance(&s, crate::plan::DEFAULT_ENERGY_RESERVE);
+        let fits = |r: &[usize], grow: f64| {
+            let mut i = inst.clone();
+            i.speed /= 1.0 + grow;
+            i.energy.as_mut().unwrap().eta_j_per_m_kg *= 1.0 + grow;
+            hdnf_vrp::route_schedule(&i, r).feasible
+        };
+        let mut inside = 0;
+        for (r, &d) in routes.iter().zip(&slack) {
+            assert!((0.0..=1.0).contains(&d), "{d}");
+            if r.is_empty() || d == 1.0 {
+                continue;
+            }
+            assert!(fits(r, d), "{r:?} at {d}");
+            assert!(!fits(r, d + 0.02), "{r:?} at {d} + 0.02");
+            inside += 1;
+        }
+        assert!(inside >= 3, "{slack:?}");
     }
 }

@@ -26,10 +26,11 @@
 //! where they must: the cover starts from the task columns alone, and a leg joins the demand
 //! when its way through the covered airspace (a grid of the flight layer, eroded by a cell) is
 //! more than `detour` longer than its straight line, round by round; then when the A* flies it
-//! with an outage, a longer bend, or less than [`MinCover::path_margin_db`] somewhere. Not the
-//! default: at `detour = 0.2` it deploys 1–8 % fewer stations on the paper's five
-//! configurations, with the same success and no outage in 100 plans, but takes 1.14 times the
-//! instructions (docs/RESULTS.md, "Legs as needed").
+//! with an outage, a longer bend, or less than [`MinCover::path_margin_db`] somewhere; and with
+//! [`MinCover::route_budget`], route by route, when the bends would take more of its battery
+//! and windows than the budget allows. Not the default: the built-in (`detour = 0.5`, budget 2)
+//! deploys 5–10 % fewer stations on the paper's five configurations, with the same success and
+//! no outage in 100 plans, but takes 1.0–2.0 times as long (docs/RESULTS.md, "Legs as needed").
 //!
 //! When `max_bs` runs out before every task's column is covered, the cover starts again with the
 //! columns first (a task whose column has no C2 fails; the A* can fly around an uncovered leg),
@@ -68,6 +69,10 @@ pub struct MinCover {
     /// Margin over `Γ_ctrl` that the A*'s path of a leg left out of the demand must keep all
     /// along, dB (checked every [`crate::route::EDGE_CHECK_STEP_M`]).
     pub path_margin_db: f64,
+    /// With `detour`: the share of each route's slack (how much longer its legs may all be
+    /// flown within its battery and windows) that its bends may add in all; beyond it, the legs
+    /// that add most become demand. `None`: no such limit.
+    pub route_budget: Option<f64>,
 }
 
 impl Default for MinCover {
@@ -81,6 +86,7 @@ impl Default for MinCover {
             detour: None,
             detour_rounds: 8,
             path_margin_db: 0.25,
+            route_budget: None,
         }
     }
 }
@@ -394,24 +400,31 @@ pub(super) fn remove_redundant(p: &CoverProblem, set: &mut Vec<usize>, count: &m
 
 /// The detour of the built-in `mincover_detour` ([`MinCover::legs_as_needed`]), as a share of a
 /// leg's length: the setting measured on the paper's five configurations (docs/RESULTS.md).
-pub const DEFAULT_DETOUR: f64 = 0.2;
+pub const DEFAULT_DETOUR: f64 = 0.5;
+
+/// The route budget of the built-in `mincover_detour` ([`MinCover::route_budget`]): a route's
+/// bends may add up to twice its slack. Chosen on the paper's five configurations, seeds 0–9,
+/// and checked on seeds 10–19 (docs/RESULTS.md, "Legs as needed").
+pub const DEFAULT_ROUTE_BUDGET: f64 = 2.0;
 
 impl MinCover {
     /// The built-in `mincover_detour`: the legs of Stage One's routes become demand only where
-    /// they must ([`MinCover::detour`] = [`DEFAULT_DETOUR`]). 1–8 % fewer stations than
-    /// `mincover` on the paper's five configurations, with the same success and no outage in
-    /// 100 plans, in 1.14 times the instructions.
+    /// they must ([`MinCover::detour`] = [`DEFAULT_DETOUR`]), and where the bends would take
+    /// more of a route's battery and windows than [`DEFAULT_ROUTE_BUDGET`] allows. 5–10 % fewer
+    /// stations than `mincover` on the paper's five configurations (seeds 0–19), with the same
+    /// success and no outage in 100 plans, in 1.0–2.0 times the time.
     ///
     /// ```
     /// use hdnf_core::deploy::{Deployer, MinCover, builtin};
     /// let d = MinCover::legs_as_needed();
-    /// assert_eq!(d.detour, Some(0.2));
+    /// assert_eq!((d.detour, d.route_budget), (Some(0.5), Some(2.0)));
     /// assert_eq!(d.name(), "mincover_detour");
     /// assert_eq!(builtin("mincover_detour").unwrap().name(), "mincover_detour");
     /// ```
     pub fn legs_as_needed() -> Self {
         MinCover {
             detour: Some(DEFAULT_DETOUR),
+            route_budget: Some(DEFAULT_ROUTE_BUDGET),
             ..MinCover::default()
         }
     }

@@ -16,7 +16,8 @@
 //! `DEFAULT_ROUTE_BUDGET`; `none` for none). `MC_SIDE`, `MC_ALT`, `MC_SWAP`, `MC_ROUNDS` and
 //! `MC_MARGIN` set the cover's other settings (`MinCover`'s `side`, `altitudes`, `swap_rounds`,
 //! `cover_rounds`, `margin_db`) for both variants; `MC_MIN_AREA` skips the configurations below
-//! that side.
+//! that side; `MC_VERBOSE=1` prints each plan's stations, tasks done and the UAVs that failed a
+//! task (on stderr).
 
 use std::time::Instant;
 
@@ -96,6 +97,20 @@ fn main() {
                     }
                 };
                 ms.push(t.elapsed().as_secs_f64() * 1e3);
+                if std::env::var_os("MC_VERBOSE").is_some() {
+                    eprintln!(
+                        "{area_m} m, {name}, seed {seed}: {} stations, {} of {} tasks done; \
+                         UAVs with a failed task (id, energy kJ, tasks): {:?}",
+                        r.metrics.bs_count,
+                        r.metrics.completed,
+                        s.tasks.len(),
+                        r.uavs
+                            .iter()
+                            .map(|u| (u.id, u.energy_kj.round(), u.failed.clone()))
+                            .filter(|x| !x.2.is_empty())
+                            .collect::<Vec<_>>()
+                    );
+                }
                 bs += r.metrics.bs_count as f64;
                 ok += r.metrics.success_rate;
                 out += r.metrics.outage_slots as f64;

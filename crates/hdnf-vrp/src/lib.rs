@@ -17,7 +17,7 @@ mod schedule;
 mod search;
 pub mod solomon;
 
-pub use schedule::{RouteSchedule, StopSchedule, route_schedule};
+pub use schedule::{RouteSchedule, StopSchedule, route_schedule, route_schedule_with_extra};
 
 /// A task (HDNF) or customer (Solomon).
 #[derive(Clone, Debug, PartialEq)]

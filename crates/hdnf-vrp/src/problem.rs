@@ -204,6 +204,14 @@ impl Route {
 
     /// Recomputes the whole cache by forward and backward simulation: O(len).
     pub fn update(&mut self, pb: &Problem) {
+        self.update_with_extra(pb, &[]);
+    }
+
+    /// [`Self::update`] with leg `k` of the route (depot → first stop is leg 0) flown
+    /// `extra_m[k]` longer than its straight line (0 beyond the slice): its travel time and
+    /// the energy it takes grow with it.
+    pub fn update_with_extra(&mut self, pb: &Problem, extra_m: &[f64]) {
+        let extra = |k: usize| extra_m.get(k).copied().unwrap_or(0.0);
         let m = self.nodes.len();
         let np = m + 2;
         self.arrival.clear();
@@ -219,7 +227,8 @@ impl Route {
         let mut prev = DEPOT;
         for i in 1..np {
             let node = self.node_at(i);
-            let arr = self.start[i - 1] + pb.service[prev] + pb.t(prev, node);
+            let arr =
+                self.start[i - 1] + pb.service[prev] + pb.t(prev, node) + extra(i - 1) / pb.speed;
             let s = if node == DEPOT {
                 arr
             } else {
@@ -233,7 +242,8 @@ impl Route {
             }
             self.arrival.push(arr);
             self.start.push(s);
-            self.cumdist.push(self.cumdist[i - 1] + pb.d(prev, node));
+            self.cumdist
+                .push(self.cumdist[i - 1] + pb.d(prev, node) + extra(i - 1));
             self.delivered.push(self.delivered[i - 1] + pb.demand[node]);
             prev = node;
         }
@@ -246,7 +256,9 @@ impl Route {
             let node = self.node_at(i);
             let next = self.node_at(i + 1);
             let due = if i == 0 { f64::INFINITY } else { pb.due[node] };
-            self.latest[i] = due.min(self.latest[i + 1] - pb.service[node] - pb.t(node, next));
+            self.latest[i] = due.min(
+                self.latest[i + 1] - pb.service[node] - pb.t(node, next) - extra(i) / pb.speed,
+            );
         }
         self.wait_after.clear();
         self.wait_after.resize(np, 0.0);

@@ -58,6 +58,36 @@ pub struct RouteSchedule {
 /// with the same 1e-9 relative tolerance on every bound. Never panics; indices out of range are
 /// skipped and clear `indices_ok`.
 pub fn route_schedule(inst: &Instance, route: &[usize]) -> RouteSchedule {
+    route_schedule_with_extra(inst, route, &[])
+}
+
+/// [`route_schedule`] with leg `k` (depot → first stop is leg 0, the last stop → depot the
+/// last; legs of the route without its invalid indices) flown `extra_m[k]` m longer than its
+/// straight line, 0 beyond the slice: a detour delays every stop after it and takes energy
+/// at the load then on board.
+///
+/// ```
+/// use hdnf_vrp::{Customer, Instance, Objective, route_schedule, route_schedule_with_extra};
+/// let c = |id, x: f64| Customer { id, pos: [x, 0.0], demand: 1.0, ready_s: 0.0, due_s: 100.0, service_s: 0.0 };
+/// let inst = Instance {
+///     depot_pos: [0.0, 0.0], depot_due_s: None, customers: vec![c(1, 10.0), c(2, 20.0)],
+///     vehicles: 1, capacity: 10.0, speed: 1.0, energy: None, objective: Objective::Distance,
+/// };
+/// let plain = route_schedule(&inst, &[0, 1]);
+/// assert_eq!(plain.stops[1].arrival_s, 20.0);
+/// // The first leg 5 m longer (both stops 5 s later), and the way back 90 m: 95 m more in all.
+/// let bent = route_schedule_with_extra(&inst, &[0, 1], &[5.0, 0.0, 90.0]);
+/// assert_eq!((bent.stops[0].arrival_s, bent.stops[1].arrival_s), (15.0, 25.0));
+/// assert_eq!(bent.distance, plain.distance + 95.0);
+/// assert!(bent.feasible);
+/// // 85 m more on the second leg: the second stop is late.
+/// assert!(!route_schedule_with_extra(&inst, &[0, 1], &[0.0, 85.0]).feasible);
+/// ```
+pub fn route_schedule_with_extra(
+    inst: &Instance,
+    route: &[usize],
+    extra_m: &[f64],
+) -> RouteSchedule {
     let valid: Vec<usize> = route
         .iter()
         .copied()
@@ -68,7 +98,7 @@ pub fn route_schedule(inst: &Instance, route: &[usize]) -> RouteSchedule {
         nodes: (1..=valid.len()).collect(),
         ..Route::default()
     };
-    r.update(&pb);
+    r.update_with_extra(&pb, extra_m);
     let mut stops = Vec::with_capacity(valid.len());
     for (k, &customer) in valid.iter().enumerate() {
         let pos = k + 1;

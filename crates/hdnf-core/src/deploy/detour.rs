@@ -235,66 +235,40 @@ pub(super) fn flown_long(
         .collect()
 }
 
-/// Per route of `routes` (task indices), the largest share `δ` by which all of its legs may
-/// grow (each flown `1 + δ` times as long) with the route still within its battery, less the
-/// plan's default energy reserve, and within its tasks' windows: Stage One's own schedule
-/// ([`hdnf_vrp::route_schedule`]) at a speed `1 + δ` times lower and an energy per metre `1 + δ`
-/// times higher, by bisection to 1 %. 0 for a route outside them as it is; at most 1.
-pub(super) fn route_slack(s: &Scenario, routes: &[Vec<usize>]) -> Vec<f64> {
-    let inst = crate::plan::stage_one_instance(s, crate::plan::DEFAULT_ENERGY_RESERVE);
-    let fits = |route: &[usize], grow: f64| {
-        let mut i = inst.clone();
-        i.speed /= 1.0 + grow;
-        if let Some(e) = i.energy.as_mut() {
-            e.eta_j_per_m_kg *= 1.0 + grow;
-        }
-        hdnf_vrp::route_schedule(&i, route).feasible
-    };
-    routes
-        .iter()
-        .map(|r| {
-            if r.is_empty() || !fits(r, 0.0) {
-                return 0.0;
-            }
-            if fits(r, 1.0) {
-                return 1.0;
-            }
-            let (mut lo, mut hi) = (0.0, 1.0);
-            while hi - lo > 0.01 {
-                let mid = 0.5 * (lo + hi);
-                if fits(r, mid) {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            lo
-        })
-        .collect()
-}
-
-/// Marks as `long`, route by route, the legs that would lengthen it most, until what its other
-/// legs add (`extra_m`, over their straight lines) fits in its `budget_m`.
-fn over_budget(extra_m: &[f64], leg_route: &[usize], budget_m: &[f64], long: &mut [bool]) {
-    for (u, &budget) in budget_m.iter().enumerate() {
-        let mut mine: Vec<usize> = (0..extra_m.len())
-            .filter(|&g| leg_route[g] == u && !long[g] && extra_m[g] > 0.0)
-            .collect();
-        let mut total: f64 = mine.iter().map(|&g| extra_m[g]).sum();
-        mine.sort_by(|&a, &b| extra_m[b].total_cmp(&extra_m[a]).then(a.cmp(&b)));
-        for g in mine {
-            if total <= budget {
-                break;
-            }
-            long[g] = true;
-            total -= extra_m[g];
-        }
-    }
-}
-
 /// The distance between two points, m.
 fn dist_m(a: [f64; 3], b: [f64; 3]) -> f64 {
     ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt()
+}
+
+/// Marks as `long` the bends (`extra_m`, how much longer than its straight line a leg is flown,
+/// m) that a route's schedule cannot take, route by route (`legs_of[u]`: the legs of
+/// `routes[u]`, in order). From the shortest up, a bend is kept when Stage One's schedule of the
+/// route ([`hdnf_vrp::route_schedule_with_extra`] on `inst`), with every bend kept so far and
+/// this one at `1 / budget` of its length, stays within the battery and every window; the others
+/// become `long`. A leg already `long` is not counted.
+fn over_budget(
+    inst: &hdnf_vrp::Instance,
+    routes: &[Vec<usize>],
+    legs_of: &[std::ops::Range<usize>],
+    extra_m: &[f64],
+    budget: f64,
+    long: &mut [bool],
+) {
+    for (route, legs) in routes.iter().zip(legs_of) {
+        let mut bends: Vec<usize> = legs
+            .clone()
+            .filter(|&g| !long[g] && extra_m[g] > 0.0)
+            .collect();
+        bends.sort_by(|&a, &b| extra_m[a].total_cmp(&extra_m[b]).then(a.cmp(&b)));
+        let mut kept = vec![0.0; legs.len()];
+        for g in bends {
+            kept[g - legs.start] = extra_m[g] / budget;
+            if !hdnf_vrp::route_schedule_with_extra(inst, route, &kept).feasible {
+                kept[g - legs.start] = 0.0;
+                long[g] = true;
+            }
+        }
+    }
 }
 
 impl MinCover {
@@ -313,27 +287,23 @@ impl MinCover {
         let (s, ch) = (ctx.scenario, ctx.channel);
         let legs = super::demand::route_legs(s, ctx.routes);
         let grid = CoveredGrid::new(s, ch, self.margin_db);
-        // Each route's legs, and what its battery and windows let them add ([`route_slack`]).
-        let mut leg_route = Vec::with_capacity(legs.len());
-        let mut route_m = vec![0.0; ctx.routes.len()];
-        for (u, r) in ctx.routes.iter().enumerate() {
-            let (stops, _) = crate::plan::route_stops(s, r);
-            for w in stops.windows(2) {
-                leg_route.push(u);
-                route_m[u] += (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]);
-            }
+        // Each route's legs, and the schedule that says which bends it can take.
+        let mut legs_of: Vec<std::ops::Range<usize>> = Vec::with_capacity(ctx.routes.len());
+        for r in ctx.routes {
+            let first = legs_of.last().map_or(0, |l| l.end);
+            let stops = crate::plan::route_stops(s, r).0.len();
+            legs_of.push(first..first + stops.saturating_sub(1));
         }
         let straight_m: Vec<f64> = legs
             .iter()
             .map(|l| (l.to[0] - l.from[0]).hypot(l.to[1] - l.from[1]))
             .collect();
-        let budget_m: Option<Vec<f64>> = self.route_budget.map(|share| {
-            route_slack(s, ctx.routes)
-                .iter()
-                .zip(&route_m)
-                .map(|(d, l)| share * d * l)
-                .collect()
-        });
+        let inst = crate::plan::stage_one_instance(s, crate::plan::DEFAULT_ENERGY_RESERVE);
+        let budget = |extra: &[f64], long: &mut [bool]| {
+            if let Some(b) = self.route_budget {
+                over_budget(&inst, ctx.routes, &legs_of, extra, b, long);
+            }
+        };
         let n = demand.points.len();
         let p = CoverProblem::over(
             s,
@@ -381,18 +351,16 @@ impl MinCover {
             let mut long: Vec<bool> = (0..legs.len())
                 .map(|g| open_leg[g] && ratio[g] > 1.0 + detour)
                 .collect();
-            if let Some(budget_m) = &budget_m {
-                let extra: Vec<f64> = (0..legs.len())
-                    .map(|g| {
-                        if open_leg[g] {
-                            (ratio[g] - 1.0) * straight_m[g]
-                        } else {
-                            0.0
-                        }
-                    })
-                    .collect();
-                over_budget(&extra, &leg_route, budget_m, &mut long);
-            }
+            let extra: Vec<f64> = (0..legs.len())
+                .map(|g| {
+                    if open_leg[g] {
+                        (ratio[g] - 1.0) * straight_m[g]
+                    } else {
+                        0.0
+                    }
+                })
+                .collect();
+            budget(&extra, &mut long);
             if !long.contains(&true) {
                 if !full {
                     full = true;
@@ -415,13 +383,11 @@ impl MinCover {
                     self.path_margin_db,
                 );
                 long = flown.iter().map(|f| f.0).collect();
-                if let Some(budget_m) = &budget_m {
-                    // Legs straight on the grid are flown about straight.
-                    let extra: Vec<f64> = (0..legs.len())
-                        .map(|g| if bent[g] { flown[g].1 } else { 0.0 })
-                        .collect();
-                    over_budget(&extra, &leg_route, budget_m, &mut long);
-                }
+                // Legs straight on the grid are flown about straight.
+                let extra: Vec<f64> = (0..legs.len())
+                    .map(|g| if bent[g] { flown[g].1 } else { 0.0 })
+                    .collect();
+                budget(&extra, &mut long);
                 if !long.contains(&true) {
                     return Ok(Some(pos(&set)));
                 }
@@ -442,51 +408,42 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_route_over_its_budget_gives_up_its_longest_bends_first() {
-        // Route 0 may add 150 m and its bends add 300 + 100 (a leg already long does not
-        // count); route 1 may add 300 and adds 250.
-        let extra_m = [300.0, 0.0, 100.0, 500.0, 250.0];
-        let leg_route = [0, 0, 0, 0, 1];
-        let mut long = [false, false, false, true, false];
-        over_budget(&extra_m, &leg_route, &[150.0, 300.0], &mut long);
-        assert_eq!(long, [true, false, false, true, false]);
-        // With no budget at all every bend goes.
-        let mut long = [false; 5];
-        over_budget(&extra_m, &leg_route, &[0.0, 0.0], &mut long);
-        assert_eq!(long, [true, false, true, true, true]);
-    }
-
-    /// Each route's slack is the largest growth (to 1 %) at which Stage One's schedule of it
-    /// still fits its battery and windows: it fits at the slack and not 2 % above it.
-    #[test]
-    fn a_route_fits_at_its_slack_and_not_beyond() {
-        let s = crate::generator::generate(&crate::generator::GenSpec {
-            area_m: 5000.0,
-            tasks: 30,
-            max_bs: 35,
-            seed: 0,
-        });
-        let routes =
-            crate::plan::stage_one_routes(&s, &crate::plan::PlanOptions::default()).unwrap();
-        let slack = route_slack(&s, &routes);
-        assert_eq!(slack.len(), routes.len());
-        let inst = crate::plan::stage_one_instance(&s, crate::plan::DEFAULT_ENERGY_RESERVE);
-        let fits = |r: &[usize], grow: f64| {
-            let mut i = inst.clone();
-            i.speed /= 1.0 + grow;
-            i.energy.as_mut().unwrap().eta_j_per_m_kg *= 1.0 + grow;
-            hdnf_vrp::route_schedule(&i, r).feasible
+    fn a_route_keeps_the_bends_its_schedule_can_take_shortest_first() {
+        // One UAV, 10 m/s, two tasks 1 km apart whose windows close at 200 s and 400 s; no
+        // energy limit. Legs: depot → A, A → B, B → depot.
+        let c = |id, x: f64, due_s| hdnf_vrp::Customer {
+            id,
+            pos: [x, 0.0],
+            demand: 1.0,
+            ready_s: 0.0,
+            due_s,
+            service_s: 0.0,
         };
-        let mut inside = 0;
-        for (r, &d) in routes.iter().zip(&slack) {
-            assert!((0.0..=1.0).contains(&d), "{d}");
-            if r.is_empty() || d == 1.0 {
-                continue;
-            }
-            assert!(fits(r, d), "{r:?} at {d}");
-            assert!(!fits(r, d + 0.02), "{r:?} at {d} + 0.02");
-            inside += 1;
-        }
-        assert!(inside >= 3, "{slack:?}");
+        let inst = hdnf_vrp::Instance {
+            depot_pos: [0.0, 0.0],
+            depot_due_s: None,
+            customers: vec![c(1, 1000.0, 200.0), c(2, 2000.0, 400.0)],
+            vehicles: 1,
+            capacity: 10.0,
+            speed: 10.0,
+            energy: None,
+            objective: hdnf_vrp::Objective::Distance,
+        };
+        let routes = vec![vec![0, 1]];
+        let legs_of: Vec<std::ops::Range<usize>> = std::iter::once(0..3).collect();
+        // A is reached at 100 s and B at 200 s: room for 1 000 m of bends before A, 2 000 m
+        // before B in all, and any after B.
+        let check = |extra: &[f64], budget: f64| {
+            let mut long = vec![false; 3];
+            over_budget(&inst, &routes, &legs_of, extra, budget, &mut long);
+            long
+        };
+        assert_eq!(check(&[900.0, 900.0, 5000.0], 1.0), [false, false, false]);
+        // 1 200 m before A is too late for A; the rest fits.
+        assert_eq!(check(&[1200.0, 900.0, 5000.0], 1.0), [true, false, false]);
+        // 900 + 1 500 before B: the shorter bend is kept, the longer one goes.
+        assert_eq!(check(&[900.0, 1500.0, 0.0], 1.0), [false, true, false]);
+        // At a budget of 2 each bend counts half, and both fit.
+        assert_eq!(check(&[900.0, 1500.0, 0.0], 2.0), [false, false, false]);
     }
 }

@@ -28,9 +28,9 @@
 //! more than `detour` longer than its straight line, round by round; then when the A* flies it
 //! with an outage, a longer bend, or less than [`MinCover::path_margin_db`] somewhere; and with
 //! [`MinCover::route_budget`], route by route, when the bends would take more of its battery
-//! and windows than the budget allows. Not the default: the built-in (`detour = 0.5`, budget 2)
-//! deploys 5–10 % fewer stations on the paper's five configurations, with the same success and
-//! no outage in 100 plans, but takes 1.0–2.0 times as long (docs/RESULTS.md, "Legs as needed").
+//! and windows than the budget allows. Not the default: the built-in (`detour = 0.5`, budget 4)
+//! deploys 5–11 % fewer stations on the paper's five configurations, with the same success and
+//! no outage in 100 plans, but takes 1.2–2.0 times as long (docs/RESULTS.md, "Legs as needed").
 //!
 //! When `max_bs` runs out before every task's column is covered, the cover starts again with the
 //! columns first (a task whose column has no C2 fails; the A* can fly around an uncovered leg),
@@ -69,9 +69,10 @@ pub struct MinCover {
     /// Margin over `Γ_ctrl` that the A*'s path of a leg left out of the demand must keep all
     /// along, dB (checked every [`crate::route::EDGE_CHECK_STEP_M`]).
     pub path_margin_db: f64,
-    /// With `detour`: the share of each route's slack (how much longer its legs may all be
-    /// flown within its battery and windows) that its bends may add in all; beyond it, the legs
-    /// that add most become demand. `None`: no such limit.
+    /// With `detour`: a route keeps its bends, from the shortest up, while Stage One's schedule
+    /// of it, with each kept bend at `1 / route_budget` of its length, stays within the battery
+    /// (less the default reserve) and every window; the other bent legs become demand. `None`:
+    /// no such limit.
     pub route_budget: Option<f64>,
 }
 
@@ -403,21 +404,21 @@ pub(super) fn remove_redundant(p: &CoverProblem, set: &mut Vec<usize>, count: &m
 pub const DEFAULT_DETOUR: f64 = 0.5;
 
 /// The route budget of the built-in `mincover_detour` ([`MinCover::route_budget`]): a route's
-/// bends may add up to twice its slack. Chosen on the paper's five configurations, seeds 0–9,
+/// schedule counts each bend at a quarter of its length. Chosen on the paper's five configurations, seeds 0–9,
 /// and checked on seeds 10–19 (docs/RESULTS.md, "Legs as needed").
-pub const DEFAULT_ROUTE_BUDGET: f64 = 2.0;
+pub const DEFAULT_ROUTE_BUDGET: f64 = 4.0;
 
 impl MinCover {
     /// The built-in `mincover_detour`: the legs of Stage One's routes become demand only where
     /// they must ([`MinCover::detour`] = [`DEFAULT_DETOUR`]), and where the bends would take
-    /// more of a route's battery and windows than [`DEFAULT_ROUTE_BUDGET`] allows. 5–10 % fewer
+    /// more of a route's battery and windows than [`DEFAULT_ROUTE_BUDGET`] allows. 5–11 % fewer
     /// stations than `mincover` on the paper's five configurations (seeds 0–19), with the same
-    /// success and no outage in 100 plans, in 1.0–2.0 times the time.
+    /// success and no outage in 100 plans, in 1.2–2.0 times the time.
     ///
     /// ```
     /// use hdnf_core::deploy::{Deployer, MinCover, builtin};
     /// let d = MinCover::legs_as_needed();
-    /// assert_eq!((d.detour, d.route_budget), (Some(0.5), Some(2.0)));
+    /// assert_eq!((d.detour, d.route_budget), (Some(0.5), Some(4.0)));
     /// assert_eq!(d.name(), "mincover_detour");
     /// assert_eq!(builtin("mincover_detour").unwrap().name(), "mincover_detour");
     /// ```

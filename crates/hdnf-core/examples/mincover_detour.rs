@@ -16,7 +16,8 @@
 //! `DEFAULT_ROUTE_BUDGET`; `none` for none). `MC_SIDE`, `MC_ALT`, `MC_SWAP`, `MC_ROUNDS` and
 //! `MC_MARGIN` set the cover's other settings (`MinCover`'s `side`, `altitudes`, `swap_rounds`,
 //! `cover_rounds`, `margin_db`) for both variants; `MC_MIN_AREA` skips the configurations below
-//! that side; `MC_VERBOSE=1` prints each plan's stations, tasks done and the UAVs that failed a
+//! that side; `MC_VARIANT` ("every leg" or "legs as needed") runs one variant alone (for
+//! callgrind); `MC_VERBOSE=1` prints each plan's stations, tasks done and the UAVs that failed a
 //! task (on stderr).
 
 use std::time::Instant;
@@ -49,6 +50,7 @@ fn main() {
         ..d0
     };
     let min_area_m = env("MC_MIN_AREA").unwrap_or(0.0);
+    let only = std::env::var("MC_VARIANT").ok();
     let variants = [
         (
             "every leg",
@@ -78,6 +80,9 @@ fn main() {
             continue;
         }
         for (name, mc) in &variants {
+            if only.as_deref().is_some_and(|o| o != *name) {
+                continue;
+            }
             let (mut bs, mut ok, mut out) = (0.0, 0.0, 0.0);
             let (mut bad, mut ms) = (Vec::new(), Vec::new());
             for seed in first..=last {

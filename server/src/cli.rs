@@ -580,10 +580,14 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 } else {
                     ""
                 };
-                println!("{name}\t{kind}{marker}");
+                let summary = registry::deployer(&name).map(|d| d.summary().to_string());
+                println!("{name}\t{kind}{marker}\t{}", summary.unwrap_or_default());
             }
             for name in registry::untrained_names() {
-                println!("{name}\tuntrained policy (the initial weights of its training run)");
+                println!(
+                    "{name}\tuntrained policy (the initial weights of its training run)\t{}",
+                    hdnf_policy::summary(&name)
+                );
             }
             Ok(())
         }

@@ -335,6 +335,7 @@ fn learned_deployers_are_listed_and_plan() {
     assert_eq!(code, 0, "{err}");
     for name in [
         "mincover\tbuiltin (default)",
+        "mincover_detour\tbuiltin",
         "greedy3d\tbuiltin",
         "grid\tbuiltin",
         "depot_lattice\tbuiltin",
@@ -344,9 +345,13 @@ fn learned_deployers_are_listed_and_plan() {
         "maddpg\tpolicy",
         "matd3_2d\tpolicy",
     ] {
+        // Name, kind, then the planner's line, never empty.
         assert!(
-            out.lines().any(|l| l == name),
-            "`hdnf deployers` lists {name:?}: {out}"
+            out.lines().any(|l| l
+                .strip_prefix(name)
+                .and_then(|rest| rest.strip_prefix('\t'))
+                .is_some_and(|summary| summary.len() > 20)),
+            "`hdnf deployers` lists {name:?} with its summary: {out}"
         );
     }
     // The shipped policy plans the embedded example at 5000 m with 35 stations.

@@ -9,6 +9,8 @@ export interface Deployer {
   kind: string;
   default: boolean;
   uses_all_stations: boolean;
+  /** One line for a planner (absent from an older server). */
+  summary?: string;
 }
 
 export interface JobLinks {

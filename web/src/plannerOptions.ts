@@ -69,7 +69,7 @@ export class PlannerOptions {
   private describe(): void {
     const d = this.list.find((x) => x.name === this.deployer);
     $('deployer-note').textContent = d
-      ? `${d.kind}${d.default ? ', default' : ''}${d.uses_all_stations ? '; places all max UAV-BSs' : '; places up to max UAV-BSs'}`
+      ? `${d.summary ? `${d.summary}. ` : ''}(${d.kind}${d.default ? ', default' : ''}${d.uses_all_stations ? '; places all max UAV-BSs' : '; places up to max UAV-BSs'})`
       : '';
   }
 }

@@ -618,6 +618,7 @@ pub(crate) async fn deployers() -> axum::Json<Vec<DeployerInfo>> {
             name: n,
             kind: kind.into(),
             uses_all_stations: d.uses_all_stations(),
+            summary: d.summary().to_string(),
         })
         .collect();
     axum::Json(list)

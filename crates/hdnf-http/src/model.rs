@@ -192,6 +192,8 @@ pub struct DeployerInfo {
     pub default: bool,
     /// Whether it deploys every station (then pruning is skipped).
     pub uses_all_stations: bool,
+    /// One line for a planner: what it optimises and what it costs.
+    pub summary: String,
 }
 
 /// Liveness and readiness.

@@ -218,6 +218,10 @@ async fn health_model_and_docs_routes() {
             .iter()
             .any(|x| x["name"] == "grid" && x["uses_all_stations"] == true)
     );
+    // Every deployer says in a line what it does.
+    for x in d.as_array().unwrap() {
+        assert!(x["summary"].as_str().is_some_and(|s| s.len() > 20), "{x}");
+    }
     for name in [
         "hdnf",
         "hdnf_no_per",

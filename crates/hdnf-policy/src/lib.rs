@@ -348,12 +348,41 @@ impl Deployer for LearnedDeployer {
         &self.policy.name
     }
 
+    fn summary(&self) -> &str {
+        summary(&self.policy.name)
+    }
+
     fn deploy(
         &self,
         ctx: &DeployContext<'_>,
         snapshot: &mut SnapshotFn<'_>,
     ) -> Result<Vec<[f64; 3]>, DeployError> {
         run_episode(&self.policy, ctx, snapshot)
+    }
+}
+
+/// The planner's line of a learned deployer ([`Deployer::summary`]), by its name (`NAME@init`
+/// for an untrained twin); empty for a policy the repository does not ship.
+pub fn summary(name: &str) -> &'static str {
+    if name.ends_with(UNTRAINED_SUFFIX) {
+        return "the untrained twin of a learned deployer (its initial weights), to compare with";
+    }
+    match name {
+        "hdnf" => {
+            "learned: the paper's 3D-CASB-MATD3 (twin critics, prioritised replay, a shared \
+             backbone); research: held out it completes fewer tasks than the built-ins \
+             (docs/LEARNED.md)"
+        }
+        "hdnf_no_per" => "learned: hdnf without prioritised replay (an ablation); research",
+        "hdnf_no_backbone" => "learned: hdnf with one encoder per agent (an ablation); research",
+        "maddpg" => {
+            "learned: MADDPG (one critic, no target smoothing, no delayed actor; a baseline); \
+             research"
+        }
+        "matd3_2d" => {
+            "learned: MATD3 at one altitude with ground-only demand (the 2D baseline); research"
+        }
+        _ => "",
     }
 }
 

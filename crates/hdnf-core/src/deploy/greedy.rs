@@ -141,6 +141,11 @@ impl Deployer for Greedy3d {
         "greedy3d"
     }
 
+    fn summary(&self) -> &str {
+        "a relay tree grown from the depot by weighted coverage of the demand, in 3D; it places \
+         nearly every station (the default before mincover)"
+    }
+
     fn deploy(
         &self,
         ctx: &DeployContext<'_>,

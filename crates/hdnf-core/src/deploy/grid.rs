@@ -13,6 +13,11 @@ impl Deployer for Grid {
         "grid"
     }
 
+    fn summary(&self) -> &str {
+        "a uniform grid over the area with every station (the paper's baseline; with end-to-end \
+         C2 its stations are too far apart to relay to the depot)"
+    }
+
     fn uses_all_stations(&self) -> bool {
         true
     }
@@ -47,6 +52,10 @@ pub const DEPOT_LATTICE_PITCH_M: f64 = 500.0;
 impl Deployer for DepotLattice {
     fn name(&self) -> &str {
         "depot_lattice"
+    }
+
+    fn summary(&self) -> &str {
+        "every station on a 500 m lattice over the depot: where the learned deployers start"
     }
 
     fn deploy(

@@ -459,6 +459,17 @@ impl Deployer for MinCover {
         }
     }
 
+    fn summary(&self) -> &str {
+        if self.detour.is_some() {
+            "fewer stations than mincover (5-11 %): a leg is covered only where its route cannot \
+             bend round a gap within its battery and windows, and a bent leg keeps only 0.25 dB \
+             over the C2 threshold"
+        } else {
+            "few stations that give every task column and every leg of the routes C2 relayed to \
+             the depot, 1 dB over the threshold"
+        }
+    }
+
     fn deploy(
         &self,
         ctx: &DeployContext<'_>,

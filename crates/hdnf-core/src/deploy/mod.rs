@@ -78,6 +78,11 @@ pub type Prepared = Option<Box<dyn std::any::Any + Send>>;
 pub trait Deployer: Send + Sync {
     /// The name by which it is selected.
     fn name(&self) -> &str;
+    /// One line for a planner who picks a deployer: what it optimises and what it costs (the
+    /// CLI's `hdnf deployers`, the API's `/api/v1/deployers`, the page's deployer note).
+    fn summary(&self) -> &str {
+        ""
+    }
     /// True when the deployer's contract is to deploy every station (then pruning is skipped).
     fn uses_all_stations(&self) -> bool {
         false
@@ -137,6 +142,8 @@ mod tests {
                 builtin(n).map(|d| d.name().to_string()).as_deref(),
                 Some(*n)
             );
+            let d = builtin(n).unwrap();
+            assert!(d.summary().len() > 20, "{n}: {:?}", d.summary());
         }
         assert!(builtin("nope").is_none());
     }

@@ -118,6 +118,11 @@ pub struct TrainKnobs {
     /// depot off it (hdnf_core::env::EnvConfig::tether; off by default).
     #[arg(long)]
     pub tether: bool,
+    /// End each observation with the agent's backhaul state: joined to the depot, hops, the
+    /// offset to the depot and to the nearest joined node in fixed units, and the area's side
+    /// (hdnf_core::env::EnvConfig::backhaul_obs; off by default: the paper's observation).
+    #[arg(long)]
+    pub backhaul_obs: bool,
     /// T_step: decision steps per episode (1 to 1000; default 25).
     #[arg(long)]
     pub t_steps: Option<usize>,
@@ -162,6 +167,7 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
         select,
         validation_scenarios,
         tether,
+        backhaul_obs,
         t_steps,
         station_cost,
     } = *knobs;
@@ -285,6 +291,7 @@ pub fn train(args: &TrainArgs) -> Result<(), CliError> {
         cfg.env.delta_safe_m = d;
     }
     cfg.env.tether = tether;
+    cfg.env.backhaul_obs = backhaul_obs;
     if let Some(c) = station_cost {
         if !(c.is_finite() && (0.0..=1000.0).contains(&c)) {
             return Err(CliError::Input(format!(

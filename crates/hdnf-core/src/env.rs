@@ -19,6 +19,8 @@ use crate::channel::{Channel, lin_to_db};
 use crate::coverage;
 use crate::scenario::Scenario;
 
+mod observation;
+
 /// What the paper leaves open, and the Table I weights of the reward.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EnvConfig {
@@ -84,6 +86,38 @@ pub struct EnvConfig {
     pub tether: bool,
     /// [`RewardKind::Plan`]'s cost of opening all `max_bs` stations (default [`PLAN_W_BS`]).
     pub plan_station_cost: f64,
+    /// Each observation ends with the agent's backhaul state, [`BACKHAUL_OBS_LEN`] numbers
+    /// (not in the paper): whether its station is open and joined to the depot, its hops to the
+    /// depot over [`BACKHAUL_HOPS_SCALE`] (1 when not joined), the offset to the depot in
+    /// [`OBS_SCALE_M`] (2), the distance to the nearest joined node (the depot or an open
+    /// station joined to it) in [`OBS_SCALE_M`], and the area's side in [`OBS_SCALE_M`]. The
+    /// paper's offsets are divided by the area, so they read the same link length differently
+    /// at every size; these are in fixed units. Off: the paper's layout.
+    pub backhaul_obs: bool,
+}
+
+/// [`EnvConfig::backhaul_obs`]: the numbers it adds to each observation.
+pub const BACKHAUL_OBS_LEN: usize = 6;
+/// [`EnvConfig::backhaul_obs`]'s hop count is divided by this, and capped at 1.
+pub const BACKHAUL_HOPS_SCALE: f64 = 16.0;
+/// [`EnvConfig::backhaul_obs`]'s unit of length, m (the largest area of the paper's
+/// configurations).
+pub const OBS_SCALE_M: f64 = 5000.0;
+
+impl EnvConfig {
+    /// The length of one observation ([`Env::observations`]): `3 + 4 + 3k + 1 + 3`, 23 for
+    /// `k = 4`, and [`BACKHAUL_OBS_LEN`] more with [`EnvConfig::backhaul_obs`].
+    pub fn observation_len(&self) -> usize {
+        3 + 4
+            + 3 * self.k_neighbours
+            + 1
+            + 3
+            + if self.backhaul_obs {
+                BACKHAUL_OBS_LEN
+            } else {
+                0
+            }
+    }
 }
 
 /// [`EnvConfig::tether`]: how many times a cut-off station's move is halved before it is
@@ -167,6 +201,7 @@ impl Default for EnvConfig {
             reward: RewardKind::Paper,
             tether: false,
             plan_station_cost: PLAN_W_BS,
+            backhaul_obs: false,
         }
     }
 }
@@ -213,6 +248,8 @@ pub struct Env {
     legs: Vec<[f64; 3]>,
     /// [`RewardKind::Plan`]'s shares `[tasks, legs]` of the current state.
     plan_cover: [f64; 2],
+    /// Per agent, [`EnvConfig::backhaul_obs`]'s numbers (empty when it is off).
+    backhaul_obs: Vec<[f64; BACKHAUL_OBS_LEN]>,
 }
 
 impl Env {
@@ -233,7 +270,7 @@ impl Env {
     /// let s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec { area_m: 3000.0, tasks: 10, max_bs: 8, seed: 0 });
     /// let ch = hdnf_core::channel::Channel::new(&s);
     /// let routes = hdnf_core::plan::stage_one_routes(&s, &Default::default()).unwrap();
-    /// let ctx = hdnf_core::deploy::DeployContext { scenario: &s, channel: &ch, routes: &routes };
+    /// let ctx = hdnf_core::deploy::DeployContext { scenario: &s, channel: &ch, routes: &routes, energy_reserve: hdnf_core::plan::DEFAULT_ENERGY_RESERVE };
     /// let env = Env::start(&ctx, EnvConfig { start: Start::Greedy3d, ..EnvConfig::default() }).unwrap();
     /// assert_eq!(env.q.len(), 8);
     /// assert!(!env.deployment().is_empty());
@@ -292,6 +329,7 @@ impl Env {
             grid: Vec::new(),
             legs: Vec::new(),
             plan_cover: [0.0; 2],
+            backhaul_obs: Vec::new(),
         };
         env.refresh();
         env
@@ -365,6 +403,9 @@ impl Env {
             self.plan_cover = self.plan_cover_of(&src, &ev.sinr_db);
         }
         self.grid = outage_grid(&self.s, &self.smp, &ev.sinr_db, self.cfg.grid_side);
+        if self.cfg.backhaul_obs {
+            self.backhaul_obs = self.backhaul_state();
+        }
         if self.cfg.planar {
             let g = self.cfg.grid_side.clamp(1, self.s.sampling.grid_k.max(1));
             self.grid[g * g..].iter_mut().for_each(|v| *v = 0.0);
@@ -398,128 +439,6 @@ impl Env {
             coverage::share_at_least(coverage::sinr_db_at(&self.ch, &nodes, &self.legs), g)
         };
         [tasks, legs]
-    }
-
-    /// Every agent's observation, in a fixed layout: `q_i` (3, normalised), `h_metric` (4),
-    /// `n_topo` (3k: the k nearest neighbours' offsets normalised by the area and the altitude
-    /// range, zero-padded), `l_i` (1: 1 above the middle altitude), `v_guide` (3: the unit
-    /// vector towards the [`Guide`] target, z towards the middle altitude; zero at the target).
-    pub fn observations(&self) -> Vec<Observation> {
-        let [w, hgt] = self.s.area_m;
-        let [lo, hi] = self.s.ecsn.alt_m;
-        let span = (hi - lo).max(1.0);
-        let mid = 0.5 * (lo + hi);
-        let targets = self.guide_targets();
-        (0..self.q.len())
-            .map(|i| {
-                let target = targets[i];
-                let qi = self.q[i];
-                let mut o = vec![qi[0] / w, qi[1] / hgt, (qi[2] - lo) / span];
-                o.extend_from_slice(&self.h_metric());
-                let mut others: Vec<(f64, usize)> = (0..self.q.len())
-                    .filter(|&j| j != i)
-                    .map(|j| (dist2(qi, self.q[j]), j))
-                    .collect();
-                others.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-                for slot in 0..self.cfg.k_neighbours {
-                    match others.get(slot) {
-                        Some(&(_, j)) => {
-                            let qj = self.q[j];
-                            o.extend_from_slice(&[
-                                (qj[0] - qi[0]) / w,
-                                (qj[1] - qi[1]) / hgt,
-                                (qj[2] - qi[2]) / span,
-                            ]);
-                        }
-                        None => o.extend_from_slice(&[0.0; 3]),
-                    }
-                }
-                o.push(if qi[2] > mid { 1.0 } else { 0.0 });
-                let g = [
-                    (target[0] - qi[0]) / w,
-                    (target[1] - qi[1]) / hgt,
-                    (mid - qi[2]) / span,
-                ];
-                let norm = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
-                if norm > 1e-12 {
-                    o.extend_from_slice(&[g[0] / norm, g[1] / norm, g[2] / norm]);
-                } else {
-                    o.extend_from_slice(&[0.0; 3]);
-                }
-                o
-            })
-            .collect()
-    }
-
-    /// Length of one observation.
-    pub fn observation_len(&self) -> usize {
-        3 + 4 + 3 * self.cfg.k_neighbours + 1 + 3
-    }
-
-    /// Each agent's horizontal `v_guide` target ([`Guide`]). With [`Guide::Voronoi`], an
-    /// agent whose cells have no outage gets its own position; with [`Guide::Centroid`] and no
-    /// outage anywhere, every agent gets the area's centre.
-    fn guide_targets(&self) -> Vec<[f64; 2]> {
-        let g = self.cfg.grid_side.max(1);
-        let [w, h] = self.s.area_m;
-        let cell = |r: usize, col: usize| {
-            (
-                (col as f64 + 0.5) * w / g as f64,
-                (r as f64 + 0.5) * h / g as f64,
-            )
-        };
-        let n = self.q.len();
-        if self.cfg.guide == Guide::Centroid {
-            let (mut sx, mut sy, mut sw) = (0.0, 0.0, 0.0);
-            for c in 0..3 {
-                for r in 0..g {
-                    for col in 0..g {
-                        let v = self.grid[(c * g + r) * g + col];
-                        sx += v * (col as f64 + 0.5) * w / g as f64;
-                        sy += v * (r as f64 + 0.5) * h / g as f64;
-                        sw += v;
-                    }
-                }
-            }
-            let t = if sw > 0.0 {
-                [sx / sw, sy / sw]
-            } else {
-                [0.5 * w, 0.5 * h]
-            };
-            return vec![t; n];
-        }
-        // Per agent: Σ v·x, Σ v·y and Σ v over its cells (the nearest agent's; ties to the
-        // lowest index), v summed over the three channels.
-        let mut acc = vec![[0.0f64; 3]; n];
-        for r in 0..g {
-            for col in 0..g {
-                let v: f64 = (0..3).map(|c| self.grid[(c * g + r) * g + col]).sum();
-                if v <= 0.0 || n == 0 {
-                    continue;
-                }
-                let (x, y) = cell(r, col);
-                let d2 = |q: &[f64; 3]| (q[0] - x).powi(2) + (q[1] - y).powi(2);
-                let mut owner = 0;
-                for j in 1..n {
-                    if d2(&self.q[j]) < d2(&self.q[owner]) {
-                        owner = j;
-                    }
-                }
-                acc[owner][0] += v * x;
-                acc[owner][1] += v * y;
-                acc[owner][2] += v;
-            }
-        }
-        acc.iter()
-            .zip(&self.q)
-            .map(|(a, q)| {
-                if a[2] > 0.0 {
-                    [a[0] / a[2], a[1] / a[2]]
-                } else {
-                    [q[0], q[1]]
-                }
-            })
-            .collect()
     }
 
     /// Applies `[v_cmd (3), gate]` per agent: eq. 30, `q ← Clip(q + v_max·v_cmd·Δt)`, with

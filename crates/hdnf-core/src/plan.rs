@@ -512,6 +512,7 @@ pub fn plan_until(
         scenario: s,
         channel: &ch,
         routes: &one.routes,
+        energy_reserve: reserve,
     };
     let mut step = 0;
     let mut cancelled = false;

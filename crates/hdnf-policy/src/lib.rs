@@ -9,7 +9,8 @@
 //!
 //! Any framework can produce a policy that loads here, if the model has:
 //! - input `obs`: float32 `[N, D]`, one row per agent (a symbolic `N`), in the layout of
-//!   `hdnf_core::env::Env::observations` (`D = 3 + 4 + 3k + 1 + 3`, 23 for `k = 4`);
+//!   `hdnf_core::env::Env::observations` (`D = 3 + 4 + 3k + 1 + 3`, 23 for `k = 4`;
+//!   `hdnf_core::env::EnvConfig::observation_len`);
 //! - input `grid`: float32 `[1, 3, G, G]`, `hdnf_core::env::Env::grid` (terminal, corridor,
 //!   vertical outage density, average-pooled to `G × G`);
 //! - output `action` (the first output): float32 `[N, 4]`, `v_cmd ∈ [−1, 1]³` then the gate in
@@ -26,7 +27,9 @@
 //!   pitch in m: on a lattice of that pitch over the depot); `hdnf.start`, `lattice` (the
 //!   default: that lattice) or `greedy3d` (the episode starts from `greedy3d`'s deployment,
 //!   `hdnf_core::env::Start`); `hdnf.tether` (default false; true: a step may not cut a
-//!   station joined to the depot off it, `hdnf_core::env::EnvConfig::tether`).
+//!   station joined to the depot off it, `hdnf_core::env::EnvConfig::tether`);
+//!   `hdnf.backhaul_obs` (default false; true: each row of `obs` ends with the agent's backhaul
+//!   state, `hdnf_core::env::BACKHAUL_OBS_LEN` more numbers, `EnvConfig::backhaul_obs`).
 //!
 //! A policy file's untrained twin, the actor with its initial weights, is `NAME.init.onnx`
 //! beside it; the shipped ones are the deployers `NAME@init` (see [`registry`]).
@@ -157,6 +160,7 @@ impl Policy {
             planar: matches!(get("planar"), Some("true") | Some("1")),
             end_to_end: matches!(get("end_to_end"), Some("true") | Some("1")),
             tether: matches!(get("tether"), Some("true") | Some("1")),
+            backhaul_obs: matches!(get("backhaul_obs"), Some("true") | Some("1")),
             start_pitch_m: match get("start_pitch_m") {
                 None | Some("") => None,
                 Some(_) => Some(num("start_pitch_m", 0.0)?).filter(|p| *p > 0.0),
@@ -184,7 +188,7 @@ impl Policy {
             None => None,
             Some(_) => Some(num("slots", 0.0)? as usize),
         };
-        let obs_dim = 3 + 4 + 3 * env.k_neighbours + 1 + 3;
+        let obs_dim = env.observation_len();
         let g = env.grid_side;
         let n = model.sym("N");
         let typed = model
@@ -326,6 +330,7 @@ pub fn run_episode(
         scenario: &s,
         channel: ctx.channel,
         routes: ctx.routes,
+        energy_reserve: ctx.energy_reserve,
     };
     let mut env = Env::start(&ctx, policy.meta.env.clone())?;
     for _ in 0..policy.meta.env.t_steps {

@@ -26,6 +26,7 @@ fn every_shipped_policy_deploys_within_max_bs_and_deterministically() {
                 scenario: &s,
                 channel: &ch,
                 routes: &[],
+                energy_reserve: hdnf_core::plan::DEFAULT_ENERGY_RESERVE,
             };
             let mut steps = 0;
             let a = d.deploy(&ctx, &mut |_| {
@@ -72,6 +73,7 @@ fn a_deployment_can_be_cancelled() {
         scenario: &s,
         channel: &ch,
         routes: &[],
+        energy_reserve: hdnf_core::plan::DEFAULT_ENERGY_RESERVE,
     };
     let mut n = 0;
     let r = LearnedDeployer::new(Arc::clone(&p)).deploy(&ctx, &mut |_| {
@@ -109,6 +111,7 @@ fn every_shipped_policy_has_an_untrained_twin_by_name() {
         scenario: &s,
         channel: &ch,
         routes: &[],
+        energy_reserve: hdnf_core::plan::DEFAULT_ENERGY_RESERVE,
     };
     for (name, _) in hdnf_policy::SHIPPED {
         let twin = format!("{name}@init");

@@ -298,7 +298,7 @@ impl MinCover {
             .iter()
             .map(|l| (l.to[0] - l.from[0]).hypot(l.to[1] - l.from[1]))
             .collect();
-        let inst = crate::plan::stage_one_instance(s, crate::plan::DEFAULT_ENERGY_RESERVE);
+        let inst = crate::plan::stage_one_instance(s, ctx.energy_reserve);
         let budget = |extra: &[f64], long: &mut [bool]| {
             if let Some(b) = self.route_budget {
                 over_budget(&inst, ctx.routes, &legs_of, extra, b, long);

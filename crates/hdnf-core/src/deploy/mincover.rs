@@ -71,8 +71,8 @@ pub struct MinCover {
     pub path_margin_db: f64,
     /// With `detour`: a route keeps its bends, from the shortest up, while Stage One's schedule
     /// of it, with each kept bend at `1 / route_budget` of its length, stays within the battery
-    /// (less the default reserve) and every window; the other bent legs become demand. `None`:
-    /// no such limit.
+    /// (less the reserve Stage One kept, [`DeployContext::energy_reserve`]) and every window;
+    /// the other bent legs become demand. `None`: no such limit.
     pub route_budget: Option<f64>,
 }
 
@@ -604,9 +604,37 @@ mod tests {
             scenario: &s,
             channel: &ch,
             routes: &routes,
+            energy_reserve: crate::plan::DEFAULT_ENERGY_RESERVE,
         };
         let bs = mc.deploy(&ctx, &mut |_| true).unwrap();
         (s, ch, routes, bs)
+    }
+
+    #[test]
+    fn the_route_budget_reads_the_reserve_that_stage_one_kept() {
+        // The same routes, their bends judged against 90 % and against 20 % of the battery
+        // (`DeployContext::energy_reserve`): with less of it a route takes fewer bends, other
+        // legs become demand, and the cover changes. (Not always to more stations: the greedy
+        // cover of a larger demand can need fewer.)
+        let mc = MinCover::legs_as_needed();
+        let s = example_scenario();
+        let ch = Channel::new(&s);
+        let routes = stage_one_routes(&s, &PlanOptions::default()).unwrap();
+        let with = |energy_reserve| {
+            let ctx = DeployContext {
+                scenario: &s,
+                channel: &ch,
+                routes: &routes,
+                energy_reserve,
+            };
+            mc.deploy(&ctx, &mut |_| true).unwrap()
+        };
+        let (roomy, tight) = (with(crate::plan::DEFAULT_ENERGY_RESERVE), with(0.8));
+        assert_ne!(roomy, tight, "the reserve changed nothing");
+        for bs in [&roomy, &tight] {
+            let bh = crate::backhaul::analyse(&s, &ch, bs);
+            assert!(bh.reaches_depot.iter().all(|&r| r));
+        }
     }
 
     #[test]
@@ -646,6 +674,7 @@ mod tests {
             scenario: &s,
             channel: &ch,
             routes: &routes,
+            energy_reserve: crate::plan::DEFAULT_ENERGY_RESERVE,
         };
         let g = Greedy3d::default().deploy(&ctx, &mut |_| true).unwrap();
         assert!(

@@ -48,6 +48,10 @@ pub struct DeployContext<'a> {
     pub channel: &'a Channel,
     /// Stage One's routes: task indices (into `scenario.tasks`) in visit order, one per UAV.
     pub routes: &'a [Vec<usize>],
+    /// The share of the battery Stage One kept in reserve when it built `routes`
+    /// ([`crate::plan::PlanOptions::energy_reserve`]; [`crate::plan::DEFAULT_ENERGY_RESERVE`]
+    /// by default): a deployer that lengthens the legs (`mincover_detour`) keeps it too.
+    pub energy_reserve: f64,
 }
 
 /// Why a deployer failed.

@@ -46,6 +46,63 @@ fn gates_choose_the_deployment() {
 }
 
 #[test]
+fn the_backhaul_observation_reads_each_agents_link_to_the_depot() {
+    // Three open stations: one over the depot, one a link beyond it, one far out; and a closed
+    // one next to the depot.
+    let s = generate(&GenSpec {
+        area_m: 3000.0,
+        tasks: 12,
+        max_bs: 4,
+        seed: 2,
+    });
+    let [dx, dy, _] = s.depot_m;
+    let h = s.ecsn.alt_m[1];
+    let q = vec![
+        [dx + 50.0, dy + 50.0, h],
+        [dx + 350.0, dy + 50.0, h],
+        [2900.0, 2900.0, h],
+        [dx + 60.0, dy + 60.0, h],
+    ];
+    let cfg = EnvConfig {
+        backhaul_obs: true,
+        ..EnvConfig::default()
+    };
+    let e = Env::with_start(&s, cfg.clone(), q.clone(), vec![1.0, 1.0, 1.0, 0.0]);
+    let bh = crate::backhaul::analyse(&s, &Channel::new(&s), &e.deployment());
+    assert_eq!(bh.reaches_depot, [true, true, true, false], "the premise");
+    let obs = e.observations();
+    assert_eq!(
+        cfg.observation_len(),
+        EnvConfig::default().observation_len() + BACKHAUL_OBS_LEN
+    );
+    let tail = |i: usize| obs[i][obs[i].len() - BACKHAUL_OBS_LEN..].to_vec();
+    for i in 0..4 {
+        assert_eq!(obs[i].len(), e.observation_len());
+        let t = tail(i);
+        assert_eq!(t[2], (dx - q[i][0]) / OBS_SCALE_M);
+        assert_eq!(t[3], (dy - q[i][1]) / OBS_SCALE_M);
+        assert_eq!(t[5], 3000.0 / OBS_SCALE_M);
+    }
+    // Joined, and their hops (the second may reach the depot directly or through the first).
+    assert_eq!(tail(0)[..2], [1.0, 1.0 / BACKHAUL_HOPS_SCALE]);
+    assert_eq!(tail(1)[0], 1.0);
+    assert!(tail(1)[1] <= 2.0 / BACKHAUL_HOPS_SCALE);
+    // Cut off, and closed: not joined, hops 1.
+    assert_eq!(tail(2)[..2], [0.0, 1.0]);
+    assert_eq!(tail(3)[..2], [0.0, 1.0]);
+    // The nearest joined node: for the first, the second or the depot; for the closed one,
+    // the first, 10·√2 m away.
+    assert!((tail(3)[4] - 200f64.sqrt() / OBS_SCALE_M).abs() < 1e-12);
+    assert!(tail(2)[4] > 2000.0 / OBS_SCALE_M);
+    // Off, the paper's layout.
+    let plain = Env::with_start(&s, EnvConfig::default(), q, vec![1.0, 1.0, 1.0, 0.0]);
+    assert_eq!(
+        plain.observations()[0],
+        obs[0][..obs[0].len() - BACKHAUL_OBS_LEN]
+    );
+}
+
+#[test]
 fn observations_have_the_documented_layout() {
     let e = env();
     let obs = e.observations();
@@ -189,6 +246,7 @@ fn a_start_over_the_depot_is_one_connected_cluster() {
             scenario: &s,
             channel: &ch,
             routes: &[],
+            energy_reserve: crate::plan::DEFAULT_ENERGY_RESERVE,
         };
         let q = crate::deploy::builtin("depot_lattice")
             .expect("built in")
@@ -286,6 +344,7 @@ fn with_stage_one(f: impl FnOnce(&crate::deploy::DeployContext<'_>)) {
         scenario: &s,
         channel: &ch,
         routes: &routes,
+        energy_reserve: crate::plan::DEFAULT_ENERGY_RESERVE,
     });
 }
 

@@ -344,5 +344,5 @@ impl std::fmt::Display for Select {
 
 /// `D` for an environment configuration.
 pub fn obs_dim(env: &EnvConfig) -> usize {
-    3 + 4 + 3 * env.k_neighbours + 1 + 3
+    env.observation_len()
 }

@@ -187,6 +187,7 @@ pub fn metadata(t: &Trainer, wall_s: f64) -> std::collections::BTreeMap<String, 
         ("plan_station_cost", c.env.plan_station_cost.to_string()),
         ("end_to_end", c.env.end_to_end.to_string()),
         ("tether", c.env.tether.to_string()),
+        ("backhaul_obs", c.env.backhaul_obs.to_string()),
         (
             "start_pitch_m",
             c.env

@@ -102,6 +102,7 @@ impl Trainer {
             scenario: s,
             channel: &ch,
             routes: &routes,
+            energy_reserve: hdnf_core::plan::DEFAULT_ENERGY_RESERVE,
         };
         Env::start(&ctx, self.cfg.env.clone()).map_err(|e| fail(e.to_string()))
     }

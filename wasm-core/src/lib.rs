@@ -199,6 +199,46 @@ pub fn sinr_slice(
     Ok(replan::sinr_slice_db(&s, &ch, &sources, alt_m, n))
 }
 
+/// The re-plan benchmark: replays a recorded session (`hdnf_core::replan::RecordedSession`,
+/// as `crates/hdnf-core/benches/replan_session_5000m.json`) `rounds` times on fresh
+/// [`Replanner`]s of the stations `bs_json` and routes `routes_json`, each step timed by `now`
+/// (a JS function giving ms, `() => performance.now()`) as the page times a re-plan: the step
+/// with its result as JSON, then the heatmap slice. Returns `[{"ms", "legs"}, ...]`, each
+/// step's fastest time and the legs it re-planned (`RecordedSession::replay`). Chromium's
+/// benchmark (`web/src/replanSession.ts`) and node's (`wasm-core/bench/session.mjs`) both run it.
+#[wasm_bindgen]
+pub fn replay_session(
+    scenario_json: &str,
+    bs_json: &str,
+    routes_json: &str,
+    session_json: &str,
+    rounds: usize,
+    now: &js_sys::Function,
+) -> Result<String, JsError> {
+    let s = scenario(scenario_json)?;
+    let bs = stations(bs_json, &s)?;
+    let routes: Vec<Vec<u64>> = parse_json(routes_json).map_err(|e| input_error("routes", e))?;
+    let session: replan::RecordedSession =
+        serde_json::from_str(session_json).map_err(|e| JsError::new(&format!("session: {e}")))?;
+    let mut clock = || {
+        now.call0(&JsValue::NULL)
+            .ok()
+            .and_then(|v| v.as_f64())
+            .unwrap_or(f64::NAN)
+    };
+    let times = session
+        .replay(
+            rounds,
+            &mut || replan::Replanner::new(&s, &bs, &routes),
+            &mut |r| {
+                std::hint::black_box(serde_json::to_string(r).ok());
+            },
+            &mut clock,
+        )
+        .map_err(replan_error)?;
+    to_json(&times)
+}
+
 /// Fixed Stage One routes (task ids per UAV) on stations that the planner drags.
 #[wasm_bindgen]
 pub struct Replanner {

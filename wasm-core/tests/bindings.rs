@@ -4,12 +4,15 @@
 //!   conformance vector. The script runs the CLI first and names the files in a manifest
 //!   (`HDNF_WASM_VECTORS`); the test reads them with node's `fs`.
 //! - Bad input is refused with the offending field named.
-//! - The `Replanner` binding matches the domain's re-planner after moves and drags.
+//! - The `Replanner` binding matches the domain's re-planner after moves and drags, and
+//!   `replay_session` times each step of a recorded session on it.
 //! - The `Playback` puts each UAV where the simulation does at every slot, in outage exactly at
 //!   the simulation's outage slots; `to_wgs84` is the domain's frame.
 #![cfg(target_arch = "wasm32")]
 
-use hdnf_wasm::{Playback, Replanner, evaluate, sinr_slice, to_wgs84, validate_scenario};
+use hdnf_wasm::{
+    Playback, Replanner, evaluate, replay_session, sinr_slice, to_wgs84, validate_scenario,
+};
 use serde_json::Value;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
@@ -182,6 +185,61 @@ fn replanner_binding_matches_the_domain() {
     )
     .unwrap();
     assert_eq!(z, z2);
+}
+
+#[wasm_bindgen_test]
+fn replay_session_times_each_recorded_step_on_the_domains_replanner() {
+    let text = small_scenario();
+    let s = hdnf_core::scenario::Scenario::from_json(&text).unwrap();
+    let bs = vec![[500.0, 500.0, 100.0], [1200.0, 900.0, 120.0]];
+    let routes: Vec<Vec<u64>> = vec![s.tasks.iter().map(|t| t.id).collect()];
+    let session = r#"{"slice_alt_m": 100, "moves": [
+        {"kind": "drag", "move": {"i": 0, "x": 560, "y": 470, "h": 90}},
+        {"kind": "drag", "move": {"i": 0, "x": 620, "y": 440, "h": 90}},
+        {"kind": "end", "move": null},
+        {"kind": "move", "move": {"i": 1, "x": 1300, "y": 950, "h": 110}}]}"#;
+    // A clock that advances 2 ms a reading: every step reads it twice per round.
+    let clock = js_sys::Function::new_no_args("this.t = (this.t || 0) + 2; return this.t;");
+    let out = replay_session(
+        &text,
+        &serde_json::to_string(&bs).unwrap(),
+        &serde_json::to_string(&routes).unwrap(),
+        session,
+        3,
+        &clock,
+    )
+    .unwrap();
+    let steps: Vec<Value> = serde_json::from_str(&out).unwrap();
+    let mut native = hdnf_core::replan::Replanner::new(&s, &bs, &routes).unwrap();
+    let legs = [
+        native
+            .drag_station(0, [560.0, 470.0, 90.0])
+            .unwrap()
+            .stats
+            .legs_replanned,
+        native
+            .drag_station(0, [620.0, 440.0, 90.0])
+            .unwrap()
+            .stats
+            .legs_replanned,
+        native.end_drag().stats.legs_replanned,
+        native
+            .move_station(1, [1300.0, 950.0, 110.0])
+            .unwrap()
+            .stats
+            .legs_replanned,
+    ];
+    assert_eq!(steps.len(), 4);
+    for (step, legs) in steps.iter().zip(legs) {
+        assert_eq!(step["ms"], 2.0, "{out}");
+        assert_eq!(step["legs"], legs, "{out}");
+    }
+    let e = message(
+        replay_session(&text, "[]", "[]", r#"{"moves": []}"#, 1, &clock)
+            .unwrap_err()
+            .into(),
+    );
+    assert!(e.starts_with("session"), "{e}");
 }
 
 #[wasm_bindgen_test]

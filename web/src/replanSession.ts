@@ -3,7 +3,7 @@
 // timings.
 
 import { clamp, type PlanResult, type ReplanResult, type Scenario, type StationMove, type Vec2, type Vec3 } from './model';
-import { Replanner, type ReplanStep } from './wasm';
+import { Replanner, replaySession as replayInWasm, type ReplanStep, type SessionMove } from './wasm';
 
 export type ReplanKind = 'drag' | 'move' | 'end';
 
@@ -172,29 +172,15 @@ export function benchDrag(planned: Scenario, r: PlanResult, i: number, steps: nu
   return out;
 }
 
-/** One step of a recorded session (crates/hdnf-core/benches/replan_session_5000m.json). */
-export interface SessionMove {
-  kind: ReplanKind;
-  move?: StationMove | null;
-}
+export type { SessionMove };
 
 /**
  * Replays a recorded session's moves on fresh re-planners of the plan `r`, `rounds` times, and
  * gives each step's fastest time (the move, then the heatmap slice at `altM`, as the page times
  * a re-plan) and its legs re-planned: the re-plan benchmark, in the page's own module, with
- * nothing drawn in between (wasm-core/bench/session.mjs is the same replay on node).
+ * nothing drawn in between (the module's `replay_session`, which wasm-core/bench/session.mjs
+ * runs on node).
  */
 export function replaySession(planned: Scenario, r: PlanResult, moves: readonly SessionMove[], altM: number, rounds: number): { ms: number; legs: number }[] {
-  const best = moves.map(() => ({ ms: Infinity, legs: 0 }));
-  for (let k = 0; k < Math.max(1, rounds); k++) {
-    const rp = new Replanner(planned, r.deployment.bs, r.uavs.map((u) => u.tasks));
-    rp.sinrSlice(altM, 100);
-    moves.forEach((m, j) => {
-      const op = m.kind === 'end' || !m.move ? ({ kind: 'end' } as const) : { kind: m.kind, move: m.move };
-      const step = rp.step(op, altM, 100);
-      best[j] = { ms: Math.min(best[j].ms, step.ms), legs: step.result.stats.legs_replanned };
-    });
-    rp.free();
-  }
-  return best;
+  return replayInWasm(planned, r.deployment.bs, r.uavs.map((u) => u.tasks), moves, altM, Math.max(1, rounds));
 }

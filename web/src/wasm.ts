@@ -2,7 +2,7 @@
 // src/wasm/). The module takes and returns JSON text; every encoding and decoding of it is here,
 // and no other module imports the package.
 
-import init, { Playback as WasmPlayback, Replanner as WasmReplanner, crop_to_area, evaluate as wasmEvaluate, outlines_m, resolve_degrees, sinr_slice, to_wgs84, validate_scenario } from './wasm/hdnf_wasm.js';
+import init, { Playback as WasmPlayback, Replanner as WasmReplanner, crop_to_area, evaluate as wasmEvaluate, outlines_m, replay_session, resolve_degrees, sinr_slice, to_wgs84, validate_scenario } from './wasm/hdnf_wasm.js';
 import type { Evaluation, FieldProblem, ReplanResult, Scenario, StationMove, Vec2, Vec3 } from './model';
 
 /** Loads and instantiates the module; call once before anything else here. */
@@ -93,6 +93,24 @@ export class Replanner {
   free(): void {
     this.inner.free();
   }
+}
+
+/** One recorded step of a re-plan session (crates/hdnf-core/benches/replan_session_5000m.json). */
+export interface SessionMove {
+  kind: 'drag' | 'move' | 'end';
+  move?: StationMove | null;
+}
+
+/**
+ * The re-plan benchmark: the recorded `moves` replayed `rounds` times on fresh re-planners of the
+ * stations `bs` and routes, each step timed as the page times a re-plan (the step, then the
+ * heatmap slice at `altM`) with `performance.now()`; each step's fastest time and the legs it
+ * re-planned (`hdnf_core::replan::RecordedSession::replay`, which the node and native benchmarks
+ * run too).
+ */
+export function replaySession(s: Scenario, bs: readonly Vec3[], routes: readonly (readonly number[])[], moves: readonly SessionMove[], altM: number, rounds: number): { ms: number; legs: number }[] {
+  const session = JSON.stringify({ slice_alt_m: altM, moves });
+  return JSON.parse(replay_session(JSON.stringify(s), JSON.stringify(bs), JSON.stringify(routes), session, rounds, () => performance.now())) as { ms: number; legs: number }[];
 }
 
 /**

@@ -69,25 +69,29 @@ fn replay_session(rounds: usize) -> Vec<f64> {
         vec![0.0f64; session.moves.len()],
     ];
     let mut legs = vec![0usize; session.moves.len()];
-    for _ in 0..rounds {
+    let t0 = Instant::now();
+    let mut now_ms = || t0.elapsed().as_secs_f64() * 1e3;
+    // The two modes alternate round by round, so that both meet the machine's drift alike.
+    for round in 0..rounds {
         for (mode, worst) in worst.iter_mut().enumerate() {
-            let mut r = Replanner::new(&s, &p.deployment.bs, &routes).expect("replanner");
-            if mode == 1 {
-                r.set_parallel_legs(None);
-            }
-            r.sinr_slice_db(session.slice_alt_m, 100);
-            for (k, step) in session.moves.iter().enumerate() {
-                let t = Instant::now();
-                let out = step.apply(&mut r).expect("a recorded step");
-                legs[k] = out.stats.legs_replanned;
-                std::hint::black_box(r.sinr_slice_db(session.slice_alt_m, 100));
-                let ms = t.elapsed().as_secs_f64() * 1e3;
+            let times = session
+                .replay(
+                    1,
+                    &mut || {
+                        let mut r = Replanner::new(&s, &p.deployment.bs, &routes)?;
+                        if mode == 1 {
+                            r.set_parallel_legs(None);
+                        }
+                        Ok(r)
+                    },
+                    &mut |_| {},
+                    &mut now_ms,
+                )
+                .expect("a recorded step");
+            for (k, t) in times.iter().enumerate() {
+                legs[k] = t.legs;
                 // The fastest of the rounds: the machine's noise only ever adds.
-                worst[k] = if worst[k] == 0.0 {
-                    ms
-                } else {
-                    worst[k].min(ms)
-                };
+                worst[k] = if round == 0 { t.ms } else { worst[k].min(t.ms) };
             }
         }
     }

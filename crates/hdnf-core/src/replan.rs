@@ -49,7 +49,7 @@ use crate::scenario::{Scenario, limits};
 use crate::sim::PlannedUav;
 
 mod session;
-pub use session::{RecordedSession, RecordedStep};
+pub use session::{RecordedSession, RecordedStep, SLICE_CELLS, StepTime};
 
 /// Why a re-planner could not be built or moved.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

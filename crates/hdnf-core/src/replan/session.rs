@@ -2,7 +2,7 @@
 //! `HDNF_REPLAN_SESSION=path node tests/browser/run.mjs` writes them, for the re-plan
 //! benchmarks to replay on the same plan (`benches/replan_session_5000m.json` is committed).
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use super::{ReplanError, Replanned, Replanner};
 
@@ -21,6 +21,72 @@ pub struct RecordedSession {
 
 fn greedy3d() -> String {
     "greedy3d".into()
+}
+
+/// One step of a [`RecordedSession::replay`]: its fastest time over the rounds, and the legs it
+/// re-planned.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StepTime {
+    /// The fastest time of the step, ms.
+    pub ms: f64,
+    /// Legs the step re-planned.
+    pub legs: usize,
+}
+
+/// The side of the heatmap slice the page draws after each re-plan, cells (`SLICE_N` in
+/// web/src/planView.ts).
+pub const SLICE_CELLS: usize = 100;
+
+impl RecordedSession {
+    /// The re-plan benchmark's replay (natively, on node and in Chromium): the moves, `rounds`
+    /// times (at least once), each round on a fresh re-planner from `fresh`, every step timed
+    /// by `now_ms` as the page times a re-plan: the step, `after` with its result (the page's
+    /// module serialises it), then the heatmap slice ([`SLICE_CELLS`] per side at
+    /// `slice_alt_m`). Each step's time is the fastest of the rounds: the machine's noise only
+    /// ever adds.
+    ///
+    /// ```
+    /// use hdnf_core::replan::{RecordedSession, Replanner};
+    /// let s = hdnf_core::generator::generate(&hdnf_core::generator::GenSpec { area_m: 3000.0, tasks: 6, max_bs: 4, seed: 0 });
+    /// let routes: Vec<Vec<u64>> = vec![s.tasks.iter().map(|t| t.id).collect()];
+    /// let bs = [[600.0, 600.0, 100.0]];
+    /// let session: RecordedSession = serde_json::from_str(
+    ///     r#"{"slice_alt_m": 100, "moves": [{"kind": "drag", "move": {"i": 0, "x": 700, "y": 600, "h": 100}}, {"kind": "end", "move": null}]}"#,
+    /// ).unwrap();
+    /// let mut t = 0.0;
+    /// let times = session.replay(2, &mut || Replanner::new(&s, &bs, &routes), &mut |_| {}, &mut || { t += 1.0; t })?;
+    /// assert_eq!(times.len(), 2);
+    /// assert!(times.iter().all(|x| x.ms == 1.0)); // each step read the clock twice
+    /// # Ok::<(), hdnf_core::replan::ReplanError>(())
+    /// ```
+    pub fn replay(
+        &self,
+        rounds: usize,
+        fresh: &mut dyn FnMut() -> Result<Replanner, ReplanError>,
+        after: &mut dyn FnMut(&Replanned),
+        now_ms: &mut dyn FnMut() -> f64,
+    ) -> Result<Vec<StepTime>, ReplanError> {
+        let mut best = vec![
+            StepTime {
+                ms: f64::INFINITY,
+                legs: 0
+            };
+            self.moves.len()
+        ];
+        for _ in 0..rounds.max(1) {
+            let mut r = fresh()?;
+            r.sinr_slice_db(self.slice_alt_m, SLICE_CELLS);
+            for (step, best) in self.moves.iter().zip(best.iter_mut()) {
+                let t0 = now_ms();
+                let out = step.apply(&mut r)?;
+                best.legs = out.stats.legs_replanned;
+                after(out);
+                std::hint::black_box(r.sinr_slice_db(self.slice_alt_m, SLICE_CELLS));
+                best.ms = best.ms.min(now_ms() - t0);
+            }
+        }
+        Ok(best)
+    }
 }
 
 /// One step of a session, as the page made it.

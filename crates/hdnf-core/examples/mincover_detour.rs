@@ -18,7 +18,9 @@
 //! `cover_rounds`, `margin_db`) for both variants; `MC_MIN_AREA` skips the configurations below
 //! that side; `MC_VARIANT` ("every leg" or "legs as needed") runs one variant alone (for
 //! callgrind); `MC_VERBOSE=1` prints each plan's stations, tasks done and the UAVs that failed a
-//! task (on stderr).
+//! task (on stderr); `MC_RESTARTS=R` sets `MinCover::restarts` for both variants (by default
+//! each keeps its built-in's: none for `mincover`, `DEFAULT_RESTARTS` for `mincover_detour`),
+//! and `MC_TIE_SEED=k` the first cover's `MinCover::tie_seed`.
 
 use std::time::Instant;
 
@@ -42,6 +44,7 @@ fn main() {
         swap_rounds: env("MC_SWAP").map_or(d0.swap_rounds, |v| v as usize),
         cover_rounds: env("MC_ROUNDS").map_or(d0.cover_rounds, |v| v as usize),
         margin_db: env("MC_MARGIN").unwrap_or(d0.margin_db),
+        tie_seed: env("MC_TIE_SEED").map(|v| v as u64),
         route_budget: match std::env::var("MC_BUDGET").ok().as_deref() {
             Some("none") => None,
             Some(v) => Some(v.parse().expect("MC_BUDGET: a number or none")),
@@ -51,11 +54,15 @@ fn main() {
     };
     let min_area_m = env("MC_MIN_AREA").unwrap_or(0.0);
     let only = std::env::var("MC_VARIANT").ok();
+    // Each variant keeps its built-in's restarts (`mincover` none, `mincover_detour`
+    // `DEFAULT_RESTARTS`) unless MC_RESTARTS sets both.
+    let restarts = |builtin: usize| env("MC_RESTARTS").map_or(builtin, |v| v as usize);
     let variants = [
         (
             "every leg",
             MinCover {
                 detour: None,
+                restarts: restarts(MinCover::default().restarts),
                 ..base.clone()
             },
         ),
@@ -63,13 +70,14 @@ fn main() {
             "legs as needed",
             MinCover {
                 detour: Some(detour),
+                restarts: restarts(d0.restarts),
                 ..base.clone()
             },
         ),
     ];
     println!(
-        "detour {detour}, route budget {:?}, seeds {first}..={last}",
-        base.route_budget
+        "detour {detour}, route budget {:?}, restarts {} and {}, seeds {first}..={last}",
+        base.route_budget, variants[0].1.restarts, variants[1].1.restarts
     );
     println!(
         "| area (m) | max_bs | variant | stations | success rate | outage slots | plans with an outage | median plan (ms) |"

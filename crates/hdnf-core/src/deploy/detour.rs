@@ -271,11 +271,18 @@ fn over_budget(
     }
 }
 
+/// A cover of the legs as needed: its stations, and how many of its bends Stage One's
+/// schedules could not take at their full length.
+pub(super) type CoverWithRisk = (Vec<[f64; 3]>, usize);
+
 impl MinCover {
     /// The cover that starts from the task columns alone and makes a leg demand only when the
     /// covered airspace would make its UAV detour by more than `detour` of its length
-    /// ([`CoveredGrid::detours`]), round by round, then when the A* flies it badly. `None` when
-    /// a coverable column is left uncovered, or the demand does not settle within the rounds.
+    /// ([`CoveredGrid::detours`]), round by round, then when the A* flies it badly. With the
+    /// stations, the number of bends that Stage One's schedules could not take at their full
+    /// length (the route budget counts them at `1 / route_budget`): what [`MinCover::restarts`]
+    /// compares. `None` when a coverable column is left uncovered, or the demand does not settle
+    /// within the rounds.
     pub(super) fn cover_as_needed(
         &self,
         ctx: &DeployContext<'_>,
@@ -283,7 +290,7 @@ impl MinCover {
         demand: &FlownDemand,
         detour: f64,
         snapshot: &mut SnapshotFn<'_>,
-    ) -> Result<Option<Vec<[f64; 3]>>, DeployError> {
+    ) -> Result<Option<CoverWithRisk>, DeployError> {
         let (s, ch) = (ctx.scenario, ctx.channel);
         let legs = super::demand::route_legs(s, ctx.routes);
         let grid = CoveredGrid::new(s, ch, self.margin_db);
@@ -389,7 +396,12 @@ impl MinCover {
                     .collect();
                 budget(&extra, &mut long);
                 if !long.contains(&true) {
-                    return Ok(Some(pos(&set)));
+                    // The bends a schedule could not take at their full length: the risk that
+                    // the plan loses a task to them.
+                    let mut strict = vec![false; legs.len()];
+                    over_budget(&inst, ctx.routes, &legs_of, &extra, 1.0, &mut strict);
+                    let risk = strict.iter().filter(|&&l| l).count();
+                    return Ok(Some((pos(&set), risk)));
                 }
             }
             for (i, a) in active.iter_mut().enumerate() {

@@ -28,9 +28,11 @@
 //! more than `detour` longer than its straight line, round by round; then when the A* flies it
 //! with an outage, a longer bend, or less than [`MinCover::path_margin_db`] somewhere; and with
 //! [`MinCover::route_budget`], route by route, when the bends would take more of its battery
-//! and windows than the budget allows. Not the default: the built-in (`detour = 0.5`, budget 4)
-//! deploys 5–11 % fewer stations on the paper's five configurations, with the same success and
-//! no outage in 100 plans, but takes 1.2–2.0 times as long (docs/RESULTS.md, "Legs as needed").
+//! and windows than the budget allows. With [`MinCover::restarts`], the best of several such
+//! covers, their greedy ties broken at random. Not the default: the built-in (`detour = 0.5`,
+//! budget 4, 7 restarts) deploys 9–17 % fewer stations on the paper's five configurations, at
+//! most 80 % of `max_bs` at each, with the same success and no outage in 100 plans, but takes 4
+//! to 6.4 times as long (docs/RESULTS.md, "Legs as needed" and "Restarts").
 //!
 //! When `max_bs` runs out before every task's column is covered, the cover starts again with the
 //! columns first (a task whose column has no C2 fails; the A* can fly around an uncovered leg),
@@ -74,6 +76,18 @@ pub struct MinCover {
     /// (less the reserve Stage One kept, [`DeployContext::energy_reserve`]) and every window;
     /// the other bent legs become demand. `None`: no such limit.
     pub route_budget: Option<f64>,
+    /// More covers after the first, each with the greedy's ties between equally good paths
+    /// broken at random ([`MinCover::tie_seed`] `1..=restarts`), run on every core; the fewest
+    /// stations are kept, the first of equals. With `detour`, each is the whole cover of the
+    /// legs as needed, and one counts only if its bends, at their full length, break no more of
+    /// Stage One's schedules than the first cover's do. 0 (the default): the first cover alone.
+    /// At 7, `mincover_detour`'s settings deploy 80 % of `max_bs` or fewer at all five of the
+    /// paper's configurations, with the same success, in 2.6–3 times the time
+    /// (docs/RESULTS.md, "Restarts").
+    pub restarts: usize,
+    /// The greedy's tie-break between paths of equal gain per station and equal length: `None`
+    /// (the default), the lower candidate index; `Some(seed)`, a hash of the seed and the index.
+    pub tie_seed: Option<u64>,
 }
 
 impl Default for MinCover {
@@ -88,6 +102,8 @@ impl Default for MinCover {
             detour_rounds: 8,
             path_margin_db: 0.25,
             route_budget: None,
+            restarts: 0,
+            tie_seed: None,
         }
     }
 }
@@ -173,7 +189,15 @@ pub fn solve_cover(
     if let Some(first) = first {
         // The points that must be covered first, alone.
         let active: Vec<bool> = coverable.iter().zip(first).map(|(c, f)| *c && *f).collect();
-        grow(p, &active, &mut set, &mut count, max_bs, snapshot)?;
+        grow(
+            p,
+            &active,
+            &mut set,
+            &mut count,
+            max_bs,
+            mc.tie_seed,
+            snapshot,
+        )?;
         remove_redundant(p, &mut set, &mut count);
     }
     // Grow, then drop and swap what the growth left redundant, and grow again into the budget
@@ -187,7 +211,15 @@ pub fn solve_cover(
     };
     let mut last = usize::MAX;
     for _ in 0..mc.cover_rounds.max(1) {
-        grow(p, &coverable, &mut set, &mut count, max_bs, snapshot)?;
+        grow(
+            p,
+            &coverable,
+            &mut set,
+            &mut count,
+            max_bs,
+            mc.tie_seed,
+            snapshot,
+        )?;
         remove_redundant(p, &mut set, &mut count);
         for _ in 0..mc.swap_rounds {
             if !swap_two_for_one(p, &mut set, &mut count) {
@@ -215,9 +247,22 @@ fn grow(
     set: &mut Vec<usize>,
     count: &mut [u32],
     max_bs: usize,
+    tie_seed: Option<u64>,
     snapshot: &mut dyn FnMut(&[usize]) -> bool,
 ) -> Option<()> {
     let n = p.cands.len();
+    let key = |k: usize| match tie_seed {
+        None => k as u64,
+        Some(seed) => {
+            // splitmix64 of the seed and the index.
+            let mut z = seed
+                .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+                .wrapping_add(k as u64);
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        }
+    };
     let mut in_set = vec![false; n];
     for &k in set.iter() {
         in_set[k] = true;
@@ -276,7 +321,7 @@ fn grow(
                         // Most gain per station: a/da > b/db, compared without division.
                         Some((bg, bd, bk)) => {
                             let (l, r) = (path_gain[k] * bd as u64, bg * d as u64);
-                            l > r || (l == r && (d < bd || (d == bd && k < bk)))
+                            l > r || (l == r && (d < bd || (d == bd && key(k) < key(bk))))
                         }
                     };
                     if better {
@@ -408,17 +453,24 @@ pub const DEFAULT_DETOUR: f64 = 0.5;
 /// and checked on seeds 10–19 (docs/RESULTS.md, "Legs as needed").
 pub const DEFAULT_ROUTE_BUDGET: f64 = 4.0;
 
+/// The restarts of the built-in `mincover_detour` ([`MinCover::restarts`]): eight covers in
+/// all, the fewest stations kept. Chosen on the paper's five configurations, seeds 0–9, where it
+/// is the fewest that bring every configuration to 80 % of `max_bs` or below, and checked on
+/// seeds 10–19 (docs/RESULTS.md, "Restarts").
+pub const DEFAULT_RESTARTS: usize = 7;
+
 impl MinCover {
     /// The built-in `mincover_detour`: the legs of Stage One's routes become demand only where
     /// they must ([`MinCover::detour`] = [`DEFAULT_DETOUR`]), and where the bends would take
-    /// more of a route's battery and windows than [`DEFAULT_ROUTE_BUDGET`] allows. 5–11 % fewer
-    /// stations than `mincover` on the paper's five configurations (seeds 0–19), with the same
-    /// success and no outage in 100 plans, in 1.2–2.0 times the time.
+    /// more of a route's battery and windows than [`DEFAULT_ROUTE_BUDGET`] allows; the best of
+    /// [`DEFAULT_RESTARTS`] + 1 covers. 9–17 % fewer stations than `mincover` on the paper's five
+    /// configurations (seeds 0–19), at most 80 % of `max_bs` at each on average, with the same
+    /// success and no outage in 100 plans, in 4 to 6.4 times the time (medians of 350–520 ms).
     ///
     /// ```
     /// use hdnf_core::deploy::{Deployer, MinCover, builtin};
     /// let d = MinCover::legs_as_needed();
-    /// assert_eq!((d.detour, d.route_budget), (Some(0.5), Some(4.0)));
+    /// assert_eq!((d.detour, d.route_budget, d.restarts), (Some(0.5), Some(4.0), 7));
     /// assert_eq!(d.name(), "mincover_detour");
     /// assert_eq!(builtin("mincover_detour").unwrap().name(), "mincover_detour");
     /// ```
@@ -426,6 +478,7 @@ impl MinCover {
         MinCover {
             detour: Some(DEFAULT_DETOUR),
             route_budget: Some(DEFAULT_ROUTE_BUDGET),
+            restarts: DEFAULT_RESTARTS,
             ..MinCover::default()
         }
     }
@@ -446,7 +499,22 @@ impl MinCover {
         max_bs: usize,
         snapshot: &mut dyn FnMut(&[usize]) -> bool,
     ) -> Option<Vec<usize>> {
-        solve_cover(self, p, max_bs, &[], None, None, snapshot)
+        let mut best = solve_cover(self, p, max_bs, &[], None, None, snapshot)?;
+        for seed in 1..=self.restarts as u64 {
+            let mc = MinCover {
+                tie_seed: Some(seed),
+                ..self.clone()
+            };
+            let set = solve_cover(&mc, p, max_bs, &[], None, None, snapshot)?;
+            let left = |set: &[usize]| {
+                let (c, n) = (p.coverable(), p.counts(set));
+                (0..c.len()).filter(|&i| c[i] && n[i] == 0).count()
+            };
+            if (left(&set), set.len()) < (left(&best), best.len()) {
+                best = set;
+            }
+        }
+        Some(best)
     }
 }
 
@@ -461,9 +529,9 @@ impl Deployer for MinCover {
 
     fn summary(&self) -> &str {
         if self.detour.is_some() {
-            "fewer stations than mincover (5-11 %): a leg is covered only where its route cannot \
-             bend round a gap within its battery and windows, and a bent leg keeps only 0.25 dB \
-             over the C2 threshold"
+            "fewer stations than mincover (9-17 %, the best of 8 covers; 4-6 times its time): a \
+             leg is covered only where its route cannot bend round a gap within its battery and \
+             windows, and a bent leg keeps only 0.25 dB over the C2 threshold"
         } else {
             "few stations that give every task column and every leg of the routes C2 relayed to \
              the depot, 1 dB over the threshold"
@@ -503,10 +571,39 @@ impl Deployer for MinCover {
             None => CandidateGraph::new(s, ch, candidates(s, self.side, self.altitudes)),
         };
         let demand = flown_demand(s, ctx.routes);
-        if let Some(detour) = self.detour
-            && let Some(bs) = self.cover_as_needed(ctx, graph.clone(), &demand, detour, snapshot)?
-        {
-            return Ok(bs);
+        if let Some(detour) = self.detour {
+            // The deterministic cover, then `restarts` more with the greedy's ties broken at
+            // random (on every core): the fewest stations are kept, the first of equals, of
+            // the covers whose bends, at their full length, break no more of Stage One's
+            // schedules than the deterministic cover's do.
+            let first = self.cover_as_needed(ctx, graph.clone(), &demand, detour, snapshot)?;
+            let seeds: Vec<u64> = (1..=self.restarts as u64).collect();
+            let others = crate::par::map_with(
+                &mut (),
+                |_| (),
+                &seeds,
+                |_, &seed| {
+                    let mc = MinCover {
+                        tie_seed: Some(seed),
+                        ..self.clone()
+                    };
+                    mc.cover_as_needed(ctx, graph.clone(), &demand, detour, &mut |_| true)
+                },
+            );
+            let mut best: Option<super::detour::CoverWithRisk> = None;
+            let mut risk0 = None;
+            for run in std::iter::once(Ok(first)).chain(others) {
+                let Some((bs, risk)) = run? else {
+                    continue;
+                };
+                let r0 = *risk0.get_or_insert(risk);
+                if risk <= r0 && best.as_ref().is_none_or(|b| bs.len() < b.0.len()) {
+                    best = Some((bs, risk));
+                }
+            }
+            if let Some((bs, _)) = best {
+                return Ok(bs);
+            }
         }
         self.cover_every_leg(ctx, graph, &demand, snapshot)
     }
@@ -595,19 +692,68 @@ mod tests {
         );
     }
 
-    /// The example scenario, its channel, Stage One's routes and `mc`'s deployment.
-    fn deployed(mc: &MinCover) -> Deployed {
+    /// The example scenario, its channel and Stage One's routes.
+    fn example() -> (Scenario, Channel, Vec<Vec<usize>>) {
         let s = example_scenario();
         let ch = Channel::new(&s);
         let routes = stage_one_routes(&s, &PlanOptions::default()).unwrap();
-        let ctx = DeployContext {
-            scenario: &s,
-            channel: &ch,
-            routes: &routes,
+        (s, ch, routes)
+    }
+
+    /// What a deployer is given for `routes`, with the default reserve.
+    fn context<'a>(
+        s: &'a Scenario,
+        ch: &'a Channel,
+        routes: &'a [Vec<usize>],
+    ) -> DeployContext<'a> {
+        DeployContext {
+            scenario: s,
+            channel: ch,
+            routes,
             energy_reserve: crate::plan::DEFAULT_ENERGY_RESERVE,
-        };
-        let bs = mc.deploy(&ctx, &mut |_| true).unwrap();
+        }
+    }
+
+    /// The example scenario, its channel, Stage One's routes and `mc`'s deployment.
+    fn deployed(mc: &MinCover) -> Deployed {
+        let (s, ch, routes) = example();
+        let bs = mc
+            .deploy(&context(&s, &ch, &routes), &mut |_| true)
+            .unwrap();
         (s, ch, routes, bs)
+    }
+
+    /// The coverable points of `routes`' flown demand (its columns alone with `columns`) that
+    /// the depot and `bs` leave below `Γ_ctrl` + `mc.margin_db`.
+    fn uncovered(
+        s: &Scenario,
+        ch: &Channel,
+        routes: &[Vec<usize>],
+        mc: &MinCover,
+        bs: &[[f64; 3]],
+        columns: bool,
+    ) -> Vec<usize> {
+        let demand = flown_demand(s, routes);
+        let n = demand.points.len();
+        let p = CoverProblem::new(
+            s,
+            ch,
+            candidates(s, mc.side, mc.altitudes),
+            demand.points.clone(),
+            &vec![mc.margin_db; n],
+        );
+        let need = db_to_lin(s.radio.ctrl_sinr_db + mc.margin_db) * ch.noise_w;
+        let coverable = p.coverable();
+        (0..n)
+            .filter(|&i| coverable[i] && (demand.column[i] || !columns))
+            .filter(|&i| {
+                let best = std::iter::once(s.depot_m)
+                    .chain(bs.iter().copied())
+                    .map(|b| ch.rx_power_w(b, demand.points[i]))
+                    .fold(0.0, f64::max);
+                best < need
+            })
+            .collect()
     }
 
     #[test]
@@ -617,15 +763,11 @@ mod tests {
         // legs become demand, and the cover changes. (Not always to more stations: the greedy
         // cover of a larger demand can need fewer.)
         let mc = MinCover::legs_as_needed();
-        let s = example_scenario();
-        let ch = Channel::new(&s);
-        let routes = stage_one_routes(&s, &PlanOptions::default()).unwrap();
+        let (s, ch, routes) = example();
         let with = |energy_reserve| {
             let ctx = DeployContext {
-                scenario: &s,
-                channel: &ch,
-                routes: &routes,
                 energy_reserve,
+                ..context(&s, &ch, &routes)
             };
             mc.deploy(&ctx, &mut |_| true).unwrap()
         };
@@ -634,6 +776,56 @@ mod tests {
         for bs in [&roomy, &tight] {
             let bh = crate::backhaul::analyse(&s, &ch, bs);
             assert!(bh.reaches_depot.iter().all(|&r| r));
+        }
+    }
+
+    #[test]
+    fn restarts_keep_the_fewest_stations_and_every_column_and_link() {
+        let (s, ch, routes) = example();
+        let ctx = context(&s, &ch, &routes);
+        let one_cover = MinCover {
+            restarts: 0,
+            ..MinCover::legs_as_needed()
+        };
+        for base in [MinCover::default(), one_cover] {
+            let first = base.deploy(&ctx, &mut |_| true).unwrap();
+            let tied: Vec<Vec<[f64; 3]>> = (1..=3)
+                .map(|seed| {
+                    let mc = MinCover {
+                        tie_seed: Some(seed),
+                        ..base.clone()
+                    };
+                    mc.deploy(&ctx, &mut |_| true).unwrap()
+                })
+                .collect();
+            assert!(
+                tied.iter().any(|t| *t != first),
+                "{}: the tie seeds change nothing",
+                base.name()
+            );
+            let mc = MinCover {
+                restarts: 3,
+                ..base.clone()
+            };
+            let best = mc.deploy(&ctx, &mut |_| true).unwrap();
+            let fewest = tied.iter().map(Vec::len).min().unwrap().min(first.len());
+            if base.detour.is_none() {
+                assert_eq!(best.len(), fewest, "{}", base.name());
+            } else {
+                // On the example a tie seed saves a station (12 against 13), and its bends
+                // pass the check.
+                assert!(best.len() < first.len(), "the restarts saved nothing");
+                assert_eq!(best.len(), fewest);
+            }
+            assert!(
+                best == first || tied.contains(&best),
+                "{}: the restarts keep one of their covers",
+                base.name()
+            );
+            let bh = crate::backhaul::analyse(&s, &ch, &best);
+            assert!(bh.reaches_depot.iter().all(|&r| r));
+            let left = uncovered(&s, &ch, &routes, &mc, &best, true);
+            assert!(left.is_empty(), "{}: column points {left:?}", base.name());
         }
     }
 
@@ -648,35 +840,12 @@ mod tests {
             bh.reaches_depot
         );
         assert!(bs.len() <= s.ecsn.max_bs);
-        let demand = flown_demand(&s, &routes);
-        let n = demand.points.len();
-        let p = CoverProblem::new(
-            &s,
-            &ch,
-            candidates(&s, mc.side, mc.altitudes),
-            demand.points.clone(),
-            &vec![mc.margin_db; n],
-        );
-        let need = db_to_lin(s.radio.ctrl_sinr_db + mc.margin_db) * ch.noise_w;
-        let coverable = p.coverable();
-        for (i, q) in demand.points.iter().enumerate() {
-            if !coverable[i] {
-                continue;
-            }
-            let best = std::iter::once(s.depot_m)
-                .chain(bs.iter().copied())
-                .map(|b| ch.rx_power_w(b, *q))
-                .fold(0.0, f64::max);
-            assert!(best >= need, "point {i} at {q:?}: {best} W < {need} W");
-        }
+        let left = uncovered(&s, &ch, &routes, &mc, &bs, false);
+        assert!(left.is_empty(), "points {left:?}");
         // And with fewer stations than the greedy that serves the weighted demand.
-        let ctx = DeployContext {
-            scenario: &s,
-            channel: &ch,
-            routes: &routes,
-            energy_reserve: crate::plan::DEFAULT_ENERGY_RESERVE,
-        };
-        let g = Greedy3d::default().deploy(&ctx, &mut |_| true).unwrap();
+        let g = Greedy3d::default()
+            .deploy(&context(&s, &ch, &routes), &mut |_| true)
+            .unwrap();
         assert!(
             bs.len() < g.len(),
             "mincover {} vs greedy3d {}",
@@ -696,25 +865,8 @@ mod tests {
         assert!(bs.len() < every.len(), "{} vs {}", bs.len(), every.len());
         let bh = crate::backhaul::analyse(&s, &ch, &bs);
         assert!(bh.reaches_depot.iter().all(|&r| r));
-        let demand = flown_demand(&s, &routes);
-        let need = db_to_lin(s.radio.ctrl_sinr_db + mc.margin_db) * ch.noise_w;
-        let p = CoverProblem::new(
-            &s,
-            &ch,
-            candidates(&s, mc.side, mc.altitudes),
-            demand.points.clone(),
-            &vec![mc.margin_db; demand.points.len()],
-        );
-        let coverable = p.coverable();
-        for (i, q) in demand.points.iter().enumerate() {
-            if demand.column[i] && coverable[i] {
-                let best = std::iter::once(s.depot_m)
-                    .chain(bs.iter().copied())
-                    .map(|b| ch.rx_power_w(b, *q))
-                    .fold(0.0, f64::max);
-                assert!(best >= need, "column point {i} at {q:?}");
-            }
-        }
+        let left = uncovered(&s, &ch, &routes, &mc, &bs, true);
+        assert!(left.is_empty(), "column points {left:?}");
         // Every leg has a way through the coverage within the detour, or is covered itself.
         let grid = CoveredGrid::new(&s, &ch, mc.margin_db);
         let legs = crate::deploy::demand::route_legs(&s, &routes);

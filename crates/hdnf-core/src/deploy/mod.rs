@@ -20,8 +20,8 @@ pub use grid::{
     DEPOT_LATTICE_PITCH_M, DepotLattice, Grid, depot_lattice_positions, grid_positions,
 };
 pub use mincover::{
-    CandidateGraph, CoverProblem, DEFAULT_DETOUR, DEFAULT_ROUTE_BUDGET, FlownDemand, MinCover,
-    flown_demand, link_radius_m, solve_cover,
+    CandidateGraph, CoverProblem, DEFAULT_DETOUR, DEFAULT_RESTARTS, DEFAULT_ROUTE_BUDGET,
+    FlownDemand, MinCover, flown_demand, link_radius_m, solve_cover,
 };
 pub use prune::{PruneRule, Pruned, leg_samples, prune};
 

@@ -275,22 +275,27 @@ fn over_budget(
 /// schedules could not take at their full length.
 pub(super) type CoverWithRisk = (Vec<[f64; 3]>, usize);
 
+/// What every cover of the legs as needed reads, built once per deployment
+/// ([`MinCover::as_needed_setup`]): Stage One's legs, the covered grid, each route's legs,
+/// their straight lengths, the schedule they are judged by, and the covering problem.
+pub(super) struct AsNeeded<'a> {
+    legs: Vec<super::demand::RouteLeg>,
+    grid: CoveredGrid<'a>,
+    legs_of: Vec<std::ops::Range<usize>>,
+    straight_m: Vec<f64>,
+    inst: hdnf_vrp::Instance,
+    p: CoverProblem,
+    coverable: Vec<bool>,
+}
+
 impl MinCover {
-    /// The cover that starts from the task columns alone and makes a leg demand only when the
-    /// covered airspace would make its UAV detour by more than `detour` of its length
-    /// ([`CoveredGrid::detours`]), round by round, then when the A* flies it badly. With the
-    /// stations, the number of bends that Stage One's schedules could not take at their full
-    /// length (the route budget counts them at `1 / route_budget`): what [`MinCover::restarts`]
-    /// compares. `None` when a coverable column is left uncovered, or the demand does not settle
-    /// within the rounds.
-    pub(super) fn cover_as_needed(
+    /// [`AsNeeded`] for `ctx`'s routes and `demand`, on the candidates of `graph`.
+    pub(super) fn as_needed_setup<'a>(
         &self,
-        ctx: &DeployContext<'_>,
+        ctx: &DeployContext<'a>,
         graph: CandidateGraph,
         demand: &FlownDemand,
-        detour: f64,
-        snapshot: &mut SnapshotFn<'_>,
-    ) -> Result<Option<CoverWithRisk>, DeployError> {
+    ) -> AsNeeded<'a> {
         let (s, ch) = (ctx.scenario, ctx.channel);
         let legs = super::demand::route_legs(s, ctx.routes);
         let grid = CoveredGrid::new(s, ch, self.margin_db);
@@ -306,11 +311,6 @@ impl MinCover {
             .map(|l| (l.to[0] - l.from[0]).hypot(l.to[1] - l.from[1]))
             .collect();
         let inst = crate::plan::stage_one_instance(s, ctx.energy_reserve);
-        let budget = |extra: &[f64], long: &mut [bool]| {
-            if let Some(b) = self.route_budget {
-                over_budget(&inst, ctx.routes, &legs_of, extra, b, long);
-            }
-        };
         let n = demand.points.len();
         let p = CoverProblem::over(
             s,
@@ -319,8 +319,52 @@ impl MinCover {
             demand.points.clone(),
             &vec![self.margin_db; n],
         );
-        let pos = |set: &[usize]| set.iter().map(|&k| p.cands[k]).collect::<Vec<_>>();
         let coverable = p.coverable();
+        AsNeeded {
+            legs,
+            grid,
+            legs_of,
+            straight_m,
+            inst,
+            p,
+            coverable,
+        }
+    }
+}
+
+impl MinCover {
+    /// The cover that starts from the task columns alone and makes a leg demand only when the
+    /// covered airspace would make its UAV detour by more than `detour` of its length
+    /// ([`CoveredGrid::detours`]), round by round, then when the A* flies it badly. With the
+    /// stations, the number of bends that Stage One's schedules could not take at their full
+    /// length (the route budget counts them at `1 / route_budget`): what [`MinCover::restarts`]
+    /// compares. `None` when a coverable column is left uncovered, or the demand does not settle
+    /// within the rounds.
+    pub(super) fn cover_as_needed(
+        &self,
+        ctx: &DeployContext<'_>,
+        setup: &AsNeeded<'_>,
+        demand: &FlownDemand,
+        detour: f64,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<Option<CoverWithRisk>, DeployError> {
+        let (s, ch) = (ctx.scenario, ctx.channel);
+        let AsNeeded {
+            legs,
+            grid,
+            legs_of,
+            straight_m,
+            inst,
+            p,
+            coverable,
+        } = setup;
+        let budget = |extra: &[f64], long: &mut [bool]| {
+            if let Some(b) = self.route_budget {
+                over_budget(inst, ctx.routes, legs_of, extra, b, long);
+            }
+        };
+        let n = demand.points.len();
+        let pos = |set: &[usize]| set.iter().map(|&k| p.cands[k]).collect::<Vec<_>>();
         // The rounds before the demand settles run one round of swaps; the full swaps run once
         // it has, and the legs are looked at again after them, since a swap moves a station.
         let quick = MinCover {
@@ -334,7 +378,7 @@ impl MinCover {
         for _ in 0..self.detour_rounds {
             set = solve_cover(
                 if full { self } else { &quick },
-                &p,
+                p,
                 s.ecsn.max_bs,
                 &set,
                 Some(&active),
@@ -354,7 +398,7 @@ impl MinCover {
                     open_leg[g] = true;
                 }
             }
-            let ratio = grid.detours(&pos(&set), &legs, detour);
+            let ratio = grid.detours(&pos(&set), legs, detour);
             let mut long: Vec<bool> = (0..legs.len())
                 .map(|g| open_leg[g] && ratio[g] > 1.0 + detour)
                 .collect();
@@ -384,7 +428,7 @@ impl MinCover {
                     s,
                     ch,
                     &pos(&set),
-                    &legs,
+                    legs,
                     &bent,
                     detour,
                     self.path_margin_db,
@@ -399,7 +443,7 @@ impl MinCover {
                     // The bends a schedule could not take at their full length: the risk that
                     // the plan loses a task to them.
                     let mut strict = vec![false; legs.len()];
-                    over_budget(&inst, ctx.routes, &legs_of, &extra, 1.0, &mut strict);
+                    over_budget(inst, ctx.routes, legs_of, &extra, 1.0, &mut strict);
                     let risk = strict.iter().filter(|&&l| l).count();
                     return Ok(Some((pos(&set), risk)));
                 }

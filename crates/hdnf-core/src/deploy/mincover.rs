@@ -31,8 +31,8 @@
 //! and windows than the budget allows. With [`MinCover::restarts`], the best of several such
 //! covers, their greedy ties broken at random. Not the default: the built-in (`detour = 0.5`,
 //! budget 4, 7 restarts) deploys 9–17 % fewer stations on the paper's five configurations, at
-//! most 80 % of `max_bs` at each, with the same success and no outage in 100 plans, but takes 4
-//! to 6.4 times as long (docs/RESULTS.md, "Legs as needed" and "Restarts").
+//! most 80 % of `max_bs` at each, with the same success and no outage in 100 plans, but takes
+//! 3.1 to 5.9 times as long (docs/RESULTS.md, "Legs as needed" and "Restarts").
 //!
 //! When `max_bs` runs out before every task's column is covered, the cover starts again with the
 //! columns first (a task whose column has no C2 fails; the A* can fly around an uncovered leg),
@@ -82,7 +82,7 @@ pub struct MinCover {
     /// legs as needed, and one counts only if its bends, at their full length, break no more of
     /// Stage One's schedules than the first cover's do. 0 (the default): the first cover alone.
     /// At 7, `mincover_detour`'s settings deploy 80 % of `max_bs` or fewer at all five of the
-    /// paper's configurations, with the same success, in 2.6–3 times the time
+    /// paper's configurations, with the same success, in 3.1–5.9 times `mincover`'s time
     /// (docs/RESULTS.md, "Restarts").
     pub restarts: usize,
     /// The greedy's tie-break between paths of equal gain per station and equal length: `None`
@@ -465,7 +465,7 @@ impl MinCover {
     /// more of a route's battery and windows than [`DEFAULT_ROUTE_BUDGET`] allows; the best of
     /// [`DEFAULT_RESTARTS`] + 1 covers. 9–17 % fewer stations than `mincover` on the paper's five
     /// configurations (seeds 0–19), at most 80 % of `max_bs` at each on average, with the same
-    /// success and no outage in 100 plans, in 4 to 6.4 times the time (medians of 350–520 ms).
+    /// success and no outage in 100 plans, in 3.1 to 5.9 times the time (medians of 300–470 ms).
     ///
     /// ```
     /// use hdnf_core::deploy::{Deployer, MinCover, builtin};
@@ -529,7 +529,7 @@ impl Deployer for MinCover {
 
     fn summary(&self) -> &str {
         if self.detour.is_some() {
-            "fewer stations than mincover (9-17 %, the best of 8 covers; 4-6 times its time): a \
+            "fewer stations than mincover (9-17 %, the best of 8 covers; 3-6 times its time): a \
              leg is covered only where its route cannot bend round a gap within its battery and \
              windows, and a bent leg keeps only 0.25 dB over the C2 threshold"
         } else {
@@ -576,7 +576,8 @@ impl Deployer for MinCover {
             // random (on every core): the fewest stations are kept, the first of equals, of
             // the covers whose bends, at their full length, break no more of Stage One's
             // schedules than the deterministic cover's do.
-            let first = self.cover_as_needed(ctx, graph.clone(), &demand, detour, snapshot)?;
+            let setup = self.as_needed_setup(ctx, graph.clone(), &demand);
+            let first = self.cover_as_needed(ctx, &setup, &demand, detour, snapshot)?;
             let seeds: Vec<u64> = (1..=self.restarts as u64).collect();
             let others = crate::par::map_with(
                 &mut (),
@@ -587,7 +588,7 @@ impl Deployer for MinCover {
                         tie_seed: Some(seed),
                         ..self.clone()
                     };
-                    mc.cover_as_needed(ctx, graph.clone(), &demand, detour, &mut |_| true)
+                    mc.cover_as_needed(ctx, &setup, &demand, detour, &mut |_| true)
                 },
             );
             let mut best: Option<super::detour::CoverWithRisk> = None;

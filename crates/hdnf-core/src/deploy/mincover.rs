@@ -77,8 +77,8 @@ pub struct MinCover {
     /// the other bent legs become demand. `None`: no such limit.
     pub route_budget: Option<f64>,
     /// More covers after the first, each with the greedy's ties between equally good paths
-    /// broken at random ([`MinCover::tie_seed`] `1..=restarts`), run on every core; the fewest
-    /// stations are kept, the first of equals. With `detour`, each is the whole cover of the
+    /// broken at random ([`MinCover::tie_seed`] `1..=restarts`), one after another, or with
+    /// `detour` on every core; the fewest stations are kept, the first of equals. With `detour`, each is the whole cover of the
     /// legs as needed, and one counts only if its bends, at their full length, break no more of
     /// Stage One's schedules than the first cover's do. 0 (the default): the first cover alone.
     /// At 7, `mincover_detour`'s settings deploy 80 % of `max_bs` or fewer at all five of the

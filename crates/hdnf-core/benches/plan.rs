@@ -3,8 +3,9 @@
 //! simulation and the link-level metrics.
 //!
 //! Groups `plan_5000m_35bs` (the acceptance case) and `plan_3000m_15bs` (reference), 30 tasks
-//! each, one bench id per deployer and generator seed: the default (`mincover`) and, as the
-//! obvious alternative in the same run, `greedy3d`. The scenario is generated outside the timed
+//! each, one bench id per deployer and generator seed: the default (`mincover`), the built-in
+//! with fewer stations (`mincover_detour`) and, as the obvious alternative in the same run,
+//! `greedy3d`. The scenario is generated outside the timed
 //! closure (the CLI parses or generates it before planning too); everything `plan` does is
 //! inside it. The plan's parallel loops run on rayon's default pool (every core, or
 //! `RAYON_NUM_THREADS`); the ids `mincover@1thread/…` run the default deployer's plans in a pool
@@ -24,6 +25,8 @@ const SEEDS: [u64; 3] = [0, 1, 2];
 fn bench(c: &mut Criterion) {
     let default = common::default_deployer();
     let greedy = hdnf_core::deploy::builtin("greedy3d").expect("greedy3d is built in");
+    let detour =
+        hdnf_core::deploy::builtin("mincover_detour").expect("mincover_detour is built in");
     let one = common::one_thread();
     for (name, make) in [
         ("plan_5000m_35bs", common::scenario_5000 as fn(u64) -> _),
@@ -31,7 +34,7 @@ fn bench(c: &mut Criterion) {
     ] {
         let mut g = c.benchmark_group(name);
         g.sampling_mode(SamplingMode::Flat);
-        for deployer in [&default, &greedy] {
+        for deployer in [&default, &detour, &greedy] {
             for seed in SEEDS {
                 let s = make(seed);
                 let id = BenchmarkId::new(deployer.name(), seed);

@@ -79,6 +79,110 @@ pub(crate) fn map_with_merge<S: Send, T: Sync, R: Send>(
     }
 }
 
+/// What an item of [`map_reporting`] sees of its listener.
+pub(crate) trait Report<M> {
+    /// Hands `m` to the listener; false once the listener has said stop.
+    fn report(&self, m: M) -> bool;
+    /// False once the listener has said stop.
+    fn going(&self) -> bool;
+}
+
+/// `f(item, report)` for every item, in the items' order, while this thread hands what the
+/// items report to `listen` (which need not be `Send`: a caller's callback), each item's
+/// messages in the order it sent them. Once `listen` answers false, every `report` and `going`
+/// answers false. On the pool the items do not wait for `listen`: a stop reaches them a
+/// message or so late. This thread meanwhile runs the pool's jobs when it is a worker (an
+/// item it runs is heard when it ends, so no item may wait for `listen`), and sleeps otherwise.
+pub(crate) fn map_reporting<T: Sync, M: Send, R: Send>(
+    items: &[T],
+    f: impl Fn(&T, &dyn Report<M>) -> R + Sync,
+    mut listen: impl FnMut(M) -> bool,
+) -> Vec<R> {
+    #[cfg(not(target_arch = "wasm32"))]
+    if workers() > 1 && items.len() > 1 {
+        use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+        use std::sync::{Mutex, mpsc};
+        struct ToChannel<'a, M> {
+            tx: mpsc::Sender<M>,
+            stop: &'a AtomicBool,
+        }
+        impl<M> Report<M> for ToChannel<'_, M> {
+            fn report(&self, m: M) -> bool {
+                if self.stop.load(Ordering::Relaxed) {
+                    return false;
+                }
+                // The receiver outlives every job.
+                let _ = self.tx.send(m);
+                self.going()
+            }
+            fn going(&self) -> bool {
+                !self.stop.load(Ordering::Relaxed)
+            }
+        }
+        let stop = AtomicBool::new(false);
+        let done = AtomicUsize::new(0);
+        let slots: Vec<Mutex<Option<R>>> = items.iter().map(|_| Mutex::new(None)).collect();
+        let (tx, rx) = mpsc::channel();
+        let (f, stop_ref, done_ref) = (&f, &stop, &done);
+        rayon::in_place_scope(|scope| {
+            for (item, slot) in items.iter().zip(&slots) {
+                let tx = tx.clone();
+                scope.spawn(move |_| {
+                    let r = f(item, &ToChannel { tx, stop: stop_ref });
+                    *slot.lock().unwrap_or_else(|p| p.into_inner()) = Some(r);
+                    done_ref.fetch_add(1, Ordering::Release);
+                });
+            }
+            drop(tx);
+            let mut hear = |m: M| {
+                if !stop.load(Ordering::Relaxed) && !listen(m) {
+                    stop.store(true, Ordering::Relaxed);
+                }
+            };
+            while done.load(Ordering::Acquire) < items.len() {
+                while let Ok(m) = rx.try_recv() {
+                    hear(m);
+                }
+                if !matches!(rayon::yield_now(), Some(rayon::Yield::Executed))
+                    && let Ok(m) = rx.recv_timeout(std::time::Duration::from_micros(200))
+                {
+                    hear(m);
+                }
+            }
+            while let Ok(m) = rx.try_recv() {
+                hear(m);
+            }
+        });
+        // Every slot is filled: a job that panicked has panicked the scope.
+        return slots
+            .into_iter()
+            .filter_map(|m| m.into_inner().unwrap_or_else(|p| p.into_inner()))
+            .collect();
+    }
+    struct Direct<L> {
+        listen: std::cell::RefCell<L>,
+        stop: std::cell::Cell<bool>,
+    }
+    impl<M, L: FnMut(M) -> bool> Report<M> for Direct<L> {
+        fn report(&self, m: M) -> bool {
+            if self.stop.get() {
+                return false;
+            }
+            let go = (self.listen.borrow_mut())(m);
+            self.stop.set(!go);
+            go
+        }
+        fn going(&self) -> bool {
+            !self.stop.get()
+        }
+    }
+    let direct = Direct {
+        listen: std::cell::RefCell::new(listen),
+        stop: std::cell::Cell::new(false),
+    };
+    items.iter().map(|t| f(t, &direct)).collect()
+}
+
 /// `(a(), b())`, the two on two workers when there are.
 pub(crate) fn join<A: Send, B: Send>(
     a: impl FnOnce() -> A + Send,
@@ -175,6 +279,42 @@ mod tests {
         assert_eq!(first, Some(50));
         assert_eq!(find_map_first(0..10, |_| None::<usize>), None);
         assert_eq!(join(|| 2, || "b"), (2, "b"));
+        // The listener may hold what cannot cross threads (here a `Rc`), and hears each
+        // item's messages in order; once it says stop, the items hear so.
+        let heard = std::rc::Rc::new(std::cell::RefCell::new(Vec::new()));
+        let log = heard.clone();
+        let got = map_reporting(
+            &items,
+            |&x, r| {
+                if x == 3 {
+                    for k in 0..5 {
+                        r.report(k);
+                    }
+                }
+                x * 3
+            },
+            move |k| {
+                log.borrow_mut().push(k);
+                true
+            },
+        );
+        assert_eq!(got, items.iter().map(|x| x * 3).collect::<Vec<_>>());
+        assert_eq!(*heard.borrow(), [0, 1, 2, 3, 4]);
+        // Once the listener says stop it hears nothing more.
+        let mut calls = 0;
+        map_reporting(
+            &items[..2],
+            |&x, r| {
+                for _ in 0..5 {
+                    r.report(x);
+                }
+            },
+            |_| {
+                calls += 1;
+                false
+            },
+        );
+        assert_eq!(calls, 1);
         assert_eq!(map(&items, |x| x + 1), (1..58).collect::<Vec<u64>>());
         assert_eq!(map_range(5, |k| k * 2), [0, 2, 4, 6, 8]);
     }

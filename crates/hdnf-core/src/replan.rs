@@ -44,7 +44,7 @@ use crate::c2::C2Field;
 use crate::channel::Channel;
 use crate::deploy;
 use crate::plan::{self, Metrics, UavOut};
-use crate::route::{self, Attempt, BoundCall, Leg, NodeSet, RoutePlanner, SourceChange};
+use crate::route::{RoutePlanner, SourceChange, TrackedLeg};
 use crate::scenario::{Scenario, limits};
 use crate::sim::PlannedUav;
 
@@ -142,26 +142,6 @@ pub struct Replanned {
     pub stats: ReplanStats,
 }
 
-struct LegState {
-    leg: Leg,
-    /// The nodes its searches asked for, and those they expanded.
-    touched: NodeSet,
-    expanded: NodeSet,
-    /// Its searches, in order, with their edge checks.
-    attempts: Vec<Attempt>,
-    /// Its ground nodes, and whether its first search was [`RoutePlanner::provably_blocked`]
-    /// (and so skipped the A*'s first run).
-    ends: (usize, usize),
-    provably_blocked: bool,
-    /// The columns where a higher `S` could lower the penalty bound its searches used (one bit
-    /// per column, [`RoutePlanner::take_shadow`]).
-    shadow: Vec<u64>,
-    /// Without a C2-feasible path: its searches, and what their outage bounds read
-    /// ([`RoutePlanner::bound_digest`] over `touched`); empty otherwise.
-    bound_calls: Vec<BoundCall>,
-    bounds: Vec<u32>,
-}
-
 /// Fixed Stage One routes on a deployment that moves.
 pub struct Replanner {
     s: Scenario,
@@ -175,7 +155,7 @@ pub struct Replanner {
     /// area, lands at the nearest allowed point, as a plan's stations do.
     airspace: crate::airspace::Airspace,
     planner: RoutePlanner,
-    legs: Vec<Vec<LegState>>,
+    legs: Vec<Vec<TrackedLeg>>,
     current: Replanned,
     slice: SliceCache,
     /// See [`Replanner::set_parallel_legs`].
@@ -457,7 +437,7 @@ impl Replanner {
     /// leg's path, and what its searches asked for, do not depend on the planner that ran it,
     /// so the states are those of the sequential loop (the tests hold both to a plan from
     /// scratch, and to each other).
-    fn plan_legs(&mut self, jobs: &[LegJob]) -> Vec<LegState> {
+    fn plan_legs(&mut self, jobs: &[LegJob]) -> Vec<TrackedLeg> {
         let work: usize = jobs.iter().map(|j| j.work).sum();
         let parallel = self
             .parallel_min_work
@@ -465,7 +445,7 @@ impl Replanner {
         if !parallel {
             return jobs
                 .iter()
-                .map(|j| leg_state(&mut self.planner, j.from, j.to, j.w))
+                .map(|j| self.planner.plan_leg_tracked(j.from, j.to, j.w))
                 .collect();
         }
         let mut order: Vec<usize> = (0..jobs.len()).collect();
@@ -478,12 +458,12 @@ impl Replanner {
             &order,
             |planner, &k| {
                 let j = &jobs[k];
-                leg_state(planner, j.from, j.to, j.w)
+                planner.plan_leg_tracked(j.from, j.to, j.w)
             },
             |p, fork| given.push(p.absorb(fork)),
         );
         self.spare_searchers.append(&mut given);
-        let mut states: Vec<Option<LegState>> = jobs.iter().map(|_| None).collect();
+        let mut states: Vec<Option<TrackedLeg>> = jobs.iter().map(|_| None).collect();
         for (&k, state) in order.iter().zip(by_work) {
             states[k] = Some(state);
         }
@@ -496,52 +476,6 @@ impl Replanner {
     /// compare the two). WASM has one worker.
     pub fn set_parallel_legs(&mut self, min_work: Option<usize>) {
         self.parallel_min_work = min_work;
-    }
-
-    /// Whether a leg can come out differently after `change`: one of its searches expanded a
-    /// node whose `S` changed or asked for one whose `S` rose, or one of its edge checks can
-    /// now answer differently, or its search skipped the A*'s first run and the proof that
-    /// allowed it no longer holds.
-    fn affected(&mut self, u: usize, l: usize, change: &SourceChange) -> bool {
-        let leg = &self.legs[u][l];
-        if route::sets_intersect(&leg.expanded, &change.nodes)
-            || route::sets_intersect(&leg.touched, &change.better)
-            || route::sets_intersect(&leg.shadow, &change.columns_up)
-        {
-            return true;
-        }
-        // A fallback search's outage bounds (SPEC §10's fewest-outage path) read the classes
-        // of nodes it never asked for: which columns lie within reach of a source, which have
-        // an open node at a horizontal layer, and the backwards count from the goal. Any
-        // moved source can change them anywhere around it (a lower bound reorders the search,
-        // a higher one too, and between paths of equal outages and cost the order decides),
-        // and can change which way the search goes. So the leg is planned again unless it
-        // would branch the same way and every bound it read is what it was.
-        if !leg.leg.feasible && !change.moved.is_empty() {
-            let (ends, skipped) = (leg.ends, leg.provably_blocked);
-            if self.planner.provably_blocked(ends.0, ends.1) != skipped {
-                return true;
-            }
-            let leg = &self.legs[u][l];
-            if !self
-                .planner
-                .bound_digest_is(&leg.bound_calls, &leg.touched, &leg.bounds)
-            {
-                return true;
-            }
-        }
-        let (ends, skipped) = (leg.ends, leg.provably_blocked);
-        if skipped && !self.planner.provably_blocked(ends.0, ends.1) {
-            return true;
-        }
-        let leg = &self.legs[u][l];
-        leg.attempts.iter().any(|a| match a.edges_covered {
-            Some(before) => {
-                self.planner.edges_affected(&a.points_m, &change.moved)
-                    && self.planner.edges_covered(&a.points_m) != before
-            }
-            None => false,
-        })
     }
 
     /// Re-plans the legs `change` can affect (`None`: no leg), and with `s_max_changed` also
@@ -562,17 +496,12 @@ impl Replanner {
             let (stops, w) = plan::route_stops(&self.s, &self.routes[u]);
             for (l, pair) in stops.windows(2).enumerate() {
                 total += 1;
-                let penalties = open
-                    .as_ref()
-                    .is_some_and(|o| route::sets_intersect(&self.legs[u][l].touched, o));
-                if penalties || change.is_some_and(|c| self.affected(u, l, c)) {
+                if self
+                    .planner
+                    .leg_may_change(&self.legs[u][l], change, open.as_ref())
+                {
                     // What the leg's searches expanded last time stands for its work.
-                    let work = self.legs[u][l]
-                        .expanded
-                        .iter()
-                        .map(|w| w.count_ones() as usize)
-                        .sum::<usize>()
-                        .max(1);
+                    let work = self.legs[u][l].expanded_count().max(1);
                     jobs.push(LegJob {
                         u,
                         l,
@@ -658,37 +587,6 @@ struct LegJob {
 /// the planner (its memo and search state, about a millisecond at 5000 m), which a few
 /// thousand expansions repay.
 pub const PARALLEL_MIN_WORK: usize = 3000;
-
-/// Plans one leg on `planner`, with what the re-planner keeps of its searches.
-fn leg_state(planner: &mut RoutePlanner, from: [f64; 2], to: [f64; 2], w: f64) -> LegState {
-    planner.take_touched();
-    planner.take_shadow();
-    planner.take_bound_calls();
-    let ends = (planner.ground_node(from), planner.ground_node(to));
-    let provably_blocked = planner.provably_blocked(ends.0, ends.1);
-    let mut attempts = Vec::new();
-    let leg = planner.plan_leg_traced(from, to, w, &mut |a| attempts.push(a));
-    let (touched, expanded) = planner.take_touched();
-    let shadow = planner.take_shadow();
-    let (bound_calls, bounds) = if leg.feasible {
-        (Vec::new(), Vec::new())
-    } else {
-        let calls = planner.take_bound_calls();
-        let bounds = planner.bound_digest(&calls, &touched);
-        (calls, bounds)
-    };
-    LegState {
-        leg,
-        touched,
-        expanded,
-        attempts,
-        ends,
-        provably_blocked,
-        shadow,
-        bound_calls,
-        bounds,
-    }
-}
 
 fn empty_metrics() -> Metrics {
     Metrics {

@@ -2,9 +2,11 @@
 //! how far a UAV must detour when it keeps to the covered airspace, and the cover that makes a
 //! leg demand only when that detour is too long.
 
+use super::flights::Flights;
 use super::mincover::{CandidateGraph, CoverProblem, FlownDemand, MinCover, solve_cover};
 use super::{DeployContext, DeployError, SnapshotFn};
 use crate::channel::{Channel, db_to_lin};
+use crate::route::RoutePlanner;
 use crate::scenario::Scenario;
 
 /// The flight layer's airspace on a grid of about 50 × 50 cells, to tell how far a UAV must
@@ -126,18 +128,26 @@ impl<'a> CoveredGrid<'a> {
             .collect();
         let mut dist = vec![u32::MAX; n];
         let mut touched: Vec<usize> = Vec::new();
+        // Octile distance between two cells: the straight way, and a lower bound on any way.
+        let octile = |a: usize, b: usize| {
+            let (dx, dy) = (
+                (a % self.nx).abs_diff(b % self.nx) as u32,
+                (a / self.nx).abs_diff(b / self.nx) as u32,
+            );
+            STRAIGHT * dx.max(dy) + (DIAGONAL - STRAIGHT) * dx.min(dy)
+        };
         legs.iter()
             .map(|leg| {
-                let (a, b) = (leg.from, leg.to);
-                let (ca, cb) = (self.cell(a), self.cell(b));
-                let (dx, dy) = (
-                    (ca % self.nx).abs_diff(cb % self.nx) as u32,
-                    (ca / self.nx).abs_diff(cb / self.nx) as u32,
-                );
-                let straight = STRAIGHT * dx.max(dy) + (DIAGONAL - STRAIGHT) * dx.min(dy);
+                let (ca, cb) = (self.cell(leg.from), self.cell(leg.to));
+                let straight = octile(ca, cb);
                 if straight == 0 {
                     return 1.0;
                 }
+                // Cells farther than `limit` from the start are not passed through, so the way
+                // found is the shortest whose last cell before the goal lies within `limit`:
+                // at most `limit + DIAGONAL`, the bound on any cell worth a look. An A* on the
+                // octile distance (consistent, so a cell leaves the heap at its distance) finds
+                // it looking at fewer cells than a search from the start in every direction.
                 let limit = (straight as f64 * (1.0 + detour)).floor() as u32;
                 for &c in &touched {
                     dist[c] = u32::MAX;
@@ -146,12 +156,16 @@ impl<'a> CoveredGrid<'a> {
                 let mut heap = BinaryHeap::new();
                 dist[ca] = 0;
                 touched.push(ca);
-                heap.push(Reverse((0u32, ca)));
-                while let Some(Reverse((d, c))) = heap.pop() {
+                heap.push(Reverse((straight, ca)));
+                while let Some(Reverse((f, c))) = heap.pop() {
+                    let d = dist[c];
+                    if f != d + octile(c, cb) {
+                        continue;
+                    }
                     if c == cb {
                         return d as f64 / straight as f64;
                     }
-                    if d > dist[c] || d > limit {
+                    if d > limit {
                         continue;
                     }
                     let (x, y) = ((c % self.nx) as i64, (c / self.nx) as i64);
@@ -179,12 +193,13 @@ impl<'a> CoveredGrid<'a> {
                             STRAIGHT
                         };
                         let nd = d + step;
-                        if nd < dist[e] {
+                        let nf = nd + octile(e, cb);
+                        if nd < dist[e] && nf <= limit + DIAGONAL {
                             if dist[e] == u32::MAX {
                                 touched.push(e);
                             }
                             dist[e] = nd;
-                            heap.push(Reverse((nd, e)));
+                            heap.push(Reverse((nf, e)));
                         }
                     }
                 }
@@ -192,52 +207,6 @@ impl<'a> CoveredGrid<'a> {
             })
             .collect()
     }
-}
-
-/// Per leg, whether it is `open` (not all of it demand) and the A* on the stations `bs` flies
-/// it with an outage, with less than `margin_db` over `Γ_ctrl` somewhere, or with a horizontal
-/// detour of more than `detour` of its straight length (and a grid cell); and how much longer
-/// than its straight line the A* flies it horizontally, m (0 for a leg not flown).
-pub(super) fn flown_long(
-    s: &Scenario,
-    ch: &Channel,
-    bs: &[[f64; 3]],
-    legs: &[super::demand::RouteLeg],
-    open: &[bool],
-    detour: f64,
-    margin_db: f64,
-) -> Vec<(bool, f64)> {
-    let bh = crate::backhaul::analyse(s, ch, bs);
-    let sources = crate::backhaul::c2_sources_of(s, bs, &bh);
-    // The A* keeps `Γ_ctrl` along its path; a bent path may keep no more, so a dip between the
-    // simulation's samples could be an outage. A path counts only with `margin_db` all along.
-    let mut planner = crate::route::RoutePlanner::with_sources(s, ch.clone(), sources);
-    let pitch_m = s.area_m[0].max(s.area_m[1]) / 50.0;
-    legs.iter()
-        .zip(open)
-        .map(|(leg, &open)| {
-            if !open {
-                return (false, 0.0);
-            }
-            let flown = planner.plan_leg(leg.from, leg.to, leg.move_weight_per_m);
-            let flat = |p: [f64; 2]| [p[0], p[1], 0.0];
-            let straight = dist_m(flat(leg.from), flat(leg.to));
-            let length: f64 = flown
-                .points_m
-                .windows(2)
-                .map(|w| dist_m([w[0][0], w[0][1], 0.0], [w[1][0], w[1][1], 0.0]))
-                .sum();
-            let bad = !flown.feasible
-                || length > (1.0 + detour) * straight + pitch_m
-                || !planner.keeps_margin(&flown.points_m, margin_db);
-            (bad, (length - straight).max(0.0))
-        })
-        .collect()
-}
-
-/// The distance between two points, m.
-fn dist_m(a: [f64; 3], b: [f64; 3]) -> f64 {
-    ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt()
 }
 
 /// Marks as `long` the bends (`extra_m`, how much longer than its straight line a leg is flown,
@@ -286,6 +255,12 @@ pub(super) struct AsNeeded<'a> {
     inst: hdnf_vrp::Instance,
     p: CoverProblem,
     coverable: Vec<bool>,
+    /// What is to be covered, and the longest detour a leg may take.
+    demand: FlownDemand,
+    detour: f64,
+    /// The route planners of the covers that have finished, for the next to fly its legs on
+    /// (moved to its sources: a planner gives the same paths whatever it planned before).
+    planners: std::sync::Mutex<Vec<RoutePlanner>>,
 }
 
 impl MinCover {
@@ -295,6 +270,7 @@ impl MinCover {
         ctx: &DeployContext<'a>,
         graph: CandidateGraph,
         demand: &FlownDemand,
+        detour: f64,
     ) -> AsNeeded<'a> {
         let (s, ch) = (ctx.scenario, ctx.channel);
         let legs = super::demand::route_legs(s, ctx.routes);
@@ -328,26 +304,81 @@ impl MinCover {
             inst,
             p,
             coverable,
+            planners: std::sync::Mutex::new(Vec::new()),
+            demand: demand.clone(),
+            detour,
         }
     }
 }
 
-impl MinCover {
-    /// The cover that starts from the task columns alone and makes a leg demand only when the
-    /// covered airspace would make its UAV detour by more than `detour` of its length
-    /// ([`CoveredGrid::detours`]), round by round, then when the A* flies it badly. With the
-    /// stations, the number of bends that Stage One's schedules could not take at their full
-    /// length (the route budget counts them at `1 / route_budget`): what [`MinCover::restarts`]
-    /// compares. `None` when a coverable column is left uncovered, or the demand does not settle
-    /// within the rounds.
-    pub(super) fn cover_as_needed(
-        &self,
+/// One cover of the legs as needed, resumable at each of its checks by the A*
+/// ([`CoverRun::advance`]): it starts from the task columns alone and makes a leg demand only
+/// when the covered airspace would make its UAV detour by more than `detour` of its length
+/// ([`CoveredGrid::detours`]), round by round, then when the A* flies it badly. Its outcome:
+/// the stations, with the number of bends that Stage One's schedules could not take at their
+/// full length (the route budget counts them at `1 / route_budget`), what
+/// [`MinCover::restarts`] compares; `None` when a coverable column is left uncovered, or the
+/// demand does not settle within the rounds.
+pub(super) struct CoverRun {
+    mc: MinCover,
+    flights: Flights,
+    full: bool,
+    active: Vec<bool>,
+    set: Vec<usize>,
+    round: usize,
+    /// The legs the A* is to fly before the cover is known to hold: `Some` while the run waits
+    /// at a check.
+    bent: Option<Vec<bool>>,
+    outcome: Option<Option<CoverWithRisk>>,
+}
+
+impl CoverRun {
+    /// A run of `mc`'s cover (its tie seed and settings) on `setup`, before its first round.
+    pub(super) fn new(mc: MinCover, setup: &AsNeeded<'_>) -> Self {
+        CoverRun {
+            mc,
+            flights: Flights::new(setup.legs.len()),
+            full: false,
+            active: setup.demand.column.clone(),
+            set: Vec::new(),
+            round: 0,
+            bent: None,
+            outcome: None,
+        }
+    }
+
+    /// Its stations so far.
+    pub(super) fn stations(&self) -> usize {
+        self.set.len()
+    }
+
+    /// `Some` once it has finished.
+    pub(super) fn outcome(&self) -> Option<&Option<CoverWithRisk>> {
+        self.outcome.as_ref()
+    }
+
+    /// Runs to the end.
+    pub(super) fn finish(
+        &mut self,
         ctx: &DeployContext<'_>,
         setup: &AsNeeded<'_>,
-        demand: &FlownDemand,
-        detour: f64,
         snapshot: &mut SnapshotFn<'_>,
-    ) -> Result<Option<CoverWithRisk>, DeployError> {
+    ) -> Result<(), DeployError> {
+        while self.outcome.is_none() {
+            self.advance(ctx, setup, snapshot)?;
+        }
+        Ok(())
+    }
+
+    /// Runs the A*'s check it waits at, if any, and then its rounds up to the next check or
+    /// its end. The rounds before the demand settles run one round of swaps; the full swaps run
+    /// once it has, and the legs are looked at again after them, since a swap moves a station.
+    pub(super) fn advance(
+        &mut self,
+        ctx: &DeployContext<'_>,
+        setup: &AsNeeded<'_>,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<(), DeployError> {
         let (s, ch) = (ctx.scenario, ctx.channel);
         let AsNeeded {
             legs,
@@ -357,48 +388,85 @@ impl MinCover {
             inst,
             p,
             coverable,
+            planners,
+            demand,
+            detour,
         } = setup;
+        let detour = *detour;
+        let mc = &self.mc;
+        let quick = MinCover {
+            swap_rounds: 1,
+            cover_rounds: 1,
+            ..mc.clone()
+        };
         let budget = |extra: &[f64], long: &mut [bool]| {
-            if let Some(b) = self.route_budget {
+            if let Some(b) = mc.route_budget {
                 over_budget(inst, ctx.routes, legs_of, extra, b, long);
             }
         };
         let n = demand.points.len();
         let pos = |set: &[usize]| set.iter().map(|&k| p.cands[k]).collect::<Vec<_>>();
-        // The rounds before the demand settles run one round of swaps; the full swaps run once
-        // it has, and the legs are looked at again after them, since a swap moves a station.
-        let quick = MinCover {
-            swap_rounds: 1,
-            cover_rounds: 1,
-            ..self.clone()
-        };
-        let mut full = false;
-        let mut active = demand.column.clone();
-        let mut set: Vec<usize> = Vec::new();
-        for _ in 0..self.detour_rounds {
-            set = solve_cover(
-                if full { self } else { &quick },
+        if let Some(bent) = self.bent.take() {
+            // The grid is a proxy: the A* itself flies every leg that is left out of the
+            // demand and bends on the grid, and one it cannot fly without an outage, or only
+            // with a longer detour, becomes demand. (A leg straight on the eroded grid keeps a
+            // cell's width inside the coverage.)
+            let flown = self.flights.flown_long(
+                planners,
+                s,
+                ch,
+                &pos(&self.set),
+                legs,
+                &bent,
+                detour,
+                mc.path_margin_db,
+            );
+            let mut long: Vec<bool> = flown.iter().map(|f| f.0).collect();
+            // Legs straight on the grid are flown about straight.
+            let extra: Vec<f64> = (0..legs.len())
+                .map(|g| if bent[g] { flown[g].1 } else { 0.0 })
+                .collect();
+            budget(&extra, &mut long);
+            if !long.contains(&true) {
+                // The bends a schedule could not take at their full length: the risk that the
+                // plan loses a task to them.
+                let mut strict = vec![false; legs.len()];
+                over_budget(inst, ctx.routes, legs_of, &extra, 1.0, &mut strict);
+                let risk = strict.iter().filter(|&&l| l).count();
+                self.outcome = Some(Some((pos(&self.set), risk)));
+                self.flights.release(planners);
+                return Ok(());
+            }
+            self.demand_long(demand, &long);
+        }
+        while self.round < self.mc.detour_rounds {
+            self.round += 1;
+            let set = solve_cover(
+                if self.full { &self.mc } else { &quick },
                 p,
                 s.ecsn.max_bs,
-                &set,
-                Some(&active),
+                &self.set,
+                Some(&self.active),
                 None,
                 &mut |set| snapshot(&pos(set)),
             )
             .ok_or(DeployError::Cancelled)?;
-            let count = p.counts(&set);
+            self.set = set;
+            let count = p.counts(&self.set);
             if (0..n).any(|i| demand.column[i] && coverable[i] && count[i] == 0) {
-                return Ok(None);
+                self.outcome = Some(None);
+                self.flights.release(planners);
+                return Ok(());
             }
             let mut open_leg = vec![false; legs.len()];
-            for (i, a) in active.iter().enumerate() {
+            for (i, a) in self.active.iter().enumerate() {
                 if let Some(g) = demand.leg[i]
                     && !*a
                 {
                     open_leg[g] = true;
                 }
             }
-            let ratio = grid.detours(&pos(&set), legs, detour);
+            let ratio = grid.detours(&pos(&self.set), legs, detour);
             let mut long: Vec<bool> = (0..legs.len())
                 .map(|g| open_leg[g] && ratio[g] > 1.0 + detour)
                 .collect();
@@ -411,51 +479,138 @@ impl MinCover {
                     }
                 })
                 .collect();
-            budget(&extra, &mut long);
+            let mc = &self.mc;
+            if let Some(b) = mc.route_budget {
+                over_budget(inst, ctx.routes, legs_of, &extra, b, &mut long);
+            }
             if !long.contains(&true) {
-                if !full {
-                    full = true;
+                if !self.full {
+                    self.full = true;
                     continue;
                 }
-                // The grid is a proxy: the A* itself flies every leg that is left out of the
-                // demand and bends on the grid, and one it cannot fly without an outage, or only
-                // with a longer detour, becomes demand. (A leg straight on the eroded grid keeps
-                // a cell's width inside the coverage.)
-                let bent: Vec<bool> = (0..legs.len())
-                    .map(|g| open_leg[g] && ratio[g] > 1.0)
-                    .collect();
-                let flown = super::detour::flown_long(
-                    s,
-                    ch,
-                    &pos(&set),
-                    legs,
-                    &bent,
-                    detour,
-                    self.path_margin_db,
+                self.bent = Some(
+                    (0..legs.len())
+                        .map(|g| open_leg[g] && ratio[g] > 1.0)
+                        .collect(),
                 );
-                long = flown.iter().map(|f| f.0).collect();
-                // Legs straight on the grid are flown about straight.
-                let extra: Vec<f64> = (0..legs.len())
-                    .map(|g| if bent[g] { flown[g].1 } else { 0.0 })
-                    .collect();
-                budget(&extra, &mut long);
-                if !long.contains(&true) {
-                    // The bends a schedule could not take at their full length: the risk that
-                    // the plan loses a task to them.
-                    let mut strict = vec![false; legs.len()];
-                    over_budget(inst, ctx.routes, legs_of, &extra, 1.0, &mut strict);
-                    let risk = strict.iter().filter(|&&l| l).count();
-                    return Ok(Some((pos(&set), risk)));
+                return Ok(());
+            }
+            self.demand_long(demand, &long);
+        }
+        // Not settled within the rounds: every leg is demand.
+        self.outcome = Some(None);
+        self.flights.release(planners);
+        Ok(())
+    }
+
+    /// Every sample of the legs marked `long` becomes demand.
+    fn demand_long(&mut self, demand: &FlownDemand, long: &[bool]) {
+        for (i, a) in self.active.iter_mut().enumerate() {
+            if demand.leg[i].is_some_and(|g| long[g]) {
+                *a = true;
+            }
+        }
+    }
+}
+
+impl MinCover {
+    /// The best of the covers of the legs as needed ([`CoverRun`]): the first (tie seed
+    /// [`MinCover::tie_seed`]), then [`MinCover::restarts`] more with the greedy's ties broken
+    /// at random (tie seeds `1..=restarts`). Of those whose bends, at their full length, break
+    /// no more of Stage One's schedules than the first's do, the fewest stations, the first of
+    /// equals; `None` when no cover holds.
+    ///
+    /// The first runs to its end on this thread (it alone shows its deployments to
+    /// `snapshot`, which may stop them all), while the others run to their first check by the
+    /// A* on the pool. Then the others go on check by check, the two with the fewest stations
+    /// (the first of equals) at a time, while they could still beat the best finished cover: a
+    /// check only adds demand, so a cover rarely ends with fewer stations than it has at a
+    /// check, and most covers are dropped before the A* flies their legs. When the first cover
+    /// does not hold, every cover runs to its end, and the first that holds sets the bar.
+    pub(super) fn best_cover_as_needed(
+        &self,
+        ctx: &DeployContext<'_>,
+        setup: &AsNeeded<'_>,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<Option<Vec<[f64; 3]>>, DeployError> {
+        let covers: Vec<usize> = (0..=self.restarts).collect();
+        let mut runs = crate::par::map_reporting(
+            &covers,
+            |&k, report| {
+                let mc = match k {
+                    0 => self.clone(),
+                    k => MinCover {
+                        tie_seed: Some(k as u64),
+                        ..self.clone()
+                    },
+                };
+                let mut run = CoverRun::new(mc, setup);
+                if k == 0 {
+                    run.finish(ctx, setup, &mut |bs| report.report(bs.to_vec()))
+                } else {
+                    run.advance(ctx, setup, &mut |_| report.going())
+                }
+                .map(|_| run)
+            },
+            |bs: Vec<[f64; 3]>| snapshot(&bs),
+        )
+        .into_iter();
+        let first = runs.next().ok_or(DeployError::Cancelled)?;
+        let go_on = |_: &[[f64; 3]]| true;
+        let first = first?;
+        let mut others = runs.collect::<Result<Vec<_>, _>>()?;
+        let Some(Some((bs0, r0))) = first.outcome().cloned() else {
+            // The first does not hold: the first cover that does sets the bar.
+            for run in others.iter_mut() {
+                run.finish(ctx, setup, &mut go_on.clone())?;
+            }
+            let mut best: Option<Vec<[f64; 3]>> = None;
+            let mut bar = None;
+            for (bs, risk) in others.iter().filter_map(|r| r.outcome()?.as_ref()) {
+                let r0 = *bar.get_or_insert(*risk);
+                if *risk <= r0 && best.as_ref().is_none_or(|b| bs.len() < b.len()) {
+                    best = Some(bs.clone());
                 }
             }
-            for (i, a) in active.iter_mut().enumerate() {
-                if demand.leg[i].is_some_and(|g| long[g]) {
-                    *a = true;
+            return Ok(best);
+        };
+        // (stations, index): the best finished cover, and what a cover must stay under.
+        let mut best = ((bs0.len(), 0), bs0);
+        loop {
+            let mut open: Vec<((usize, usize), usize)> = others
+                .iter()
+                .enumerate()
+                .filter(|(_, r)| r.outcome().is_none())
+                .map(|(i, r)| ((r.stations(), i + 1), i))
+                .filter(|(key, _)| *key < best.0)
+                .collect();
+            if open.is_empty() {
+                break;
+            }
+            open.sort_unstable();
+            let picks: Vec<usize> = open.iter().take(2).map(|o| o.1).collect();
+            if let [i, j] = picks[..] {
+                let (lo, hi) = (i.min(j), i.max(j));
+                let (a, b) = others.split_at_mut(hi);
+                let (ra, rb) = crate::par::join(
+                    || a[lo].advance(ctx, setup, &mut go_on.clone()),
+                    || b[0].advance(ctx, setup, &mut go_on.clone()),
+                );
+                ra?;
+                rb?;
+            } else {
+                others[picks[0]].advance(ctx, setup, &mut go_on.clone())?;
+            }
+            for &i in &picks {
+                if let Some(Some((bs, risk))) = others[i].outcome()
+                    && *risk <= r0
+                    && (bs.len(), i + 1) < best.0
+                {
+                    best = ((bs.len(), i + 1), bs.clone());
                 }
             }
         }
-        // Not settled within the rounds: every leg is demand.
-        Ok(None)
+        Ok(Some(best.1))
     }
 }
 

@@ -29,10 +29,11 @@
 //! with an outage, a longer bend, or less than [`MinCover::path_margin_db`] somewhere; and with
 //! [`MinCover::route_budget`], route by route, when the bends would take more of its battery
 //! and windows than the budget allows. With [`MinCover::restarts`], the best of several such
-//! covers, their greedy ties broken at random. Not the default: the built-in (`detour = 0.5`,
-//! budget 4, 7 restarts) deploys 9–17 % fewer stations on the paper's five configurations, at
-//! most 80 % of `max_bs` at each, with the same success and no outage in 100 plans, but takes
-//! 3.1 to 5.9 times as long (docs/RESULTS.md, "Legs as needed" and "Restarts").
+//! covers, their greedy ties broken at random; the covers that can no longer beat the best are
+//! dropped at the A*'s checks. Not the default: the built-in (`detour = 0.5`, budget 4, 7
+//! restarts) deploys 9–17 % fewer stations on the paper's five configurations, at most 80 % of
+//! `max_bs` at each, with the same success and no outage in 100 plans, but takes 1.8 to 3.6
+//! times as long (docs/RESULTS.md, "Legs as needed" and "Restarts").
 //!
 //! When `max_bs` runs out before every task's column is covered, the cover starts again with the
 //! columns first (a task whose column has no C2 fails; the A* can fly around an uncovered leg),
@@ -77,13 +78,14 @@ pub struct MinCover {
     /// the other bent legs become demand. `None`: no such limit.
     pub route_budget: Option<f64>,
     /// More covers after the first, each with the greedy's ties between equally good paths
-    /// broken at random ([`MinCover::tie_seed`] `1..=restarts`), one after another, or with
-    /// `detour` on every core; the fewest stations are kept, the first of equals. With `detour`, each is the whole cover of the
-    /// legs as needed, and one counts only if its bends, at their full length, break no more of
-    /// Stage One's schedules than the first cover's do. 0 (the default): the first cover alone.
-    /// At 7, `mincover_detour`'s settings deploy 80 % of `max_bs` or fewer at all five of the
-    /// paper's configurations, with the same success, in 3.1–5.9 times `mincover`'s time
-    /// (docs/RESULTS.md, "Restarts").
+    /// broken at random ([`MinCover::tie_seed`] `1..=restarts`); the fewest stations are kept,
+    /// the first of equals. Without `detour` the covers run one after another. With `detour`,
+    /// each is the whole cover of the legs as needed, one counts only if its bends, at their
+    /// full length, break no more of Stage One's schedules than the first cover's do, and they
+    /// run on every core, the others dropped at an A* check once they cannot beat the best
+    /// finished cover. 0 (the default): the first cover alone. At 7, `mincover_detour`'s
+    /// settings deploy 80 % of `max_bs` or fewer at all five of the paper's configurations,
+    /// with the same success, in 1.8–3.6 times `mincover`'s time (docs/RESULTS.md, "Restarts").
     pub restarts: usize,
     /// The greedy's tie-break between paths of equal gain per station and equal length: `None`
     /// (the default), the lower candidate index; `Some(seed)`, a hash of the seed and the index.
@@ -465,7 +467,7 @@ impl MinCover {
     /// more of a route's battery and windows than [`DEFAULT_ROUTE_BUDGET`] allows; the best of
     /// [`DEFAULT_RESTARTS`] + 1 covers. 9–17 % fewer stations than `mincover` on the paper's five
     /// configurations (seeds 0–19), at most 80 % of `max_bs` at each on average, with the same
-    /// success and no outage in 100 plans, in 3.1 to 5.9 times the time (medians of 300–470 ms).
+    /// success and no outage in 100 plans, in 1.8 to 3.6 times the time (medians of 180–320 ms).
     ///
     /// ```
     /// use hdnf_core::deploy::{Deployer, MinCover, builtin};
@@ -529,7 +531,7 @@ impl Deployer for MinCover {
 
     fn summary(&self) -> &str {
         if self.detour.is_some() {
-            "fewer stations than mincover (9-17 %, the best of 8 covers; 3-6 times its time): a \
+            "fewer stations than mincover (9-17 %, the best of 8 covers; 2-4 times its time): a \
              leg is covered only where its route cannot bend round a gap within its battery and \
              windows, and a bent leg keeps only 0.25 dB over the C2 threshold"
         } else {
@@ -572,37 +574,8 @@ impl Deployer for MinCover {
         };
         let demand = flown_demand(s, ctx.routes);
         if let Some(detour) = self.detour {
-            // The deterministic cover, then `restarts` more with the greedy's ties broken at
-            // random (on every core): the fewest stations are kept, the first of equals, of
-            // the covers whose bends, at their full length, break no more of Stage One's
-            // schedules than the deterministic cover's do.
-            let setup = self.as_needed_setup(ctx, graph.clone(), &demand);
-            let first = self.cover_as_needed(ctx, &setup, &demand, detour, snapshot)?;
-            let seeds: Vec<u64> = (1..=self.restarts as u64).collect();
-            let others = crate::par::map_with(
-                &mut (),
-                |_| (),
-                &seeds,
-                |_, &seed| {
-                    let mc = MinCover {
-                        tie_seed: Some(seed),
-                        ..self.clone()
-                    };
-                    mc.cover_as_needed(ctx, &setup, &demand, detour, &mut |_| true)
-                },
-            );
-            let mut best: Option<super::detour::CoverWithRisk> = None;
-            let mut risk0 = None;
-            for run in std::iter::once(Ok(first)).chain(others) {
-                let Some((bs, risk)) = run? else {
-                    continue;
-                };
-                let r0 = *risk0.get_or_insert(risk);
-                if risk <= r0 && best.as_ref().is_none_or(|b| bs.len() < b.0.len()) {
-                    best = Some((bs, risk));
-                }
-            }
-            if let Some((bs, _)) = best {
+            let setup = self.as_needed_setup(ctx, graph.clone(), &demand, detour);
+            if let Some(bs) = self.best_cover_as_needed(ctx, &setup, snapshot)? {
                 return Ok(bs);
             }
         }

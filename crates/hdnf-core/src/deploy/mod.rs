@@ -6,6 +6,7 @@
 mod bound;
 mod demand;
 mod detour;
+mod flights;
 mod greedy;
 mod grid;
 mod mincover;

@@ -350,11 +350,9 @@ fn two_workers_plan_as_one() {
                 assert_eq!(a, b, "seed {seed}, move {k}");
                 parallel_updates += usize::from(b.stats.legs_replanned > 1);
                 for (x, y) in one.legs.iter().flatten().zip(two.legs.iter().flatten()) {
-                    assert_eq!(x.leg, y.leg);
-                    assert_eq!((&x.touched, &x.expanded), (&y.touched, &y.expanded));
-                    assert_eq!((x.ends, x.provably_blocked), (y.ends, y.provably_blocked));
-                    assert_eq!((&x.shadow, &x.bounds), (&y.shadow, &y.bounds));
-                    assert_eq!(x.bound_calls, y.bound_calls);
+                    // Every field: the path, what its searches asked for and expanded, its
+                    // ends, its shadow, its bounds and its attempts.
+                    assert_eq!(x, y);
                     fallback += usize::from(!x.leg.feasible);
                 }
                 assert!(

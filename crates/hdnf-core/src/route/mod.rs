@@ -128,7 +128,7 @@ mod tracking;
 
 pub use closed::{clear_path, closed_nodes, reachable_tasks};
 pub use leg::Attempt;
-pub use tracking::{BoundCall, SourceChange};
+pub use tracking::{BoundCall, SourceChange, TrackedLeg};
 
 /// Plans legs on one deployment, memoising `S` per node.
 #[derive(Clone)]

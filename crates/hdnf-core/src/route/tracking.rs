@@ -28,6 +28,134 @@ pub struct BoundCall {
     pub(super) blocked: bool,
 }
 
+/// A leg planned with what its searches read ([`RoutePlanner::plan_leg_tracked`]): after the
+/// sources change ([`RoutePlanner::set_sources`]), [`RoutePlanner::leg_may_change`] tells
+/// whether planning it again could give another path. The re-planner keeps one per leg, and so
+/// does `mincover_detour`'s check of the legs it leaves out of the demand.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrackedLeg {
+    /// The leg.
+    pub leg: Leg,
+    /// The nodes its searches asked for, and those they expanded.
+    touched: NodeSet,
+    expanded: NodeSet,
+    /// Its searches, in order, with their edge checks.
+    pub attempts: Vec<Attempt>,
+    /// Its ground nodes, and whether its first search was [`RoutePlanner::provably_blocked`]
+    /// (and so skipped the A*'s first run).
+    ends: (usize, usize),
+    pub(crate) provably_blocked: bool,
+    /// The columns where a higher `S` could lower the penalty bound its searches used (one bit
+    /// per column, [`RoutePlanner::take_shadow`]).
+    shadow: Vec<u64>,
+    /// Without a C2-feasible path: its searches, and what their outage bounds read
+    /// ([`RoutePlanner::bound_digest`] over `touched`); empty otherwise.
+    bound_calls: Vec<BoundCall>,
+    bounds: Vec<u32>,
+}
+
+impl TrackedLeg {
+    /// How many nodes its searches expanded: what planning it again is expected to cost.
+    pub fn expanded_count(&self) -> usize {
+        self.expanded.iter().map(|w| w.count_ones() as usize).sum()
+    }
+}
+
+impl RoutePlanner {
+    /// [`Self::plan_leg`], with what [`Self::leg_may_change`] reads of its searches (the
+    /// recording of nodes and bounds starts here if it was off).
+    pub fn plan_leg_tracked(&mut self, from: [f64; 2], to: [f64; 2], w: f64) -> TrackedLeg {
+        if self.tracking.touched.is_none() {
+            self.track_nodes();
+        }
+        if self.tracking.bound_calls.is_none() {
+            self.track_bounds();
+        }
+        self.take_touched();
+        self.take_shadow();
+        self.take_bound_calls();
+        let ends = (self.ground_node(from), self.ground_node(to));
+        let provably_blocked = self.provably_blocked(ends.0, ends.1);
+        let mut attempts = Vec::new();
+        let leg = self.plan_leg_traced(from, to, w, &mut |a| attempts.push(a));
+        let (touched, expanded) = self.take_touched();
+        let shadow = self.take_shadow();
+        let (bound_calls, bounds) = if leg.feasible {
+            (Vec::new(), Vec::new())
+        } else {
+            let calls = self.take_bound_calls();
+            let bounds = self.bound_digest(&calls, &touched);
+            (calls, bounds)
+        };
+        TrackedLeg {
+            leg,
+            touched,
+            expanded,
+            attempts,
+            ends,
+            provably_blocked,
+            shadow,
+            bound_calls,
+            bounds,
+        }
+    }
+
+    /// Whether `leg`, planned on this planner's sources before `change` (`None`: the sources
+    /// did not change), could come out differently now: one of its searches expanded a node
+    /// whose `S` changed or asked for one whose `S` rose, or used the penalty bound of long
+    /// legs where the bound on `S` rose in its shadow; or one of its edge checks can now answer
+    /// differently; or its search skipped the A*'s first run and the proof that allowed it no
+    /// longer holds; or it has no C2-feasible path and the outage bounds it read changed, or
+    /// the way it branched. `open` ([`Self::open_nodes`]) when `S_max` changed: it enters the
+    /// penalty of every open node (eq. 33), so a leg whose searches asked for one may change
+    /// too (a blocked node costs its motion term whatever `S_max` is).
+    pub fn leg_may_change(
+        &mut self,
+        leg: &TrackedLeg,
+        change: Option<&SourceChange>,
+        open: Option<&NodeSet>,
+    ) -> bool {
+        if open.is_some_and(|o| sets_intersect(&leg.touched, o)) {
+            return true;
+        }
+        let Some(change) = change else {
+            return false;
+        };
+        if sets_intersect(&leg.expanded, &change.nodes)
+            || sets_intersect(&leg.touched, &change.better)
+            || sets_intersect(&leg.shadow, &change.columns_up)
+        {
+            return true;
+        }
+        // A fallback search's outage bounds (SPEC §10's fewest-outage path) read the classes
+        // of nodes it never asked for: which columns lie within reach of a source, which have
+        // an open node at a horizontal layer, and the backwards count from the goal. Any
+        // moved source can change them anywhere around it (a lower bound reorders the search,
+        // a higher one too, and between paths of equal outages and cost the order decides),
+        // and can change which way the search goes. So the leg is planned again unless it
+        // would branch the same way and every bound it read is what it was.
+        let (ends, skipped) = (leg.ends, leg.provably_blocked);
+        if !leg.leg.feasible && !change.moved.is_empty() {
+            if self.provably_blocked(ends.0, ends.1) != skipped {
+                return true;
+            }
+            if !self.bound_digest_is(&leg.bound_calls, &leg.touched, &leg.bounds) {
+                return true;
+            }
+        }
+        if skipped && !self.provably_blocked(ends.0, ends.1) {
+            return true;
+        }
+        leg.attempts.iter().any(|a| match a.edges_covered {
+            Some(before) => {
+                self.edges_affected(&a.points_m, &change.moved)
+                    && self.edges_covered(&a.points_m) != before
+            }
+            None => false,
+        })
+    }
+}
+
 impl RoutePlanner {
     /// A copy that plans legs on another worker: the same sources, `S_max` and memo, and
     /// counters from zero. Its legs' paths are the ones this planner would give (a leg's path

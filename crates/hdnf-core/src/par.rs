@@ -87,8 +87,8 @@ pub(crate) trait Report<M> {
     fn going(&self) -> bool;
 }
 
-/// `f(item, report)` for every item, in the items' order, while this thread hands what the
-/// items report to `listen` (which need not be `Send`: a caller's callback), each item's
+/// `f(item, report)` for every item, in the items' order, and whether `listen` said stop, while
+/// this thread hands what the items report to `listen` (which need not be `Send`: a caller's callback), each item's
 /// messages in the order it sent them. Once `listen` answers false, every `report` and `going`
 /// answers false. On the pool the items do not wait for `listen`: a stop reaches them a
 /// message or so late. This thread meanwhile runs the pool's jobs when it is a worker (an
@@ -97,7 +97,7 @@ pub(crate) fn map_reporting<T: Sync, M: Send, R: Send>(
     items: &[T],
     f: impl Fn(&T, &dyn Report<M>) -> R + Sync,
     mut listen: impl FnMut(M) -> bool,
-) -> Vec<R> {
+) -> (Vec<R>, bool) {
     #[cfg(not(target_arch = "wasm32"))]
     if workers() > 1 && items.len() > 1 {
         use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -154,10 +154,11 @@ pub(crate) fn map_reporting<T: Sync, M: Send, R: Send>(
             }
         });
         // Every slot is filled: a job that panicked has panicked the scope.
-        return slots
+        let rs = slots
             .into_iter()
             .filter_map(|m| m.into_inner().unwrap_or_else(|p| p.into_inner()))
             .collect();
+        return (rs, stop.into_inner());
     }
     struct Direct<L> {
         listen: std::cell::RefCell<L>,
@@ -180,7 +181,8 @@ pub(crate) fn map_reporting<T: Sync, M: Send, R: Send>(
         listen: std::cell::RefCell::new(listen),
         stop: std::cell::Cell::new(false),
     };
-    items.iter().map(|t| f(t, &direct)).collect()
+    let rs = items.iter().map(|t| f(t, &direct)).collect();
+    (rs, direct.stop.get())
 }
 
 /// `(a(), b())`, the two on two workers when there are.
@@ -283,7 +285,7 @@ mod tests {
         // item's messages in order; once it says stop, the items hear so.
         let heard = std::rc::Rc::new(std::cell::RefCell::new(Vec::new()));
         let log = heard.clone();
-        let got = map_reporting(
+        let (got, stopped) = map_reporting(
             &items,
             |&x, r| {
                 if x == 3 {
@@ -300,9 +302,10 @@ mod tests {
         );
         assert_eq!(got, items.iter().map(|x| x * 3).collect::<Vec<_>>());
         assert_eq!(*heard.borrow(), [0, 1, 2, 3, 4]);
+        assert!(!stopped);
         // Once the listener says stop it hears nothing more.
         let mut calls = 0;
-        map_reporting(
+        let (_, stopped) = map_reporting(
             &items[..2],
             |&x, r| {
                 for _ in 0..5 {
@@ -315,6 +318,7 @@ mod tests {
             },
         );
         assert_eq!(calls, 1);
+        assert!(stopped);
         assert_eq!(map(&items, |x| x + 1), (1..58).collect::<Vec<u64>>());
         assert_eq!(map_range(5, |k| k * 2), [0, 2, 4, 6, 8]);
     }

@@ -523,9 +523,10 @@ impl MinCover {
     /// The first runs to its end on this thread (it alone shows its deployments to
     /// `snapshot`, which may stop them all), while the others run to their first check by the
     /// A* on the pool. Then the others go on check by check, the two with the fewest stations
-    /// (the first of equals) at a time, while they could still beat the best finished cover: a
-    /// check only adds demand, so a cover rarely ends with fewer stations than it has at a
-    /// check, and most covers are dropped before the A* flies their legs. When the first cover
+    /// (the first of equals) at a time, while they could still beat the best finished cover
+    /// (each new best is shown to `snapshot`, which may stop them): a check only adds demand,
+    /// so a cover rarely ends with fewer stations than it has at a check, and most covers are
+    /// dropped before the A* flies their legs. When the first cover
     /// does not hold, every cover runs to its end, and the first that holds sets the bar.
     pub(super) fn best_cover_as_needed(
         &self,
@@ -534,7 +535,7 @@ impl MinCover {
         snapshot: &mut SnapshotFn<'_>,
     ) -> Result<Option<Vec<[f64; 3]>>, DeployError> {
         let covers: Vec<usize> = (0..=self.restarts).collect();
-        let mut runs = crate::par::map_reporting(
+        let (runs, stopped) = crate::par::map_reporting(
             &covers,
             |&k, report| {
                 let mc = match k {
@@ -553,8 +554,13 @@ impl MinCover {
                 .map(|_| run)
             },
             |bs: Vec<[f64; 3]>| snapshot(&bs),
-        )
-        .into_iter();
+        );
+        // A stop that came too late for the covers to hear (the first cover had sent its last
+        // snapshot) still stops the deployment.
+        if stopped {
+            return Err(DeployError::Cancelled);
+        }
+        let mut runs = runs.into_iter();
         let first = runs.next().ok_or(DeployError::Cancelled)?;
         let go_on = |_: &[[f64; 3]]| true;
         let first = first?;
@@ -601,6 +607,7 @@ impl MinCover {
             } else {
                 others[picks[0]].advance(ctx, setup, &mut go_on.clone())?;
             }
+            let was = best.0;
             for &i in &picks {
                 if let Some(Some((bs, risk))) = others[i].outcome()
                     && *risk <= r0
@@ -608,6 +615,9 @@ impl MinCover {
                 {
                     best = ((bs.len(), i + 1), bs.clone());
                 }
+            }
+            if best.0 != was && !snapshot(&best.1) {
+                return Err(DeployError::Cancelled);
             }
         }
         Ok(Some(best.1))

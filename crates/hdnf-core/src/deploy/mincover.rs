@@ -753,6 +753,36 @@ mod tests {
         }
     }
 
+    /// A stop from the snapshot ends the built-in's covers, the restarts among them: the
+    /// deployment is cancelled, however far the covers on the pool had gone.
+    #[test]
+    fn a_stop_from_the_snapshot_cancels_every_cover() {
+        let (s, ch, routes) = example();
+        let mc = MinCover::legs_as_needed();
+        let ctx = context(&s, &ch, &routes);
+        let mut shown = 0;
+        mc.deploy(&ctx, &mut |_| {
+            shown += 1;
+            true
+        })
+        .unwrap();
+        assert!(
+            shown > 2,
+            "{shown} snapshots: too few to stop in the middle"
+        );
+        for stop_at in [1, 2, shown / 2, shown] {
+            let mut k = 0;
+            let r = mc.deploy(&ctx, &mut |_| {
+                k += 1;
+                k < stop_at
+            });
+            assert!(
+                matches!(r, Err(DeployError::Cancelled)),
+                "stopped at snapshot {stop_at} of {shown}: {r:?}"
+            );
+        }
+    }
+
     #[test]
     fn restarts_keep_the_fewest_stations_and_every_column_and_link() {
         let (s, ch, routes) = example();

@@ -88,11 +88,12 @@ pub(crate) trait Report<M> {
 }
 
 /// `f(item, report)` for every item, in the items' order, and whether `listen` said stop, while
-/// this thread hands what the items report to `listen` (which need not be `Send`: a caller's callback), each item's
-/// messages in the order it sent them. Once `listen` answers false, every `report` and `going`
-/// answers false. On the pool the items do not wait for `listen`: a stop reaches them a
-/// message or so late. This thread meanwhile runs the pool's jobs when it is a worker (an
-/// item it runs is heard when it ends, so no item may wait for `listen`), and sleeps otherwise.
+/// this thread hands what the items report to `listen` (which need not be `Send`: a caller's
+/// callback), each item's messages in the order it sent them. Once `listen` answers false,
+/// every `report` and `going` answers false. On the pool the items do not wait for `listen`: a
+/// stop reaches them a message or so late. This thread meanwhile runs the pool's jobs when it
+/// is a worker (an item it runs is heard when it ends, so no item may wait for `listen`), and
+/// sleeps otherwise.
 pub(crate) fn map_reporting<T: Sync, M: Send, R: Send>(
     items: &[T],
     f: impl Fn(&T, &dyn Report<M>) -> R + Sync,

@@ -520,14 +520,14 @@ impl MinCover {
     /// no more of Stage One's schedules than the first's do, the fewest stations, the first of
     /// equals; `None` when no cover holds.
     ///
-    /// The first runs to its end on this thread (it alone shows its deployments to
-    /// `snapshot`, which may stop them all), while the others run to their first check by the
-    /// A* on the pool. Then the others go on check by check, the two with the fewest stations
+    /// On the pool, the first runs to its end (its deployments reach `snapshot` on this thread
+    /// as they come, and `snapshot` may stop them all), while the others run to their first
+    /// check by the A*. Then the others go on check by check, the two with the fewest stations
     /// (the first of equals) at a time, while they could still beat the best finished cover
     /// (each new best is shown to `snapshot`, which may stop them): a check only adds demand,
     /// so a cover rarely ends with fewer stations than it has at a check, and most covers are
-    /// dropped before the A* flies their legs. When the first cover
-    /// does not hold, every cover runs to its end, and the first that holds sets the bar.
+    /// dropped before the A* flies their legs. When the first cover does not hold, every cover
+    /// runs to its end, and the first that holds sets the bar.
     pub(super) fn best_cover_as_needed(
         &self,
         ctx: &DeployContext<'_>,

@@ -109,6 +109,25 @@ impl RoutePlanner {
     /// the way it branched. `open` ([`Self::open_nodes`]) when `S_max` changed: it enters the
     /// penalty of every open node (eq. 33), so a leg whose searches asked for one may change
     /// too (a blocked node costs its motion term whatever `S_max` is).
+    ///
+    /// ```
+    /// use hdnf_core::channel::Channel;
+    /// use hdnf_core::generator::{GenSpec, generate};
+    /// use hdnf_core::route::RoutePlanner;
+    /// let s = generate(&GenSpec { area_m: 5000.0, tasks: 4, max_bs: 4, seed: 1 });
+    /// // The depot is at (200, 100); a station beside it relays C2 along the leg.
+    /// let near = [600.0, 100.0, 100.0];
+    /// let mut p = RoutePlanner::with_sources(&s, Channel::new(&s), vec![s.depot_m, near]);
+    /// let leg = p.plan_leg_tracked([200.0, 100.0], [900.0, 100.0], 1.0);
+    /// let mut may_change = |p: &mut RoutePlanner, sources: Vec<[f64; 3]>| {
+    ///     let change = p.set_sources(sources, false).unwrap();
+    ///     let open = change.s_max_changed.then(|| p.open_nodes());
+    ///     p.leg_may_change(&leg, Some(&change), open.as_ref())
+    /// };
+    /// // A station far away changes nothing the leg's searches read; moving the near one may.
+    /// assert!(!may_change(&mut p, vec![s.depot_m, near, [4500.0, 4500.0, 100.0]]));
+    /// assert!(may_change(&mut p, vec![s.depot_m, [650.0, 150.0, 100.0], [4500.0, 4500.0, 100.0]]));
+    /// ```
     pub fn leg_may_change(
         &mut self,
         leg: &TrackedLeg,

@@ -97,10 +97,11 @@ pub(crate) trait Report<M> {
 pub(crate) fn map_reporting<T: Sync, M: Send, R: Send>(
     items: &[T],
     f: impl Fn(&T, &dyn Report<M>) -> R + Sync,
-    mut listen: impl FnMut(M) -> bool,
+    listen: impl FnMut(M) -> bool,
 ) -> (Vec<R>, bool) {
     #[cfg(not(target_arch = "wasm32"))]
     if workers() > 1 && items.len() > 1 {
+        let mut listen = listen;
         use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
         use std::sync::{Mutex, mpsc};
         struct ToChannel<'a, M> {

@@ -146,7 +146,7 @@ fn reset_marked<T: Copy>(
 // ---------------------------------------------------------------------------------------------
 
 /// A lower bound on the cost still to come (motion and penalties) from each node to a goal, for
-/// the feasible run of [`Searcher::search_spec`]: a Dijkstra search backwards from the goal's
+/// the feasible run of [`Searcher::search_spec`]: a search backwards from the goal's
 /// column over the lattice's columns, where entering a column costs the horizontal move's
 /// motion term plus a lower bound on the penalty of any node of that column at a horizontal
 /// layer.
@@ -157,10 +157,15 @@ fn reset_marked<T: Copy>(
 /// around long legs. This bound adds the penalties (by column) and the climb and descent that a
 /// change of column needs, so the layers above the best ones fall out.
 ///
-/// [`ColumnCostToGo::run`] settles columns in order of their cost until it passes the start's
-/// column by a margin, then caps every column not settled at the smallest cost not settled
-/// (admissible, because those columns cost at least that, and consistent, as for
-/// [`OutagesToGo`]). A column whose `penalty` is `None` (no node at a horizontal layer can be
+/// [`ColumnCostToGo::run`] is an A* over the columns, from the goal's towards the start's: it
+/// settles columns in order of their cost `D(c)` plus `h(c)`, the motion term of the octile
+/// distance to the start's column, until the smallest key `F` not settled passes the start's
+/// cost by a margin. A column not settled gets `max(0, F − h(c))`. That is admissible, because
+/// a cheapest way to such a column passes a column not settled, whose key is at least `F`,
+/// and `h` is consistent; and the bound is consistent, as `h` is, and a settled column's
+/// key is at most `F`. Towards one start the search settles an ellipse of columns around the
+/// leg rather than the disk of every column as cheap as the start's, and near the leg the bound
+/// is the same. A column whose `penalty` is `None` (no node at a horizontal layer can be
 /// entered) is never entered, so with no such path the bound is infinite, and the feasible run
 /// ends at once.
 ///
@@ -195,9 +200,16 @@ pub struct ColumnCostToGo {
     /// The columns whose `dist` is set, to reset them for the next run.
     reached: Vec<u32>,
     heap: BinaryHeap<Reverse<(u64, u32)>>,
-    /// The value of every column not settled.
+    /// The smallest key not settled (`INFINITY` when every reachable column was).
     cap: f64,
     goal: usize,
+    /// The start's column, and the weight of the octile distance to it (`h`), a little under
+    /// `move_weight_per_m`.
+    start_col: usize,
+    toward_w: f64,
+    /// The last run's lattice: columns per row and cell sizes.
+    nx: usize,
+    cell_m: [f64; 3],
     move_weight_per_m: f64,
     /// Per layer (below, at and above the horizontal layer) the vertical term, and the same
     /// for the goal's layer; see the type's documentation.
@@ -275,20 +287,26 @@ impl ColumnCostToGo {
         ];
         let margin = w * (2.0 * lens[2] + 2.0 * cz * m as f64);
         let mut stop = f64::INFINITY;
+        self.start_col = sc;
+        (self.nx, self.cell_m) = (lattice.nx, lattice.cell_m);
+        // Slightly under the weight, so that rounding cannot make the order inconsistent.
+        self.toward_w = w * (1.0 - 1e-9);
         self.dist[gc] = 0.0;
         self.reached.push(gc as u32);
-        self.heap.push(Reverse((0, gc as u32)));
+        let h0 = self.toward(gc);
+        self.heap.push(Reverse((h0.to_bits(), gc as u32)));
         while let Some(Reverse((key, c))) = self.heap.pop() {
             let c = c as usize;
             if self.settled[c] {
                 continue;
             }
-            let d = f64::from_bits(key);
-            if d > stop {
-                // Every column with a lower cost is settled (Dijkstra order).
-                self.cap = d;
+            let f = f64::from_bits(key);
+            if f > stop {
+                // Every column with a lower key is settled (A* order).
+                self.cap = f;
                 return;
             }
+            let d = self.dist[c];
             self.settled[c] = true;
             if c == sc {
                 stop = d * 1.02 + margin;
@@ -318,7 +336,8 @@ impl ColumnCostToGo {
                             self.reached.push(n as u32);
                         }
                         self.dist[n] = nd;
-                        self.heap.push(Reverse((nd.to_bits(), n as u32)));
+                        let f = nd + self.toward(n);
+                        self.heap.push(Reverse((f.to_bits(), n as u32)));
                     }
                 }
             }
@@ -329,7 +348,29 @@ impl ColumnCostToGo {
     /// goal's; 0 before a run).
     #[inline]
     pub fn column(&self, c: usize) -> f64 {
-        self.dist.get(c).map_or(0.0, |&d| d.min(self.cap))
+        match (self.dist.get(c), self.settled.get(c)) {
+            (Some(&d), Some(true)) => d.min(self.cap),
+            (Some(_), _) if self.cap == f64::INFINITY => f64::INFINITY,
+            (Some(_), _) => (self.cap - self.toward(c)).max(0.0),
+            _ => 0.0,
+        }
+    }
+
+    /// `h(c)`: the weighted octile distance from column `c` to the start's.
+    #[inline]
+    fn toward(&self, c: usize) -> f64 {
+        if self.toward_w == 0.0 {
+            return 0.0;
+        }
+        let nx = self.nx.max(1);
+        let (sx, sy) = (self.start_col % nx, self.start_col / nx);
+        let (a, b) = ((c % nx).abs_diff(sx), (c / nx).abs_diff(sy));
+        let k = a.min(b);
+        let cm = self.cell_m;
+        self.toward_w
+            * (metric_length_m(cm, 1, 1, 0) * k as f64
+                + cm[0] * (a - k) as f64
+                + cm[1] * (b - k) as f64)
     }
 
     /// The bound at node `v` of `lattice` (the lattice of the last run): see the type's

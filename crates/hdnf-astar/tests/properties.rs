@@ -577,9 +577,10 @@ fn column_costs(c: &Case, pens: &[Option<f64>]) -> Vec<f64> {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 1000, ..ProptestConfig::default() })]
 
-    /// The penalty bound of `ColumnCostToGo` is admissible and consistent on every move into an
-    /// open node, and a search that uses it returns a path of the cost Dijkstra finds (or the
-    /// same fallback optimum).
+    /// The penalty bound of `ColumnCostToGo` is admissible (at most the exact column cost, and
+    /// that cost at the start's column) and consistent on every move into an open node, and a
+    /// search that uses it returns a path of the cost Dijkstra finds (or the same fallback
+    /// optimum).
     #[test]
     fn column_cost_to_go_keeps_the_optimum(c in case_strategy(), frac in prop_oneof![Just(1.0f64), 0.0f64..1.0]) {
         let pens = column_penalties(&c, frac);
@@ -599,6 +600,16 @@ proptest! {
             prop_assert!(bad.is_none(), "not consistent on {} -> {:?}", v, bad);
         }
         prop_assert_eq!(to_go.bound(&c.lattice, c.goal), 0.0);
+        // At most the exact column cost everywhere, and exact at the start's column (settled).
+        let exact = column_costs(&c, &pens);
+        let columns = c.lattice.nx * c.lattice.ny;
+        for (col, &cost) in exact.iter().enumerate() {
+            prop_assert!(to_go.column(col) <= cost * (1.0 + 1e-9) + 1e-9, "column {}: bound {} > cost {}", col, to_go.column(col), cost);
+        }
+        let sc = c.start % columns;
+        if sc != c.goal % columns && exact[sc].is_finite() {
+            prop_assert!(close(to_go.column(sc), exact[sc]), "start column: bound {} against cost {}", to_go.column(sc), exact[sc]);
+        }
         let plain = astar(&c.lattice, c.start, c.goal, c.w, |v| c.classes[v]);
         let bounded = Searcher::new(&c.lattice).search_spec(&c.lattice, SearchSpec::new(c.start, c.goal, c.w).with_cost_bound(|v| to_go.bound(&c.lattice, v)), |v| c.classes[v], |_| {});
         match (plain, bounded) {

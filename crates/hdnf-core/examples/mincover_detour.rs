@@ -112,11 +112,12 @@ fn main() {
                 ms.push(t.elapsed().as_secs_f64() * 1e3);
                 if std::env::var_os("MC_VERBOSE").is_some() {
                     eprintln!(
-                        "{area_m} m, {name}, seed {seed}: {} stations, {} of {} tasks done; \
-                         UAVs with a failed task (id, energy kJ, tasks): {:?}",
+                        "{area_m} m, {name}, seed {seed}: {} stations, {} of {} tasks done, \
+                         {:.0} ms; UAVs with a failed task (id, energy kJ, tasks): {:?}",
                         r.metrics.bs_count,
                         r.metrics.completed,
                         s.tasks.len(),
+                        ms.last().copied().unwrap_or(0.0),
                         r.uavs
                             .iter()
                             .map(|u| (u.id, u.energy_kj.round(), u.failed.clone()))

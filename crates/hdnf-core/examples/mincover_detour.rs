@@ -17,8 +17,8 @@
 //! `MC_MARGIN` set the cover's other settings (`MinCover`'s `side`, `altitudes`, `swap_rounds`,
 //! `cover_rounds`, `margin_db`) for both variants; `MC_MIN_AREA` skips the configurations below
 //! that side; `MC_VARIANT` ("every leg" or "legs as needed") runs one variant alone (for
-//! callgrind); `MC_VERBOSE=1` prints each plan's stations, tasks done and the UAVs that failed a
-//! task (on stderr); `MC_RESTARTS=R` sets `MinCover::restarts` for both variants (by default
+//! callgrind); `MC_VERBOSE=1` prints each plan's stations, tasks done, time (with its stages') and
+//! the UAVs that failed a task (on stderr); `MC_RESTARTS=R` sets `MinCover::restarts` for both variants (by default
 //! each keeps its built-in's: none for `mincover`, `DEFAULT_RESTARTS` for `mincover_detour`),
 //! and `MC_TIE_SEED=k` the first cover's `MinCover::tie_seed`.
 
@@ -113,11 +113,16 @@ fn main() {
                 if std::env::var_os("MC_VERBOSE").is_some() {
                     eprintln!(
                         "{area_m} m, {name}, seed {seed}: {} stations, {} of {} tasks done, \
-                         {:.0} ms; UAVs with a failed task (id, energy kJ, tasks): {:?}",
+                         {:.0} ms (Stage One {:.0}, deployment {:.0}, pruning {:.0}, A* {:.0}); \
+                         UAVs with a failed task (id, energy kJ, tasks): {:?}",
                         r.metrics.bs_count,
                         r.metrics.completed,
                         s.tasks.len(),
                         ms.last().copied().unwrap_or(0.0),
+                        r.timings_ms.stage_one,
+                        r.timings_ms.deploy,
+                        r.timings_ms.prune,
+                        r.timings_ms.astar,
                         r.uavs
                             .iter()
                             .map(|u| (u.id, u.energy_kj.round(), u.failed.clone()))

@@ -269,11 +269,13 @@ struct Flown {
 }
 
 /// A* for every UAV on the deployment `bs`, then the mission simulation.
+/// `known[k]`, where it is `Some`, is leg `k` of `routes` as `planner` would plan it.
 fn route_and_fly(
     s: &Scenario,
     ch: &Channel,
     planner: &mut RoutePlanner,
     routes: &[Vec<usize>],
+    known: &[Option<crate::route::Leg>],
     clock: &Clock,
     stop: &(dyn Fn() -> bool + Sync),
 ) -> Result<Flown, PlanError> {
@@ -287,7 +289,8 @@ fn route_and_fly(
         legs.extend(stops.windows(2).map(|pair| (u, pair[0], pair[1], w)));
     }
     // The longest legs first, so that no long one is left for the end.
-    let mut order: Vec<usize> = (0..legs.len()).collect();
+    let known = |k: usize| known.get(k).and_then(Option::as_ref);
+    let mut order: Vec<usize> = (0..legs.len()).filter(|&k| known(k).is_none()).collect();
     let length = |k: usize| {
         let (_, a, b, _) = legs[k];
         (a[0] - b[0]).hypot(a[1] - b[1])
@@ -297,7 +300,8 @@ fn route_and_fly(
         let (_, from, to, w) = legs[k];
         (!stop()).then(|| planner.plan_leg(from, to, w))
     });
-    let mut flown = vec![None; legs.len()];
+    let mut flown: Vec<Option<crate::route::Leg>> =
+        (0..legs.len()).map(|k| known(k).cloned()).collect();
     for (&k, leg) in order.iter().zip(by_length) {
         flown[k] = leg;
     }
@@ -516,7 +520,7 @@ pub fn plan_until(
     };
     let mut step = 0;
     let mut cancelled = false;
-    let initial = deployer.deploy_prepared(&ctx, prepared, &mut |bs: &[[f64; 3]]| {
+    let deployed = deployer.deploy_flown(&ctx, prepared, &mut |bs: &[[f64; 3]]| {
         let go = observer(PlanEvent::DeploySnapshot {
             step,
             bs: bs.to_vec(),
@@ -528,7 +532,10 @@ pub fn plan_until(
     if cancelled {
         return Err(PlanError::Cancelled);
     }
-    let mut initial = initial?;
+    let deploy::Deployed {
+        bs: mut initial,
+        flown: deployer_flown,
+    } = deployed?;
     initial.truncate(s.ecsn.max_bs);
     let airspace = crate::airspace::Airspace::of(s);
     for q in initial.iter_mut() {
@@ -567,7 +574,20 @@ pub fn plan_until(
     // A* and the simulation, with bounded re-plans of Stage One.
     let mut planner =
         RoutePlanner::with_sources(s, field.channel().clone(), field.sources().to_vec());
-    let flown = route_and_fly(s, field.channel(), &mut planner, &one.routes, &clock, stop)?;
+    // The legs the deployer flew on these very sources are the A*'s legs here.
+    let known = deployer_flown
+        .filter(|f| f.sources == field.sources())
+        .map(|f| f.legs)
+        .unwrap_or_default();
+    let flown = route_and_fly(
+        s,
+        field.channel(),
+        &mut planner,
+        &one.routes,
+        &known,
+        &clock,
+        stop,
+    )?;
     let mut best = (one, flown);
     timings.astar += best.1.astar_ms;
     timings.simulate += best.1.simulate_ms;
@@ -603,6 +623,7 @@ pub fn plan_until(
             field.channel(),
             &mut planner,
             &again.routes,
+            &[],
             &clock,
             stop,
         )?;

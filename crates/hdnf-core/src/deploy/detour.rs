@@ -4,7 +4,7 @@
 
 use super::flights::Flights;
 use super::mincover::{CandidateGraph, CoverProblem, FlownDemand, MinCover, solve_cover};
-use super::{DeployContext, DeployError, SnapshotFn};
+use super::{DeployContext, DeployError, Deployed, FlownLegs, SnapshotFn};
 use crate::channel::{Channel, db_to_lin};
 use crate::route::RoutePlanner;
 use crate::scenario::Scenario;
@@ -330,6 +330,8 @@ pub(super) struct CoverRun {
     /// at a check.
     bent: Option<Vec<bool>>,
     outcome: Option<Option<CoverWithRisk>>,
+    /// The A*'s flights on the stations of a cover that holds, at its end.
+    flown: Option<FlownLegs>,
 }
 
 impl CoverRun {
@@ -344,6 +346,7 @@ impl CoverRun {
             round: 0,
             bent: None,
             outcome: None,
+            flown: None,
         }
     }
 
@@ -355,6 +358,15 @@ impl CoverRun {
     /// `Some` once it has finished.
     pub(super) fn outcome(&self) -> Option<&Option<CoverWithRisk>> {
         self.outcome.as_ref()
+    }
+
+    /// The stations of a cover that held, with the A*'s flights on them.
+    fn held(&self) -> Option<Deployed> {
+        let (bs, _) = self.outcome.as_ref()?.as_ref()?;
+        Some(Deployed {
+            bs: bs.clone(),
+            flown: self.flown.clone(),
+        })
     }
 
     /// Runs to the end.
@@ -434,6 +446,7 @@ impl CoverRun {
                 over_budget(inst, ctx.routes, legs_of, &extra, 1.0, &mut strict);
                 let risk = strict.iter().filter(|&&l| l).count();
                 self.outcome = Some(Some((pos(&self.set), risk)));
+                self.flown = self.flights.flown();
                 self.flights.release(planners);
                 return Ok(());
             }
@@ -518,7 +531,7 @@ impl MinCover {
     /// [`MinCover::tie_seed`]), then [`MinCover::restarts`] more with the greedy's ties broken
     /// at random (tie seeds `1..=restarts`). Of those whose bends, at their full length, break
     /// no more of Stage One's schedules than the first's do, the fewest stations, the first of
-    /// equals; `None` when no cover holds.
+    /// equals, with the A*'s flights on its stations; `None` when no cover holds.
     ///
     /// On the pool, the first runs to its end (its deployments reach `snapshot` on this thread
     /// as they come, and `snapshot` may stop them all), while the others run to their first
@@ -533,7 +546,7 @@ impl MinCover {
         ctx: &DeployContext<'_>,
         setup: &AsNeeded<'_>,
         snapshot: &mut SnapshotFn<'_>,
-    ) -> Result<Option<Vec<[f64; 3]>>, DeployError> {
+    ) -> Result<Option<Deployed>, DeployError> {
         let covers: Vec<usize> = (0..=self.restarts).collect();
         let (runs, stopped) = crate::par::map_reporting(
             &covers,
@@ -570,15 +583,18 @@ impl MinCover {
             for run in others.iter_mut() {
                 run.finish(ctx, setup, &mut go_on.clone())?;
             }
-            let mut best: Option<Vec<[f64; 3]>> = None;
+            let mut best: Option<&CoverRun> = None;
             let mut bar = None;
-            for (bs, risk) in others.iter().filter_map(|r| r.outcome()?.as_ref()) {
+            for run in &others {
+                let Some(Some((bs, risk))) = run.outcome() else {
+                    continue;
+                };
                 let r0 = *bar.get_or_insert(*risk);
-                if *risk <= r0 && best.as_ref().is_none_or(|b| bs.len() < b.len()) {
-                    best = Some(bs.clone());
+                if *risk <= r0 && best.is_none_or(|b| b.stations() > bs.len()) {
+                    best = Some(run);
                 }
             }
-            return Ok(best);
+            return Ok(best.and_then(CoverRun::held));
         };
         // (stations, index): the best finished cover, and what a cover must stay under.
         let mut best = ((bs0.len(), 0), bs0);
@@ -620,7 +636,11 @@ impl MinCover {
                 return Err(DeployError::Cancelled);
             }
         }
-        Ok(Some(best.1))
+        let winner = match best.0.1 {
+            0 => &first,
+            i => &others[i - 1],
+        };
+        Ok(winner.held())
     }
 }
 

@@ -27,6 +27,20 @@ impl Flights {
         }
     }
 
+    /// The flights kept, on the planner's sources: what flying those legs there from scratch
+    /// gives (`None` before the first check).
+    pub(super) fn flown(&self) -> Option<super::FlownLegs> {
+        let planner = self.planner.as_ref()?;
+        Some(super::FlownLegs {
+            sources: planner.sources().to_vec(),
+            legs: self
+                .memo
+                .iter()
+                .map(|m| m.as_ref().map(|t| t.leg.clone()))
+                .collect(),
+        })
+    }
+
     /// Hands the planner to `planners`, for another cover; the flights are forgotten.
     pub(super) fn release(&mut self, planners: &std::sync::Mutex<Vec<RoutePlanner>>) {
         if let Some(p) = self.planner.take() {

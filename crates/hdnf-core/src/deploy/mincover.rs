@@ -45,7 +45,7 @@ use super::demand::{Demand, DemandSet};
 use super::greedy::candidates;
 pub use super::problem::{CandidateGraph, CoverProblem, link_radius_m};
 use super::swap::swap_two_for_one;
-use super::{DeployContext, DeployError, Deployer, Greedy3d, Prepared, SnapshotFn};
+use super::{DeployContext, DeployError, Deployed, Deployer, Greedy3d, Prepared, SnapshotFn};
 use crate::channel::Channel;
 use crate::scenario::{Interference, Scenario};
 
@@ -564,9 +564,19 @@ impl Deployer for MinCover {
         prepared: Prepared,
         snapshot: &mut SnapshotFn<'_>,
     ) -> Result<Vec<[f64; 3]>, DeployError> {
+        Ok(self.deploy_flown(ctx, prepared, snapshot)?.bs)
+    }
+
+    fn deploy_flown(
+        &self,
+        ctx: &DeployContext<'_>,
+        prepared: Prepared,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<Deployed, DeployError> {
         let (s, ch) = (ctx.scenario, ctx.channel);
+        let only = |bs| Deployed { bs, flown: None };
         if ch.interference == Interference::CoChannel {
-            return self.greedy().deploy(ctx, snapshot);
+            return self.greedy().deploy(ctx, snapshot).map(only);
         }
         let graph = match prepared.and_then(|p| p.downcast::<CandidateGraph>().ok()) {
             Some(graph) => *graph,
@@ -575,11 +585,12 @@ impl Deployer for MinCover {
         let demand = flown_demand(s, ctx.routes);
         if let Some(detour) = self.detour {
             let setup = self.as_needed_setup(ctx, graph.clone(), &demand, detour);
-            if let Some(bs) = self.best_cover_as_needed(ctx, &setup, snapshot)? {
-                return Ok(bs);
+            if let Some(d) = self.best_cover_as_needed(ctx, &setup, snapshot)? {
+                return Ok(d);
             }
         }
         self.cover_every_leg(ctx, graph, &demand, snapshot)
+            .map(only)
     }
 }
 
@@ -728,6 +739,39 @@ mod tests {
                 best < need
             })
             .collect()
+    }
+
+    /// The legs the built-in flew on its stations are what the A* flies there from scratch, on
+    /// the C2 sources of those stations: the plan takes them instead of flying them again.
+    #[test]
+    fn the_flights_handed_to_the_plan_are_the_a_star_s_legs() {
+        let (s, ch, routes) = example();
+        let ctx = context(&s, &ch, &routes);
+        let d = MinCover::legs_as_needed()
+            .deploy_flown(&ctx, None, &mut |_| true)
+            .unwrap();
+        let bh = crate::backhaul::analyse(&s, &ch, &d.bs);
+        let sources = crate::backhaul::c2_sources_of(&s, &d.bs, &bh);
+        let f = d.flown.expect("the built-in flies some legs");
+        assert_eq!(f.sources, sources);
+        let legs = super::super::route_legs(&s, &routes);
+        assert_eq!(f.legs.len(), legs.len());
+        let mut p = crate::route::RoutePlanner::with_sources(&s, ch.clone(), sources);
+        let mut flown = 0;
+        for (l, known) in legs.iter().zip(&f.legs) {
+            if let Some(known) = known {
+                assert_eq!(&p.plan_leg(l.from, l.to, l.move_weight_per_m), known);
+                flown += 1;
+            }
+        }
+        assert!(flown > 0, "no leg flown");
+        // The deployment is the one `deploy` gives.
+        assert_eq!(
+            MinCover::legs_as_needed()
+                .deploy(&ctx, &mut |_| true)
+                .unwrap(),
+            d.bs
+        );
     }
 
     #[test]

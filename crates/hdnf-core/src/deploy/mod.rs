@@ -113,6 +113,40 @@ pub trait Deployer: Send + Sync {
     ) -> Result<Vec<[f64; 3]>, DeployError> {
         self.deploy(ctx, snapshot)
     }
+    /// [`Deployer::deploy_prepared`], with the A*'s legs that the deployer flew on its
+    /// deployment, where it flew some (`mincover_detour` flies the legs it leaves out of the
+    /// demand): the plan need not fly them again. None by default.
+    fn deploy_flown(
+        &self,
+        ctx: &DeployContext<'_>,
+        prepared: Prepared,
+        snapshot: &mut SnapshotFn<'_>,
+    ) -> Result<Deployed, DeployError> {
+        Ok(Deployed {
+            bs: self.deploy_prepared(ctx, prepared, snapshot)?,
+            flown: None,
+        })
+    }
+}
+
+/// A deployment ([`Deployer::deploy_flown`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Deployed {
+    /// The stations, as [`Deployer::deploy`] gives them.
+    pub bs: Vec<[f64; 3]>,
+    /// The legs the deployer flew on them, if any.
+    pub flown: Option<FlownLegs>,
+}
+
+/// The A*'s legs of Stage One's routes on one set of C2 sources, as
+/// [`crate::route::RoutePlanner::plan_leg`] plans them there from scratch: `legs[k]` is the
+/// leg `k` of [`route_legs`] (the context's routes), `None` where it was not flown.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlownLegs {
+    /// The C2 sources they were flown on ([`crate::backhaul::c2_sources_of`]).
+    pub sources: Vec<[f64; 3]>,
+    /// Per leg of the routes, its flight.
+    pub legs: Vec<Option<crate::route::Leg>>,
 }
 
 /// A built-in deployer by name.

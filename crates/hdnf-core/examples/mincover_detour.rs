@@ -17,8 +17,8 @@
 //! `MC_MARGIN` set the cover's other settings (`MinCover`'s `side`, `altitudes`, `swap_rounds`,
 //! `cover_rounds`, `margin_db`) for both variants; `MC_MIN_AREA` skips the configurations below
 //! that side; `MC_VARIANT` ("every leg" or "legs as needed") runs one variant alone (for
-//! callgrind); `MC_VERBOSE=1` prints each plan's stations, tasks done, time (with its stages') and
-//! the UAVs that failed a task (on stderr); `MC_RESTARTS=R` sets `MinCover::restarts` for both variants (by default
+//! callgrind); `MC_VERBOSE=1` prints each plan's stations, tasks done, time (with its stages'), the
+//! UAVs that failed a task and a hash of the stations' positions (on stderr); `MC_RESTARTS=R` sets `MinCover::restarts` for both variants (by default
 //! each keeps its built-in's: none for `mincover`, `DEFAULT_RESTARTS` for `mincover_detour`),
 //! and `MC_TIE_SEED=k` the first cover's `MinCover::tie_seed`.
 
@@ -114,7 +114,7 @@ fn main() {
                     eprintln!(
                         "{area_m} m, {name}, seed {seed}: {} stations, {} of {} tasks done, \
                          {:.0} ms (Stage One {:.0}, deployment {:.0}, pruning {:.0}, A* {:.0}); \
-                         UAVs with a failed task (id, energy kJ, tasks): {:?}",
+                         UAVs with a failed task (id, energy kJ, tasks): {:?}; stations' hash {:016x}",
                         r.metrics.bs_count,
                         r.metrics.completed,
                         s.tasks.len(),
@@ -127,7 +127,14 @@ fn main() {
                             .iter()
                             .map(|u| (u.id, u.energy_kj.round(), u.failed.clone()))
                             .filter(|x| !x.2.is_empty())
-                            .collect::<Vec<_>>()
+                            .collect::<Vec<_>>(),
+                        r.deployment
+                            .bs
+                            .iter()
+                            .flatten()
+                            .fold(0xcbf2_9ce4_8422_2325u64, |h, x| {
+                                (h ^ x.to_bits()).wrapping_mul(0x0100_0000_01b3)
+                            })
                     );
                 }
                 bs += r.metrics.bs_count as f64;

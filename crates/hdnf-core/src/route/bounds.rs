@@ -14,14 +14,19 @@ impl RoutePlanner {
         let r = self.sinr.cover_r_m;
         let mut dist = vec![u16::MAX; l.nx * l.ny];
         let mut queue = std::collections::VecDeque::new();
+        // The near lists, where there are, say which columns a source reaches.
+        let near = self.sinr.near.as_deref();
         for (c, d) in dist.iter_mut().enumerate() {
             let x = node_pos(&l, c);
-            if self
-                .sinr
-                .sources
-                .iter()
-                .any(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r)
-            {
+            let reached = match near {
+                Some(near) => !near[c].is_empty(),
+                None => self
+                    .sinr
+                    .sources
+                    .iter()
+                    .any(|q| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r),
+            };
+            if reached {
                 *d = 0;
                 queue.push_back(c);
             }

@@ -22,16 +22,30 @@ impl RoutePlanner {
             .count() as u32
     }
 
-    /// The sources within the cover radius of column `c`, in source order.
-    pub(super) fn near_list(&self, c: usize) -> Vec<u16> {
-        let (x, r) = (node_pos(&self.lattice, c), self.sinr.cover_r_m);
-        self.sinr
-            .sources
-            .iter()
-            .enumerate()
-            .filter(|(_, q)| (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r)
-            .map(|(i, _)| i as u16)
-            .collect()
+    /// Per column, the sources within the cover radius of its centre, in source order: each
+    /// source visits the columns of its bounding square (a cell wider on each side, so that no
+    /// column within the radius is missed) and is listed at those within it.
+    pub(super) fn near_lists(&self) -> Vec<Vec<u16>> {
+        let l = &self.lattice;
+        let r = self.sinr.cover_r_m;
+        let mut near = vec![Vec::new(); l.nx * l.ny];
+        let span = |q: f64, cell: f64, n: usize| {
+            let lo = ((q - r) / cell - 1.0).floor().max(0.0) as usize;
+            let hi = (((q + r) / cell + 1.0).ceil().max(0.0) as usize).min(n);
+            lo.min(n)..hi
+        };
+        for (i, q) in self.sinr.sources.iter().enumerate() {
+            for iy in span(q[1], l.cell_m[1], l.ny) {
+                for ix in span(q[0], l.cell_m[0], l.nx) {
+                    let c = ix + l.nx * iy;
+                    let x = node_pos(l, c);
+                    if (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r {
+                        near[c].push(i as u16);
+                    }
+                }
+            }
+        }
+        near
     }
 
     /// `S` at node `n` from the sources near its column (orthogonal mode), dB, as memoised.

@@ -305,12 +305,12 @@ impl RoutePlanner {
             },
             lattice,
         };
+        // `S_max` from every source, as the memo's first values; the band from the near lists.
         p.sinr.s_max_db = p.compute_s_max_db();
-        p.bounds.band = p.compute_band();
         if orthogonal {
-            let near = (0..columns).map(|c| p.near_list(c)).collect();
-            p.sinr.near = Some(std::sync::Arc::new(near));
+            p.sinr.near = Some(std::sync::Arc::new(p.near_lists()));
         }
+        p.bounds.band = p.compute_band();
         p
     }
 

@@ -226,3 +226,49 @@ fn column_distances_match_dijkstra() {
         assert_eq!(got, want, "round {round}, goal column {gc}");
     }
 }
+
+/// Each column's list of near sources is every source within the cover radius of its centre,
+/// in source order, for sources inside the area, on its edges and outside it, before and after
+/// the sources change.
+#[test]
+fn near_lists_hold_every_source_within_the_cover_radius() {
+    let s = small_scenario(5, 37);
+    let ch = Channel::new(&s);
+    let brute = |p: &RoutePlanner| -> Vec<Vec<u16>> {
+        let (l, r) = (p.lattice, p.sinr.cover_r_m);
+        (0..l.nx * l.ny)
+            .map(|c| {
+                let x = node_pos(&l, c);
+                (0..p.sinr.sources.len())
+                    .filter(|&i| {
+                        let q = p.sinr.sources[i];
+                        (q[0] - x[0]).powi(2) + (q[1] - x[1]).powi(2) <= r * r
+                    })
+                    .map(|i| i as u16)
+                    .collect()
+            })
+            .collect()
+    };
+    let sources = vec![
+        s.depot_m,
+        [0.0, 0.0, 60.0],
+        [3000.0, 1500.0, 120.0],
+        [1234.5, 2999.9, 90.0],
+        [-400.0, 1500.0, 100.0],
+        [1500.0, 3700.0, 100.0],
+    ];
+    let mut p = RoutePlanner::with_sources(&s, ch, sources.clone());
+    let near = p.sinr.near.clone().expect("orthogonal");
+    assert_eq!(*near, brute(&p));
+    assert!(
+        near.iter().any(|n| n.len() >= 2),
+        "no column near two sources"
+    );
+    let moved: Vec<[f64; 3]> = sources
+        .iter()
+        .rev()
+        .map(|q| [q[0] + 310.0, q[1] - 170.0, q[2]])
+        .collect();
+    p.set_sources(moved, false).expect("orthogonal");
+    assert_eq!(*p.sinr.near.clone().expect("orthogonal"), brute(&p));
+}

@@ -287,12 +287,8 @@ impl RoutePlanner {
         let columns = l.nx * l.ny;
         let mut changed = vec![0u64; l.len().div_ceil(64)];
         let mut better = vec![0u64; l.len().div_ceil(64)];
-        let mut near = Vec::with_capacity(columns);
         // Source indices shift when sources come and go, so every list is rebuilt.
-        for c in 0..columns {
-            near.push(self.near_list(c));
-        }
-        self.sinr.near = Some(std::sync::Arc::new(near));
+        self.sinr.near = Some(std::sync::Arc::new(self.near_lists()));
         self.bounds.band = self.compute_band();
         self.bounds.flight_comp.clear();
         self.bounds.to_go_key = None;

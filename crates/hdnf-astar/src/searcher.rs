@@ -394,7 +394,7 @@ impl Searcher {
             self.hood = Some(hood);
         }
         if !self.distances.as_ref().is_some_and(|d| d.fits(lattice)) {
-            self.distances = Some(std::sync::Arc::new(LatticeDistances::new(lattice)));
+            self.distances = Some(shared_distances(lattice));
         }
         if self.base > u32::MAX - 2 * STAMPS_PER_CALL {
             // Stamps would wrap: start again from a clean slate (once per ~850 million calls).
@@ -790,6 +790,23 @@ impl Searcher {
             length_m,
             outage_nodes,
             feasible,
+        }
+    }
+}
+
+/// The distance table of `lattice`'s shape: the last one made, shared by every searcher of
+/// the process while the shape stays the same (a plan makes several route planners on one
+/// lattice, each with its searcher), else a new one.
+fn shared_distances(lattice: &Lattice) -> std::sync::Arc<LatticeDistances> {
+    static LAST: std::sync::Mutex<Option<std::sync::Arc<LatticeDistances>>> =
+        std::sync::Mutex::new(None);
+    let mut last = LAST.lock().unwrap_or_else(|p| p.into_inner());
+    match last.as_ref() {
+        Some(d) if d.fits(lattice) => d.clone(),
+        _ => {
+            let d = std::sync::Arc::new(LatticeDistances::new(lattice));
+            *last = Some(d.clone());
+            d
         }
     }
 }

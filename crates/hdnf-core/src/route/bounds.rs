@@ -61,8 +61,10 @@ impl RoutePlanner {
             if self.bounds.flight[c] != COLUMN_UNKNOWN {
                 continue;
             }
-            // Beyond the cover radius every node is blocked; else look from the top down.
+            // Beyond the cover radius every node is blocked, and below `Γ_ctrl` the column's
+            // bound on `S`; else look from the top down.
             let open = self.bounds.band[c] == 0
+                && self.col_up_db(c) >= self.sinr.gamma_db
                 && (l.min_horizontal_layer..l.nz)
                     .rev()
                     .any(|z| self.open(c + columns * z));
